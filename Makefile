@@ -1,0 +1,46 @@
+# basinviz — two commands: `make run` (set up + serve Game3D at http://127.0.0.1:8000)
+# and `make test` (set up + run every test). Both are idempotent; a second call is quick.
+SHELL := /bin/bash
+PYTHON ?= python3
+VENV := .venv
+PY := $(VENV)/bin/python
+PY_STAMP := $(VENV)/.installed-$(shell cksum pyproject.toml | cut -d' ' -f1)
+NODE_STAMP := node_modules/.installed-$(shell cksum package.json | cut -d' ' -f1)
+WEB_SRC := $(wildcard src/basinviz/web/src/*.js)
+BUNDLE := src/basinviz/web/static/bundle.js
+CHROMIUM ?= /usr/bin/chromium
+
+.PHONY: setup run test test-py test-js bench chromium clean
+
+$(PY_STAMP): pyproject.toml
+	test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install -q --upgrade pip
+	$(PY) -m pip install -q -e '.[test]'
+	rm -f $(VENV)/.installed-* && touch $@
+
+$(NODE_STAMP): package.json
+	npm install --no-audit --no-fund --loglevel=error
+	rm -f node_modules/.installed-* && touch $@
+
+$(BUNDLE): $(NODE_STAMP) $(WEB_SRC)
+	mkdir -p $(dir $(BUNDLE))
+	npx esbuild src/basinviz/web/src/main.js --bundle --format=esm --minify --sourcemap --outfile=$(BUNDLE)
+
+setup: $(PY_STAMP) $(BUNDLE)
+
+chromium:
+	@test -x $(CHROMIUM) || (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null)
+
+run: setup
+	$(VENV)/bin/basinviz serve --host 127.0.0.1 --port 8000
+
+test: setup chromium
+	$(PY) -m pytest -q
+	node --test tests/js/
+
+bench: setup
+	$(PY) -m pip install -q -e '.[test,bench]'
+	for b in benchmarks/bench_*.py; do $(PY) $$b || exit 1; done
+
+clean:
+	rm -rf $(VENV) node_modules $(BUNDLE) .basinviz-cache
