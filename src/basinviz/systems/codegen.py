@@ -1,0 +1,224 @@
+"""Numba code generation from checked expression trees, and the on-disk kernel cache.
+
+Source is generated from the trees that passed :func:`.expr.check_spec`, never from raw
+text. Generated modules are written to a cache directory (env ``BASINVIZ_CACHE``, default
+``~/.cache/basinviz/kernels``) under the sha256 of their source and imported from there,
+so numba's ``cache=True`` persists the machine code and a second process does not
+recompile. All functions use ``error_model='numpy'``: division by zero gives ±inf/NaN
+instead of raising, so diverging orbits become non-finite and are labelled -1.
+"""
+from __future__ import annotations
+
+import ast
+import hashlib
+import importlib.util
+import math
+import os
+import re
+import sys
+import tempfile
+import threading
+from pathlib import Path
+
+from .expr import CONSTANTS, CheckedSystem, check_spec
+
+__all__ = ["rhs_source", "field_source", "module_source", "load_module", "compile_rhs", "compile_field",
+           "cache_dir", "JIT_OPTIONS"]
+
+#: options of every generated function (callers that inline rhs should use error_model='numpy' too)
+JIT_OPTIONS = "cache=True, inline='always', error_model='numpy'"
+
+_HEADER = f"""\
+import math as _bv_math
+import numpy as _bv_np
+import numba as _bv_numba
+
+
+@_bv_numba.njit({JIT_OPTIONS})
+def _bv_mod(a, b):
+    return a - b * _bv_np.floor(a / b)
+"""
+
+_FUNC = {
+    "sin": "_bv_math.sin", "cos": "_bv_math.cos", "tan": "_bv_math.tan",
+    "arcsin": "_bv_math.asin", "arccos": "_bv_math.acos", "arctan": "_bv_math.atan",
+    "arctan2": "_bv_math.atan2", "sinh": "_bv_math.sinh", "cosh": "_bv_math.cosh",
+    "tanh": "_bv_math.tanh", "exp": "_bv_math.exp", "log": "_bv_math.log",
+    "log10": "_bv_math.log10", "sqrt": "_bv_math.sqrt", "abs": "abs",
+    "floor": "_bv_np.floor", "ceil": "_bv_np.ceil", "sign": "_bv_np.sign",
+    "mod": "_bv_mod", "min": "min", "max": "max",
+}
+_BIN = {ast.Add: "+", ast.Sub: "-", ast.Mult: "*", ast.Div: "/", ast.Pow: "**"}
+_UN = {ast.USub: "-", ast.UAdd: "+", ast.Not: "not "}
+_CMP = {ast.Lt: "<", ast.LtE: "<=", ast.Gt: ">", ast.GtE: ">=", ast.Eq: "==", ast.NotEq: "!="}
+
+
+class _Emitter:
+    """Turn a checked tree into a Python/numba expression string (nothing else is accepted)."""
+
+    def __init__(self, system: CheckedSystem):
+        self.names = {v: f"v_{v}" for v in system.variables}
+        self.names.update({p: f"_bv_p[{i}]" for i, p in enumerate(system.params)})
+        self.names.update({d.name: f"d_{d.name}" for d in system.definitions})
+        self.names.update({c: repr(float(v)) for c, v in CONSTANTS.items()})
+
+    def __call__(self, node, exponent: bool = False) -> str:
+        e = self
+        if isinstance(node, ast.Expression):
+            return e(node.body)
+        if isinstance(node, ast.Constant):
+            v = node.value
+            if exponent and isinstance(v, int) and abs(v) <= 64:
+                return str(int(v))  # float ** small int: numba multiplies, exact and fast
+            return repr(float(v))
+        if isinstance(node, ast.Name):
+            return self.names[node.id]
+        if isinstance(node, ast.BinOp):
+            op = _BIN[type(node.op)]
+            return f"({e(node.left)} {op} {e(node.right, exponent=op == '**')})"
+        if isinstance(node, ast.UnaryOp):
+            return f"({_UN[type(node.op)]}{e(node.operand)})"
+        if isinstance(node, ast.Compare):
+            parts = [e(node.left)]
+            for op, c in zip(node.ops, node.comparators):
+                parts += [_CMP[type(op)], e(c)]
+            return "(" + " ".join(parts) + ")"
+        if isinstance(node, ast.BoolOp):
+            word = " and " if isinstance(node.op, ast.And) else " or "
+            return "(" + word.join(f"bool({e(v)})" for v in node.values) + ")"
+        if isinstance(node, ast.Call):
+            name = node.func.id
+            args = [e(a) for a in node.args]
+            if name == "where":
+                c, a, b = args
+                return f"(float({a}) if {c} else float({b}))"
+            if name in ("min", "max"):
+                return f"{name}(" + ", ".join(f"float({a})" for a in args) + ")"
+            return f"{_FUNC[name]}(" + ", ".join(args) + ")"
+        raise TypeError(f"unchecked node {type(node).__name__} reached code generation")  # pragma: no cover
+
+
+def _body(system: CheckedSystem, emit: _Emitter) -> list[str]:
+    lines = []
+    for d in system.definitions:
+        lines.append(f"    d_{d.name} = {emit(d.tree)}  # {d.name}")
+    return lines
+
+
+def _comment(s: str) -> str:
+    """Text safe inside a generated comment or docstring (user names never inject code)."""
+    return re.sub(r"[^A-Za-z0-9_.,:;=<>!+\-*/() ]", "_", s)
+
+
+def rhs_source(spec) -> str:
+    """Source of ``rhs(x, y, z, p) -> (fx, fy, fz)`` with its imports and helpers.
+
+    ``p`` is float64[P] in ``spec.param_names`` order. For maps the result is the next
+    state, for flows the vector field. Embeddable in other generated kernel modules.
+    """
+    if spec.kind == "field":
+        raise ValueError(f"system {spec.name!r} is a field; use field_source()")
+    system = check_spec(spec)
+    emit = _Emitter(system)
+    args = ", ".join(f"v_{v}" for v in system.variables)
+    lines = [_HEADER, "", f"@_bv_numba.njit({JIT_OPTIONS})",
+             f"def rhs({args}, _bv_p):",
+             f'    """{spec.kind} {_comment(spec.name)}: generated by basinviz.systems.codegen"""']
+    lines += _body(system, emit)
+    outs = [emit(eq.tree) for eq in system.equations]
+    for eq, out in zip(system.equations, outs):
+        lines.append(f"    # {eq.name} = {_comment(ast.unparse(eq.tree))}")
+    lines.append(f"    return (float({outs[0]}), float({outs[1]}), float({outs[2]}))")
+    return "\n".join(lines) + "\n"
+
+
+def field_source(spec) -> str:
+    """Source of ``field(x, y, z, p) -> int`` (a label; non-finite values give -1)."""
+    if spec.kind != "field":
+        raise ValueError(f"system {spec.name!r} is a {spec.kind}, not a field; use rhs_source()")
+    system = check_spec(spec)
+    emit = _Emitter(system)
+    args = ", ".join(f"v_{v}" for v in system.variables)
+    lines = [_HEADER, "", f"@_bv_numba.njit({JIT_OPTIONS})",
+             f"def field({args}, _bv_p):",
+             f'    """field {_comment(spec.name)}: generated by basinviz.systems.codegen"""']
+    lines += _body(system, emit)
+    lines.append(f"    # label = {_comment(ast.unparse(system.equations[0].tree))}")
+    lines.append(f"    _bv_v = float({emit(system.equations[0].tree)})")
+    lines.append("    if not (_bv_v > -32768.5 and _bv_v < 32767.5):")
+    lines.append("        return -1")
+    lines.append("    return int(_bv_math.floor(_bv_v + 0.5))")
+    return "\n".join(lines) + "\n"
+
+
+def module_source(spec) -> str:
+    """A complete module for ``spec`` (rhs or field)."""
+    head = f"# generated by basinviz.systems.codegen for {_comment(spec.name)} ({spec.kind}); do not edit\n"
+    return head + (field_source(spec) if spec.kind == "field" else rhs_source(spec))
+
+
+# ---- disk cache + import --------------------------------------------------------------
+
+_lock = threading.Lock()
+_modules: dict[str, object] = {}
+
+
+def cache_dir() -> Path:
+    """The kernel cache directory (env ``BASINVIZ_CACHE``; default ``~/.cache/basinviz/kernels``)."""
+    env = os.environ.get("BASINVIZ_CACHE")
+    d = Path(env).expanduser() if env else Path.home() / ".cache" / "basinviz" / "kernels"
+    try:
+        d.mkdir(parents=True, exist_ok=True)
+        if os.access(d, os.W_OK):
+            return d
+    except OSError:
+        pass
+    d = Path(tempfile.gettempdir()) / f"basinviz-kernels-{os.getuid() if hasattr(os, 'getuid') else 'user'}"
+    d.mkdir(parents=True, exist_ok=True)
+    return d
+
+
+def load_module(source: str, *, tag: str):
+    """Write ``source`` to the cache dir under its sha256 (once), import it, return the module.
+
+    The file is never rewritten once present with the same content (numba's cache index is
+    keyed by the file's timestamp), so compiled code is reused across processes.
+    """
+    sha = hashlib.sha256(source.encode("utf-8")).hexdigest()
+    safe = re.sub(r"[^A-Za-z0-9_]", "_", tag)[:40] or "k"
+    with _lock:
+        mod = _modules.get(sha)
+        if mod is not None:
+            return mod
+        d = cache_dir()
+        path = d / f"bvk_{sha}.py"
+        try:
+            current = path.read_text(encoding="utf-8") if path.exists() else None
+        except OSError:
+            current = None
+        if current != source:
+            fd, tmp = tempfile.mkstemp(dir=d, prefix=".tmp_", suffix=".py")
+            with os.fdopen(fd, "w", encoding="utf-8") as fh:
+                fh.write(source)
+            os.replace(tmp, path)
+        modname = f"basinviz_kernel_{safe}_{sha[:16]}"
+        spec = importlib.util.spec_from_file_location(modname, path)
+        mod = importlib.util.module_from_spec(spec)
+        sys.modules[modname] = mod
+        try:
+            spec.loader.exec_module(mod)
+        except BaseException:
+            sys.modules.pop(modname, None)
+            raise
+        _modules[sha] = mod
+        return mod
+
+
+def compile_rhs(spec):
+    """The numba-jitted ``rhs(x, y, z, p) -> (fx, fy, fz)`` of a map or flow spec."""
+    return load_module(module_source(spec), tag=f"rhs_{spec.name}").rhs
+
+
+def compile_field(spec):
+    """The numba-jitted ``field(x, y, z, p) -> int`` of a field spec."""
+    return load_module(module_source(spec), tag=f"field_{spec.name}").field
