@@ -7,19 +7,21 @@ Public face::
     list_systems()                    names of the built-ins
     compile_rhs(spec)                 numba rhs(x, y, z, p) -> (fx, fy, fz)
     compile_field(spec)               numba field(x, y, z, p) -> int
+    evaluate_rhs(spec, pts)           rhs at float64[N,3] points; evaluate_field(spec, pts) -> int16[N]
     rhs_source(spec), field_source(spec), load_module(source, tag=...)
 """
 from __future__ import annotations
 
 from .builtins import BUILTINS, builtin
-from .codegen import cache_dir, compile_field, compile_rhs, field_source, load_module, module_source, rhs_source
+from .codegen import (cache_dir, compile_field, compile_rhs, evaluate_field, evaluate_rhs, field_source, load_module,
+                      module_source, rhs_source)
 from .expr import CONSTANTS, FUNCTIONS, ExpressionError, parse_text
 from .spec import ClassifierSettings, Param, SpecError, SystemSpec
 
 __all__ = [
     "system", "system_from_expressions", "list_systems", "SystemSpec", "Param", "ClassifierSettings",
     "SpecError", "ExpressionError", "compile_rhs", "compile_field", "rhs_source", "field_source",
-    "module_source", "load_module", "cache_dir", "FUNCTIONS", "CONSTANTS",
+    "module_source", "load_module", "cache_dir", "evaluate_rhs", "evaluate_field", "FUNCTIONS", "CONSTANTS",
 ]
 
 

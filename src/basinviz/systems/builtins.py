@@ -59,9 +59,159 @@ def _lorenz() -> SystemSpec:
     )
 
 
+def _thomas() -> SystemSpec:
+    return SystemSpec(
+        name="thomas",
+        kind="flow",
+        equations=("sin(y) - b * x", "sin(z) - b * y", "sin(x) - b * z"),
+        params=(Param("b", 0.5, 0.01, 1.5, "damping (two stable fixed points for 0.33 < b < 1)"),),
+        domain=((-4.0, -4.0, -4.0), (4.0, 4.0, 4.0)),
+        settings=ClassifierSettings(max_iter=2000, check_every=16, diverge_norm=1e6, dt=0.05,
+                                    sample_steps=10, tol=1e-5, max_period=16, grid_res=64, confirm=3),
+        description=("Thomas' cyclically symmetric flow. At b=0.5 the origin is unstable and the two "
+                     "symmetric fixed points ±(t, t, t), sin t = b t (t = 1.8955), are the only attractors."),
+        source=("R. Thomas, 'Deterministic chaos seen in terms of feedback circuits: analysis, synthesis, "
+                "labyrinth chaos', Int. J. Bifurcation and Chaos 9 (1999) 1889-1905."),
+    )
+
+
+def _lorenz84() -> SystemSpec:
+    return SystemSpec(
+        name="lorenz84",
+        kind="flow",
+        equations=("-y**2 - z**2 - a * x + a * F", "x * y - b * x * z - y + G", "b * x * y + x * z - z"),
+        params=(
+            Param("a", 0.25, 0.01, 2.0, "damping of the westerly wind"),
+            Param("b", 4.0, 0.1, 10.0, "displacement of waves by the westerly"),
+            Param("F", 6.846, 0.0, 20.0, "symmetric thermal forcing"),
+            Param("G", 1.287, 0.0, 5.0, "asymmetric thermal forcing"),
+        ),
+        domain=((-1.5, -2.5, -2.5), (2.5, 2.5, 2.5)),
+        settings=ClassifierSettings(max_iter=3000, check_every=16, diverge_norm=1e6, dt=0.01,
+                                    sample_steps=20, tol=1e-5, max_period=16, grid_res=64, confirm=3),
+        description=("Lorenz' 1984 low-order model of the general circulation. At the defaults a stable "
+                     "fixed point near (0.0168, 1.3032, 0.0931) coexists with a large-amplitude attractor "
+                     "(x from -0.6 to 2.2; nearby orbits do not separate exponentially in our check)."),
+        source=("E. N. Lorenz, 'Irregularity: a fundamental property of the atmosphere', Tellus 36A (1984) "
+                "98-110; coexisting attractors at F=6.846, G=1.287 as in the basinviz issue."),
+    )
+
+
+def _newton3d() -> SystemSpec:
+    # Newton's method for F(x,y,z) = (x^2 - y - a, y^2 - z - a, z^2 - x - a) = 0.
+    # J = [[2x, -1, 0], [0, 2y, -1], [-1, 0, 2z]]; the step J d = F is solved by Cramer's rule.
+    defs = (
+        ("f1", "x**2 - y - a"), ("f2", "y**2 - z - a"), ("f3", "z**2 - x - a"),
+        ("j11", "2 * x"), ("j12", "-1"), ("j13", "0"),
+        ("j21", "0"), ("j22", "2 * y"), ("j23", "-1"),
+        ("j31", "-1"), ("j32", "0"), ("j33", "2 * z"),
+        ("det", "j11 * (j22 * j33 - j23 * j32) - j12 * (j21 * j33 - j23 * j31) + j13 * (j21 * j32 - j22 * j31)"),
+        ("dx", "(f1 * (j22 * j33 - j23 * j32) - j12 * (f2 * j33 - j23 * f3) + j13 * (f2 * j32 - j22 * f3)) / det"),
+        ("dy", "(j11 * (f2 * j33 - j23 * f3) - f1 * (j21 * j33 - j23 * j31) + j13 * (j21 * f3 - f2 * j31)) / det"),
+        ("dz", "(j11 * (j22 * f3 - f2 * j32) - j12 * (j21 * f3 - f2 * j31) + f1 * (j21 * j32 - j22 * j31)) / det"),
+    )
+    return SystemSpec(
+        name="newton3d",
+        kind="map",
+        equations=("x - dx", "y - dy", "z - dz"),
+        definitions=defs,
+        params=(Param("a", 2.0, 1.76, 4.0, "shift of the cyclic quadratic system (8 real roots for a > 1.75)"),),
+        domain=((-3.0, -3.0, -3.0), (3.0, 3.0, 3.0)),
+        settings=ClassifierSettings(max_iter=500, check_every=8, diverge_norm=1e8, tol=1e-10,
+                                    max_period=16, grid_res=64, confirm=2),
+        description=("Newton's method for the coupled system x^2 - y = a, y^2 - z = a, z^2 - x = a. Its roots "
+                     "are (t, g(t), g(g(t))) for the fixed points t of g∘g∘g, g(t) = t^2 - a: at a=2 "
+                     "t = 2cos(2πk/7) (k=0..3) and 2cos(2πk/9) (k=1,2,4), eight real roots, each a "
+                     "superattracting fixed point of the Newton map; singular Jacobian (8xyz = 1) gives NaN."),
+        source=("Newton's method in R^3; the system's roots are the fixed points and 3-cycles of the "
+                "quadratic map t -> t^2 - a (Chebyshev map at a=2), see R. L. Devaney, An Introduction to "
+                "Chaotic Dynamical Systems (1989)."),
+    )
+
+
+_FIELD_SETTINGS = ClassifierSettings(max_iter=1, check_every=1, confirm=1)
+
+
+def _spheres() -> SystemSpec:
+    return SystemSpec(
+        name="spheres",
+        kind="field",
+        equations=("where(da < ra**2, where(da < rin**2, 2, 1), where(db < rb**2, 3, 0))",),
+        definitions=(
+            ("da", "(x + sep / 2)**2 + (y - yoff)**2 + (z - zoff)**2"),
+            ("db", "(x - sep / 2)**2 + (y - yoff)**2 + (z - zoff)**2"),
+        ),
+        params=(
+            Param("ra", 0.5, 0.05, 1.0, "radius of ball A (label 1)"),
+            Param("rin", 0.25, 0.0, 1.0, "radius of the ball nested in A (label 2; only inside A)"),
+            Param("rb", 0.45, 0.05, 1.0, "radius of ball B (label 3)"),
+            Param("sep", 0.9, 0.0, 2.0, "distance of the centres A=(-sep/2, yoff, zoff), B=(sep/2, yoff, zoff)"),
+            Param("yoff", 0.031, -0.5, 0.5, "y offset of both centres (off the lattice's symmetry planes)"),
+            Param("zoff", -0.017, -0.5, 0.5, "z offset of both centres"),
+        ),
+        domain=((-1.0, -1.0, -1.0), (1.0, 1.0, 1.0)),
+        settings=_FIELD_SETTINGS,
+        description=("Analytic label field: ball A (label 1) with a nested ball (label 2), overlapping "
+                     "ball B (label 3; A wins where they overlap), background 0. Triple line where the "
+                     "spheres of A and B meet."),
+        source="analytic test field of basinviz",
+    )
+
+
+def _torus() -> SystemSpec:
+    return SystemSpec(
+        name="torus",
+        kind="field",
+        equations=("where((sqrt(x**2 + y**2) - R)**2 + z**2 < r**2, 1, 0)",),
+        params=(
+            Param("R", 0.6, 0.0, 1.0, "distance of the tube centre from the z axis"),
+            Param("r", 0.25, 0.01, 1.0, "tube radius"),
+        ),
+        domain=((-1.0, -1.0, -1.0), (1.0, 1.0, 1.0)),
+        settings=_FIELD_SETTINGS,
+        description="Analytic label field: a solid torus around the z axis (label 1) in background 0 (genus 1).",
+        source="analytic test field of basinviz",
+    )
+
+
+_SEEDS = ((0.55, 0.45, 0.5), (0.5, -0.55, -0.45), (-0.45, 0.5, -0.55), (-0.5, -0.45, 0.55), (0.08, -0.05, 0.03))
+
+
+def _voronoi() -> SystemSpec:
+    params = []
+    defs = []
+    for i, seed in enumerate(_SEEDS, start=1):
+        for axis, v in zip("xyz", seed):
+            params.append(Param(f"s{i}{axis}", v, -1.5, 1.5, f"seed {i}, {axis} coordinate (label {i - 1})"))
+        defs.append((f"d{i}", f"(x - s{i}x)**2 + (y - s{i}y)**2 + (z - s{i}z)**2"))
+    n = len(_SEEDS)
+    defs.append(("m", "min(" + ", ".join(f"d{i}" for i in range(1, n + 1)) + ")"))
+    label = str(n - 1)
+    for i in range(n - 1, 0, -1):
+        label = f"where(d{i} <= m, {i - 1}, {label})"
+    return SystemSpec(
+        name="voronoi",
+        kind="field",
+        equations=(label,),
+        definitions=tuple(defs),
+        params=tuple(params),
+        domain=((-1.0, -1.0, -1.0), (1.0, 1.0, 1.0)),
+        settings=_FIELD_SETTINGS,
+        description=("Analytic label field: Voronoi cells of five seeds (label = index of the nearest seed, "
+                     "ties to the lower index). Four cells meet at quadruple points, three along triple lines."),
+        source="analytic test field of basinviz",
+    )
+
+
 BUILTINS: dict[str, Callable[[], SystemSpec]] = {
     "game3d": _game3d,
     "lorenz": _lorenz,
+    "thomas": _thomas,
+    "lorenz84": _lorenz84,
+    "newton3d": _newton3d,
+    "spheres": _spheres,
+    "torus": _torus,
+    "voronoi": _voronoi,
 }
 
 _cache: dict[str, SystemSpec] = {}
