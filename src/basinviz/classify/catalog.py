@@ -1,0 +1,296 @@
+"""The attractor catalog: what was found, canonical ids, colours, and the cell grid.
+
+Attractors are found without being told (see ``detect.py``); the catalog keeps, per
+attractor, its kind (``'fixed point'``, ``'cycle'``, ``'chaotic/other'``), period,
+representative points and a default colour, plus a dense ``int16`` grid over the
+classifier's grid box marking the cells each attractor occupies (a 3×3×3 neighbourhood
+around fixed points / cycle points, the dilated visited cells for other sets) — the
+"recurrences on a coarse cell grid" of Datseris & Wagemakers (Chaos 32, 023104, 2022).
+
+Canonical ids (docs/ARCHITECTURE.md): the attractors found on the fixed seeding sample
+are sorted by (kind, period, lexicographically smallest point, rounded) and numbered
+0, 1, 2, …; later discoveries are appended in the order they are made (point-index
+order of the request). Unstable cycles that orbits can settle on (saddles whose stable
+manifold holds the start point) are kept separately as ``saddles``; the kernel restarts
+such orbits from a tiny deterministic perturbation of the start point.
+"""
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .kernels import EMPTY, MULTI
+
+KINDS = ("fixed point", "cycle", "chaotic/other")
+
+#: attractor colours (Tableau-10 like, distinguishable); cycled for more attractors
+PALETTE = (
+    "#4e79a7", "#f28e2b", "#59a14f", "#e15759", "#b07aa1",
+    "#edc948", "#76b7b2", "#ff9da7", "#9c755f", "#86bcb6",
+    "#d37295", "#8cd17d", "#499894", "#f1ce63", "#a0cbe8",
+)
+DIVERGED_COLOR = "#3b3b3b"
+UNRESOLVED_COLOR = "#ffffff"
+SPECIAL_COLORS = {-1: DIVERGED_COLOR, -2: UNRESOLVED_COLOR}
+
+NEIGHBOURHOOD = 1  # cells marked around each attractor cell, per axis
+
+
+@dataclass
+class Attractor:
+    """One attractor: canonical ``id``, ``kind``, ``period`` (1 fixed point, k cycle, 0 other),
+    representative ``points`` float64[k,3] and a default ``color``."""
+
+    id: int
+    kind: str
+    period: int
+    points: np.ndarray
+    color: str
+    cells: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))  # flat core cells
+    radius: float = 0.0  # validated trapping radius (fixed points / cycles)
+
+    def sort_key(self):
+        lead = np.round(self.points.min(axis=0) if self.kind == "chaotic/other" else
+                        self.points[np.lexsort(self.points.T[::-1])[0]], 6)
+        return (KINDS.index(self.kind), self.period, tuple(float(v) for v in lead))
+
+    def describe(self) -> str:
+        pt = ", ".join(f"{v:.4g}" for v in self.points[0])
+        if self.kind == "fixed point":
+            return f"fixed point ({pt})"
+        if self.kind == "cycle":
+            return f"{self.period}-cycle through ({pt})"
+        return f"chaotic/other set near ({pt})"
+
+    def to_dict(self) -> dict:
+        return {"id": self.id, "kind": self.kind, "period": self.period,
+                "points": self.points.tolist(), "color": self.color,
+                "cells": self.cells.tolist(), "radius": self.radius}
+
+    @classmethod
+    def from_dict(cls, d) -> "Attractor":
+        return cls(id=int(d["id"]), kind=str(d["kind"]), period=int(d["period"]),
+                   points=np.asarray(d["points"], np.float64).reshape(-1, 3), color=str(d["color"]),
+                   cells=np.asarray(d.get("cells", []), np.int64), radius=float(d.get("radius", 0.0)))
+
+
+class AttractorCatalog:
+    """Known attractors of one system (identified by ``spec_hash``) and their cell grid."""
+
+    def __init__(self, *, spec_hash: str, grid_lo, grid_hi, grid_res, attractors=(), saddles=(),
+                 seeded=False, labels_present=None):
+        self.spec_hash = str(spec_hash)
+        self.grid_lo = np.asarray(grid_lo, np.float64).reshape(3)
+        self.grid_hi = np.asarray(grid_hi, np.float64).reshape(3)
+        res = np.broadcast_to(np.asarray(grid_res, np.int64), (3,))
+        self.grid_res = tuple(int(r) for r in res)
+        self.attractors: list[Attractor] = list(attractors)
+        self.saddles: list[tuple[np.ndarray, float]] = [
+            (np.asarray(s["points"], np.float64).reshape(-1, 3), float(s["radius"])) if isinstance(s, dict)
+            else (np.asarray(s[0], np.float64).reshape(-1, 3), float(s[1])) for s in saddles]
+        self.seeded = bool(seeded)
+        self.labels_present = labels_present  # kind 'field': sorted label list
+        self.version = 0
+        self._grid = None
+
+    # ------------------------------------------------------------------ grid
+    @property
+    def cell_size(self) -> np.ndarray:
+        return (self.grid_hi - self.grid_lo) / np.asarray(self.grid_res, np.float64)
+
+    def cell_of(self, pts: np.ndarray) -> np.ndarray:
+        """Flat cell index of each (n,3) point, -1 outside the grid box."""
+        pts = np.asarray(pts, np.float64).reshape(-1, 3)
+        res = np.asarray(self.grid_res)
+        with np.errstate(invalid="ignore"):
+            f = np.floor((pts - self.grid_lo) / self.cell_size)
+        ok = np.all(np.isfinite(f), axis=1) & np.all((f >= 0) & (f < res), axis=1)
+        fi = np.where(ok[:, None], f, 0).astype(np.int64)
+        flat = (fi[:, 0] * res[1] + fi[:, 1]) * res[2] + fi[:, 2]
+        return np.where(ok, flat, -1)
+
+    def _mark(self, grid, flat, value, *, overwrite=False):
+        res = self.grid_res
+        flat = np.unique(flat[flat >= 0])
+        if flat.size == 0:
+            return
+        ix, iy, iz = np.unravel_index(flat, res)
+        r = NEIGHBOURHOOD
+        for dx in range(-r, r + 1):
+            for dy in range(-r, r + 1):
+                for dz in range(-r, r + 1):
+                    a = np.clip(ix + dx, 0, res[0] - 1)
+                    b = np.clip(iy + dy, 0, res[1] - 1)
+                    c = np.clip(iz + dz, 0, res[2] - 1)
+                    if overwrite:
+                        grid[a, b, c] = value
+                    else:
+                        cur = grid[a, b, c]
+                        grid[a, b, c] = np.where(cur == EMPTY, value, cur)
+
+    def _entries(self):
+        """(points, period or 0 for cell sets, radius, cells) of attractors then saddles."""
+        out = [(a.points, a.period if a.kind != "chaotic/other" else 0, a.radius, a.cells) for a in self.attractors]
+        out += [(pts, len(pts), r, None) for pts, r in self.saddles]
+        return out
+
+    def _build(self):
+        g = np.full(self.grid_res, EMPTY, np.int16)
+        ents = self._entries()
+        for e, (pts, per, rad, cells) in enumerate(ents):
+            if per == 0:
+                self._mark(g, cells, e)
+        for e, (pts, per, rad, cells) in enumerate(ents):
+            if per > 0:
+                self._mark_point(g, self.cell_of(pts), e)
+        E = len(ents)
+        kmax = max([len(p) for p, *_ in ents] + [1])
+        epts = np.zeros((E, kmax, 3))
+        eper = np.zeros(E, np.int64)
+        erad2 = np.zeros(E)
+        for e, (pts, per, rad, cells) in enumerate(ents):
+            if per > 0:
+                epts[e, :len(pts)] = pts
+                eper[e] = len(pts)
+                erad2[e] = rad * rad
+        self._grid = g
+        self._arrays = (g, epts, eper, erad2, len(self.attractors))
+
+    def _mark_point(self, grid, flat, value):
+        res = self.grid_res
+        flat = np.unique(flat[flat >= 0])
+        if flat.size == 0:
+            return
+        ix, iy, iz = np.unravel_index(flat, res)
+        for dx in (-1, 0, 1):
+            for dy in (-1, 0, 1):
+                for dz in (-1, 0, 1):
+                    a = np.clip(ix + dx, 0, res[0] - 1)
+                    b = np.clip(iy + dy, 0, res[1] - 1)
+                    c = np.clip(iz + dz, 0, res[2] - 1)
+                    cur = grid[a, b, c]
+                    grid[a, b, c] = np.where((cur == EMPTY) | (cur == value), value, MULTI)
+
+    @property
+    def grid(self) -> np.ndarray:
+        """Dense int16 grid: catalog entry index, ``EMPTY`` (-1) or ``MULTI`` (-6) per cell."""
+        if self._grid is None:
+            self._build()
+        return self._grid
+
+    def kernel_arrays(self):
+        """``(grid, epts, eper, erad2, n_attr)`` as the kernel takes them."""
+        if self._grid is None:
+            self._build()
+        return self._arrays
+
+    def near_point_entry(self, pts: np.ndarray, slack: float = 0.0) -> int | None:
+        """Index of an attractor (fixed point / cycle) within its radius (+slack) of any of ``pts``."""
+        for a in self.attractors:
+            if a.kind == "chaotic/other":
+                continue
+            d = np.sqrt(((pts[:, None, :] - a.points[None]) ** 2).sum(-1)).min()
+            if d <= a.radius + slack:
+                return a.id
+        return None
+
+    def core_cells(self, a: Attractor) -> np.ndarray:
+        return a.cells if a.cells.size else self.cell_of(a.points)
+
+    # ------------------------------------------------------------------ edits
+    def _changed(self):
+        self._grid = None
+        self._arrays = None
+        self.version += 1
+
+    def add(self, kind: str, period: int, points: np.ndarray, cells=None, radius: float = 0.0) -> Attractor:
+        """Append a new attractor (next id, next palette colour)."""
+        if kind not in KINDS:
+            raise ValueError(f"unknown attractor kind {kind!r}")
+        i = len(self.attractors)
+        pts = np.asarray(points, np.float64).reshape(-1, 3)
+        a = Attractor(id=i, kind=kind, period=int(period), points=pts, color=PALETTE[i % len(PALETTE)],
+                      cells=np.zeros(0, np.int64) if cells is None else np.unique(np.asarray(cells, np.int64)),
+                      radius=float(radius))
+        self.attractors.append(a)
+        self._changed()
+        return a
+
+    def add_saddle(self, points: np.ndarray, radius: float) -> None:
+        self.saddles.append((np.asarray(points, np.float64).reshape(-1, 3), float(radius)))
+        self._changed()
+
+    def canonicalize(self) -> np.ndarray:
+        """Sort attractors canonically and renumber; returns old-id → new-id map."""
+        order = sorted(range(len(self.attractors)), key=lambda i: self.attractors[i].sort_key())
+        remap = np.empty(len(order), np.int16)
+        new = []
+        for n, i in enumerate(order):
+            a = self.attractors[i]
+            remap[i] = n
+            a.id = n
+            a.color = PALETTE[n % len(PALETTE)]
+            new.append(a)
+        self.attractors = new
+        self.seeded = True
+        self._changed()
+        return remap
+
+    # ------------------------------------------------------------------ queries
+    def __len__(self):
+        return len(self.attractors)
+
+    def __getitem__(self, i) -> Attractor:
+        return self.attractors[i]
+
+    def color(self, label: int) -> str:
+        if label in SPECIAL_COLORS:
+            return SPECIAL_COLORS[label]
+        if 0 <= label < len(self.attractors):
+            return self.attractors[label].color
+        return PALETTE[label % len(PALETTE)]
+
+    def colors_rgb(self, labels) -> dict[int, tuple[int, int, int]]:
+        out = {}
+        for lab in labels:
+            h = self.color(int(lab)).lstrip("#")
+            out[int(lab)] = tuple(int(h[k:k + 2], 16) for k in (0, 2, 4))
+        return out
+
+    def describe(self, label: int) -> str:
+        from ..labels import SPECIAL_NAMES
+
+        if label < 0:
+            return SPECIAL_NAMES.get(label, str(label))
+        if 0 <= label < len(self.attractors):
+            return self.attractors[label].describe()
+        return f"label {label}"
+
+    # ------------------------------------------------------------------ JSON
+    def to_dict(self) -> dict:
+        return {"spec_hash": self.spec_hash, "grid_lo": self.grid_lo.tolist(), "grid_hi": self.grid_hi.tolist(),
+                "grid_res": list(self.grid_res), "seeded": self.seeded,
+                "attractors": [a.to_dict() for a in self.attractors],
+                "saddles": [{"points": p.tolist(), "radius": r} for p, r in self.saddles],
+                "labels_present": self.labels_present,
+                "special_colors": {str(k): v for k, v in SPECIAL_COLORS.items()}}
+
+    def to_json(self) -> str:
+        return json.dumps(self.to_dict())
+
+    @classmethod
+    def from_json(cls, text: str | dict) -> "AttractorCatalog":
+        try:
+            d = json.loads(text) if isinstance(text, (str, bytes)) else dict(text)
+            return cls(spec_hash=d["spec_hash"], grid_lo=d["grid_lo"], grid_hi=d["grid_hi"],
+                       grid_res=d["grid_res"], attractors=[Attractor.from_dict(a) for a in d["attractors"]],
+                       saddles=d.get("saddles", []), seeded=d.get("seeded", False),
+                       labels_present=d.get("labels_present"))
+        except (KeyError, TypeError, ValueError) as e:
+            raise ValueError(f"malformed attractor catalog JSON: {e}") from None
+
+    def __repr__(self):
+        items = "; ".join(f"{a.id}: {a.describe()}" for a in self.attractors)
+        return f"AttractorCatalog({len(self.attractors)} attractors: {items})"

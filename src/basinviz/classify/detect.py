@@ -1,0 +1,144 @@
+"""Attractor discovery for orbits that settled on nothing known (§1; Datseris & Wagemakers 2022).
+
+An "unknown" orbit (iteration budget spent without confirming a known attractor) is
+analysed centrally, one point at a time in point-index order:
+
+1. record ``record`` further samples; any non-finite / too large / out-of-box sample → diverged;
+2. period detection: the smallest ``k ≤ max_period`` (maps; flows: only k = 1, a fixed
+   point of the flow) with ``|x_n − x_{n−k}| ≤ tol·(1+|x|)`` over the last ``max(4k, 32)``
+   samples; the cycle's stability is the spectral radius of the numerical Jacobian (central
+   differences) of the k-fold sample map at a cycle point: ``< 1`` → attractor, otherwise a
+   *saddle* (the start point lies on its stable manifold, e.g. Game3D at μ=2.1 on the
+   diagonal) — recorded in the catalog so the kernel restarts such orbits from a tiny
+   deterministic perturbation of their start point;
+3. otherwise recurrence on the coarse cell grid: the orbit is a (quasi-periodic / chaotic)
+   attractor when ≥ 99 % of the samples of the second half of the record fall into cells
+   already visited in the first half; its cells are recorded;
+4. if the candidate's cells already belong to a known attractor, it is that attractor.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .catalog import AttractorCatalog
+
+
+def halton(n: int, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """The first ``n`` points (index 1..n) of the unscrambled Halton sequence (bases 2, 3, 5) in a box."""
+    out = np.empty((n, 3))
+    idx = np.arange(1, n + 1)
+    for d, b in enumerate((2, 3, 5)):
+        f = np.ones(n)
+        r = np.zeros(n)
+        i = idx.copy()
+        while np.any(i > 0):
+            f = f / b
+            r = r + f * (i % b)
+            i = i // b
+        out[:, d] = r
+    return lo + out * (hi - lo)
+
+
+def spectral_radius(mod, pt, p, st, k) -> float:
+    """Spectral radius of the Jacobian of the k-fold sample map at ``pt`` (central differences)."""
+    J = np.empty((3, 3))
+    for j in range(3):
+        h = 1e-6 * (1.0 + abs(pt[j]))
+        a = pt.copy()
+        b = pt.copy()
+        a[j] += h
+        b[j] -= h
+        fa = np.array(mod.advance_k(a[0], a[1], a[2], p, st.dt, st.sample_steps, k))
+        fb = np.array(mod.advance_k(b[0], b[1], b[2], p, st.dt, st.sample_steps, k))
+        J[:, j] = (fa - fb) / (2 * h)
+    if not np.all(np.isfinite(J)):
+        return np.inf
+    return float(np.max(np.abs(np.linalg.eigvals(J))))
+
+
+_DIRS = np.array([(i, j, k) for i in (-1, 0, 1) for j in (-1, 0, 1) for k in (-1, 0, 1) if (i, j, k) != (0, 0, 0)],
+                 np.float64)
+_DIRS /= np.linalg.norm(_DIRS, axis=1)[:, None]
+
+
+def trapping_radius(mod, cyc: np.ndarray, p, st, r0: float) -> float:
+    """Largest ``r = r0 / 2^j`` such that start points at distance ``r`` from every cycle point
+    (26 directions) come within ``r/2`` of the cycle after ``2·confirm·check_every`` samples.
+
+    The kernel labels an orbit by a fixed point / cycle only inside this validated radius,
+    so a coarse cell that also holds points of other basins cannot mislabel them."""
+    m = 2 * st.confirm * st.check_every
+    buf = np.empty((m, 3))
+    r = r0
+    for _ in range(20):
+        ok = True
+        for c in cyc:
+            for d in _DIRS:
+                q = c + r * d
+                n = mod.trajectory(q[0], q[1], q[2], p, st.dt, st.sample_steps, buf)
+                if n < m or np.sqrt(((buf[-1] - cyc) ** 2).sum(1)).min() > 0.5 * r:
+                    ok = False
+                    break
+            if not ok:
+                break
+        if ok:
+            return r
+        r *= 0.5
+    return 0.0
+
+
+def analyse(mod, state: np.ndarray, p: np.ndarray, st, catalog: AttractorCatalog):
+    """Classify the long-time behaviour of one orbit from ``state``.
+
+    Returns ``(verdict, info)``: ``('diverged', None)``, ``('unresolved', None)``,
+    ``('known', id)``, ``('saddle', (points, radius))`` or
+    ``('new', (kind, period, points, cells, radius))``.
+    """
+    R = st.record
+    traj = np.empty((R, 3))
+    n = mod.trajectory(state[0], state[1], state[2], p, st.dt, st.sample_steps, traj)
+    if n < R:
+        return "diverged", None
+    r2 = np.einsum("ij,ij->i", traj, traj)
+    if np.any(r2 > st.diverge_norm ** 2) or np.any(traj < st.box_lo) or np.any(traj > st.box_hi):
+        return "diverged", None
+    scale = 1.0 + float(np.max(np.abs(traj[-1])))
+    r0 = float(np.min(catalog.cell_size))
+    for k in range(1, st.max_period + 1):
+        m = max(4 * k, 32)
+        d = np.max(np.abs(traj[R - m:] - traj[R - m - k:R - k]))
+        if d <= st.tol * scale:
+            cyc = traj[R - k:].copy()
+            first = np.lexsort(cyc.T[::-1])[0]
+            cyc = np.roll(cyc, -first, axis=0)
+            known = catalog.near_point_entry(cyc, slack=10 * st.tol * scale)
+            if known is not None:
+                return "known", known
+            rho = spectral_radius(mod, cyc[0].copy(), p, st, k)
+            if not rho < 1.0:
+                return "saddle", (cyc, 1e-6 * scale)
+            if np.any(catalog.cell_of(cyc) < 0):
+                return "unresolved", None
+            rad = trapping_radius(mod, cyc, p, st, r0)
+            if rad <= 0.0:
+                return "unresolved", None
+            return "new", ("fixed point" if k == 1 else "cycle", k, cyc, None, rad)
+    # recurrence on the cell grid
+    cells = catalog.cell_of(traj)
+    if np.any(cells < 0):
+        return "unresolved", None
+    half = R // 2
+    first = np.unique(cells[:half])
+    frac = np.isin(cells[half:], first).mean()
+    if frac < 0.99:
+        return "unresolved", None
+    grid, epts, eper, erad2, n_attr = catalog.kernel_arrays()
+    owner = grid.reshape(-1)[cells]
+    hit = owner[(owner >= 0) & (owner < n_attr)]
+    hit = hit[eper[hit] == 0] if hit.size else hit
+    if hit.size:
+        vals, cnt = np.unique(hit, return_counts=True)
+        return "known", int(vals[np.argmax(cnt)])
+    step = max(1, R // 64)
+    reps = traj[::step][:64].copy()
+    return "new", ("chaotic/other", 0, reps, np.unique(cells), 0.0)

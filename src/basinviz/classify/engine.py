@@ -1,0 +1,197 @@
+"""``classify(spec, points)``: labels of start points by long-time behaviour (§1, §3).
+
+Order of work (what makes ids canonical and labels independent of batching, threads,
+processes): (1) the catalog is seeded on a fixed Halton sample of the domain and
+canonically renumbered; (2) the request is split into batches that the executor runs with
+the catalog known at that time; (3) points a batch left unresolved are continued and, if
+still unknown, analysed centrally in point-index order (``detect.analyse``), which may
+append attractors to the catalog.
+"""
+from __future__ import annotations
+
+import threading
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import _spec
+from .catalog import AttractorCatalog
+from .detect import analyse, halton
+from .kernels import I_NATTR, kernel_module, thread_count
+
+DEFAULT_BATCH = 1 << 18
+
+
+@dataclass
+class Classification:
+    """Result of :func:`classify`: ``labels`` int16[N] and the (possibly extended) catalog."""
+
+    labels: np.ndarray
+    catalog: AttractorCatalog
+    iterations: int = 0  # samples computed by the kernels (for benchmarks)
+
+
+class Prepared:
+    """Compiled kernel module, parameter vector and resolved settings of one spec."""
+
+    def __init__(self, spec):
+        self.spec = spec
+        self.settings = _spec.settings(spec)
+        self.p = _spec.param_vector(spec)
+        self.mod = kernel_module(spec)
+        self.hash = _spec.spec_hash(spec)
+
+    def run(self, catalog, pts, *, starts=None, tries=None, max_iter=None, threads=None):
+        """Run the blocked kernel; returns (labels, states, iterations, tries)."""
+        n = pts.shape[0]
+        pts = np.ascontiguousarray(pts, np.float64)
+        starts = pts if starts is None else np.ascontiguousarray(starts, np.float64)
+        tries = np.zeros(n, np.int64) if tries is None else np.ascontiguousarray(tries, np.int64)
+        labels = np.empty(n, np.int16)
+        state = np.empty((n, 3))
+        iters = np.empty(n, np.int64)
+        tries_out = np.empty(n, np.int64)
+        st = self.settings
+        if n:
+            grid, epts, eper, erad2, n_attr = catalog.kernel_arrays()
+            iset = st.iset(max_iter)
+            iset[I_NATTR] = n_attr
+            with thread_count(threads):
+                self.mod.run_points(pts, starts, tries, self.p, iset, st.fset(), grid, epts, eper, erad2,
+                                    labels, state, iters, tries_out)
+        return labels, state, iters, tries_out
+
+    def empty_catalog(self) -> AttractorCatalog:
+        st = self.settings
+        return AttractorCatalog(spec_hash=self.hash, grid_lo=st.grid_lo, grid_hi=st.grid_hi, grid_res=st.grid_res)
+
+
+def resolve(prep: Prepared, catalog: AttractorCatalog, starts, labels, state, tries, *, threads=None) -> int:
+    """Settle the points of one batch left at -2: continue them with the current catalog,
+    then analyse the rest one by one in index order (may append attractors). Returns the
+    number of extra kernel samples."""
+    U = np.flatnonzero(labels == -2)
+    if U.size == 0:
+        return 0
+    work = 0
+    l2, s2, it2, t2 = prep.run(catalog, state[U], starts=starts[U], tries=tries[U], threads=threads)
+    work += int(it2.sum())
+    labels[U], state[U], tries[U] = l2, s2, t2
+    ver = catalog.version
+    st = prep.settings
+    mod = prep.mod
+    for i in U[l2 == -2]:
+        sl = slice(i, i + 1)
+        if catalog.version != ver:  # something new is known: try the kernel again first
+            l, s, it, t = prep.run(catalog, state[sl], starts=starts[sl], tries=tries[sl], threads=1)
+            work += int(it.sum())
+            labels[i], state[i], tries[i] = l[0], s[0], t[0]
+            if l[0] != -2:
+                continue
+        while True:
+            verdict, info = analyse(mod, state[i], prep.p, st, catalog)
+            work += st.record
+            if verdict == "diverged":
+                labels[i] = -1
+            elif verdict == "known":
+                labels[i] = info
+            elif verdict == "new":
+                labels[i] = catalog.add(*info).id
+            elif verdict == "saddle":
+                catalog.add_saddle(*info)
+                if tries[i] < st.max_tries:
+                    tries[i] += 1
+                    x0 = np.array(mod._perturb(starts[i, 0], starts[i, 1], starts[i, 2], tries[i], st.delta))
+                    l, s, it, t = prep.run(catalog, x0[None], starts=starts[sl], tries=tries[sl], threads=1)
+                    work += int(it.sum())
+                    labels[i], state[i], tries[i] = l[0], s[0], t[0]
+                    if l[0] == -2:
+                        continue
+                else:
+                    labels[i] = -2
+            else:
+                labels[i] = -2
+            break
+    return work
+
+
+_seeded: dict[str, str] = {}
+_seed_lock = threading.Lock()
+
+
+def seeded_catalog(prep: Prepared, *, threads=None) -> AttractorCatalog:
+    """A fresh copy of the canonical catalog of ``prep.spec`` (seeded once per process)."""
+    with _seed_lock:
+        text = _seeded.get(prep.hash)
+        if text is None:
+            cat = prep.empty_catalog()
+            seed_into(prep, cat, threads=threads)
+            text = cat.to_json()
+            _seeded[prep.hash] = text
+    return AttractorCatalog.from_json(text)
+
+
+def seed_into(prep: Prepared, cat: AttractorCatalog, *, threads=None) -> None:
+    """Discover attractors on the fixed seeding sample and number them canonically."""
+    lo, hi = _spec.domain(prep.spec)
+    pts = halton(prep.settings.seed_points, lo, hi)
+    labels, state, _, tries = prep.run(cat, pts, threads=threads)
+    resolve(prep, cat, pts, labels, state, tries, threads=threads)
+    cat.canonicalize()
+
+
+def check_points(points) -> np.ndarray:
+    try:
+        pts = np.asarray(points, np.float64)
+    except (TypeError, ValueError) as e:
+        raise ValueError(f"points must be a numeric (N, 3) array: {e}") from None
+    if pts.ndim != 2 or pts.shape[1] != 3:
+        raise ValueError(f"points must have shape (N, 3), got {pts.shape}")
+    return np.ascontiguousarray(pts)
+
+
+def classify(spec, points, *, catalog=None, threads=None, executor=None, batch_size=None,
+             progress=None) -> Classification:
+    """Label each start point by the attractor its orbit settles on (§1: the expensive
+    classification function). ``labels``: canonical attractor id, -1 diverged, -2 unresolved.
+
+    ``catalog``: reuse (and extend) a catalog from an earlier call for the same spec;
+    ``threads``: numba threads (default all); ``executor``: ``LocalExecutor`` (default) or
+    ``DaskExecutor``; ``batch_size``: points per batch; ``progress(done, total)``: callback.
+    """
+    pts = check_points(points)
+    if spec.kind == "field":
+        from .field import classify_field
+
+        return classify_field(spec, pts, catalog=catalog, threads=threads, progress=progress)
+    prep = Prepared(spec)
+    if catalog is None:
+        catalog = seeded_catalog(prep, threads=threads)
+    else:
+        if catalog.spec_hash != prep.hash:
+            raise ValueError("catalog belongs to a different system/parameters (spec hash mismatch)")
+        if not catalog.seeded:
+            if len(catalog):
+                raise ValueError("catalog is not seeded; pass None to start a canonical catalog")
+            seed_into(prep, catalog, threads=threads)
+    from .executors import LocalExecutor
+
+    executor = executor or LocalExecutor(threads=threads)
+    n = pts.shape[0]
+    bs = int(batch_size or DEFAULT_BATCH)
+    if bs < 1:
+        raise ValueError("batch_size must be positive")
+    bounds = [(s, min(n, s + bs)) for s in range(0, n, bs)]
+    labels = np.empty(n, np.int16)
+    work = 0
+    done = 0
+    if progress:
+        progress(0, n)
+    for (s, e), (lab, state, iters, tries) in zip(bounds, executor.map(prep, catalog, pts, bounds)):
+        work += int(iters.sum())
+        work += resolve(prep, catalog, pts[s:e], lab, state, tries, threads=threads)
+        labels[s:e] = lab
+        done += e - s
+        if progress:
+            progress(done, n)
+    return Classification(labels=labels, catalog=catalog, iterations=work)

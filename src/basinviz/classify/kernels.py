@@ -1,0 +1,311 @@
+"""Generated numba kernels: iterate (maps) or integrate (flows) blocks of points (§1, §3).
+
+One module per system is generated from ``systems.rhs_source(spec)`` plus the template
+below and loaded through ``systems.load_module`` (cached on disk by content hash, so
+numba's ``cache=True`` works across processes and Dask workers).
+
+The kernel follows the "fast blocked" style: each parallel task owns a chunk of points
+and iterates ``BLOCK`` of them in lockstep (an inner loop LLVM can vectorise); every
+``check_every`` samples each lane is tested for divergence and looked up in the
+attractor-cell grid (see ``catalog.py``); lanes that finished are refilled from the
+chunk, or compacted away when the chunk is exhausted.
+"""
+from __future__ import annotations
+
+import threading
+from contextlib import contextmanager
+
+import numpy as np
+
+# grid cell values (internal to the catalog grid; never labels): entry index >= 0, or
+EMPTY = -1  # no catalog entry near this cell
+MULTI = -6  # several point entries near this cell: scan them
+
+# integer / float settings vectors passed to the kernel
+I_MAX_ITER, I_CHECK, I_CONFIRM, I_NSUB, I_TRIES, I_CHUNK, I_NATTR = range(7)
+F_DT, F_DIV2, F_BLO, F_BHI, F_GLO, F_GINV, F_DELTA = 0, 1, 2, 5, 8, 11, 14
+N_ISET, N_FSET = 7, 15
+
+_HEADER = '''\
+import math
+import numpy as np
+from numba import njit, prange
+'''
+
+_ADVANCE_MAP = '''
+@njit(cache=True, inline='always', error_model='numpy')
+def advance(x, y, z, p, dt, nsub):
+    """One sample of the map: x_{n+1} = F(x_n)."""
+    return rhs(x, y, z, p)
+'''
+
+_ADVANCE_FLOW = '''
+@njit(cache=True, inline='always', error_model='numpy')
+def advance(x, y, z, p, dt, nsub):
+    """One sample of the flow: ``nsub`` classical RK4 steps of size ``dt``."""
+    h2 = 0.5 * dt
+    h6 = dt / 6.0
+    for _ in range(nsub):
+        k1x, k1y, k1z = rhs(x, y, z, p)
+        k2x, k2y, k2z = rhs(x + h2 * k1x, y + h2 * k1y, z + h2 * k1z, p)
+        k3x, k3y, k3z = rhs(x + h2 * k2x, y + h2 * k2y, z + h2 * k2z, p)
+        k4x, k4y, k4z = rhs(x + dt * k3x, y + dt * k3y, z + dt * k3z, p)
+        x = x + h6 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x)
+        y = y + h6 * (k1y + 2.0 * k2y + 2.0 * k3y + k4y)
+        z = z + h6 * (k1z + 2.0 * k2z + 2.0 * k3z + k4z)
+    return x, y, z
+'''
+
+_TEMPLATE = '''
+BLOCK = 32
+EMPTY = -1
+MULTI = -6
+
+
+@njit(cache=True, inline='always', error_model='numpy')
+def _perturb(x0, y0, z0, t, delta):
+    """Deterministic tiny restart offset number ``t`` (1, 2, ...) of a start point."""
+    dx = math.sin(1.3 * t + 0.1)
+    dy = math.cos(2.1 * t + 0.7)
+    dz = math.sin(0.7 * t + 2.3)
+    s = delta / math.sqrt(dx * dx + dy * dy + dz * dz)
+    return x0 + s * dx, y0 + s * dy, z0 + s * dz
+
+
+@njit(cache=True, inline='always', error_model='numpy')
+def _lookup(x, y, z, grid, fset):
+    g0 = grid.shape[0]
+    g1 = grid.shape[1]
+    g2 = grid.shape[2]
+    fx = (x - fset[8]) * fset[11]
+    fy = (y - fset[9]) * fset[12]
+    fz = (z - fset[10]) * fset[13]
+    if fx >= 0.0 and fx < g0 and fy >= 0.0 and fy < g1 and fz >= 0.0 and fz < g2:
+        return np.int64(grid[int(fx), int(fy), int(fz)])
+    return np.int64(EMPTY)
+
+
+@njit(cache=True, inline='always', error_model='numpy')
+def _dist2(x, y, z, e, epts, eper):
+    d = np.inf
+    for k in range(eper[e]):
+        dx = x - epts[e, k, 0]
+        dy = y - epts[e, k, 1]
+        dz = z - epts[e, k, 2]
+        d = min(d, dx * dx + dy * dy + dz * dz)
+    return d
+
+
+@njit(cache=True, inline='always', error_model='numpy')
+def _near(x, y, z, g, epts, eper, erad2):
+    """Catalog entry the point is near: cell sets count by cell, fixed points / cycles only
+    within their validated trapping radius; ``MULTI`` cells are resolved by scanning."""
+    if g >= 0:
+        if eper[g] == 0 or _dist2(x, y, z, g, epts, eper) <= erad2[g]:
+            return g
+        return EMPTY
+    if g == MULTI:
+        for e in range(eper.shape[0]):
+            if eper[e] > 0 and _dist2(x, y, z, e, epts, eper) <= erad2[e]:
+                return e
+    return EMPTY
+
+
+@njit(cache=True, nogil=True, error_model='numpy')
+def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, eper, erad2, labels, state, iters,
+               tries_out):
+    max_iter = iset[0]
+    check = iset[1]
+    confirm = iset[2]
+    nsub = iset[3]
+    max_tries = iset[4]
+    n_attr = iset[6]
+    dt = fset[0]
+    div2 = fset[1]
+    delta = fset[14]
+    bx = np.empty(BLOCK)
+    by = np.empty(BLOCK)
+    bz = np.empty(BLOCK)
+    bi = np.empty(BLOCK, np.int64)
+    bit = np.empty(BLOCK, np.int64)
+    bwork = np.empty(BLOCK, np.int64)
+    bcnt = np.empty(BLOCK, np.int64)
+    blab = np.empty(BLOCK, np.int64)
+    btry = np.empty(BLOCK, np.int64)
+    nxt = start
+    na = 0
+    while na < BLOCK and nxt < end:
+        bx[na] = pts[nxt, 0]
+        by[na] = pts[nxt, 1]
+        bz[na] = pts[nxt, 2]
+        bi[na] = nxt
+        bit[na] = 0
+        bwork[na] = 0
+        bcnt[na] = 0
+        blab[na] = EMPTY
+        btry[na] = tries_in[nxt]
+        na += 1
+        nxt += 1
+    while na > 0:
+        # lockstep: all active lanes advance ``check`` samples
+        for s in range(check):
+            for l in range(na):
+                x, y, z = advance(bx[l], by[l], bz[l], p, dt, nsub)
+                bx[l] = x
+                by[l] = y
+                bz[l] = z
+        l = 0
+        while l < na:
+            bit[l] += check
+            bwork[l] += check
+            x = bx[l]
+            y = by[l]
+            z = bz[l]
+            lab = -3
+            r2 = x * x + y * y + z * z
+            if not (r2 <= div2 and x >= fset[2] and x <= fset[5] and y >= fset[3] and y <= fset[6]
+                    and z >= fset[4] and z <= fset[7]):
+                lab = -1
+            else:
+                g = _lookup(x, y, z, grid, fset)
+                if g != EMPTY:
+                    g = _near(x, y, z, g, epts, eper, erad2)
+                if g == EMPTY:
+                    bcnt[l] = 0
+                    blab[l] = EMPTY
+                else:
+                    if g == blab[l]:
+                        bcnt[l] += 1
+                    else:
+                        blab[l] = g
+                        bcnt[l] = 1
+                    if bcnt[l] >= confirm:
+                        if g < n_attr:
+                            lab = g
+                        elif btry[l] < max_tries:
+                            # settled on a saddle (§ "unstable attractors" in docs/CLASSIFY.md):
+                            # restart from the start point moved by a tiny deterministic offset
+                            btry[l] += 1
+                            i = bi[l]
+                            bx[l], by[l], bz[l] = _perturb(starts[i, 0], starts[i, 1], starts[i, 2],
+                                                           btry[l], delta)
+                            bit[l] = 0
+                            bcnt[l] = 0
+                            blab[l] = EMPTY
+                if lab == -3 and bit[l] >= max_iter:
+                    lab = -2
+            if lab != -3:
+                i = bi[l]
+                labels[i] = lab
+                state[i, 0] = x
+                state[i, 1] = y
+                state[i, 2] = z
+                iters[i] = bwork[l]
+                tries_out[i] = btry[l]
+                if nxt < end:
+                    bx[l] = pts[nxt, 0]
+                    by[l] = pts[nxt, 1]
+                    bz[l] = pts[nxt, 2]
+                    bi[l] = nxt
+                    bit[l] = 0
+                    bwork[l] = 0
+                    bcnt[l] = 0
+                    blab[l] = EMPTY
+                    btry[l] = tries_in[nxt]
+                    nxt += 1
+                    l += 1
+                else:
+                    na -= 1
+                    bx[l] = bx[na]
+                    by[l] = by[na]
+                    bz[l] = bz[na]
+                    bi[l] = bi[na]
+                    bit[l] = bit[na]
+                    bwork[l] = bwork[na]
+                    bcnt[l] = bcnt[na]
+                    blab[l] = blab[na]
+                    btry[l] = btry[na]
+            else:
+                l += 1
+
+
+@njit(cache=True, parallel=True, nogil=True, error_model='numpy')
+def run_points(pts, starts, tries_in, p, iset, fset, grid, epts, eper, erad2, labels, state, iters, tries_out):
+    """Classify ``pts`` (current states; ``starts`` are the original start points used for
+    saddle restarts). Catalog entries ``0..n_attr-1`` are attractors, the rest saddles
+    (``epts`` points, ``eper`` period or 0 for cell sets, ``erad2`` squared radius).
+    Writes labels (>=0 attractor, -1 diverged, -2 budget exhausted), final states, sample
+    counts and restart counts."""
+    n = pts.shape[0]
+    chunk = iset[5]
+    nchunks = (n + chunk - 1) // chunk
+    for c in prange(nchunks):
+        s = c * chunk
+        e = min(n, s + chunk)
+        _run_chunk(s, e, pts, starts, tries_in, p, iset, fset, grid, epts, eper, erad2, labels, state, iters,
+                   tries_out)
+
+
+@njit(cache=True, nogil=True, error_model='numpy')
+def trajectory(x, y, z, p, dt, nsub, out):
+    """Record ``out.shape[0]`` samples after (x, y, z); returns how many are finite."""
+    n = out.shape[0]
+    for i in range(n):
+        x, y, z = advance(x, y, z, p, dt, nsub)
+        if not (math.isfinite(x) and math.isfinite(y) and math.isfinite(z)):
+            return i
+        out[i, 0] = x
+        out[i, 1] = y
+        out[i, 2] = z
+    return n
+
+
+@njit(cache=True, nogil=True, error_model='numpy')
+def advance_k(x, y, z, p, dt, nsub, k):
+    """k samples of the map / flow (used for numerical Jacobians of cycles)."""
+    for _ in range(k):
+        x, y, z = advance(x, y, z, p, dt, nsub)
+    return x, y, z
+'''
+
+
+def module_source(spec) -> str:
+    """Full kernel module source for ``spec`` (rhs + advance + blocked kernel)."""
+    from .. import systems
+
+    adv = _ADVANCE_FLOW if spec.kind == "flow" else _ADVANCE_MAP
+    return _HEADER + "\n" + systems.rhs_source(spec) + "\n" + adv + _TEMPLATE
+
+
+_modules: dict[str, object] = {}
+_lock = threading.Lock()
+
+
+def kernel_module(spec):
+    """The compiled kernel module for ``spec`` (generated once per source text)."""
+    from .. import systems
+
+    src = module_source(spec)
+    with _lock:
+        mod = _modules.get(src)
+        if mod is None:
+            mod = systems.load_module(src, tag="classify")
+            _modules[src] = mod
+    return mod
+
+
+@contextmanager
+def thread_count(threads: int | None):
+    """Run numba parallel code with ``threads`` threads (restored afterwards)."""
+    import numba
+
+    old = numba.get_num_threads()
+    if threads:
+        numba.set_num_threads(max(1, min(int(threads), numba.config.NUMBA_NUM_THREADS)))
+    old_chunk = numba.get_parallel_chunksize()
+    numba.set_parallel_chunksize(1)  # dynamic scheduling: chunks differ a lot in cost
+    try:
+        yield
+    finally:
+        numba.set_parallel_chunksize(old_chunk)
+        numba.set_num_threads(old)

@@ -1,0 +1,80 @@
+"""Full-resolution cutting planes (§4): classify an N×M grid of an axis-aligned plane."""
+from __future__ import annotations
+
+import builtins
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import _spec
+from .catalog import AttractorCatalog
+
+AXES = ("x", "y", "z")
+
+
+@dataclass
+class SliceResult:
+    """``labels[i, j]`` is the label of the point ``(u[j], v[i])`` of the plane ``axis = at``;
+    (u, v) are the two remaining axes in x, y, z order."""
+
+    labels: np.ndarray
+    u: np.ndarray
+    v: np.ndarray
+    axis: str
+    at: float
+    catalog: AttractorCatalog
+
+    @property
+    def axes_uv(self) -> tuple[str, str]:
+        return tuple(a for a in AXES if a != self.axis)
+
+    def fractions(self) -> dict[int, float]:
+        vals, cnt = np.unique(self.labels, return_counts=True)
+        return {int(v): float(c) / self.labels.size for v, c in zip(vals, cnt)}
+
+
+def plane_points(*, axis: str, at: float, u: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """(M*N, 3) points of the plane in row-major [i, j] order."""
+    a = AXES.index(axis)
+    ua, va = [k for k in range(3) if k != a]
+    pts = np.empty((v.size, u.size, 3))
+    pts[:, :, a] = at
+    pts[:, :, ua] = u[None, :]
+    pts[:, :, va] = v[:, None]
+    return pts.reshape(-1, 3)
+
+
+def slice(spec, *, axis, at, extent=None, res, res_v=None, catalog=None, threads=None, executor=None,
+          progress=None) -> SliceResult:
+    """Classify the plane ``axis = at`` on a ``res × res_v`` grid, both range ends included.
+
+    ``extent = (u0, u1, v0, v1)`` defaults to the domain's extent on the two other axes.
+    """
+    from .engine import classify
+
+    if axis not in AXES:
+        raise ValueError(f"axis must be one of x, y, z, got {axis!r}")
+    res = int(res)
+    res_v = res if res_v is None else int(res_v)
+    if res < 2 or res_v < 2:
+        raise ValueError("slice resolution must be at least 2 in each direction")
+    a = AXES.index(axis)
+    ua, va = [k for k in range(3) if k != a]
+    lo, hi = _spec.domain(spec)
+    if extent is None:
+        extent = (lo[ua], hi[ua], lo[va], hi[va])
+    extent = tuple(float(e) for e in extent)
+    if len(extent) != 4 or not all(np.isfinite(extent)) or extent[0] >= extent[1] or extent[2] >= extent[3]:
+        raise ValueError(f"extent must be finite U0 < U1, V0 < V1, got {extent}")
+    at = float(at)
+    if not np.isfinite(at):
+        raise ValueError("slice position must be finite")
+    u = np.linspace(extent[0], extent[1], res)
+    v = np.linspace(extent[2], extent[3], res_v)
+    pts = plane_points(axis=axis, at=at, u=u, v=v)
+    c = classify(spec, pts, catalog=catalog, threads=threads, executor=executor, progress=progress)
+    return SliceResult(labels=c.labels.reshape(res_v, res), u=u, v=v, axis=axis, at=at, catalog=c.catalog)
+
+
+__all__ = ["slice", "SliceResult", "plane_points"]
+_ = builtins
