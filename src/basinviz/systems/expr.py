@@ -24,6 +24,7 @@ import ast
 import keyword
 import math
 import re
+import warnings
 from dataclasses import dataclass
 from typing import Mapping
 
@@ -191,7 +192,9 @@ def check_expression(text: str, *, names: Mapping[str, str], name: str | None = 
     stripped = text.lstrip()
     lead = len(text) - len(stripped)  # ast.parse rejects leading blanks; keep columns right
     try:
-        tree = ast.parse(stripped, mode="eval")
+        with warnings.catch_warnings():  # e.g. SyntaxWarning for '1if': user text must not warn
+            warnings.simplefilter("ignore")
+            tree = ast.parse(stripped, mode="eval")
     except SyntaxError as exc:
         off = (exc.offset or 1) - 1
         raise fail(f"syntax error: {exc.msg}", lead + max(0, min(off, len(stripped)))) from None
