@@ -65,3 +65,301 @@ Neighbour access: leaves and their ancestors live in one open-addressing hash ``
 :meth:`Forest.locate`.
 """
 from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit
+
+from .. import lattice
+from ..lattice import ROOT_LEVEL, _spread3
+from .cache import MISSING, HashTable, LabelCache, hash_get
+
+INTERNAL = -1  # node-hash value of a cell that has been subdivided
+_NOT_FOUND = -2
+
+# 27 half-grid offsets (x fastest) and, for child c / corner i, the half-grid index of that corner
+_G = np.array([(a, b, c) for c in range(3) for b in range(3) for a in range(3)], np.int64)
+_BITS = np.array([(i & 1, (i >> 1) & 1, (i >> 2) & 1) for i in range(8)], np.int64)
+_CHILD_CORNER = np.array([[(_BITS[c] + _BITS[i]) @ np.array([1, 3, 9]) for i in range(8)] for c in range(8)],
+                         np.int64)  # [child, corner] -> index into the 27-grid
+
+
+@dataclass(frozen=True)
+class Leaves:
+    """A batch of leaves (see the module docstring for the fields)."""
+
+    index: np.ndarray
+    id: np.ndarray
+    origin: np.ndarray
+    level: np.ndarray
+    kind: np.ndarray
+    labels: np.ndarray
+
+    def __len__(self) -> int:
+        return int(self.index.shape[0])
+
+    @property
+    def size(self) -> np.ndarray:
+        return np.int64(1) << (self._N - self.level) if hasattr(self, "_N") else None
+
+
+@njit(cache=True, inline="always")
+def _cid(level, x, y, z, N):
+    sh = N - level
+    return (np.int64(level) << 48) | _spread3(np.int64(x) >> sh) | (_spread3(np.int64(y) >> sh) << 1) | (
+        _spread3(np.int64(z) >> sh) << 2)
+
+
+@njit(cache=True)
+def locate_one(x, y, z, N, nk, nv):
+    """Leaf slot containing lattice point (x, y, z) (half-open cells), -2 if outside the box."""
+    top = np.int64(1) << N
+    if x < 0 or y < 0 or z < 0 or x >= top or y >= top or z >= top:
+        return -2
+    for lev in range(3, N + 1):
+        v = hash_get(nk, nv, _cid(lev, x, y, z, N), np.int32(-2))
+        if v >= 0:
+            return v
+        if v == -2:
+            return -2
+    return -2
+
+
+@njit(cache=True)
+def _locate_many(pts, N, nk, nv):
+    out = np.empty(pts.shape[0], np.int64)
+    for i in range(pts.shape[0]):
+        out[i] = locate_one(pts[i, 0], pts[i, 1], pts[i, 2], N, nk, nv)
+    return out
+
+
+@njit(cache=True)
+def _touching(slots, org, lev, N, nk, nv, max_dlev):
+    """Leaves touching each given leaf (closed boxes share a point) with level ≤ own + max_dlev.
+
+    Queries the 56 points around the leaf at offsets {-1, 0, h, s} per axis (not all inside).
+    """
+    out = np.empty(slots.shape[0] * 56, np.int64)
+    n = 0
+    for k in range(slots.shape[0]):
+        i = slots[k]
+        s = np.int64(1) << (N - lev[i])
+        h = s // 2
+        for ax in range(4):
+            for ay in range(4):
+                for az in range(4):
+                    if 0 < ax < 3 and 0 < ay < 3 and 0 < az < 3:
+                        continue
+                    if h == 0 and (ax == 2 or ay == 2 or az == 2):
+                        continue
+                    ox = (-1, 0, h, s)[ax]
+                    oy = (-1, 0, h, s)[ay]
+                    oz = (-1, 0, h, s)[az]
+                    j = locate_one(org[i, 0] + ox, org[i, 1] + oy, org[i, 2] + oz, N, nk, nv)
+                    if j >= 0 and j != i and lev[j] <= lev[i] + max_dlev:
+                        out[n] = j
+                        n += 1
+    return out[:n]
+
+
+class Forest:
+    """Leaves of the octree forest in structure-of-arrays form (§3).
+
+    Per leaf slot: ``cid`` (cell id), ``org`` int32[·,3], ``lev`` int8, ``alive`` bool, ``kind`` uint8,
+    compact labels ``lab`` int16[·,2] (simple: ``lab[0]``; binary: low, high), ``mcase`` uint8 (bit i
+    set ⇔ corner i has the high label), ``gidx`` int32 → ``glab`` int16[G,8] (general leaves only).
+    A subdivided leaf's slot is reused by its child 0, so slots stay dense.
+    """
+
+    def __init__(self, max_level: int, *, capacity: int = 4096):
+        if not (ROOT_LEVEL <= int(max_level) <= lattice.MAX_LEVEL):
+            raise ValueError(f"max_level must be in [{ROOT_LEVEL}, {lattice.MAX_LEVEL}], got {max_level}")
+        self.max_level = N = int(max_level)
+        self.n = 0
+        self._alloc(capacity)
+        self.ng = 0
+        self.glab = np.zeros((64, 8), np.int16)
+        self.nodes = HashTable(np.int32, _NOT_FOUND, capacity * 2)
+        self.cache = LabelCache(capacity * 2)
+        self.subdivisions = 0
+        self._N = N
+
+    # ---------------------------------------------------------------- storage
+    def _alloc(self, cap):
+        self.cid = np.zeros(cap, np.int64)
+        self.org = np.zeros((cap, 3), np.int32)
+        self.lev = np.zeros(cap, np.int8)
+        self.alive = np.zeros(cap, bool)
+        self.kind = np.zeros(cap, np.uint8)
+        self.lab = np.zeros((cap, 2), np.int16)
+        self.mcase = np.zeros(cap, np.uint8)
+        self.gidx = np.full(cap, -1, np.int32)
+
+    def _grow(self, need):
+        cap = self.cid.shape[0]
+        if need <= cap:
+            return
+        new = max(need, int(cap * 1.5) + 16)
+        for name in ("cid", "org", "lev", "alive", "kind", "lab", "mcase", "gidx"):
+            old = getattr(self, name)
+            arr = np.zeros((new,) + old.shape[1:], old.dtype)
+            if name == "gidx":
+                arr[:] = -1
+            arr[: old.shape[0]] = old
+            setattr(self, name, arr)
+
+    @property
+    def nbytes(self) -> int:
+        arrs = (self.cid, self.org, self.lev, self.alive, self.kind, self.lab, self.mcase, self.gidx, self.glab)
+        return sum(a.nbytes for a in arrs) + self.nodes.nbytes + self.cache.nbytes
+
+    def live(self) -> np.ndarray:
+        return np.flatnonzero(self.alive[: self.n])
+
+    def __len__(self) -> int:
+        return int(self.alive[: self.n].sum())
+
+    def size_of(self, slots) -> np.ndarray:
+        return np.int64(1) << (self.max_level - self.lev[slots].astype(np.int64))
+
+    # ---------------------------------------------------------------- labels
+    def _set_labels(self, slots, labels):
+        labels = np.asarray(labels, np.int16)
+        srt = np.sort(labels, axis=1)
+        nd = 1 + (np.diff(srt, axis=1) != 0).sum(axis=1)
+        kind = np.minimum(nd - 1, 2).astype(np.uint8)
+        self.kind[slots] = kind
+        lo = srt[:, 0]
+        hi = srt[:, 7]
+        self.lab[slots, 0] = lo
+        self.lab[slots, 1] = np.where(kind == 0, lo, hi)
+        bits = (labels == hi[:, None]) & (kind == 1)[:, None]
+        self.mcase[slots] = (bits * (1 << np.arange(8))).sum(axis=1).astype(np.uint8)
+        g = kind == 2
+        self.gidx[slots] = -1
+        if g.any():
+            k = int(g.sum())
+            while self.ng + k > self.glab.shape[0]:
+                self.glab = np.concatenate([self.glab, np.zeros_like(self.glab)])
+            self.glab[self.ng: self.ng + k] = labels[g]
+            self.gidx[np.asarray(slots)[g]] = np.arange(self.ng, self.ng + k, dtype=np.int32)
+            self.ng += k
+
+    def labels_of(self, slots) -> np.ndarray:
+        """Corner labels ``int16[k,8]`` (derived from the compact storage)."""
+        slots = np.asarray(slots, np.int64)
+        bits = ((self.mcase[slots][:, None] >> np.arange(8, dtype=np.uint8)) & 1).astype(bool)
+        out = np.where(bits, self.lab[slots, 1][:, None], self.lab[slots, 0][:, None]).astype(np.int16)
+        g = self.gidx[slots] >= 0
+        if g.any():
+            out[g] = self.glab[self.gidx[slots][g]]
+        return out
+
+    def leaves(self, idx=None) -> Leaves:
+        idx = self.live() if idx is None else np.asarray(idx, np.int64)
+        return Leaves(index=idx, id=self.cid[idx].copy(), origin=self.org[idx].astype(np.int64),
+                      level=self.lev[idx].astype(np.int64), kind=self.kind[idx].copy(),
+                      labels=self.labels_of(idx))
+
+    # ---------------------------------------------------------------- building
+    def init_uniform(self, start_level: int, classify_points) -> None:
+        """Create the leaves of a uniform level-``start_level`` grid (``≥ 3``, the roots' level)."""
+        N = self.max_level
+        if not (ROOT_LEVEL <= start_level <= N):
+            raise ValueError(f"start_level must be in [{ROOT_LEVEL}, {N}], got {start_level}")
+        if self.n:
+            raise RuntimeError("forest already initialised")
+        s = 1 << (N - start_level)
+        k = 1 << start_level
+        ax = np.arange(k + 1, dtype=np.int64) * s
+        P = np.stack(np.meshgrid(ax, ax, ax, indexing="ij"), -1).reshape(-1, 3)
+        keys = lattice.point_keys(P)
+        self.cache.put(keys, classify_points(P))
+        c = np.arange(k, dtype=np.int64) * s
+        O = np.stack(np.meshgrid(c, c, c, indexing="ij"), -1).reshape(-1, 3)
+        m = O.shape[0]
+        self._grow(m)
+        slots = np.arange(m)
+        self.n = m
+        self._place(slots, O, np.full(m, start_level, np.int64))
+        # ancestors (levels 3 .. start_level-1) are internal nodes
+        for lev in range(ROOT_LEVEL, start_level):
+            cs = 1 << (N - lev)
+            a = np.arange(1 << lev, dtype=np.int64) * cs
+            A = np.stack(np.meshgrid(a, a, a, indexing="ij"), -1).reshape(-1, 3)
+            self.nodes.put(lattice.cell_ids(np.full(len(A), lev), A, max_level=N), INTERNAL)
+
+    def _place(self, slots, origins, levels):
+        N = self.max_level
+        self.org[slots] = origins
+        self.lev[slots] = levels
+        self.alive[slots] = True
+        ids = lattice.cell_ids(levels, origins, max_level=N)
+        self.cid[slots] = ids
+        s = (np.int64(1) << (N - levels))[:, None, None]
+        corners = origins[:, None, :] + _BITS[None] * s
+        lab = self.cache.get(lattice.point_keys(corners.reshape(-1, 3))).reshape(-1, 8)
+        if (lab == MISSING).any():
+            raise RuntimeError("leaf corner without a classification (forest invariant broken)")
+        self._set_labels(slots, lab)
+        self.nodes.put(ids, slots.astype(np.int32))
+
+    def new_points(self, slots) -> np.ndarray:
+        """Unique lattice points of the 27-grids of ``slots`` not yet in the corner cache."""
+        slots = np.asarray(slots, np.int64)
+        h = (self.size_of(slots) // 2)[:, None, None]
+        P = (self.org[slots].astype(np.int64)[:, None, :] + _G[None] * h).reshape(-1, 3)
+        keys = np.unique(lattice.point_keys(P))
+        keys = keys[self.cache.get(keys) == MISSING]
+        return lattice.keys_to_points(keys)
+
+    def subdivide(self, slots, classify_points) -> np.ndarray:
+        """Replace leaves by their 8 children; new corner points go to ``classify_points`` in one
+        batch (lattice points ``int64[n,3]`` → ``int16[n]``). Returns the children's slots [P*8]."""
+        slots = np.unique(np.asarray(slots, np.int64))
+        if slots.size == 0:
+            return slots
+        if (self.lev[slots] >= self.max_level).any():
+            raise ValueError("cannot subdivide a leaf at max_level")
+        if not self.alive[slots].all():
+            raise ValueError("cannot subdivide a dead slot")
+        P = self.new_points(slots)
+        if len(P):
+            lab = np.asarray(classify_points(P), np.int16)
+            if lab.shape != (len(P),):
+                raise ValueError("classify_points returned the wrong shape")
+            self.cache.put(lattice.point_keys(P), lab)
+        m = slots.size
+        h = (self.size_of(slots) // 2)
+        org = self.org[slots].astype(np.int64)
+        lev = self.lev[slots].astype(np.int64) + 1
+        self.nodes.put(self.cid[slots], INTERNAL)
+        child_org = (org[:, None, :] + _BITS[None] * h[:, None, None]).reshape(-1, 3)
+        base = self.n
+        self._grow(base + 7 * m)
+        new = np.arange(base, base + 7 * m).reshape(m, 7)
+        cs = np.concatenate([slots[:, None], new], axis=1).reshape(-1)
+        self.n = base + 7 * m
+        self._place(cs, child_org, np.repeat(lev, 8))
+        self.subdivisions += m
+        return cs
+
+    # ---------------------------------------------------------------- queries
+    def locate(self, points) -> np.ndarray:
+        """Slots of the leaves containing lattice points (half-open cells; -2 outside the box)."""
+        p = np.ascontiguousarray(points, np.int64).reshape(-1, 3)
+        return _locate_many(p, self.max_level, self.nodes.keys_arr, self.nodes.vals_arr)
+
+    def touching(self, slots, *, max_dlev: int = 1) -> np.ndarray:
+        """Unique live leaves touching the given leaves, at most ``max_dlev`` levels finer."""
+        s = np.ascontiguousarray(slots, np.int64)
+        if s.size == 0:
+            return s
+        return np.unique(_touching(s, self.org, self.lev, self.max_level, self.nodes.keys_arr,
+                                   self.nodes.vals_arr, max_dlev))
+
+    def kind_counts(self) -> dict:
+        live = self.live()
+        k = np.bincount(self.kind[live], minlength=3)
+        return {"simple": int(k[0]), "binary": int(k[1]), "general": int(k[2])}

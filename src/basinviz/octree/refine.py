@@ -1,0 +1,669 @@
+"""Progressive adaptive refinement (§3, §3.1, §3.2, §3.4).
+
+One :meth:`Refiner.step` refines one **progressive unit** — a cell of ``unit_level`` (default 3:
+the 512 forest roots, so the per-unit leaf set is small and its neighbours are found through the
+forest's node hash; see :mod:`.forest`) — by one level ("pass" ``p``), following the §3.4
+pseudo-code:
+
+1. *Refinement*: leaves of the unit with level ≤ ``p`` are subdivided if they are general, or
+   binary with a curvature estimate ≥ ``curvature`` degrees (§3.1.1: a representative normal per
+   cell = normalised sum of its Thürmer angle-weighted vertex normals, from the cell's own
+   triangles; the estimate is the largest angle to the representative normals of touching binary
+   cells with the same label pair; a cell not meshed yet counts as infinitely curved). Simple
+   leaves get ``probes`` deterministic quasi-random interior probe points (missed-parts guard, not
+   in the paper); a probe with another label makes the leaf containing it subdivide until the
+   probe point is a corner.
+2. *Surface tracking and consistency* (§3, §3.1.2; :mod:`.consistency`): repeated rounds until no
+   rule fires; each round classifies all its new points in one batch.
+3. *Surface extraction*: every leaf whose boundary samples changed (the new children and the
+   leaves touching a subdivided leaf, at most one level finer) is re-triangulated by the surface
+   code; domain-boundary patches of touched roots are rebuilt. The step returns a
+   :class:`~.changes.ChangeSet`.
+
+Order (§3.2): without a view direction ("smooth") every unit is refined to level ``p`` before any
+goes to ``p+1``; with ``view_dir`` ("selective") the unit nearest the viewer (smallest
+``centre · view_dir``) is refined to completion first. Units reopen when tracking creates new
+surface leaves in them, which realises the pseudo-code's "restart refinement".
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit
+
+from .. import lattice
+from ..lattice import ROOT_LEVEL, _spread3
+from .cache import MISSING, HashTable, LabelCache, hash_get
+from .changes import ChangeSet, Model
+from .consistency import check
+from .forest import INTERNAL, Forest, locate_one
+
+_ALPHA = np.array([0.8191725133961645, 0.6710436067037893, 0.5497004779019703])  # R3 sequence (Roberts)
+
+
+@njit(cache=True)
+def _collect(level, ox, oy, oz, N, nk, nv):
+    """Leaf slots inside the cell (level, origin) — DFS through the node hash."""
+    out = np.empty(64, np.int64)
+    n = 0
+    st_l = np.empty(8 * 17, np.int64)
+    st_o = np.empty((8 * 17, 3), np.int64)
+    sp = 0
+    st_l[0] = level
+    st_o[0, 0] = ox
+    st_o[0, 1] = oy
+    st_o[0, 2] = oz
+    sp = 1
+    while sp > 0:
+        sp -= 1
+        l = st_l[sp]
+        x = st_o[sp, 0]
+        y = st_o[sp, 1]
+        z = st_o[sp, 2]
+        sh = N - l
+        cid = (np.int64(l) << 48) | _spread3(x >> sh) | (_spread3(y >> sh) << 1) | (_spread3(z >> sh) << 2)
+        v = hash_get(nk, nv, cid, np.int32(-2))
+        if v == -2:
+            if l == level:  # the unit lies inside a coarser leaf: it belongs to the unit of its origin
+                j = locate_one(x, y, z, N, nk, nv)
+                if j >= 0:
+                    out[n] = j
+                    n += 1
+            continue
+        if v >= 0:
+            if n == out.shape[0]:
+                out2 = np.empty(2 * n, np.int64)
+                out2[:n] = out
+                out = out2
+            out[n] = v
+            n += 1
+            continue
+        h = np.int64(1) << (sh - 1)
+        for c in range(8):
+            st_l[sp] = l + 1
+            st_o[sp, 0] = x + (c & 1) * h
+            st_o[sp, 1] = y + ((c >> 1) & 1) * h
+            st_o[sp, 2] = z + ((c >> 2) & 1) * h
+            sp += 1
+    return out[:n]
+
+
+@njit(cache=True)
+def _rep_normals(tris, offsets, out):
+    """Representative normal per cell (§3.1.1): normalised sum of Thürmer vertex normals."""
+    for c in range(offsets.shape[0] - 1):
+        a0 = offsets[c]
+        a1 = offsets[c + 1]
+        k = a1 - a0
+        out[c, 0] = 0.0
+        out[c, 1] = 0.0
+        out[c, 2] = 0.0
+        if k == 0:
+            continue
+        vx = np.empty((3 * k, 3), np.int64)
+        vn = np.zeros((3 * k, 3))
+        nv = 0
+        for t in range(a0, a1):
+            p = tris[t].astype(np.float64)
+            e1 = p[1] - p[0]
+            e2 = p[2] - p[0]
+            n = np.cross(e1, e2)
+            ln = np.sqrt((n * n).sum())
+            if ln == 0.0:
+                continue
+            n = n / ln
+            for j in range(3):
+                u = p[(j + 1) % 3] - p[j]
+                w = p[(j + 2) % 3] - p[j]
+                cu = np.sqrt((u * u).sum()) * np.sqrt((w * w).sum())
+                ang = np.arccos(min(1.0, max(-1.0, (u * w).sum() / cu))) if cu > 0 else 0.0
+                q = -1
+                for m in range(nv):
+                    if vx[m, 0] == tris[t, j, 0] and vx[m, 1] == tris[t, j, 1] and vx[m, 2] == tris[t, j, 2]:
+                        q = m
+                        break
+                if q < 0:
+                    q = nv
+                    vx[q, 0] = tris[t, j, 0]
+                    vx[q, 1] = tris[t, j, 1]
+                    vx[q, 2] = tris[t, j, 2]
+                    nv += 1
+                vn[q] += ang * n
+        s = np.zeros(3)
+        for m in range(nv):
+            ln = np.sqrt((vn[m] * vn[m]).sum())
+            if ln > 0:
+                s += vn[m] / ln
+        ln = np.sqrt((s * s).sum())
+        if ln > 0:
+            out[c, 0] = s[0] / ln
+            out[c, 1] = s[1] / ln
+            out[c, 2] = s[2] / ln
+
+
+@njit(cache=True)
+def _curvature(slots, org, lev, kind, lab, normal, N, nk, nv):
+    """Largest angle (degrees) between a binary leaf's normal and its touching binary neighbours'
+    (same label pair); ``inf`` for a leaf without a normal yet."""
+    out = np.zeros(slots.shape[0])
+    for k in range(slots.shape[0]):
+        i = slots[k]
+        ni = normal[i]
+        if ni[0] == 0 and ni[1] == 0 and ni[2] == 0:
+            out[k] = np.inf
+            continue
+        s = np.int64(1) << (N - lev[i])
+        h = s // 2
+        best = 0.0
+        for ax in range(4):
+            for ay in range(4):
+                for az in range(4):
+                    if 0 < ax < 3 and 0 < ay < 3 and 0 < az < 3:
+                        continue
+                    if h == 0 and (ax == 2 or ay == 2 or az == 2):
+                        continue
+                    j = locate_one(org[i, 0] + (-1, 0, h, s)[ax], org[i, 1] + (-1, 0, h, s)[ay],
+                                   org[i, 2] + (-1, 0, h, s)[az], N, nk, nv)
+                    if j < 0 or j == i or kind[j] != 1 or lab[j, 0] != lab[i, 0] or lab[j, 1] != lab[i, 1]:
+                        continue
+                    nj = normal[j]
+                    if nj[0] == 0 and nj[1] == 0 and nj[2] == 0:
+                        continue
+                    d = ni[0] * nj[0] + ni[1] * nj[1] + ni[2] * nj[2]
+                    a = np.degrees(np.arccos(min(1.0, max(-1.0, d))))
+                    if a > best:
+                        best = a
+        out[k] = best
+    return out
+
+
+@dataclass(frozen=True)
+class RefinerSettings:
+    max_level: int
+    start_level: int = ROOT_LEVEL
+    curvature: float = 0.0
+    smoothing: float = 0.0
+    edge_search: int = 0
+    probes: int = 0
+    unit_level: int = ROOT_LEVEL
+
+    def to_dict(self) -> dict:
+        return dict(self.__dict__)
+
+
+def _default_mesher():
+    from .surface import mesh_leaves
+
+    return mesh_leaves
+
+
+def _default_boundary():
+    from .boundary import boundary_patch
+
+    return boundary_patch
+
+
+class Refiner:
+    """Adaptive, progressive construction of the basin-boundary model of ``spec`` (§3.4)."""
+
+    def __init__(self, spec, *, max_level: int, start_level: int = ROOT_LEVEL, curvature: float = 0.0,
+                 smoothing: float = 0.0, edge_search: int = 0, probes: int = 0, unit_level: int = ROOT_LEVEL,
+                 executor=None, catalog=None, mesher=None, boundary=None):
+        N = int(max_level)
+        if not (ROOT_LEVEL <= N <= lattice.MAX_LEVEL):
+            raise ValueError(f"max_level must be in [{ROOT_LEVEL}, {lattice.MAX_LEVEL}], got {max_level}")
+        if not (ROOT_LEVEL <= int(start_level) <= N):
+            raise ValueError(f"start_level must be in [{ROOT_LEVEL}, max_level={N}], got {start_level}")
+        if not (ROOT_LEVEL <= int(unit_level) <= N):
+            raise ValueError(f"unit_level must be in [{ROOT_LEVEL}, max_level={N}], got {unit_level}")
+        if not (0.0 <= float(curvature) <= 180.0):
+            raise ValueError(f"curvature threshold must be in [0, 180] degrees, got {curvature}")
+        if int(probes) < 0 or int(edge_search) < 0:
+            raise ValueError("probes and edge_search must be ≥ 0")
+        self.spec = spec
+        self.settings = RefinerSettings(N, int(start_level), float(curvature), float(smoothing), int(edge_search),
+                                        int(probes), int(unit_level))
+        self.executor = executor
+        self.catalog = catalog
+        self._mesher = mesher
+        self._boundary = boundary
+        self.forest = Forest(N)
+        self.probes = LabelCache()
+        self.edge_cache = LabelCache()
+        self._probed = HashTable(np.int8, 0)
+        self.normal = np.zeros((0, 3), np.float32)
+        self.emitted = np.zeros(0, bool)
+        self.ntri = np.zeros(0, np.int32)
+        self.patch_ntri: dict[int, int] = {}
+        nu = 1 << (3 * self.settings.unit_level)
+        self.upass = np.full(nu, self.settings.start_level, np.int16)
+        self.udone = np.zeros(nu, bool)
+        self.steps = 0
+        self.initialized = False
+        self.counters = dict(classified_points=0, classify_batches=0, probe_points=0, probe_hits=0,
+                             probe_subdivisions=0, rounds=0, sampler_points=0)
+        self.seconds = 0.0
+        self.history: list[tuple[int, int]] = []  # (unit index, pass level) per step, for order tests
+
+    # ------------------------------------------------------------------ classification
+    @property
+    def max_level(self) -> int:
+        return self.settings.max_level
+
+    def _classify_domain(self, X: np.ndarray) -> np.ndarray:
+        """Labels of domain points (one batch through ``basinviz.classify.classify``)."""
+        from ..classify import classify
+
+        r = classify(self.spec, X, catalog=self.catalog, executor=self.executor)
+        self.catalog = r.catalog
+        return np.asarray(r.labels, np.int16)
+
+    def _classify_lattice(self, P: np.ndarray) -> np.ndarray:
+        P = np.asarray(P, np.int64)
+        keys = lattice.point_keys(P)
+        lab = self.probes.get(keys) if len(self.probes) else np.full(len(P), MISSING, np.int16)
+        need = lab == MISSING
+        if need.any():
+            lo, hi = self.spec.domain
+            X = lattice.lattice_to_domain(P[need], lo, hi, max_level=self.max_level)
+            lab[need] = self._classify_domain(X)
+            self.counters["classified_points"] += int(need.sum())
+            self.counters["classify_batches"] += 1
+        return lab
+
+    def sampler(self, fine: np.ndarray) -> np.ndarray:
+        """Labels of fine-unit points (edge search, §2.1); cached, one batch per call."""
+        F = np.asarray(fine, np.int64).reshape(-1, 3)
+        keys = (F[:, 0] << 42) | (F[:, 1] << 21) | F[:, 2]
+        lab = self.edge_cache.get(keys)
+        on_lat = (F % lattice.FINE == 0).all(axis=1)
+        if on_lat.any():
+            lk = lattice.point_keys(F[on_lat] // lattice.FINE)
+            got = self.forest.cache.get(lk)
+            got2 = self.probes.get(lk)
+            lab[on_lat] = np.where(got != MISSING, got, got2)
+        need = lab == MISSING
+        if need.any():
+            uk, inv = np.unique(keys[need], return_inverse=True)
+            first = np.zeros(len(uk), np.int64)
+            first[inv] = np.flatnonzero(need)
+            lo, hi = self.spec.domain
+            X = lattice.lattice_to_domain(F[first] / lattice.FINE, lo, hi, max_level=self.max_level)
+            ul = self._classify_domain(X)
+            self.counters["sampler_points"] += len(uk)
+            self.edge_cache.put(uk, ul)
+            lab[need] = ul[inv]
+        return lab
+
+    # ------------------------------------------------------------------ per-slot arrays
+    def _sync(self):
+        n = self.forest.cid.shape[0]
+        if self.normal.shape[0] < n:
+            for name, shape in (("normal", (n, 3)), ("emitted", (n,)), ("ntri", (n,))):
+                old = getattr(self, name)
+                new = np.zeros(shape, old.dtype)
+                new[: old.shape[0]] = old
+                setattr(self, name, new)
+
+    # ------------------------------------------------------------------ units
+    def _unit_origin(self, u: int) -> np.ndarray:
+        ul = self.settings.unit_level
+        return lattice.morton_decode(np.array([u], np.int64))[0] << (self.max_level - ul)
+
+    def _unit_of(self, slots) -> np.ndarray:
+        sh = self.max_level - self.settings.unit_level
+        o = self.forest.org[slots].astype(np.int64) >> sh
+        return lattice.morton_encode(o[:, 0], o[:, 1], o[:, 2])
+
+    def unit_leaves(self, u: int) -> np.ndarray:
+        o = self._unit_origin(u)
+        f = self.forest
+        return _collect(self.settings.unit_level, o[0], o[1], o[2], self.max_level, f.nodes.keys_arr,
+                        f.nodes.vals_arr)
+
+    @property
+    def done(self) -> bool:
+        return self.initialized and bool(self.udone.all())
+
+    # ------------------------------------------------------------------ meshing
+    def _mesh(self, slots):
+        """Triangulate leaves; returns (ids, kind, labels, offsets, tris, front, back) of non-empty ones."""
+        f = self.forest
+        slots = np.asarray(slots, np.int64)
+        slots = slots[f.kind[slots] > 0]
+        mesher = self._mesher or _default_mesher()
+        leaves = f.leaves(slots)
+        res = mesher(leaves, cache=f.cache, max_level=self.max_level, smoothing=self.settings.smoothing,
+                     edge_search=self.settings.edge_search, sampler=self.sampler)
+        off = np.asarray(res.offsets, np.int64)
+        tris = np.asarray(res.triangles, np.int32).reshape(-1, 3, 3)
+        nt = np.diff(off)
+        self._sync()
+        normals = np.zeros((len(slots), 3))
+        _rep_normals(tris, off, normals)
+        self.normal[slots] = normals
+        self.ntri[slots] = nt
+        keep = nt > 0
+        cell_kind = np.asarray(res.cell_kind, np.uint8)
+        offk = np.concatenate([[0], np.cumsum(nt[keep])]).astype(np.int64)
+        tri_keep = np.repeat(keep, nt)
+        return (slots[keep], leaves.id[keep], cell_kind[keep], leaves.labels[keep], offk,
+                np.ascontiguousarray(tris[tri_keep]), np.asarray(res.front, np.int16)[tri_keep],
+                np.asarray(res.back, np.int16)[tri_keep])
+
+    def _patches_of_roots(self, root_slots_org: np.ndarray) -> np.ndarray:
+        """Patch ids of the level-3 roots (given by lattice origins) on the box faces."""
+        N = self.max_level
+        top = 1 << N
+        rs = 1 << (N - ROOT_LEVEL)
+        o = np.unique(np.asarray(root_slots_org, np.int64).reshape(-1, 3), axis=0)
+        rid = lattice.cell_ids(np.full(len(o), ROOT_LEVEL), o, max_level=N)
+        out = []
+        for f in range(6):
+            a, side = f // 2, f % 2
+            m = (o[:, a] == 0) if side == 0 else (o[:, a] + rs == top)
+            out.append((rid[m] << 3) | f)
+        return np.unique(np.concatenate(out)) if out else np.zeros(0, np.int64)
+
+    def _build_patches(self, pids):
+        N = self.max_level
+        top = 1 << N
+        bfn = self._boundary or _default_boundary()
+        f = self.forest
+        ids, offs, tris, backs = [], [0], [], []
+        for pid in np.asarray(pids, np.int64).tolist():
+            face = pid & 7
+            rl, ro = lattice.cell_from_ids(np.array([pid >> 3]), max_level=N)
+            slots = _collect(ROOT_LEVEL, ro[0, 0], ro[0, 1], ro[0, 2], N, f.nodes.keys_arr, f.nodes.vals_arr)
+            a, side = face // 2, face % 2
+            s = f.size_of(slots)
+            oa = f.org[slots, a].astype(np.int64)
+            on = (oa == 0) if side == 0 else (oa + s == top)
+            bp = bfn(f.leaves(slots[on]), face=face, cache=f.cache, max_level=N,
+                     smoothing=self.settings.smoothing, edge_search=self.settings.edge_search,
+                     sampler=self.sampler)
+            t = np.asarray(bp.triangles, np.int32).reshape(-1, 3, 3)
+            b = bp.back
+            ids.append(pid)
+            tris.append(t)
+            backs.append(np.asarray(b, np.int16))
+            offs.append(offs[-1] + len(t))
+            self.patch_ntri[pid] = len(t)
+        if not ids:
+            return np.zeros(0, np.int64), np.zeros(1, np.int64), np.zeros((0, 3, 3), np.int32), np.zeros(0, np.int16)
+        return (np.array(ids, np.int64), np.array(offs, np.int64), np.concatenate(tris), np.concatenate(backs))
+
+    def _changeset(self, level, unit, removed, mesh_slots, patch_ids) -> ChangeSet:
+        sl, ids, kind, labels, off, tris, fr, bk = self._mesh(mesh_slots)
+        self.emitted[np.asarray(mesh_slots, np.int64)] = False
+        self.emitted[sl] = True
+        bids, boff, btri, bback = self._build_patches(patch_ids)
+        cs = ChangeSet(step=self.steps, level=int(level), unit=int(unit), max_level=self.max_level,
+                       removed=np.asarray(removed, np.int64), ids=ids, kind=kind, labels=labels, offsets=off,
+                       triangles=tris, front=fr, back=bk, boundary_ids=bids, boundary_offsets=boff,
+                       boundary_triangles=btri, boundary_back=bback)
+        self.steps += 1
+        return cs
+
+    # ------------------------------------------------------------------ stepping
+    def _initial(self) -> ChangeSet:
+        f = self.forest
+        f.init_uniform(self.settings.start_level, self._classify_lattice)
+        self._sync()
+        self.initialized = True
+        live = f.live()
+        roots = np.stack(np.meshgrid(*[np.arange(8, dtype=np.int64) << (self.max_level - 3)] * 3, indexing="ij"),
+                         -1).reshape(-1, 3)
+        cs = self._changeset(self.settings.start_level, -1, np.zeros(0, np.int64), live,
+                             self._patches_of_roots(roots))
+        if self.settings.start_level >= self.max_level:
+            self.udone[:] = True
+        return cs
+
+    def step(self, view_dir=None) -> ChangeSet:
+        """Refine the next progressive unit by one level; the first call returns the initial model."""
+        t0 = time.perf_counter()
+        try:
+            if not self.initialized:
+                return self._initial()
+            while not self.udone.all():
+                u = self._pick(view_dir)
+                p = int(self.upass[u])
+                cs = self._unit_pass(u, p)
+                if cs is not None:
+                    self.history.append((u, p))
+                    return cs
+            return self._empty()
+        finally:
+            self.seconds += time.perf_counter() - t0
+
+    def _empty(self) -> ChangeSet:
+        z = np.zeros(0, np.int64)
+        return ChangeSet(step=self.steps, level=self.max_level, unit=-1, max_level=self.max_level, removed=z, ids=z,
+                         kind=np.zeros(0, np.uint8), labels=np.zeros((0, 8), np.int16), offsets=np.zeros(1, np.int64),
+                         triangles=np.zeros((0, 3, 3), np.int32), front=np.zeros(0, np.int16),
+                         back=np.zeros(0, np.int16))
+
+    def _pick(self, view_dir) -> int:
+        open_ = np.flatnonzero(~self.udone)
+        if view_dir is None:
+            p = self.upass[open_].min()
+            return int(open_[self.upass[open_] == p][0])
+        d = np.asarray(view_dir, np.float64).reshape(3)
+        if not np.isfinite(d).all() or not np.any(d):
+            raise ValueError(f"view_dir must be a finite non-zero 3-vector, got {view_dir!r}")
+        o = lattice.morton_decode(open_.astype(np.int64)).astype(np.float64) + 0.5
+        lo, hi = (np.asarray(x, np.float64) for x in self.spec.domain)
+        c = lo + o / (1 << self.settings.unit_level) * (hi - lo)
+        depth = c @ d
+        return int(open_[np.lexsort((open_, depth))[0]])
+
+    def _advance(self, u, p):
+        N = self.max_level
+        if p >= N - 1:
+            self.udone[u] = True
+            self.upass[u] = N
+        else:
+            self.upass[u] = p + 1
+
+    def _probe(self, slots) -> np.ndarray:
+        """Probe simple leaves (missed-parts guard); returns probe points (lattice) that disagree."""
+        k = self.settings.probes
+        f = self.forest
+        s = f.size_of(slots)
+        slots = slots[s >= 2]
+        if k == 0 or slots.size == 0:
+            return np.zeros((0, 3), np.int64)
+        ids = f.cid[slots]
+        seen = self._probed.get(ids) != 0
+        slots, ids = slots[~seen], ids[~seen]
+        if slots.size == 0:
+            return np.zeros((0, 3), np.int64)
+        self._probed.put(ids, np.int8(1))
+        s = f.size_of(slots)
+        seed = ((ids * np.int64(0x9E3779B1)) & 0xFFFF).astype(np.float64)
+        j = np.arange(1, k + 1, dtype=np.float64)
+        frac = np.mod((seed[:, None, None] + j[None, :, None]) * _ALPHA[None, None, :], 1.0)
+        P = f.org[slots].astype(np.int64)[:, None, :] + 1 + np.floor(frac * (s[:, None, None] - 1)).astype(np.int64)
+        P = P.reshape(-1, 3)
+        own = np.repeat(f.lab[slots, 0], k)
+        keys = lattice.point_keys(P)
+        keys, first = np.unique(keys, return_index=True)
+        P, own = P[first], own[first]
+        new = self.probes.get(keys) == MISSING
+        lab = self.probes.get(keys)
+        if new.any():
+            lo, hi = self.spec.domain
+            X = lattice.lattice_to_domain(P[new], lo, hi, max_level=self.max_level)
+            lab[new] = self._classify_domain(X)
+            self.probes.put(keys[new], lab[new])
+            self.counters["probe_points"] += int(new.sum())
+            self.counters["classify_batches"] += 1
+            self.counters["classified_points"] += int(new.sum())
+        hit = lab != own
+        self.counters["probe_hits"] += int(hit.sum())
+        return P[hit]
+
+    def _unit_pass(self, u: int, p: int) -> ChangeSet | None:
+        f = self.forest
+        N = self.max_level
+        slots = self.unit_leaves(u)
+        lev = f.lev[slots].astype(np.int64)
+        kind = f.kind[slots]
+        cand = (lev <= p) & (lev < N)
+        gen = slots[cand & (kind == 2)]
+        binm = cand & (kind == 1)
+        binary = slots[binm]
+        if self.settings.curvature > 0 and binary.size:
+            self._sync()
+            curv = _curvature(binary, f.org, f.lev, f.kind, f.lab, self.normal, N, f.nodes.keys_arr,
+                              f.nodes.vals_arr)
+            binary = binary[curv >= self.settings.curvature]
+        focus = self._probe(slots[cand & (kind == 0)])
+        targets = np.concatenate([gen, binary])
+        if targets.size == 0 and len(focus) == 0:
+            self._advance(u, p)
+            return None
+        cs = self._refine(targets, focus, level=p, unit=u)
+        self._advance(u, p)
+        self._reopen(cs)
+        return cs
+
+    def _reopen(self, cs: ChangeSet):
+        """Units with new surface leaves below max level are refined again ("restart refinement")."""
+        if cs.ids.size == 0:
+            return
+        lv, org = lattice.cell_from_ids(cs.ids, max_level=self.max_level)
+        m = lv < self.max_level
+        if not m.any():
+            return
+        sh = self.max_level - self.settings.unit_level
+        o = org[m] >> sh
+        uu = lattice.morton_encode(o[:, 0], o[:, 1], o[:, 2])
+        lvm = lv[m].astype(np.int16)
+        for uid, l in zip(uu.tolist(), lvm.tolist()):
+            if self.udone[uid]:
+                self.udone[uid] = False
+                self.upass[uid] = l
+            else:
+                self.upass[uid] = min(int(self.upass[uid]), l)
+
+    def _refine(self, targets, focus, *, level, unit) -> ChangeSet:
+        f = self.forest
+        N = self.max_level
+        removed = []
+        remesh_ids = []
+        root_org = []
+        rs = N - ROOT_LEVEL
+        targets = np.unique(np.asarray(targets, np.int64))
+        focus = np.asarray(focus, np.int64).reshape(-1, 3)
+        while True:
+            if len(focus):
+                fk = f.cache.get(lattice.point_keys(focus))
+                focus = focus[fk == MISSING]
+                if len(focus):
+                    fs = f.locate(focus)
+                    self.counters["probe_subdivisions"] += len(np.unique(fs))
+                    targets = np.union1d(targets, fs)
+            targets = targets[f.lev[targets] < N] if targets.size else targets
+            if targets.size == 0:
+                break
+            self.counters["rounds"] += 1
+            self._sync()
+            nb = f.touching(targets, max_dlev=1)
+            removed.append(f.cid[targets[self.emitted[targets]]])
+            self.emitted[targets] = False
+            remesh_ids.append(f.cid[nb])
+            root_org.append((f.org[targets].astype(np.int64) >> rs) << rs)
+            root_org.append((f.org[nb].astype(np.int64) >> rs) << rs)
+            children = f.subdivide(targets, self._classify_lattice)
+            self._sync()
+            self.emitted[children] = False
+            self.normal[children] = 0
+            remesh_ids.append(f.cid[children])
+            dirty = np.union1d(children, nb)
+            targets, _ = check(f, dirty)
+        # resolve the cells to re-mesh: still leaves, non-empty
+        ids = np.unique(np.concatenate(remesh_ids)) if remesh_ids else np.zeros(0, np.int64)
+        sl = f.nodes.get(ids).astype(np.int64)
+        sl = sl[sl >= 0]
+        sl = sl[f.kind[sl] > 0] if sl.size else sl
+        self._sync()
+        removed.append(f.cid[sl[self.emitted[sl]]])
+        removed = np.unique(np.concatenate(removed)) if removed else np.zeros(0, np.int64)
+        patches = self._patches_of_roots(np.concatenate(root_org)) if root_org else np.zeros(0, np.int64)
+        return self._changeset(level, lattice.cell_ids([self.settings.unit_level],
+                                                       self._unit_origin(unit)[None], max_level=N)[0]
+                               if unit >= 0 else -1, removed, sl, patches)
+
+    def run(self, *, until_level: int | None = None, view_dir=None, progress=None, on_change=None) -> "Refiner":
+        """Step until done (or every unit passed ``until_level``); ``progress(refiner)`` per step,
+        ``on_change(change_set)`` receives every change set."""
+        lim = self.max_level if until_level is None else int(until_level)
+        while True:
+            if self.initialized:
+                open_ = ~self.udone
+                if not open_.any() or self.upass[open_].min() >= lim:
+                    break
+            cs = self.step(view_dir)
+            if on_change is not None:
+                on_change(cs)
+            if progress is not None:
+                progress(self)
+        return self
+
+    # ------------------------------------------------------------------ models and stats
+    def current_model(self) -> Model:
+        """The model re-triangulated from scratch (for checking change-set replay)."""
+        f = self.forest
+        live = f.live()
+        mesher = self._mesher or _default_mesher()
+        sl = live[f.kind[live] > 0]
+        leaves = f.leaves(sl)
+        res = mesher(leaves, cache=f.cache, max_level=self.max_level, smoothing=self.settings.smoothing,
+                     edge_search=self.settings.edge_search, sampler=self.sampler)
+        off = np.asarray(res.offsets, np.int64)
+        m = Model()
+        tris = np.asarray(res.triangles, np.int32).reshape(-1, 3, 3)
+        for k in range(len(sl)):
+            a, b = off[k], off[k + 1]
+            if b > a:
+                m.cells[int(leaves.id[k])] = (int(res.cell_kind[k]), leaves.labels[k], tris[a:b],
+                                               np.asarray(res.front[a:b], np.int16), np.asarray(res.back[a:b], np.int16))
+        N = self.max_level
+        roots = np.stack(np.meshgrid(*[np.arange(8, dtype=np.int64) << (N - 3)] * 3, indexing="ij"), -1).reshape(-1, 3)
+        bids, boff, btri, bback = self._build_patches(self._patches_of_roots(roots))
+        for k, pid in enumerate(bids.tolist()):
+            a, b = boff[k], boff[k + 1]
+            if b > a:
+                m.patches[pid] = (btri[a:b], bback[a:b])
+        return m
+
+    def stats(self) -> dict:
+        f = self.forest
+        live = f.live()
+        levels = np.bincount(f.lev[live], minlength=self.max_level + 1)
+        kinds = f.kind_counts()
+        n = max(1, len(live))
+        return dict(
+            max_level=self.max_level, steps=self.steps, done=self.done,
+            classified_points=self.counters["classified_points"], corner_points=len(f.cache),
+            probe_points=self.counters["probe_points"], probe_hits=self.counters["probe_hits"],
+            probe_subdivisions=self.counters["probe_subdivisions"],
+            sampler_points=self.counters["sampler_points"],
+            classify_batches=self.counters["classify_batches"], rounds=self.counters["rounds"],
+            leaves=len(live), leaves_by_kind=kinds,
+            kind_share={k: v / n for k, v in kinds.items()},
+            levels={int(l): int(c) for l, c in enumerate(levels) if c},
+            triangles=int(self.ntri[live].sum()) + int(sum(self.patch_ntri.values())),
+            pass_level=int(self.upass[~self.udone].min()) if (~self.udone).any() else self.max_level,
+            seconds=self.seconds, memory_bytes=self.nbytes,
+            catalog_size=len(self.catalog) if self.catalog is not None else 0,
+        )
+
+    @property
+    def nbytes(self) -> int:
+        return (self.forest.nbytes + self.probes.nbytes + self.edge_cache.nbytes + self._probed.nbytes
+                + self.normal.nbytes + self.emitted.nbytes + self.ntri.nbytes)
