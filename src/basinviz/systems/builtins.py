@@ -90,7 +90,7 @@ def _lorenz84() -> SystemSpec:
         settings=ClassifierSettings(max_iter=3000, check_every=16, diverge_norm=1e6, dt=0.01,
                                     sample_steps=20, tol=1e-5, max_period=16, grid_res=64, confirm=3),
         description=("Lorenz' 1984 low-order model of the general circulation. At the defaults a stable "
-                     "fixed point near (0.0168, 1.3032, 0.0931) coexists with a large-amplitude attractor "
+                     "fixed point near (0.0175, 1.3033, 0.0926) coexists with a large-amplitude attractor "
                      "(x from -0.6 to 2.2; nearby orbits do not separate exponentially in our check)."),
         source=("E. N. Lorenz, 'Irregularity: a fundamental property of the atmosphere', Tellus 36A (1984) "
                 "98-110; coexisting attractors at F=6.846, G=1.287 as in the basinviz issue."),
@@ -121,7 +121,7 @@ def _newton3d() -> SystemSpec:
                                     max_period=16, grid_res=64, confirm=2),
         description=("Newton's method for the coupled system x^2 - y = a, y^2 - z = a, z^2 - x = a. Its roots "
                      "are (t, g(t), g(g(t))) for the fixed points t of g∘g∘g, g(t) = t^2 - a: at a=2 "
-                     "t = 2cos(2πk/7) (k=0..3) and 2cos(2πk/9) (k=1,2,4), eight real roots, each a "
+                     "t = 2cos(2πk/7) (k=0..3) and 2cos(2πk/9) (k=1..4), eight real roots, each a "
                      "superattracting fixed point of the Newton map; singular Jacobian (8xyz = 1) gives NaN."),
         source=("Newton's method in R^3; the system's roots are the fixed points and 3-cycles of the "
                 "quadratic map t -> t^2 - a (Chebyshev map at a=2), see R. L. Devaney, An Introduction to "

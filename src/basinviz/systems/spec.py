@@ -81,7 +81,7 @@ def _box(value: Any, what: str) -> _Box:
     for axis in range(3):
         if not arr[0, axis] < arr[1, axis]:
             raise SpecError(
-                f"{what}: lo must be < hi on every axis; axis {axis} has lo={arr[0, axis]!r}, hi={arr[1, axis]!r}"
+                f"{what}: lo must be < hi on every axis; axis {axis} has lo={float(arr[0, axis])!r}, hi={float(arr[1, axis])!r}"
             )
     return (tuple(float(v) for v in arr[0]), tuple(float(v) for v in arr[1]))  # type: ignore[return-value]
 
