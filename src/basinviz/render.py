@@ -60,7 +60,7 @@ def slice_image(result, *, colors: dict[int, tuple[int, int, int]] | None = None
     canvas.paste(img, (left, top))
     d = ImageDraw.Draw(canvas)
     d.rectangle([left - 1, top - 1, left + pw, top + ph], outline=(0, 0, 0))
-    ua, va = result.axes_uv
+    ua, va = getattr(result, "names_uv", result.axes_uv)
     u, v = result.u, result.v
     for t in _ticks(u[0], u[-1]):
         x = left + (t - u[0]) / (u[-1] - u[0]) * (pw - 1)
@@ -75,7 +75,7 @@ def slice_image(result, *, colors: dict[int, tuple[int, int, int]] | None = None
     if title:
         d.text((left, 10), title, fill=(0, 0, 0), font=font)
     x0 = left + pw + 20
-    d.text((x0, top), f"{result.axis} = {_fmt(result.at)}", fill=(0, 0, 0), font=font)
+    d.text((x0, top), f"{getattr(result, 'name_axis', result.axis)} = {_fmt(result.at)}", fill=(0, 0, 0), font=font)
     for k, (lab, text) in enumerate(legend):
         y = top + 28 + 24 * k
         d.rectangle([x0, y, x0 + 16, y + 16], fill=colors[lab], outline=(0, 0, 0))

@@ -17,7 +17,7 @@ import numpy as np
 from . import _spec
 from .catalog import AttractorCatalog
 from .detect import analyse, halton
-from .kernels import I_NATTR, kernel_module, thread_count
+from .kernels import I_NATTR, kernel_module, module_source, thread_count
 
 DEFAULT_BATCH = 1 << 18
 
@@ -39,6 +39,7 @@ class Prepared:
         self.settings = _spec.settings(spec)
         self.p = _spec.param_vector(spec)
         self.mod = kernel_module(spec)
+        self.source = module_source(spec)
         self.hash = _spec.spec_hash(spec)
 
     def run(self, catalog, pts, *, starts=None, tries=None, max_iter=None, threads=None):
@@ -119,14 +120,58 @@ _seeded: dict[str, str] = {}
 _seed_lock = threading.Lock()
 
 
+def _seed_cache_path(prep: Prepared):
+    """Disk cache file of the seeded catalog (env ``BASINVIZ_NO_CATALOG_CACHE=1`` disables).
+
+    Keyed by the spec hash and the source of the kernel and of the discovery code, so a
+    change to either never reuses a stale catalog."""
+    import hashlib
+    import os
+    from pathlib import Path
+
+    if os.environ.get("BASINVIZ_NO_CATALOG_CACHE"):
+        return None
+    from .. import systems
+    from . import catalog as _cat, detect as _det
+
+    h = hashlib.sha256()
+    for part in (prep.hash, prep.source, Path(_det.__file__).read_text(), Path(_cat.__file__).read_text(),
+                 Path(__file__).read_text()):
+        h.update(part.encode())
+    d = Path(systems.cache_dir()) / "catalogs"
+    try:
+        d.mkdir(parents=True, exist_ok=True)
+    except OSError:
+        return None
+    return d / f"{h.hexdigest()[:32]}.json"
+
+
 def seeded_catalog(prep: Prepared, *, threads=None) -> AttractorCatalog:
-    """A fresh copy of the canonical catalog of ``prep.spec`` (seeded once per process)."""
+    """A fresh copy of the canonical catalog of ``prep.spec`` (seeded once per process,
+    and cached on disk next to the compiled kernels)."""
+    import os
+
     with _seed_lock:
         text = _seeded.get(prep.hash)
         if text is None:
-            cat = prep.empty_catalog()
-            seed_into(prep, cat, threads=threads)
-            text = cat.to_json()
+            path = _seed_cache_path(prep)
+            if path is not None and path.exists():
+                try:
+                    text = path.read_text()
+                    AttractorCatalog.from_json(text)
+                except (OSError, ValueError):
+                    text = None
+            if text is None:
+                cat = prep.empty_catalog()
+                seed_into(prep, cat, threads=threads)
+                text = cat.to_json()
+                if path is not None:
+                    try:
+                        tmp = path.with_suffix(f".{os.getpid()}.tmp")
+                        tmp.write_text(text)
+                        os.replace(tmp, path)
+                    except OSError:
+                        pass
             _seeded[prep.hash] = text
     return AttractorCatalog.from_json(text)
 

@@ -1,7 +1,6 @@
 """Full-resolution cutting planes (§4): classify an N×M grid of an axis-aligned plane."""
 from __future__ import annotations
 
-import builtins
 from dataclasses import dataclass
 
 import numpy as np
@@ -23,10 +22,21 @@ class SliceResult:
     axis: str
     at: float
     catalog: AttractorCatalog
+    variables: tuple = AXES  # the system's names of x, y, z (for axis titles)
 
     @property
     def axes_uv(self) -> tuple[str, str]:
         return tuple(a for a in AXES if a != self.axis)
+
+    @property
+    def names_uv(self) -> tuple[str, str]:
+        """The system's names of the u and v axes."""
+        a = AXES.index(self.axis)
+        return tuple(n for k, n in enumerate(self.variables) if k != a)
+
+    @property
+    def name_axis(self) -> str:
+        return self.variables[AXES.index(self.axis)]
 
     def fractions(self) -> dict[int, float]:
         vals, cnt = np.unique(self.labels, return_counts=True)
@@ -73,8 +83,8 @@ def slice(spec, *, axis, at, extent=None, res, res_v=None, catalog=None, threads
     v = np.linspace(extent[2], extent[3], res_v)
     pts = plane_points(axis=axis, at=at, u=u, v=v)
     c = classify(spec, pts, catalog=catalog, threads=threads, executor=executor, progress=progress)
-    return SliceResult(labels=c.labels.reshape(res_v, res), u=u, v=v, axis=axis, at=at, catalog=c.catalog)
+    return SliceResult(labels=c.labels.reshape(res_v, res), u=u, v=v, axis=axis, at=at, catalog=c.catalog,
+                       variables=tuple(getattr(spec, "variables", AXES)))
 
 
 __all__ = ["slice", "SliceResult", "plane_points"]
-_ = builtins

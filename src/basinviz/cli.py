@@ -1,0 +1,228 @@
+"""The ``basinviz`` command line.
+
+Each subcommand is one ``_cmd_<name>(args) -> int`` function plus one parser block in
+:func:`build_parser`; heavy imports stay inside the functions so ``basinviz --help`` is
+fast. Errors users can cause (bad parameters, expressions, files) raise ``ValueError``,
+``OSError`` or :class:`CliError`; :func:`main` prints one line on stderr and exits 2.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+
+class CliError(Exception):
+    """A user error with a message fit for stderr."""
+
+
+# --------------------------------------------------------------------------- helpers
+def _parse_params(items) -> dict[str, float]:
+    out = {}
+    for item in items or ():
+        name, sep, value = item.partition("=")
+        if not sep or not name.strip():
+            raise CliError(f"--param expects NAME=VALUE, got {item!r}")
+        try:
+            out[name.strip()] = float(value)
+        except ValueError:
+            raise CliError(f"--param {name.strip()}: {value!r} is not a number") from None
+    return out
+
+
+def _spec_from_args(args):
+    from . import systems
+
+    return systems.system(args.system, **_parse_params(args.param))
+
+
+def _executor(args):
+    if getattr(args, "scheduler", None):
+        from .classify import DaskExecutor
+
+        return DaskExecutor(args.scheduler, threads_per_task=args.threads)
+    return None
+
+
+class _Progress:
+    """A rich progress bar on stderr, fed by ``classify``'s ``progress(done, total)`` callback."""
+
+    def __init__(self, description: str):
+        from rich.console import Console
+        from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+
+        console = Console(stderr=True)
+        self._p = Progress(TextColumn("[bold]{task.description}"), BarColumn(),
+                           TextColumn("{task.completed:,}/{task.total:,} points"), TimeElapsedColumn(),
+                           TimeRemainingColumn(), console=console, transient=True,
+                           disable=not console.is_terminal)
+        self._desc = description
+        self._task = None
+
+    def __enter__(self):
+        self._p.__enter__()
+        return self
+
+    def __exit__(self, *exc):
+        self._p.__exit__(*exc)
+
+    def __call__(self, done: int, total: int):
+        if self._task is None:
+            self._task = self._p.add_task(self._desc, total=total)
+        self._p.update(self._task, completed=done)
+
+
+def _summary(spec, labels, catalog) -> dict:
+    import numpy as np
+
+    vals, cnt = np.unique(labels, return_counts=True)
+    return {
+        "system": spec.name,
+        "params": dict(spec.values),
+        "shape": list(labels.shape),
+        "fractions": {str(int(v)): float(c) / labels.size for v, c in zip(vals, cnt)},
+        "attractors": [{"id": a.id, "kind": a.kind, "period": a.period, "points": a.points.tolist(),
+                        "color": a.color} for a in catalog.attractors],
+    }
+
+
+def _out_kind(path: str, allowed) -> str:
+    import os
+
+    ext = os.path.splitext(path)[1].lower().lstrip(".")
+    if ext not in allowed:
+        raise CliError(f"--out {path!r}: unsupported file type; use one of " + ", ".join("." + a for a in allowed))
+    d = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(d):
+        raise CliError(f"--out {path!r}: directory {d!r} does not exist")
+    return ext
+
+
+# --------------------------------------------------------------------------- commands
+def _cmd_slice(args) -> int:
+    import numpy as np
+
+    from .classify import slice as classify_slice
+
+    kind = _out_kind(args.out, ("npy", "png"))
+    spec = _spec_from_args(args)
+    with _Progress(f"{spec.name} slice {args.axis}={args.at:g}") as prog:
+        res = classify_slice(spec, axis=args.axis, at=args.at, extent=args.extent, res=args.res,
+                             res_v=args.res_v, threads=args.threads, executor=_executor(args), progress=prog)
+    if kind == "npy":
+        np.save(args.out, res.labels)
+    else:
+        from .render import save_slice_png
+
+        save_slice_png(res, args.out, title=f"{spec.name}  {res.name_axis} = {args.at:g}")
+    if args.json:
+        d = _summary(spec, res.labels, res.catalog)
+        d.update(axis=res.axis, at=res.at, u=[float(res.u[0]), float(res.u[-1])], v=[float(res.v[0]), float(res.v[-1])],
+                 out=args.out)
+        print(json.dumps(d, indent=2))
+    else:
+        print(f"wrote {args.out} ({res.labels.shape[1]}x{res.labels.shape[0]}, {len(res.catalog)} attractors)",
+              file=sys.stderr)
+    return 0
+
+
+def _cmd_classify(args) -> int:
+    import numpy as np
+
+    from .classify import classify
+
+    _out_kind(args.out, ("npy",))
+    try:
+        pts = np.load(args.points, allow_pickle=False)
+    except FileNotFoundError:
+        raise CliError(f"--points {args.points!r}: no such file") from None
+    except (ValueError, OSError) as e:
+        raise CliError(f"--points {args.points!r}: not a readable .npy array ({e})") from None
+    if pts.ndim != 2 or pts.shape[1] != 3 or not np.issubdtype(pts.dtype, np.number):
+        raise CliError(f"--points {args.points!r}: expected a numeric (N, 3) array, got {pts.dtype} {pts.shape}")
+    spec = _spec_from_args(args)
+    with _Progress(f"{spec.name} classify") as prog:
+        c = classify(spec, pts.astype(np.float64), threads=args.threads, executor=_executor(args), progress=prog)
+    np.save(args.out, c.labels)
+    if args.json:
+        print(json.dumps(_summary(spec, c.labels, c.catalog), indent=2))
+    return 0
+
+
+def _cmd_systems(args) -> int:
+    from . import systems
+
+    out = []
+    for name in systems.list_systems():
+        spec = systems.system(name)
+        out.append({"name": name, "kind": spec.kind, "variables": list(spec.variables),
+                    "params": [{"name": p.name, "value": dict(spec.values)[p.name], "lo": p.lo, "hi": p.hi}
+                               for p in spec.params],
+                    "aliases": [a for a, _ in spec.aliases], "domain": [list(spec.domain[0]), list(spec.domain[1])]})
+    if args.json:
+        print(json.dumps(out, indent=2))
+        return 0
+    for s in out:
+        print(f"{s['name']}  ({s['kind']}; variables {', '.join(s['variables'])})")
+        for p in s["params"]:
+            print(f"    {p['name']:<8} = {p['value']:<10g} range [{p['lo']:g}, {p['hi']:g}]")
+        if s["aliases"]:
+            print(f"    aliases: {', '.join(s['aliases'])}")
+    return 0
+
+
+# --------------------------------------------------------------------------- parser
+def _add_common(p, *, scheduler=True):
+    p.add_argument("system", help="built-in system name (see `basinviz systems`)")
+    p.add_argument("--param", action="append", metavar="NAME=VALUE", help="set a parameter (repeatable)")
+    p.add_argument("--threads", type=int, default=None, help="numba threads (default: all cores)")
+    if scheduler:
+        p.add_argument("--scheduler", metavar="tcp://HOST:PORT", help="run batches on a Dask scheduler")
+    p.add_argument("--json", action="store_true", help="print label fractions and attractors as JSON")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="basinviz", description="Basins of attraction of 3D dynamical systems.")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    sub.required = True
+
+    p = sub.add_parser("slice", help="classify a full-resolution cutting plane (§4) to .npy or .png")
+    _add_common(p)
+    p.add_argument("--axis", choices=("x", "y", "z"), required=True, help="axis normal to the plane")
+    p.add_argument("--at", type=float, required=True, help="plane position on that axis")
+    p.add_argument("--extent", type=float, nargs=4, metavar=("U0", "U1", "V0", "V1"),
+                   help="ranges of the two other axes (x,y,z order); default: the domain")
+    p.add_argument("--res", type=int, required=True, help="points along u (both ends included)")
+    p.add_argument("--res-v", type=int, default=None, help="points along v (default: --res)")
+    p.add_argument("--out", required=True, help="FILE.npy (int16 [v, u]) or FILE.png")
+    p.set_defaults(func=_cmd_slice)
+
+    p = sub.add_parser("classify", help="classify arbitrary (N,3) start points from a .npy file")
+    _add_common(p)
+    p.add_argument("--points", required=True, help="P.npy, float (N, 3)")
+    p.add_argument("--out", required=True, help="L.npy, int16 (N,)")
+    p.set_defaults(func=_cmd_classify)
+
+    p = sub.add_parser("systems", help="list built-in systems with parameters and ranges")
+    p.add_argument("--json", action="store_true", help="as JSON")
+    p.set_defaults(func=_cmd_systems)
+
+    return parser
+
+
+def main(argv=None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args) or 0)
+    except KeyboardInterrupt:
+        print("basinviz: interrupted", file=sys.stderr)
+        return 130
+    except (CliError, ValueError, OSError, RuntimeError, KeyError) as e:
+        msg = e.args[0] if isinstance(e, KeyError) and e.args else e
+        print(f"basinviz {args.command}: error: {msg}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())
