@@ -1,0 +1,242 @@
+"""``changes`` message (docs/FORMAT.md §4): exactly one octree change set, lossless.
+
+Encoder: cell ids → octree-coded sets (Morton order); per added cell its kind, corner labels
+(palette + MC case), and either *implied* triangles (a binary cell whose triangles equal the
+generated table's triangulation of its case, checked by recomputing: only the vertex offsets
+on its intersected edges are sent, each predicted from the same global edge coded earlier in
+the message) or *explicit* triangles (vertices on the cell's 24 surface lines — 12 edges + 12
+face cross lines of the 3×3×3 half-grid — or free points; labels per triangle). Domain-boundary
+patches follow as small triangle soups. Everything is range coded with adaptive models (§3.3).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..lattice import FINE, LEVEL_SHIFT, MAX_LEVEL
+from .errors import CodecError
+from .framing import T_CHANGES, frame, get_varint, put_varint
+from .kernels import ERRORS, decode_changes_kernel, encode_changes_kernel
+from .models import MAX_PALETTE
+from .tables_codec import Tables, default_tables
+
+FLAG_TABLES = 1
+
+
+@dataclass(frozen=True)
+class DecodedChanges:
+    """One decoded change set; same fields and meaning as ``octree.ChangeSet``.
+
+    Added cells come in the message's order (ascending Morton order of their origin at the
+    finest level, i.e. octree pre-order); ``triangles int32[T,3,3]`` fine units.
+    """
+
+    step: int
+    level: int
+    max_level: int
+    removed: np.ndarray
+    ids: np.ndarray
+    kind: np.ndarray
+    labels: np.ndarray
+    offsets: np.ndarray
+    triangles: np.ndarray
+    front: np.ndarray
+    back: np.ndarray
+    boundary_ids: np.ndarray
+    boundary_offsets: np.ndarray
+    boundary_triangles: np.ndarray
+    boundary_back: np.ndarray
+    boundary_front: np.ndarray
+    stats: dict | None = None
+
+    type = "changes"
+
+    @property
+    def n_triangles(self) -> int:
+        return int(self.triangles.shape[0] + self.boundary_triangles.shape[0])
+
+
+def _i64(a):
+    return np.ascontiguousarray(np.asarray(a), np.int64)
+
+
+def _split_ids(ids, N):
+    ids = _i64(ids)
+    lev = ids >> LEVEL_SHIFT
+    mor = ids & ((1 << LEVEL_SHIFT) - 1)
+    if ids.size and (lev.min() < 0 or lev.max() > N):
+        raise CodecError(f"cell id with a level outside 0..{N}")
+    if ids.size and (mor >> (3 * lev)).any():
+        raise CodecError("cell id with a Morton code outside its level")
+    return lev, mor
+
+
+def _order(lev, mor, N):
+    fkey = mor << (3 * (N - lev))
+    perm = np.lexsort((lev, fkey))
+    return perm, fkey[perm]
+
+
+def encode_changes(change_set, *, max_level: int | None = None, tables: Tables | None = None,
+                   implied: bool = True, return_stats: bool = False):
+    """Encode one change set (an ``octree.ChangeSet`` or any object with its fields) → bytes.
+
+    ``max_level``: N of the lattice (default ``change_set.max_level``). ``tables``: the MC tables
+    the client received (default: the generated ones). ``implied=False`` sends every cell's
+    triangles explicitly (a valid, larger encoding).
+    """
+    cs = change_set
+    N = int(max_level if max_level is not None else getattr(cs, "max_level"))
+    if not 0 <= N <= MAX_LEVEL:
+        raise CodecError(f"max_level must be in 0..{MAX_LEVEL}, got {N}")
+    step = int(getattr(cs, "step", 0) or 0)
+    level = int(getattr(cs, "level", 0) or 0)
+    removed = _i64(cs.removed)
+    ids = _i64(cs.ids)
+    C = ids.shape[0]
+    kind = np.ascontiguousarray(cs.kind, np.uint8)
+    labels = np.ascontiguousarray(cs.labels, np.int16).reshape(C, 8)
+    offsets = _i64(cs.offsets)
+    tris = np.ascontiguousarray(cs.triangles, np.int32).reshape(-1, 3, 3)
+    front = np.ascontiguousarray(cs.front, np.int16)
+    back = np.ascontiguousarray(cs.back, np.int16)
+    T = tris.shape[0]
+    if offsets.shape != (C + 1,) or offsets[0] != 0 or offsets[-1] != T or (np.diff(offsets) < 0).any():
+        raise CodecError("change set: offsets do not match the triangles")
+    if kind.shape != (C,) or front.shape != (T,) or back.shape != (T,):
+        raise CodecError("change set: per-cell / per-triangle arrays disagree in length")
+    if (kind > 3).any():
+        raise CodecError("change set: cell kind must be 0..3")
+    dom = FINE << N
+    if T and (tris.min() < 0 or tris.max() > dom):
+        raise CodecError("change set: a triangle vertex lies outside the domain lattice")
+    b_ids = _i64(getattr(cs, "boundary_ids", np.zeros(0, np.int64)))
+    b_off = _i64(getattr(cs, "boundary_offsets", np.zeros(1, np.int64)))
+    b_tris = np.ascontiguousarray(getattr(cs, "boundary_triangles", np.zeros((0, 3, 3), np.int32)),
+                                  np.int32).reshape(-1, 3, 3)
+    b_back = np.ascontiguousarray(getattr(cs, "boundary_back", np.zeros(0, np.int16)), np.int16)
+    b_front = getattr(cs, "boundary_front", None)
+    b_front = (np.full(b_back.shape, -3, np.int16) if b_front is None
+               else np.ascontiguousarray(b_front, np.int16))
+    P = b_ids.shape[0]
+    BT = b_tris.shape[0]
+    if b_off.shape != (P + 1,) or b_off[0] != 0 or b_off[-1] != BT or (np.diff(b_off) < 0).any():
+        raise CodecError("change set: boundary offsets do not match the boundary triangles")
+    if b_back.shape != (BT,) or b_front.shape != (BT,):
+        raise CodecError("change set: boundary labels disagree with the boundary triangles")
+    if BT and (b_tris.min() < 0 or b_tris.max() > dom):
+        raise CodecError("change set: a boundary vertex lies outside the domain lattice")
+    # ids
+    r_lev, r_mor = _split_ids(removed, N)
+    r_perm, r_key = _order(r_lev, r_mor, N)
+    a_lev, a_mor = _split_ids(ids, N)
+    a_perm, a_key = _order(a_lev, a_mor, N)
+    face = b_ids & 7
+    root = b_ids >> 3
+    pl, pm = _split_ids(root, N)
+    if P and face.max() > 5:
+        raise CodecError("change set: boundary patch id with a face > 5")
+    p_perm = np.argsort(b_ids, kind="stable")
+    if P > 1 and (np.diff(b_ids[p_perm]) == 0).any():
+        raise CodecError("change set: duplicate boundary patch id")
+    palette = np.unique(np.concatenate([labels.ravel(), front, back, b_back, b_front]).astype(np.int16))
+    if palette.shape[0] > MAX_PALETTE:
+        raise CodecError(f"more than {MAX_PALETTE} distinct labels in one change set")
+    tb = tables if tables is not None else (default_tables() if implied else None)
+    use_tables = bool(implied and tb is not None)
+    tc = tb.tri_count if use_tables else np.zeros(1, np.uint8)
+    te = tb.tri_edges if use_tables else np.zeros((1, 1, 3), np.int8)
+    head = bytearray()
+    head.append(N)
+    head.append(FLAG_TABLES if use_tables else 0)
+    if use_tables:
+        head += tb.hash_prefix
+    for v in (step, level, removed.shape[0], C, T, P, BT, palette.shape[0]):
+        put_varint(head, int(v))
+    cap = 256 + 8 * C + 16 * T + 16 * BT + 8 * removed.shape[0] + 4 * P + 4 * palette.shape[0]
+    z = np.zeros(0, np.int64)
+    for _ in range(6):
+        buf = np.zeros(cap, np.uint8)
+        err, st, stats = encode_changes_kernel(
+            buf, N, r_lev[r_perm], r_key, a_lev[a_perm], a_key, a_mor[a_perm], a_perm, kind, labels, offsets,
+            tris, front, back, palette, use_tables, tc, te,
+            z, z, z, pl[p_perm], pm[p_perm], face[p_perm], p_perm, b_off, b_tris, b_front, b_back,
+            2 * (3 * T + 16))
+        if err != 101:
+            break
+        cap *= 4
+    if err:
+        raise CodecError(f"cannot encode change set: {ERRORS.get(int(err), err)}")
+    out = frame(T_CHANGES, bytes(head) + buf[: st[4]].tobytes())
+    if return_stats:
+        return out, {"implied_cells": int(stats[0]), "explicit_cells": int(stats[1]),
+                     "free_vertices": int(stats[2]), "bytes_palette": int(stats[4]),
+                     "bytes_trees": int(stats[5] - stats[4]), "bytes_cells": int(stats[6] - stats[5]),
+                     "bytes_patches": int(st[4] - stats[6])}
+    return out
+
+
+def decode_changes_body(body: memoryview, tables: Tables | None) -> DecodedChanges:
+    n = len(body)
+    if n < 2:
+        raise CodecError("truncated changes message")
+    N = body[0]
+    flags = body[1]
+    if N > MAX_LEVEL:
+        raise CodecError(f"changes: max_level {N} > {MAX_LEVEL}")
+    if flags & ~FLAG_TABLES:
+        raise CodecError(f"changes: unknown flags {flags:#x}")
+    pos = 2
+    use_tables = bool(flags & FLAG_TABLES)
+    if use_tables:
+        if pos + 4 > n:
+            raise CodecError("truncated changes message (tables hash)")
+        hp = bytes(body[pos:pos + 4])
+        pos += 4
+        if tables is None:
+            tables = default_tables()
+        if tables.hash_prefix != hp:
+            raise CodecError(f"changes message needs MC tables {hp.hex()}…, decoder has {tables.hash[:8]}…"
+                             " (send the tables message first)")
+    vals = []
+    for what in ("step", "level", "removed count", "cell count", "triangle count", "patch count",
+                 "patch triangle count", "palette size"):
+        v, pos = get_varint(body, pos, n, what)
+        vals.append(v)
+    step, level, R, C, T, P, BT, NP = vals
+    rc_len = n - pos
+    budget = 400 * (rc_len + 8)  # every adaptive decision costs > 1/45 bit; see FORMAT.md §4.1
+    if R > budget or C > budget or P > budget or NP > MAX_PALETTE or T > 16 * budget or BT > 16 * budget:
+        raise CodecError(f"corrupt changes message: counts ({R}, {C}, {T}, {P}, {BT}) impossible for "
+                         f"{rc_len} coded bytes")
+    arr = np.frombuffer(body, np.uint8)
+    i64 = lambda k: np.zeros(k, np.int64)  # noqa: E731
+    r_lev, r_mor, a_lev, a_mor = i64(R), i64(R), i64(C), i64(C)
+    kind = np.zeros(C, np.uint8)
+    labels = np.zeros((C, 8), np.int16)
+    offsets = i64(C + 1)
+    tris = np.zeros((T, 3, 3), np.int32)
+    front = np.zeros(T, np.int16)
+    back = np.zeros(T, np.int16)
+    pa_lev, pa_mor, pa_face = i64(P), i64(P), i64(P)
+    p_off = i64(P + 1)
+    p_tris = np.zeros((BT, 3, 3), np.int32)
+    p_front = np.zeros(BT, np.int16)
+    p_back = np.zeros(BT, np.int16)
+    palette = np.zeros(NP, np.int16)
+    tc = tables.tri_count if use_tables else np.zeros(1, np.uint8)
+    te = tables.tri_edges if use_tables else np.zeros((1, 1, 3), np.int8)
+    z = i64(0)
+    err = decode_changes_kernel(arr, pos, N, R, C, T, 0, P, BT, NP, use_tables, tc, te,
+                                r_lev, r_mor, a_lev, a_mor, kind, labels, offsets, tris, front, back,
+                                z, z, z, pa_lev, pa_mor, pa_face, p_off, p_tris, p_front, p_back, palette)
+    if err:
+        raise CodecError(f"corrupt changes message: {ERRORS.get(int(err), err)}")
+    removed = (r_lev << LEVEL_SHIFT) | r_mor
+    ids = (a_lev << LEVEL_SHIFT) | a_mor
+    b_ids = (((pa_lev << LEVEL_SHIFT) | pa_mor) << 3) | pa_face
+    return DecodedChanges(step=step, level=level, max_level=N, removed=removed, ids=ids, kind=kind,
+                          labels=labels, offsets=offsets, triangles=tris, front=front, back=back,
+                          boundary_ids=b_ids, boundary_offsets=p_off, boundary_triangles=p_tris,
+                          boundary_back=p_back, boundary_front=p_front)

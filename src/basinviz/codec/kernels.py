@@ -1,0 +1,1027 @@
+"""numba kernels of the ``changes`` message: encoder and reference decoder (docs/FORMAT.md §4).
+
+Both walk the same symbol sequence; ``web/src/decoder.js`` is a line-by-line port of
+:func:`decode_changes_kernel`. Decoder errors are returned as codes (see ``ERRORS``), never raised
+inside numba, so the Python wrapper can name them.
+"""
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from . import models as M
+from .rc import (UINT_GROUP as UG, dec_bit, dec_init, dec_sint, dec_tree, dec_uint, enc_bit, enc_flush,
+                 enc_sint, enc_tree, enc_uint)
+
+ERRORS = {
+    1: "range-coded stream does not start with a 0 byte",
+    2: "more cells in the removed-cell tree than the header declares",
+    3: "more cells in the added-cell tree than the header declares",
+    4: "palette is not strictly increasing or leaves the int16 range",
+    5: "palette index out of range",
+    6: "corner label index out of range",
+    7: "implied (table) cell without two labels or without tables",
+    8: "more triangles than the header declares",
+    9: "vertex index out of range",
+    10: "too many vertices in one cell",
+    11: "invalid line id",
+    12: "invalid segment selector",
+    13: "vertex offset outside its line",
+    14: "vertex outside the domain",
+    15: "triangle label index out of range",
+    16: "patch id out of range or not increasing",
+    17: "patch vertex back-reference out of range",
+    18: "stream overrun (truncated or corrupt payload)",
+    19: "cell count does not match the header",
+    20: "triangle count does not match the header",
+    21: "patch counts do not match the header",
+    22: "invalid cell kind",
+    23: "cell level deeper than max_level",
+    # encoder-side
+    101: "encoder buffer overflow",
+    102: "cell set is not an antichain (a cell and its descendant / a duplicate id)",
+    103: "a cell has more than 256 distinct vertices",
+    104: "value too large to encode",
+    105: "label not in palette",
+}
+
+# Lines of a cell's surface half-grid (docs/FORMAT.md, "Lines"): 12 edges, then 2 cross lines per face.
+
+
+def _lines():
+    axis = np.zeros(24, np.int64)
+    start = np.zeros((24, 3), np.int64)  # half-edge units
+    for e in range(12):
+        a = e // 4
+        b, c = [x for x in range(3) if x != a]
+        j = e % 4
+        axis[e] = a
+        start[e, b] = (j & 1) * 2
+        start[e, c] = (j >> 1) * 2
+    for f in range(6):
+        fa, fs = f // 2, f % 2
+        b, c = [x for x in range(3) if x != fa]
+        for k in range(2):
+            ln = 12 + 2 * f + k
+            start[ln, fa] = 2 * fs
+            if k == 0:
+                axis[ln] = b
+                start[ln, c] = 1
+            else:
+                axis[ln] = c
+                start[ln, b] = 1
+    return axis, start
+
+
+LINE_AXIS, LINE_START = _lines()
+
+
+@njit(cache=True)
+def _bitlen(x):
+    n = 0
+    while (x >> n) != 0:
+        n += 1
+    return n
+
+
+@njit(cache=True)
+def _compact3(v):
+    v = v & 0x249249249249
+    v = (v | (v >> 2)) & 0x0C30C30C30C3
+    v = (v | (v >> 4)) & 0x00F00F00F00F
+    v = (v | (v >> 8)) & 0x0000FF0000FF
+    v = (v | (v >> 16)) & 0xFFFF
+    return v
+
+
+@njit(cache=True)
+def _hslot(key, mask):
+    h = key * np.int64(-7046029254386353131)
+    return (h ^ (h >> 31)) & mask
+
+
+@njit(cache=True)
+def _hfind(hk, key):
+    mask = hk.shape[0] - 1
+    s = _hslot(key, mask)
+    while hk[s] != -1 and hk[s] != key:
+        s = (s + 1) & mask
+    return s
+
+
+@njit(cache=True)
+def _seg_key(px, py, pz, a):
+    return ((((px >> 3) << 19 | (py >> 3)) << 19 | (pz >> 3)) << 2) | a
+
+
+# ------------------------------------------------------------------ encoder
+
+@njit(cache=True)
+def _enc_cellset(st, buf, pr, base, N, lev, fkey, n):
+    if n == 0:
+        return 0
+    sl = np.zeros(8 * 20, np.int64)
+    sm = np.zeros(8 * 20, np.int64)
+    s0 = np.zeros(8 * 20, np.int64)
+    s1 = np.zeros(8 * 20, np.int64)
+    sp = 1
+    sl[0] = 0
+    sm[0] = 0
+    s0[0] = 0
+    s1[0] = n
+    cr0 = np.zeros(8, np.int64)
+    cr1 = np.zeros(8, np.int64)
+    while sp > 0:
+        sp -= 1
+        L = sl[sp]
+        Mc = sm[sp]
+        i0 = s0[sp]
+        i1 = s1[sp]
+        iscell = 1 if (i1 - i0 == 1 and lev[i0] == L) else 0
+        if L < N:
+            enc_bit(st, buf, pr, base + L, iscell)
+        elif iscell == 0:
+            return 102
+        if iscell == 1:
+            continue
+        if lev[i0] == L:
+            return 102
+        shift = 3 * (N - L - 1)
+        j = i0
+        for c in range(8):
+            hi = (Mc * 8 + c + 1) << shift
+            j1 = j
+            while j1 < i1 and fkey[j1] < hi:
+                j1 += 1
+            cr0[c] = j
+            cr1[c] = j1
+            j = j1
+        count = 0
+        for c in range(8):
+            ne = 1 if cr1[c] > cr0[c] else 0
+            if not (c == 7 and count == 0):
+                enc_bit(st, buf, pr, base + 17 + (L + 1) * 3 + min(count, 2), ne)
+            count += ne
+        for c in range(7, -1, -1):
+            if cr1[c] > cr0[c]:
+                sl[sp] = L + 1
+                sm[sp] = Mc * 8 + c
+                s0[sp] = cr0[c]
+                s1[sp] = cr1[c]
+                sp += 1
+    return 0
+
+
+@njit(cache=True)
+def _pal_index(palette, v):
+    i = np.searchsorted(palette, v)
+    if i < palette.shape[0] and palette[i] == v:
+        return i
+    return -1
+
+
+@njit(cache=True)
+def _enc_line_vertex(st, buf, pr, hk, hv, line, m, t, ox, oy, oz, S, implied):
+    a = LINE_AXIS[line]
+    sx = ox + LINE_START[line, 0] * (S >> 1)
+    sy = oy + LINE_START[line, 1] * (S >> 1)
+    sz = oz + LINE_START[line, 2] * (S >> 1)
+    if m == 0:
+        base = S >> 1
+        seg = S
+    elif m == 1:
+        base = S >> 2
+        seg = S >> 1
+    else:
+        base = 3 * (S >> 2)
+        seg = S >> 1
+    kx, ky, kz = sx, sy, sz
+    if a == 0:
+        kx += base
+        t_abs = sx + t
+    elif a == 1:
+        ky += base
+        t_abs = sy + t
+    else:
+        kz += base
+        t_abs = sz + t
+    key = _seg_key(kx, ky, kz, a)
+    s = _hfind(hk, key)
+    done = False
+    if hk[s] == key:
+        same = 1 if hv[s] == t_abs else 0
+        enc_bit(st, buf, pr, M.VSAME + implied * 2 + (1 if m != 0 else 0), same)
+        done = same == 1
+    if not done:
+        g = min(max(_bitlen(seg) - 1 - 4, 0), M.DELTA_GROUPS - 1)
+        enc_sint(st, buf, pr, M.VDELTA + g * UG, t - base)
+    hk[s] = key
+    hv[s] = t_abs
+
+
+@njit(cache=True)
+def _choose_m(hk, hv, line, t, ox, oy, oz, S):
+    a = LINE_AXIS[line]
+    st_a = (ox, oy, oz)[a] + LINE_START[line, a] * (S >> 1)
+    for m in range(3):
+        base = S >> 1 if m == 0 else (S >> 2 if m == 1 else 3 * (S >> 2))
+        kx = ox + LINE_START[line, 0] * (S >> 1)
+        ky = oy + LINE_START[line, 1] * (S >> 1)
+        kz = oz + LINE_START[line, 2] * (S >> 1)
+        if a == 0:
+            kx += base
+        elif a == 1:
+            ky += base
+        else:
+            kz += base
+        key = _seg_key(kx, ky, kz, a)
+        s = _hfind(hk, key)
+        if hk[s] == key and hv[s] == st_a + t:
+            return m
+    if 8 * t < 3 * S:
+        return 1
+    if 8 * t > 5 * S:
+        return 2
+    return 0
+
+
+@njit(cache=True)
+def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kind, labels, offsets, tris,
+                          front, back, palette, use_tables, tri_count, tri_edges,
+                          pr_lev, pr_mor, pr_face, pa_lev, pa_mor, pa_face, pa_perm, p_offsets, p_tris,
+                          p_front, p_back, n_hash):
+    st = np.zeros(6, np.int64)
+    st[1] = 0xFFFFFFFF
+    st[3] = 1
+    pr = np.full(M.N_PROBS, 1024, np.int32)
+    stats = np.zeros(8, np.int64)  # implied cells, explicit cells, free vertices, -, bytes after: palette, trees, cells
+    P = palette.shape[0]
+    pbits = _bitlen(P - 1) if P > 1 else 0
+    # palette
+    enc_uint(st, buf, pr, M.PAL, P)
+    for i in range(P):
+        if i == 0:
+            enc_sint(st, buf, pr, M.PAL, np.int64(palette[0]))
+        else:
+            enc_uint(st, buf, pr, M.PAL, np.int64(palette[i]) - np.int64(palette[i - 1]) - 1)
+    stats[4] = st[4]
+    err = _enc_cellset(st, buf, pr, M.TREE_R, N, r_lev, r_key, r_lev.shape[0])
+    if err:
+        return err, st, stats
+    err = _enc_cellset(st, buf, pr, M.TREE_A, N, a_lev, a_key, a_lev.shape[0])
+    if err:
+        return err, st, stats
+    stats[5] = st[4]
+    cap = 16
+    while cap < n_hash:
+        cap *= 2
+    hk = np.full(cap, -1, np.int64)
+    hv = np.zeros(cap, np.int64)
+    prev_kind = 0
+    last = np.zeros((8, 8), np.int64)
+    has_last = np.zeros(8, np.int64)
+    lst = np.zeros(8, np.int64)
+    lidx = np.zeros(8, np.int64)
+    edge_t = np.zeros(12, np.int64)
+    vx = np.zeros(256, np.int64)
+    vy = np.zeros(256, np.int64)
+    vz = np.zeros(256, np.int64)
+    for s in range(a_lev.shape[0]):
+        ci = a_perm[s]
+        L = a_lev[s]
+        mor = a_mor[s]
+        sh = N - L
+        ox = _compact3(mor) << sh << 5
+        oy = _compact3(mor >> 1) << sh << 5
+        oz = _compact3(mor >> 2) << sh << 5
+        S = np.int64(32) << sh
+        k = np.int64(kind[ci])
+        enc_tree(st, buf, pr, M.KIND + prev_kind * 4, 2, k)
+        prev_kind = k
+        # distinct corner labels, ascending
+        nl = 0
+        for c in range(8):
+            v = np.int64(labels[ci, c])
+            pos = nl
+            dup = False
+            for q in range(nl):
+                if lst[q] == v:
+                    dup = True
+                    break
+            if dup:
+                continue
+            while pos > 0 and lst[pos - 1] > v:
+                lst[pos] = lst[pos - 1]
+                pos -= 1
+            lst[pos] = v
+            nl += 1
+        enc_tree(st, buf, pr, M.NLAB + k * 8, 3, nl - 1)
+        same = 1
+        for q in range(nl):
+            lidx[q] = _pal_index(palette, lst[q])
+            if lidx[q] < 0:
+                return 105, st, stats
+            if has_last[nl - 1] == 0 or last[nl - 1, q] != lidx[q]:
+                same = 0
+        if has_last[nl - 1]:
+            enc_bit(st, buf, pr, M.LABSAME + nl - 1, same)
+        else:
+            same = 0
+        if same == 0:
+            for q in range(nl):
+                enc_tree(st, buf, pr, M.LABIDX + min(q, 2) * M.MAX_PALETTE, pbits, lidx[q])
+                last[nl - 1, q] = lidx[q]
+            has_last[nl - 1] = 1
+        if nl == 2:
+            hi = 0
+            for c in range(8):
+                if labels[ci, c] == lst[1]:
+                    hi |= 1 << c
+            enc_tree(st, buf, pr, M.CASE + k * 256, 8, hi)
+        elif nl >= 3:
+            for c in range(8):
+                q = 0
+                while lst[q] != labels[ci, c]:
+                    q += 1
+                enc_tree(st, buf, pr, M.CORNER + (nl - 1) * 8, 3, q)
+        t0 = offsets[ci]
+        t1 = offsets[ci + 1]
+        implied = 0
+        if use_tables and nl == 2:
+            A = lst[0]
+            B = lst[1]
+            case = 0
+            for c in range(8):
+                if labels[ci, c] == A:
+                    case |= 1 << c
+            idx = case * 64 + 63
+            nt = np.int64(tri_count[idx])
+            ok = (t1 - t0) == nt
+            for e in range(12):
+                edge_t[e] = -1
+            j = 0
+            while ok and j < nt:
+                if front[t0 + j] != B or back[t0 + j] != A:
+                    ok = False
+                    break
+                for vv in range(3):
+                    e = tri_edges[idx, j, vv]
+                    a = e // 4
+                    jj = e % 4
+                    rel0 = np.int64(tris[t0 + j, vv, 0]) - ox
+                    rel1 = np.int64(tris[t0 + j, vv, 1]) - oy
+                    rel2 = np.int64(tris[t0 + j, vv, 2]) - oz
+                    rel = (rel0, rel1, rel2)
+                    if a == 0:
+                        b, cax = 1, 2
+                    elif a == 1:
+                        b, cax = 0, 2
+                    else:
+                        b, cax = 0, 1
+                    if rel[b] != (jj & 1) * S or rel[cax] != (jj >> 1) * S or rel[a] < 0 or rel[a] > S:
+                        ok = False
+                        break
+                    if edge_t[e] == -1:
+                        edge_t[e] = rel[a]
+                    elif edge_t[e] != rel[a]:
+                        ok = False
+                        break
+                j += 1
+            implied = 1 if ok else 0
+            enc_bit(st, buf, pr, M.MODE + k, implied)
+        if implied:
+            stats[0] += 1
+            seen = 0
+            for j in range(nt):
+                for vv in range(3):
+                    e = tri_edges[idx, j, vv]
+                    if (seen >> e) & 1:
+                        continue
+                    seen |= 1 << e
+                    _enc_line_vertex(st, buf, pr, hk, hv, e, 0, edge_t[e], ox, oy, oz, S, 1)
+        else:
+            stats[1] += 1
+            nt = t1 - t0
+            enc_uint(st, buf, pr, M.NT + k * UG, nt)
+            cnt = 0
+            pf = lst[nl - 1]
+            pb = lst[0]
+            for j in range(nt):
+                for vv in range(3):
+                    px = np.int64(tris[t0 + j, vv, 0])
+                    py = np.int64(tris[t0 + j, vv, 1])
+                    pz = np.int64(tris[t0 + j, vv, 2])
+                    found = -1
+                    for q in range(cnt):
+                        if vx[q] == px and vy[q] == py and vz[q] == pz:
+                            found = q
+                            break
+                    if cnt > 0:
+                        enc_bit(st, buf, pr, M.VNEW + vv, 1 if found < 0 else 0)
+                    if found >= 0:
+                        nb = _bitlen(cnt - 1)
+                        enc_tree(st, buf, pr, M.VIDX + (vv * 9 + nb) * 256, nb, found)
+                        continue
+                    if cnt == M.MAX_CELL_VERTICES:
+                        return 103, st, stats
+                    vx[cnt] = px
+                    vy[cnt] = py
+                    vz[cnt] = pz
+                    cnt += 1
+                    r0 = px - ox
+                    r1 = py - oy
+                    r2 = pz - oz
+                    rel = (r0, r1, r2)
+                    on0 = r0 == 0 or r0 == S
+                    on1 = r1 == 0 or r1 == S
+                    on2 = r2 == 0 or r2 == S
+                    in0 = 0 <= r0 <= S
+                    in1 = 0 <= r1 <= S
+                    in2 = 0 <= r2 <= S
+                    line = M.FREE_LINE
+                    t = 0
+                    if in0 and in1 and in2:
+                        nbd = int(on0) + int(on1) + int(on2)
+                        if nbd >= 2:
+                            if on1 and on2:
+                                a = 0
+                            elif on0 and on2:
+                                a = 1
+                            else:
+                                a = 2
+                            if a == 0:
+                                b, cax = 1, 2
+                            elif a == 1:
+                                b, cax = 0, 2
+                            else:
+                                b, cax = 0, 1
+                            line = a * 4 + (1 if rel[b] == S else 0) + (2 if rel[cax] == S else 0)
+                            t = rel[a]
+                        elif nbd == 1:
+                            fa = 0 if on0 else (1 if on1 else 2)
+                            fs = 1 if rel[fa] == S else 0
+                            if fa == 0:
+                                b, cax = 1, 2
+                            elif fa == 1:
+                                b, cax = 0, 2
+                            else:
+                                b, cax = 0, 1
+                            f = 2 * fa + fs
+                            if 2 * rel[cax] == S:
+                                line = 12 + 2 * f
+                                t = rel[b]
+                            elif 2 * rel[b] == S:
+                                line = 12 + 2 * f + 1
+                                t = rel[cax]
+                    enc_tree(st, buf, pr, M.LINE + k * 32, 5, line)
+                    if line < M.N_LINES:
+                        m = _choose_m(hk, hv, line, t, ox, oy, oz, S)
+                        enc_tree(st, buf, pr, M.MSEL + (1 if line >= 12 else 0) * 4, 2, m)
+                        _enc_line_vertex(st, buf, pr, hk, hv, line, m, t, ox, oy, oz, S, 0)
+                    else:
+                        stats[2] += 1
+                        enc_sint(st, buf, pr, M.FREE + 0 * UG, r0 - (S >> 1))
+                        enc_sint(st, buf, pr, M.FREE + 1 * UG, r1 - (S >> 1))
+                        enc_sint(st, buf, pr, M.FREE + 2 * UG, r2 - (S >> 1))
+                f_ = np.int64(front[t0 + j])
+                b_ = np.int64(back[t0 + j])
+                same = 1 if (f_ == pf and b_ == pb) else 0
+                enc_bit(st, buf, pr, M.TLSAME + k, same)
+                if same == 0:
+                    for w in range(2):
+                        v = f_ if w == 0 else b_
+                        ci_ = 15
+                        for q in range(nl):
+                            if lst[q] == v:
+                                ci_ = q
+                                break
+                        if ci_ == 15:
+                            if v == -4:
+                                ci_ = nl
+                            elif v == -3:
+                                ci_ = nl + 1
+                        enc_tree(st, buf, pr, M.TLIDX + w * 16, 4, ci_)
+                        if ci_ == 15:
+                            pi = _pal_index(palette, v)
+                            if pi < 0:
+                                return 105, st, stats
+                            enc_tree(st, buf, pr, M.TLPAL + w * M.MAX_PALETTE, pbits, pi)
+                pf = f_
+                pb = b_
+    stats[6] = st[4]
+    # ---- boundary patches
+    for part in range(2):
+        if part == 0:
+            plev, pmor, pface = pr_lev, pr_mor, pr_face
+        else:
+            plev, pmor, pface = pa_lev, pa_mor, pa_face
+        prev_l = -1
+        prev_m = 0
+        for i in range(plev.shape[0]):
+            enc_tree(st, buf, pr, M.PLEVEL, 5, plev[i])
+            if plev[i] == prev_l:
+                d = pmor[i] - prev_m
+                enc_uint(st, buf, pr, M.PMORTON, d)
+                enc_tree(st, buf, pr, M.PFACE + (8 if d == 0 else 0), 3, pface[i])
+            else:
+                enc_uint(st, buf, pr, M.PMORTON + UG, pmor[i])
+                enc_tree(st, buf, pr, M.PFACE, 3, pface[i])
+            prev_l = plev[i]
+            prev_m = pmor[i]
+    # added patch triangles
+    maxpt = 1
+    for i in range(pa_lev.shape[0]):
+        pi_ = pa_perm[i]
+        maxpt = max(maxpt, p_offsets[pi_ + 1] - p_offsets[pi_])
+    pcap = 16
+    while pcap < 8 * maxpt:
+        pcap *= 2
+    pk = np.full(pcap, -1, np.int64)
+    pkx = np.zeros(pcap, np.int64)
+    pky = np.zeros(pcap, np.int64)
+    pkz = np.zeros(pcap, np.int64)
+    pki = np.zeros(pcap, np.int64)
+    used = np.zeros(pcap, np.int64)
+    for i in range(pa_lev.shape[0]):
+        pi_ = pa_perm[i]
+        t0 = p_offsets[pi_]
+        t1 = p_offsets[pi_ + 1]
+        L = pa_lev[i]
+        mor = pa_mor[i]
+        sh = N - L
+        rx = _compact3(mor) << sh << 5
+        ry = _compact3(mor >> 1) << sh << 5
+        rz = _compact3(mor >> 2) << sh << 5
+        enc_uint(st, buf, pr, M.PNT, t1 - t0)
+        nused = 0
+        cnt = 0
+        lx, ly, lz = rx, ry, rz
+        pb = 0
+        mask = pcap - 1
+        for j in range(t1 - t0):
+            qx, qy, qz = lx, ly, lz
+            for vv in range(3):
+                px = np.int64(p_tris[t0 + j, vv, 0])
+                py = np.int64(p_tris[t0 + j, vv, 1])
+                pz = np.int64(p_tris[t0 + j, vv, 2])
+                key = (px * 4194304 + py) * 4194304 + pz
+                s = _hslot(key, mask)
+                found = -1
+                while pk[s] != -1:
+                    if pkx[s] == px and pky[s] == py and pkz[s] == pz:
+                        found = pki[s]
+                        break
+                    s = (s + 1) & mask
+                if cnt > 0:
+                    enc_bit(st, buf, pr, M.PNEW + vv, 1 if found < 0 else 0)
+                if found >= 0:
+                    enc_uint(st, buf, pr, M.PBACK + vv * UG, cnt - 1 - found)
+                else:
+                    enc_sint(st, buf, pr, M.PCOORD + 0 * UG, px - qx)
+                    enc_sint(st, buf, pr, M.PCOORD + 1 * UG, py - qy)
+                    enc_sint(st, buf, pr, M.PCOORD + 2 * UG, pz - qz)
+                    pk[s] = 1
+                    pkx[s] = px
+                    pky[s] = py
+                    pkz[s] = pz
+                    pki[s] = cnt
+                    used[nused] = s
+                    nused += 1
+                    cnt += 1
+                    lx, ly, lz = px, py, pz
+                qx, qy, qz = px, py, pz
+            b_ = np.int64(p_back[t0 + j])
+            f_ = np.int64(p_front[t0 + j])
+            bs = 0
+            if j > 0:
+                bs = 1 if b_ == pb else 0
+                enc_bit(st, buf, pr, M.PBSAME, bs)
+            if bs == 0:
+                pi2 = _pal_index(palette, b_)
+                if pi2 < 0:
+                    return 105, st, stats
+                enc_tree(st, buf, pr, M.PLPAL + M.MAX_PALETTE, pbits, pi2)
+            pb = b_
+            fo = 1 if f_ == -3 else 0
+            enc_bit(st, buf, pr, M.PFOUT, fo)
+            if fo == 0:
+                pi2 = _pal_index(palette, f_)
+                if pi2 < 0:
+                    return 105, st, stats
+                enc_tree(st, buf, pr, M.PLPAL, pbits, pi2)
+        for q in range(nused):
+            pk[used[q]] = -1
+    enc_flush(st, buf)
+    if st[5]:
+        return 101, st, stats
+    return 0, st, stats
+
+
+# ------------------------------------------------------------------ decoder
+
+@njit(cache=True)
+def _dec_cellset(ds, buf, pr, base, N, out_lev, out_mor, n):
+    if n == 0:
+        return 0
+    sl = np.zeros(8 * 20, np.int64)
+    sm = np.zeros(8 * 20, np.int64)
+    sp = 1
+    sl[0] = 0
+    sm[0] = 0
+    got = 0
+    while sp > 0:
+        if ds[3] > 8:
+            return 18
+        sp -= 1
+        L = sl[sp]
+        Mc = sm[sp]
+        iscell = 1
+        if L < N:
+            iscell = dec_bit(ds, buf, pr, base + L)
+        if iscell:
+            if got >= n:
+                return -1
+            out_lev[got] = L
+            out_mor[got] = Mc
+            got += 1
+            continue
+        count = 0
+        ne = np.zeros(8, np.int64)
+        for c in range(8):
+            if c == 7 and count == 0:
+                ne[c] = 1
+            else:
+                ne[c] = dec_bit(ds, buf, pr, base + 17 + (L + 1) * 3 + min(count, 2))
+            count += ne[c]
+        for c in range(7, -1, -1):
+            if ne[c]:
+                sl[sp] = L + 1
+                sm[sp] = Mc * 8 + c
+                sp += 1
+    if got != n:
+        return 19
+    return 0
+
+
+@njit(cache=True)
+def _dec_line_vertex(ds, buf, pr, hk, hv, line, m, ox, oy, oz, S, implied):
+    """Returns t (offset from the line start) or -1 on a range error."""
+    a = LINE_AXIS[line]
+    sx = ox + LINE_START[line, 0] * (S >> 1)
+    sy = oy + LINE_START[line, 1] * (S >> 1)
+    sz = oz + LINE_START[line, 2] * (S >> 1)
+    if m == 0:
+        base = S >> 1
+        seg = S
+    elif m == 1:
+        base = S >> 2
+        seg = S >> 1
+    else:
+        base = 3 * (S >> 2)
+        seg = S >> 1
+    kx, ky, kz = sx, sy, sz
+    if a == 0:
+        kx += base
+        s_a = sx
+    elif a == 1:
+        ky += base
+        s_a = sy
+    else:
+        kz += base
+        s_a = sz
+    key = _seg_key(kx, ky, kz, a)
+    s = _hfind(hk, key)
+    t = -1
+    if hk[s] == key:
+        if dec_bit(ds, buf, pr, M.VSAME + implied * 2 + (1 if m != 0 else 0)):
+            t = hv[s] - s_a
+    if t < 0:
+        g = min(max(_bitlen(seg) - 1 - 4, 0), M.DELTA_GROUPS - 1)
+        t = base + dec_sint(ds, buf, pr, M.VDELTA + g * UG)
+    if t < 0 or t > S:
+        return -1
+    hk[s] = key
+    hv[s] = s_a + t
+    return t
+
+
+@njit(cache=True)
+def decode_changes_kernel(buf, start, N, n_rem, n_add, n_tri, n_prem, n_padd, n_ptri, n_pal, use_tables,
+                          tri_count, tri_edges,
+                          r_lev, r_mor, a_lev, a_mor, kind, labels, offsets, tris, front, back,
+                          prr_lev, prr_mor, prr_face, pa_lev, pa_mor, pa_face, p_offsets, p_tris, p_front,
+                          p_back, palette):
+    ds = np.zeros(4, np.int64)
+    if not dec_init(ds, buf, start):
+        return 1
+    pr = np.full(M.N_PROBS, 1024, np.int32)
+    P = dec_uint(ds, buf, pr, M.PAL)
+    if P != n_pal or P > M.MAX_PALETTE:
+        return 4
+    for i in range(P):
+        if i == 0:
+            v = dec_sint(ds, buf, pr, M.PAL)
+        else:
+            v = np.int64(palette[i - 1]) + 1 + dec_uint(ds, buf, pr, M.PAL)
+        if v < -32768 or v > 32767:
+            return 4
+        palette[i] = v
+        if ds[3] > 8:
+            return 18
+    pbits = _bitlen(P - 1) if P > 1 else 0
+    err = _dec_cellset(ds, buf, pr, M.TREE_R, N, r_lev, r_mor, n_rem)
+    if err:
+        return 2 if err < 0 else err
+    err = _dec_cellset(ds, buf, pr, M.TREE_A, N, a_lev, a_mor, n_add)
+    if err:
+        return 3 if err < 0 else err
+    cap = 16
+    while cap < 2 * (3 * n_tri + 16):
+        cap *= 2
+    hk = np.full(cap, -1, np.int64)
+    hv = np.zeros(cap, np.int64)
+    prev_kind = 0
+    last = np.zeros((8, 8), np.int64)
+    has_last = np.zeros(8, np.int64)
+    lst = np.zeros(10, np.int64)
+    lidx = np.zeros(8, np.int64)
+    edge_t = np.zeros(12, np.int64)
+    vx = np.zeros(256, np.int64)
+    vy = np.zeros(256, np.int64)
+    vz = np.zeros(256, np.int64)
+    dom = np.int64(32) << N
+    T = 0
+    offsets[0] = 0
+    for s in range(n_add):
+        if ds[3] > 8:
+            return 18
+        L = a_lev[s]
+        mor = a_mor[s]
+        sh = N - L
+        ox = _compact3(mor) << sh << 5
+        oy = _compact3(mor >> 1) << sh << 5
+        oz = _compact3(mor >> 2) << sh << 5
+        S = np.int64(32) << sh
+        k = dec_tree(ds, buf, pr, M.KIND + prev_kind * 4, 2)
+        kind[s] = k
+        prev_kind = k
+        nl = dec_tree(ds, buf, pr, M.NLAB + k * 8, 3) + 1
+        same = 0
+        if has_last[nl - 1]:
+            same = dec_bit(ds, buf, pr, M.LABSAME + nl - 1)
+        for q in range(nl):
+            if same:
+                lidx[q] = last[nl - 1, q]
+            else:
+                lidx[q] = dec_tree(ds, buf, pr, M.LABIDX + min(q, 2) * M.MAX_PALETTE, pbits)
+                if lidx[q] >= P:
+                    return 5
+                last[nl - 1, q] = lidx[q]
+            lst[q] = palette[lidx[q]]
+        has_last[nl - 1] = 1
+        lst[nl] = -4
+        lst[nl + 1] = -3
+        if nl == 1:
+            for c in range(8):
+                labels[s, c] = lst[0]
+        elif nl == 2:
+            hi = dec_tree(ds, buf, pr, M.CASE + k * 256, 8)
+            for c in range(8):
+                labels[s, c] = lst[(hi >> c) & 1]
+        else:
+            for c in range(8):
+                q = dec_tree(ds, buf, pr, M.CORNER + (nl - 1) * 8, 3)
+                if q >= nl:
+                    return 6
+                labels[s, c] = lst[q]
+        implied = 0
+        if use_tables and nl == 2:
+            implied = dec_bit(ds, buf, pr, M.MODE + k)
+        if implied:
+            A = lst[0]
+            B = lst[1]
+            case = 0
+            for c in range(8):
+                if labels[s, c] == A:
+                    case |= 1 << c
+            idx = case * 64 + 63
+            nt = np.int64(tri_count[idx])
+            if T + nt > n_tri:
+                return 8
+            seen = 0
+            for j in range(nt):
+                for vv in range(3):
+                    e = tri_edges[idx, j, vv]
+                    if ((seen >> e) & 1) == 0:
+                        seen |= 1 << e
+                        t = _dec_line_vertex(ds, buf, pr, hk, hv, e, 0, ox, oy, oz, S, 1)
+                        if t < 0:
+                            return 13
+                        edge_t[e] = t
+                    a = e // 4
+                    jj = e % 4
+                    px = ox
+                    py = oy
+                    pz = oz
+                    if a == 0:
+                        px += edge_t[e]
+                        py += (jj & 1) * S
+                        pz += (jj >> 1) * S
+                    elif a == 1:
+                        py += edge_t[e]
+                        px += (jj & 1) * S
+                        pz += (jj >> 1) * S
+                    else:
+                        pz += edge_t[e]
+                        px += (jj & 1) * S
+                        py += (jj >> 1) * S
+                    tris[T + j, vv, 0] = px
+                    tris[T + j, vv, 1] = py
+                    tris[T + j, vv, 2] = pz
+                front[T + j] = B
+                back[T + j] = A
+            T += nt
+        else:
+            nt = dec_uint(ds, buf, pr, M.NT + k * UG)
+            if T + nt > n_tri:
+                return 8
+            cnt = 0
+            pf = lst[nl - 1]
+            pb = lst[0]
+            for j in range(nt):
+                if ds[3] > 8:
+                    return 18
+                for vv in range(3):
+                    isnew = 1
+                    if cnt > 0:
+                        isnew = dec_bit(ds, buf, pr, M.VNEW + vv)
+                    if isnew == 0:
+                        nb = _bitlen(cnt - 1)
+                        q = dec_tree(ds, buf, pr, M.VIDX + (vv * 9 + nb) * 256, nb)
+                        if q >= cnt:
+                            return 9
+                        px = vx[q]
+                        py = vy[q]
+                        pz = vz[q]
+                    else:
+                        if cnt == M.MAX_CELL_VERTICES:
+                            return 10
+                        line = dec_tree(ds, buf, pr, M.LINE + k * 32, 5)
+                        if line > M.FREE_LINE:
+                            return 11
+                        if line < M.N_LINES:
+                            m = dec_tree(ds, buf, pr, M.MSEL + (1 if line >= 12 else 0) * 4, 2)
+                            if m > 2:
+                                return 12
+                            t = _dec_line_vertex(ds, buf, pr, hk, hv, line, m, ox, oy, oz, S, 0)
+                            if t < 0:
+                                return 13
+                            px = ox + LINE_START[line, 0] * (S >> 1)
+                            py = oy + LINE_START[line, 1] * (S >> 1)
+                            pz = oz + LINE_START[line, 2] * (S >> 1)
+                            a = LINE_AXIS[line]
+                            if a == 0:
+                                px += t
+                            elif a == 1:
+                                py += t
+                            else:
+                                pz += t
+                        else:
+                            px = ox + (S >> 1) + dec_sint(ds, buf, pr, M.FREE + 0 * UG)
+                            py = oy + (S >> 1) + dec_sint(ds, buf, pr, M.FREE + 1 * UG)
+                            pz = oz + (S >> 1) + dec_sint(ds, buf, pr, M.FREE + 2 * UG)
+                            if px < 0 or px > dom or py < 0 or py > dom or pz < 0 or pz > dom:
+                                return 14
+                        vx[cnt] = px
+                        vy[cnt] = py
+                        vz[cnt] = pz
+                        cnt += 1
+                    tris[T + j, vv, 0] = px
+                    tris[T + j, vv, 1] = py
+                    tris[T + j, vv, 2] = pz
+                if dec_bit(ds, buf, pr, M.TLSAME + k) == 0:
+                    for w in range(2):
+                        q = dec_tree(ds, buf, pr, M.TLIDX + w * 16, 4)
+                        if q == 15:
+                            q2 = dec_tree(ds, buf, pr, M.TLPAL + w * M.MAX_PALETTE, pbits)
+                            if q2 >= P:
+                                return 15
+                            v = np.int64(palette[q2])
+                        elif q < nl + 2:
+                            v = lst[q]
+                        else:
+                            return 15
+                        if w == 0:
+                            pf = v
+                        else:
+                            pb = v
+                front[T + j] = pf
+                back[T + j] = pb
+            T += nt
+        offsets[s + 1] = T
+    if T != n_tri:
+        return 20
+    # ---- boundary patches
+    maxmor = np.int64(1)
+    for part in range(2):
+        n = n_prem if part == 0 else n_padd
+        prev_l = -1
+        prev_m = 0
+        prev_f = 0
+        for i in range(n):
+            if ds[3] > 8:
+                return 18
+            lv = dec_tree(ds, buf, pr, M.PLEVEL, 5)
+            if lv > N or lv < prev_l:
+                return 16
+            if lv == prev_l:
+                d = dec_uint(ds, buf, pr, M.PMORTON)
+                mo = prev_m + d
+                f = dec_tree(ds, buf, pr, M.PFACE + (8 if d == 0 else 0), 3)
+                if d == 0 and f <= prev_f:
+                    return 16
+            else:
+                mo = dec_uint(ds, buf, pr, M.PMORTON + UG)
+                f = dec_tree(ds, buf, pr, M.PFACE, 3)
+            if f > 5 or mo >= (maxmor << (3 * lv)):
+                return 16
+            if part == 0:
+                prr_lev[i] = lv
+                prr_mor[i] = mo
+                prr_face[i] = f
+            else:
+                pa_lev[i] = lv
+                pa_mor[i] = mo
+                pa_face[i] = f
+            prev_l = lv
+            prev_m = mo
+            prev_f = f
+    PT = 0
+    p_offsets[0] = 0
+    pv = np.zeros((3 * n_ptri + 3, 3), np.int64)
+    for i in range(n_padd):
+        L = pa_lev[i]
+        mor = pa_mor[i]
+        sh = N - L
+        lx = _compact3(mor) << sh << 5
+        ly = _compact3(mor >> 1) << sh << 5
+        lz = _compact3(mor >> 2) << sh << 5
+        nt = dec_uint(ds, buf, pr, M.PNT)
+        if PT + nt > n_ptri:
+            return 21
+        cnt = 0
+        pb = 0
+        for j in range(nt):
+            if ds[3] > 8:
+                return 18
+            qx, qy, qz = lx, ly, lz
+            for vv in range(3):
+                isnew = 1
+                if cnt > 0:
+                    isnew = dec_bit(ds, buf, pr, M.PNEW + vv)
+                if isnew == 0:
+                    d = dec_uint(ds, buf, pr, M.PBACK + vv * UG)
+                    if d >= cnt:
+                        return 17
+                    q = cnt - 1 - d
+                    px = pv[q, 0]
+                    py = pv[q, 1]
+                    pz = pv[q, 2]
+                else:
+                    px = qx + dec_sint(ds, buf, pr, M.PCOORD + 0 * UG)
+                    py = qy + dec_sint(ds, buf, pr, M.PCOORD + 1 * UG)
+                    pz = qz + dec_sint(ds, buf, pr, M.PCOORD + 2 * UG)
+                    if px < 0 or px > dom or py < 0 or py > dom or pz < 0 or pz > dom:
+                        return 14
+                    pv[cnt, 0] = px
+                    pv[cnt, 1] = py
+                    pv[cnt, 2] = pz
+                    cnt += 1
+                    lx, ly, lz = px, py, pz
+                p_tris[PT + j, vv, 0] = px
+                p_tris[PT + j, vv, 1] = py
+                p_tris[PT + j, vv, 2] = pz
+                qx, qy, qz = px, py, pz
+            bs = 0
+            if j > 0:
+                bs = dec_bit(ds, buf, pr, M.PBSAME)
+            if bs == 0:
+                q2 = dec_tree(ds, buf, pr, M.PLPAL + M.MAX_PALETTE, pbits)
+                if q2 >= P:
+                    return 15
+                pb = np.int64(palette[q2])
+            p_back[PT + j] = pb
+            if dec_bit(ds, buf, pr, M.PFOUT):
+                p_front[PT + j] = -3
+            else:
+                q2 = dec_tree(ds, buf, pr, M.PLPAL, pbits)
+                if q2 >= P:
+                    return 15
+                p_front[PT + j] = palette[q2]
+        PT += nt
+        p_offsets[i + 1] = PT
+    if PT != n_ptri:
+        return 21
+    if ds[3] > 8:
+        return 18
+    return 0

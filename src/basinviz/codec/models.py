@@ -1,0 +1,92 @@
+"""Context-model layout of the ``changes`` and ``tables`` streams (docs/FORMAT.md, "Contexts").
+
+Every context group is a run of 11-bit probabilities inside one array; the offsets below are
+computed in this exact order by the JavaScript decoder too (``layout()`` in decoder.js).
+"""
+from __future__ import annotations
+
+from .rc import UINT_GROUP as UG
+
+MAX_LEVELS = 17
+MAX_PALETTE = 4096
+MAX_CELL_VERTICES = 256
+N_LINES = 24
+FREE_LINE = 24
+DELTA_GROUPS = 18
+
+_SIZES = [
+    ("TREE_R", 72),  # removed-cell tree: is-cell [17] + non-empty [17*3]
+    ("TREE_A", 72),  # added-cell tree
+    ("PAL", UG),  # palette size and label deltas
+    ("KIND", 16),  # 2-bit tree, ctx previous kind
+    ("NLAB", 32),  # 3-bit tree (nlab - 1), ctx kind
+    ("LABSAME", 8),  # same label list as the previous cell with this nlab, ctx nlab-1
+    ("LABIDX", 3 * MAX_PALETTE),  # palette index tree, ctx min(j, 2)
+    ("CASE", 4 * 256),  # 8-bit tree, ctx kind
+    ("CORNER", 8 * 8),  # 3-bit tree, ctx nlab-1
+    ("MODE", 4),  # implied (1) / explicit (0), ctx kind
+    ("VSAME", 4),  # cached position reused, ctx implied*2 + (m != 0)
+    ("VDELTA", DELTA_GROUPS * UG),  # sint offset from the segment midpoint, ctx log2(seg)-4
+    ("NT", 4 * UG),  # triangles of an explicit cell, ctx kind
+    ("VNEW", 3),  # new vertex flag, ctx j
+    ("VIDX", 3 * 9 * 256),  # vertex index tree, ctx j, nbits
+    ("LINE", 4 * 32),  # 5-bit tree, ctx kind
+    ("MSEL", 2 * 4),  # 2-bit tree, ctx cross-line
+    ("FREE", 3 * UG),  # sint free-vertex coordinate relative to the cell origin, ctx axis
+    ("TLSAME", 4),  # triangle labels equal the previous triangle's, ctx kind
+    ("TLIDX", 2 * 16),  # candidate index tree (4 bits), ctx front/back
+    ("TLPAL", 2 * MAX_PALETTE),  # escape: palette index tree, ctx front/back
+    ("PLEVEL", 32),  # patch root level, 5-bit tree
+    ("PMORTON", 2 * UG),  # patch morton: delta (ctx 0) or absolute (ctx 1)
+    ("PFACE", 2 * 8),  # 3-bit tree, ctx (morton delta == 0)
+    ("PNT", UG),  # triangles per patch
+    ("PNEW", 3),  # new vertex flag, ctx j
+    ("PBACK", 3 * UG),  # vertex back-reference distance, ctx j
+    ("PCOORD", 3 * UG),  # sint coordinate delta, ctx axis
+    ("PBSAME", 1),  # back label equals previous triangle's
+    ("PFOUT", 1),  # front label is -3 (outside)
+    ("PLPAL", 2 * MAX_PALETTE),  # palette index tree, ctx front/back
+]
+
+
+def _layout():
+    off = {}
+    pos = 0
+    for name, size in _SIZES:
+        off[name] = pos
+        pos += size
+    return off, pos
+
+
+OFFSETS, N_PROBS = _layout()
+TREE_R = OFFSETS["TREE_R"]
+TREE_A = OFFSETS["TREE_A"]
+PAL = OFFSETS["PAL"]
+KIND = OFFSETS["KIND"]
+NLAB = OFFSETS["NLAB"]
+LABSAME = OFFSETS["LABSAME"]
+LABIDX = OFFSETS["LABIDX"]
+CASE = OFFSETS["CASE"]
+CORNER = OFFSETS["CORNER"]
+MODE = OFFSETS["MODE"]
+VSAME = OFFSETS["VSAME"]
+VDELTA = OFFSETS["VDELTA"]
+NT = OFFSETS["NT"]
+VNEW = OFFSETS["VNEW"]
+VIDX = OFFSETS["VIDX"]
+LINE = OFFSETS["LINE"]
+MSEL = OFFSETS["MSEL"]
+FREE = OFFSETS["FREE"]
+TLSAME = OFFSETS["TLSAME"]
+TLIDX = OFFSETS["TLIDX"]
+TLPAL = OFFSETS["TLPAL"]
+PLEVEL = OFFSETS["PLEVEL"]
+PMORTON = OFFSETS["PMORTON"]
+PFACE = OFFSETS["PFACE"]
+PNT = OFFSETS["PNT"]
+PNEW = OFFSETS["PNEW"]
+PBACK = OFFSETS["PBACK"]
+PCOORD = OFFSETS["PCOORD"]
+PBSAME = OFFSETS["PBSAME"]
+PFOUT = OFFSETS["PFOUT"]
+PLPAL = OFFSETS["PLPAL"]
