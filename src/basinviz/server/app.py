@@ -1,0 +1,204 @@
+"""The FastAPI application: static client, REST endpoints, one session per WebSocket (§5)."""
+from __future__ import annotations
+
+import asyncio
+import io
+import json
+import os
+from concurrent.futures import ThreadPoolExecutor
+from http.cookies import SimpleCookie
+from pathlib import Path
+from urllib.parse import parse_qs
+
+import numpy as np
+from fastapi import FastAPI, HTTPException, WebSocket
+from fastapi.responses import FileResponse, JSONResponse, Response
+from fastapi.staticfiles import StaticFiles
+
+from .. import __version__
+from ..store import Store
+from .limits import Limits
+from .security import COOKIE, token_ok
+from .session import Session
+
+STATIC = Path(__file__).resolve().parent.parent / "web" / "static"
+
+
+class TokenGate:
+    """ASGI middleware: every HTTP and WebSocket request must carry the token (if one is set)."""
+
+    def __init__(self, app, token: str | None):
+        self.app = app
+        self.token = token
+
+    async def __call__(self, scope, receive, send):
+        if scope["type"] not in ("http", "websocket") or self.token is None:
+            return await self.app(scope, receive, send)
+        headers = {k.decode().lower(): v.decode() for k, v in scope.get("headers", [])}
+        q = parse_qs(scope.get("query_string", b"").decode()).get("token", [None])[0]
+        cookie = None
+        if "cookie" in headers:
+            c = SimpleCookie()
+            try:
+                c.load(headers["cookie"])
+                cookie = c[COOKIE].value if COOKIE in c else None
+            except Exception:
+                cookie = None
+        if token_ok(self.token, query=q, header=headers.get("authorization"), cookie=cookie):
+            if scope["type"] == "http" and q is not None:
+                async def send_with_cookie(msg):
+                    if msg["type"] == "http.response.start":
+                        msg = dict(msg)
+                        msg["headers"] = list(msg.get("headers", [])) + [
+                            (b"set-cookie", f"{COOKIE}={self.token}; HttpOnly; SameSite=Strict; Path=/".encode())]
+                    await send(msg)
+                return await self.app(scope, receive, send_with_cookie)
+            return await self.app(scope, receive, send)
+        if scope["type"] == "websocket":
+            await send({"type": "websocket.close", "code": 1008, "reason": "access token required"})
+            return
+        body = json.dumps({"error": "access token required: open the URL printed by 'basinviz serve' "
+                                    "(…/?token=…) or send 'Authorization: Bearer <token>'"}).encode()
+        await send({"type": "http.response.start", "status": 401,
+                    "headers": [(b"content-type", b"application/json"), (b"content-length", str(len(body)).encode())]})
+        await send({"type": "http.response.body", "body": body})
+
+
+def create_app(*, data_dir: str | os.PathLike | None = None, token: str | None = None,
+               limits: Limits | None = None, scheduler: str | None = None, workers: int | None = None) -> FastAPI:
+    """Build the app. ``token=None`` means no token (only sensible on loopback)."""
+    limits = limits or Limits()
+    app = FastAPI(title="basinviz", version=__version__)
+    store = Store(data_dir)
+    pool = ThreadPoolExecutor(max_workers=workers or max(2, (os.cpu_count() or 2)), thread_name_prefix="basinviz")
+    sessions: dict[str, Session] = {}
+    app.state.store = store
+    app.state.sessions = sessions
+    app.state.limits = limits
+    app.state.scheduler = scheduler
+    app.state.pool = pool
+    if scheduler:
+        os.environ.setdefault("BASINVIZ_SCHEDULER", scheduler)
+
+    @app.on_event("shutdown")
+    def _shutdown():
+        for s in list(sessions.values()):
+            s.cancel.set()
+        pool.shutdown(wait=False, cancel_futures=True)
+
+    @app.get("/api/health")
+    def health():
+        return {"status": "ok", "version": __version__, "sessions": len(sessions),
+                "max_sessions": limits.max_sessions, "store": str(store.path)}
+
+    @app.get("/api/systems")
+    def systems():
+        return {"systems": list_systems_json()}
+
+    def _session(sid: str) -> Session:
+        s = sessions.get(sid)
+        if s is None or s.engine is None:
+            raise HTTPException(404, f"no active session {sid!r} with a started system")
+        return s
+
+    @app.get("/api/session/{sid}/model.{fmt}")
+    async def export_model(sid: str, fmt: str):
+        if fmt not in ("glb", "ply"):
+            raise HTTPException(400, f"unknown model format {fmt!r}; use glb or ply")
+        s = _session(sid)
+
+        def build():
+            with s.engine_lock:
+                return s.engine.export(fmt)
+        data = await asyncio.get_running_loop().run_in_executor(pool, build)
+        name = f"{s.engine.describe()['system']}.{fmt}"
+        mt = "model/gltf-binary" if fmt == "glb" else "application/octet-stream"
+        return Response(data, media_type=mt, headers={"content-disposition": f'attachment; filename="{name}"'})
+
+    @app.get("/api/session/{sid}/slice.{fmt}")
+    def export_slice(sid: str, fmt: str):
+        if fmt not in ("png", "npy"):
+            raise HTTPException(400, f"unknown slice format {fmt!r}; use png or npy")
+        s = _session(sid)
+        if s.last_slice is None:
+            raise HTTPException(404, "no slice computed in this session yet")
+        meta, labels = s.last_slice
+        if fmt == "npy":
+            buf = io.BytesIO()
+            np.save(buf, labels)
+            data, mt = buf.getvalue(), "application/octet-stream"
+        else:
+            data, mt = slice_png(labels, s.engine.catalog()), "image/png"
+        kind = "preview" if meta.get("preview") else "slice"
+        name = f"{kind}-axis{meta['axis']}-{meta['at']:.3f}.{fmt}"
+        return Response(data, media_type=mt, headers={"content-disposition": f'attachment; filename="{name}"'})
+
+    @app.websocket("/ws")
+    async def ws_endpoint(ws: WebSocket):
+        if len(sessions) >= limits.max_sessions:
+            await ws.accept()
+            await ws.send_text(json.dumps({"type": "error", "fatal": True, "message":
+                                           f"too many sessions: the server limit is {limits.max_sessions}"}))
+            await ws.close(code=1013)
+            return
+        await Session(ws, pool=pool, store=store, limits=limits, registry=sessions).run()
+
+    @app.get("/")
+    def index():
+        return FileResponse(STATIC / "index.html", headers={"cache-control": "no-cache"})
+
+    if STATIC.is_dir():
+        app.mount("/static", StaticFiles(directory=STATIC), name="static")
+
+    gated = TokenGate(app, token)
+    gated.state = app.state  # convenient for tests
+    gated.fastapi = app
+    return gated
+
+
+SPECIAL_COLORS = {-1: (110, 110, 110), -2: (40, 40, 40), -3: (0, 0, 0), -4: (200, 200, 200)}
+
+
+def slice_png(labels: np.ndarray, catalog: list[dict]) -> bytes:
+    """Colour a label image with the catalog colours (row 0 at the bottom: v grows upward)."""
+    from PIL import Image
+
+    lut = np.zeros((70000, 3), np.uint8)
+    for k, c in SPECIAL_COLORS.items():
+        lut[k] = c
+    for a in catalog:
+        h = a["color"].lstrip("#")
+        lut[a["id"]] = tuple(int(h[i:i + 2], 16) for i in (0, 2, 4))
+    img = lut[labels.astype(np.int64)][::-1]
+    buf = io.BytesIO()
+    Image.fromarray(img, "RGB").save(buf, format="PNG")
+    return buf.getvalue()
+
+
+def list_systems_json() -> list[dict]:
+    """Built-in systems with their parameters (empty list if the systems stage is missing)."""
+    try:
+        from ..systems import list_systems, system
+    except Exception:
+        return [{"name": "game3d", "kind": "map", "params": [
+            {"name": "mu", "default": 1.95, "lo": 0.0, "hi": 4.0, "doc": ""},
+            {"name": "lam", "default": 0.5, "lo": 0.0, "hi": 1.0, "doc": ""}],
+            "domain": [[-0.5, -0.5, -0.5], [1.8, 1.8, 1.8]], "doc": "stand-in"}]
+    out = []
+    for name in list_systems():
+        try:
+            spec = system(name)
+        except Exception:
+            continue
+        out.append(describe_spec(spec))
+    return out
+
+
+def describe_spec(spec) -> dict:
+    params = [p.to_dict() for p in spec.params]
+    for p in params:
+        p["value"] = spec.values.get(p["name"], p["default"]) if hasattr(spec, "values") else p["default"]
+    return {"name": spec.name, "kind": spec.kind, "params": params,
+            "domain": [list(spec.domain[0]), list(spec.domain[1])],
+            "equations": list(getattr(spec, "equations", ())),
+            "doc": getattr(spec, "doc", "") or getattr(spec, "description", "")}

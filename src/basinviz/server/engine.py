@@ -1,0 +1,66 @@
+"""Session engines: what a WebSocket session drives.
+
+A session asks its engine for one refinement step at a time (off the event loop), keeps
+the resulting change sets until the client can take them (merging them when it is slow),
+and encodes them right before sending. :class:`Engine` is that contract; the real one is
+:class:`basinviz.server.refiner_engine.RefinerEngine` (octree ``Refiner`` + ``codec``).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+import numpy as np
+
+
+@dataclass
+class StepResult:
+    """One step: a change set (engine-specific object), the level reached, and whether done."""
+
+    changes: Any
+    level: int
+    done: bool
+    new_points: int = 0
+
+
+@dataclass
+class EngineStats:
+    level: int = 0
+    classified: int = 0  # points known to the session (cache size)
+    new_classified: int = 0  # points this session sent to the classifier
+    reused: int = 0  # points pre-filled from the store
+    triangles: int = 0
+    done: bool = False
+    fractions: dict = field(default_factory=dict)  # label -> volume fraction
+
+
+class Engine(Protocol):
+    """What :class:`basinviz.server.session.Session` needs from a refinement engine."""
+
+    spec: Any
+    max_level: int
+
+    def prologue(self) -> list[bytes]:
+        """Binary frames sent once before the first change set (tables, catalog)."""
+
+    def step(self, view_dir: np.ndarray | None) -> StepResult | None:
+        """Refine one progressive unit (§3.2); ``None`` when the model is complete."""
+
+    def merge(self, changes: list) -> Any:
+        """Merge consecutive change sets into one (backpressure: coalescing)."""
+
+    def encode(self, changes) -> list[bytes]:
+        """Binary frames for one (merged) change set."""
+
+    def stats(self) -> EngineStats: ...
+
+    def catalog(self) -> list[dict]:
+        """Attractors as JSON-able dicts: id, kind, period, points, color."""
+
+    def preview_slice(self, axis: int, at: float, res: int) -> np.ndarray:
+        """int16[res, res] labels of an axis-orthogonal plane from known labels only (§4)."""
+
+    def mesh(self):
+        """The current model as a ``basinviz.mesh.Mesh`` (for export)."""
+
+    def close(self) -> None: ...

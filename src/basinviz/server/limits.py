@@ -1,0 +1,18 @@
+"""Server-side limits (clear errors when a client asks for more)."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class Limits:
+    max_level: int = 10  #: deepest octree level a session may request
+    max_iter: int = 100_000  #: iteration budget per classified point
+    max_message_bytes: int = 64 * 1024  #: largest client control message
+    max_sessions: int = 8  #: concurrent WebSocket sessions
+    max_slice_res: int = 1024  #: full-slice resolution
+    max_orbit_steps: int = 20_000
+
+
+class LimitError(ValueError):
+    """A request beyond a server limit; ``str()`` names the limit."""
