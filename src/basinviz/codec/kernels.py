@@ -117,7 +117,27 @@ def _seg_key(px, py, pz, a):
 # ------------------------------------------------------------------ encoder
 
 @njit(cache=True)
-def _enc_cellset(st, buf, pr, base, N, lev, fkey, n):
+def _rctx(r_key, r_lev, N, L, Mc):
+    """Relation of node (L, Mc) to the removed cells: 0 none, 1 equal, 2 inside one, 3 contains some."""
+    R = r_key.shape[0]
+    if R == 0:
+        return 0
+    lo = Mc << (3 * (N - L))
+    hi = (Mc + 1) << (3 * (N - L))
+    j = np.searchsorted(r_key, lo)
+    if j < R and r_key[j] < hi:
+        if r_key[j] == lo and r_lev[j] == L:
+            return 1
+        if r_key[j] == lo and r_lev[j] < L:
+            return 2
+        return 3
+    if j > 0 and r_key[j - 1] + (np.int64(1) << (3 * (N - r_lev[j - 1]))) > lo:
+        return 2
+    return 0
+
+
+@njit(cache=True)
+def _enc_cellset(st, buf, pr, base, N, lev, fkey, n, r_key, r_lev):
     if n == 0:
         return 0
     sl = np.zeros(8 * 20, np.int64)
@@ -139,7 +159,7 @@ def _enc_cellset(st, buf, pr, base, N, lev, fkey, n):
         i1 = s1[sp]
         iscell = 1 if (i1 - i0 == 1 and lev[i0] == L) else 0
         if L < N:
-            enc_bit(st, buf, pr, base + L, iscell)
+            enc_bit(st, buf, pr, base + L * 4 + _rctx(r_key, r_lev, N, L, Mc), iscell)
         elif iscell == 0:
             return 102
         if iscell == 1:
@@ -160,7 +180,8 @@ def _enc_cellset(st, buf, pr, base, N, lev, fkey, n):
         for c in range(8):
             ne = 1 if cr1[c] > cr0[c] else 0
             if not (c == 7 and count == 0):
-                enc_bit(st, buf, pr, base + 17 + (L + 1) * 3 + min(count, 2), ne)
+                rc = _rctx(r_key, r_lev, N, L + 1, Mc * 8 + c)
+                enc_bit(st, buf, pr, base + 68 + ((L + 1) * 3 + min(count, 2)) * 4 + rc, ne)
             count += ne
         for c in range(7, -1, -1):
             if cr1[c] > cr0[c]:
@@ -265,10 +286,11 @@ def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kin
         else:
             enc_uint(st, buf, pr, M.PAL, np.int64(palette[i]) - np.int64(palette[i - 1]) - 1)
     stats[4] = st[4]
-    err = _enc_cellset(st, buf, pr, M.TREE_R, N, r_lev, r_key, r_lev.shape[0])
+    z0 = np.zeros(0, np.int64)
+    err = _enc_cellset(st, buf, pr, M.TREE_R, N, r_lev, r_key, r_lev.shape[0], z0, z0)
     if err:
         return err, st, stats
-    err = _enc_cellset(st, buf, pr, M.TREE_A, N, a_lev, a_key, a_lev.shape[0])
+    err = _enc_cellset(st, buf, pr, M.TREE_A, N, a_lev, a_key, a_lev.shape[0], r_key, r_lev)
     if err:
         return err, st, stats
     stats[5] = st[4]
@@ -278,10 +300,13 @@ def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kin
     hk = np.full(cap, -1, np.int64)
     hv = np.zeros(cap, np.int64)
     prev_kind = 0
-    last = np.zeros((8, 8), np.int64)
-    has_last = np.zeros(8, np.int64)
+    ccap = 16
+    while ccap < 16 * a_lev.shape[0] + 16:
+        ccap *= 2
+    ck = np.full(ccap, -1, np.int64)
+    cv = np.zeros(ccap, np.int64)
+    run = np.zeros(8, np.int64)
     lst = np.zeros(8, np.int64)
-    lidx = np.zeros(8, np.int64)
     edge_t = np.zeros(12, np.int64)
     vx = np.zeros(256, np.int64)
     vy = np.zeros(256, np.int64)
@@ -295,55 +320,54 @@ def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kin
         oy = _compact3(mor >> 1) << sh << 5
         oz = _compact3(mor >> 2) << sh << 5
         S = np.int64(32) << sh
-        k = np.int64(kind[ci])
-        enc_tree(st, buf, pr, M.KIND + prev_kind * 4, 2, k)
-        prev_kind = k
-        # distinct corner labels, ascending
-        nl = 0
+        # corner labels: known lattice points cost ~0 bits, others are coded against the cell's labels
+        kk = 0
+        ol0 = ox >> 5
+        ol1 = oy >> 5
+        ol2 = oz >> 5
+        sz = np.int64(1) << sh
         for c in range(8):
+            key = ((ol0 + (c & 1) * sz) << 34) | ((ol1 + ((c >> 1) & 1) * sz) << 17) | (ol2 + ((c >> 2) & 1) * sz)
+            slot = _hfind(ck, key)
             v = np.int64(labels[ci, c])
-            pos = nl
-            dup = False
-            for q in range(nl):
-                if lst[q] == v:
-                    dup = True
+            done = False
+            if ck[slot] == key:
+                ok = 1 if cv[slot] == v else 0
+                enc_bit(st, buf, pr, M.CKNOWN + min(kk, 2), ok)
+                done = ok == 1
+            q = -1
+            for u in range(kk):
+                if run[u] == v:
+                    q = u
                     break
-            if dup:
-                continue
-            while pos > 0 and lst[pos - 1] > v:
-                lst[pos] = lst[pos - 1]
-                pos -= 1
-            lst[pos] = v
-            nl += 1
-        enc_tree(st, buf, pr, M.NLAB + k * 8, 3, nl - 1)
-        same = 1
+            if not done:
+                if kk > 0:
+                    enc_bit(st, buf, pr, M.CINLIST + min(kk, 4) - 1, 1 if q >= 0 else 0)
+                if q >= 0:
+                    enc_tree(st, buf, pr, M.CLIDX + (kk - 1) * 8, 3, q)
+                else:
+                    pi = _pal_index(palette, v)
+                    if pi < 0:
+                        return 105, st, stats
+                    enc_tree(st, buf, pr, M.CPAL + (1 if kk > 0 else 0) * M.MAX_PALETTE, pbits, pi)
+            if q < 0:
+                run[kk] = v
+                kk += 1
+            ck[slot] = key
+            cv[slot] = v
+        nl = kk
         for q in range(nl):
-            lidx[q] = _pal_index(palette, lst[q])
-            if lidx[q] < 0:
-                return 105, st, stats
-            if has_last[nl - 1] == 0 or last[nl - 1, q] != lidx[q]:
-                same = 0
-        if has_last[nl - 1]:
-            enc_bit(st, buf, pr, M.LABSAME + nl - 1, same)
-        else:
-            same = 0
-        if same == 0:
-            for q in range(nl):
-                enc_tree(st, buf, pr, M.LABIDX + min(q, 2) * M.MAX_PALETTE, pbits, lidx[q])
-                last[nl - 1, q] = lidx[q]
-            has_last[nl - 1] = 1
-        if nl == 2:
-            hi = 0
-            for c in range(8):
-                if labels[ci, c] == lst[1]:
-                    hi |= 1 << c
-            enc_tree(st, buf, pr, M.CASE + k * 256, 8, hi)
-        elif nl >= 3:
-            for c in range(8):
-                q = 0
-                while lst[q] != labels[ci, c]:
-                    q += 1
-                enc_tree(st, buf, pr, M.CORNER + (nl - 1) * 8, 3, q)
+            lst[q] = run[q]
+        for q in range(1, nl):
+            u = q
+            while u > 0 and lst[u - 1] > lst[u]:
+                tmp = lst[u]
+                lst[u] = lst[u - 1]
+                lst[u - 1] = tmp
+                u -= 1
+        k = np.int64(kind[ci])
+        enc_tree(st, buf, pr, M.KIND + ((min(nl, 3) - 1) * 4 + prev_kind) * 4, 2, k)
+        prev_kind = k
         t0 = offsets[ci]
         t1 = offsets[ci + 1]
         implied = 0
@@ -542,6 +566,12 @@ def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kin
     pkz = np.zeros(pcap, np.int64)
     pki = np.zeros(pcap, np.int64)
     used = np.zeros(pcap, np.int64)
+    ppx = np.zeros(3, np.int64)
+    ppy = np.zeros(3, np.int64)
+    ppz = np.zeros(3, np.int64)
+    cpx = np.zeros(3, np.int64)
+    cpy = np.zeros(3, np.int64)
+    cpz = np.zeros(3, np.int64)
     for i in range(pa_lev.shape[0]):
         pi_ = pa_perm[i]
         t0 = p_offsets[pi_]
@@ -573,9 +603,19 @@ def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kin
                         break
                     s = (s + 1) & mask
                 if cnt > 0:
-                    enc_bit(st, buf, pr, M.PNEW + vv, 1 if found < 0 else 0)
+                    sym = 0
+                    if found >= 0:
+                        sym = 4
+                        if j > 0:
+                            for u in range(3):
+                                if ppx[u] == px and ppy[u] == py and ppz[u] == pz:
+                                    sym = 1 + u
+                                    break
+                    enc_tree(st, buf, pr, M.PREF + (vv + (3 if j > 0 else 0)) * 8, 3, sym)
+                    if sym == 4:
+                        enc_uint(st, buf, pr, M.PBACK + vv * UG, cnt - 1 - found)
                 if found >= 0:
-                    enc_uint(st, buf, pr, M.PBACK + vv * UG, cnt - 1 - found)
+                    pass
                 else:
                     enc_sint(st, buf, pr, M.PCOORD + 0 * UG, px - qx)
                     enc_sint(st, buf, pr, M.PCOORD + 1 * UG, py - qy)
@@ -590,6 +630,13 @@ def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kin
                     cnt += 1
                     lx, ly, lz = px, py, pz
                 qx, qy, qz = px, py, pz
+                cpx[vv] = px
+                cpy[vv] = py
+                cpz[vv] = pz
+            for u in range(3):
+                ppx[u] = cpx[u]
+                ppy[u] = cpy[u]
+                ppz[u] = cpz[u]
             b_ = np.int64(p_back[t0 + j])
             f_ = np.int64(p_front[t0 + j])
             bs = 0
@@ -620,11 +667,12 @@ def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kin
 # ------------------------------------------------------------------ decoder
 
 @njit(cache=True)
-def _dec_cellset(ds, buf, pr, base, N, out_lev, out_mor, n):
+def _dec_cellset(ds, buf, pr, base, N, out_lev, out_mor, n, r_key, r_lev):
     if n == 0:
         return 0
     sl = np.zeros(8 * 20, np.int64)
     sm = np.zeros(8 * 20, np.int64)
+    ne = np.zeros(8, np.int64)
     sp = 1
     sl[0] = 0
     sm[0] = 0
@@ -637,7 +685,7 @@ def _dec_cellset(ds, buf, pr, base, N, out_lev, out_mor, n):
         Mc = sm[sp]
         iscell = 1
         if L < N:
-            iscell = dec_bit(ds, buf, pr, base + L)
+            iscell = dec_bit(ds, buf, pr, base + L * 4 + _rctx(r_key, r_lev, N, L, Mc))
         if iscell:
             if got >= n:
                 return -1
@@ -646,12 +694,12 @@ def _dec_cellset(ds, buf, pr, base, N, out_lev, out_mor, n):
             got += 1
             continue
         count = 0
-        ne = np.zeros(8, np.int64)
         for c in range(8):
             if c == 7 and count == 0:
                 ne[c] = 1
             else:
-                ne[c] = dec_bit(ds, buf, pr, base + 17 + (L + 1) * 3 + min(count, 2))
+                rc = _rctx(r_key, r_lev, N, L + 1, Mc * 8 + c)
+                ne[c] = dec_bit(ds, buf, pr, base + 68 + ((L + 1) * 3 + min(count, 2)) * 4 + rc)
             count += ne[c]
         for c in range(7, -1, -1):
             if ne[c]:
@@ -729,10 +777,12 @@ def decode_changes_kernel(buf, start, N, n_rem, n_add, n_tri, n_prem, n_padd, n_
         if ds[3] > 8:
             return 18
     pbits = _bitlen(P - 1) if P > 1 else 0
-    err = _dec_cellset(ds, buf, pr, M.TREE_R, N, r_lev, r_mor, n_rem)
+    z0 = np.zeros(0, np.int64)
+    err = _dec_cellset(ds, buf, pr, M.TREE_R, N, r_lev, r_mor, n_rem, z0, z0)
     if err:
         return 2 if err < 0 else err
-    err = _dec_cellset(ds, buf, pr, M.TREE_A, N, a_lev, a_mor, n_add)
+    r_key = r_mor << (3 * (N - r_lev))
+    err = _dec_cellset(ds, buf, pr, M.TREE_A, N, a_lev, a_mor, n_add, r_key, r_lev)
     if err:
         return 3 if err < 0 else err
     cap = 16
@@ -741,10 +791,13 @@ def decode_changes_kernel(buf, start, N, n_rem, n_add, n_tri, n_prem, n_padd, n_
     hk = np.full(cap, -1, np.int64)
     hv = np.zeros(cap, np.int64)
     prev_kind = 0
-    last = np.zeros((8, 8), np.int64)
-    has_last = np.zeros(8, np.int64)
+    ccap = 16
+    while ccap < 16 * n_add + 16:
+        ccap *= 2
+    ck = np.full(ccap, -1, np.int64)
+    cv = np.zeros(ccap, np.int64)
+    run = np.zeros(8, np.int64)
     lst = np.zeros(10, np.int64)
-    lidx = np.zeros(8, np.int64)
     edge_t = np.zeros(12, np.int64)
     vx = np.zeros(256, np.int64)
     vy = np.zeros(256, np.int64)
@@ -762,38 +815,60 @@ def decode_changes_kernel(buf, start, N, n_rem, n_add, n_tri, n_prem, n_padd, n_
         oy = _compact3(mor >> 1) << sh << 5
         oz = _compact3(mor >> 2) << sh << 5
         S = np.int64(32) << sh
-        k = dec_tree(ds, buf, pr, M.KIND + prev_kind * 4, 2)
-        kind[s] = k
-        prev_kind = k
-        nl = dec_tree(ds, buf, pr, M.NLAB + k * 8, 3) + 1
-        same = 0
-        if has_last[nl - 1]:
-            same = dec_bit(ds, buf, pr, M.LABSAME + nl - 1)
+        kk = 0
+        ol0 = ox >> 5
+        ol1 = oy >> 5
+        ol2 = oz >> 5
+        sz = np.int64(1) << sh
+        for c in range(8):
+            key = ((ol0 + (c & 1) * sz) << 34) | ((ol1 + ((c >> 1) & 1) * sz) << 17) | (ol2 + ((c >> 2) & 1) * sz)
+            slot = _hfind(ck, key)
+            done = False
+            v = 0
+            if ck[slot] == key:
+                if dec_bit(ds, buf, pr, M.CKNOWN + min(kk, 2)):
+                    v = cv[slot]
+                    done = True
+            if not done:
+                inl = 0
+                if kk > 0:
+                    inl = dec_bit(ds, buf, pr, M.CINLIST + min(kk, 4) - 1)
+                if inl:
+                    q = dec_tree(ds, buf, pr, M.CLIDX + (kk - 1) * 8, 3)
+                    if q >= kk:
+                        return 6
+                    v = run[q]
+                else:
+                    q = dec_tree(ds, buf, pr, M.CPAL + (1 if kk > 0 else 0) * M.MAX_PALETTE, pbits)
+                    if q >= P:
+                        return 5
+                    v = np.int64(palette[q])
+            isnew = True
+            for u in range(kk):
+                if run[u] == v:
+                    isnew = False
+                    break
+            if isnew:
+                run[kk] = v
+                kk += 1
+            ck[slot] = key
+            cv[slot] = v
+            labels[s, c] = v
+        nl = kk
         for q in range(nl):
-            if same:
-                lidx[q] = last[nl - 1, q]
-            else:
-                lidx[q] = dec_tree(ds, buf, pr, M.LABIDX + min(q, 2) * M.MAX_PALETTE, pbits)
-                if lidx[q] >= P:
-                    return 5
-                last[nl - 1, q] = lidx[q]
-            lst[q] = palette[lidx[q]]
-        has_last[nl - 1] = 1
+            lst[q] = run[q]
+        for q in range(1, nl):
+            u = q
+            while u > 0 and lst[u - 1] > lst[u]:
+                tmp = lst[u]
+                lst[u] = lst[u - 1]
+                lst[u - 1] = tmp
+                u -= 1
         lst[nl] = -4
         lst[nl + 1] = -3
-        if nl == 1:
-            for c in range(8):
-                labels[s, c] = lst[0]
-        elif nl == 2:
-            hi = dec_tree(ds, buf, pr, M.CASE + k * 256, 8)
-            for c in range(8):
-                labels[s, c] = lst[(hi >> c) & 1]
-        else:
-            for c in range(8):
-                q = dec_tree(ds, buf, pr, M.CORNER + (nl - 1) * 8, 3)
-                if q >= nl:
-                    return 6
-                labels[s, c] = lst[q]
+        k = dec_tree(ds, buf, pr, M.KIND + ((min(nl, 3) - 1) * 4 + prev_kind) * 4, 2)
+        kind[s] = k
+        prev_kind = k
         implied = 0
         if use_tables and nl == 2:
             implied = dec_bit(ds, buf, pr, M.MODE + k)
@@ -976,10 +1051,16 @@ def decode_changes_kernel(buf, start, N, n_rem, n_add, n_tri, n_prem, n_padd, n_
                 return 18
             qx, qy, qz = lx, ly, lz
             for vv in range(3):
-                isnew = 1
+                sym = 0
                 if cnt > 0:
-                    isnew = dec_bit(ds, buf, pr, M.PNEW + vv)
-                if isnew == 0:
+                    sym = dec_tree(ds, buf, pr, M.PREF + (vv + (3 if j > 0 else 0)) * 8, 3)
+                    if sym > 4 or (j == 0 and 1 <= sym <= 3):
+                        return 17
+                if 1 <= sym <= 3:
+                    px = p_tris[PT + j - 1, sym - 1, 0]
+                    py = p_tris[PT + j - 1, sym - 1, 1]
+                    pz = p_tris[PT + j - 1, sym - 1, 2]
+                elif sym == 4:
                     d = dec_uint(ds, buf, pr, M.PBACK + vv * UG)
                     if d >= cnt:
                         return 17

@@ -15,15 +15,14 @@ FREE_LINE = 24
 DELTA_GROUPS = 18
 
 _SIZES = [
-    ("TREE_R", 72),  # removed-cell tree: is-cell [17] + non-empty [17*3]
-    ("TREE_A", 72),  # added-cell tree
+    ("TREE_R", 272),  # removed-cell tree: is-cell [17 levels * 4 rctx] + non-empty [17 * 3 count * 4 rctx]
+    ("TREE_A", 272),  # added-cell tree (rctx: relation of the node to the removed cells)
     ("PAL", UG),  # palette size and label deltas
-    ("KIND", 16),  # 2-bit tree, ctx previous kind
-    ("NLAB", 32),  # 3-bit tree (nlab - 1), ctx kind
-    ("LABSAME", 8),  # same label list as the previous cell with this nlab, ctx nlab-1
-    ("LABIDX", 3 * MAX_PALETTE),  # palette index tree, ctx min(j, 2)
-    ("CASE", 4 * 256),  # 8-bit tree, ctx kind
-    ("CORNER", 8 * 8),  # 3-bit tree, ctx nlab-1
+    ("CKNOWN", 3),  # corner label equals the label already known for that lattice point, ctx min(k, 2)
+    ("CINLIST", 4),  # corner label is one of the cell's k labels so far, ctx min(k, 4) - 1
+    ("CLIDX", 8 * 8),  # which of them (3-bit tree), ctx k - 1
+    ("CPAL", 2 * MAX_PALETTE),  # a new label: palette index tree, ctx (k > 0)
+    ("KIND", 3 * 4 * 4),  # 2-bit tree, ctx (min(nlab, 3) - 1, previous kind)
     ("MODE", 4),  # implied (1) / explicit (0), ctx kind
     ("VSAME", 4),  # cached position reused, ctx implied*2 + (m != 0)
     ("VDELTA", DELTA_GROUPS * UG),  # sint offset from the segment midpoint, ctx log2(seg)-4
@@ -40,7 +39,7 @@ _SIZES = [
     ("PMORTON", 2 * UG),  # patch morton: delta (ctx 0) or absolute (ctx 1)
     ("PFACE", 2 * 8),  # 3-bit tree, ctx (morton delta == 0)
     ("PNT", UG),  # triangles per patch
-    ("PNEW", 3),  # new vertex flag, ctx j
+    ("PREF", 6 * 8),  # vertex reference (3-bit tree: new, prev v0/v1/v2, back), ctx j + 3*has_prev
     ("PBACK", 3 * UG),  # vertex back-reference distance, ctx j
     ("PCOORD", 3 * UG),  # sint coordinate delta, ctx axis
     ("PBSAME", 1),  # back label equals previous triangle's
@@ -63,11 +62,10 @@ TREE_R = OFFSETS["TREE_R"]
 TREE_A = OFFSETS["TREE_A"]
 PAL = OFFSETS["PAL"]
 KIND = OFFSETS["KIND"]
-NLAB = OFFSETS["NLAB"]
-LABSAME = OFFSETS["LABSAME"]
-LABIDX = OFFSETS["LABIDX"]
-CASE = OFFSETS["CASE"]
-CORNER = OFFSETS["CORNER"]
+CKNOWN = OFFSETS["CKNOWN"]
+CINLIST = OFFSETS["CINLIST"]
+CLIDX = OFFSETS["CLIDX"]
+CPAL = OFFSETS["CPAL"]
 MODE = OFFSETS["MODE"]
 VSAME = OFFSETS["VSAME"]
 VDELTA = OFFSETS["VDELTA"]
@@ -84,7 +82,7 @@ PLEVEL = OFFSETS["PLEVEL"]
 PMORTON = OFFSETS["PMORTON"]
 PFACE = OFFSETS["PFACE"]
 PNT = OFFSETS["PNT"]
-PNEW = OFFSETS["PNEW"]
+PREF = OFFSETS["PREF"]
 PBACK = OFFSETS["PBACK"]
 PCOORD = OFFSETS["PCOORD"]
 PBSAME = OFFSETS["PBSAME"]

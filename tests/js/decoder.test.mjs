@@ -1,0 +1,101 @@
+// Cross-language tests: the JavaScript decoder must reproduce the Python reference decoder's arrays exactly.
+// Vectors: $BASINVIZ_CODEC_VECTORS (written by tests/test_codec_js.py) and the committed tests/js/vectors/.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync, readdirSync, existsSync } from 'node:fs';
+import { join, dirname } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { Decoder, MeshModel, CodecError } from '../../src/basinviz/web/src/decoder.js';
+
+const here = dirname(fileURLToPath(import.meta.url));
+const dirs = [join(here, 'vectors')];
+if (process.env.BASINVIZ_CODEC_VECTORS) dirs.push(process.env.BASINVIZ_CODEC_VECTORS);
+
+function sessions(dir) {
+  if (!existsSync(dir)) return {};
+  const out = {};
+  for (const f of readdirSync(dir).filter((f) => f.endsWith('.msg')).sort()) {
+    const name = f.split('.')[0];
+    (out[name] ||= []).push(join(dir, f));
+  }
+  return out;
+}
+
+const TYPED = { '<f8': Float64Array, '<f4': Float32Array, '<i4': Int32Array, '<u4': Uint32Array, '<i2': Int16Array, '|u1': Uint8Array, '|i1': Int8Array };
+
+function expected(path) {
+  const meta = JSON.parse(readFileSync(path.replace(/\.msg$/, '.expect.json'), 'utf8'));
+  const bin = readFileSync(path.replace(/\.msg$/, '.expect.bin'));
+  const buf = bin.buffer.slice(bin.byteOffset, bin.byteOffset + bin.byteLength);
+  const arrays = {};
+  for (const [k, [dt, off, n]] of Object.entries(meta.index)) arrays[k] = new TYPED[dt](buf, off, n);
+  return { meta, arrays };
+}
+
+function get(msg, key) { return key.split('.').reduce((o, k) => o[k], msg); }
+
+function sameArray(actual, exp, what) {
+  assert.equal(actual.length, exp.length, `${what}: length`);
+  for (let i = 0; i < exp.length; i++) {
+    if (actual[i] !== exp[i]) assert.fail(`${what}[${i}]: got ${actual[i]}, expected ${exp[i]}`);
+  }
+}
+
+function mutate(bytes, rng) {
+  const b = Uint8Array.from(bytes);
+  const kind = rng() * 3 | 0;
+  if (kind === 0) return b.subarray(0, rng() * b.length | 0); // truncation
+  if (kind === 1) { const i = rng() * b.length | 0; b[i] ^= 1 << (rng() * 8 | 0); return b; } // bit flip
+  for (let k = 0; k < 4; k++) b[rng() * b.length | 0] = rng() * 256 | 0; // random bytes
+  return b;
+}
+
+function lcg(seed) { let s = seed >>> 0; return () => { s = (Math.imul(s, 1664525) + 1013904223) >>> 0; return s / 4294967296; }; }
+
+for (const dir of dirs) {
+  for (const [name, files] of Object.entries(sessions(dir))) {
+    test(`vectors ${name} (${files.length} messages) decode exactly as in Python`, () => {
+      const dec = new Decoder();
+      const model = new MeshModel();
+      for (const f of files) {
+        const msg = dec.decode(readFileSync(f));
+        const { meta, arrays } = expected(f);
+        assert.equal(msg.type, meta.type, f);
+        if (meta.type === 'tables') assert.equal(msg.hash, meta.hash);
+        if (meta.type === 'catalog') assert.deepEqual(msg.catalog, meta.catalog);
+        if (meta.type === 'changes') {
+          assert.equal(msg.step, meta.step); assert.equal(msg.level, meta.level); assert.equal(msg.maxLevel, meta.maxLevel);
+          model.apply(msg);
+        }
+        for (const [k, a] of Object.entries(arrays)) sameArray(get(msg, k), a, `${f} ${k}`);
+      }
+      const arr = model.arrays();
+      assert.equal(arr.front.length, model.triangleCount);
+    });
+
+    test(`vectors ${name}: mutated messages throw CodecError or decode, never hang or crash`, () => {
+      const rng = lcg(12345);
+      const bytes = files.map((f) => readFileSync(f));
+      let threw = 0;
+      for (let it = 0; it < 200; it++) {
+        const dec = new Decoder();
+        dec.decode(bytes[0]); // tables (or first message)
+        const i = rng() * bytes.length | 0;
+        const m = mutate(bytes[i], rng);
+        try { dec.decode(m); } catch (e) {
+          if (!(e instanceof CodecError)) throw e;
+          threw++;
+        }
+      }
+      assert.ok(threw > 150, `most mutations are detected (${threw}/200)`);
+    });
+  }
+}
+
+test('wrong version, bad magic and truncation give clear errors', () => {
+  const dec = new Decoder();
+  assert.throws(() => dec.decode(new Uint8Array([0x42, 0x56, 9, 3, 0, 0, 0, 0, 0])), /unsupported format version 9/);
+  assert.throws(() => dec.decode(new Uint8Array([1, 2, 3, 4])), /bad magic/);
+  assert.throws(() => dec.decode(new Uint8Array([0x42, 0x56, 1, 3, 50])), /truncated/);
+  assert.throws(() => dec.decode(new Uint8Array([0x42, 0x56, 1, 7, 0, 0, 0, 0, 0])), /unknown message type 7/);
+});
