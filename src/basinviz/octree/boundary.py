@@ -1,0 +1,356 @@
+"""Domain-boundary caps of the octree leaves (§4), quadtree-merged, closed with the interior.
+
+Public face: :func:`boundary_patch` (one patch) and :func:`boundary_faces` (all patches).
+
+The box side ``face`` (``f = axis*2 + side``, ARCHITECTURE numbering) is covered by the faces
+of the leaves touching it. Each such leaf face is sampled at its corners plus the cached
+midpoints of its edges (a box face has no other side, so never a centre):
+
+* **homogeneous** (one label at all its samples): a square of that label. Four sibling squares
+  of one label merge into their parent square (quadtree, §4) up to the patch's root level.
+* **mixed**: cut by the very segments the interior surface has on that face (same polygon
+  rule and same global sub-edge vertices as :mod:`basinviz.octree.surface`); each label's
+  region is a polygon, ear-clipped.
+
+Every cap triangle has ``back`` = the label, ``front`` = ``-3`` (``labels.OUTSIDE``), normal
+out of the box. A square is triangulated over **all its perimeter points** (the cached
+lattice points on its sides — exactly the vertices that neighbouring pieces have there;
+crossings never lie on a homogeneous side), fanned from its centre when it has more than 4,
+so caps and interior surface are closed per label with no T-junctions.
+
+Patches and change sets: a patch is one (level-3 root touching the box, box face ``f``) pair,
+``patch id = (root cell id << 3) | f`` (the forest's seam). A :class:`BoundaryPatch` holds
+
+* ``rect_origin int64[R,3]`` (lattice, min corner, on the box plane), ``rect_size int64[R]``
+  (lattice), ``rect_label int16[R]`` — the compact form for the codec: (face, square, label);
+* ``triangles int32[T,3,3]`` fine units, ``back int16[T]``, ``front int16[T]`` (= -3) and
+  ``tri_rect int64[T]`` (index of the square a triangle belongs to, ``-1`` for a piece of a
+  mixed leaf face) — the exact closed geometry. A decoder given only the squares may draw each
+  as two triangles (T-junctions inside one plane are invisible) or re-insert the perimeter
+  points of its neighbours.
+
+Re-emit a patch whenever any of its leaves changed *or* any leaf touching it changed its
+sampling (the leaves you re-mesh beside a refined region): replace the whole patch.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .. import lattice
+from ..labels import OUTSIDE
+from ..mesh import tables as T
+from ..mesh.construct import edge_vertex, polygon_segments
+from . import transition as tr
+from .surface import _ranks, leaf_samples
+from .surface_edges import crossing_positions
+
+FINE = lattice.FINE
+
+
+@dataclass(frozen=True)
+class BoundaryPatch:
+    """Caps of one box face of a patch (or of many, concatenated). See the module docstring."""
+
+    face: np.ndarray  # uint8[R] box face of each square
+    rect_origin: np.ndarray
+    rect_size: np.ndarray
+    rect_label: np.ndarray
+    triangles: np.ndarray
+    back: np.ndarray
+    front: np.ndarray
+    tri_rect: np.ndarray
+    tri_face: np.ndarray  # uint8[T]
+
+
+def _on_face(origin, size, face, max_level):
+    a, side = face // 2, face % 2
+    if side == 0:
+        return origin[:, a] == 0
+    return origin[:, a] + size == (1 << max_level)
+
+
+def _face_grid_polygon(face: int, present: np.ndarray) -> list:
+    return tr._face_polygons(present)[face][0]
+
+
+def boundary_patch(leaves, *, face: int, cache, max_level: int, smoothing: float = 0.0,
+                   edge_search: int = 0, sampler=None, merge_level: int = lattice.ROOT_LEVEL) -> BoundaryPatch:
+    """Caps on box face ``face`` of the given leaves (those not on that face are ignored).
+
+    Squares are merged by quadtree up to ``merge_level`` (the patch's root level by default);
+    ``smoothing``/``edge_search``/``sampler`` must be those used for :func:`mesh_leaves`.
+    """
+    face = int(face)
+    if not 0 <= face < 6:
+        raise ValueError(f"box face must be 0..5, got {face}")
+    origin = np.ascontiguousarray(leaves.origin, np.int64).reshape(-1, 3)
+    level = np.ascontiguousarray(leaves.level, np.int64)
+    size = np.left_shift(np.int64(1), max_level - level)
+    sel = np.flatnonzero(_on_face(origin, size, face, max_level))
+    origin, level, size = origin[sel], level[sel], size[sel]
+    labels = np.asarray(leaves.labels)[sel]
+    samples = leaf_samples(origin, level, labels, cache=cache, max_level=max_level)
+    # only this face's samples: its 4 corners and 4 edge midpoints
+    fc = [int(tr.CORNER_G[c]) for c in T.FACE_CORNERS[face]]
+    fg = fc + [tr._g((tr.GRID[fc[k]] + tr.GRID[fc[(k + 1) % 4]]) // 2) for k in range(4)]
+    cols = np.array([tr._SAMPLE_OF_G[g] for g in fg])
+    fs = samples[:, cols]
+    present = fs != cache.MISSING
+    lab_or = np.where(present, fs, fs[:, :1])
+    homo = (lab_or == lab_or[:, :1]).all(axis=1)
+    # --- homogeneous squares, quadtree-merged
+    sq = _merge_squares(origin[homo], level[homo], fs[homo, 0].astype(np.int16), face, max_level, merge_level)
+    tris, backs, trect = [], [], []
+    r_origin, r_level, r_label = sq
+    r_size = np.left_shift(np.int64(1), max_level - r_level)
+    for i in range(r_origin.shape[0]):
+        poly = _square_perimeter(r_origin[i], int(r_size[i]), face, cache)
+        t = _fan_square(poly, r_origin[i], int(r_size[i]), face)
+        tris.extend(t)
+        backs.extend([int(r_label[i])] * len(t))
+        trect.extend([i] * len(t))
+    # --- mixed leaf faces
+    mixed = np.flatnonzero(~homo)
+    if mixed.size:
+        ranks, labmap, _ = _ranks(fs[mixed], cache.MISSING)
+        # all crossings of these faces, once per global sub-edge
+        need = []
+        polys = []
+        for j, m in enumerate(mixed):
+            pres27 = np.zeros(27, bool)
+            pres27[np.array(fg)[present[m]]] = True
+            poly = _face_grid_polygon(face, pres27)
+            rank_of_g = {g: int(r) for g, r in zip(fg, ranks[j]) if r != tr.ABSENT}
+            polys.append((poly, rank_of_g))
+            for k in range(len(poly)):
+                a, b = poly[k], poly[(k + 1) % len(poly)]
+                if rank_of_g[a] != rank_of_g[b]:
+                    need.append((m, tr._SUB_OF_PAIR[edge_vertex(a, b)]))
+        need_leaf = np.array([n[0] for n in need], np.int64)
+        need_se = np.array([n[1] for n in need], np.int64)
+        p = origin[need_leaf] + (tr.GRID[tr.SUB_START[need_se]] * size[need_leaf][:, None]) // 2
+        ax = tr.SUB_AXIS[need_se]
+        ln = (tr.SUB_LEN[need_se] * size[need_leaf]) // 2
+        pos = crossing_positions(p, ax, ln, cache=cache, max_level=max_level, smoothing=smoothing,
+                                 edge_search=edge_search, sampler=sampler)
+        cpos = {(int(m), int(se)): pos[i] for i, (m, se) in enumerate(need)}
+        for j, m in enumerate(mixed):
+            poly, rank_of_g = polys[j]
+            o, s = origin[m], int(size[m])
+
+            def xyz(v, o=o, s=s, m=m):
+                if isinstance(v, tuple):
+                    return cpos[(int(m), tr._SUB_OF_PAIR[v])]
+                return o * FINE + tr.GRID[v] * (s * FINE // 2)
+
+            for L in sorted(set(rank_of_g.values())):
+                for region in _regions(poly, rank_of_g, L):
+                    pts = np.array([xyz(v) for v in region], np.int64)
+                    t = _ear_clip(pts, face)
+                    tris.extend(t)
+                    backs.extend([int(labmap[j, L])] * len(t))
+                    trect.extend([-1] * len(t))
+    Tn = len(tris)
+    return BoundaryPatch(
+        face=np.full(r_origin.shape[0], face, np.uint8),
+        rect_origin=r_origin, rect_size=r_size, rect_label=r_label,
+        triangles=np.array(tris, np.int64).reshape(-1, 3, 3).astype(np.int32),
+        back=np.array(backs, np.int16), front=np.full(Tn, OUTSIDE, np.int16),
+        tri_rect=np.array(trect, np.int64), tri_face=np.full(Tn, face, np.uint8),
+    )
+
+
+def boundary_faces(leaves, *, cache, max_level: int, smoothing: float = 0.0, edge_search: int = 0,
+                   sampler=None, merge_level: int = lattice.ROOT_LEVEL) -> BoundaryPatch:
+    """All caps of all six box faces for the given leaves (normally all leaves), concatenated."""
+    parts = [boundary_patch(leaves, face=f, cache=cache, max_level=max_level, smoothing=smoothing,
+                            edge_search=edge_search, sampler=sampler, merge_level=merge_level) for f in range(6)]
+    return concat_patches(parts)
+
+
+def concat_patches(parts) -> BoundaryPatch:
+    r_off = np.cumsum([0] + [p.rect_size.shape[0] for p in parts])[:-1]
+    return BoundaryPatch(
+        face=np.concatenate([p.face for p in parts]),
+        rect_origin=np.concatenate([p.rect_origin.reshape(-1, 3) for p in parts]),
+        rect_size=np.concatenate([p.rect_size for p in parts]),
+        rect_label=np.concatenate([p.rect_label for p in parts]),
+        triangles=np.concatenate([p.triangles for p in parts]),
+        back=np.concatenate([p.back for p in parts]),
+        front=np.concatenate([p.front for p in parts]),
+        tri_rect=np.concatenate([np.where(p.tri_rect >= 0, p.tri_rect + o, -1) for p, o in zip(parts, r_off)]),
+        tri_face=np.concatenate([p.tri_face for p in parts]),
+    )
+
+
+def _merge_squares(origin, level, label, face, max_level, merge_level):
+    """Quadtree merge of homogeneous squares: 4 siblings of one label → parent (≥ merge_level)."""
+    a = face // 2
+    origin = origin.copy()
+    level = level.copy()
+    label = label.copy()
+    while True:
+        merged_any = False
+        if origin.shape[0] == 0:
+            break
+        deep = level > merge_level
+        psize = np.left_shift(np.int64(1), max_level - (level - 1))
+        porig = (origin // psize[:, None]) * psize[:, None]
+        porig[:, a] = origin[:, a] if face % 2 == 0 else origin[:, a]
+        key = np.concatenate([level[:, None], porig, label[:, None].astype(np.int64)], axis=1)
+        key = np.where(deep[:, None], key, -1 - np.arange(origin.shape[0])[:, None])
+        uk, inv, cnt = np.unique(key, axis=0, return_inverse=True, return_counts=True)
+        inv = inv.ravel()
+        full = (cnt[inv] == 4) & deep
+        if not full.any():
+            break
+        merged_any = True
+        keep = ~full
+        # one representative per merged group
+        grp = np.flatnonzero(full)
+        _, first = np.unique(inv[grp], return_index=True)
+        rep = grp[first]
+        new_o = porig[rep].copy()
+        if face % 2 == 1:
+            # high side: the parent square's plane is the box plane; origin along the axis is
+            # (2^N - parent size)
+            new_o[:, a] = (1 << max_level) - psize[rep]
+        else:
+            new_o[:, a] = 0
+        origin = np.concatenate([origin[keep], new_o])
+        level = np.concatenate([level[keep], level[rep] - 1])
+        label = np.concatenate([label[keep], label[rep]])
+        if not merged_any:
+            break
+    o = np.lexsort((origin[:, 2], origin[:, 1], origin[:, 0], level)) if origin.shape[0] else np.zeros(0, np.int64)
+    return origin[o], level[o], label[o]
+
+
+def _square_corners(o, s, face):
+    """Fine-unit corners of the square of a cell (origin o, size s) on its face ``face``, ccw outside."""
+    return [(o + T.CORNER_OFFSETS[int(c)] * s) * FINE for c in T.FACE_CORNERS[face]]
+
+
+def _square_perimeter(o, s, face, cache):
+    """All cached lattice points on the square's perimeter in ccw order (fine units)."""
+    cs = [(o + T.CORNER_OFFSETS[int(c)] * s) for c in T.FACE_CORNERS[face]]
+    out = []
+    for k in range(4):
+        a, b = np.asarray(cs[k], np.int64), np.asarray(cs[(k + 1) % 4], np.int64)
+        out.append(a * FINE)
+        out.extend(p * FINE for p in _cached_between(a, b, cache))
+    return out
+
+
+def _cached_between(a, b, cache):
+    """Cached points strictly between lattice points a and b (aligned segment), ordered a → b.
+
+    A cached point strictly inside an aligned segment implies its midpoint is cached (it is the
+    corner of a subdivided ancestor), so midpoint recursion finds them all."""
+    d = b - a
+    if np.abs(d).max() < 2:
+        return []
+    m = a + d // 2
+    if cache.get(lattice.point_keys(m[None]))[0] == cache.MISSING:
+        return []
+    return _cached_between(a, m, cache) + [m] + _cached_between(m, b, cache)
+
+
+def _fan_square(poly, o, s, face):
+    if len(poly) == 4:
+        return [(poly[0], poly[1], poly[2]), (poly[0], poly[2], poly[3])]
+    centre = (sum(np.asarray(p, np.int64) for p in _square_corners(o, s, face)) // 4)
+    n = len(poly)
+    return [(centre, poly[i], poly[(i + 1) % n]) for i in range(n)]
+
+
+def _regions(poly, rank_of_g, L):
+    """Region polygons of label ``L`` on a face polygon, ccw from outside, as vertex names:
+    grid ids for sample points, ``(g_a, g_b)`` tuples for crossings."""
+    n = len(poly)
+    labs = [rank_of_g[g] for g in poly]
+    ins = [lab == L for lab in labs]
+    segs = polygon_segments(poly, ins, tr.polygon_connected(labs, L))
+    jump = dict(segs)  # leaving crossing -> entering crossing
+    seq = []  # boundary sequence with crossings inserted
+    for k in range(n):
+        seq.append(poly[k])
+        if ins[k] != ins[(k + 1) % n]:
+            seq.append(edge_vertex(poly[k], poly[(k + 1) % n]))
+    where = {v: i for i, v in enumerate(seq)}
+    seen = set()
+    out = []
+    for k in range(n):
+        if not ins[k] or poly[k] in seen:
+            continue
+        region = []
+        i = where[poly[k]]
+        while True:
+            v = seq[i]
+            if not isinstance(v, tuple):
+                if v in seen:
+                    break
+                seen.add(v)
+                region.append(v)
+                i = (i + 1) % len(seq)
+            else:
+                region.append(v)  # leaving crossing
+                w = jump[v]
+                g = tr.degenerate_through(v, w)
+                if g is not None:
+                    region.append(g)  # segment along the side through a one-point run
+                region.append(w)  # entering crossing
+                i = (where[w] + 1) % len(seq)
+        out.append(region)
+    return out
+
+
+def _ear_clip(pts: np.ndarray, face: int) -> list:
+    """Triangulate a simple polygon (fine units, ccw seen from outside the box face) by ear clipping.
+
+    Keeps the vertex order so each triangle's right-hand normal points out of the box."""
+    a = face // 2
+    b, c = [x for x in range(3) if x != a]
+    uv = pts[:, [b, c]].astype(np.int64)
+    idx = list(range(len(pts)))
+    area = 0
+    for i in range(len(idx)):
+        p, q = uv[idx[i - 1]], uv[idx[i]]
+        area += int(p[0]) * int(q[1]) - int(q[0]) * int(p[1])
+    if area == 0:
+        return []  # a one-point run's sliver: no area
+    sgn = 1 if area > 0 else -1
+    out = []
+
+    def cross(o, p, q):
+        return int((p[0] - o[0]) * (q[1] - o[1]) - (p[1] - o[1]) * (q[0] - o[0]))
+
+    guard = 0
+    while len(idx) > 3 and guard < 10000:
+        guard += 1
+        n = len(idx)
+        for i in range(n):
+            i0, i1, i2 = idx[i - 1], idx[i], idx[(i + 1) % n]
+            if sgn * cross(uv[i0], uv[i1], uv[i2]) <= 0:
+                continue
+            ok = True
+            for j in idx:
+                if j in (i0, i1, i2):
+                    continue
+                p = uv[j]
+                d1, d2, d3 = sgn * cross(uv[i0], uv[i1], p), sgn * cross(uv[i1], uv[i2], p), sgn * cross(uv[i2], uv[i0], p)
+                if d1 >= 0 and d2 >= 0 and d3 >= 0:
+                    ok = False
+                    break
+            if ok:
+                out.append((pts[i0], pts[i1], pts[i2]))
+                idx.pop(i)
+                break
+        else:
+            raise ValueError("ear clipping failed (polygon not simple)")
+    if len(idx) == 3:
+        if sgn * cross(uv[idx[0]], uv[idx[1]], uv[idx[2]]) > 0:
+            out.append((pts[idx[0]], pts[idx[1]], pts[idx[2]]))
+    return out

@@ -1,0 +1,298 @@
+"""Local surface topology of one leaf from its boundary samples (§2.1, §2.2, §3.1.2 Fig. 4).
+
+A leaf is described by the labels at the points of its **3×3×3 half-step grid** that exist
+(``g = x + 3y + 9z``, ``x, y, z ∈ {0, 1, 2}`` in half edges; ``g = 13``, the centre, never
+exists): the 8 corners always, an edge midpoint or face centre iff it is a corner of a finer
+neighbour (docs: ``forest.py`` invariant 2). A leaf with only its 8 corners is a plain
+Marching Cubes cell and uses the generated tables of :mod:`basinviz.mesh.tables`; any other
+non-empty leaf is a **transition cell** built constructively with
+:mod:`basinviz.mesh.construct` (face polygons → directed segments → closed loops):
+
+* every face is cut into the polygons both leaves sharing it see alike: one polygon (its 4
+  corners plus the present edge midpoints, ccw from outside) when the face centre is absent,
+  else the 4 quads of the 3×3 grid;
+* per polygon and label ``L`` (``L`` inside vs the rest, like the §2.2 dissection) the
+  **polygon rule**: when ``L`` forms several runs around the polygon it is *connected* iff
+  ``L`` is the smallest label that forms several runs. On a plain quad this is exactly the
+  face-ambiguity rule of docs/ARCHITECTURE.md, so a transition cell agrees with a table cell,
+  and on any polygon the two labels of a binary polygon decide alike;
+* loops of 3 vertices are one triangle; longer loops are fanned from a **centroid vertex**
+  (rounded to fine units, strictly inside the cell), so no triangle edge lies in a cell face
+  except the face segments themselves — no T-junctions with the finer neighbours;
+* with ≥ 3 labels every label is dissected; a loop of ``L`` equal to the reversed loop of
+  ``M`` is emitted once (``back = L``, ``front = M``), unmatched loops get ``front = -4``.
+
+Surface vertices are named by **local sub-edges** (:data:`SUB_START`, :data:`SUB_END`: grid
+points, full cube edges 0–11 first, numbered like the tables' edges); the crossing sits on
+the sub-edge (its midpoint unless smoothed / edge-searched), which is the finer neighbour's
+own cell edge, so both cells place the vertex alike.
+
+:func:`pattern_topology` maps a normalised pattern (rank of each sample's label, 255 where
+absent) to a :class:`Topology`; it is memoised (transition patterns repeat a lot).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..mesh import tables as T
+from ..mesh.construct import chain_loops, edge_vertex, polygon_segments
+
+ABSENT = 255  # rank of a grid point that is not sampled
+
+GRID = np.array([(g % 3, (g // 3) % 3, g // 9) for g in range(27)], np.int64)  # half-step coords
+CORNER_G = np.array([2 * (int(o[0]) + 3 * int(o[1]) + 9 * int(o[2])) for o in T.CORNER_OFFSETS], np.int64)
+#: the 26 sample points in a fixed order: the 8 corners (corner order) then the 18 optional ones
+_ones = (GRID == 1).sum(axis=1)
+OPTIONAL_G = np.array([g for g in range(27) if _ones[g] in (1, 2)], np.int64)
+SAMPLE_G = np.concatenate([CORNER_G, OPTIONAL_G])
+assert SAMPLE_G.shape == (26,)
+_SAMPLE_OF_G = {int(g): i for i, g in enumerate(SAMPLE_G)}
+SAMPLE_HALF = GRID[SAMPLE_G]  # int64[26,3] half-step offsets of the samples
+
+
+def _g(c) -> int:
+    return int(c[0]) + 3 * int(c[1]) + 9 * int(c[2])
+
+
+def _make_subedges():
+    start, end, axis, length = [], [], [], []
+    # full cube edges first, numbered like the tables
+    for e in range(12):
+        a, b = (int(x) for x in T.EDGE_CORNERS[e])
+        start.append(int(CORNER_G[a])); end.append(int(CORNER_G[b]))
+        axis.append(int(T.EDGE_AXIS[e])); length.append(2)
+    # half edges on the cube surface (both on border edges and inside faces)
+    for g in range(27):
+        c = GRID[g]
+        for a in range(3):
+            if c[a] == 2:
+                continue
+            d = c.copy(); d[a] += 1
+            h = _g(d)
+            # both endpoints on the surface, and the segment not through the interior
+            others = [ax for ax in range(3) if ax != a]
+            if not any(c[o] in (0, 2) for o in others):
+                continue
+            start.append(g); end.append(h); axis.append(a); length.append(1)
+    return (np.array(start, np.int64), np.array(end, np.int64), np.array(axis, np.int64),
+            np.array(length, np.int64))
+
+
+SUB_START, SUB_END, SUB_AXIS, SUB_LEN = _make_subedges()
+N_SUB = SUB_START.shape[0]
+assert N_SUB == 60
+GRID_V = N_SUB  #: vertex id of grid point g is GRID_V + g (sample points inserted on degenerate segments)
+CENT_V = GRID_V + 27  #: vertex id of the centroid of loop j is CENT_V + j
+_SUB_OF_PAIR = {edge_vertex(int(a), int(b)): i for i, (a, b) in enumerate(zip(SUB_START, SUB_END))}
+
+
+def global_subedges(origin: np.ndarray, size: np.ndarray, se: np.ndarray):
+    """Lattice start ``int64[G,k,3]``, axis ``int64[G,k]``, length ``int64[G,k]`` of local sub-edges
+    ``se`` of leaves (origin, size). Half-length sub-edges only occur on leaves of even size."""
+    origin = np.asarray(origin, np.int64).reshape(-1, 3)
+    size = np.asarray(size, np.int64)
+    start2 = GRID[SUB_START[se]]
+    p = origin[:, None, :] + (start2[None] * size[:, None, None]) // 2
+    ax = np.broadcast_to(SUB_AXIS[se], (origin.shape[0], len(se)))
+    ln = (SUB_LEN[se][None, :] * size[:, None]) // 2
+    return p, ax, ln
+
+
+def _face_polygons(present: np.ndarray):
+    """Per face: list of polygons (grid-point lists ccw from outside) for a presence mask[27]."""
+    out = []
+    for f in range(6):
+        cs = [int(CORNER_G[c]) for c in T.FACE_CORNERS[f]]
+        mids = [_g((GRID[cs[k]] + GRID[cs[(k + 1) % 4]]) // 2) for k in range(4)]
+        centre = _g(sum(GRID[c] for c in cs) // 4)
+        if present[centre]:
+            polys = [[cs[k], mids[k], centre, mids[(k - 1) % 4]] for k in range(4)]
+        else:
+            poly = []
+            for k in range(4):
+                poly.append(cs[k])
+                if present[mids[k]]:
+                    poly.append(mids[k])
+            polys = [poly]
+        out.append(polys)
+    return out
+
+
+def _runs(labels: list) -> dict:
+    """Number of maximal cyclic runs of each label around a polygon."""
+    n = len(labels)
+    runs: dict = {}
+    for k in range(n):
+        if labels[k] != labels[k - 1]:
+            runs[labels[k]] = runs.get(labels[k], 0) + 1
+    if not runs:  # homogeneous
+        runs[labels[0]] = 1
+    return runs
+
+
+def polygon_connected(labels: list, label) -> bool:
+    """The polygon rule: ``label`` with several runs is connected iff it is the smallest such label.
+
+    On a quad this is the face-ambiguity rule of docs/ARCHITECTURE.md (other diagonal of two
+    labels → connected; of one label ``Q`` → the smaller of ``label``, ``Q``)."""
+    runs = _runs(labels)
+    multi = [q for q, r in runs.items() if r >= 2]
+    return bool(multi) and label == min(multi) and runs.get(label, 0) >= 2
+
+
+@dataclass(frozen=True)
+class Topology:
+    """Triangles of one pattern in local vertex ids.
+
+    Vertex ids ``< N_SUB`` are sub-edge crossings, ``GRID_V + g`` the sample point ``g``,
+    ``CENT_V + j`` the centroid of loop ``j`` (``centroid_of[j]``: vertex ids of that loop). ``back``/``front`` are label ranks
+    (``-4`` = not-defined region); ``kind`` 0 interface, 1 junction.
+    """
+
+    tris: np.ndarray  # int64[t,3]
+    back: np.ndarray  # int64[t]
+    front: np.ndarray  # int64[t] (rank, or labels.UNDEFINED)
+    kind: np.ndarray  # uint8[t]
+    centroid_of: tuple  # tuple of int64 arrays
+    subedges: np.ndarray  # sorted unique sub-edge ids used
+
+
+UNDEFINED = -4
+_MEMO: dict = {}
+
+
+def degenerate_through(v, w):
+    """Grid point ``g`` if the segment between crossings ``v``, ``w`` (corner-id pairs) runs along a
+    straight polygon side through the sample point ``g`` (a one-point run cut off), else None."""
+    common = set(v) & set(w)
+    if len(common) != 1:
+        return None
+    g = common.pop()
+    x = v[0] if v[1] == g else v[1]
+    y = w[0] if w[1] == g else w[1]
+    if (GRID[x] + GRID[y] == 2 * GRID[g]).all():
+        return g
+    return None
+
+
+def _loops_for(polys, rank_of_g, L):
+    """Loops of dissection ``L`` as local vertex ids. A segment along a straight side through a
+    one-point run gets that sample point as a vertex (so caps / neighbours meet it without a
+    T-junction); a loop of only such segments (2 crossings) bounds nothing and is dropped."""
+    segs = []
+    for poly in polys:
+        labs = [rank_of_g[g] for g in poly]
+        ins = [lab == L for lab in labs]
+        segs.extend(polygon_segments(poly, ins, polygon_connected(labs, L)))
+    out = []
+    for lp in chain_loops(segs):
+        if len(lp) < 3:
+            continue
+        ids = []
+        for k, v in enumerate(lp):
+            ids.append(_SUB_OF_PAIR[v])
+            g = degenerate_through(v, lp[(k + 1) % len(lp)])
+            if g is not None:
+                ids.append(GRID_V + g)
+        out.append(ids)
+    return out
+
+
+def _face_bits(corner_ranks, L) -> int:
+    bits = 0
+    for f in range(6):
+        labs = [corner_ranks[int(c)] for c in T.FACE_CORNERS[f]]
+        if polygon_connected(labs, L):
+            bits |= 1 << f
+    return bits
+
+
+def _canon_loop(lp):
+    """(key of the loop, key of the same loop reversed) — cyclic sequences of vertex ids."""
+    def canon(x):
+        i = x.index(min(x))
+        return tuple(x[i:] + x[:i])
+    lp = list(lp)
+    return canon(lp), canon(lp[::-1])
+
+
+def _canon_tri(t):
+    return _canon_loop(t)
+
+
+def _pair(per_label, labels_here, dissect, canon):
+    """Emit each item once: (item, back, front, kind); an item of ``L`` equal to the reversed item
+    of ``M`` is merged (front = M), unmatched items of a ≥3-label cell get front = -4 (§2.2)."""
+    if len(labels_here) == 2:
+        return [(it, labels_here[0], labels_here[1], 0) for it in per_label[dissect[0]]]
+    avail: dict = {}
+    for L in dissect:
+        for it in per_label[L]:
+            avail.setdefault(canon(it)[0], []).append(L)
+    out = []
+    for L in dissect:
+        for it in per_label[L]:
+            key, rkey = canon(it)
+            if L not in avail.get(key, ()):
+                continue  # consumed as the partner of an earlier label
+            avail[key].remove(L)
+            partners = avail.get(rkey, [])
+            if partners:
+                M = partners.pop(0)
+                out.append((it, L, M, 0))
+            else:
+                out.append((it, L, UNDEFINED, 1))
+    return out
+
+
+def pattern_topology(pattern: bytes) -> Topology:
+    """Topology of a leaf whose 26 samples (``SAMPLE_G`` order) have label ranks ``pattern``."""
+    topo = _MEMO.get(pattern)
+    if topo is None:
+        topo = _build(np.frombuffer(pattern, np.uint8))
+        _MEMO[pattern] = topo
+    return topo
+
+
+def _build(ranks: np.ndarray) -> Topology:
+    rank_of_g = {int(g): int(r) for g, r in zip(SAMPLE_G, ranks) if r != ABSENT}
+    present = np.zeros(27, bool)
+    present[list(rank_of_g)] = True
+    labels_here = sorted(set(rank_of_g.values()))
+    plain = not present[OPTIONAL_G].any()
+    dissect = labels_here[:1] if len(labels_here) == 2 else labels_here
+    tris, back, front, kind, cents = [], [], [], [], []
+    if plain:
+        corner_ranks = [int(r) for r in ranks[:8]]
+        per_label = {}
+        for L in dissect:
+            case = sum(1 << i for i in range(8) if corner_ranks[i] == L)
+            idx = T.table_index(case, _face_bits(corner_ranks, L))
+            per_label[L] = [tuple(int(e) for e in t) for t in T.TRI_EDGES[idx, : T.TRI_COUNT[idx]]]
+        entries = _pair(per_label, labels_here, dissect, _canon_tri)
+        for t, b, fr, k in entries:
+            tris.append(t); back.append(b); front.append(fr); kind.append(k)
+    else:
+        polys = [p for fp in _face_polygons(present) for p in fp]
+        per_label = {L: _loops_for(polys, rank_of_g, L) for L in dissect}
+        for lp, b, fr, k in _pair(per_label, labels_here, dissect, _canon_loop):
+            if len(lp) == 3:
+                vt = [tuple(lp[::-1])]
+            else:
+                c = CENT_V + len(cents)
+                cents.append(np.array(lp, np.int64))
+                rev = list(reversed(lp))
+                vt = [(c, rev[i], rev[(i + 1) % len(rev)]) for i in range(len(rev))]
+            tris.extend(vt)
+            back.extend([b] * len(vt)); front.extend([fr] * len(vt)); kind.extend([k] * len(vt))
+    used_sub = sorted({v for t in tris for v in t if v < N_SUB} | {v for c in cents for v in c if v < N_SUB})
+    return Topology(
+        tris=np.array(tris, np.int64).reshape(-1, 3),
+        back=np.array(back, np.int64),
+        front=np.array(front, np.int64),
+        kind=np.array(kind, np.uint8),
+        centroid_of=tuple(cents),
+        subedges=np.array(used_sub, np.int64),
+    )
