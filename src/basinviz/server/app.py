@@ -197,8 +197,10 @@ def list_systems_json() -> list[dict]:
 def describe_spec(spec) -> dict:
     params = [p.to_dict() for p in spec.params]
     for p in params:
-        p["value"] = spec.values.get(p["name"], p["default"]) if hasattr(spec, "values") else p["default"]
+        p["value"] = spec.param_values.get(p["name"], p["default"])
     return {"name": spec.name, "kind": spec.kind, "params": params,
+            "aliases": [[a, list(t)] for a, t in getattr(spec, "aliases", ())],
+            "variables": list(getattr(spec, "variables", ("x", "y", "z"))),
             "domain": [list(spec.domain[0]), list(spec.domain[1])],
             "equations": list(getattr(spec, "equations", ())),
-            "doc": getattr(spec, "doc", "") or getattr(spec, "description", "")}
+            "doc": getattr(spec, "description", ""), "source": getattr(spec, "source", "")}

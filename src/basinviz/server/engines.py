@@ -16,7 +16,8 @@ class EngineError(ValueError):
 
 def real_pipeline_available() -> bool:
     try:
-        from ..octree import Refiner  # noqa: F401
+        from .refiner_engine import _refiner_class
+        _refiner_class()
         from ..codec import encode_changes  # noqa: F401
     except Exception:
         return False

@@ -138,6 +138,10 @@ class Session:
                 await self.handle(m)
             except (P.ProtocolError, LimitError, EngineError) as e:
                 await self.error(str(e), **getattr(e, "extra", {}))
+            except (WebSocketDisconnect, asyncio.CancelledError):
+                raise
+            except Exception as e:  # a bug must not end the session
+                await self.error(f"internal error handling the message: {type(e).__name__}: {e}")
 
     async def handle(self, m) -> None:
         if isinstance(m, P.Start):

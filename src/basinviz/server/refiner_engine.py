@@ -1,0 +1,370 @@
+"""The production session engine: octree ``Refiner`` (§3) + ``codec`` (§3.3) + the store.
+
+Store reuse: the refiner classifies through ``Refiner._classify_domain(X)``; this engine wraps
+that one method per instance so lattice points already in the store are answered from it
+and only the misses reach :func:`basinviz.classify.classify`. Every new batch is committed
+to the store in one transaction together with the catalog it refers to. (Proposed to the
+octree engineer as a public hook ``Refiner(..., known_labels=(keys, labels))``.)
+"""
+from __future__ import annotations
+
+import threading
+
+import numpy as np
+
+from .. import lattice
+from ..labels import SPECIAL_NAMES
+from .engine import EngineStats, StepResult
+from .engines import EngineError, slice_points
+from .known import KnownLabels
+
+
+def build_spec(m):
+    """A ``SystemSpec`` from a ``start`` message (errors → :class:`EngineError`)."""
+    from ..systems import ExpressionError, SpecError, system, system_from_expressions
+
+    try:
+        if m.custom is not None:
+            c = m.custom
+            spec = system_from_expressions(c.equations, kind=c.kind, params=dict(c.params), name=c.name or "custom",
+                                           domain=c.domain)
+            if m.params:
+                spec = spec.with_params(**m.params)
+        else:
+            spec = system(m.system or "game3d", **m.params)
+        if m.domain is not None:
+            spec = spec.with_domain(*m.domain)
+        if m.settings.max_iter is not None:
+            spec = spec.with_settings(max_iter=int(m.settings.max_iter))
+    except ExpressionError as e:
+        raise EngineError(str(e), field="custom.equations", line=e.line, col=e.col, name=e.name,
+                          detail=e.message) from None
+    except SpecError as e:
+        raise EngineError(str(e)) from None
+    return spec
+
+
+def _executor():
+    import os
+
+    addr = os.environ.get("BASINVIZ_SCHEDULER")
+    if not addr:
+        return None
+    from ..classify import DaskExecutor
+
+    return DaskExecutor(addr)
+
+
+def _refiner_class():
+    try:
+        from ..octree import Refiner
+    except ImportError:
+        from ..octree.refine import Refiner
+    return Refiner
+
+
+class RefinerEngine:
+    def __init__(self, spec, *, settings: dict, store=None, cancel: threading.Event | None = None):
+        from ..classify import AttractorCatalog
+
+        self.spec = spec
+        self.max_level = N = int(settings["max_level"])
+        self.settings = settings
+        self.cancel = cancel
+        ds = store.dataset(spec.hash, spec_json=spec.to_json()) if store is not None else None
+        self.known = KnownLabels(ds, max_level=N)
+        catalog = None
+        if ds is not None:
+            cj = ds.load_catalog()
+            if cj:
+                try:
+                    catalog = AttractorCatalog.from_json(cj)
+                except Exception:
+                    catalog = None
+                    self.known = KnownLabels(None, max_level=N)  # labels refer to a lost catalog
+        Refiner = _refiner_class()
+        self.refiner = Refiner(spec, max_level=N, curvature=float(settings.get("curvature") or 0.0),
+                               smoothing=float(settings.get("smoothing") or 0.0),
+                               edge_search=int(settings.get("edge_search") or 0), catalog=catalog,
+                               executor=_executor())
+        self._orig_classify = self.refiner._classify_domain
+        self.refiner._classify_domain = self._classify_domain
+        self._catalog_json = ds.load_catalog() if ds is not None else None
+        self.new_classified = 0
+        self.ntri: dict[int, int] = {}
+        self.npatch: dict[int, int] = {}
+        self.triangles = 0
+        self._stats = EngineStats(reused=self.known.loaded)
+        self._closed = False
+        self.units = 4
+
+    # -------------------------------------------------------------- classification
+    def _classify_domain(self, X: np.ndarray) -> np.ndarray:
+        if self._closed or (self.cancel is not None and self.cancel.is_set()):
+            raise _Cancelled()
+        X = np.asarray(X, np.float64)
+        lo, hi = (np.asarray(v, np.float64) for v in self.spec.domain)
+        F = (X - lo) / (hi - lo) * float(1 << self.max_level)
+        P = np.rint(F)
+        exact = np.all(np.abs(F - P) < 1e-6, axis=1) & np.all((P >= 0) & (P <= (1 << self.max_level)), axis=1)
+        lab = np.empty(len(X), np.int16)
+        keys = lattice.point_keys(P[exact].astype(np.int64))
+        got, known = self.known.lookup(keys)
+        ex_idx = np.flatnonzero(exact)
+        lab[ex_idx[known]] = got[known]
+        need = np.ones(len(X), bool)
+        need[ex_idx[known]] = False
+        if need.any():
+            new = np.asarray(self._orig_classify(X[need]), np.int16)
+            lab[need] = new
+            self.new_classified += int(need.sum())
+            # commit lattice points (not edge-search samples) with the catalog they refer to
+            sel = np.zeros(len(X), bool)
+            sel[ex_idx[~known]] = True
+            cat = self.refiner.catalog
+            cj = cat.to_json() if cat is not None else None
+            if cj is not None and cj != self._catalog_json and self.known.dataset is not None:
+                self.known.dataset.save_catalog(cj)
+                self._catalog_json = cj
+            kk = lattice.point_keys(P[sel].astype(np.int64))
+            self.known.record(kk, lab[sel])
+        return lab
+
+    # --------------------------------------------------------------------- steps
+    def prologue(self) -> list[bytes]:
+        from ..codec import encode_tables
+
+        return [encode_tables()]
+
+    def step(self, view_dir=None):
+        r = self.refiner
+        if r.done:
+            self._stats.done = True
+            return None
+        import time
+
+        t0 = time.perf_counter()
+        try:
+            cs = r.step(view_dir, units=self.units)
+        except _Cancelled:
+            return None
+        # adapt the step size: several progressive units per step keep per-step overhead low,
+        # while a step stays short enough to follow the view and to stop quickly (§3.2)
+        dt = time.perf_counter() - t0
+        if dt < 0.12 and self.units < 64:
+            self.units *= 2
+        elif dt > 0.4 and self.units > 1:
+            self.units //= 2
+        for cid in cs.removed.tolist():
+            self.triangles -= self.ntri.pop(cid, 0)
+        n = np.diff(cs.offsets)
+        for cid, k in zip(cs.ids.tolist(), n.tolist()):
+            self.ntri[cid] = k
+            self.triangles += k
+        bn = np.diff(cs.boundary_offsets)
+        for pid, k in zip(cs.boundary_ids.tolist(), bn.tolist()):
+            self.triangles += k - self.npatch.get(pid, 0)
+            self.npatch[pid] = k
+        return StepResult(changes=cs, level=int(cs.level), done=r.done)
+
+    def merge(self, changes: list):
+        """Coalesce consecutive change sets: apply order removed → added → patches, per set."""
+        from ..octree.changes import ChangeSet
+
+        if len(changes) == 1:
+            return changes[0]
+        removed: list[int] = []
+        removed_set: set[int] = set()
+        added: dict[int, tuple] = {}
+        patches: dict[int, tuple] = {}
+        for cs in changes:
+            for cid in cs.removed.tolist():
+                if cid in added:
+                    del added[cid]
+                elif cid not in removed_set:
+                    removed_set.add(cid)
+                    removed.append(cid)
+            o = cs.offsets
+            for k, cid in enumerate(cs.ids.tolist()):
+                added[cid] = (cs.kind[k], cs.labels[k], cs.triangles[o[k]:o[k + 1]], cs.front[o[k]:o[k + 1]],
+                              cs.back[o[k]:o[k + 1]])
+            bo = cs.boundary_offsets
+            for k, pid in enumerate(cs.boundary_ids.tolist()):
+                patches[pid] = (cs.boundary_triangles[bo[k]:bo[k + 1]], cs.boundary_back[bo[k]:bo[k + 1]])
+        ids = np.array(sorted(added), np.int64)
+        vals = [added[i] for i in ids.tolist()]
+        offs = np.zeros(len(ids) + 1, np.int64)
+        offs[1:] = np.cumsum([len(v[2]) for v in vals]) if vals else []
+        pids = np.array(sorted(patches), np.int64)
+        pv = [patches[i] for i in pids.tolist()]
+        boffs = np.zeros(len(pids) + 1, np.int64)
+        boffs[1:] = np.cumsum([len(v[0]) for v in pv]) if pv else []
+        last = changes[-1]
+
+        def cat(arrs, shape, dtype):
+            return np.ascontiguousarray(np.concatenate(arrs), dtype) if arrs else np.zeros(shape, dtype)
+
+        return ChangeSet(
+            step=last.step, level=last.level, unit=last.unit, max_level=last.max_level,
+            removed=np.array(removed, np.int64), ids=ids,
+            kind=np.array([v[0] for v in vals], np.uint8), labels=cat([v[1][None] for v in vals], (0, 8), np.int16),
+            offsets=offs, triangles=cat([v[2] for v in vals], (0, 3, 3), np.int32),
+            front=cat([v[3] for v in vals], (0,), np.int16), back=cat([v[4] for v in vals], (0,), np.int16),
+            boundary_ids=pids, boundary_offsets=boffs, boundary_triangles=cat([v[0] for v in pv], (0, 3, 3), np.int32),
+            boundary_back=cat([v[1] for v in pv], (0,), np.int16))
+
+    def encode(self, cs) -> list[bytes]:
+        from ..codec import encode_changes
+
+        return [encode_changes(cs, max_level=self.max_level)]
+
+    # --------------------------------------------------------------------- state
+    def stats(self) -> EngineStats:
+        r = self.refiner
+        s = self._stats
+        s.done = bool(r.done)
+        s.level = self.max_level if r.done else (int(r.upass[~r.udone].min()) if r.initialized else 0)
+        s.classified = int(self.known.keys.size)
+        s.new_classified = self.new_classified
+        s.triangles = int(self.triangles)
+        s.fractions = self.fractions()
+        return s
+
+    def fractions(self) -> dict:
+        """Volume fraction per label: each leaf's corners share its volume (§6 legend)."""
+        f = self.refiner.forest
+        if not self.refiner.initialized:
+            return {}
+        live = f.live()
+        if len(live) == 0:
+            return {}
+        lab = f.labels_of(live)
+        vol = (f.size_of(live).astype(np.float64) ** 3) / 8.0
+        w = np.repeat(vol, 8)
+        vals, inv = np.unique(lab.ravel(), return_inverse=True)
+        tot = np.bincount(inv, weights=w)
+        tot /= tot.sum()
+        return {int(v): float(t) for v, t in zip(vals, tot)}
+
+    def catalog(self) -> list[dict]:
+        cat = self.refiner.catalog
+        out = []
+        if cat is not None:
+            for a in cat.attractors if hasattr(cat, "attractors") else [cat[i] for i in range(len(cat))]:
+                out.append(dict(id=int(a.id), kind=a.kind, period=int(a.period),
+                                points=np.round(np.asarray(a.points)[:64], 6).tolist(), color=a.color,
+                                description=a.describe()))
+        return out
+
+    def describe(self) -> dict:
+        from .app import describe_spec
+
+        d = describe_spec(self.spec)
+        return {"system": self.spec.name, "kind": self.spec.kind, "params": self.spec.param_values,
+                "param_info": d["params"], "domain": d["domain"], "variables": list(self.spec.variables),
+                "hash": self.spec.hash, "max_level": self.max_level, "engine": "octree",
+                "special": {str(k): v for k, v in SPECIAL_NAMES.items()}}
+
+    def domain(self):
+        return [list(self.spec.domain[0]), list(self.spec.domain[1])]
+
+    def preview_slice(self, axis: int, at: float, res: int) -> np.ndarray:
+        """§4 preview from stored classifications only: nearest corner of the leaf containing each pixel."""
+        try:
+            from ..octree import preview_slice as _ps  # the octree stage's own, when it exists
+        except ImportError:
+            _ps = None
+        r = self.refiner
+        if not r.initialized:
+            return np.full((res, res), -2, np.int16)
+        if _ps is not None:
+            try:
+                return np.asarray(_ps(r, axis=axis, at=at, res=res), np.int16)
+            except TypeError:
+                pass
+        N = self.max_level
+        lo, hi = self.spec.domain
+        pts = slice_points((0, 0, 0), (1, 1, 1), axis, at, res, 0, res) * float(1 << N)
+        p = np.clip(np.floor(pts), 0, (1 << N) - 1).astype(np.int64)
+        f = r.forest
+        slots = f.locate(p)
+        lab = f.labels_of(slots)
+        size = f.size_of(slots).astype(np.float64)
+        off = np.rint((pts - f.org[slots]) / size[:, None]).astype(np.int64).clip(0, 1)
+        corner = off[:, 0] + 2 * off[:, 1] + 4 * off[:, 2]
+        return lab[np.arange(len(slots)), corner].reshape(res, res).astype(np.int16)
+
+    def full_slice_rows(self, axis, at, res, r0, r1) -> np.ndarray:
+        from ..classify import classify
+
+        pts = slice_points(*self.spec.domain, axis, at, res, r0, r1)
+        c = classify(self.spec, pts, catalog=self.refiner.catalog)
+        return np.asarray(c.labels, np.int16).reshape(r1 - r0, res)
+
+    def orbit(self, point, steps):
+        from ..classify import classify
+        from ..systems import compile_rhs
+
+        rhs = compile_rhs(self.spec)
+        p = self.spec.param_array()
+        x = np.asarray(point, np.float64).copy()
+        out = [x.copy()]
+        if self.spec.kind == "map":
+            for _ in range(steps):
+                x = np.array(rhs(x[0], x[1], x[2], p), np.float64)
+                if not np.all(np.isfinite(x)) or np.abs(x).max() > 1e6:
+                    break
+                out.append(x.copy())
+        elif self.spec.kind == "flow":
+            dt = self.spec.settings.dt
+            sub = self.spec.settings.sample_steps
+            f = lambda v: np.array(rhs(v[0], v[1], v[2], p), np.float64)  # noqa: E731
+            for _ in range(steps):
+                for _ in range(sub):
+                    k1 = f(x); k2 = f(x + dt / 2 * k1); k3 = f(x + dt / 2 * k2); k4 = f(x + dt * k3)
+                    x = x + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+                if not np.all(np.isfinite(x)) or np.abs(x).max() > 1e6:
+                    break
+                out.append(x.copy())
+        label = int(classify(self.spec, np.asarray(point, np.float64)[None], catalog=self.refiner.catalog).labels[0])
+        return np.array(out), label
+
+    def mesh(self):
+        from ..mesh import Mesh
+
+        m = self.refiner.current_model()
+        tris, front, back, kind = m.soup()
+        N = self.max_level
+        fine = tris.reshape(-1, 3).astype(np.int64)
+        uniq, inv = np.unique(fine, axis=0, return_inverse=True)
+        lo, hi = self.spec.domain
+        verts = lattice.lattice_to_domain(uniq / float(lattice.FINE), lo, hi, max_level=N).astype(np.float32)
+        return Mesh(vertices=verts, fine=uniq, faces=inv.reshape(-1, 3).astype(np.int32), front=front, back=back,
+                    kind=kind)
+
+    def export(self, fmt: str) -> bytes:
+        import os
+        import tempfile
+
+        m = self.mesh()
+        try:
+            from ..mesh import export_mesh
+            from ..mesh import export as _check  # noqa: F401  (the mesh stage's exporter)
+        except ImportError:  # mesh exporter not available: plain trimesh, no per-label primitives
+            import trimesh
+
+            return trimesh.Trimesh(m.vertices, m.faces, process=False).export(file_type=fmt)
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, f"model.{fmt}")
+            export_mesh(m, path, catalog=self.refiner.catalog)
+            with open(path, "rb") as fh:
+                return fh.read()
+
+    def close(self) -> None:
+        self._closed = True
+        if self.cancel is not None:
+            self.cancel.set()
+
+
+class _Cancelled(Exception):
+    pass
