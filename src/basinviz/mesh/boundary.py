@@ -300,10 +300,16 @@ def _face_caps(G, rects, sq_seg, sq_nseg, sq_reg, sq_reglen):
             loc[7] = ((u * W + v) << 2) | 2
             np_ = _split_square(l4, sq_seg, sq_nseg, sq_reg, sq_reglen, poly, ln, pl)
             for p in range(np_):
-                for i in range(1, ln[p] - 1):
-                    tri[nt, 0] = loc[poly[p, 0]]
-                    tri[nt, 1] = loc[poly[p, i]]
-                    tri[nt, 2] = loc[poly[p, i + 1]]
+                n = ln[p]
+                r = 0  # fan from a square corner when the polygon has one: centroids stay off the curve
+                for i in range(n):
+                    if poly[p, i] < 4:
+                        r = i
+                        break
+                for i in range(1, n - 1):
+                    tri[nt, 0] = loc[poly[p, r]]
+                    tri[nt, 1] = loc[poly[p, (r + i) % n]]
+                    tri[nt, 2] = loc[poly[p, (r + i + 1) % n]]
                     lab[nt] = pl[p]
                     nt += 1
     return tri[:nt], lab[:nt]

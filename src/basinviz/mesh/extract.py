@@ -13,7 +13,7 @@ from .boundary import BOX_FACES, face_caps
 from .cells import _CORNER_OFF, _EDGE_AXIS, _EDGE_CORNERS, _FACE_CORNERS, _TRI_COUNT, _TRI_EDGES
 from .mesh import KIND_BOUNDARY, Mesh
 from .smoothing import FINE, PointCache, edge_search as _edge_search, smooth_shifts
-from .volume import count_cells, edge_bits, emit_cells, number_vertices, smoothing_counts
+from .volume import count_cells, edge_bits, emit_cells, smoothing_counts, vertex_list
 
 JUNCTION_MODES = ("undefined",)
 
@@ -70,13 +70,13 @@ def extract(labels_volume, *, lo=(0.0, 0.0, 0.0), hi=(1.0, 1.0, 1.0), smoothing:
     ncell = np.array(lab.shape, np.int64) - 1
     stats: dict = {}
     with _threads(threads):
-        bits, vcount = edge_bits(lab)
+        bits, vlocal, vcount = edge_bits(lab)
         plane_base = np.zeros(lab.shape[0] + 1, np.int64)
         np.cumsum(vcount, out=plane_base[1:])
         nv = int(plane_base[-1])
-        vbase, vpt, vax = number_vertices(bits, plane_base, nv)
+        vpt, vax = vertex_list(bits, plane_base, nv)
         t1 = time.perf_counter()
-        counts = count_cells(lab, _FACE_CORNERS, _TRI_COUNT, _TRI_EDGES)
+        counts = count_cells(lab, bits, _FACE_CORNERS, _TRI_COUNT, _TRI_EDGES)
         slab_base = np.zeros(counts.size + 1, np.int64)
         np.cumsum(counts, out=slab_base[1:])
         nf = int(slab_base[-1])
@@ -84,7 +84,7 @@ def extract(labels_volume, *, lo=(0.0, 0.0, 0.0), hi=(1.0, 1.0, 1.0), smoothing:
         back = np.empty(nf, np.int16)
         front = np.empty(nf, np.int16)
         kind = np.empty(nf, np.uint8)
-        emit_cells(lab, bits, vbase, slab_base, _FACE_CORNERS, _TRI_COUNT, _TRI_EDGES, _EDGE_CORNERS, _EDGE_AXIS,
+        emit_cells(lab, bits, vlocal, plane_base, slab_base, _FACE_CORNERS, _TRI_COUNT, _TRI_EDGES, _EDGE_CORNERS, _EDGE_AXIS,
                    _CORNER_OFF, faces, back, front, kind)
         t2 = time.perf_counter()
         shifts = np.full(nv, 16, np.int16)
@@ -105,7 +105,7 @@ def extract(labels_volume, *, lo=(0.0, 0.0, 0.0), hi=(1.0, 1.0, 1.0), smoothing:
         fine[np.arange(nv), vax] += shifts
         t3 = time.perf_counter()
         if boundary:
-            bfaces, bfine, bback = _boundary(lab, bits, vbase, ncell, nv)
+            bfaces, bfine, bback = _boundary(lab, bits, vlocal, plane_base, ncell, nv)
             fine = np.concatenate([fine, bfine])
             faces = np.concatenate([faces, bfaces])
             back = np.concatenate([back, bback])
@@ -118,7 +118,7 @@ def extract(labels_volume, *, lo=(0.0, 0.0, 0.0), hi=(1.0, 1.0, 1.0), smoothing:
     return Mesh(verts, fine, faces, front, back, kind, stats)
 
 
-def _boundary(lab, bits, vbase, ncell, nv):
+def _boundary(lab, bits, vlocal, plane_base, ncell, nv):
     """Caps on the 6 box sides; grid points welded across sides by fine position."""
     tri_all, lab_all, pts_all, cen_all = [], [], [], []
     code_vid = []
@@ -151,7 +151,7 @@ def _boundary(lab, bits, vbase, ncell, nv):
             q = p[m]
             b = bits[q[:, 0], q[:, 1], q[:, 2]].astype(np.int64)
             mask = b & ((1 << ax) - 1)
-            vid[m] = vbase[q[:, 0], q[:, 1], q[:, 2]] + (mask & 1) + (mask >> 1)
+            vid[m] = plane_base[q[:, 0]] + vlocal[q[:, 0], q[:, 1], q[:, 2]] + (mask & 1) + (mask >> 1)
         m0 = typ == 0
         pts_all.append(p[m0] * FINE)
         m3 = typ == 3

@@ -5,11 +5,13 @@ signed count ``n`` of intersected edges orthogonal to it at its two ends (the 8 
 4 cells around the edge: ``+`` at the far end, ``−`` at the near end), quantised to 1/32 of
 the edge (the 5 bits of §3.3) and clamped strictly inside the edge::
 
-    shift = clamp(round(16 - 4 * factor * n), 1, 31)        # in 1/32 of the edge
+    shift = clamp(round(16 + 8 * factor * n), 1, 31)        # in 1/32 of the edge
 
-The sign (away from the end with more orthogonal crossings) was chosen by measurement: it
-reduces the distance to an analytic sphere (see tests/test_mesh_smoothing.py and
-docs/PERFORMANCE.md); ``factor = 0`` is off, ``factor = 1`` moves up to half the edge.
+i.e. a quarter edge per net orthogonal crossing, towards the end with more crossings. Sign
+and scale were chosen by measurement on an analytic sphere (radius 12.4 cells): mean vertex
+distance to the true surface 0.165 cells unsmoothed, 0.106 at factor 0.5, 0.080 at factor 1
+(the optimum; 0.090 at 1.5); the opposite sign makes it worse (0.197 at −0.25). ``factor = 0``
+is off. See tests/test_mesh_smoothing.py and docs/PERFORMANCE.md.
 
 **Edge search.** ``k`` bisection steps on every intersected edge with extra classifications
 (``classify_points(points float64[n,3]) -> int16[n]`` in domain coordinates), cached by
@@ -31,7 +33,7 @@ def smooth_shifts(signed_counts, factor: float) -> np.ndarray:
     its neighbour information and passes the result as ``shifts`` to ``triangulate_cells``.
     """
     n = np.asarray(signed_counts, np.float64)
-    s = np.rint(16.0 - 4.0 * float(factor) * n)
+    s = np.rint(16.0 + 8.0 * float(factor) * n)
     return np.clip(s, 1, 31).astype(np.int16)
 
 

@@ -4,11 +4,13 @@ Passes, each parallel over x-slabs (numba ``prange``):
 
 1. :func:`edge_bits` — per lattice point, 3 bits "the edge to +x / +y / +z changes label";
    counts vertices per slab.
-2. :func:`number_vertices` — one vertex per intersected lattice edge, numbered in
-   (x, y, z, axis) order; ``vbase[p]`` is the id of the first vertex at point ``p`` (edge-indexed
-   welding: the vertex of edge ``(p, a)`` is ``vbase[p] + popcount(bits[p] & ((1<<a)-1))``).
+   The same pass numbers the vertices (one per intersected lattice edge, in (x, y, z, axis)
+   order) plane-locally: the vertex of edge ``(p, a)`` is ``plane_base[x] + vlocal[p] +
+   popcount(bits[p] & ((1<<a)-1))`` — edge-indexed welding, no hashing.
+2. :func:`vertex_list` — lattice point and axis of each vertex.
 3. :func:`count_cells` / :func:`emit_cells` — count pass + emit pass over the cells. Cells whose
-   8 labels agree are skipped at once (most cells); binary cells index the table directly;
+   12 edges are all unintersected are skipped at once by a branch-free row scan of the edge
+   bits (most cells); binary cells index the table directly;
    general cells go through the cell kernel of :mod:`basinviz.mesh.cells`.
 """
 from __future__ import annotations
@@ -23,40 +25,62 @@ POPC = np.array([bin(i).count("1") for i in range(8)], np.int64)
 
 @njit(cache=True, parallel=True)
 def edge_bits(lab):
+    """Edge bits per point and the plane-local vertex numbering ``vlocal`` (one pass)."""
     X, Y, Z = lab.shape
-    bits = np.zeros((X, Y, Z), np.uint8)
+    bits = np.empty((X, Y, Z), np.uint8)
+    vlocal = np.empty((X, Y, Z), np.int32)
     counts = np.zeros(X, np.int64)
     for x in prange(X):
-        c = 0
+        k = 0
+        hx = x + 1 < X
         for y in range(Y):
-            for z in range(Z):
-                v = lab[x, y, z]
-                b = 0
-                if x + 1 < X and lab[x + 1, y, z] != v:
-                    b |= 1
-                if y + 1 < Y and lab[x, y + 1, z] != v:
-                    b |= 2
-                if z + 1 < Z and lab[x, y, z + 1] != v:
-                    b |= 4
-                if b:
-                    bits[x, y, z] = b
-                    c += (b & 1) + ((b >> 1) & 1) + (b >> 2)
-        counts[x] = c
-    return bits, counts
+            hy = y + 1 < Y
+            row = lab[x, y]
+            brow = bits[x, y]
+            vrow = vlocal[x, y]
+            if hx and hy:
+                rx = lab[x + 1, y]
+                ry = lab[x, y + 1]
+                for z in range(Z - 1):
+                    v = row[z]
+                    b = np.uint8(rx[z] != v) | (np.uint8(ry[z] != v) << 1) | (np.uint8(row[z + 1] != v) << 2)
+                    brow[z] = b
+                    vrow[z] = k
+                    k += (b & 1) + ((b >> 1) & 1) + (b >> 2)
+                v = row[Z - 1]
+                b = np.uint8(rx[Z - 1] != v) | (np.uint8(ry[Z - 1] != v) << 1)
+                brow[Z - 1] = b
+                vrow[Z - 1] = k
+                k += (b & 1) + ((b >> 1) & 1)
+            else:
+                for z in range(Z):
+                    v = row[z]
+                    b = 0
+                    if hx and lab[x + 1, y, z] != v:
+                        b |= 1
+                    if hy and lab[x, y + 1, z] != v:
+                        b |= 2
+                    if z + 1 < Z and row[z + 1] != v:
+                        b |= 4
+                    brow[z] = b
+                    vrow[z] = k
+                    k += (b & 1) + ((b >> 1) & 1) + (b >> 2)
+        counts[x] = k
+    return bits, vlocal, counts
 
 
 @njit(cache=True, parallel=True)
-def number_vertices(bits, plane_base, nv):
+def vertex_list(bits, plane_base, nv):
+    """Lattice point and axis of every vertex, in numbering order."""
     X, Y, Z = bits.shape
-    vbase = np.empty((X, Y, Z), np.int32)
     vpt = np.empty((nv, 3), np.int32)
     vax = np.empty(nv, np.int8)
     for x in prange(X):
         k = plane_base[x]
         for y in range(Y):
+            brow = bits[x, y]
             for z in range(Z):
-                b = bits[x, y, z]
-                vbase[x, y, z] = k
+                b = brow[z]
                 if b:
                     for a in range(3):
                         if (b >> a) & 1:
@@ -65,7 +89,23 @@ def number_vertices(bits, plane_base, nv):
                             vpt[k, 2] = z
                             vax[k] = a
                             k += 1
-    return vbase, vpt, vax
+    return vpt, vax
+
+
+@njit(cache=True, inline="always")
+def _mixed_row(bits, x, y, flags):
+    """flags[z] != 0 iff cell (x, y, z) has an intersected edge (branch-free, vectorisable)."""
+    b00 = bits[x, y]
+    b10 = bits[x + 1, y]
+    b01 = bits[x, y + 1]
+    b11 = bits[x + 1, y + 1]
+    any_ = np.uint8(0)
+    for z in range(flags.shape[0]):
+        m = (b00[z] | (b10[z] & 6) | (b01[z] & 5) | (b00[z + 1] & 3) | (b11[z] & 4) | (b10[z + 1] & 2)
+             | (b01[z + 1] & 1))
+        flags[z] = m
+        any_ |= m
+    return any_
 
 
 @njit(cache=True, inline="always")
@@ -102,22 +142,22 @@ def _binary_case(l8):
 
 
 @njit(cache=True, parallel=True)
-def count_cells(lab, face_corners, tri_count, tri_edges):
+def count_cells(lab, bits, face_corners, tri_count, tri_edges):
     X, Y, Z = lab.shape
     counts = np.zeros(X - 1, np.int64)
     for x in prange(X - 1):
         l8 = np.empty(8, np.int16)
+        flags = np.empty(Z - 1, np.uint8)
         e = np.empty((MAX_CELL_TRIS, 3), np.int8)
         bk = np.empty(MAX_CELL_TRIS, np.int16)
         fr = np.empty(MAX_CELL_TRIS, np.int16)
         kd = np.empty(MAX_CELL_TRIS, np.uint8)
         c = 0
         for y in range(Y - 1):
+            if _mixed_row(bits, x, y, flags) == 0:
+                continue
             for z in range(Z - 1):
-                v = lab[x, y, z]
-                if (lab[x + 1, y, z] == v and lab[x, y + 1, z] == v and lab[x + 1, y + 1, z] == v
-                        and lab[x, y, z + 1] == v and lab[x + 1, y, z + 1] == v
-                        and lab[x, y + 1, z + 1] == v and lab[x + 1, y + 1, z + 1] == v):
+                if flags[z] == 0:
                     continue
                 _gather(lab, x, y, z, l8)
                 case, a, b = _binary_case(l8)
@@ -130,17 +170,18 @@ def count_cells(lab, face_corners, tri_count, tri_edges):
 
 
 @njit(cache=True, inline="always")
-def _vid(vbase, bits, x, y, z, a):
-    b = bits[x, y, z]
-    return vbase[x, y, z] + (b & ((1 << a) - 1) & 1) + ((b & ((1 << a) - 1)) >> 1)
+def _vid(plane_base, vlocal, bits, x, y, z, a):
+    b = bits[x, y, z] & ((1 << a) - 1)
+    return plane_base[x] + vlocal[x, y, z] + (b & 1) + (b >> 1)
 
 
 @njit(cache=True, parallel=True)
-def emit_cells(lab, bits, vbase, slab_base, face_corners, tri_count, tri_edges, edge_corners, edge_axis, corner_off,
-               faces, back, front, kind):
+def emit_cells(lab, bits, vlocal, plane_base, slab_base, face_corners, tri_count, tri_edges, edge_corners, edge_axis,
+               corner_off, faces, back, front, kind):
     X, Y, Z = lab.shape
     for x in prange(X - 1):
         l8 = np.empty(8, np.int16)
+        flags = np.empty(Z - 1, np.uint8)
         vid = np.empty(12, np.int64)
         e = np.empty((MAX_CELL_TRIS, 3), np.int8)
         bk = np.empty(MAX_CELL_TRIS, np.int16)
@@ -148,16 +189,15 @@ def emit_cells(lab, bits, vbase, slab_base, face_corners, tri_count, tri_edges, 
         kd = np.empty(MAX_CELL_TRIS, np.uint8)
         o = slab_base[x]
         for y in range(Y - 1):
+            if _mixed_row(bits, x, y, flags) == 0:
+                continue
             for z in range(Z - 1):
-                v = lab[x, y, z]
-                if (lab[x + 1, y, z] == v and lab[x, y + 1, z] == v and lab[x + 1, y + 1, z] == v
-                        and lab[x, y, z + 1] == v and lab[x + 1, y, z + 1] == v
-                        and lab[x, y + 1, z + 1] == v and lab[x + 1, y + 1, z + 1] == v):
+                if flags[z] == 0:
                     continue
                 _gather(lab, x, y, z, l8)
                 for ed in range(12):
                     sc = edge_corners[ed, 0]
-                    vid[ed] = _vid(vbase, bits, x + corner_off[sc, 0], y + corner_off[sc, 1],
+                    vid[ed] = _vid(plane_base, vlocal, bits, x + corner_off[sc, 0], y + corner_off[sc, 1],
                                    z + corner_off[sc, 2], edge_axis[ed])
                 case, a, b = _binary_case(l8)
                 if case >= 0:
