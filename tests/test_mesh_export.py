@@ -1,0 +1,63 @@
+"""Export through trimesh: PLY (binary, front/back face properties), GLB per label side, OBJ."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import trimesh
+
+from basinviz.mesh import export_mesh, extract
+from basinviz.mesh.export import label_colors
+
+
+@pytest.fixture(scope="module")
+def mesh():
+    rng = np.random.default_rng(1)
+    return extract(rng.integers(0, 3, (6, 5, 7)).astype(np.int16), smoothing=0.5)
+
+
+def test_ply_binary_with_front_back(tmp_path, mesh):
+    p = export_mesh(mesh, tmp_path / "m.ply")
+    head = p.read_bytes()[:400].decode("ascii", "replace")
+    assert "format binary_little_endian" in head
+    assert "property short front" in head and "property short back" in head
+    t = trimesh.load(p, process=False)
+    raw = t.metadata["_ply_raw"]["face"]["data"]
+    assert np.array_equal(raw["front"], mesh.front) and np.array_equal(raw["back"], mesh.back)
+    assert np.array_equal(t.faces, mesh.faces)
+    np.testing.assert_allclose(t.vertices, mesh.vertices, atol=1e-6)
+
+
+def test_glb_one_primitive_per_label_side(tmp_path, mesh):
+    p = export_mesh(mesh, tmp_path / "m.glb", catalog={0: "#ff0000", 1: (0, 255, 0)})
+    s = trimesh.load(p)
+    names = set(s.geometry)
+    labels = {int(v) for v in mesh.labels() if v != -3}
+    assert names == {f"label_{L}" for L in labels}
+    g0 = s.geometry["label_0"]
+    assert len(g0.faces) == len(mesh.faces_of_label(0))
+    assert tuple(g0.visual.face_colors[0][:3]) == (255, 0, 0)
+    assert tuple(s.geometry["label_1"].visual.face_colors[0][:3]) == (0, 255, 0)
+    ax = np.linspace(-1, 1, 13)
+    ball = (np.linalg.norm(np.stack(np.meshgrid(ax, ax, ax, indexing="ij"), -1), axis=-1) < 0.6).astype(np.int16)
+    s2 = trimesh.load(export_mesh(extract(ball), tmp_path / "b.glb"))
+    for g in s2.geometry.values():  # each label's outward skin (caps included) is watertight
+        assert g.is_watertight and g.is_winding_consistent
+    assert s2.geometry["label_1"].volume > 0  # normals point out of the label
+
+
+def test_obj_and_bad_format(tmp_path, mesh):
+    p = export_mesh(mesh, tmp_path / "m.obj")
+    t = trimesh.load(p, process=False)
+    assert len(t.faces) == mesh.n_faces
+    with pytest.raises(ValueError, match="unsupported mesh format"):
+        export_mesh(mesh, tmp_path / "m.stl")
+
+
+def test_label_colors_default_and_catalog_like():
+    class Cat:
+        def colors_rgb(self, labels):
+            return {L: (1, 2, 3) for L in labels}
+
+    assert label_colors([0, 5], Cat()) == {0: (1, 2, 3), 5: (1, 2, 3)}
+    c = label_colors([0, 1, -1, -4])
+    assert len(set(c.values())) == 4
