@@ -171,6 +171,54 @@ def _cmd_systems(args) -> int:
     return 0
 
 
+def _cmd_mesh(args) -> int:
+    import time
+
+    import numpy as np
+
+    from .classify import classify
+    from .mesh import export_mesh, extract
+
+    _out_kind(args.out, ("ply", "glb", "obj"))
+    if not 1 <= args.res <= 1024:
+        raise CliError(f"--res {args.res}: must be in 1..1024 cells per axis")
+    if not 0 <= args.edge_search <= 5:
+        raise CliError(f"--edge-search {args.edge_search}: must be in 0..5 bisection steps")
+    spec = _spec_from_args(args)
+    lo, hi = (np.asarray(b, np.float64) for b in spec.domain)
+    n = args.res
+    axes = [np.linspace(lo[i], hi[i], n + 1) for i in range(3)]
+    pts = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
+    t0 = time.perf_counter()
+    with _Progress(f"{spec.name} classify {n + 1}^3 lattice") as prog:
+        c = classify(spec, pts, threads=args.threads, executor=_executor(args), progress=prog)
+    t1 = time.perf_counter()
+    classify_points = None
+    if args.edge_search:
+        def classify_points(p):
+            return classify(spec, p, catalog=c.catalog, threads=args.threads, executor=_executor(args)).labels
+
+    m = extract(c.labels.reshape(n + 1, n + 1, n + 1), lo=lo, hi=hi, smoothing=args.smoothing,
+                edge_search=args.edge_search, classify_points=classify_points, threads=args.threads)
+    t2 = time.perf_counter()
+    export_mesh(m, args.out, catalog=c.catalog)
+    t3 = time.perf_counter()
+    kinds = np.bincount(m.kind, minlength=3)
+    info = {"system": spec.name, "params": dict(spec.values), "res": n, "out": args.out, "triangles": m.n_faces,
+            "vertices": m.n_vertices, "interface": int(kinds[0]), "junction": int(kinds[1]), "boundary": int(kinds[2]),
+            "labels": [int(v) for v in np.unique(c.labels)],
+            "extra_classifications": int(m.stats.get("extra_classifications", 0)),
+            "seconds": {"classify": round(t1 - t0, 3), "mesh": round(t2 - t1, 3), "export": round(t3 - t2, 3)}}
+    if args.json:
+        print(json.dumps(info, indent=2))
+    else:
+        print(f"wrote {args.out}: {m.n_faces:,} triangles ({kinds[0]:,} interface, {kinds[1]:,} junction, "
+              f"{kinds[2]:,} boundary), {m.n_vertices:,} vertices, labels {info['labels']}")
+        extra = f", {info['extra_classifications']:,} extra classifications" if args.edge_search else ""
+        print(f"classify {t1 - t0:.2f} s, mesh {t2 - t1:.2f} s{extra}, export {t3 - t2:.2f} s")
+    return 0
+
+
 # --------------------------------------------------------------------------- parser
 def _add_common(p, *, scheduler=True):
     p.add_argument("system", help="built-in system name (see `basinviz systems`)")
@@ -202,6 +250,15 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--points", required=True, help="P.npy, float (N, 3)")
     p.add_argument("--out", required=True, help="L.npy, int16 (N,)")
     p.set_defaults(func=_cmd_classify)
+
+    p = sub.add_parser("mesh", help="classify the uniform (N+1)^3 lattice and mesh its basin surfaces (§2, §4)")
+    _add_common(p)
+    p.add_argument("--res", type=int, required=True, help="cells per axis N")
+    p.add_argument("--smoothing", type=float, default=0.0, help="surface smoothing factor (§2.3; 0 = off, 1 = best)")
+    p.add_argument("--edge-search", type=int, default=0, metavar="K",
+                   help="bisection steps per intersected edge with extra classifications (0..5)")
+    p.add_argument("--out", required=True, help="FILE.ply, FILE.glb or FILE.obj")
+    p.set_defaults(func=_cmd_mesh)
 
     p = sub.add_parser("systems", help="list built-in systems with parameters and ranges")
     p.add_argument("--json", action="store_true", help="as JSON")
