@@ -1,0 +1,277 @@
+// basinviz client entry: connects one WebSocket session, streams the progressive model (§3.2, §5)
+// into the 3D view, and drives legend, refinement controls, cutting plane and system editor.
+import { Decoder, MeshModel } from './decoder.js';
+import { BasinScene } from './scene.js';
+import { Legend } from './legend.js';
+import { SlicePanel } from './slice.js';
+import { SystemPanel } from './systems.js';
+import { readState, writeState } from './urlstate.js';
+import { $, fmtBytes, fmtInt, throttle, toast } from './util.js';
+
+const state = readState();
+const scene = new BasinScene($('#gl'));
+const legend = new Legend($('#legend tbody'), () => { scene.applyStyle(); refreshSliceImage(); });
+scene.style = (label) => legend.style(label);
+const slice = new SlicePanel($('#slice2d'), legend);
+
+let ws = null, sid = null, decoder = new Decoder(), model = new MeshModel();
+let dirty = false, lastBuild = 0, bytesReceived = 0, generation = 0, started = false;
+let progress = { level: 0, classified: 0, triangles: 0, done: false };
+let paused = false, limits = null, domainKey = '';
+let rateWindow = [];
+
+const systems = new SystemPanel({
+  state,
+  onStart: (msg) => startSystem(msg),
+});
+
+// ----------------------------------------------------------------- connection
+function wsUrl() {
+  const proto = location.protocol === 'https:' ? 'wss:' : 'ws:';
+  const tok = new URLSearchParams(location.search).get('token');
+  return `${proto}//${location.host}/ws${tok ? `?token=${encodeURIComponent(tok)}` : ''}`;
+}
+
+function connect() {
+  ws = new WebSocket(wsUrl());
+  ws.binaryType = 'arraybuffer';
+  ws.onopen = () => { $('#conn').textContent = 'connected'; $('#conn').className = 'pill on'; };
+  ws.onclose = () => {
+    $('#conn').textContent = 'offline'; $('#conn').className = 'pill off';
+    setTimeout(connect, 1500);
+  };
+  ws.onmessage = (ev) => {
+    if (typeof ev.data === 'string') onJson(JSON.parse(ev.data));
+    else onBinary(ev.data);
+  };
+}
+
+function send(obj) {
+  if (ws && ws.readyState === WebSocket.OPEN) ws.send(JSON.stringify(obj));
+}
+
+function onBinary(buf) {
+  bytesReceived += buf.byteLength;
+  let msg;
+  try { msg = decoder.decode(buf); } catch (e) { console.warn('decode error', e); toast(`decode error: ${e.message}`); return; }
+  if (msg.type === 'changes') {
+    model.apply(msg);
+    dirty = true;
+  }
+}
+
+function onJson(m) {
+  switch (m.type) {
+    case 'hello':
+      sid = m.session; limits = m.limits;
+      $('#inLevel').max = String(limits.max_level);
+      systems.ready.then(() => systems.start());
+      break;
+    case 'started': {
+      generation = m.generation; started = true;
+      decoder = new Decoder(); model = new MeshModel(); dirty = true;
+      scene.clearModel();
+      const key = JSON.stringify([m.system, m.domain]);
+      const first = domainKey === '';
+      scene.setDomain(m.domain, m.max_level, { fit: first ? !state.cam : key !== domainKey });
+      if (first && state.cam) applyCamera(state.cam);
+      domainKey = key;
+      legend.reset(m.special);
+      systems.started(m);
+      $('#sysTitle').textContent = `${m.system} · ${Object.entries(m.params || {}).slice(0, 6).map(([k, v]) => `${k}=${+v.toFixed(4)}`).join(' ')}`;
+      progress = { level: 0, classified: 0, triangles: 0, done: false };
+      rateWindow = [];
+      slice.clear();
+      setPaused(false, false);
+      if (slice.visible) requestPreview();
+      saveState();
+      break;
+    }
+    case 'catalog':
+      legend.setCatalog(m.attractors);
+      scene.setGlyphs(m.attractors, (id) => legend.color(id));
+      scene.glyphs.visible = $('#showGlyphs').checked;
+      break;
+    case 'progress':
+      if (m.generation !== undefined && m.generation !== generation) break;
+      progress = m;
+      legend.setFractions(m.fractions || {});
+      updateProgress();
+      break;
+    case 'slice':
+      slice.show(m);
+      scene.setSlice({ axis: m.axis, at: m.at, canvas: slice.canvas, visible: slice.visible });
+      $('#sliceInfo').textContent = m.preview ? `preview from the octree (${m.res}², no new classifications)`
+        : (m.complete ? `full slice ${m.res}² computed` : `computing full slice… rows ${m.rows[1]}/${m.res}`);
+      break;
+    case 'orbit':
+      scene.setOrbit(m.points, legend.color(m.label));
+      toast(`orbit of (${m.start.map(v => v.toFixed(3)).join(', ')}): ${m.points.length} points → ${legend.name(m.label)}`, 'info');
+      break;
+    case 'state':
+      if (m.paused !== undefined) setPaused(m.paused, false);
+      break;
+    case 'error':
+      if (m.field === 'custom.equations') systems.showExprError(m);
+      else if (systems.pendingStart) systems.showStartError(m.message);
+      else toast(m.message);
+      console.info('server error:', m.message);
+      break;
+    default:
+      break;
+  }
+}
+
+function startSystem(msg) {
+  send({ ...msg, settings: settingsFromUi(), view: scene.viewDir() });
+}
+
+// ----------------------------------------------------------------- progress panel
+function updateProgress() {
+  const now = performance.now();
+  rateWindow.push([now, progress.new_classified || 0]);
+  while (rateWindow.length > 2 && now - rateWindow[0][0] > 3000) rateWindow.shift();
+  const [t0, c0] = rateWindow[0];
+  const rate = now > t0 ? ((progress.new_classified || 0) - c0) / ((now - t0) / 1000) : 0;
+  $('#sLevel').textContent = `${progress.level} / ${progress.max_level ?? '–'}`;
+  $('#sClass').textContent = `${fmtInt(progress.classified)}${progress.reused ? ` (${fmtInt(progress.reused)} from store)` : ''}`;
+  $('#sTri').textContent = fmtInt(model.triangleCount);
+  $('#sBytes').textContent = `${fmtBytes(bytesReceived)}${model.triangleCount ? ` · ${(bytesReceived / model.triangleCount).toFixed(2)} B/tri` : ''}`;
+  $('#sRate').textContent = progress.done ? '–' : `${fmtInt(Math.max(0, rate))} points/s`;
+  $('#sStatus').textContent = progress.done ? 'done' : (paused ? 'paused' : 'refining');
+  const ml = progress.max_level || 8;
+  $('#progBar').style.width = `${progress.done ? 100 : Math.max(0, Math.min(100, ((progress.level - 3) / Math.max(1, ml - 3)) * 100))}%`;
+}
+
+function setPaused(p, tell = true) {
+  paused = p;
+  $('#btnPause').textContent = p ? 'Resume' : 'Pause';
+  if (tell) send({ type: p ? 'pause' : 'resume' });
+  updateProgress();
+}
+
+// ----------------------------------------------------------------- refinement settings
+const sliders = [['#inLevel', '#oLevel', 'max_level', v => v], ['#inCurv', '#oCurv', 'curvature', v => `${v}°`],
+  ['#inSmooth', '#oSmooth', 'smoothing', v => (+v).toFixed(2)], ['#inEdge', '#oEdge', 'edge_search', v => v]];
+function settingsFromUi() {
+  return { max_level: +$('#inLevel').value, curvature: +$('#inCurv').value, smoothing: +$('#inSmooth').value, edge_search: +$('#inEdge').value };
+}
+for (const [inp, out, key, fmt] of sliders) {
+  const el = $(inp);
+  if (state.settings && state.settings[key] !== undefined) el.value = state.settings[key];
+  const show = () => { $(out).textContent = fmt(el.value); };
+  show();
+  el.addEventListener('input', show);
+  el.addEventListener('change', () => { send({ type: 'settings', ...settingsFromUi() }); saveState(); });
+}
+
+// ----------------------------------------------------------------- slices
+const requestPreview = throttle(() => {
+  if (!started) return;
+  send({ type: 'slice_preview', axis: +$('#sliceAxis').value, at: +$('#inSlice').value, res: 256 });
+}, 80);
+function refreshSliceImage() { slice.redraw(); if (slice.last) scene.setSlice({ axis: slice.last.axis, at: slice.last.at, canvas: slice.canvas, visible: slice.visible }); }
+function sliceChanged() {
+  $('#oSlice').textContent = sliceCoord().toFixed(4);
+  scene.setSlice({ axis: +$('#sliceAxis').value, at: +$('#inSlice').value, canvas: slice.canvas, visible: slice.visible });
+  requestPreview();
+  saveState();
+}
+function sliceCoord() {
+  const a = +$('#sliceAxis').value, [lo, hi] = scene.domain;
+  return lo[a] + (+$('#inSlice').value) * (hi[a] - lo[a]);
+}
+if (state.slice) {
+  $('#sliceAxis').value = String(state.slice.axis); $('#inSlice').value = String(state.slice.at);
+  $('#sliceOn').checked = !!state.slice.on; $('#clipOn').checked = !!state.slice.clip;
+}
+slice.visible = $('#sliceOn').checked;
+scene.setClip($('#clipOn').checked);
+$('#inSlice').addEventListener('input', sliceChanged);
+$('#sliceAxis').addEventListener('change', sliceChanged);
+$('#sliceOn').addEventListener('change', () => { slice.visible = $('#sliceOn').checked; sliceChanged(); });
+$('#clipOn').addEventListener('change', () => { scene.setClip($('#clipOn').checked); sliceChanged(); });
+$('#btnFullSlice').addEventListener('click', () => {
+  send({ type: 'slice_full', axis: +$('#sliceAxis').value, at: +$('#inSlice').value, res: +$('#sliceRes').value });
+  $('#sliceInfo').textContent = 'computing full slice…';
+});
+$('#btnSlicePng').addEventListener('click', () => download(slice.canvas.toDataURL('image/png'), 'basinviz-slice.png'));
+slice.onPick = (p) => send({ type: 'pick', point: p, steps: 600 });
+setInterval(() => { if (slice.visible && started && !progress.done && !paused && (!slice.last || slice.last.preview)) requestPreview(); }, 1500);
+
+// ----------------------------------------------------------------- view options, actions
+$('#boundaryMode').value = state.boundary || 'on';
+scene.setBoundaryMode($('#boundaryMode').value);
+$('#boundaryMode').addEventListener('change', () => { scene.setBoundaryMode($('#boundaryMode').value); saveState(); });
+$('#showGlyphs').addEventListener('change', () => { scene.glyphs.visible = $('#showGlyphs').checked; });
+$('#btnPause').addEventListener('click', () => setPaused(!paused));
+$('#btnShot').addEventListener('click', () => { scene.render(); download(scene.canvas.toDataURL('image/png'), 'basinviz.png'); });
+$('#btnGlb').addEventListener('click', () => sid && download(`/api/session/${sid}/model.glb`, 'basinviz.glb'));
+$('#btnPly').addEventListener('click', () => sid && download(`/api/session/${sid}/model.ply`, 'basinviz.ply'));
+$('#btnLink').addEventListener('click', async () => {
+  saveState();
+  try { await navigator.clipboard.writeText(location.href); toast('link copied', 'info'); } catch { toast(location.href, 'info'); }
+});
+
+function download(href, name) {
+  const a = document.createElement('a');
+  a.href = href; a.download = name;
+  document.body.appendChild(a); a.click(); a.remove();
+}
+
+// click (not drag) on a surface -> orbit of that point
+let down = null;
+scene.canvas.addEventListener('pointerdown', (e) => { down = [e.clientX, e.clientY]; });
+scene.canvas.addEventListener('pointerup', (e) => {
+  if (!down || Math.hypot(e.clientX - down[0], e.clientY - down[1]) > 4 || e.button !== 0) return;
+  const p = scene.pick(e.clientX, e.clientY);
+  if (p) send({ type: 'pick', point: p, steps: 600 });
+});
+
+// camera -> selective refinement follows the view (§3.2); camera goes into the URL
+const sendView = throttle(() => send({ type: 'view', dir: scene.viewDir() }), 250);
+scene.controls.addEventListener('change', () => { sendView(); saveStateSoon(); });
+
+function applyCamera(c) {
+  scene.camera.position.set(c[0], c[1], c[2]);
+  scene.controls.target.set(c[3], c[4], c[5]);
+  scene.controls.update();
+}
+
+// ----------------------------------------------------------------- URL state
+function saveState() {
+  const p = scene.camera.position, t = scene.controls.target;
+  writeState({
+    ...systems.urlState(),
+    settings: settingsFromUi(),
+    cam: [p.x, p.y, p.z, t.x, t.y, t.z].map(v => +v.toFixed(4)),
+    slice: { axis: +$('#sliceAxis').value, at: +$('#inSlice').value, on: $('#sliceOn').checked ? 1 : 0, clip: $('#clipOn').checked ? 1 : 0 },
+    boundary: $('#boundaryMode').value,
+    legend: legend.urlState(),
+  });
+}
+const saveStateSoon = throttle(saveState, 500);
+if (state.legend) legend.restore(state.legend);
+
+// ----------------------------------------------------------------- render loop
+function frame(now) {
+  if (dirty && now - lastBuild > Math.min(600, 60 + model.triangleCount / 4000)) {
+    dirty = false; lastBuild = now;
+    scene.setModel(model.arrays());
+    updateProgress();
+  }
+  scene.render();
+  requestAnimationFrame(frame);
+}
+requestAnimationFrame(frame);
+
+// ----------------------------------------------------------------- automation hook
+window.basinviz = {
+  stats: () => ({ triangles: model.triangleCount, bytesReceived, level: progress.level || 0,
+    classified: progress.classified || 0, done: !!progress.done && !dirty, generation, drawn: scene.triangles }),
+  session: () => sid,
+  scene,
+  send,
+};
+
+connect();

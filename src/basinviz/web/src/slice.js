@@ -1,0 +1,69 @@
+// The 2D cutting-plane panel (§4): label image from the octree preview or the full slice;
+// clicking a pixel asks for the orbit of that point.
+export class SlicePanel {
+  constructor(canvas, legend) {
+    this.canvas = canvas;
+    this.ctx = canvas.getContext('2d');
+    this.legend = legend;
+    this.last = null;
+    this.visible = false;
+    this.onPick = null;
+    canvas.addEventListener('click', (e) => {
+      if (!this.last || !this.onPick) return;
+      const r = canvas.getBoundingClientRect();
+      const s = (e.clientX - r.left) / r.width, t = 1 - (e.clientY - r.top) / r.height;
+      const { axis, at, domain } = this.last;
+      const [lo, hi] = domain;
+      const u = [0, 1, 2].filter(a => a !== axis);
+      const p = [0, 0, 0];
+      p[axis] = lo[axis] + at * (hi[axis] - lo[axis]);
+      p[u[0]] = lo[u[0]] + s * (hi[u[0]] - lo[u[0]]);
+      p[u[1]] = lo[u[1]] + t * (hi[u[1]] - lo[u[1]]);
+      this.onPick(p);
+    });
+    this.clear();
+  }
+
+  clear() {
+    this.last = null;
+    this.ctx.fillStyle = '#000';
+    this.ctx.fillRect(0, 0, this.canvas.width, this.canvas.height);
+  }
+
+  /** m: {axis, at, res, labels (base64 int16, rows = second in-plane axis, row 0 at the bottom), domain, preview} */
+  show(m) {
+    const raw = atob(m.labels);
+    const bytes = new Uint8Array(raw.length);
+    for (let i = 0; i < raw.length; i++) bytes[i] = raw.charCodeAt(i);
+    this.last = { ...m, labels: new Int16Array(bytes.buffer) };
+    this.redraw();
+  }
+
+  redraw() {
+    const m = this.last;
+    if (!m) return;
+    const n = m.res;
+    if (this.canvas.width !== n) { this.canvas.width = n; this.canvas.height = n; }
+    const img = this.ctx.createImageData(n, n);
+    const lut = new Map();
+    const rgb = (label) => {
+      let c = lut.get(label);
+      if (!c) {
+        const st = this.legend.style(label);
+        const h = st.color.replace('#', '');
+        c = [parseInt(h.slice(0, 2), 16), parseInt(h.slice(2, 4), 16), parseInt(h.slice(4, 6), 16), st.visible ? 255 : 40];
+        lut.set(label, c);
+      }
+      return c;
+    };
+    for (let j = 0; j < n; j++) {
+      const y = n - 1 - j;
+      for (let i = 0; i < n; i++) {
+        const c = rgb(m.labels[j * n + i]);
+        const o = 4 * (y * n + i);
+        img.data[o] = c[0]; img.data[o + 1] = c[1]; img.data[o + 2] = c[2]; img.data[o + 3] = c[3];
+      }
+    }
+    this.ctx.putImageData(img, 0, 0);
+  }
+}

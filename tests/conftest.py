@@ -1,0 +1,99 @@
+"""Shared fixtures for the web tests: a real ``basinviz serve`` subprocess on a free port."""
+from __future__ import annotations
+
+import os
+import signal
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+BUNDLE = ROOT / "src" / "basinviz" / "web" / "static" / "bundle.js"
+CHROMIUM = os.environ.get("BASINVIZ_CHROMIUM", "/usr/bin/chromium")
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+class ServerProcess:
+    """``python -m basinviz.server`` on 127.0.0.1:<free port> with its own data dir."""
+
+    def __init__(self, data_dir: Path, *, max_level: int = 7, extra=()):
+        self.data_dir = Path(data_dir)
+        self.port = free_port()
+        self.url = f"http://127.0.0.1:{self.port}"
+        env = dict(os.environ, PYTHONUNBUFFERED="1")
+        self.log = open(self.data_dir.parent / f"server-{self.port}.log", "w")
+        self.proc = subprocess.Popen(
+            [sys.executable, "-m", "basinviz.server", "--host", "127.0.0.1", "--port", str(self.port),
+             "--data-dir", str(self.data_dir), "--max-level", str(max_level), *extra],
+            stdout=self.log, stderr=subprocess.STDOUT, env=env, start_new_session=True)
+        self.wait_ready()
+
+    def wait_ready(self, timeout: float = 60.0) -> None:
+        import httpx
+
+        t0 = time.time()
+        while time.time() - t0 < timeout:
+            if self.proc.poll() is not None:
+                raise RuntimeError(f"server exited early: {self.read_log()}")
+            try:
+                if httpx.get(self.url + "/api/health", timeout=1.0).status_code == 200:
+                    return
+            except httpx.HTTPError:
+                pass
+            time.sleep(0.2)
+        raise RuntimeError(f"server did not come up: {self.read_log()}")
+
+    def read_log(self) -> str:
+        self.log.flush()
+        return (self.data_dir.parent / f"server-{self.port}.log").read_text()[-3000:]
+
+    def stop(self, sig=signal.SIGTERM) -> None:
+        if self.proc.poll() is None:
+            self.proc.send_signal(sig)
+            try:
+                self.proc.wait(10)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait(10)
+        self.log.close()
+
+
+@pytest.fixture(scope="session")
+def server(tmp_path_factory):
+    d = tmp_path_factory.mktemp("bvdata") / "data"
+    d.mkdir()
+    s = ServerProcess(d)
+    yield s
+    s.stop()
+
+
+@pytest.fixture(scope="session")
+def bundle():
+    """The esbuild bundle (built here when missing, as the Makefile does)."""
+    if not BUNDLE.exists() or any(p.stat().st_mtime > BUNDLE.stat().st_mtime
+                                  for p in BUNDLE.parent.parent.joinpath("src").glob("*.js")):
+        subprocess.run(["npx", "esbuild", "src/basinviz/web/src/main.js", "--bundle", "--format=esm", "--minify",
+                        "--sourcemap", f"--outfile={BUNDLE.relative_to(ROOT)}"], cwd=ROOT, check=True)
+    return BUNDLE
+
+
+@pytest.fixture(scope="session")
+def browser():
+    from playwright.sync_api import sync_playwright
+
+    if not Path(CHROMIUM).exists():
+        pytest.fail(f"chromium not found at {CHROMIUM} (make test installs it)")
+    with sync_playwright() as p:
+        b = p.chromium.launch(executable_path=CHROMIUM,
+                              args=["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking"])
+        yield b
+        b.close()
