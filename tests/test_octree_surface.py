@@ -177,15 +177,26 @@ def assert_no_duplicates_or_degenerates(tri):
     assert (np.abs(cr).sum(axis=1) > 0).all(), "degenerate faces"
 
 
+def _pack(p):
+    p = np.asarray(p, np.int64) + (1 << 20)
+    return (p[..., 0] << 42) | (p[..., 1] << 21) | p[..., 2]
+
+
 def assert_no_t_junctions(tri):
-    verts = {tuple(v) for v in tri.reshape(-1, 3).tolist()}
-    for a, b, c in tri.tolist():
-        for u, v in ((a, b), (b, c), (c, a)):
-            d = [v[i] - u[i] for i in range(3)]
-            g = math.gcd(math.gcd(abs(d[0]), abs(d[1])), abs(d[2]))
-            for k in range(1, g):
-                w = tuple(u[i] + d[i] * k // g for i in range(3))
-                assert w not in verts, f"T-junction: vertex {w} inside edge {u}-{v}"
+    """No vertex strictly inside any triangle edge (exact: the integer points on an edge
+    u→v are u + k·d/gcd(d), so enumerate them and look them up among the vertices)."""
+    tri = np.asarray(tri, np.int64)
+    vkeys = np.unique(_pack(tri.reshape(-1, 3)))
+    e = np.concatenate([tri[:, [0, 1]], tri[:, [1, 2]], tri[:, [2, 0]]])
+    u, d = e[:, 0], e[:, 1] - e[:, 0]
+    g = np.gcd(np.gcd(np.abs(d[:, 0]), np.abs(d[:, 1])), np.abs(d[:, 2]))
+    step = d // g[:, None]
+    reps = np.maximum(g - 1, 0)
+    idx = np.repeat(np.arange(len(e)), reps)
+    k = np.arange(idx.size) - np.repeat(np.cumsum(reps) - reps, reps) + 1
+    pts = u[idx] + step[idx] * k[:, None]
+    hit = np.isin(_pack(pts), vkeys)
+    assert not hit.any(), f"T-junction: vertex {pts[hit][0]} inside edge {e[idx[hit][0]].tolist()}"
 
 
 def signed_volume(t):

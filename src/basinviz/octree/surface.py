@@ -109,78 +109,117 @@ def mesh_leaves(leaves, *, cache, max_level: int, smoothing: float = 0.0, edge_s
     samples = leaf_samples(origin, level, leaves.labels, cache=cache, max_level=max_level)
     if (samples[:, :8] == cache.MISSING).any():
         raise ValueError("a leaf corner is not classified (corner label MISSING)")
-    ranks, labmap, nlab = _ranks(samples, cache.MISSING)
-    has_opt = (samples[:, 8:] != cache.MISSING).any(axis=1)
-    cell_kind = np.where(nlab <= 1, EMPTY, np.where(has_opt, TRANSITION, np.where(nlab == 2, BINARY, GENERAL)))
-    cell_kind = cell_kind.astype(np.uint8)
-    live = np.flatnonzero(nlab >= 2)
-    counts = np.zeros(M, np.int64)
+    present = samples != cache.MISSING
+    first = samples[:, :1]
+    mixed = ((samples != first) & present).any(axis=1)
+    has_opt = present[:, 8:].any(axis=1)
+    live = np.flatnonzero(mixed)
+    cell_kind = np.zeros(M, np.uint8)
     if live.size == 0:
         return _empty(M, cell_kind)
-    pats, inv = np.unique(ranks[live], axis=0, return_inverse=True)
+    ranks, labmap, nlab = _ranks(samples[live], cache.MISSING)
+    cell_kind[live] = np.where(has_opt[live], TRANSITION, np.where(nlab == 2, BINARY, GENERAL))
+    rows = np.ascontiguousarray(ranks).view(np.dtype((np.void, ranks.shape[1]))).ravel()
+    urows, first_i, inv = np.unique(rows, return_index=True, return_inverse=True)
     inv = inv.ravel()
-    groups = []
-    # pass 1: topologies and the global sub-edges they need
-    e_p, e_ax, e_len = [], [], []
-    for u in range(pats.shape[0]):
-        topo = tr.pattern_topology(pats[u].tobytes())
-        members = live[inv == u]
-        groups.append((topo, members))
-        counts[members] = topo.tris.shape[0]
-        se = topo.subedges
-        if se.size:
-            p, ax, ln = tr.global_subedges(origin[members], size[members], se)
-            e_p.append(p.reshape(-1, 3))
-            e_ax.append(ax.ravel())
-            e_len.append(ln.ravel())
-    p_all = np.concatenate(e_p) if e_p else np.zeros((0, 3), np.int64)
-    ax_all = np.concatenate(e_ax) if e_ax else np.zeros(0, np.int64)
-    len_all = np.concatenate(e_len) if e_len else np.zeros(0, np.int64)
-    keys = edge_keys(p_all, ax_all)
-    ukeys, first, back_idx = np.unique(keys, return_index=True, return_inverse=True)
-    pos_u = crossing_positions(p_all[first], ax_all[first], len_all[first], cache=cache, max_level=max_level,
+    tab = _PatternTables([tr.pattern_topology(ranks[i].tobytes()) for i in first_i])
+    o_l, s_l = origin[live], size[live]
+    # --- every crossing once per global sub-edge (one batch: edge search classifies once per step)
+    own, k = _expand(tab.nse[inv])
+    se = tab.se_flat[tab.se_off[inv[own]] + k]
+    p = o_l[own] + (tr.GRID[tr.SUB_START[se]] * s_l[own][:, None]) // 2
+    ax = tr.SUB_AXIS[se]
+    ln = (tr.SUB_LEN[se] * s_l[own]) // 2
+    keys = edge_keys(p, ax)
+    ukeys, ufirst = np.unique(keys, return_index=True)
+    pos_u = crossing_positions(p[ufirst], ax[ufirst], ln[ufirst], cache=cache, max_level=max_level,
                                smoothing=smoothing, edge_search=edge_search, sampler=sampler)
-    pos_all = pos_u[back_idx.ravel()]
-    # pass 2: assemble
+
+    def vpos(leaf, vid):
+        """Fine positions of local vertices ``vid < CENT_V`` of live leaves ``leaf``."""
+        out = np.empty((vid.shape[0], 3), np.int64)
+        cr = vid < tr.N_SUB
+        if cr.any():
+            e = vid[cr]
+            lf = leaf[cr]
+            pk = o_l[lf] + (tr.GRID[tr.SUB_START[e]] * s_l[lf][:, None]) // 2
+            out[cr] = pos_u[np.searchsorted(ukeys, edge_keys(pk, tr.SUB_AXIS[e]))]
+        gp = ~cr
+        if gp.any():
+            lf = leaf[gp]
+            out[gp] = o_l[lf] * FINE + tr.GRID[vid[gp] - tr.GRID_V] * (s_l[lf][:, None] * (FINE // 2))
+        return out
+
+    # --- loop centroids (transition cells)
+    c_own, c_j = _expand(tab.ncent[inv])
+    cid = tab.cent_off[inv[c_own]] + c_j  # global centroid template id
+    cent_base = np.zeros(live.size + 1, np.int64)
+    np.cumsum(tab.ncent[inv], out=cent_base[1:])
+    if cid.size:
+        m_own, m_k = _expand(tab.nmem[cid])
+        mv = tab.mem_flat[tab.mem_off[cid[m_own]] + m_k]
+        mp = vpos(c_own[m_own], mv)
+        starts = np.zeros(cid.size, np.int64)
+        np.cumsum(tab.nmem[cid][:-1], out=starts[1:])
+        csum = np.add.reduceat(mp, starts, axis=0)
+        cpos = np.floor(csum / tab.nmem[cid][:, None] + 0.5).astype(np.int64)
+        lo = o_l[c_own] * FINE + 1
+        hi = (o_l[c_own] + s_l[c_own][:, None]) * FINE - 1
+        cpos = np.clip(cpos, lo, hi)
+    else:
+        cpos = np.zeros((0, 3), np.int64)
+    # --- triangles
+    ntri = tab.ntri[inv]
+    t_own, t_j = _expand(ntri)
+    row = tab.tri_off[inv[t_own]] + t_j
+    vids = tab.tri_flat[row]  # (T,3)
+    lf3 = np.repeat(t_own, 3)
+    v = vids.ravel()
+    pos = np.empty((v.shape[0], 3), np.int64)
+    isc = v >= tr.CENT_V
+    pos[~isc] = vpos(lf3[~isc], v[~isc])
+    if isc.any():
+        pos[isc] = cpos[cent_base[lf3[isc]] + (v[isc] - tr.CENT_V)]
+    lm = labmap[t_own]
+    back = lm[np.arange(t_own.size), tab.back_flat[row]]
+    fr = tab.front_flat[row]
+    front = np.where(fr < 0, fr, lm[np.arange(t_own.size), np.maximum(fr, 0)]).astype(np.int16)
+    counts = np.zeros(M, np.int64)
+    counts[live] = ntri
     offsets = np.zeros(M + 1, np.int64)
     np.cumsum(counts, out=offsets[1:])
-    Tn = int(offsets[-1])
-    tris = np.zeros((Tn, 3, 3), np.int64)
-    front = np.zeros(Tn, np.int16)
-    back = np.zeros(Tn, np.int16)
-    kind = np.zeros(Tn, np.uint8)
-    cursor = 0
-    for topo, members in groups:
-        t = topo.tris.shape[0]
-        se = topo.subedges
-        G = members.size
-        if t == 0:
-            continue
-        nv = tr.CENT_V + len(topo.centroid_of)
-        verts = np.zeros((G, nv, 3), np.int64)
-        verts[:, se, :] = pos_all[cursor: cursor + G * se.size].reshape(G, se.size, 3)
-        cursor += G * se.size
-        verts[:, tr.GRID_V:tr.CENT_V, :] = (origin[members][:, None, :] * FINE
-                                            + tr.GRID[None] * (size[members][:, None, None] * (FINE // 2)))
-        for j, loop in enumerate(topo.centroid_of):
-            verts[:, tr.CENT_V + j, :] = _centroid(verts[:, loop, :], origin[members], size[members])
-        dest = offsets[members][:, None] + np.arange(t)[None, :]
-        tris[dest] = verts[:, topo.tris, :]
-        lm = labmap[members]
-        back[dest] = lm[:, topo.back]
-        fr = np.where(topo.front[None, :] < 0, topo.front[None, :], lm[:, np.maximum(topo.front, 0)])
-        front[dest] = fr
-        kind[dest] = topo.kind[None, :]
-    return LeafMesh(offsets=offsets, triangles=tris.astype(np.int32), front=front, back=back, kind=kind,
-                    cell_kind=cell_kind)
+    return LeafMesh(offsets=offsets, triangles=pos.reshape(-1, 3, 3).astype(np.int32), front=front,
+                    back=back.astype(np.int16), kind=tab.kind_flat[row], cell_kind=cell_kind)
 
 
-def _centroid(pts: np.ndarray, origin: np.ndarray, size: np.ndarray) -> np.ndarray:
-    """Rounded mean of loop vertices (G, k, 3) kept strictly inside the leaf (fine units)."""
-    c = np.floor(pts.mean(axis=1) + 0.5).astype(np.int64)
-    lo = origin * FINE + 1
-    hi = (origin + size[:, None]) * FINE - 1
-    return np.clip(c, lo, hi)
+def _expand(counts: np.ndarray):
+    """(owner, local index) for a ragged layout with ``counts`` items per owner."""
+    counts = np.asarray(counts, np.int64)
+    own = np.repeat(np.arange(counts.size), counts)
+    start = np.cumsum(counts) - counts
+    return own, np.arange(own.size) - start[own]
+
+
+class _PatternTables:
+    """Topologies of the unique patterns of one call, flattened for vectorised gathers."""
+
+    def __init__(self, topos):
+        self.ntri = np.array([t.tris.shape[0] for t in topos], np.int64)
+        self.tri_off = np.cumsum(self.ntri) - self.ntri
+        cat = lambda xs, dt, w=None: (np.concatenate(xs).astype(dt) if xs else np.zeros((0,) if w is None else (0, w), dt))
+        self.tri_flat = cat([t.tris for t in topos], np.int64, 3)
+        self.back_flat = cat([t.back for t in topos], np.int64)
+        self.front_flat = cat([t.front for t in topos], np.int64)
+        self.kind_flat = cat([t.kind for t in topos], np.uint8)
+        self.nse = np.array([t.subedges.size for t in topos], np.int64)
+        self.se_off = np.cumsum(self.nse) - self.nse
+        self.se_flat = cat([t.subedges for t in topos], np.int64)
+        self.ncent = np.array([len(t.centroid_of) for t in topos], np.int64)
+        self.cent_off = np.cumsum(self.ncent) - self.ncent
+        mem = [c for t in topos for c in t.centroid_of]
+        self.nmem = np.array([c.size for c in mem], np.int64)
+        self.mem_off = np.cumsum(self.nmem) - self.nmem
+        self.mem_flat = cat(mem, np.int64)
 
 
 def _empty(M, cell_kind):
