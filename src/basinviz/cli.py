@@ -219,6 +219,12 @@ def _cmd_mesh(args) -> int:
     return 0
 
 
+def _cmd_serve(args) -> int:
+    from .server.serve import run_from_args
+
+    return run_from_args(args)
+
+
 # --------------------------------------------------------------------------- parser
 def _add_common(p, *, scheduler=True):
     p.add_argument("system", help="built-in system name (see `basinviz systems`)")
@@ -259,6 +265,12 @@ def build_parser() -> argparse.ArgumentParser:
                    help="bisection steps per intersected edge with extra classifications (0..5)")
     p.add_argument("--out", required=True, help="FILE.ply, FILE.glb or FILE.obj")
     p.set_defaults(func=_cmd_mesh)
+
+    p = sub.add_parser("serve", help="serve the web app (§5): one refinement session per browser tab")
+    from .server.serve import add_serve_arguments
+
+    add_serve_arguments(p)
+    p.set_defaults(func=_cmd_serve)
 
     p = sub.add_parser("systems", help="list built-in systems with parameters and ranges")
     p.add_argument("--json", action="store_true", help="as JSON")
