@@ -38,11 +38,12 @@ def _key(x, y, z):
 def check_leaves(slots, org, lev, N, ck, cv, nk, nv):
     """Returns (leaf slots to subdivide (may repeat), flags uint8[len(slots)])."""
     flags = np.zeros(slots.shape[0], np.uint8)
-    sub = np.empty(slots.shape[0] * 19 + 1, np.int64)
-    ns = 0
-    g = np.empty((3, 3, 3), np.int16)
-    faces = np.empty((6, 3, 3), np.int16)
+    subk = np.full((slots.shape[0], 19), -1, np.int64)
     for k in range(slots.shape[0]):
+        g = np.empty((3, 3, 3), np.int16)
+        faces = np.empty((6, 3, 3), np.int16)
+        ns = 0
+        sub = subk[k]
         i = slots[k]
         l = np.int64(lev[i])
         s = np.int64(1) << (N - l)
@@ -131,10 +132,10 @@ def check_leaves(slots, org, lev, N, ck, cv, nk, nv):
             if bad:
                 sub[ns] = i
                 ns += 1
-                continue
         # --- tracking: neighbours across intersected faces and edges must be ≥ level l-1
-        if l <= 4:
-            continue  # roots are level 3: nothing coarser than l-1 can exist
+        if l <= 4 or ns > 0:
+            continue  # roots are level 3: nothing coarser than l-1 can exist; a subdivided leaf's
+            # children repeat the check
         face_grids_from_cube(g, faces)
         for f in range(6):
             F = faces[f]
@@ -195,7 +196,8 @@ def check_leaves(slots, org, lev, N, ck, cv, nk, nv):
             if j >= 0 and np.int64(lev[j]) < l - 1:
                 sub[ns] = j
                 ns += 1
-    return sub[:ns], flags
+    flat = subk.ravel()
+    return flat[flat >= 0], flags
 
 
 def check(forest, slots):
@@ -203,6 +205,6 @@ def check(forest, slots):
     slots = np.ascontiguousarray(slots, np.int64)
     sub, flags = check_leaves(slots, forest.org, forest.lev, forest.max_level, forest.cache.keys_arr,
                               forest.cache.vals_arr, forest.nodes.keys_arr, forest.nodes.vals_arr)
-    sub = np.unique(sub)
+    sub = forest.unique_slots(sub)
     sub = sub[forest.lev[sub] < forest.max_level]
     return sub, flags

@@ -163,6 +163,95 @@ def _touching(slots, org, lev, N, nk, nv, max_dlev):
     return out[:n]
 
 
+@njit(cache=True)
+def _new_keys(slots, org, lev, N, ck, cv):
+    """Unique keys of the 27-grid points of the slots that are not in the corner cache (first-seen order)."""
+    n = slots.shape[0] * 27
+    cap = 16
+    while cap < 2 * n:
+        cap *= 2
+    seen = np.full(cap, -1, np.int64)
+    mask = cap - 1
+    out = np.empty(n, np.int64)
+    m = 0
+    for k in range(slots.shape[0]):
+        i = slots[k]
+        h = (np.int64(1) << (N - lev[i])) // 2
+        for c in range(3):
+            for b in range(3):
+                for a in range(3):
+                    key = ((np.int64(org[i, 0]) + a * h) << 34) | ((np.int64(org[i, 1]) + b * h) << 17) | (
+                        np.int64(org[i, 2]) + c * h)
+                    if hash_get(ck, cv, key, np.int16(-32768)) != -32768:
+                        continue
+                    hh = np.uint64(key) * np.uint64(0x9E3779B97F4A7C15)
+                    j = np.int64((hh >> np.uint64(29)) ^ hh) & mask
+                    while True:
+                        if seen[j] == key:
+                            break
+                        if seen[j] == -1:
+                            seen[j] = key
+                            out[m] = key
+                            m += 1
+                            break
+                        j = (j + 1) & mask
+    return out[:m]
+
+
+@njit(cache=True)
+def _compact_labels(lab):
+    n = lab.shape[0]
+    kind = np.zeros(n, np.uint8)
+    lo = np.empty(n, np.int16)
+    hi = np.empty(n, np.int16)
+    case = np.zeros(n, np.uint8)
+    for i in range(n):
+        a = lab[i, 0]
+        b = a
+        third = False
+        for c in range(1, 8):
+            v = lab[i, c]
+            if v != a and v != b:
+                if a == b:
+                    b = v
+                else:
+                    third = True
+        l0 = min(a, b)
+        l1 = max(a, b)
+        lo[i] = l0
+        hi[i] = l1
+        if third:
+            kind[i] = 2
+        elif l0 != l1:
+            kind[i] = 1
+            cs = 0
+            for c in range(8):
+                if lab[i, c] == l1:
+                    cs |= 1 << c
+            case[i] = cs
+    return kind, lo, hi, case
+
+
+@njit(cache=True)
+def _place_kernel(slots, origins, levels, N, org, lev, alive, cid, ck, cv, lab):
+    for k in range(slots.shape[0]):
+        i = slots[k]
+        l = levels[k]
+        x = origins[k, 0]
+        y = origins[k, 1]
+        z = origins[k, 2]
+        org[i, 0] = x
+        org[i, 1] = y
+        org[i, 2] = z
+        lev[i] = l
+        alive[i] = True
+        cid[i] = _cid(l, x, y, z, N)
+        s = np.int64(1) << (N - l)
+        for c in range(8):
+            key = ((x + (c & 1) * s) << 34) | ((y + ((c >> 1) & 1) * s) << 17) | (z + ((c >> 2) & 1) * s)
+            lab[k, c] = hash_get(ck, cv, key, np.int16(-32768))
+
+
 class Forest:
     """Leaves of the octree forest in structure-of-arrays form (§3).
 
@@ -225,17 +314,13 @@ class Forest:
 
     # ---------------------------------------------------------------- labels
     def _set_labels(self, slots, labels):
-        labels = np.asarray(labels, np.int16)
-        srt = np.sort(labels, axis=1)
-        nd = 1 + (np.diff(srt, axis=1) != 0).sum(axis=1)
-        kind = np.minimum(nd - 1, 2).astype(np.uint8)
+        labels = np.ascontiguousarray(labels, np.int16)
+        slots = np.asarray(slots, np.int64)
+        kind, lo, hi, case = _compact_labels(labels)
         self.kind[slots] = kind
-        lo = srt[:, 0]
-        hi = srt[:, 7]
         self.lab[slots, 0] = lo
-        self.lab[slots, 1] = np.where(kind == 0, lo, hi)
-        bits = (labels == hi[:, None]) & (kind == 1)[:, None]
-        self.mcase[slots] = (bits * (1 << np.arange(8))).sum(axis=1).astype(np.uint8)
+        self.lab[slots, 1] = hi
+        self.mcase[slots] = case
         g = kind == 2
         self.gidx[slots] = -1
         if g.any():
@@ -243,7 +328,7 @@ class Forest:
             while self.ng + k > self.glab.shape[0]:
                 self.glab = np.concatenate([self.glab, np.zeros_like(self.glab)])
             self.glab[self.ng: self.ng + k] = labels[g]
-            self.gidx[np.asarray(slots)[g]] = np.arange(self.ng, self.ng + k, dtype=np.int32)
+            self.gidx[slots[g]] = np.arange(self.ng, self.ng + k, dtype=np.int32)
             self.ng += k
 
     def labels_of(self, slots) -> np.ndarray:
@@ -292,34 +377,29 @@ class Forest:
 
     def _place(self, slots, origins, levels):
         N = self.max_level
-        self.org[slots] = origins
-        self.lev[slots] = levels
-        self.alive[slots] = True
-        ids = lattice.cell_ids(levels, origins, max_level=N)
-        self.cid[slots] = ids
-        s = (np.int64(1) << (N - levels))[:, None, None]
-        corners = origins[:, None, :] + _BITS[None] * s
-        lab = self.cache.get(lattice.point_keys(corners.reshape(-1, 3))).reshape(-1, 8)
+        slots = np.ascontiguousarray(slots, np.int64)
+        lab = np.empty((slots.shape[0], 8), np.int16)
+        _place_kernel(slots, np.ascontiguousarray(origins, np.int64), np.ascontiguousarray(levels, np.int64), N,
+                      self.org, self.lev, self.alive, self.cid, self.cache.keys_arr, self.cache.vals_arr, lab)
         if (lab == MISSING).any():
             raise RuntimeError("leaf corner without a classification (forest invariant broken)")
         self._set_labels(slots, lab)
-        self.nodes.put(ids, slots.astype(np.int32))
+        self.nodes.put(self.cid[slots], slots.astype(np.int32))
 
     def new_points(self, slots) -> np.ndarray:
         """Unique lattice points of the 27-grids of ``slots`` not yet in the corner cache."""
-        slots = np.asarray(slots, np.int64)
-        h = (self.size_of(slots) // 2)[:, None, None]
-        P = (self.org[slots].astype(np.int64)[:, None, :] + _G[None] * h).reshape(-1, 3)
-        keys = np.unique(lattice.point_keys(P))
-        keys = keys[self.cache.get(keys) == MISSING]
+        slots = np.ascontiguousarray(slots, np.int64)
+        keys = _new_keys(slots, self.org, self.lev, self.max_level, self.cache.keys_arr, self.cache.vals_arr)
         return lattice.keys_to_points(keys)
 
     def subdivide(self, slots, classify_points) -> np.ndarray:
         """Replace leaves by their 8 children; new corner points go to ``classify_points`` in one
         batch (lattice points ``int64[n,3]`` → ``int16[n]``). Returns the children's slots [P*8]."""
-        slots = np.unique(np.asarray(slots, np.int64))
+        slots = np.asarray(slots, np.int64)
         if slots.size == 0:
             return slots
+        if np.unique(slots).size != slots.size:
+            raise ValueError("duplicate slots in subdivide")
         if (self.lev[slots] >= self.max_level).any():
             raise ValueError("cannot subdivide a leaf at max_level")
         if not self.alive[slots].all():
@@ -356,8 +436,15 @@ class Forest:
         s = np.ascontiguousarray(slots, np.int64)
         if s.size == 0:
             return s
-        return np.unique(_touching(s, self.org, self.lev, self.max_level, self.nodes.keys_arr,
-                                   self.nodes.vals_arr, max_dlev))
+        t = _touching(s, self.org, self.lev, self.max_level, self.nodes.keys_arr, self.nodes.vals_arr, max_dlev)
+        return self.unique_slots(t)
+
+    def unique_slots(self, *arrays) -> np.ndarray:
+        """Sorted union of slot arrays (mask-based, O(n))."""
+        m = np.zeros(self.n, bool)
+        for a in arrays:
+            m[a] = True
+        return np.flatnonzero(m)
 
     def kind_counts(self) -> dict:
         live = self.live()

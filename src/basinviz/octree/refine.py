@@ -8,8 +8,9 @@ pseudo-code:
 1. *Refinement*: leaves of the unit with level ≤ ``p`` are subdivided if they are general, or
    binary with a curvature estimate ≥ ``curvature`` degrees (§3.1.1: a representative normal per
    cell = normalised sum of its Thürmer angle-weighted vertex normals, from the cell's own
-   triangles; the estimate is the largest angle to the representative normals of touching binary
-   cells with the same label pair; a cell not meshed yet counts as infinitely curved). Simple
+   triangles; the estimate is the *minimum* angle to the representative normals of touching
+   binary cells with the same label pair, as the paper states; a cell not meshed yet, or without
+   such a neighbour, counts as infinitely curved). ``curvature=0`` refines every surface cell. Simple
    leaves get ``probes`` deterministic quasi-random interior probe points (missed-parts guard, not
    in the paper); a probe with another label makes the leaf containing it subdivide until the
    probe point is a corner.
@@ -145,8 +146,8 @@ def _rep_normals(tris, offsets, out):
 
 @njit(cache=True)
 def _curvature(slots, org, lev, kind, lab, normal, N, nk, nv):
-    """Largest angle (degrees) between a binary leaf's normal and its touching binary neighbours'
-    (same label pair); ``inf`` for a leaf without a normal yet."""
+    """Smallest angle (degrees) between a binary leaf's normal and its touching binary neighbours'
+    (same label pair) — §3.1.1 literally; ``inf`` without a normal or without such neighbours."""
     out = np.zeros(slots.shape[0])
     for k in range(slots.shape[0]):
         i = slots[k]
@@ -156,7 +157,7 @@ def _curvature(slots, org, lev, kind, lab, normal, N, nk, nv):
             continue
         s = np.int64(1) << (N - lev[i])
         h = s // 2
-        best = 0.0
+        best = np.inf
         for ax in range(4):
             for ay in range(4):
                 for az in range(4):
@@ -173,7 +174,7 @@ def _curvature(slots, org, lev, kind, lab, normal, N, nk, nv):
                         continue
                     d = ni[0] * nj[0] + ni[1] * nj[1] + ni[2] * nj[2]
                     a = np.degrees(np.arccos(min(1.0, max(-1.0, d))))
-                    if a > best:
+                    if a < best:
                         best = a
         out[k] = best
     return out
@@ -246,6 +247,8 @@ class Refiner:
                              probe_subdivisions=0, rounds=0, sampler_points=0)
         self.seconds = 0.0
         self.history: list[tuple[int, int]] = []  # (unit index, pass level) per step, for order tests
+        self.emit = True  # False: steps build no change sets (batch compute); see full_changeset()
+        self._touched = np.zeros(0, np.int64)
 
     # ------------------------------------------------------------------ classification
     @property
@@ -328,8 +331,9 @@ class Refiner:
         return self.initialized and bool(self.udone.all())
 
     # ------------------------------------------------------------------ meshing
-    def _mesh(self, slots):
-        """Triangulate leaves; returns (ids, kind, labels, offsets, tris, front, back) of non-empty ones."""
+    def _mesh(self, slots, *, normals_only=False):
+        """Triangulate leaves; returns (ids, kind, labels, offsets, tris, front, back) of non-empty ones.
+        Stores triangle counts and (if a curvature threshold is set) representative normals."""
         f = self.forest
         slots = np.asarray(slots, np.int64)
         slots = slots[f.kind[slots] > 0]
@@ -341,9 +345,12 @@ class Refiner:
         tris = np.asarray(res.triangles, np.int32).reshape(-1, 3, 3)
         nt = np.diff(off)
         self._sync()
-        normals = np.zeros((len(slots), 3))
-        _rep_normals(tris, off, normals)
-        self.normal[slots] = normals
+        if self.settings.curvature > 0:
+            normals = np.zeros((len(slots), 3))
+            _rep_normals(tris, off, normals)
+            self.normal[slots] = normals
+        if normals_only:
+            return None
         self.ntri[slots] = nt
         keep = nt > 0
         cell_kind = np.asarray(res.cell_kind, np.uint8)
@@ -353,19 +360,22 @@ class Refiner:
                 np.ascontiguousarray(tris[tri_keep]), np.asarray(res.front, np.int16)[tri_keep],
                 np.asarray(res.back, np.int16)[tri_keep])
 
-    def _patches_of_roots(self, root_slots_org: np.ndarray) -> np.ndarray:
-        """Patch ids of the level-3 roots (given by lattice origins) on the box faces."""
-        N = self.max_level
-        top = 1 << N
-        rs = 1 << (N - ROOT_LEVEL)
-        o = np.unique(np.asarray(root_slots_org, np.int64).reshape(-1, 3), axis=0)
-        rid = lattice.cell_ids(np.full(len(o), ROOT_LEVEL), o, max_level=N)
+    def _root_codes(self, slots) -> np.ndarray:
+        """Morton codes (level 3) of the roots holding the given leaves."""
+        o = self.forest.org[slots].astype(np.int64) >> (self.max_level - ROOT_LEVEL)
+        return lattice.morton_encode(o[:, 0], o[:, 1], o[:, 2])
+
+    def _patches_of_roots(self, codes: np.ndarray) -> np.ndarray:
+        """Patch ids ``(root cell id << 3) | face`` of the given roots (level-3 Morton codes) on the box."""
+        codes = np.unique(np.asarray(codes, np.int64))
+        o = lattice.morton_decode(codes)
+        rid = (np.int64(ROOT_LEVEL) << lattice.LEVEL_SHIFT) | codes
         out = []
         for f in range(6):
             a, side = f // 2, f % 2
-            m = (o[:, a] == 0) if side == 0 else (o[:, a] + rs == top)
+            m = (o[:, a] == 0) if side == 0 else (o[:, a] == 7)
             out.append((rid[m] << 3) | f)
-        return np.unique(np.concatenate(out)) if out else np.zeros(0, np.int64)
+        return np.unique(np.concatenate(out))
 
     def _build_patches(self, pids):
         N = self.max_level
@@ -413,27 +423,47 @@ class Refiner:
         f.init_uniform(self.settings.start_level, self._classify_lattice)
         self._sync()
         self.initialized = True
-        live = f.live()
-        roots = np.stack(np.meshgrid(*[np.arange(8, dtype=np.int64) << (self.max_level - 3)] * 3, indexing="ij"),
-                         -1).reshape(-1, 3)
-        cs = self._changeset(self.settings.start_level, -1, np.zeros(0, np.int64), live,
-                             self._patches_of_roots(roots))
         if self.settings.start_level >= self.max_level:
             self.udone[:] = True
+        live = f.live()
+        if not self.emit:
+            if self.settings.curvature > 0:
+                self._mesh(live[f.kind[live] == 1], normals_only=True)
+            cs = self._empty()
+            self.steps += 1
+            return cs
+        cs = self._changeset(self.settings.start_level, -1, np.zeros(0, np.int64), live,
+                             self._patches_of_roots(np.arange(512, dtype=np.int64)))
         return cs
 
-    def step(self, view_dir=None) -> ChangeSet:
-        """Refine the next progressive unit by one level; the first call returns the initial model."""
+    def full_changeset(self) -> ChangeSet:
+        """A change set that removes everything emitted so far and adds the whole current model
+        (a fresh client, a reopened ``.bvz``, or after a batch run with ``emit=False``)."""
+        f = self.forest
+        if not self.initialized:
+            return self.step()
+        self._sync()
+        live = f.live()
+        removed = f.cid[live[self.emitted[live]]]
+        return self._changeset(int(self.upass[~self.udone].min()) if (~self.udone).any() else self.max_level, -1,
+                               np.sort(removed), live, self._patches_of_roots(np.arange(512, dtype=np.int64)))
+
+    def step(self, view_dir=None, *, units: int = 1) -> ChangeSet:
+        """Refine the next progressive unit by one level; the first call returns the initial model.
+
+        ``units > 1`` refines up to that many units of the same pass level in one step (one change
+        set; fewer, larger steps — what :meth:`run` uses for batch computation).
+        """
         t0 = time.perf_counter()
         try:
             if not self.initialized:
                 return self._initial()
             while not self.udone.all():
-                u = self._pick(view_dir)
-                p = int(self.upass[u])
-                cs = self._unit_pass(u, p)
+                us = self._pick(view_dir, max(1, int(units)))
+                p = int(self.upass[us[0]])
+                cs = self._unit_pass(us, p)
                 if cs is not None:
-                    self.history.append((u, p))
+                    self.history.extend((int(u), p) for u in us)
                     return cs
             return self._empty()
         finally:
@@ -446,19 +476,26 @@ class Refiner:
                          triangles=np.zeros((0, 3, 3), np.int32), front=np.zeros(0, np.int16),
                          back=np.zeros(0, np.int16))
 
-    def _pick(self, view_dir) -> int:
-        open_ = np.flatnonzero(~self.udone)
-        if view_dir is None:
-            p = self.upass[open_].min()
-            return int(open_[self.upass[open_] == p][0])
+    def unit_order(self, view_dir) -> np.ndarray:
+        """All unit indices, nearest the viewer first (smallest ``centre · view_dir``)."""
         d = np.asarray(view_dir, np.float64).reshape(3)
         if not np.isfinite(d).all() or not np.any(d):
             raise ValueError(f"view_dir must be a finite non-zero 3-vector, got {view_dir!r}")
-        o = lattice.morton_decode(open_.astype(np.int64)).astype(np.float64) + 0.5
+        allu = np.arange(self.upass.shape[0], dtype=np.int64)
+        o = lattice.morton_decode(allu).astype(np.float64) + 0.5
         lo, hi = (np.asarray(x, np.float64) for x in self.spec.domain)
         c = lo + o / (1 << self.settings.unit_level) * (hi - lo)
-        depth = c @ d
-        return int(open_[np.lexsort((open_, depth))[0]])
+        return allu[np.lexsort((allu, c @ d))]
+
+    def _pick(self, view_dir, k: int) -> np.ndarray:
+        open_ = np.flatnonzero(~self.udone)
+        if view_dir is None:
+            p = self.upass[open_].min()
+            return open_[self.upass[open_] == p][:k]
+        order = self.unit_order(view_dir)
+        order = order[~self.udone[order]]
+        p = self.upass[order[0]]
+        return order[self.upass[order] == p][:k]
 
     def _advance(self, u, p):
         N = self.max_level
@@ -506,10 +543,11 @@ class Refiner:
         self.counters["probe_hits"] += int(hit.sum())
         return P[hit]
 
-    def _unit_pass(self, u: int, p: int) -> ChangeSet | None:
+    def _unit_pass(self, us, p: int) -> ChangeSet | None:
         f = self.forest
         N = self.max_level
-        slots = self.unit_leaves(u)
+        us = np.atleast_1d(np.asarray(us, np.int64))
+        slots = np.concatenate([self.unit_leaves(int(u)) for u in us])
         lev = f.lev[slots].astype(np.int64)
         kind = f.kind[slots]
         cand = (lev <= p) & (lev < N)
@@ -524,40 +562,42 @@ class Refiner:
         focus = self._probe(slots[cand & (kind == 0)])
         targets = np.concatenate([gen, binary])
         if targets.size == 0 and len(focus) == 0:
-            self._advance(u, p)
+            for u in us:
+                self._advance(int(u), p)
             return None
-        cs = self._refine(targets, focus, level=p, unit=u)
-        self._advance(u, p)
-        self._reopen(cs)
+        cs = self._refine(targets, focus, level=p, unit=int(us[0]) if len(us) == 1 else -2)
+        for u in us:
+            self._advance(int(u), p)
+        self._reopen(self._touched)
         return cs
 
-    def _reopen(self, cs: ChangeSet):
+    def _reopen(self, slots):
         """Units with new surface leaves below max level are refined again ("restart refinement")."""
-        if cs.ids.size == 0:
-            return
-        lv, org = lattice.cell_from_ids(cs.ids, max_level=self.max_level)
-        m = lv < self.max_level
-        if not m.any():
+        f = self.forest
+        slots = slots[f.lev[slots] < self.max_level]
+        if slots.size == 0:
             return
         sh = self.max_level - self.settings.unit_level
-        o = org[m] >> sh
+        o = f.org[slots].astype(np.int64) >> sh
         uu = lattice.morton_encode(o[:, 0], o[:, 1], o[:, 2])
-        lvm = lv[m].astype(np.int16)
-        for uid, l in zip(uu.tolist(), lvm.tolist()):
-            if self.udone[uid]:
-                self.udone[uid] = False
-                self.upass[uid] = l
-            else:
-                self.upass[uid] = min(int(self.upass[uid]), l)
+        lv = f.lev[slots].astype(np.int16)
+        best = np.full(self.upass.shape[0], np.iinfo(np.int16).max, np.int16)
+        np.minimum.at(best, uu, lv)
+        hit = best < np.iinfo(np.int16).max
+        reopen = hit & self.udone
+        self.udone[reopen] = False
+        self.upass[reopen] = best[reopen]
+        keep = hit & ~reopen
+        self.upass[keep] = np.minimum(self.upass[keep], best[keep])
 
-    def _refine(self, targets, focus, *, level, unit) -> ChangeSet:
+    def _refine(self, targets, focus, *, level, unit) -> ChangeSet | None:
         f = self.forest
         N = self.max_level
-        removed = []
-        remesh_ids = []
-        root_org = []
         rs = N - ROOT_LEVEL
-        targets = np.unique(np.asarray(targets, np.int64))
+        removed = []
+        remesh = []
+        roots = []
+        targets = f.unique_slots(np.asarray(targets, np.int64))
         focus = np.asarray(focus, np.int64).reshape(-1, 3)
         while True:
             if len(focus):
@@ -565,8 +605,9 @@ class Refiner:
                 focus = focus[fk == MISSING]
                 if len(focus):
                     fs = f.locate(focus)
-                    self.counters["probe_subdivisions"] += len(np.unique(fs))
-                    targets = np.union1d(targets, fs)
+                    fs = fs[fs >= 0]
+                    self.counters["probe_subdivisions"] += len(f.unique_slots(fs))
+                    targets = f.unique_slots(targets, fs)
             targets = targets[f.lev[targets] < N] if targets.size else targets
             if targets.size == 0:
                 break
@@ -575,39 +616,48 @@ class Refiner:
             nb = f.touching(targets, max_dlev=1)
             removed.append(f.cid[targets[self.emitted[targets]]])
             self.emitted[targets] = False
-            remesh_ids.append(f.cid[nb])
-            root_org.append((f.org[targets].astype(np.int64) >> rs) << rs)
-            root_org.append((f.org[nb].astype(np.int64) >> rs) << rs)
+            remesh.append(nb)
+            roots.append(self._root_codes(np.concatenate([targets, nb])))
             children = f.subdivide(targets, self._classify_lattice)
             self._sync()
             self.emitted[children] = False
             self.normal[children] = 0
-            remesh_ids.append(f.cid[children])
-            dirty = np.union1d(children, nb)
-            targets, _ = check(f, dirty)
-        # resolve the cells to re-mesh: still leaves, non-empty
-        ids = np.unique(np.concatenate(remesh_ids)) if remesh_ids else np.zeros(0, np.int64)
-        sl = f.nodes.get(ids).astype(np.int64)
-        sl = sl[sl >= 0]
-        sl = sl[f.kind[sl] > 0] if sl.size else sl
+            self.ntri[children] = 0
+            remesh.append(children)
+            targets, _ = check(f, f.unique_slots(children, nb))
+        # slots are reused by child 0, so a slot set stays valid across rounds
+        sl = f.unique_slots(*remesh) if remesh else np.zeros(0, np.int64)
+        sl = sl[f.kind[sl] > 0]
+        self._touched = sl
         self._sync()
         removed.append(f.cid[sl[self.emitted[sl]]])
-        removed = np.unique(np.concatenate(removed)) if removed else np.zeros(0, np.int64)
-        patches = self._patches_of_roots(np.concatenate(root_org)) if root_org else np.zeros(0, np.int64)
-        return self._changeset(level, lattice.cell_ids([self.settings.unit_level],
-                                                       self._unit_origin(unit)[None], max_level=N)[0]
-                               if unit >= 0 else -1, removed, sl, patches)
+        removed = np.unique(np.concatenate(removed))
+        patches = self._patches_of_roots(np.unique(np.concatenate(roots))) if roots else np.zeros(0, np.int64)
+        uid = (int(lattice.cell_ids([self.settings.unit_level], self._unit_origin(unit)[None], max_level=N)[0])
+               if unit >= 0 else -2)
+        if not self.emit:
+            if self.settings.curvature > 0:
+                self._mesh(sl[f.kind[sl] == 1], normals_only=True)
+            cs = self._empty()
+            self.steps += 1
+            return cs
+        return self._changeset(level, uid, removed, sl, patches)
 
-    def run(self, *, until_level: int | None = None, view_dir=None, progress=None, on_change=None) -> "Refiner":
-        """Step until done (or every unit passed ``until_level``); ``progress(refiner)`` per step,
-        ``on_change(change_set)`` receives every change set."""
+    def run(self, *, until_level: int | None = None, view_dir=None, units: int | None = None, progress=None,
+            on_change=None, emit: bool | None = None) -> "Refiner":
+        """Step until done (or every open unit's pass reached ``until_level``). ``units``: units per
+        step (default: all units of a pass at once without a view direction, 1 with one);
+        ``progress(refiner)`` after each step; ``on_change(change_set)`` receives every change set."""
+        if emit is not None:
+            self.emit = bool(emit)
         lim = self.max_level if until_level is None else int(until_level)
+        k = units if units is not None else (1 if view_dir is not None else self.upass.shape[0])
         while True:
             if self.initialized:
                 open_ = ~self.udone
                 if not open_.any() or self.upass[open_].min() >= lim:
                     break
-            cs = self.step(view_dir)
+            cs = self.step(view_dir, units=k)
             if on_change is not None:
                 on_change(cs)
             if progress is not None:
@@ -627,14 +677,15 @@ class Refiner:
         off = np.asarray(res.offsets, np.int64)
         m = Model()
         tris = np.asarray(res.triangles, np.int32).reshape(-1, 3, 3)
+        self._sync()
+        self.ntri[sl] = np.diff(off)
         for k in range(len(sl)):
             a, b = off[k], off[k + 1]
             if b > a:
                 m.cells[int(leaves.id[k])] = (int(res.cell_kind[k]), leaves.labels[k], tris[a:b],
                                                np.asarray(res.front[a:b], np.int16), np.asarray(res.back[a:b], np.int16))
         N = self.max_level
-        roots = np.stack(np.meshgrid(*[np.arange(8, dtype=np.int64) << (N - 3)] * 3, indexing="ij"), -1).reshape(-1, 3)
-        bids, boff, btri, bback = self._build_patches(self._patches_of_roots(roots))
+        bids, boff, btri, bback = self._build_patches(self._patches_of_roots(np.arange(512, dtype=np.int64)))
         for k, pid in enumerate(bids.tolist()):
             a, b = boff[k], boff[k + 1]
             if b > a:
