@@ -61,3 +61,19 @@ def test_label_colors_default_and_catalog_like():
     assert label_colors([0, 5], Cat()) == {0: (1, 2, 3), 5: (1, 2, 3)}
     c = label_colors([0, 1, -1, -4])
     assert len(set(c.values())) == 4
+
+
+def test_preview_png_shows_label_colours(tmp_path):
+    from PIL import Image
+
+    from basinviz.mesh.preview import render_png
+
+    ax = np.linspace(-1, 1, 17)
+    p = np.stack(np.meshgrid(ax, ax, ax, indexing="ij"), -1)
+    lab = (np.linalg.norm(p, axis=-1) < 0.6).astype(np.int16)
+    m = extract(lab, smoothing=0.5)
+    out = render_png(m, tmp_path / "ball.png", size=(200, 160), hide=(-3, 0), catalog={1: (200, 30, 30)})
+    img = np.asarray(Image.open(out))
+    red = (img[..., 0] > 2 * img[..., 1].astype(int) + 20)
+    assert 0.05 < red.mean() < 0.6  # the ball is drawn, the hidden box caps are not
+    assert tuple(img[0, 0]) == (245, 245, 245)

@@ -11,7 +11,9 @@ i.e. a quarter edge per net orthogonal crossing, towards the end with more cross
 and scale were chosen by measurement on an analytic sphere (radius 12.4 cells): mean vertex
 distance to the true surface 0.165 cells unsmoothed, 0.106 at factor 0.5, 0.080 at factor 1
 (the optimum; 0.090 at 1.5); the opposite sign makes it worse (0.197 at −0.25). ``factor = 0``
-is off. See tests/test_mesh_smoothing.py and docs/PERFORMANCE.md.
+is off. On tilted planes the face normals are best at 0.5–0.75 (mean normal error 23° → 8°),
+while 1.0 starts to ripple them (16°): 0.5 is a good visual default. See
+tests/test_mesh_smoothing.py and docs/PERFORMANCE.md.
 
 **Edge search.** ``k`` bisection steps on every intersected edge with extra classifications
 (``classify_points(points float64[n,3]) -> int16[n]`` in domain coordinates), cached by
