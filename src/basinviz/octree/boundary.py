@@ -133,7 +133,7 @@ def boundary_patch(leaves, *, face: int, cache, max_level: int, smoothing: float
         p = origin[need_leaf] + (tr.GRID[tr.SUB_START[need_se]] * size[need_leaf][:, None]) // 2
         ax = tr.SUB_AXIS[need_se]
         ln = (tr.SUB_LEN[need_se] * size[need_leaf]) // 2
-        pos = crossing_positions(p, ax, ln, cache=cache, max_level=max_level, smoothing=smoothing,
+        pos, _ = crossing_positions(p, ax, ln, cache=cache, max_level=max_level, smoothing=smoothing,
                                  edge_search=edge_search, sampler=sampler)
         cpos = {(int(m), int(se)): pos[i] for i, (m, se) in enumerate(need)}
         for j, m in enumerate(mixed):

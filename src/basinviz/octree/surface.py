@@ -39,7 +39,7 @@ class LeafMesh:
     ``triangles int32[T,3,3]`` fine units (``lattice.FINE`` per lattice unit), right-hand
     normal into ``front``; ``front/back int16[T]``; ``kind uint8[T]`` (0 interface, 1
     junction = one side ``-4``); ``cell_kind uint8[M]`` (0 empty, 1 binary, 2 general,
-    3 transition).
+    3 transition); ``extra_classifications``: points edge search sent to the sampler.
     """
 
     offsets: np.ndarray
@@ -48,6 +48,7 @@ class LeafMesh:
     back: np.ndarray
     kind: np.ndarray
     cell_kind: np.ndarray
+    extra_classifications: int = 0  #: points edge search asked the sampler for
 
     @property
     def transition(self) -> np.ndarray:
@@ -132,7 +133,7 @@ def mesh_leaves(leaves, *, cache, max_level: int, smoothing: float = 0.0, edge_s
     ln = (tr.SUB_LEN[se] * s_l[own]) // 2
     keys = edge_keys(p, ax)
     ukeys, ufirst = np.unique(keys, return_index=True)
-    pos_u = crossing_positions(p[ufirst], ax[ufirst], ln[ufirst], cache=cache, max_level=max_level,
+    pos_u, extra = crossing_positions(p[ufirst], ax[ufirst], ln[ufirst], cache=cache, max_level=max_level,
                                smoothing=smoothing, edge_search=edge_search, sampler=sampler)
 
     def vpos(leaf, vid):
@@ -189,7 +190,8 @@ def mesh_leaves(leaves, *, cache, max_level: int, smoothing: float = 0.0, edge_s
     offsets = np.zeros(M + 1, np.int64)
     np.cumsum(counts, out=offsets[1:])
     return LeafMesh(offsets=offsets, triangles=pos.reshape(-1, 3, 3).astype(np.int32), front=front,
-                    back=back.astype(np.int16), kind=tab.kind_flat[row], cell_kind=cell_kind)
+                    back=back.astype(np.int16), kind=tab.kind_flat[row], cell_kind=cell_kind,
+                    extra_classifications=extra)
 
 
 def _expand(counts: np.ndarray):
