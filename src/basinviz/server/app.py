@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import asyncio
+from contextlib import asynccontextmanager
 import io
 import json
 import os
@@ -68,10 +69,19 @@ def create_app(*, data_dir: str | os.PathLike | None = None, token: str | None =
                limits: Limits | None = None, scheduler: str | None = None, workers: int | None = None) -> FastAPI:
     """Build the app. ``token=None`` means no token (only sensible on loopback)."""
     limits = limits or Limits()
-    app = FastAPI(title="basinviz", version=__version__)
     store = Store(data_dir)
-    pool = ThreadPoolExecutor(max_workers=workers or max(2, (os.cpu_count() or 2)), thread_name_prefix="basinviz")
     sessions: dict[str, Session] = {}
+
+    @asynccontextmanager
+    async def lifespan(_app):
+        yield
+        for s in list(sessions.values()):
+            s.cancel.set()
+        pool.shutdown(wait=False, cancel_futures=True)
+
+    app = FastAPI(title="basinviz", version=__version__, lifespan=lifespan)
+    pool = ThreadPoolExecutor(max_workers=workers or max(2, (os.cpu_count() or 2)), thread_name_prefix="basinviz")
+    _closing: set = set()  # closed sessions whose last step may still be running
     app.state.store = store
     app.state.sessions = sessions
     app.state.limits = limits
@@ -80,15 +90,10 @@ def create_app(*, data_dir: str | os.PathLike | None = None, token: str | None =
     if scheduler:
         os.environ.setdefault("BASINVIZ_SCHEDULER", scheduler)
 
-    @app.on_event("shutdown")
-    def _shutdown():
-        for s in list(sessions.values()):
-            s.cancel.set()
-        pool.shutdown(wait=False, cancel_futures=True)
-
     @app.get("/api/health")
     def health():
         return {"status": "ok", "version": __version__, "sessions": len(sessions),
+                "busy": sum(1 for s in sessions.values() if s.busy) + sum(1 for s in list(_closing) if s.busy),
                 "max_sessions": limits.max_sessions, "store": str(store.path)}
 
     @app.get("/api/systems")
@@ -141,7 +146,14 @@ def create_app(*, data_dir: str | os.PathLike | None = None, token: str | None =
                                            f"too many sessions: the server limit is {limits.max_sessions}"}))
             await ws.close(code=1013)
             return
-        await Session(ws, pool=pool, store=store, limits=limits, registry=sessions).run()
+        s = Session(ws, pool=pool, store=store, limits=limits, registry=sessions)
+        try:
+            await s.run()
+        finally:
+            if s.busy:
+                _closing.add(s)
+            for old in [o for o in _closing if not o.busy]:
+                _closing.discard(old)
 
     @app.get("/")
     def index():

@@ -43,7 +43,7 @@ class Session:
         self.engine = None
         self.engine_lock = threading.Lock()
         self.generation = 0
-        self.settings = dict(DEFAULTS)
+        self.settings = dict(DEFAULTS, max_level=min(DEFAULTS["max_level"], limits.max_level))
         self.start_msg: P.Start | None = None
         self.view_dir: np.ndarray | None = None
         self.paused = False
@@ -105,7 +105,7 @@ class Session:
         tasks = [asyncio.create_task(self._worker()), asyncio.create_task(self._sender())]
         try:
             await self.send_json({"type": "hello", "session": self.id, "limits": self.limits.__dict__,
-                                  "defaults": DEFAULTS})
+                                  "defaults": self.settings})
             await self._receiver()
         except (WebSocketDisconnect, RuntimeError):
             pass
