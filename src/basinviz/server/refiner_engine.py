@@ -96,7 +96,6 @@ class RefinerEngine:
         self.triangles = 0
         self._stats = EngineStats(reused=self.known.loaded)
         self._closed = False
-        self.units = 4
 
     # -------------------------------------------------------------- classification
     def _classify_domain(self, X: np.ndarray) -> np.ndarray:
@@ -141,20 +140,16 @@ class RefinerEngine:
         if r.done:
             self._stats.done = True
             return None
-        import time
-
-        t0 = time.perf_counter()
+        # several progressive units per step keep the per-step overhead low at coarse levels and
+        # steps short at fine ones (to follow the view and stop quickly, §3.2). The schedule is
+        # deterministic: the final model depends on how units are grouped, and equal requests must
+        # give equal models.
+        p = int(r.upass[~r.udone].min()) if r.initialized and (~r.udone).any() else 3
+        units = max(1, 64 >> max(0, p - 4))
         try:
-            cs = r.step(view_dir, units=self.units)
+            cs = r.step(view_dir, units=units)
         except _Cancelled:
             return None
-        # adapt the step size: several progressive units per step keep per-step overhead low,
-        # while a step stays short enough to follow the view and to stop quickly (§3.2)
-        dt = time.perf_counter() - t0
-        if dt < 0.12 and self.units < 64:
-            self.units *= 2
-        elif dt > 0.4 and self.units > 1:
-            self.units //= 2
         for cid in cs.removed.tolist():
             self.triangles -= self.ntri.pop(cid, 0)
         n = np.diff(cs.offsets)
