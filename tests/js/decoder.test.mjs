@@ -58,7 +58,7 @@ for (const dir of dirs) {
       const dec = new Decoder();
       const model = new MeshModel();
       for (const f of files) {
-        const msg = dec.decode(readFileSync(f));
+        const msg = dec.decode(readFileSync(f), { fine: true });
         const { meta, arrays } = expected(f);
         assert.equal(msg.type, meta.type, f);
         if (meta.type === 'tables') assert.equal(msg.hash, meta.hash);

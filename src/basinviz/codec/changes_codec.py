@@ -22,6 +22,8 @@ from .models import MAX_PALETTE
 from .tables_codec import Tables, default_tables
 
 FLAG_TABLES = 1
+FLAG_LABELS_EXACT = 2  # a lattice point's label repeats exactly: known corners cost nothing
+FLAG_POSITIONS_EXACT = 4  # a global segment's vertex repeats exactly: known vertices cost nothing
 
 
 @dataclass(frozen=True)
@@ -147,30 +149,35 @@ def encode_changes(change_set, *, max_level: int | None = None, tables: Tables |
     use_tables = bool(implied and tb is not None)
     tc = tb.tri_count if use_tables else np.zeros(1, np.uint8)
     te = tb.tri_edges if use_tables else np.zeros((1, 1, 3), np.int8)
-    head = bytearray()
-    head.append(N)
-    head.append(FLAG_TABLES if use_tables else 0)
-    if use_tables:
-        head += tb.hash_prefix
-    for v in (step, level, removed.shape[0], C, T, P, BT, palette.shape[0]):
-        put_varint(head, int(v))
+    flags = (FLAG_TABLES if use_tables else 0) | FLAG_LABELS_EXACT | FLAG_POSITIONS_EXACT
     cap = 256 + 8 * C + 16 * T + 16 * BT + 8 * removed.shape[0] + 4 * P + 4 * palette.shape[0]
     z = np.zeros(0, np.int64)
-    for _ in range(6):
+    for _ in range(12):
         buf = np.zeros(cap, np.uint8)
         err, st, stats = encode_changes_kernel(
             buf, N, r_lev[r_perm], r_key, a_lev[a_perm], a_key, a_mor[a_perm], a_perm, kind, labels, offsets,
             tris, front, back, palette, use_tables, tc, te,
-            z, z, z, pl[p_perm], pm[p_perm], face[p_perm], p_perm, b_off, b_tris, b_front, b_back,
-            2 * (3 * T + 16))
-        if err != 101:
+            z, z, z, pl[p_perm], pm[p_perm], face[p_perm], p_perm, b_off, b_tris, b_front, b_back, flags)
+        if err == 101:
+            cap *= 4
+        elif err == 106:
+            flags &= ~FLAG_POSITIONS_EXACT
+        elif err == 107:
+            flags &= ~FLAG_LABELS_EXACT
+        else:
             break
-        cap *= 4
     if err:
         raise CodecError(f"cannot encode change set: {ERRORS.get(int(err), err)}")
+    head = bytearray()
+    head.append(N)
+    head.append(flags)
+    if use_tables:
+        head += tb.hash_prefix
+    for v in (step, level, removed.shape[0], C, T, P, BT, palette.shape[0]):
+        put_varint(head, int(v))
     out = frame(T_CHANGES, bytes(head) + buf[: st[4]].tobytes())
     if return_stats:
-        return out, {"implied_cells": int(stats[0]), "explicit_cells": int(stats[1]),
+        return out, {"flags": flags, "implied_cells": int(stats[0]), "explicit_cells": int(stats[1]),
                      "free_vertices": int(stats[2]), "bytes_palette": int(stats[4]),
                      "bytes_trees": int(stats[5] - stats[4]), "bytes_cells": int(stats[6] - stats[5]),
                      "bytes_patches": int(st[4] - stats[6])}
@@ -185,7 +192,7 @@ def decode_changes_body(body: memoryview, tables: Tables | None) -> DecodedChang
     flags = body[1]
     if N > MAX_LEVEL:
         raise CodecError(f"changes: max_level {N} > {MAX_LEVEL}")
-    if flags & ~FLAG_TABLES:
+    if flags & ~(FLAG_TABLES | FLAG_LABELS_EXACT | FLAG_POSITIONS_EXACT):
         raise CodecError(f"changes: unknown flags {flags:#x}")
     pos = 2
     use_tables = bool(flags & FLAG_TABLES)
@@ -228,7 +235,7 @@ def decode_changes_body(body: memoryview, tables: Tables | None) -> DecodedChang
     tc = tables.tri_count if use_tables else np.zeros(1, np.uint8)
     te = tables.tri_edges if use_tables else np.zeros((1, 1, 3), np.int8)
     z = i64(0)
-    err = decode_changes_kernel(arr, pos, N, R, C, T, 0, P, BT, NP, use_tables, tc, te,
+    err = decode_changes_kernel(arr, pos, N, R, C, T, 0, P, BT, NP, flags, tc, te,
                                 r_lev, r_mor, a_lev, a_mor, kind, labels, offsets, tris, front, back,
                                 z, z, z, pa_lev, pa_mor, pa_face, p_off, p_tris, p_front, p_back, palette)
     if err:

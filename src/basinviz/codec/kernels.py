@@ -39,6 +39,8 @@ ERRORS = {
     23: "cell level deeper than max_level",
     # encoder-side
     101: "encoder buffer overflow",
+    106: "(internal) vertex positions are not consistent across cells",
+    107: "(internal) corner labels are not consistent across cells",
     102: "cell set is not an antichain (a cell and its descendant / a duplicate id)",
     103: "a cell has more than 256 distinct vertices",
     104: "value too large to encode",
@@ -107,6 +109,32 @@ def _hfind(hk, key):
     while hk[s] != -1 and hk[s] != key:
         s = (s + 1) & mask
     return s
+
+
+CACHE_BITS = 15  # direct-mapped caches of 2**15 entries (docs/FORMAT.md, "Caches")
+_SPREAD5 = np.array([sum(((v >> i) & 1) << (3 * i) for i in range(5)) for v in range(32)], np.int64)
+
+
+@njit(cache=True)
+def _fold5(a, b, c):
+    """Cache slot: XOR of the 15-bit Morton codes of the 5-bit chunks of (a, b, c) (each < 2**20)."""
+    h = 0
+    for _ in range(4):
+        h ^= _SPREAD5[a & 31] | (_SPREAD5[b & 31] << 1) | (_SPREAD5[c & 31] << 2)
+        a >>= 5
+        b >>= 5
+        c >>= 5
+    return h
+
+
+@njit(cache=True)
+def _slot3(a, b, c):
+    return _fold5(a, b, c)
+
+
+@njit(cache=True)
+def _seg_slot(px, py, pz, a):
+    return _fold5(px >> 4, py >> 4, pz >> 4) ^ (a << 13)
 
 
 @njit(cache=True)
@@ -202,7 +230,7 @@ def _pal_index(palette, v):
 
 
 @njit(cache=True)
-def _enc_line_vertex(st, buf, pr, hk, hv, line, m, t, ox, oy, oz, S, implied):
+def _enc_line_vertex(st, buf, pr, hk, hv, line, m, t, ox, oy, oz, S, implied, exact):
     a = LINE_AXIS[line]
     sx = ox + LINE_START[line, 0] * (S >> 1)
     sy = oy + LINE_START[line, 1] * (S >> 1)
@@ -227,17 +255,23 @@ def _enc_line_vertex(st, buf, pr, hk, hv, line, m, t, ox, oy, oz, S, implied):
         kz += base
         t_abs = sz + t
     key = _seg_key(kx, ky, kz, a)
-    s = _hfind(hk, key)
+    s = _seg_slot(kx, ky, kz, a)
     done = False
     if hk[s] == key:
         same = 1 if hv[s] == t_abs else 0
-        enc_bit(st, buf, pr, M.VSAME + implied * 2 + (1 if m != 0 else 0), same)
-        done = same == 1
+        if exact:
+            if same == 0:
+                return 106
+            done = True
+        else:
+            enc_bit(st, buf, pr, M.VSAME + implied * 2 + (1 if m != 0 else 0), same)
+            done = same == 1
     if not done:
         g = min(max(_bitlen(seg) - 1 - 4, 0), M.DELTA_GROUPS - 1)
         enc_sint(st, buf, pr, M.VDELTA + g * UG, t - base)
     hk[s] = key
     hv[s] = t_abs
+    return 0
 
 
 @njit(cache=True)
@@ -256,7 +290,7 @@ def _choose_m(hk, hv, line, t, ox, oy, oz, S):
         else:
             kz += base
         key = _seg_key(kx, ky, kz, a)
-        s = _hfind(hk, key)
+        s = _seg_slot(kx, ky, kz, a)
         if hk[s] == key and hv[s] == st_a + t:
             return m
     if 8 * t < 3 * S:
@@ -270,7 +304,9 @@ def _choose_m(hk, hv, line, t, ox, oy, oz, S):
 def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kind, labels, offsets, tris,
                           front, back, palette, use_tables, tri_count, tri_edges,
                           pr_lev, pr_mor, pr_face, pa_lev, pa_mor, pa_face, pa_perm, p_offsets, p_tris,
-                          p_front, p_back, n_hash):
+                          p_front, p_back, flags):
+    lexact = (flags & 2) != 0
+    pexact = (flags & 4) != 0
     st = np.zeros(6, np.int64)
     st[1] = 0xFFFFFFFF
     st[3] = 1
@@ -294,17 +330,11 @@ def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kin
     if err:
         return err, st, stats
     stats[5] = st[4]
-    cap = 16
-    while cap < n_hash:
-        cap *= 2
-    hk = np.full(cap, -1, np.int64)
-    hv = np.zeros(cap, np.int64)
+    hk = np.full(1 << CACHE_BITS, -1, np.int64)
+    hv = np.zeros(1 << CACHE_BITS, np.int64)
     prev_kind = 0
-    ccap = 16
-    while ccap < 16 * a_lev.shape[0] + 16:
-        ccap *= 2
-    ck = np.full(ccap, -1, np.int64)
-    cv = np.zeros(ccap, np.int64)
+    ck = np.full(1 << CACHE_BITS, -1, np.int64)
+    cv = np.zeros(1 << CACHE_BITS, np.int64)
     run = np.zeros(8, np.int64)
     lst = np.zeros(8, np.int64)
     edge_t = np.zeros(12, np.int64)
@@ -328,13 +358,18 @@ def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kin
         sz = np.int64(1) << sh
         for c in range(8):
             key = ((ol0 + (c & 1) * sz) << 34) | ((ol1 + ((c >> 1) & 1) * sz) << 17) | (ol2 + ((c >> 2) & 1) * sz)
-            slot = _hfind(ck, key)
+            slot = _slot3(ol0 + (c & 1) * sz, ol1 + ((c >> 1) & 1) * sz, ol2 + ((c >> 2) & 1) * sz)
             v = np.int64(labels[ci, c])
             done = False
             if ck[slot] == key:
                 ok = 1 if cv[slot] == v else 0
-                enc_bit(st, buf, pr, M.CKNOWN + min(kk, 2), ok)
-                done = ok == 1
+                if lexact:
+                    if ok == 0:
+                        return 107, st, stats
+                    done = True
+                else:
+                    enc_bit(st, buf, pr, M.CKNOWN + min(kk, 2), ok)
+                    done = ok == 1
             q = -1
             for u in range(kk):
                 if run[u] == v:
@@ -422,7 +457,8 @@ def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kin
                     if (seen >> e) & 1:
                         continue
                     seen |= 1 << e
-                    _enc_line_vertex(st, buf, pr, hk, hv, e, 0, edge_t[e], ox, oy, oz, S, 1)
+                    if _enc_line_vertex(st, buf, pr, hk, hv, e, 0, edge_t[e], ox, oy, oz, S, 1, pexact):
+                        return 106, st, stats
         else:
             stats[1] += 1
             nt = t1 - t0
@@ -501,7 +537,8 @@ def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kin
                     if line < M.N_LINES:
                         m = _choose_m(hk, hv, line, t, ox, oy, oz, S)
                         enc_tree(st, buf, pr, M.MSEL + (1 if line >= 12 else 0) * 4, 2, m)
-                        _enc_line_vertex(st, buf, pr, hk, hv, line, m, t, ox, oy, oz, S, 0)
+                        if _enc_line_vertex(st, buf, pr, hk, hv, line, m, t, ox, oy, oz, S, 0, pexact):
+                            return 106, st, stats
                     else:
                         stats[2] += 1
                         enc_sint(st, buf, pr, M.FREE + 0 * UG, r0 - (S >> 1))
@@ -712,7 +749,7 @@ def _dec_cellset(ds, buf, pr, base, N, out_lev, out_mor, n, r_key, r_lev):
 
 
 @njit(cache=True)
-def _dec_line_vertex(ds, buf, pr, hk, hv, line, m, ox, oy, oz, S, implied):
+def _dec_line_vertex(ds, buf, pr, hk, hv, line, m, ox, oy, oz, S, implied, exact):
     """Returns t (offset from the line start) or -1 on a range error."""
     a = LINE_AXIS[line]
     sx = ox + LINE_START[line, 0] * (S >> 1)
@@ -738,10 +775,10 @@ def _dec_line_vertex(ds, buf, pr, hk, hv, line, m, ox, oy, oz, S, implied):
         kz += base
         s_a = sz
     key = _seg_key(kx, ky, kz, a)
-    s = _hfind(hk, key)
+    s = _seg_slot(kx, ky, kz, a)
     t = -1
     if hk[s] == key:
-        if dec_bit(ds, buf, pr, M.VSAME + implied * 2 + (1 if m != 0 else 0)):
+        if exact or dec_bit(ds, buf, pr, M.VSAME + implied * 2 + (1 if m != 0 else 0)):
             t = hv[s] - s_a
     if t < 0:
         g = min(max(_bitlen(seg) - 1 - 4, 0), M.DELTA_GROUPS - 1)
@@ -754,11 +791,14 @@ def _dec_line_vertex(ds, buf, pr, hk, hv, line, m, ox, oy, oz, S, implied):
 
 
 @njit(cache=True)
-def decode_changes_kernel(buf, start, N, n_rem, n_add, n_tri, n_prem, n_padd, n_ptri, n_pal, use_tables,
+def decode_changes_kernel(buf, start, N, n_rem, n_add, n_tri, n_prem, n_padd, n_ptri, n_pal, flags,
                           tri_count, tri_edges,
                           r_lev, r_mor, a_lev, a_mor, kind, labels, offsets, tris, front, back,
                           prr_lev, prr_mor, prr_face, pa_lev, pa_mor, pa_face, p_offsets, p_tris, p_front,
                           p_back, palette):
+    use_tables = (flags & 1) != 0
+    lexact = (flags & 2) != 0
+    pexact = (flags & 4) != 0
     ds = np.zeros(4, np.int64)
     if not dec_init(ds, buf, start):
         return 1
@@ -785,17 +825,11 @@ def decode_changes_kernel(buf, start, N, n_rem, n_add, n_tri, n_prem, n_padd, n_
     err = _dec_cellset(ds, buf, pr, M.TREE_A, N, a_lev, a_mor, n_add, r_key, r_lev)
     if err:
         return 3 if err < 0 else err
-    cap = 16
-    while cap < 2 * (3 * n_tri + 16):
-        cap *= 2
-    hk = np.full(cap, -1, np.int64)
-    hv = np.zeros(cap, np.int64)
+    hk = np.full(1 << CACHE_BITS, -1, np.int64)
+    hv = np.zeros(1 << CACHE_BITS, np.int64)
     prev_kind = 0
-    ccap = 16
-    while ccap < 16 * n_add + 16:
-        ccap *= 2
-    ck = np.full(ccap, -1, np.int64)
-    cv = np.zeros(ccap, np.int64)
+    ck = np.full(1 << CACHE_BITS, -1, np.int64)
+    cv = np.zeros(1 << CACHE_BITS, np.int64)
     run = np.zeros(8, np.int64)
     lst = np.zeros(10, np.int64)
     edge_t = np.zeros(12, np.int64)
@@ -822,11 +856,11 @@ def decode_changes_kernel(buf, start, N, n_rem, n_add, n_tri, n_prem, n_padd, n_
         sz = np.int64(1) << sh
         for c in range(8):
             key = ((ol0 + (c & 1) * sz) << 34) | ((ol1 + ((c >> 1) & 1) * sz) << 17) | (ol2 + ((c >> 2) & 1) * sz)
-            slot = _hfind(ck, key)
+            slot = _slot3(ol0 + (c & 1) * sz, ol1 + ((c >> 1) & 1) * sz, ol2 + ((c >> 2) & 1) * sz)
             done = False
             v = 0
             if ck[slot] == key:
-                if dec_bit(ds, buf, pr, M.CKNOWN + min(kk, 2)):
+                if lexact or dec_bit(ds, buf, pr, M.CKNOWN + min(kk, 2)):
                     v = cv[slot]
                     done = True
             if not done:
@@ -889,7 +923,7 @@ def decode_changes_kernel(buf, start, N, n_rem, n_add, n_tri, n_prem, n_padd, n_
                     e = tri_edges[idx, j, vv]
                     if ((seen >> e) & 1) == 0:
                         seen |= 1 << e
-                        t = _dec_line_vertex(ds, buf, pr, hk, hv, e, 0, ox, oy, oz, S, 1)
+                        t = _dec_line_vertex(ds, buf, pr, hk, hv, e, 0, ox, oy, oz, S, 1, pexact)
                         if t < 0:
                             return 13
                         edge_t[e] = t
@@ -948,7 +982,7 @@ def decode_changes_kernel(buf, start, N, n_rem, n_add, n_tri, n_prem, n_padd, n_
                             m = dec_tree(ds, buf, pr, M.MSEL + (1 if line >= 12 else 0) * 4, 2)
                             if m > 2:
                                 return 12
-                            t = _dec_line_vertex(ds, buf, pr, hk, hv, line, m, ox, oy, oz, S, 0)
+                            t = _dec_line_vertex(ds, buf, pr, hk, hv, line, m, ox, oy, oz, S, 0, pexact)
                             if t < 0:
                                 return 13
                             px = ox + LINE_START[line, 0] * (S >> 1)

@@ -17,9 +17,9 @@
 //       cells: { count, ids: Float64Array(C), level: Uint8Array(C), origin: Int32Array(3C) (lattice units),
 //                kind: Uint8Array(C) (1 binary, 2 general, 3 transition), labels: Int16Array(8C) corner labels,
 //                triStart: Uint32Array(C+1) (cell k owns triangles triStart[k]..triStart[k+1]) },
-//       triangles: { count, positions: Float32Array(9T), fine: Int32Array(9T), front: Int16Array(T), back: Int16Array(T) },
+//       triangles: { count, positions: Float32Array(9T), fine: Int32Array(9T) | null (option fine), front: Int16Array(T), back: Int16Array(T) },
 //       patches: { count, ids: Float64Array(P) ((root cell id << 3) | face), triStart: Uint32Array(P+1),
-//                  positions: Float32Array(9B), fine: Int32Array(9B), front: Int16Array(B), back: Int16Array(B) },
+//                  positions: Float32Array(9B), fine: Int32Array(9B) | null, front: Int16Array(B), back: Int16Array(B) },
 //       bytes }
 //     Triangles are non-indexed (3 vertices each, right-hand normal points into `front`; a face seen from its
 //     front side shows the `back` label's colour). `positions` are LATTICE coordinates (fine / 32, exact in
@@ -149,7 +149,7 @@ class RangeDecoder {
   }
 }
 
-function bitlen(x) { let n = 0; while (x >= 1) { x = Math.floor(x / 2); n++; } return n; }
+function bitlen(x) { return 32 - Math.clz32(x); } // x < 2^32
 
 // ------------------------------------------------------------------ framing
 function readVarint(buf, pos, end, what) {
@@ -251,75 +251,42 @@ function decodeCatalog(buf, start, end) {
   return { type: 'catalog', catalog: d };
 }
 
-// ------------------------------------------------------------------ hash maps (exact keys)
-// vertex cache: key (kx*2^19 + ky, kz*4 + axis) -> absolute fine coordinate along the axis
-class SegMap {
-  constructor(minCap) {
-    let cap = 16, bits = 4;
-    while (cap < minCap) { cap *= 2; bits++; }
-    this.mask = cap - 1; this.shift = 32 - bits;
-    this.k1 = new Float64Array(cap).fill(-1);
-    this.k2 = new Int32Array(cap);
-    this.v = new Int32Array(cap);
+// ------------------------------------------------------------------ direct-mapped caches (FORMAT.md "Caches")
+const CACHE_BITS = 15;
+const SPREAD5 = new Int32Array(32);
+for (let v = 0; v < 32; v++) for (let i = 0; i < 5; i++) SPREAD5[v] |= ((v >> i) & 1) << (3 * i);
+// slot = XOR of the 15-bit Morton codes of the 5-bit chunks of (a, b, c), each < 2^20: cells arrive in Morton
+// order, so consecutive lookups hit nearby slots (cache friendly).
+function fold5(a, b, c) {
+  let h = 0;
+  for (let k = 0; k < 4; k++) {
+    h ^= SPREAD5[a & 31] | (SPREAD5[b & 31] << 1) | (SPREAD5[c & 31] << 2);
+    a >>= 5; b >>= 5; c >>= 5;
   }
-  find(k1, k2) { // slot of the key or of the empty slot where it goes
-    const hi = Math.floor(k1 / 4294967296);
-    let s = Math.imul((k1 >>> 0) ^ Math.imul(hi, 0x27d4eb2d) ^ Math.imul(k2, 0x165667b1), 0x9E3779B1) >>> this.shift;
-    const K1 = this.k1, K2 = this.k2, mask = this.mask;
-    while (K1[s] !== -1 && (K1[s] !== k1 || K2[s] !== k2)) s = (s + 1) & mask;
-    return s;
-  }
-}
-
-// corner label cache: key = lattice point (x*2^17 + y)*2^17 + z (< 2^51) -> label
-class PointMap {
-  constructor(minCap) {
-    let cap = 16, bits = 4;
-    while (cap < minCap) { cap *= 2; bits++; }
-    this.mask = cap - 1; this.shift = 32 - bits;
-    this.k = new Float64Array(cap).fill(-1);
-    this.v = new Int16Array(cap);
-  }
-  find(key) {
-    const hi = Math.floor(key / 4294967296);
-    let s = Math.imul((key >>> 0) ^ Math.imul(hi, 0x85ebca6b), 0x9E3779B1) >>> this.shift;
-    const K = this.k, mask = this.mask;
-    while (K[s] !== -1 && K[s] !== key) s = (s + 1) & mask;
-    return s;
-  }
+  return h;
 }
 
 // ------------------------------------------------------------------ changes
 const P2_48 = 281474976710656;
+const POW8 = Array.from({ length: 18 }, (_, i) => Math.pow(8, i));
 
 function decodeCellSet(rc, base, N, n, outLev, outMor, outOrg, rKey, rLev) {
+  // Octree-coded cell set (FORMAT.md §4.3). Context rctx of a node: 0 no removed cell overlaps it, 1 it is a
+  // removed cell, 2 it lies inside one, 3 it contains some; computed from the removed cells (ascending keys)
+  // whose keys fall in the node's range, carried down the DFS stack as an index range.
   if (n === 0) return;
-  const R = rKey ? rKey.length : 0;
-  const rctx = (L, Mc) => {
-    if (R === 0) return 0;
-    const span = Math.pow(8, N - L);
-    const lo = Mc * span, hi = lo + span;
-    let a = 0, b = R; // first index with rKey >= lo
-    while (a < b) { const m = (a + b) >> 1; if (rKey[m] < lo) a = m + 1; else b = m; }
-    const j = a;
-    if (j < R && rKey[j] < hi) {
-      if (rKey[j] === lo && rLev[j] === L) return 1;
-      if (rKey[j] === lo && rLev[j] < L) return 2;
-      return 3;
-    }
-    if (j > 0 && rKey[j - 1] + Math.pow(8, N - rLev[j - 1]) > lo) return 2;
-    return 0;
-  };
   const SZ = 8 * 20;
   const sl = new Int32Array(SZ), sm = new Float64Array(SZ), sx = new Int32Array(SZ), sy = new Int32Array(SZ), sz = new Int32Array(SZ);
-  const ne = new Int32Array(8);
+  const sj0 = new Int32Array(SZ), sj1 = new Int32Array(SZ), src = new Int32Array(SZ);
+  const ne = new Int32Array(8), cj0 = new Int32Array(8), cj1 = new Int32Array(8), crc = new Int32Array(8);
   let sp = 1, got = 0;
+  sj1[0] = rKey ? rKey.length : 0;
   while (sp > 0) {
     rc.check();
     sp--;
-    const L = sl[sp], Mc = sm[sp], x = sx[sp], y = sy[sp], z = sz[sp];
+    const L = sl[sp], Mc = sm[sp], x = sx[sp], y = sy[sp], z = sz[sp], j0 = sj0[sp], j1 = sj1[sp], r = src[sp];
     let iscell = 1;
-    if (L < N) iscell = rc.bit(base + L * 4 + rctx(L, Mc));
+    if (L < N) iscell = rc.bit(base + L * 4 + r);
     if (iscell) {
       if (got >= n) throw new CodecError('corrupt changes message: more cells in a cell tree than the header declares');
       outLev[got] = L; outMor[got] = Mc;
@@ -327,16 +294,28 @@ function decodeCellSet(rc, base, N, n, outLev, outMor, outOrg, rKey, rLev) {
       got++;
       continue;
     }
+    const span = POW8[N - L - 1];
+    let p = j0;
+    for (let c = 0; c < 8; c++) {
+      const lo = (Mc * 8 + c) * span, hi = lo + span;
+      cj0[c] = p;
+      while (p < j1 && rKey[p] < hi) p++;
+      cj1[c] = p;
+      if (r === 1 || r === 2) crc[c] = 2;
+      else if (p > cj0[c]) crc[c] = rKey[cj0[c]] === lo && rLev[cj0[c]] === L + 1 ? 1 : 3;
+      else crc[c] = 0;
+    }
     let count = 0;
     for (let c = 0; c < 8; c++) {
       if (c === 7 && count === 0) ne[c] = 1;
-      else ne[c] = rc.bit(base + 68 + ((L + 1) * 3 + Math.min(count, 2)) * 4 + rctx(L + 1, Mc * 8 + c));
+      else ne[c] = rc.bit(base + 68 + ((L + 1) * 3 + Math.min(count, 2)) * 4 + crc[c]);
       count += ne[c];
     }
     for (let c = 7; c >= 0; c--) {
       if (ne[c]) {
         sl[sp] = L + 1; sm[sp] = Mc * 8 + c;
         sx[sp] = 2 * x + (c & 1); sy[sp] = 2 * y + ((c >> 1) & 1); sz[sp] = 2 * z + ((c >> 2) & 1);
+        sj0[sp] = cj0[c]; sj1[sp] = cj1[c]; src[sp] = crc[c];
         sp++;
       }
     }
@@ -344,12 +323,13 @@ function decodeCellSet(rc, base, N, n, outLev, outMor, outOrg, rKey, rLev) {
   if (got !== n) throw new CodecError('corrupt changes message: cell count does not match the header');
 }
 
-function decodeChanges(buf, start, end, tables) {
+function decodeChanges(buf, start, end, tables, wantFine) {
   const n = end - start;
   if (n < 2) throw new CodecError('truncated changes message');
   const N = buf[start], flags = buf[start + 1];
   if (N > 16) throw new CodecError(`changes: max_level ${N} > 16`);
-  if (flags & ~1) throw new CodecError(`changes: unknown flags 0x${flags.toString(16)}`);
+  if (flags & ~7) throw new CodecError(`changes: unknown flags 0x${flags.toString(16)}`);
+  const lexact = (flags & 2) !== 0, pexact = (flags & 4) !== 0;
   let pos = start + 2;
   const useTables = (flags & 1) === 1;
   if (useTables) {
@@ -386,9 +366,9 @@ function decodeChanges(buf, start, end, tables) {
   const pbits = NP > 1 ? bitlen(NP - 1) : 0;
   // cell trees
   const rLev = new Int32Array(R), rMor = new Float64Array(R), rOrg = new Int32Array(3 * R);
-  decodeCellSet(rc, O.TREE_R, N, R, rLev, rMor, rOrg, null, null);
+  decodeCellSet(rc, O.TREE_R, N, R, rLev, rMor, rOrg, new Float64Array(0), new Int32Array(0));
   const rKey = new Float64Array(R);
-  for (let i = 0; i < R; i++) rKey[i] = rMor[i] * Math.pow(8, N - rLev[i]);
+  for (let i = 0; i < R; i++) rKey[i] = rMor[i] * POW8[N - rLev[i]];
   const aLev = new Int32Array(C), aMor = new Float64Array(C), aOrg = new Int32Array(3 * C);
   decodeCellSet(rc, O.TREE_A, N, C, aLev, aMor, aOrg, rKey, rLev);
   const removed = new Float64Array(R);
@@ -396,10 +376,12 @@ function decodeChanges(buf, start, end, tables) {
   const ids = new Float64Array(C), levelArr = new Uint8Array(C);
   for (let i = 0; i < C; i++) { ids[i] = aLev[i] * P2_48 + aMor[i]; levelArr[i] = aLev[i]; }
   // cells
-  const seg = new SegMap(2 * (3 * T + 16));
-  const pts = new PointMap(16 * C + 16);
+  const NC = 1 << CACHE_BITS;
+  const segK1 = new Float64Array(NC).fill(-1), segK2 = new Int32Array(NC), segV = new Int32Array(NC);
+  const ptK = new Float64Array(NC).fill(-1), ptV = new Int16Array(NC);
   const kind = new Uint8Array(C), labels = new Int16Array(8 * C), triStart = new Uint32Array(C + 1);
-  const fine = new Int32Array(9 * T), front = new Int16Array(T), back = new Int16Array(T);
+  const positions = new Float32Array(9 * T), front = new Int16Array(T), back = new Int16Array(T);
+  const fine = wantFine ? new Int32Array(9 * T) : null;
   const run = new Int32Array(8), lst = new Int32Array(10), edgeT = new Int32Array(12);
   const vx = new Int32Array(256), vy = new Int32Array(256), vz = new Int32Array(256);
   const dom = 32 * Math.pow(2, N);
@@ -416,17 +398,17 @@ function decodeChanges(buf, start, end, tables) {
     let kx = sx, ky = sy, kz = sz, sa;
     if (a === 0) { kx += base; sa = sx; } else if (a === 1) { ky += base; sa = sy; } else { kz += base; sa = sz; }
     const k1 = (kx >> 3) * 524288 + (ky >> 3), k2 = (kz >> 3) * 4 + a;
-    const s = seg.find(k1, k2);
+    const s = fold5(kx >> 4, ky >> 4, kz >> 4) ^ (a << 13);
     let t = -1;
-    if (seg.k1[s] !== -1) {
-      if (rc.bit(O.VSAME + implied * 2 + (m !== 0 ? 1 : 0))) t = seg.v[s] - sa;
+    if (segK1[s] === k1 && segK2[s] === k2) {
+      if (pexact || rc.bit(O.VSAME + implied * 2 + (m !== 0 ? 1 : 0))) t = segV[s] - sa;
     }
     if (t < 0) {
       const g = Math.min(Math.max(bitlen(segLen) - 1 - 4, 0), 17);
       t = base + rc.sint(O.VDELTA + g * UG);
     }
     if (t < 0 || t > S) throw new CodecError('corrupt changes message: vertex offset outside its line');
-    seg.k1[s] = k1; seg.k2[s] = k2; seg.v[s] = sa + t;
+    segK1[s] = k1; segK2[s] = k2; segV[s] = sa + t;
     return t;
   };
 
@@ -439,10 +421,11 @@ function decodeChanges(buf, start, end, tables) {
     // corner labels
     let kk = 0;
     for (let c = 0; c < 8; c++) {
-      const key = ((olx + (c & 1) * sz) * 131072 + (oly + ((c >> 1) & 1) * sz)) * 131072 + (olz + ((c >> 2) & 1) * sz);
-      const slot = pts.find(key);
+      const px = olx + (c & 1) * sz, py = oly + ((c >> 1) & 1) * sz, pz = olz + ((c >> 2) & 1) * sz;
+      const key = (px * 131072 + py) * 131072 + pz;
+      const slot = fold5(px, py, pz);
       let done = false, v = 0;
-      if (pts.k[slot] !== -1 && rc.bit(O.CKNOWN + Math.min(kk, 2))) { v = pts.v[slot]; done = true; }
+      if (ptK[slot] === key && (lexact || rc.bit(O.CKNOWN + Math.min(kk, 2)))) { v = ptV[slot]; done = true; }
       if (!done) {
         let inl = 0;
         if (kk > 0) inl = rc.bit(O.CINLIST + Math.min(kk, 4) - 1);
@@ -459,7 +442,7 @@ function decodeChanges(buf, start, end, tables) {
       let isnew = true;
       for (let u = 0; u < kk; u++) if (run[u] === v) { isnew = false; break; }
       if (isnew) run[kk++] = v;
-      pts.k[slot] = key; pts.v[slot] = v;
+      ptK[slot] = key; ptV[slot] = v;
       labels[8 * s + c] = v;
     }
     const nl = kk;
@@ -495,7 +478,8 @@ function decodeChanges(buf, start, end, tables) {
           if (a === 0) { px += edgeT[e]; py += (jj & 1) * S; pz += (jj >> 1) * S; }
           else if (a === 1) { py += edgeT[e]; px += (jj & 1) * S; pz += (jj >> 1) * S; }
           else { pz += edgeT[e]; px += (jj & 1) * S; py += (jj >> 1) * S; }
-          fine[tb + 3 * vv] = px; fine[tb + 3 * vv + 1] = py; fine[tb + 3 * vv + 2] = pz;
+          positions[tb + 3 * vv] = px * 0.03125; positions[tb + 3 * vv + 1] = py * 0.03125; positions[tb + 3 * vv + 2] = pz * 0.03125;
+          if (fine) { fine[tb + 3 * vv] = px; fine[tb + 3 * vv + 1] = py; fine[tb + 3 * vv + 2] = pz; }
         }
         front[nT + j] = B; back[nT + j] = A;
       }
@@ -535,7 +519,8 @@ function decodeChanges(buf, start, end, tables) {
             }
             vx[cnt] = px; vy[cnt] = py; vz[cnt] = pz; cnt++;
           }
-          fine[tb + 3 * vv] = px; fine[tb + 3 * vv + 1] = py; fine[tb + 3 * vv + 2] = pz;
+          positions[tb + 3 * vv] = px * 0.03125; positions[tb + 3 * vv + 1] = py * 0.03125; positions[tb + 3 * vv + 2] = pz * 0.03125;
+          if (fine) { fine[tb + 3 * vv] = px; fine[tb + 3 * vv + 1] = py; fine[tb + 3 * vv + 2] = pz; }
         }
         if (rc.bit(O.TLSAME + k) === 0) {
           for (let w = 0; w < 2; w++) {
@@ -648,15 +633,13 @@ function decodeChanges(buf, start, end, tables) {
   }
   if (PT !== BT) throw new CodecError('corrupt changes message: patch counts do not match the header');
   rc.check();
-  const positions = new Float32Array(9 * T);
-  for (let i = 0; i < 9 * T; i++) positions[i] = fine[i] / 32;
   const pPos = new Float32Array(9 * BT);
-  for (let i = 0; i < 9 * BT; i++) pPos[i] = pFine[i] / 32;
+  for (let i = 0; i < 9 * BT; i++) pPos[i] = pFine[i] * 0.03125;
   return {
     type: 'changes', step, level, maxLevel: N, removed,
     cells: { count: C, ids, level: levelArr, origin: aOrg, kind, labels, triStart },
     triangles: { count: T, positions, fine, front, back },
-    patches: { count: P, ids: pIds, triStart: pStart, positions: pPos, fine: pFine, front: pFront, back: pBack },
+    patches: { count: P, ids: pIds, triStart: pStart, positions: pPos, fine: wantFine ? pFine : null, front: pFront, back: pBack },
   };
 }
 
@@ -664,13 +647,14 @@ function decodeChanges(buf, start, end, tables) {
 export class Decoder {
   constructor() { this.tables = null; }
 
-  /** Decode one binary message (ArrayBuffer / Uint8Array); see the module header for the result. */
-  decode(input) {
+  /** Decode one binary message (ArrayBuffer / Uint8Array); see the module header for the result.
+   *  Option `fine: true` also returns the exact integer fine-unit coordinates (Int32Array) next to `positions`. */
+  decode(input, { fine = false } = {}) {
     const { type, buf, start, end } = unframe(input);
     let msg;
     if (type === T_TABLES) { msg = decodeTables(buf, start, end); this.tables = msg; }
     else if (type === T_CATALOG) msg = decodeCatalog(buf, start, end);
-    else msg = decodeChanges(buf, start, end, this.tables);
+    else msg = decodeChanges(buf, start, end, this.tables, fine);
     msg.bytes = buf.length;
     return msg;
   }
