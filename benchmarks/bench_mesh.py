@@ -115,19 +115,23 @@ def main(argv=None):
                 continue
             for name, fn in methods:
                 fn(threads)  # warm-up (thread pools, caches)
-                times = []
+                times, cpu = [], []
                 for _ in range(args.repeats):
-                    t0 = time.perf_counter()
+                    t0, c0 = time.perf_counter(), time.process_time()
                     ntri, tris = fn(threads)
                     times.append(time.perf_counter() - t0)
+                    cpu.append(time.process_time() - c0)
                 med = statistics.median(times)
                 once = "yes" if _dups(tris()) == 0 else "no"
-                rows.append((n, threads, name, cells / med / 1e6, ntri, once, med))
-    print(f"{'size':>5} {'thr':>3} {'method':<26} {'Mvox/s':>8} {'triangles':>10} {'once':>5} {'ratio':>6}")
-    for n, th, name, mv, ntri, once, med in rows:
+                rows.append((n, threads, name, cells / med / 1e6, cells / statistics.median(cpu) / 1e6, ntri, once))
+    print(f"{'size':>5} {'thr':>3} {'method':<26} {'Mvox/s':>8} {'ratio':>6} {'cpu Mvox/s':>10} {'ratio':>6} "
+          f"{'triangles':>10} {'once':>5}")
+    for n, th, name, mv, mc, ntri, once in rows:
         ref = [r for r in rows if r[0] == n and r[1] == th and r[2] == "vtkDiscreteFlyingEdges3D"][0]
-        print(f"{n:>5} {th:>3} {name:<26} {mv:8.1f} {ntri:10d} {once:>5} {mv / ref[3]:6.2f}")
-    print("ratio = Mvox/s relative to vtkDiscreteFlyingEdges3D at the same size and thread count")
+        print(f"{n:>5} {th:>3} {name:<26} {mv:8.1f} {mv / ref[3]:6.2f} {mc:10.1f} {mc / ref[4]:6.2f} {ntri:10d} {once:>5}")
+    print("Mvox/s: cells per wall-clock second (median); cpu Mvox/s: per CPU-second of this process (all its "
+          "threads),\nless sensitive to other load on a shared machine; ratio: relative to vtkDiscreteFlyingEdges3D "
+          "at the same size and thread count.")
 
 
 if __name__ == "__main__":

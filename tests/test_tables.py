@@ -249,3 +249,24 @@ def test_construct_transition_face_example():
         assert not any(np.all(p[:, a] == s) for a in range(3) for s in (0, 2))
         n = np.cross(p[1] - p[0], p[2] - p[0])
         assert np.dot(n, [1, 1, 1]) > 0  # out of the inside (the half-space x+y+z <= 2.5)
+
+
+def test_tables_as_data_roundtrip():
+    import json
+
+    d = T.tables_as_data()
+    json.dumps(d)  # plain ints and strings only
+    assert d["hash"] == T.TABLES_HASH and d["version"] == T.TABLES_VERSION
+    assert len(d["index"]) == 256 * 64
+    for i in range(256 * 64):
+        u = d["index"][i]
+        tris = np.array(d["edges"][3 * d["offsets"][u]: 3 * d["offsets"][u + 1]]).reshape(-1, 3)
+        assert np.array_equal(tris, T.TRI_EDGES[i, : T.TRI_COUNT[i]])
+    assert d["edge_corners"] == T.EDGE_CORNERS.ravel().tolist()
+    assert d["edge_mask"][1] == (1 << 0) | (1 << 4) | (1 << 8)
+
+
+def test_generator_is_deterministic():
+    a = T._generate()
+    for x, y in zip(a, (T.AMBIGUOUS_MASK, T.EDGE_MASK, T.TRI_COUNT, T.TRI_EDGES, T.FACE_SEG_COUNT, T.FACE_SEGS)):
+        assert np.array_equal(x, y)

@@ -41,17 +41,11 @@ def edge_bits(lab):
             if hx and hy:
                 rx = lab[x + 1, y]
                 ry = lab[x, y + 1]
-                for z in range(Z - 1):
+                for z in range(Z - 1):  # branch-free, vectorisable
                     v = row[z]
-                    b = np.uint8(rx[z] != v) | (np.uint8(ry[z] != v) << 1) | (np.uint8(row[z + 1] != v) << 2)
-                    brow[z] = b
-                    vrow[z] = k
-                    k += (b & 1) + ((b >> 1) & 1) + (b >> 2)
+                    brow[z] = np.uint8(rx[z] != v) | (np.uint8(ry[z] != v) << 1) | (np.uint8(row[z + 1] != v) << 2)
                 v = row[Z - 1]
-                b = np.uint8(rx[Z - 1] != v) | (np.uint8(ry[Z - 1] != v) << 1)
-                brow[Z - 1] = b
-                vrow[Z - 1] = k
-                k += (b & 1) + ((b >> 1) & 1)
+                brow[Z - 1] = np.uint8(rx[Z - 1] != v) | (np.uint8(ry[Z - 1] != v) << 1)
             else:
                 for z in range(Z):
                     v = row[z]
@@ -63,19 +57,22 @@ def edge_bits(lab):
                     if z + 1 < Z and row[z + 1] != v:
                         b |= 4
                     brow[z] = b
+            for z in range(Z):  # vlocal is only defined (and only read) where bits != 0
+                b = brow[z]
+                if b:
                     vrow[z] = k
                     k += (b & 1) + ((b >> 1) & 1) + (b >> 2)
         counts[x] = k
     return bits, vlocal, counts
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True)
 def vertex_list(bits, plane_base, nv):
     """Lattice point and axis of every vertex, in numbering order."""
     X, Y, Z = bits.shape
     vpt = np.empty((nv, 3), np.int32)
     vax = np.empty(nv, np.int8)
-    for x in prange(X):
+    for x in range(X):  # serial: cheap, and a parallel region costs a wake-up on a loaded machine
         k = plane_base[x]
         for y in range(Y):
             brow = bits[x, y]
@@ -222,7 +219,7 @@ def emit_cells(lab, bits, vlocal, plane_base, slab_base, face_corners, tri_count
                         o += 1
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True)
 def smoothing_counts(bits, vpt, vax):
     """Signed count per vertex (§2.3): intersected edges orthogonal to the vertex's edge at its
     far end (+) minus those at its near end (−), over the 4 cells around the edge (8 edges)."""
@@ -230,7 +227,7 @@ def smoothing_counts(bits, vpt, vax):
     nv = vpt.shape[0]
     out = np.zeros(nv, np.int8)
     dims = np.array([X, Y, Z])
-    for i in prange(nv):
+    for i in range(nv):
         a = vax[i]
         p = np.empty(3, np.int64)
         for end in range(2):
