@@ -52,6 +52,21 @@ class ServerProcess:
             time.sleep(0.2)
         raise RuntimeError(f"server did not come up: {self.read_log()}")
 
+    def warm(self, level: int = 4) -> None:
+        """One short session so numba caches are loaded and the seeding sample is known (warm server)."""
+        import json
+
+        from websockets.sync.client import connect
+
+        with connect(self.url.replace("http", "ws") + "/ws", max_size=None) as ws:
+            ws.recv(timeout=30)
+            ws.send(json.dumps({"type": "start", "system": "game3d", "settings": {"max_level": level}}))
+            t0 = time.time()
+            while time.time() - t0 < 120:
+                m = ws.recv(timeout=120)
+                if isinstance(m, str) and '"done":true' in m:
+                    return
+
     def read_log(self) -> str:
         self.log.flush()
         return (self.data_dir.parent / f"server-{self.port}.log").read_text()[-3000:]
@@ -72,6 +87,7 @@ def server(tmp_path_factory):
     d = tmp_path_factory.mktemp("bvdata") / "data"
     d.mkdir()
     s = ServerProcess(d)
+    s.warm()
     yield s
     s.stop()
 

@@ -19,6 +19,7 @@ let dirty = false, lastBuild = 0, bytesReceived = 0, generation = 0, started = f
 let progress = { level: 0, classified: 0, triangles: 0, done: false };
 let paused = false, limits = null, domainKey = '';
 let rateWindow = [];
+const timing = { connected: null, firstSurface: null };
 
 const systems = new SystemPanel({
   state,
@@ -65,11 +66,13 @@ function onJson(m) {
     case 'hello':
       sid = m.session; limits = m.limits;
       $('#inLevel').max = String(limits.max_level);
+      if (+$('#inLevel').value > limits.max_level) { $('#inLevel').value = String(limits.max_level); $('#oLevel').textContent = $('#inLevel').value; }
+      timing.connected = performance.now();
       systems.ready.then(() => systems.start());
       break;
     case 'started': {
       generation = m.generation; started = true;
-      decoder = new Decoder(); model = new MeshModel(); dirty = true;
+      decoder = new Decoder(); model = new MeshModel(); dirty = true; bytesReceived = 0;
       scene.clearModel();
       const key = JSON.stringify([m.system, m.domain]);
       const first = domainKey === '';
@@ -258,6 +261,7 @@ function frame(now) {
   if (dirty && now - lastBuild > Math.min(600, 60 + model.triangleCount / 4000)) {
     dirty = false; lastBuild = now;
     scene.setModel(model.arrays());
+    if (timing.firstSurface === null && scene.triangles > 0) timing.firstSurface = performance.now();
     updateProgress();
   }
   scene.render();
@@ -270,6 +274,7 @@ window.basinviz = {
   stats: () => ({ triangles: model.triangleCount, bytesReceived, level: progress.level || 0,
     classified: progress.classified || 0, done: !!progress.done && !dirty, generation, drawn: scene.triangles }),
   session: () => sid,
+  timing: () => ({ ...timing, firstSurfaceMs: timing.firstSurface && timing.connected ? timing.firstSurface - timing.connected : null }),
   scene,
   send,
 };

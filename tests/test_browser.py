@@ -1,0 +1,160 @@
+"""The client in Debian's chromium (Playwright, headless) against a real server (tests/conftest.py)."""
+from __future__ import annotations
+
+import base64
+import io
+import json
+import time
+import urllib.parse
+
+import numpy as np
+import pytest
+from PIL import Image
+
+pytestmark = pytest.mark.browser
+
+
+def view_url(server, **state):
+    """The app URL with a view state in the fragment (the format of web/src/urlstate.js)."""
+    if not state:
+        return server.url + "/"
+    s = base64.b64encode(urllib.parse.quote(json.dumps(state)).encode()).decode()
+    return f"{server.url}/#s={s}"
+
+
+@pytest.fixture
+def page(browser, server, bundle):
+    ctx = browser.new_context(viewport={"width": 1280, "height": 800}, accept_downloads=True)
+    pg = ctx.new_page()
+    pg.errors = []
+    pg.on("console", lambda m: pg.errors.append(m.text) if m.type == "error" else None)
+    pg.on("pageerror", lambda e: pg.errors.append(str(e)))
+    yield pg
+    ctx.close()
+
+
+def stats(pg):
+    return pg.evaluate("window.basinviz.stats()")
+
+
+def wait_for(pg, cond, timeout=60.0, what="condition"):
+    t0 = time.time()
+    while time.time() - t0 < timeout:
+        s = pg.evaluate("window.basinviz ? window.basinviz.stats() : null")
+        if s and cond(s):
+            return s
+        time.sleep(0.1)
+    raise AssertionError(f"timed out waiting for {what}; last stats {s}")
+
+
+def test_loads_without_errors_first_surface_fast_and_grows(page, server):
+    page.goto(view_url(server, settings={"max_level": 6, "curvature": 20, "smoothing": 0, "edge_search": 0}))
+    page.wait_for_function("window.basinviz && window.basinviz.timing().firstSurfaceMs !== null", timeout=20000)
+    first = page.evaluate("window.basinviz.timing().firstSurfaceMs")
+    assert first < 2000, f"first surface after {first:.0f} ms"
+    s1 = stats(page)
+    s2 = wait_for(page, lambda s: s["triangles"] > s1["triangles"] * 1.5 or s["done"], what="triangles to grow")
+    assert s2["triangles"] > s1["triangles"] and s2["bytesReceived"] > s1["bytesReceived"]
+    assert s2["level"] >= s1["level"]
+    done = wait_for(page, lambda s: s["done"], timeout=120, what="refinement to finish")
+    assert done["level"] == 6 and done["classified"] > 0
+    # the canvas shows a surface: many distinct colours, not just the background
+    img = np.asarray(Image.open(io.BytesIO(page.locator("#gl").screenshot())).convert("RGB"))
+    bg = np.array([14, 17, 22])
+    lit = (np.abs(img.astype(int) - bg).sum(axis=2) > 30).mean()
+    assert lit > 0.05, lit
+    assert len(np.unique(img.reshape(-1, 3) // 16, axis=0)) > 20
+    # the legend lists the four attractors and the diverged region with volume fractions
+    rows = page.locator("#legend tbody tr")
+    assert rows.count() == 5
+    assert "fixed point" in page.locator("#legend").inner_text()
+    assert page.errors == []
+
+
+def test_parameter_change_restarts_refinement(page, server):
+    page.goto(view_url(server, settings={"max_level": 5, "curvature": 20, "smoothing": 0, "edge_search": 0}))
+    wait_for(page, lambda s: s["done"], what="first run")
+    g0 = stats(page)["generation"]
+    mu = page.locator('#paramBox input[data-name="mu"]')
+    mu.fill("2.1")
+    mu.dispatch_event("change")
+    s = wait_for(page, lambda s: s["generation"] == g0 + 1, what="restart")
+    assert s["triangles"] < 10**7
+    wait_for(page, lambda s: s["generation"] == g0 + 1 and s["done"] and s["triangles"] > 0, what="second run")
+    assert "mu1=2.1" in page.locator("#sysTitle").inner_text()
+    # an out-of-range value is refused in the page, with the reason
+    mu.fill("7")
+    mu.dispatch_event("input")
+    assert "must be a number in [0, 4]" in page.locator("#startErr").inner_text()
+    assert page.locator("#btnStart").is_disabled()
+    assert page.errors == []
+
+
+def test_slice_preview_appears_and_orbit_pick(page, server):
+    page.goto(view_url(server, settings={"max_level": 5, "curvature": 20, "smoothing": 0, "edge_search": 0}))
+    wait_for(page, lambda s: s["triangles"] > 0, what="a surface")
+    page.check("#sliceOn")
+    page.wait_for_function("document.querySelector('#sliceInfo').textContent.includes('preview')", timeout=10000)
+    px = page.evaluate("""() => { const c = document.querySelector('#slice2d');
+        const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data; const s = new Set();
+        for (let i = 0; i < d.length; i += 4) s.add(d[i] * 65536 + d[i + 1] * 256 + d[i + 2]); return s.size; }""")
+    assert px >= 3  # several basins in the preview
+    assert page.evaluate("window.basinviz.scene.slicePlane.visible")
+    box = page.locator("#slice2d").bounding_box()
+    page.mouse.click(box["x"] + box["width"] * 0.55, box["y"] + box["height"] * 0.45)
+    page.wait_for_function("window.basinviz.scene.orbitGroup.children.length > 0", timeout=10000)
+    page.click("#btnFullSlice")
+    page.wait_for_function("document.querySelector('#sliceInfo').textContent.includes('computed')", timeout=60000)
+    assert page.errors == []
+
+
+def test_bad_custom_expression_shows_inline_error(page, server):
+    page.goto(view_url(server, settings={"max_level": 4, "curvature": 20, "smoothing": 0, "edge_search": 0}))
+    wait_for(page, lambda s: s["triangles"] > 0, what="a surface")
+    page.click("#tabCustom")
+    page.fill("#customEq", "x' = y\ny' = z + open(x)\nz' = x")
+    page.click("#btnStart")
+    err = page.locator("#customErr")
+    err.wait_for(state="visible", timeout=10000)
+    text = err.inner_text()
+    assert "line 2" in text and "open" in text and "^" in text
+    assert "bad" in page.locator("#customEq").get_attribute("class")
+    assert page.errors == []
+
+
+def test_export_downloads_a_valid_glb(page, server, tmp_path):
+    import trimesh
+
+    page.goto(view_url(server, settings={"max_level": 4, "curvature": 20, "smoothing": 0, "edge_search": 0}))
+    wait_for(page, lambda s: s["done"], what="a model")
+    with page.expect_download(timeout=60000) as dl:
+        page.click("#btnGlb")
+    path = tmp_path / "m.glb"
+    dl.value.save_as(path)
+    assert path.read_bytes()[:4] == b"glTF"
+    scene = trimesh.load(path)
+    nf = sum(len(g.faces) for g in scene.geometry.values()) if hasattr(scene, "geometry") else len(scene.faces)
+    assert nf > 0.5 * stats(page)["triangles"]
+    with page.expect_download(timeout=30000) as dl:
+        page.click("#btnShot")
+    shot = tmp_path / "s.png"
+    dl.value.save_as(shot)
+    assert Image.open(shot).size[0] > 100
+    assert page.errors == []
+
+
+def test_url_carries_the_view_state(page, server):
+    page.goto(view_url(server, settings={"max_level": 4, "curvature": 20, "smoothing": 0, "edge_search": 0},
+                       boundary="off", cam=[3, 0.2, 0.4, 0.65, 0.65, 0.65]))
+    wait_for(page, lambda s: s["triangles"] > 0, what="a surface")
+    assert page.locator("#boundaryMode").input_value() == "off"
+    pos = page.evaluate("window.basinviz.scene.camera.position.toArray()")
+    assert np.allclose(pos, [3, 0.2, 0.4], atol=1e-3)
+    page.select_option("#boundaryMode", "transparent")
+    page.wait_for_timeout(300)
+    url = page.url
+    p2 = page.context.new_page()
+    p2.goto(url)
+    p2.wait_for_function("window.basinviz && window.basinviz.stats().triangles > 0", timeout=20000)
+    assert p2.locator("#boundaryMode").input_value() == "transparent"
+    assert p2.locator("#inLevel").input_value() == "4"
