@@ -170,6 +170,7 @@ def assert_closed_per_label(tri, front, back):
 
 
 def assert_no_duplicates_or_degenerates(tri):
+    tri = np.ascontiguousarray(tri, np.int64)
     key = np.sort(tri.reshape(-1, 3, 3).view([("x", np.int64), ("y", np.int64), ("z", np.int64)]).reshape(-1, 3),
                   axis=1)
     assert len(np.unique(key, axis=0)) == len(key), "duplicate faces"

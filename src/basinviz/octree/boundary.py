@@ -188,42 +188,34 @@ def concat_patches(parts) -> BoundaryPatch:
 def _merge_squares(origin, level, label, face, max_level, merge_level):
     """Quadtree merge of homogeneous squares: 4 siblings of one label → parent (≥ merge_level)."""
     a = face // 2
-    origin = origin.copy()
-    level = level.copy()
-    label = label.copy()
-    while True:
-        merged_any = False
-        if origin.shape[0] == 0:
-            break
+    b, c = [x for x in range(3) if x != a]
+    top = 1 << max_level
+    origin = np.asarray(origin, np.int64).reshape(-1, 3).copy()
+    level = np.asarray(level, np.int64).copy()
+    label = np.asarray(label, np.int16).copy()
+    while origin.shape[0]:
         deep = level > merge_level
         psize = np.left_shift(np.int64(1), max_level - (level - 1))
-        porig = (origin // psize[:, None]) * psize[:, None]
-        porig[:, a] = origin[:, a] if face % 2 == 0 else origin[:, a]
-        key = np.concatenate([level[:, None], porig, label[:, None].astype(np.int64)], axis=1)
-        key = np.where(deep[:, None], key, -1 - np.arange(origin.shape[0])[:, None])
-        uk, inv, cnt = np.unique(key, axis=0, return_inverse=True, return_counts=True)
-        inv = inv.ravel()
+        pb = origin[:, b] // psize
+        pc = origin[:, c] // psize
+        # (level, parent b, parent c, label) packed: level ≤ 16, coords ≤ 2^16, label int16
+        key = (level << 52) | (pb << 35) | (pc << 18) | (label.astype(np.int64) + 32768)
+        key = np.where(deep, key, -1 - np.arange(origin.shape[0]))
+        _, inv, cnt = np.unique(key, return_inverse=True, return_counts=True)
         full = (cnt[inv] == 4) & deep
         if not full.any():
             break
-        merged_any = True
-        keep = ~full
-        # one representative per merged group
         grp = np.flatnonzero(full)
         _, first = np.unique(inv[grp], return_index=True)
         rep = grp[first]
-        new_o = porig[rep].copy()
-        if face % 2 == 1:
-            # high side: the parent square's plane is the box plane; origin along the axis is
-            # (2^N - parent size)
-            new_o[:, a] = (1 << max_level) - psize[rep]
-        else:
-            new_o[:, a] = 0
+        new_o = np.zeros((rep.size, 3), np.int64)
+        new_o[:, b] = pb[rep] * psize[rep]
+        new_o[:, c] = pc[rep] * psize[rep]
+        new_o[:, a] = 0 if face % 2 == 0 else top - psize[rep]
+        keep = ~full
         origin = np.concatenate([origin[keep], new_o])
         level = np.concatenate([level[keep], level[rep] - 1])
         label = np.concatenate([label[keep], label[rep]])
-        if not merged_any:
-            break
     o = np.lexsort((origin[:, 2], origin[:, 1], origin[:, 0], level)) if origin.shape[0] else np.zeros(0, np.int64)
     return origin[o], level[o], label[o]
 

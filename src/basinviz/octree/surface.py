@@ -21,6 +21,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 from .. import lattice
 from . import transition as tr
@@ -74,23 +75,44 @@ def leaf_samples(origin: np.ndarray, level: np.ndarray, corner_labels: np.ndarra
 
 def _ranks(samples: np.ndarray, missing: int):
     """Dense label ranks per row (uint8, ``ABSENT`` where missing), labels per rank, label count."""
+    return _ranks_kernel(np.ascontiguousarray(samples, np.int16), np.int16(missing), np.uint8(tr.ABSENT))
+
+
+@njit(cache=True)
+def _ranks_kernel(samples, missing, absent):
     M, W = samples.shape
-    big = np.int32(1 << 20)
-    s = np.where(samples == missing, big, samples.astype(np.int32))
-    order = np.argsort(s, axis=1, kind="stable")
-    srt = np.take_along_axis(s, order, axis=1)
-    new = np.ones_like(srt, bool)
-    new[:, 1:] = srt[:, 1:] != srt[:, :-1]
-    rk = np.cumsum(new, axis=1) - 1
-    ranks = np.empty_like(rk)
-    np.put_along_axis(ranks, order, rk, axis=1)
-    absent = s == big
-    ranks[absent] = tr.ABSENT
+    ranks = np.empty((M, W), np.uint8)
     labmap = np.zeros((M, W), np.int16)
-    rows = np.repeat(np.arange(M), W)
-    labmap[rows, rk.ravel()] = np.where(srt == big, 0, srt).ravel().astype(np.int16)
-    nlab = np.where(absent, -1, ranks).max(axis=1) + 1
-    return ranks.astype(np.uint8), labmap, nlab
+    nlab = np.zeros(M, np.int64)
+    d = np.empty(W, np.int16)
+    for i in range(M):
+        n = 0
+        for j in range(W):  # sorted distinct labels (insertion)
+            v = samples[i, j]
+            if v == missing:
+                continue
+            k = 0
+            while k < n and d[k] < v:
+                k += 1
+            if k < n and d[k] == v:
+                continue
+            for m in range(n, k, -1):
+                d[m] = d[m - 1]
+            d[k] = v
+            n += 1
+        for j in range(W):
+            v = samples[i, j]
+            if v == missing:
+                ranks[i, j] = absent
+            else:
+                k = 0
+                while d[k] != v:
+                    k += 1
+                ranks[i, j] = k
+        for k in range(n):
+            labmap[i, k] = d[k]
+        nlab[i] = n
+    return ranks, labmap, nlab
 
 
 def mesh_leaves(leaves, *, cache, max_level: int, smoothing: float = 0.0, edge_search: int = 0,
