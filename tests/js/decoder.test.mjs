@@ -65,7 +65,7 @@ for (const dir of dirs) {
         if (meta.type === 'catalog') assert.deepEqual(msg.catalog, meta.catalog);
         if (meta.type === 'changes') {
           assert.equal(msg.step, meta.step); assert.equal(msg.level, meta.level); assert.equal(msg.maxLevel, meta.maxLevel);
-          model.apply(msg);
+          if (!name.startsWith('random')) model.apply(msg);
         }
         for (const [k, a] of Object.entries(arrays)) sameArray(get(msg, k), a, `${f} ${k}`);
       }

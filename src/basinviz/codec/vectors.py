@@ -47,6 +47,7 @@ def write_vectors(directory, sessions: dict) -> list[Path]:
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
     written = []
+    tables_done = set()
     for name, messages in sessions.items():
         tables = None
         for i, msg in enumerate(messages):
@@ -55,6 +56,9 @@ def write_vectors(directory, sessions: dict) -> list[Path]:
             e = expected_arrays(msg, tables)
             if e["type"] == "tables":
                 tables = e["decoded"]
+                if e["hash"] in tables_done:  # arrays of identical tables are checked once
+                    e["arrays"] = {}
+                tables_done.add(e["hash"])
             index, blob, off = {}, bytearray(), 0
             for k, a in e["arrays"].items():
                 b = np.ascontiguousarray(a).tobytes()

@@ -280,7 +280,9 @@ function decodeCellSet(rc, base, N, n, outLev, outMor, outOrg, rKey, rLev) {
   const sj0 = new Int32Array(SZ), sj1 = new Int32Array(SZ), src = new Int32Array(SZ);
   const ne = new Int32Array(8), cj0 = new Int32Array(8), cj1 = new Int32Array(8), crc = new Int32Array(8);
   let sp = 1, got = 0;
-  sj1[0] = rKey ? rKey.length : 0;
+  const R = rKey.length;
+  sj1[0] = R;
+  src[0] = R === 0 ? 0 : (rKey[0] === 0 && rLev[0] === 0 ? 1 : 3);
   while (sp > 0) {
     rc.check();
     sp--;

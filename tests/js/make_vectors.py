@@ -1,0 +1,39 @@
+"""Regenerate the committed cross-language vectors in tests/js/vectors/ (small on purpose).
+
+    .venv/bin/python tests/js/make_vectors.py
+
+The same writer (basinviz.codec.vectors) is used by tests/test_codec_js.py for larger,
+freshly generated vectors in a temporary directory.
+"""
+from __future__ import annotations
+
+import shutil
+import sys
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parent))  # tests/ for the random change-set generator
+
+from basinviz import codec, systems  # noqa: E402
+from basinviz.codec.vectors import write_vectors  # noqa: E402
+from basinviz.octree.refine import Refiner  # noqa: E402
+
+
+def build_sessions(level: int = 4) -> dict:
+    from test_codec import random_change_set
+
+    tables = codec.encode_tables()
+    out = {}
+    r = Refiner(systems.system("spheres"), max_level=level, smoothing=1.0, curvature=20.0)
+    css = []
+    r.run(on_change=css.append)
+    out["spheres"] = [tables, codec.encode_catalog(r.catalog)] + [codec.encode_changes(cs) for cs in css]
+    out["random"] = [tables] + [codec.encode_changes(random_change_set(s), implied=bool(s % 2)) for s in range(6)]
+    return out
+
+
+if __name__ == "__main__":
+    d = HERE / "vectors"
+    shutil.rmtree(d, ignore_errors=True)
+    files = write_vectors(d, build_sessions(3 if "--tiny" in sys.argv else 4))
+    print(len(files), "messages,", sum(p.stat().st_size for p in d.iterdir()), "bytes in", d)

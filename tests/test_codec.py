@@ -1,0 +1,398 @@
+"""Codec (docs/FORMAT.md): lossless round trips on real and random change sets, all cell kinds,
+message framing, clear errors, and fuzzing of the decoder (only CodecError, never a hang)."""
+from __future__ import annotations
+
+import zlib
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from basinviz import codec, lattice, systems
+from basinviz.codec import CodecError
+from basinviz.mesh import tables as mt
+from basinviz.octree.changes import ChangeSet, Model
+from basinviz.octree.refine import Refiner
+
+
+# ---------------------------------------------------------------- helpers
+
+def assert_same(cs, d):
+    """The decoded change set equals the source exactly (cells as a set, triangles in order)."""
+    assert sorted(cs.removed.tolist()) == sorted(d.removed.tolist())
+    src = {int(i): k for k, i in enumerate(cs.ids)}
+    assert sorted(src) == sorted(d.ids.tolist())
+    for k, cid in enumerate(d.ids.tolist()):
+        j = src[cid]
+        a, b = cs.offsets[j], cs.offsets[j + 1]
+        a2, b2 = d.offsets[k], d.offsets[k + 1]
+        np.testing.assert_array_equal(cs.triangles[a:b], d.triangles[a2:b2])
+        np.testing.assert_array_equal(cs.front[a:b], d.front[a2:b2])
+        np.testing.assert_array_equal(cs.back[a:b], d.back[a2:b2])
+        np.testing.assert_array_equal(cs.labels[j], d.labels[k])
+        assert int(cs.kind[j]) == int(d.kind[k])
+    bs = {int(i): k for k, i in enumerate(cs.boundary_ids)}
+    assert sorted(bs) == sorted(d.boundary_ids.tolist())
+    for k, pid in enumerate(d.boundary_ids.tolist()):
+        j = bs[pid]
+        a, b = cs.boundary_offsets[j], cs.boundary_offsets[j + 1]
+        a2, b2 = d.boundary_offsets[k], d.boundary_offsets[k + 1]
+        np.testing.assert_array_equal(cs.boundary_triangles[a:b], d.boundary_triangles[a2:b2])
+        np.testing.assert_array_equal(cs.boundary_back[a:b], d.boundary_back[a2:b2])
+        assert (d.boundary_front[a2:b2] == -3).all()
+    assert d.step == cs.step and d.level == cs.level
+
+
+def session(name, **kw):
+    r = Refiner(systems.system(name), **kw)
+    css = []
+    r.run(on_change=css.append)
+    return r, css
+
+
+@pytest.fixture(scope="module")
+def sessions():
+    return {
+        "game3d": session("game3d", max_level=5),
+        "voronoi": session("voronoi", max_level=4, smoothing=1.0, curvature=20.0),
+        "spheres": session("spheres", max_level=5, smoothing=0.5, curvature=30.0),
+    }
+
+
+# ---------------------------------------------------------------- real change sets
+
+@pytest.mark.parametrize("name", ["game3d", "voronoi", "spheres"])
+def test_real_session_round_trip_and_replay(sessions, name):
+    r, css = sessions[name]
+    client = codec.ClientModel()
+    client.feed(codec.encode_tables())
+    client.feed(codec.encode_catalog(r.catalog))
+    replay = Model()
+    for cs in css:
+        msg = codec.encode_changes(cs)
+        d = client.feed(msg)
+        assert_same(cs, d)
+        replay.apply(cs)
+    # the client's model equals the octree's own replay, triangle for triangle
+    t1, f1, b1, k1 = client.arrays()
+    t2, f2, b2, k2 = replay.soup()
+    np.testing.assert_array_equal(t1, t2)
+    np.testing.assert_array_equal(f1, f2)
+    np.testing.assert_array_equal(b1, b2)
+    np.testing.assert_array_equal(k1, k2)
+    assert client.catalog["attractors"] == codec.decode(codec.encode_catalog(r.catalog))["attractors"]
+
+
+def test_real_sessions_cover_every_cell_kind_and_path(sessions):
+    kinds = set()
+    paths = {"implied": 0, "explicit": 0, "free": 0}
+    for _, css in sessions.values():
+        for cs in css:
+            kinds |= set(np.unique(cs.kind).tolist())
+            _, s = codec.encode_changes(cs, return_stats=True)
+            paths["implied"] += s["implied_cells"]
+            paths["explicit"] += s["explicit_cells"]
+            paths["free"] += s["free_vertices"]
+    assert kinds >= {1, 2, 3}
+    assert all(v > 0 for v in paths.values()), paths
+
+
+def test_implied_cells_are_much_smaller_than_explicit(sessions):
+    _, css = sessions["game3d"]
+    cs = css[-1]
+    a = codec.encode_changes(cs)
+    b = codec.encode_changes(cs, implied=False)
+    assert_same(cs, codec.decode(b))
+    assert len(a) < 0.6 * len(b), (len(a), len(b))
+
+
+def test_whole_game3d_session_is_compact(sessions):
+    """Bytes over the whole progressive session per final triangle (target 0.5 at level 8; level 5
+    here has proportionally more boundary and small-message overhead)."""
+    r, css = sessions["game3d"]
+    total = len(codec.encode_tables()) + sum(len(codec.encode_changes(cs)) for cs in css)
+    n = r.current_model().n_triangles
+    assert total / n < 1.5, total / n
+    raw = 36 * n  # float32 xyz per vertex, 3 vertices: even without indices or labels
+    assert total < raw / 20
+
+
+# ---------------------------------------------------------------- random change sets
+
+def _cell_tris_table(rng, o, S, labels):
+    A, B = np.unique(labels)[:2]
+    case = int(sum(1 << i for i in range(8) if labels[i] == A))
+    idx = case * 64 + 63
+    nt = int(mt.TRI_COUNT[idx])
+    tvals = {}
+    tris = np.zeros((nt, 3, 3), np.int64)
+    for j in range(nt):
+        for v in range(3):
+            e = int(mt.TRI_EDGES[idx, j, v])
+            if e not in tvals:
+                tvals[e] = S // 2 if rng.random() < 0.5 else int(rng.integers(1, S))
+            a = e // 4
+            b, c = [x for x in range(3) if x != a]
+            p = np.array(o, np.int64)
+            p[b] += (e % 4 & 1) * S
+            p[c] += (e % 4 >> 1) * S
+            p[a] += tvals[e]
+            tris[j, v] = p
+    return tris, np.full(nt, B, np.int16), np.full(nt, A, np.int16)
+
+
+def random_change_set(seed: int, *, N=None) -> ChangeSet:
+    rng = np.random.default_rng(seed)
+    N = int(N if N is not None else rng.integers(3, 7))
+    pal = np.array([-4, -3, -2, -1, 0, 1, 2, 7, 300, -300], np.int16)[: int(rng.integers(2, 11))]
+
+    def antichain(n):
+        lev = rng.integers(0, N + 1, n)
+        org = (rng.integers(0, 1 << 16, (n, 3)) >> (16 - lev[:, None])) << (N - lev[:, None])
+        ids = np.unique(lattice.cell_ids(lev, org, max_level=N))
+        lv, og = lattice.cell_from_ids(ids, max_level=N)
+        keep = []
+        for k in range(len(ids)):  # drop cells containing / contained in a kept one
+            lo, sz = og[k], 1 << (N - lv[k])
+            ok = True
+            for j in keep:
+                lo2, sz2 = og[j], 1 << (N - lv[j])
+                if np.all(lo < lo2 + sz2) and np.all(lo2 < lo + sz):
+                    ok = False
+                    break
+            if ok:
+                keep.append(k)
+        return ids[keep], lv[keep], og[keep]
+
+    removed, _, _ = antichain(int(rng.integers(0, 30)))
+    ids, lv, og = antichain(int(rng.integers(0, 40)))
+    C = len(ids)
+    kind = rng.integers(0, 4, C).astype(np.uint8)
+    labels = np.zeros((C, 8), np.int16)
+    tris, fr, bk, off = [], [], [], [0]
+    for k in range(C):
+        S = 32 << (N - int(lv[k]))
+        o = og[k] * 32
+        nl = int(rng.integers(1, min(len(pal), 4) + 1))
+        labs = rng.choice(pal, nl, replace=False)
+        labels[k] = labs[rng.integers(0, nl, 8)]
+        if len(np.unique(labels[k])) == 2 and rng.random() < 0.6:
+            t, f, b = _cell_tris_table(rng, o, S, labels[k])
+        else:
+            nt = int(rng.integers(0, 7))
+            pts = []
+            for _ in range(int(rng.integers(1, 8))):
+                r = rng.random()
+                if r < 0.5:  # on a cube edge
+                    e = int(rng.integers(0, 12))
+                    a = e // 4
+                    b_, c_ = [x for x in range(3) if x != a]
+                    p = o.copy()
+                    p[b_] += (e % 4 & 1) * S
+                    p[c_] += (e % 4 >> 1) * S
+                    p[a] += int(rng.integers(0, S + 1))
+                elif r < 0.75:  # on a face cross line
+                    p = o + rng.integers(0, S + 1, 3)
+                    ax = rng.permutation(3)
+                    p[ax[0]] = o[ax[0]] + S * int(rng.integers(0, 2))
+                    p[ax[1]] = o[ax[1]] + S // 2
+                else:  # free, possibly outside the cell but inside the domain
+                    p = np.clip(o + rng.integers(-S, 2 * S, 3), 0, 32 << N)
+                pts.append(p)
+            pts = np.array(pts)
+            t = pts[rng.integers(0, len(pts), (nt, 3))]
+            cand = np.concatenate([np.unique(labels[k]), pal])
+            f = cand[rng.integers(0, len(cand), nt)].astype(np.int16)
+            b = cand[rng.integers(0, len(cand), nt)].astype(np.int16)
+        tris.append(t.reshape(-1, 3, 3))
+        fr.append(f)
+        bk.append(b)
+        off.append(off[-1] + len(f))
+    # patches: a few root faces with random triangle soups (some empty = removed)
+    roots = rng.choice(512, int(rng.integers(0, 6)), replace=False)
+    pids, poff, ptri, pback = [], [0], [], []
+    for rt in roots:
+        x, y, z = rt & 7, (rt >> 3) & 7, rt >> 6
+        rid = int(lattice.cell_ids([3], [[x << (N - 3), y << (N - 3), z << (N - 3)]], max_level=N)[0])
+        f = int(rng.integers(0, 6))
+        pids.append((rid << 3) | f)
+        nt = int(rng.integers(0, 9))
+        base = rng.integers(0, (32 << N) + 1, (max(nt, 1) + 2, 3))
+        ptri.append(base[rng.integers(0, len(base), (nt, 3))])
+        pback.append(pal[rng.integers(0, len(pal), nt)])
+        poff.append(poff[-1] + nt)
+    return ChangeSet(
+        step=int(rng.integers(0, 1000)), level=int(rng.integers(0, N + 1)), unit=-1, max_level=N,
+        removed=removed.astype(np.int64), ids=ids.astype(np.int64), kind=kind, labels=labels,
+        offsets=np.array(off, np.int64),
+        triangles=np.concatenate(tris).astype(np.int32) if tris else np.zeros((0, 3, 3), np.int32),
+        front=np.concatenate(fr).astype(np.int16) if fr else np.zeros(0, np.int16),
+        back=np.concatenate(bk).astype(np.int16) if bk else np.zeros(0, np.int16),
+        boundary_ids=np.array(pids, np.int64), boundary_offsets=np.array(poff, np.int64),
+        boundary_triangles=(np.concatenate(ptri).reshape(-1, 3, 3).astype(np.int32) if ptri
+                            else np.zeros((0, 3, 3), np.int32)),
+        boundary_back=(np.concatenate(pback).astype(np.int16) if pback else np.zeros(0, np.int16)))
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.integers(0, 2**32 - 1))
+def test_random_change_sets_round_trip(seed):
+    cs = random_change_set(seed)
+    for implied in (True, False):
+        msg = codec.encode_changes(cs, implied=implied)
+        assert_same(cs, codec.decode(msg))
+
+
+def test_inconsistent_labels_and_positions_still_lossless():
+    """Two cells claiming different labels for one lattice point / different vertices on one edge
+    are legal input: the encoder drops the exact-repeat flags and stays lossless."""
+    N = 4
+    o1, o2 = np.array([0, 0, 0]), np.array([1, 0, 0])
+    ids = lattice.cell_ids([N, N], np.stack([o1, o2]), max_level=N)
+    labels = np.array([[0, 1, 0, 1, 0, 1, 0, 1], [0, 1, 0, 1, 0, 1, 0, 1]], np.int16)  # corner (1,0,0) differs
+    tri = np.array([[[16, 0, 0], [16, 32, 0], [16, 0, 32]], [[48, 0, 0], [48, 32, 0], [48, 0, 32]],
+                    [[32, 0, 10], [32, 32, 20], [32, 20, 32]], [[32, 0, 11], [32, 32, 20], [32, 20, 32]]], np.int32)
+    cs = ChangeSet(step=1, level=4, unit=-1, max_level=N, removed=np.zeros(0, np.int64), ids=ids,
+                   kind=np.array([1, 1], np.uint8), labels=labels, offsets=np.array([0, 2, 4]), triangles=tri,
+                   front=np.array([1, 1, 1, 1], np.int16), back=np.array([0, 0, 0, 0], np.int16))
+    msg, stats = codec.encode_changes(cs, return_stats=True)
+    assert stats["flags"] & 2 == 0 and stats["flags"] & 4 == 0
+    assert_same(cs, codec.decode(msg))
+
+
+def test_empty_change_set():
+    cs = random_change_set(0)
+    z = ChangeSet(step=3, level=2, unit=-1, max_level=cs.max_level, removed=np.zeros(0, np.int64),
+                  ids=np.zeros(0, np.int64), kind=np.zeros(0, np.uint8), labels=np.zeros((0, 8), np.int16),
+                  offsets=np.zeros(1, np.int64), triangles=np.zeros((0, 3, 3), np.int32),
+                  front=np.zeros(0, np.int16), back=np.zeros(0, np.int16))
+    msg = codec.encode_changes(z)
+    assert len(msg) < 40
+    d = codec.decode(msg)
+    assert d.ids.size == 0 and d.removed.size == 0 and d.step == 3
+
+
+# ---------------------------------------------------------------- tables and catalog
+
+def test_tables_message_round_trip_and_size():
+    msg = codec.encode_tables()
+    t = codec.decode(msg)
+    d = codec.default_tables()
+    assert t.hash == mt.TABLES_HASH
+    np.testing.assert_array_equal(t.tri_count, mt.TRI_COUNT)
+    np.testing.assert_array_equal(t.tri_edges[:, : mt.MAX_TRIS], mt.TRI_EDGES)
+    np.testing.assert_array_equal(t.index, d.index)
+    assert len(msg) < 16000
+
+
+def test_changes_need_matching_tables(sessions):
+    _, css = sessions["game3d"]
+    msg = codec.encode_changes(css[-1])
+    data = mt.tables_as_data()
+    data["hash"] = "0" * 16
+    other = codec.Tables.from_data(data)
+    with pytest.raises(CodecError, match="needs MC tables"):
+        codec.decode(msg, tables=other)
+
+
+def test_catalog_round_trip(sessions):
+    r, _ = sessions["game3d"]
+    d = codec.decode(codec.encode_catalog(r.catalog, extra={"domain": {"lo": [-1, -1, -1], "hi": [1, 1, 1]}}))
+    assert [a["id"] for a in d["attractors"]] == list(range(len(r.catalog)))
+    for a, src in zip(d["attractors"], r.catalog.attractors):
+        assert a["points"] == src.points.tolist() and a["color"] == src.color and a["kind"] == src.kind
+    assert {s["label"] for s in d["special"]} == {-1, -2, -3, -4}
+    assert d["domain"]["lo"] == [-1, -1, -1]
+    with pytest.raises(CodecError, match="non-finite"):
+        codec.encode_catalog({"attractors": [{"id": 0, "points": [[float("nan"), 0, 0]]}], "special": []})
+
+
+# ---------------------------------------------------------------- errors and fuzzing
+
+def test_encoder_rejects_bad_input():
+    cs = random_change_set(5, N=4)
+    with pytest.raises(CodecError, match="offsets"):
+        codec.encode_changes(_with(cs, offsets=cs.offsets + 1))
+    bad = cs.triangles.copy()
+    if bad.size:
+        bad[0, 0, 0] = (32 << 4) + 1
+        with pytest.raises(CodecError, match="outside the domain"):
+            codec.encode_changes(_with(cs, triangles=bad))
+    dup = np.concatenate([cs.ids, cs.ids[:1]]) if cs.ids.size else None
+    if dup is not None:
+        with pytest.raises(CodecError, match="antichain"):
+            codec.encode_changes(_with(cs, ids=dup, kind=np.concatenate([cs.kind, cs.kind[:1]]),
+                                       labels=np.concatenate([cs.labels, cs.labels[:1]]),
+                                       offsets=np.concatenate([cs.offsets, cs.offsets[-1:]])))
+
+
+class _with:
+    """A duck-typed change set with some fields replaced (bypasses ChangeSet's own checks)."""
+
+    def __init__(self, cs, **kw):
+        self.__dict__.update({k: getattr(cs, k) for k in cs.__dataclass_fields__})
+        self.__dict__.update(kw)
+
+
+def test_framing_errors_are_clear():
+    msg = codec.encode_changes(random_change_set(1))
+    with pytest.raises(CodecError, match="bad magic"):
+        codec.decode(b"XX" + msg[2:])
+    with pytest.raises(CodecError, match="unsupported format version 2"):
+        codec.decode(msg[:2] + b"\x02" + msg[3:])
+    with pytest.raises(CodecError, match="unknown message type"):
+        codec.decode(msg[:3] + b"\x09" + msg[4:])
+    with pytest.raises(CodecError, match="truncated"):
+        codec.decode(msg[:-1])
+    with pytest.raises(CodecError, match="trailing"):
+        codec.decode(msg + b"\0")
+    with pytest.raises(CodecError, match="CRC"):
+        codec.decode(msg[:-5] + bytes([msg[-5] ^ 1]) + msg[-4:])
+    with pytest.raises(CodecError):
+        codec.decode("not bytes")
+    assert issubclass(CodecError, ValueError)
+
+
+def _refresh_crc(b: bytearray) -> bytes:
+    """Recompute the checksum so a mutation reaches the body decoder (when the framing survived)."""
+    b = bytearray(b)
+    if len(b) >= 9:
+        b[-4:] = zlib.crc32(b[:-4]).to_bytes(4, "little")
+    return bytes(b)
+
+
+_FUZZ_BASE = None
+
+
+def _fuzz_messages():
+    global _FUZZ_BASE
+    if _FUZZ_BASE is None:
+        _FUZZ_BASE = [codec.encode_tables(), codec.encode_catalog({"attractors": [], "special": []})] + [
+            codec.encode_changes(random_change_set(s)) for s in (11, 12, 13)]
+    return _FUZZ_BASE
+
+
+@pytest.mark.timeout(120)
+@settings(max_examples=250, deadline=2000, suppress_health_check=[HealthCheck.too_slow])
+@given(st.data())
+def test_fuzz_decoder_only_raises_codec_error(data):
+    msgs = _fuzz_messages()
+    m = bytearray(msgs[data.draw(st.integers(0, len(msgs) - 1))])
+    op = data.draw(st.sampled_from(["truncate", "flip", "bytes", "random"]))
+    if op == "truncate":
+        m = m[: data.draw(st.integers(0, len(m) - 1))]
+    elif op == "flip":
+        for _ in range(data.draw(st.integers(1, 4))):
+            i = data.draw(st.integers(0, len(m) - 1))
+            m[i] ^= 1 << data.draw(st.integers(0, 7))
+    elif op == "bytes":
+        i = data.draw(st.integers(0, len(m) - 1))
+        m[i:i + 4] = data.draw(st.binary(min_size=1, max_size=4))
+    else:
+        m = bytearray(data.draw(st.binary(max_size=200)))
+    for candidate in (bytes(m), _refresh_crc(m)):
+        try:
+            codec.decode(candidate)
+        except CodecError:
+            pass
