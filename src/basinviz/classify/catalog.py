@@ -3,8 +3,10 @@
 Attractors are found without being told (see ``detect.py``); the catalog keeps, per
 attractor, its kind (``'fixed point'``, ``'cycle'``, ``'chaotic/other'``), period,
 representative points and a default colour, plus a dense ``int16`` grid over the
-classifier's grid box marking the cells each attractor occupies (a 3×3×3 neighbourhood
-around fixed points / cycle points, the dilated visited cells for other sets) — the
+classifier's grid box marking the cells near each attractor (3×3×3 cells around fixed
+points / cycle points, which are then confirmed by distance within a validated trapping
+radius; for other sets the cells holding their visited cells of a 4× finer grid, dilated
+by one fine cell, which the kernel confirms by binary search) — the
 "recurrences on a coarse cell grid" of Datseris & Wagemakers (Chaos 32, 023104, 2022).
 
 Canonical ids (docs/ARCHITECTURE.md): the attractors found on the fixed seeding sample
@@ -35,7 +37,7 @@ DIVERGED_COLOR = "#3b3b3b"
 UNRESOLVED_COLOR = "#ffffff"
 SPECIAL_COLORS = {-1: DIVERGED_COLOR, -2: UNRESOLVED_COLOR}
 
-NEIGHBOURHOOD = 1  # cells marked around each attractor cell, per axis
+FINE = 4  # cell sets are recorded on a grid FINE× finer than the coarse lookup grid
 
 
 @dataclass
@@ -48,7 +50,7 @@ class Attractor:
     period: int
     points: np.ndarray
     color: str
-    cells: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))  # flat core cells
+    cells: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))  # visited fine cells (sets)
     radius: float = 0.0  # validated trapping radius (fixed points / cycles)
 
     def sort_key(self):
@@ -100,78 +102,91 @@ class AttractorCatalog:
     def cell_size(self) -> np.ndarray:
         return (self.grid_hi - self.grid_lo) / np.asarray(self.grid_res, np.float64)
 
-    def cell_of(self, pts: np.ndarray) -> np.ndarray:
-        """Flat cell index of each (n,3) point, -1 outside the grid box."""
+    def cell_of(self, pts: np.ndarray, *, fine: bool = False) -> np.ndarray:
+        """Flat (coarse, or ``FINE``× finer) cell index of each (n,3) point, -1 outside the grid box."""
         pts = np.asarray(pts, np.float64).reshape(-1, 3)
-        res = np.asarray(self.grid_res)
+        res = np.asarray(self.grid_res) * (FINE if fine else 1)
         with np.errstate(invalid="ignore"):
-            f = np.floor((pts - self.grid_lo) / self.cell_size)
+            f = np.floor((pts - self.grid_lo) / (self.grid_hi - self.grid_lo) * res)
         ok = np.all(np.isfinite(f), axis=1) & np.all((f >= 0) & (f < res), axis=1)
         fi = np.where(ok[:, None], f, 0).astype(np.int64)
         flat = (fi[:, 0] * res[1] + fi[:, 1]) * res[2] + fi[:, 2]
         return np.where(ok, flat, -1)
 
-    def _mark(self, grid, flat, value, *, overwrite=False):
-        res = self.grid_res
+    @staticmethod
+    def _dilate(flat: np.ndarray, res) -> np.ndarray:
+        """Sorted unique cells within one cell (3×3×3) of ``flat``."""
         flat = np.unique(flat[flat >= 0])
         if flat.size == 0:
-            return
+            return flat
         ix, iy, iz = np.unravel_index(flat, res)
-        r = NEIGHBOURHOOD
-        for dx in range(-r, r + 1):
-            for dy in range(-r, r + 1):
-                for dz in range(-r, r + 1):
-                    a = np.clip(ix + dx, 0, res[0] - 1)
-                    b = np.clip(iy + dy, 0, res[1] - 1)
-                    c = np.clip(iz + dz, 0, res[2] - 1)
-                    if overwrite:
-                        grid[a, b, c] = value
-                    else:
-                        cur = grid[a, b, c]
-                        grid[a, b, c] = np.where(cur == EMPTY, value, cur)
-
-    def _entries(self):
-        """(points, period or 0 for cell sets, radius, cells) of attractors then saddles."""
-        out = [(a.points, a.period if a.kind != "chaotic/other" else 0, a.radius, a.cells) for a in self.attractors]
-        out += [(pts, len(pts), r, None) for pts, r in self.saddles]
-        return out
-
-    def _build(self):
-        g = np.full(self.grid_res, EMPTY, np.int16)
-        ents = self._entries()
-        for e, (pts, per, rad, cells) in enumerate(ents):
-            if per == 0:
-                self._mark(g, cells, e)
-        for e, (pts, per, rad, cells) in enumerate(ents):
-            if per > 0:
-                self._mark_point(g, self.cell_of(pts), e)
-        E = len(ents)
-        kmax = max([len(p) for p, *_ in ents] + [1])
-        epts = np.zeros((E, kmax, 3))
-        eper = np.zeros(E, np.int64)
-        erad2 = np.zeros(E)
-        for e, (pts, per, rad, cells) in enumerate(ents):
-            if per > 0:
-                epts[e, :len(pts)] = pts
-                eper[e] = len(pts)
-                erad2[e] = rad * rad
-        self._grid = g
-        self._arrays = (g, epts, eper, erad2, len(self.attractors))
-
-    def _mark_point(self, grid, flat, value):
-        res = self.grid_res
-        flat = np.unique(flat[flat >= 0])
-        if flat.size == 0:
-            return
-        ix, iy, iz = np.unravel_index(flat, res)
+        out = []
         for dx in (-1, 0, 1):
             for dy in (-1, 0, 1):
                 for dz in (-1, 0, 1):
                     a = np.clip(ix + dx, 0, res[0] - 1)
                     b = np.clip(iy + dy, 0, res[1] - 1)
                     c = np.clip(iz + dz, 0, res[2] - 1)
-                    cur = grid[a, b, c]
-                    grid[a, b, c] = np.where((cur == EMPTY) | (cur == value), value, MULTI)
+                    out.append(np.ravel_multi_index((a, b, c), res))
+        return np.unique(np.concatenate(out))
+
+    def _fine_res(self):
+        return tuple(r * FINE for r in self.grid_res)
+
+    def _set_cells(self, a: "Attractor") -> np.ndarray:
+        """Dilated fine cells of a cell-set attractor (sorted)."""
+        return self._dilate(a.cells, self._fine_res())
+
+    def _entries(self):
+        """(points, period or 0 for cell sets, radius, fine cells) of attractors then saddles."""
+        out = [(a.points, a.period if a.kind != "chaotic/other" else 0, a.radius, a.cells) for a in self.attractors]
+        out += [(pts, len(pts), r, None) for pts, r in self.saddles]
+        return out
+
+    def _claim(self, grid, coarse, value):
+        flat = grid.reshape(-1)
+        cur = flat[coarse]
+        flat[coarse] = np.where((cur == EMPTY) | (cur == value), value, MULTI)
+
+    def _build(self):
+        g = np.full(self.grid_res, EMPTY, np.int16)
+        ents = self._entries()
+        E = len(ents)
+        kmax = max([len(p) for p, *_ in ents] + [1])
+        epts = np.zeros((E, kmax, 3))
+        eper = np.zeros(E, np.int64)
+        erad2 = np.zeros(E)
+        ecoff = np.zeros(E + 1, np.int64)
+        sets = []
+        fres = self._fine_res()
+        for e, (pts, per, rad, cells) in enumerate(ents):
+            if per == 0:
+                fine = self._dilate(cells, fres)
+                ix, iy, iz = np.unravel_index(fine, fres)
+                coarse = np.unique(np.ravel_multi_index((ix // FINE, iy // FINE, iz // FINE), self.grid_res))
+                self._claim(g, coarse, e)
+                sets.append(fine)
+            else:
+                self._claim(g, self._dilate(self.cell_of(pts), self.grid_res), e)
+                epts[e, :len(pts)] = pts
+                eper[e] = len(pts)
+                erad2[e] = rad * rad
+                sets.append(np.zeros(0, np.int64))
+            ecoff[e + 1] = ecoff[e] + sets[-1].size
+        ecells = np.concatenate(sets) if sets else np.zeros(0, np.int64)
+        self._grid = g
+        self._arrays = (g, epts, eper, erad2, len(self.attractors), ecoff, ecells.astype(np.int64))
+
+    def set_overlap(self, fine_cells: np.ndarray) -> tuple[int | None, float]:
+        """The cell-set attractor whose dilated cells hold the largest fraction of ``fine_cells``."""
+        best, frac = None, 0.0
+        for a in self.attractors:
+            if a.kind != "chaotic/other":
+                continue
+            f = float(np.isin(fine_cells, self._set_cells(a)).mean()) if fine_cells.size else 0.0
+            if f > frac:
+                best, frac = a.id, f
+        return best, frac
 
     @property
     def grid(self) -> np.ndarray:
@@ -181,7 +196,7 @@ class AttractorCatalog:
         return self._grid
 
     def kernel_arrays(self):
-        """``(grid, epts, eper, erad2, n_attr)`` as the kernel takes them."""
+        """``(grid, epts, eper, erad2, n_attr, ecoff, ecells)`` as the kernel takes them."""
         if self._grid is None:
             self._build()
         return self._arrays
@@ -195,9 +210,6 @@ class AttractorCatalog:
             if d <= a.radius + slack:
                 return a.id
         return None
-
-    def core_cells(self, a: Attractor) -> np.ndarray:
-        return a.cells if a.cells.size else self.cell_of(a.points)
 
     # ------------------------------------------------------------------ edits
     def _changed(self):
@@ -217,6 +229,14 @@ class AttractorCatalog:
         self.attractors.append(a)
         self._changed()
         return a
+
+    def extend_set(self, i: int, fine_cells: np.ndarray) -> None:
+        """Add visited fine cells to cell-set attractor ``i``."""
+        a = self.attractors[i]
+        new = np.union1d(a.cells, np.asarray(fine_cells, np.int64))
+        if new.size != a.cells.size:
+            a.cells = new
+            self._changed()
 
     def add_saddle(self, points: np.ndarray, radius: float) -> None:
         self.saddles.append((np.asarray(points, np.float64).reshape(-1, 3), float(radius)))

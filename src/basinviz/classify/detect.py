@@ -22,6 +22,9 @@ import numpy as np
 
 from .catalog import AttractorCatalog
 
+RECUR = 100  #: consecutive revisits of visited coarse cells that mark an attractor
+SET_RECORD = 16384  #: samples recorded to map the cells of a chaotic / other attractor
+
 
 def halton(n: int, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     """The first ``n`` points (index 1..n) of the unscrambled Halton sequence (bases 2, 3, 5) in a box."""
@@ -91,7 +94,7 @@ def analyse(mod, state: np.ndarray, p: np.ndarray, st, catalog: AttractorCatalog
     """Classify the long-time behaviour of one orbit from ``state``.
 
     Returns ``(verdict, info)``: ``('diverged', None)``, ``('unresolved', None)``,
-    ``('known', id)``, ``('saddle', (points, radius))`` or
+    ``('known', (id, fine cells or None))``, ``('saddle', (points, radius))`` or
     ``('new', (kind, period, points, cells, radius))``.
     """
     R = st.record
@@ -113,7 +116,7 @@ def analyse(mod, state: np.ndarray, p: np.ndarray, st, catalog: AttractorCatalog
             cyc = np.roll(cyc, -first, axis=0)
             known = catalog.near_point_entry(cyc, slack=10 * st.tol * scale)
             if known is not None:
-                return "known", known
+                return "known", (known, None)
             rho = spectral_radius(mod, cyc[0].copy(), p, st, k)
             if not rho < 1.0:
                 return "saddle", (cyc, 1e-6 * scale)
@@ -123,22 +126,37 @@ def analyse(mod, state: np.ndarray, p: np.ndarray, st, catalog: AttractorCatalog
             if rad <= 0.0:
                 return "unresolved", None
             return "new", ("fixed point" if k == 1 else "cycle", k, cyc, None, rad)
-    # recurrence on the cell grid
+    # recurrence on the coarse cell grid (Datseris & Wagemakers 2022): the orbit has reached an
+    # attractor once it visits RECUR consecutive already-visited cells; the attractor's cells
+    # are then recorded along a further SET_RECORD samples
     cells = catalog.cell_of(traj)
     if np.any(cells < 0):
         return "unresolved", None
-    half = R // 2
-    first = np.unique(cells[:half])
-    frac = np.isin(cells[half:], first).mean()
-    if frac < 0.99:
+    first = {}
+    run = 0
+    found = -1
+    for i, c in enumerate(cells.tolist()):
+        if c in first:
+            run += 1
+            if run >= RECUR:
+                found = i
+                break
+        else:
+            first[c] = i
+            run = 0
+    if found < 0:
         return "unresolved", None
-    grid, epts, eper, erad2, n_attr = catalog.kernel_arrays()
-    owner = grid.reshape(-1)[cells]
-    hit = owner[(owner >= 0) & (owner < n_attr)]
-    hit = hit[eper[hit] == 0] if hit.size else hit
-    if hit.size:
-        vals, cnt = np.unique(hit, return_counts=True)
-        return "known", int(vals[np.argmax(cnt)])
-    step = max(1, R // 64)
-    reps = traj[::step][:64].copy()
-    return "new", ("chaotic/other", 0, reps, np.unique(cells), 0.0)
+    more = np.empty((SET_RECORD, 3))
+    n = mod.trajectory(traj[-1, 0], traj[-1, 1], traj[-1, 2], p, st.dt, st.sample_steps, more)
+    if n < SET_RECORD:
+        return "diverged", None
+    orbit = np.concatenate([traj[found - RECUR + 1:], more])
+    if np.any(catalog.cell_of(orbit) < 0):
+        return "unresolved", None
+    fine = np.unique(catalog.cell_of(orbit, fine=True))
+    known, frac = catalog.set_overlap(fine)
+    if known is not None and frac >= 0.5:
+        return "known", (known, fine)
+    step = max(1, len(orbit) // 64)
+    reps = orbit[::step][:64].copy()
+    return "new", ("chaotic/other", 0, reps, fine, 0.0)

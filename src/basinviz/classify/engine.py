@@ -54,12 +54,12 @@ class Prepared:
         tries_out = np.empty(n, np.int64)
         st = self.settings
         if n:
-            grid, epts, eper, erad2, n_attr = catalog.kernel_arrays()
+            grid, epts, eper, erad2, n_attr, ecoff, ecells = catalog.kernel_arrays()
             iset = st.iset(max_iter)
             iset[I_NATTR] = n_attr
             with thread_count(threads):
                 self.mod.run_points(pts, starts, tries, self.p, iset, st.fset(), grid, epts, eper, erad2,
-                                    labels, state, iters, tries_out)
+                                    ecoff, ecells, labels, state, iters, tries_out)
         return labels, state, iters, tries_out
 
     def empty_catalog(self) -> AttractorCatalog:
@@ -75,9 +75,12 @@ def resolve(prep: Prepared, catalog: AttractorCatalog, starts, labels, state, tr
     if U.size == 0:
         return 0
     work = 0
-    l2, s2, it2, t2 = prep.run(catalog, state[U], starts=starts[U], tries=tries[U], threads=threads)
-    work += int(it2.sum())
-    labels[U], state[U], tries[U] = l2, s2, t2
+    if len(catalog) or catalog.saddles:  # more budget with what is known (nothing known: analyse now)
+        l2, s2, it2, t2 = prep.run(catalog, state[U], starts=starts[U], tries=tries[U], threads=threads)
+        work += int(it2.sum())
+        labels[U], state[U], tries[U] = l2, s2, t2
+    else:
+        l2 = labels[U]
     ver = catalog.version
     st = prep.settings
     mod = prep.mod
@@ -95,7 +98,9 @@ def resolve(prep: Prepared, catalog: AttractorCatalog, starts, labels, state, tr
             if verdict == "diverged":
                 labels[i] = -1
             elif verdict == "known":
-                labels[i] = info
+                labels[i] = info[0]
+                if info[1] is not None:
+                    catalog.extend_set(info[0], info[1])
             elif verdict == "new":
                 labels[i] = catalog.add(*info).id
             elif verdict == "saddle":
@@ -176,12 +181,19 @@ def seeded_catalog(prep: Prepared, *, threads=None) -> AttractorCatalog:
     return AttractorCatalog.from_json(text)
 
 
+SEED_BATCH = 64
+
+
 def seed_into(prep: Prepared, cat: AttractorCatalog, *, threads=None) -> None:
-    """Discover attractors on the fixed seeding sample and number them canonically."""
+    """Discover attractors on the fixed seeding sample (Halton points of the domain, in
+    sub-batches of ``SEED_BATCH`` so later ones profit from earlier discoveries) and number
+    them canonically."""
     lo, hi = _spec.domain(prep.spec)
     pts = halton(prep.settings.seed_points, lo, hi)
-    labels, state, _, tries = prep.run(cat, pts, threads=threads)
-    resolve(prep, cat, pts, labels, state, tries, threads=threads)
+    for s in range(0, len(pts), SEED_BATCH):
+        sub = pts[s:s + SEED_BATCH]
+        labels, state, _, tries = prep.run(cat, sub, threads=threads)
+        resolve(prep, cat, sub, labels, state, tries, threads=threads)
     cat.canonicalize()
 
 

@@ -60,6 +60,7 @@ _TEMPLATE = '''
 BLOCK = 32
 EMPTY = -1
 MULTI = -6
+FINE = 4
 
 
 @njit(cache=True, inline='always', error_model='numpy')
@@ -97,23 +98,50 @@ def _dist2(x, y, z, e, epts, eper):
 
 
 @njit(cache=True, inline='always', error_model='numpy')
-def _near(x, y, z, g, epts, eper, erad2):
-    """Catalog entry the point is near: cell sets count by cell, fixed points / cycles only
-    within their validated trapping radius; ``MULTI`` cells are resolved by scanning."""
+def _in_set(x, y, z, e, grid, fset, ecoff, ecells):
+    """Is the point's fine cell among the (dilated, sorted) fine cells of cell-set entry e?"""
+    r0 = grid.shape[0] * FINE
+    r1 = grid.shape[1] * FINE
+    r2 = grid.shape[2] * FINE
+    ix = min(r0 - 1, max(0, int((x - fset[8]) * fset[11] * FINE)))
+    iy = min(r1 - 1, max(0, int((y - fset[9]) * fset[12] * FINE)))
+    iz = min(r2 - 1, max(0, int((z - fset[10]) * fset[13] * FINE)))
+    key = (ix * r1 + iy) * r2 + iz
+    lo = ecoff[e]
+    hi = ecoff[e + 1]
+    while lo < hi:
+        mid = (lo + hi) >> 1
+        if ecells[mid] < key:
+            lo = mid + 1
+        else:
+            hi = mid
+    return lo < ecoff[e + 1] and ecells[lo] == key
+
+
+@njit(cache=True, inline='always', error_model='numpy')
+def _near(x, y, z, g, grid, fset, epts, eper, erad2, ecoff, ecells):
+    """Catalog entry the point is near: cell sets by their fine cells, fixed points / cycles
+    only within their validated trapping radius; ``MULTI`` cells are resolved by scanning."""
     if g >= 0:
-        if eper[g] == 0 or _dist2(x, y, z, g, epts, eper) <= erad2[g]:
+        if eper[g] == 0:
+            if _in_set(x, y, z, g, grid, fset, ecoff, ecells):
+                return g
+        elif _dist2(x, y, z, g, epts, eper) <= erad2[g]:
             return g
         return EMPTY
     if g == MULTI:
         for e in range(eper.shape[0]):
-            if eper[e] > 0 and _dist2(x, y, z, e, epts, eper) <= erad2[e]:
+            if eper[e] > 0:
+                if _dist2(x, y, z, e, epts, eper) <= erad2[e]:
+                    return e
+            elif _in_set(x, y, z, e, grid, fset, ecoff, ecells):
                 return e
     return EMPTY
 
 
 @njit(cache=True, nogil=True, error_model='numpy')
-def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, eper, erad2, labels, state, iters,
-               tries_out):
+def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, eper, erad2, ecoff, ecells, labels,
+               state, iters, tries_out):
     max_iter = iset[0]
     check = iset[1]
     confirm = iset[2]
@@ -169,7 +197,7 @@ def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, epe
             else:
                 g = _lookup(x, y, z, grid, fset)
                 if g != EMPTY:
-                    g = _near(x, y, z, g, epts, eper, erad2)
+                    g = _near(x, y, z, g, grid, fset, epts, eper, erad2, ecoff, ecells)
                 if g == EMPTY:
                     bcnt[l] = 0
                     blab[l] = EMPTY
@@ -179,7 +207,8 @@ def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, epe
                     else:
                         blab[l] = g
                         bcnt[l] = 1
-                    if bcnt[l] >= confirm:
+                    # cell sets (chaotic/other) need twice the consecutive checks
+                    if bcnt[l] >= (confirm if eper[g] > 0 else 2 * confirm):
                         if g < n_attr:
                             lab = g
                         elif btry[l] < max_tries:
@@ -230,7 +259,8 @@ def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, epe
 
 
 @njit(cache=True, parallel=True, nogil=True, error_model='numpy')
-def run_points(pts, starts, tries_in, p, iset, fset, grid, epts, eper, erad2, labels, state, iters, tries_out):
+def run_points(pts, starts, tries_in, p, iset, fset, grid, epts, eper, erad2, ecoff, ecells, labels, state, iters,
+               tries_out):
     """Classify ``pts`` (current states; ``starts`` are the original start points used for
     saddle restarts). Catalog entries ``0..n_attr-1`` are attractors, the rest saddles
     (``epts`` points, ``eper`` period or 0 for cell sets, ``erad2`` squared radius).
@@ -242,8 +272,8 @@ def run_points(pts, starts, tries_in, p, iset, fset, grid, epts, eper, erad2, la
     for c in prange(nchunks):
         s = c * chunk
         e = min(n, s + chunk)
-        _run_chunk(s, e, pts, starts, tries_in, p, iset, fset, grid, epts, eper, erad2, labels, state, iters,
-                   tries_out)
+        _run_chunk(s, e, pts, starts, tries_in, p, iset, fset, grid, epts, eper, erad2, ecoff, ecells, labels,
+                   state, iters, tries_out)
 
 
 @njit(cache=True, nogil=True, error_model='numpy')
