@@ -36,7 +36,7 @@ class Client:
             self.model.feed(m)
             return {"type": "_binary", "bytes": len(m)}
         d = json.loads(m)
-        if d["type"] == "started":  # a new generation: the client starts a new model
+        if d["type"] in ("started", "reset"):  # a new generation / a resync: the client starts a new model
             self.model = ClientModel()
             self.binary = 0
         return d
@@ -97,6 +97,15 @@ def test_session_streams_a_growing_closed_model_in_codec_format(client):
     assert {0, 1, 2, 3, -1, -3} <= labels  # the five Game3D regions and the domain boundary
     fr = {int(k): v for k, v in done["fractions"].items()}
     assert abs(sum(fr.values()) - 1) < 1e-9 and fr[-1] > 0.3
+
+
+def test_resync_sends_the_whole_model_again(client):
+    client.start(level=5)
+    client.next("progress", pred=lambda m: m["triangles"] > 0)
+    client.send({"type": "resync"})
+    client.next("reset")
+    done = client.run_to_done()
+    assert client.model.n_triangles == done["triangles"] > 0  # snapshot + later changes = the model
 
 
 def test_catalog_message_lists_attractors(client):

@@ -46,6 +46,9 @@ class Engine(Protocol):
     def step(self, view_dir: np.ndarray | None) -> StepResult | None:
         """Refine one progressive unit (§3.2); ``None`` when the model is complete."""
 
+    def snapshot(self) -> Any:
+        """The whole current model as one change set for a fresh client (resync)."""
+
     def merge(self, changes: list) -> Any:
         """Merge consecutive change sets into one (backpressure: coalescing)."""
 

@@ -14,32 +14,12 @@ class EngineError(ValueError):
         self.extra = extra
 
 
-def real_pipeline_available() -> bool:
-    try:
-        from .refiner_engine import _refiner_class
-        _refiner_class()
-        from ..codec import encode_changes  # noqa: F401
-    except Exception:
-        return False
-    return True
-
-
 def make_engine(m: P.Start, *, settings: dict, store=None, cancel=None):
-    """The engine for a ``start`` message (real octree pipeline when importable)."""
-    if real_pipeline_available():
-        from .refiner_engine import RefinerEngine, build_spec
+    """The engine for a ``start`` message: octree refiner + codec + store."""
+    from .refiner_engine import RefinerEngine, build_spec
 
-        spec = build_spec(m)
-        return RefinerEngine(spec, settings=settings, store=store, cancel=cancel)
-    from .standin import GridEngine
-    from .known import KnownLabels
-
-    eng = GridEngine(params=m.params, domain=m.domain, max_level=settings["max_level"])
-    if store is not None:
-        ds = store.dataset(eng.spec.hash(), spec_json=eng.spec.to_json())
-        eng.known = KnownLabels(ds, max_level=eng.max_level)
-        eng._stats.reused = eng.known.loaded
-    return eng
+    spec = build_spec(m)
+    return RefinerEngine(spec, settings=settings, store=store, cancel=cancel)
 
 
 def orbit(engine, point: np.ndarray, steps: int):

@@ -91,8 +91,14 @@ class Ping(_Msg):
     type: Literal["ping"]
 
 
+class Resync(_Msg):
+    """The client lost track of the model (e.g. a frame it could not decode): send it afresh."""
+
+    type: Literal["resync"]
+
+
 ClientMessage = Annotated[
-    Union[Start, View, Pause, Resume, SetSettings, SlicePreview, SliceFull, Pick, Ping],
+    Union[Start, View, Pause, Resume, SetSettings, SlicePreview, SliceFull, Pick, Ping, Resync],
     Field(discriminator="type"),
 ]
 _adapter = TypeAdapter(ClientMessage)

@@ -162,6 +162,13 @@ class RefinerEngine:
             self.npatch[pid] = k
         return StepResult(changes=cs, level=int(cs.level), done=r.done)
 
+    def snapshot(self):
+        """The whole current model as one change set for a fresh client (nothing removed)."""
+        import dataclasses
+
+        cs = self.refiner.full_changeset()
+        return dataclasses.replace(cs, removed=np.zeros(0, np.int64))
+
     def merge(self, changes: list):
         """Coalesce consecutive change sets: apply order removed → added → patches, per set."""
         from ..octree.changes import ChangeSet

@@ -60,6 +60,8 @@ class Session:
         self.last_slice: tuple[dict, np.ndarray] | None = None
         self._catalog_sent = None
         self.busy = False  # a step is running in a thread (observable by tests)
+        self._seq = 0  # step sequence number (under engine_lock)
+        self._snap_seq = 0  # pending change sets up to this number are contained in the last snapshot
 
     # ------------------------------------------------------------------ sending
     async def send_json(self, obj: dict) -> None:
@@ -167,6 +169,28 @@ class Session:
             await self.pick(m)
         elif isinstance(m, P.Ping):
             await self.send_json({"type": "pong", "t": time.time()})
+        elif isinstance(m, P.Resync):
+            await self.resync()
+
+    async def resync(self) -> None:
+        """Send the whole current model as one change set after a ``reset`` (client lost sync)."""
+        eng, gen = self.engine, self.generation
+        if eng is None:
+            raise P.ProtocolError("resync: no system started yet (send a 'start' message first)")
+        loop = asyncio.get_running_loop()
+
+        def snap():
+            with self.engine_lock:
+                return self._seq, eng.snapshot()
+        seq, cs = await loop.run_in_executor(self.pool, snap)
+        frames = await loop.run_in_executor(self.pool, eng.encode, cs)
+        if gen != self.generation:
+            return
+        self._snap_seq = seq
+        self.pending = [(q, c) for q, c in self.pending if q > seq]
+        await self.send_json({"type": "reset", "generation": gen})
+        await self._send_frames(eng.prologue() + frames)
+        await self.send_json(self.progress())
 
     def _check_settings(self, s: dict) -> dict:
         if s.get("max_level") is not None and s["max_level"] > self.limits.max_level:
@@ -191,6 +215,7 @@ class Session:
         self.settings = settings
         self.start_msg = m
         self.pending = []
+        self._snap_seq = self._seq
         self.steps = 0
         self.started_at = time.monotonic()
         self._catalog_sent = None
@@ -232,12 +257,14 @@ class Session:
                 with self.engine_lock:
                     self.busy = True
                     try:
-                        return eng.step(view)
+                        r = eng.step(view)
+                        self._seq += 1
+                        return self._seq, r
                     finally:
                         self.busy = False
 
             try:
-                res = await loop.run_in_executor(self.pool, step)
+                seq, res = await loop.run_in_executor(self.pool, step)
             except Exception as e:  # engine failure: report, keep the session
                 if gen == self.generation:
                     self.paused = True
@@ -247,7 +274,7 @@ class Session:
                 continue
             self.steps += 1
             if res is not None:
-                self.pending.append(res.changes)
+                self.pending.append((seq, res.changes))
             self._send_evt.set()
             await asyncio.sleep(0)
 
@@ -259,7 +286,7 @@ class Session:
             eng, gen = self.engine, self.generation
             if eng is None:
                 continue
-            batch, self.pending = self.pending, []
+            batch, self.pending = [c for q, c in self.pending if q > self._snap_seq], []
             if batch:
                 merged = batch[0] if len(batch) == 1 else await loop.run_in_executor(self.pool, eng.merge, batch)
                 frames = await loop.run_in_executor(self.pool, eng.encode, merged)

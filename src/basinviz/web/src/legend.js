@@ -5,8 +5,8 @@ const SPECIAL = {
   '-2': { name: 'unresolved', color: '#f2f2f2' },
   '-4': { name: 'not defined (junction)', color: '#6d6d6d' },
 };
-const LARGE = 0.3;          // volume fraction above which a basin is transparent by default
-const LARGE_OPACITY = 0.22;
+const LARGE = 0.15;         // volume fraction above which a basin is transparent by default
+const LARGE_OPACITY = 0.28;
 
 export class Legend {
   constructor(tbody, onChange) {

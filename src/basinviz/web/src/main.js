@@ -51,13 +51,18 @@ function send(obj) {
   if (ws && ws.readyState === WebSocket.OPEN) ws.send(JSON.stringify(obj));
 }
 
+let resyncing = false;
 function onBinary(buf) {
   bytesReceived += buf.byteLength;
-  let msg;
-  try { msg = decoder.decode(buf); } catch (e) { console.warn('decode error', e); toast(`decode error: ${e.message}`); return; }
-  if (msg.type === 'changes') {
-    model.apply(msg);
-    dirty = true;
+  if (resyncing) return;  // frames before the server's reset refer to the model we dropped
+  try {
+    const msg = decoder.decode(buf);
+    if (msg.type === 'changes') { model.apply(msg); dirty = true; }
+  } catch (e) {
+    // a frame we cannot decode or apply: ask for the whole model again instead of drawing garbage
+    console.warn(`lost sync with the server model (${e.message}); resynchronising`);
+    resyncing = true;
+    send({ type: 'resync' });
   }
 }
 
@@ -72,7 +77,7 @@ function onJson(m) {
       break;
     case 'started': {
       generation = m.generation; started = true;
-      decoder = new Decoder(); model = new MeshModel(); dirty = true; bytesReceived = 0;
+      decoder = new Decoder(); model = new MeshModel(); dirty = true; bytesReceived = 0; resyncing = false;
       scene.clearModel();
       const key = JSON.stringify([m.system, m.domain]);
       const first = domainKey === '';
@@ -90,6 +95,11 @@ function onJson(m) {
       saveState();
       break;
     }
+    case 'reset':
+      if (m.generation !== generation) break;
+      resyncing = false;
+      decoder = new Decoder(); model = new MeshModel(); dirty = true;
+      break;
     case 'catalog':
       legend.setCatalog(m.attractors);
       scene.setGlyphs(m.attractors, (id) => legend.color(id));

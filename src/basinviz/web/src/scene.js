@@ -12,13 +12,16 @@ export class BasinScene {
     this.renderer.localClippingEnabled = true;
     this.scene = new THREE.Scene();
     this.camera = new THREE.PerspectiveCamera(40, 1, 0.01, 1000);
-    this.camera.position.set(2.2, 1.6, 2.6);
+    this.camera.up.set(0, 0, 1);          // z up, as in the papers' figures
+    this.camera.position.set(2.2, -2.6, 1.6);
     this.controls = new OrbitControls(this.camera, canvas);
     this.controls.enableDamping = true;
     this.controls.dampingFactor = 0.12;
-    this.scene.add(new THREE.HemisphereLight(0xdde6ff, 0x303040, 1.1));
+    const hemi = new THREE.HemisphereLight(0xdde6ff, 0x303040, 1.1);
+    hemi.position.set(0, 0, 1);
+    this.scene.add(hemi);
     this.key = new THREE.DirectionalLight(0xffffff, 1.6);
-    this.key.position.set(1, 1.5, 1);
+    this.key.position.set(0.6, 1.2, 1.5);
     this.camera.add(this.key);
     this.scene.add(this.camera);
     this.world = new THREE.Group();       // lattice coordinates -> domain coordinates
@@ -75,7 +78,7 @@ export class BasinScene {
   fit() {
     const d = this.diag;
     this.controls.target.copy(this.center);
-    this.camera.position.copy(this.center).add(new THREE.Vector3(0.85, 0.6, 1.0).normalize().multiplyScalar(d * 1.45));
+    this.camera.position.copy(this.center).add(new THREE.Vector3(0.95, -1.25, 0.75).normalize().multiplyScalar(d * 1.45));
     this.camera.near = d / 200; this.camera.far = d * 50;
     this.camera.updateProjectionMatrix();
     this.controls.update();
