@@ -91,12 +91,16 @@ def check_mesh(m, lab, *, boundary=True):
 @SETTINGS
 @given(kind=st.sampled_from(sorted(KINDS)), k=st.integers(2, 6),
        shape=st.tuples(st.integers(2, 9), st.integers(2, 9), st.integers(2, 9)),
-       smoothing=st.sampled_from([0.0, 0.5, 1.0]), seed=st.integers(0, 2 ** 32 - 1))
-def test_every_label_closed_and_oriented(kind, k, shape, smoothing, seed):
+       smoothing=st.sampled_from([0.0, 0.5, 1.0]), seed=st.integers(0, 2 ** 32 - 1),
+       junctions=st.sampled_from(["undefined", "split"]))
+def test_every_label_closed_and_oriented(kind, k, shape, smoothing, seed, junctions):
     rng = np.random.default_rng(seed)
     lab = KINDS[kind](shape, rng, k)
-    m = extract(lab, smoothing=smoothing)
+    m = extract(lab, smoothing=smoothing, junctions=junctions)
     check_mesh(m, lab)
+    if junctions == "split":  # junctions resolved: no not-defined faces at all
+        assert not np.any(m.front == UNDEFINED) and not np.any(m.back == UNDEFINED)
+        assert not np.any(m.kind == KIND_JUNCTION)
 
 
 @settings(max_examples=8, deadline=None)
@@ -151,8 +155,9 @@ def _field(p, balls, plane):
     return lab
 
 
+@pytest.mark.parametrize("junctions", ["undefined", "split"])
 @pytest.mark.parametrize("field", ["spheres", "spheres+plane"])
-def test_orientation_probe_analytic_fields(field):
+def test_orientation_probe_analytic_fields(field, junctions):
     """A small step along each face normal lies in ``front``, the step back in ``back``
     (interfaces: 0.1 cell, >= 99.9 %; box caps: every outward step leaves the box, a tiny
     inward step lies in the cap's label)."""
@@ -173,12 +178,16 @@ def test_orientation_probe_analytic_fields(field):
     def classify_points(q):
         return _field(q, balls, plane)
 
-    m = extract(lab, lo=lo, hi=hi, edge_search=5, classify_points=classify_points)
+    m = extract(lab, lo=lo, hi=hi, edge_search=5, classify_points=classify_points, junctions=junctions)
     check_mesh(m, lab)
     assert m.stats["extra_classifications"] > 0
     cen, nrm = m.centroids(), m.normals()
     cell = (hi - lo).min() / n
     inter = m.kind == KIND_INTERFACE
+    if junctions == "split":  # the cones of split junction cells approximate within a cell
+        a, b = m.stats["split_faces"]
+        assert (b > a) == (field != "spheres")
+        inter[a:b] = False
     h = 0.1 * cell
     ok = (_field(cen + h * nrm, balls, plane) == m.front) & (_field(cen - h * nrm, balls, plane) == m.back)
     assert np.mean(ok[inter]) >= 0.999, np.mean(ok[inter])

@@ -84,8 +84,11 @@ SQ_SEG, SQ_NSEG, SQ_REG, SQ_REGLEN = _square_tables()
 
 
 @njit(cache=True)
-def _split_square(l4, sq_seg, sq_nseg, sq_reg, sq_reglen, out_poly, out_len, out_lab):
-    """Split one square (labels ccw) into label polygons + undefined polygons (local codes)."""
+def _split_square(l4, sq_seg, sq_nseg, sq_reg, sq_reglen, out_poly, out_len, out_lab, split):
+    """Split one square (labels ccw) into label polygons + undefined polygons (local codes).
+
+    With ``split`` the undefined polygon goes to the smallest label cut off around it
+    (junctions="split"), so the square is partitioned among its labels."""
     distinct = np.empty(4, np.int16)
     nd = 0
     for k in range(4):
@@ -98,6 +101,7 @@ def _split_square(l4, sq_seg, sq_nseg, sq_reg, sq_reglen, out_poly, out_len, out
             nd += 1
     npoly = 0
     segs = np.empty((8, 2), np.int8)
+    sego = np.empty(8, np.int16)
     ns = 0
     for d in range(nd):
         L = distinct[d]
@@ -122,6 +126,7 @@ def _split_square(l4, sq_seg, sq_nseg, sq_reg, sq_reglen, out_poly, out_len, out
         for i in range(sq_nseg[pat, conn]):
             segs[ns, 0] = sq_seg[pat, conn, i, 0]
             segs[ns, 1] = sq_seg[pat, conn, i, 1]
+            sego[ns] = L
             ns += 1
     # undefined region: reversed segments not cancelled by an opposite segment of another label
     alive = np.ones(ns, np.bool_)
@@ -131,36 +136,41 @@ def _split_square(l4, sq_seg, sq_nseg, sq_reg, sq_reglen, out_poly, out_len, out
                 alive[i] = False
                 alive[j] = False
     nxt = np.full(4, -1, np.int8)
+    own = np.empty(4, np.int16)
     for i in range(ns):
         if alive[i]:
             nxt[segs[i, 1]] = segs[i, 0]  # reversed: entering edge -> leaving edge
+            own[segs[i, 1]] = sego[i]
     for start in range(4):
         if nxt[start] < 0:
             continue
         n = 0
         k = start
+        o = own[start]
         while nxt[k] >= 0:
             out_poly[npoly, n] = 4 + k
             n += 1
+            o = min(o, own[k])
             k2 = nxt[k]
             nxt[k] = -1
             k = k2
         out_len[npoly] = n
-        out_lab[npoly] = UNDEFINED
+        out_lab[npoly] = o if split else UNDEFINED
         npoly += 1
     return npoly
 
 
-def split_square(labels4):
+def split_square(labels4, *, split=False):
     """Split one boundary square (labels at its corners, ccw seen from outside) along the
     table's face segments: ``[(label, [local codes…]), …]``, polygons ccw seen from outside.
     Codes 0..3 are corners, 4+k the mid-point of edge k (corner k → k+1); label -4 marks the
-    undefined region (§2.2)."""
+    undefined region (§2.2). With ``split`` that region goes to the smallest label cut off
+    around it (junctions="split")."""
     l4 = np.ascontiguousarray(labels4, np.int16).reshape(4)
     poly = np.empty((8, 6), np.int8)
     ln = np.empty(8, np.int8)
     lab = np.empty(8, np.int16)
-    n = _split_square(l4, SQ_SEG, SQ_NSEG, SQ_REG, SQ_REGLEN, poly, ln, lab)
+    n = _split_square(l4, SQ_SEG, SQ_NSEG, SQ_REG, SQ_REGLEN, poly, ln, lab, split)
     return [(int(lab[i]), [int(c) for c in poly[i, : ln[i]]]) for i in range(n)]
 
 
@@ -211,7 +221,7 @@ def _quadtree(G):
 
 
 @njit(cache=True)
-def _face_caps(G, rects, sq_seg, sq_nseg, sq_reg, sq_reglen):
+def _face_caps(G, rects, sq_seg, sq_nseg, sq_reg, sq_reglen, split):
     U = G.shape[0] - 1
     V = G.shape[1] - 1
     W = V + 1
@@ -298,7 +308,7 @@ def _face_caps(G, rects, sq_seg, sq_nseg, sq_reg, sq_reglen):
             loc[5] = (((u + 1) * W + v) << 2) | 2
             loc[6] = ((u * W + v + 1) << 2) | 1
             loc[7] = ((u * W + v) << 2) | 2
-            np_ = _split_square(l4, sq_seg, sq_nseg, sq_reg, sq_reglen, poly, ln, pl)
+            np_ = _split_square(l4, sq_seg, sq_nseg, sq_reg, sq_reglen, poly, ln, pl, split)
             for p in range(np_):
                 n = ln[p]
                 r = 0  # fan from a square corner when the polygon has one: centroids stay off the curve
@@ -315,7 +325,7 @@ def _face_caps(G, rects, sq_seg, sq_nseg, sq_reg, sq_reglen):
     return tri[:nt], lab[:nt]
 
 
-def face_caps(G):
+def face_caps(G, *, split=False):
     """Caps of one box side from its point labels ``G int16[U+1, V+1]`` (§4).
 
     Returns ``(tris int64[T,3] vertex codes, back int16[T], rects int64[R,4])``; ``rects``
@@ -323,7 +333,7 @@ def face_caps(G):
     """
     G = np.ascontiguousarray(G, np.int16)
     rects = _quadtree(G)
-    tris, lab = _face_caps(G, rects, SQ_SEG, SQ_NSEG, SQ_REG, SQ_REGLEN)
+    tris, lab = _face_caps(G, rects, SQ_SEG, SQ_NSEG, SQ_REG, SQ_REGLEN, split)
     return tris, lab, rects
 
 

@@ -11,11 +11,12 @@ from ..labels import OUTSIDE
 from . import tables as T
 from .boundary import BOX_FACES, face_caps
 from .cells import _CORNER_OFF, _EDGE_AXIS, _EDGE_CORNERS, _FACE_CORNERS, _TRI_COUNT, _TRI_EDGES
+from .junctions import split_junction_cells
 from .mesh import KIND_BOUNDARY, Mesh
 from .smoothing import FINE, PointCache, edge_search as _edge_search, smooth_shifts
 from .volume import count_cells, edge_bits, emit_cells, smoothing_counts, vertex_list
 
-JUNCTION_MODES = ("undefined",)
+JUNCTION_MODES = ("undefined", "split")
 
 
 @contextmanager
@@ -45,6 +46,8 @@ def extract(labels_volume, *, lo=(0.0, 0.0, 0.0), hi=(1.0, 1.0, 1.0), smoothing:
     (0 = off); ``edge_search = k`` runs k ≤ 5 bisection steps per intersected edge through
     ``classify_points(points float64[n,3]) -> int16[n]`` (overrides smoothing, counted in
     ``mesh.stats["extra_classifications"]``); ``boundary`` adds the §4 domain-box caps.
+    ``junctions="split"`` resolves general cells exactly (face- and cell-centre vertices, see
+    :mod:`basinviz.mesh.junctions`) so no -4 faces remain; ``"undefined"`` is the paper's §2.2.
     """
     t0 = time.perf_counter()
     lab = np.asarray(labels_volume)
@@ -76,7 +79,8 @@ def extract(labels_volume, *, lo=(0.0, 0.0, 0.0), hi=(1.0, 1.0, 1.0), smoothing:
         nv = int(plane_base[-1])
         vpt, vax = vertex_list(bits, plane_base, nv)
         t1 = time.perf_counter()
-        counts = count_cells(lab, bits, _FACE_CORNERS, _TRI_COUNT, _TRI_EDGES)
+        split = junctions == "split"
+        counts = count_cells(lab, bits, _FACE_CORNERS, _TRI_COUNT, _TRI_EDGES, split)
         slab_base = np.zeros(counts.size + 1, np.int64)
         np.cumsum(counts, out=slab_base[1:])
         nf = int(slab_base[-1])
@@ -85,7 +89,7 @@ def extract(labels_volume, *, lo=(0.0, 0.0, 0.0), hi=(1.0, 1.0, 1.0), smoothing:
         front = np.empty(nf, np.int16)
         kind = np.empty(nf, np.uint8)
         emit_cells(lab, bits, vlocal, plane_base, slab_base, _FACE_CORNERS, _TRI_COUNT, _TRI_EDGES, _EDGE_CORNERS, _EDGE_AXIS,
-                   _CORNER_OFF, faces, back, front, kind)
+                   _CORNER_OFF, faces, back, front, kind, split)
         t2 = time.perf_counter()
         shifts = np.full(nv, 16, np.int16)
         if edge_search:
@@ -104,13 +108,28 @@ def extract(labels_volume, *, lo=(0.0, 0.0, 0.0), hi=(1.0, 1.0, 1.0), smoothing:
         fine = vpt.astype(np.int64) * FINE
         fine[np.arange(nv), vax] += shifts
         t3 = time.perf_counter()
+        parts, extra_back, extra_front, extra_kind = [], [], [], []
+        if split:
+            sref, sext, sback, sfront, ncells = split_junction_cells(lab, bits, vlocal, plane_base, fine)
+            parts.append((sref, sext))
+            extra_back.append(sback)
+            extra_front.append(sfront)
+            extra_kind.append(np.zeros(sback.size, np.uint8))
+            stats["split_cells"] = int(ncells)
+            stats["split_faces"] = (int(faces.shape[0]), int(faces.shape[0] + sback.size))  # face index range
         if boundary:
-            bfaces, bfine, bback = _boundary(lab, bits, vlocal, plane_base, ncell, nv)
-            fine = np.concatenate([fine, bfine])
-            faces = np.concatenate([faces, bfaces])
-            back = np.concatenate([back, bback])
-            front = np.concatenate([front, np.full(bback.size, OUTSIDE, np.int16)])
-            kind = np.concatenate([kind, np.full(bback.size, KIND_BOUNDARY, np.uint8)])
+            bref, bext, bback = _boundary(lab, bits, vlocal, plane_base, ncell, split)
+            parts.append((bref, bext))
+            extra_back.append(bback)
+            extra_front.append(np.full(bback.size, OUTSIDE, np.int16))
+            extra_kind.append(np.full(bback.size, KIND_BOUNDARY, np.uint8))
+        if parts:
+            pf, efine = _weld_extras(nv, parts)
+            fine = np.concatenate([fine, efine])
+            faces = np.concatenate([faces] + pf)
+            back = np.concatenate([back] + extra_back)
+            front = np.concatenate([front] + extra_front)
+            kind = np.concatenate([kind] + extra_kind)
         t4 = time.perf_counter()
     verts = (lo + fine * ((hi - lo) / (ncell * FINE))).astype(np.float32)
     stats.update(vertices_s=t1 - t0, cells_s=t2 - t1, shifts_s=t3 - t2, boundary_s=t4 - t3,
@@ -118,11 +137,19 @@ def extract(labels_volume, *, lo=(0.0, 0.0, 0.0), hi=(1.0, 1.0, 1.0), smoothing:
     return Mesh(verts, fine, faces, front, back, kind, stats)
 
 
-def _boundary(lab, bits, vlocal, plane_base, ncell, nv):
-    """Caps on the 6 box sides; grid points welded across sides by fine position."""
-    tri_all, lab_all, pts_all, cen_all = [], [], [], []
-    code_vid = []
-    n_cen = 0
+def _edge_vids(q, ax, bits, vlocal, plane_base):
+    """Vertex ids of lattice edges (start points q int[n,3], axes ax) — edge-indexed welding."""
+    b = bits[q[:, 0], q[:, 1], q[:, 2]].astype(np.int64)
+    mask = b & ((1 << np.asarray(ax, np.int64)) - 1)
+    return plane_base[q[:, 0]] + vlocal[q[:, 0], q[:, 1], q[:, 2]] + (mask & 1) + (mask >> 1)
+
+
+def _boundary(lab, bits, vlocal, plane_base, ncell, split):
+    """Caps on the 6 box sides (§4). Returns ``(refs int64[T,3], extras int64[E,3], back)``:
+    ``refs >= 0`` are interior vertex ids, ``refs < 0`` extra vertex ``-1 - ref`` (fine coords;
+    grid points, rectangle and square centres), welded later by position."""
+    ref_all, lab_all, ext_all = [], [], []
+    n_ext = 0
     for a, side, ua, va in BOX_FACES:
         sl = [slice(None)] * 3
         sl[a] = -1 if side else 0
@@ -131,56 +158,57 @@ def _boundary(lab, bits, vlocal, plane_base, ncell, nv):
         if rem.index(ua) != 0:
             G = G.T
         G = np.ascontiguousarray(G)
-        tris, blab, rects = face_caps(G)
+        tris, blab, rects = face_caps(G, split=split)
         if tris.size == 0:
             continue
         W = G.shape[1]
+        nr = rects.shape[0]
         codes = tris.ravel()
         typ = codes & 3
         idx = codes >> 2
-        u = idx // W
-        v = idx % W
+        m3 = typ == 3
+        sq = np.where(m3, np.maximum(idx - nr, 0), idx)
+        u = sq // W
+        v = sq % W
         p = np.zeros((codes.size, 3), np.int64)
         p[:, a] = ncell[a] if side else 0
         p[:, ua] = u
         p[:, va] = v
-        vid = np.full(codes.size, -1, np.int64)
-        # mid-points: the interior vertex of that lattice edge (edge-indexed welding)
+        ref = np.full(codes.size, -1, np.int64)
         for t_, ax in ((1, ua), (2, va)):
             m = typ == t_
-            q = p[m]
-            b = bits[q[:, 0], q[:, 1], q[:, 2]].astype(np.int64)
-            mask = b & ((1 << ax) - 1)
-            vid[m] = plane_base[q[:, 0]] + vlocal[q[:, 0], q[:, 1], q[:, 2]] + (mask & 1) + (mask >> 1)
-        m0 = typ == 0
-        pts_all.append(p[m0] * FINE)
-        m3 = typ == 3
-        r = idx[m3]
-        cen = np.zeros((r.size, 3), np.int64)
-        cen[:, a] = (ncell[a] if side else 0) * FINE
-        cen[:, ua] = rects[r, 0] * FINE + rects[r, 2] * (FINE // 2)
-        cen[:, va] = rects[r, 1] * FINE + rects[r, 2] * (FINE // 2)
-        ur, first, inv = np.unique(r, return_index=True, return_inverse=True)
-        cen_all.append(cen[first])
-        code_vid.append((vid, m0, m3, inv + n_cen))
-        n_cen += ur.size
-        tri_all.append(tris.shape[0])
+            ref[m] = _edge_vids(p[m], np.full(int(m.sum()), ax), bits, vlocal, plane_base)
+        ext = p * FINE
+        rc = m3 & (idx < nr)  # rectangle centres
+        r = idx[rc]
+        ext[rc, ua] = rects[r, 0] * FINE + rects[r, 2] * (FINE // 2)
+        ext[rc, va] = rects[r, 1] * FINE + rects[r, 2] * (FINE // 2)
+        sc = m3 & (idx >= nr)  # square centres (split mode)
+        ext[sc, ua] += FINE // 2
+        ext[sc, va] += FINE // 2
+        me = (typ == 0) | m3
+        ref[me] = -1 - (n_ext + np.arange(int(me.sum())))
+        n_ext += int(me.sum())
+        ext_all.append(ext[me])
+        ref_all.append(ref.reshape(-1, 3))
         lab_all.append(blab)
-    if not tri_all:
-        return np.zeros((0, 3), np.int32), np.zeros((0, 3), np.int64), np.zeros(0, np.int16)
-    pts = np.concatenate(pts_all)
-    keys = PointCache.keys(pts)
-    ukeys, ufirst, uinv = np.unique(keys, return_index=True, return_inverse=True)
-    upts = pts[ufirst]
-    cens = np.concatenate(cen_all) if cen_all else np.zeros((0, 3), np.int64)
-    off = 0
-    out = []
-    for vid, m0, m3, cinv in code_vid:
-        k = int(m0.sum())
-        vid[m0] = nv + uinv[off: off + k]
-        off += k
-        vid[m3] = nv + ukeys.size + cinv
-        out.append(vid.reshape(-1, 3))
-    faces = np.concatenate(out).astype(np.int32)
-    assert faces.min() >= 0
-    return faces, np.concatenate([upts, cens]), np.concatenate(lab_all).astype(np.int16)
+    if not ref_all:
+        return np.zeros((0, 3), np.int64), np.zeros((0, 3), np.int64), np.zeros(0, np.int16)
+    return np.concatenate(ref_all), np.concatenate(ext_all), np.concatenate(lab_all).astype(np.int16)
+
+
+def _weld_extras(nv, parts):
+    """Weld extra vertices of several parts by fine position; returns (faces list, fine)."""
+    exts = [e for _, e in parts]
+    allext = np.concatenate(exts) if exts else np.zeros((0, 3), np.int64)
+    if allext.shape[0] == 0:
+        return [r.astype(np.int32) for r, _ in parts], allext
+    ukeys, ufirst, uinv = np.unique(PointCache.keys(allext), return_index=True, return_inverse=True)
+    out, off = [], 0
+    for ref, e in parts:
+        r = ref.copy()
+        neg = r < 0
+        r[neg] = nv + uinv[off + (-1 - r[neg])]
+        off += e.shape[0]
+        out.append(r.astype(np.int32))
+    return out, allext[ufirst]

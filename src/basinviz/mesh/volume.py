@@ -139,7 +139,7 @@ def _binary_case(l8):
 
 
 @njit(cache=True, parallel=True)
-def count_cells(lab, bits, face_corners, tri_count, tri_edges):
+def count_cells(lab, bits, face_corners, tri_count, tri_edges, skip_general):
     X, Y, Z = lab.shape
     counts = np.zeros(X - 1, np.int64)
     for x in prange(X - 1):
@@ -160,7 +160,7 @@ def count_cells(lab, bits, face_corners, tri_count, tri_edges):
                 case, a, b = _binary_case(l8)
                 if case >= 0:
                     c += tri_count[case * 64 + 63]
-                else:
+                elif not skip_general:
                     c += _cell_tris(l8, face_corners, tri_count, tri_edges, e, bk, fr, kd)
         counts[x] = c
     return counts
@@ -174,7 +174,7 @@ def _vid(plane_base, vlocal, bits, x, y, z, a):
 
 @njit(cache=True, parallel=True)
 def emit_cells(lab, bits, vlocal, plane_base, slab_base, face_corners, tri_count, tri_edges, edge_corners, edge_axis,
-               corner_off, faces, back, front, kind):
+               corner_off, faces, back, front, kind, skip_general):
     X, Y, Z = lab.shape
     for x in prange(X - 1):
         l8 = np.empty(8, np.int16)
@@ -207,7 +207,7 @@ def emit_cells(lab, bits, vlocal, plane_base, slab_base, face_corners, tri_count
                         front[o] = b
                         kind[o] = 0
                         o += 1
-                else:
+                elif not skip_general:
                     n = _cell_tris(l8, face_corners, tri_count, tri_edges, e, bk, fr, kd)
                     for t in range(n):
                         faces[o, 0] = vid[e[t, 0]]
@@ -248,3 +248,40 @@ def smoothing_counts(bits, vpt, vax):
                     p[o] += 1
             out[i] += cnt if end == 1 else -cnt
     return out
+
+
+@njit(cache=True)
+def general_cells(lab, bits):
+    """Origins (int64[G,3]) and corner labels (int16[G,8]) of the cells with >= 3 labels."""
+    X, Y, Z = lab.shape
+    n = 0
+    cap = 1024
+    out = np.empty((cap, 3), np.int64)
+    labs = np.empty((cap, 8), np.int16)
+    l8 = np.empty(8, np.int16)
+    flags = np.empty(Z - 1, np.uint8)
+    for x in range(X - 1):
+        for y in range(Y - 1):
+            if _mixed_row(bits, x, y, flags) == 0:
+                continue
+            for z in range(Z - 1):
+                if flags[z] == 0:
+                    continue
+                _gather(lab, x, y, z, l8)
+                case, a, b = _binary_case(l8)
+                if case >= 0:
+                    continue
+                if n == cap:
+                    cap *= 2
+                    o2 = np.empty((cap, 3), np.int64)
+                    o2[:n] = out[:n]
+                    out = o2
+                    l2 = np.empty((cap, 8), np.int16)
+                    l2[:n] = labs[:n]
+                    labs = l2
+                out[n, 0] = x
+                out[n, 1] = y
+                out[n, 2] = z
+                labs[n] = l8
+                n += 1
+    return out[:n], labs[:n]
