@@ -159,8 +159,8 @@ def test_smooth_order_finishes_levels_in_order():
         cs = r.step()
         if not cs.is_empty():
             levels.append(cs.level)
-    assert levels == sorted(levels) or levels.index(max(levels)) > 0
-    assert levels[0] == 3
+    assert levels == sorted(levels)  # all units to level l before any goes to l+1
+    assert set(levels) == {3, 4}
 
 
 def test_general_leaves_refined_and_kinds_reported():

@@ -664,6 +664,14 @@ class Refiner:
                 progress(self)
         return self
 
+    def preview_slice(self, axis, at, res, extent=None, *, res_v=None) -> np.ndarray:
+        """Cutting-plane preview (§4) from stored classifications only; see :mod:`.preview`."""
+        from .preview import preview_slice
+
+        if not self.initialized:
+            raise RuntimeError("nothing classified yet: step() the refiner first")
+        return preview_slice(self.forest, self.spec.domain, axis=axis, at=at, res=res, res_v=res_v, extent=extent)
+
     # ------------------------------------------------------------------ models and stats
     def current_model(self) -> Model:
         """The model re-triangulated from scratch (for checking change-set replay)."""
