@@ -104,6 +104,9 @@ def _cmd_slice(args) -> int:
 
     from .classify import slice as classify_slice
 
+    if getattr(args, "preview", False):
+        return _cmd_slice_preview(args)
+
     kind = _out_kind(args.out, ("npy", "png"))
     spec = _spec_from_args(args)
     with _Progress(f"{spec.name} slice {args.axis}={args.at:g}") as prog:
@@ -219,6 +222,122 @@ def _cmd_mesh(args) -> int:
     return 0
 
 
+def _cmd_compute(args) -> int:
+    """Adaptive octree refinement (§3) to --level; optional .bvz output (octree-core engineer)."""
+    import os
+    import resource
+    import time
+    import tracemalloc
+
+    from .octree import Refiner, bvz
+
+    if args.out:
+        _out_kind(args.out, ("bvz",))
+    spec = _spec_from_args(args)
+    tracemalloc.start()
+    t0 = time.perf_counter()
+    if args.resume:
+        r = bvz.load(args.resume, executor=_executor(args))
+        if args.level != r.max_level:
+            raise CliError(f"--level {args.level}: {args.resume} was computed with max level {r.max_level}")
+    else:
+        r = Refiner(spec, max_level=args.level, start_level=args.start_level, curvature=args.curvature,
+                    smoothing=args.smoothing, probes=args.probes, executor=_executor(args))
+    from rich.console import Console
+    from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+
+    console = Console(stderr=True)
+    prog = Progress(TextColumn("[bold]{task.description}"), BarColumn(), TextColumn("level {task.fields[level]}"),
+                    TextColumn("{task.fields[points]:,} classified"), TextColumn("{task.fields[tris]} triangles"),
+                    TextColumn("{task.fields[rate]:,.0f} pts/s"), TimeElapsedColumn(), console=console,
+                    transient=True, disable=not console.is_terminal)
+    interrupted = False
+    with prog:
+        task = prog.add_task(f"{spec.name} octree", total=max(1, r.max_level - r.settings.start_level), level="-",
+                             points=0, tris="-", rate=0.0)
+
+        def update(rr):
+            s = rr.stats()
+            prog.update(task, completed=s["pass_level"] - rr.settings.start_level, level=s["pass_level"],
+                        points=s["classified_points"], rate=s["classified_points"] / max(1e-9, time.perf_counter() - t0))
+
+        try:
+            r.run(progress=update, emit=False)
+        except KeyboardInterrupt:
+            interrupted = True
+        mesh_tris = sum(len(v[2]) for v in r.current_model().cells.values()) if not interrupted else 0
+        prog.update(task, tris=f"{r.stats()['triangles']:,}")
+    secs = time.perf_counter() - t0
+    if args.out:
+        bvz.save(r, args.out)
+    _, peak = tracemalloc.get_traced_memory()
+    tracemalloc.stop()
+    s = r.stats()
+    full = (2 ** r.max_level + 1) ** 3
+    info = {"system": spec.name, "params": dict(spec.values), "level": r.max_level, "done": s["done"],
+            "classified_points": s["classified_points"], "full_grid_points": full,
+            "fraction_of_full_grid": s["classified_points"] / full, "leaves": s["leaves"],
+            "leaves_by_kind": s["leaves_by_kind"], "triangles": s["triangles"], "surface_triangles": mesh_tris,
+            "seconds": round(secs, 3), "peak_memory_bytes": int(peak),
+            "max_rss_bytes": int(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss) * 1024,
+            "probe_hits": s["probe_hits"], "out": os.path.abspath(args.out) if args.out else None,
+            "interrupted": interrupted}
+    if args.json:
+        print(json.dumps(info))
+    else:
+        print(f"{spec.name} level {r.max_level}: {s['classified_points']:,} classified points "
+              f"({100 * info['fraction_of_full_grid']:.2f} % of {full:,}), {s['leaves']:,} leaves, "
+              f"{s['triangles']:,} triangles, {secs:.2f} s" + (f", saved {args.out}" if args.out else ""),
+              file=sys.stderr)
+    return 130 if interrupted else 0
+
+
+def _cmd_export(args) -> int:
+    """Write the current model of a .bvz as PLY/GLB/OBJ (octree-core engineer)."""
+    from .mesh import export_mesh
+    from .octree import bvz
+    from .octree.export import model_mesh
+
+    _out_kind(args.out, ("ply", "glb", "obj"))
+    r = bvz.load(args.file)
+    m = model_mesh(r)
+    export_mesh(m, args.out, catalog=r.catalog)
+    print(f"wrote {args.out}: {m.n_faces:,} triangles, {m.n_vertices:,} vertices (level {r.max_level})",
+          file=sys.stderr)
+    return 0
+
+
+def _cmd_slice_preview(args) -> int:
+    """``slice FILE.bvz --preview``: cutting-plane preview from stored classifications (§4)."""
+    import numpy as np
+
+    from .classify.slices import SliceResult
+    from .octree import bvz
+
+    kind = _out_kind(args.out, ("npy", "png"))
+    r = bvz.load(args.system)
+    lab = r.preview_slice(args.axis, args.at, args.res, args.extent, res_v=args.res_v)
+    if kind == "npy":
+        np.save(args.out, lab)
+    else:
+        from .render import save_slice_png
+
+        lo, hi = r.spec.domain
+        a = "xyz".index(args.axis)
+        ua, va = [k for k in range(3) if k != a]
+        ext = args.extent or (lo[ua], hi[ua], lo[va], hi[va])
+        res = SliceResult(labels=lab, u=np.linspace(ext[0], ext[1], lab.shape[1]),
+                          v=np.linspace(ext[2], ext[3], lab.shape[0]), axis=args.axis, at=args.at, catalog=r.catalog,
+                          variables=tuple(r.spec.variables))
+        save_slice_png(res, args.out, title=f"{r.spec.name} preview {args.axis} = {args.at:g}")
+    if args.json:
+        print(json.dumps({"out": args.out, "shape": list(lab.shape), "classifications": 0,
+                          "labels": [int(v) for v in np.unique(lab)]}))
+    else:
+        print(f"wrote {args.out} ({lab.shape[1]}x{lab.shape[0]} preview, 0 new classifications)", file=sys.stderr)
+    return 0
+
+
 def _cmd_serve(args) -> int:
     from .server.serve import run_from_args
 
@@ -249,6 +368,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--res", type=int, required=True, help="points along u (both ends included)")
     p.add_argument("--res-v", type=int, default=None, help="points along v (default: --res)")
     p.add_argument("--out", required=True, help="FILE.npy (int16 [v, u]) or FILE.png")
+    p.add_argument("--preview", action="store_true",
+                   help="SYSTEM is a FILE.bvz: preview from its stored classifications (§4, no new ones)")
     p.set_defaults(func=_cmd_slice)
 
     p = sub.add_parser("classify", help="classify arbitrary (N,3) start points from a .npy file")
@@ -265,6 +386,23 @@ def build_parser() -> argparse.ArgumentParser:
                    help="bisection steps per intersected edge with extra classifications (0..5)")
     p.add_argument("--out", required=True, help="FILE.ply, FILE.glb or FILE.obj")
     p.set_defaults(func=_cmd_mesh)
+
+    p = sub.add_parser("compute", help="adaptive octree refinement to a level (§3); save a .bvz")
+    _add_common(p)
+    p.add_argument("--level", type=int, required=True, help="max octree level L (lattice 2^L per axis, 3..16)")
+    p.add_argument("--curvature", type=float, default=0.0, metavar="DEG",
+                   help="refine binary cells whose curvature estimate is at least DEG degrees (§3.1.1; 0 = all)")
+    p.add_argument("--smoothing", type=float, default=0.0, help="surface smoothing factor (§2.3)")
+    p.add_argument("--probes", type=int, default=0, help="missed-parts probe points per simple cell (0 = off)")
+    p.add_argument("--start-level", type=int, default=3, help="uniform start level (3 = the 8^3 roots)")
+    p.add_argument("--resume", metavar="FILE.bvz", help="continue a saved computation")
+    p.add_argument("--out", default=None, help="FILE.bvz to save the state")
+    p.set_defaults(func=_cmd_compute)
+
+    p = sub.add_parser("export", help="write the current model of a .bvz as PLY/GLB/OBJ")
+    p.add_argument("file", help="FILE.bvz")
+    p.add_argument("--out", required=True, help="FILE.ply, FILE.glb or FILE.obj")
+    p.set_defaults(func=_cmd_export)
 
     p = sub.add_parser("serve", help="serve the web app (§5): one refinement session per browser tab")
     from .server.serve import add_serve_arguments
