@@ -138,7 +138,7 @@ class RefinerEngine:
     def step(self, view_dir=None):
         r = self.refiner
         if r.done:
-            self._stats.done = True
+            self._refresh_stats()
             return None
         # several progressive units per step keep the per-step overhead low at coarse levels and
         # steps short at fine ones (to follow the view and stop quickly, §3.2). The schedule is
@@ -160,6 +160,7 @@ class RefinerEngine:
         for pid, k in zip(cs.boundary_ids.tolist(), bn.tolist()):
             self.triangles += k - self.npatch.get(pid, 0)
             self.npatch[pid] = k
+        self._refresh_stats()
         return StepResult(changes=cs, level=int(cs.level), done=r.done)
 
     def snapshot(self):
@@ -222,15 +223,19 @@ class RefinerEngine:
 
     # --------------------------------------------------------------------- state
     def stats(self) -> EngineStats:
+        """Counters as of the last step (computed in the worker thread; safe to read anywhere)."""
+        return self._stats
+
+    def _refresh_stats(self) -> None:
         r = self.refiner
-        s = self._stats
+        s = EngineStats(reused=self._stats.reused)
         s.done = bool(r.done)
         s.level = self.max_level if r.done else (int(r.upass[~r.udone].min()) if r.initialized else 0)
         s.classified = int(self.known.keys.size)
         s.new_classified = self.new_classified
         s.triangles = int(self.triangles)
         s.fractions = self.fractions()
-        return s
+        self._stats = s  # replaced atomically
 
     def fractions(self) -> dict:
         """Volume fraction per label: each leaf's corners share its volume (§6 legend)."""
@@ -272,18 +277,16 @@ class RefinerEngine:
 
     def preview_slice(self, axis: int, at: float, res: int) -> np.ndarray:
         """§4 preview from stored classifications only: nearest corner of the leaf containing each pixel."""
-        try:
-            from ..octree import preview_slice as _ps  # the octree stage's own, when it exists
-        except ImportError:
-            _ps = None
         r = self.refiner
         if not r.initialized:
             return np.full((res, res), -2, np.int16)
-        if _ps is not None:
-            try:
-                return np.asarray(_ps(r, axis=axis, at=at, res=res), np.int16)
-            except TypeError:
-                pass
+        if hasattr(r, "preview_slice"):  # the octree stage's preview (§4), sampled at pixel centres
+            lo, hi = (np.asarray(v, np.float64) for v in self.spec.domain)
+            ua, va = [k for k in range(3) if k != axis]
+            du, dv = (hi[ua] - lo[ua]) / res, (hi[va] - lo[va]) / res
+            ext = (lo[ua] + du / 2, hi[ua] - du / 2, lo[va] + dv / 2, hi[va] - dv / 2)
+            at_d = float(lo[axis] + at * (hi[axis] - lo[axis]))
+            return np.asarray(r.preview_slice(axis, at_d, res, ext), np.int16)
         N = self.max_level
         lo, hi = self.spec.domain
         pts = slice_points((0, 0, 0), (1, 1, 1), axis, at, res, 0, res) * float(1 << N)

@@ -55,6 +55,7 @@ class Session:
         self._out_lock = asyncio.Lock()
         self.bytes_sent = 0
         self.frames_sent = 0
+        self.coalesced = 0  # change sets merged into others because the client was slower
         self.steps = 0
         self.started_at = time.monotonic()
         self.last_slice: tuple[dict, np.ndarray] | None = None
@@ -89,7 +90,7 @@ class Session:
             "type": "progress", "generation": self.generation, "level": s.level, "max_level": eng.max_level,
             "classified": s.classified, "new_classified": s.new_classified, "reused": s.reused,
             "triangles": s.triangles, "bytes": self.bytes_sent, "rate": s.new_classified / dt,
-            "steps": self.steps, "done": bool(s.done and not self.pending), "paused": self.paused,
+            "steps": self.steps, "coalesced": self.coalesced, "done": bool(s.done and not self.pending), "paused": self.paused,
             "fractions": {str(k): v for k, v in s.fractions.items()},
             "seconds": dt,
         }
@@ -279,24 +280,39 @@ class Session:
             await asyncio.sleep(0)
 
     async def _sender(self) -> None:
-        loop = asyncio.get_running_loop()
         while True:
-            await self._send_evt.wait()
-            self._send_evt.clear()
-            eng, gen = self.engine, self.generation
-            if eng is None:
-                continue
-            batch, self.pending = [c for q, c in self.pending if q > self._snap_seq], []
-            if batch:
-                merged = batch[0] if len(batch) == 1 else await loop.run_in_executor(self.pool, eng.merge, batch)
-                frames = await loop.run_in_executor(self.pool, eng.encode, merged)
-                if gen != self.generation:
-                    continue
-                await self._send_catalog_if_changed()
-                await self._send_frames(frames)
-            elif self._catalog_sent is None:
-                await self._send_catalog_if_changed()
-            await self.send_json(self.progress())
+            try:
+                await self._send_once()
+            except (WebSocketDisconnect, asyncio.CancelledError):
+                raise
+            except Exception as e:  # never let the sender die silently
+                if self.closed:
+                    return
+                try:
+                    await self.error(f"internal error while sending: {type(e).__name__}: {e}")
+                except Exception:
+                    return
+
+    async def _send_once(self) -> None:
+        """Wait for new change sets; merge all pending ones (coalescing), encode, send, report."""
+        loop = asyncio.get_running_loop()
+        await self._send_evt.wait()
+        self._send_evt.clear()
+        eng, gen = self.engine, self.generation
+        if eng is None:
+            return
+        batch, self.pending = [c for q, c in self.pending if q > self._snap_seq], []
+        if batch:
+            merged = batch[0] if len(batch) == 1 else await loop.run_in_executor(self.pool, eng.merge, batch)
+            frames = await loop.run_in_executor(self.pool, eng.encode, merged)
+            if gen != self.generation:
+                return
+            self.coalesced += len(batch) - 1
+            await self._send_catalog_if_changed()
+            await self._send_frames(frames)
+        elif self._catalog_sent is None:
+            await self._send_catalog_if_changed()
+        await self.send_json(self.progress())
 
     # ------------------------------------------------------------- slices, orbits
     async def slice(self, m) -> None:
@@ -320,7 +336,10 @@ class Session:
         bounds = np.linspace(0, m.res, strips + 1).astype(int)
         for i in range(strips):
             r0, r1 = bounds[i], bounds[i + 1]
-            part = await loop.run_in_executor(self.pool, full_slice, eng, m.axis, m.at, m.res, r0, r1)
+            def strip(r0=r0, r1=r1):
+                with self.engine_lock:  # the catalog is shared with the refiner's classifications
+                    return full_slice(eng, m.axis, m.at, m.res, r0, r1)
+            part = await loop.run_in_executor(self.pool, strip)
             out[r0:r1] = part
             if self.closed:
                 return
@@ -340,6 +359,11 @@ class Session:
         if m.steps > self.limits.max_orbit_steps:
             raise LimitError(f"pick.steps {m.steps} exceeds the server limit {self.limits.max_orbit_steps}")
         loop = asyncio.get_running_loop()
-        pts, label = await loop.run_in_executor(self.pool, orbit, self.engine, np.asarray(m.point), m.steps)
+        eng = self.engine
+
+        def run():
+            with self.engine_lock:
+                return orbit(eng, np.asarray(m.point), m.steps)
+        pts, label = await loop.run_in_executor(self.pool, run)
         await self.send_json({"type": "orbit", "start": list(m.point), "label": int(label),
                               "points": np.round(pts, 6).tolist()})
