@@ -17,7 +17,7 @@ from hypothesis import strategies as st
 
 from basinviz import lattice
 from basinviz.labels import OUTSIDE, UNDEFINED
-from basinviz.octree.boundary import boundary_faces, boundary_patch
+from basinviz.octree.boundary import boundary_faces
 from basinviz.octree.cache import LabelCache
 from basinviz.octree.surface import BINARY, EMPTY, GENERAL, TRANSITION, mesh_leaves
 from basinviz.octree.transition import polygon_connected

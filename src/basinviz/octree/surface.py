@@ -25,7 +25,9 @@ from numba import njit
 
 from .. import lattice
 from . import transition as tr
-from .surface_edges import crossing_positions, edge_keys
+from ..mesh import cells as _cells
+from ..mesh import tables as T
+from .surface_edges import crossing_shifts, edge_keys
 
 FINE = lattice.FINE
 
@@ -136,54 +138,109 @@ def mesh_leaves(leaves, *, cache, max_level: int, smoothing: float = 0.0, edge_s
     first = samples[:, :1]
     mixed = ((samples != first) & present).any(axis=1)
     has_opt = present[:, 8:].any(axis=1)
-    live = np.flatnonzero(mixed)
     cell_kind = np.zeros(M, np.uint8)
-    if live.size == 0:
+    plain = np.flatnonzero(mixed & ~has_opt)
+    trans = np.flatnonzero(mixed & has_opt)
+    if plain.size:
+        srt = np.sort(samples[plain, :8], axis=1)
+        nl = 1 + (srt[:, 1:] != srt[:, :-1]).sum(axis=1)
+        cell_kind[plain] = np.where(nl == 2, BINARY, GENERAL)
+    cell_kind[trans] = TRANSITION
+    if plain.size == 0 and trans.size == 0:
         return _empty(M, cell_kind)
-    ranks, labmap, nlab = _ranks(samples[live], cache.MISSING)
-    cell_kind[live] = np.where(has_opt[live], TRANSITION, np.where(nlab == 2, BINARY, GENERAL))
-    rows = np.ascontiguousarray(ranks).view(np.dtype((np.void, ranks.shape[1]))).ravel()
-    urows, first_i, inv = np.unique(rows, return_index=True, return_inverse=True)
-    inv = inv.ravel()
-    tab = _PatternTables([tr.pattern_topology(ranks[i].tobytes()) for i in first_i])
-    o_l, s_l = origin[live], size[live]
-    # --- every crossing once per global sub-edge (one batch: edge search classifies once per step)
-    own, k = _expand(tab.nse[inv])
-    se = tab.se_flat[tab.se_off[inv[own]] + k]
-    p = o_l[own] + (tr.GRID[tr.SUB_START[se]] * s_l[own][:, None]) // 2
-    ax = tr.SUB_AXIS[se]
-    ln = (tr.SUB_LEN[se] * s_l[own]) // 2
-    keys = edge_keys(p, ax)
-    ukeys, ufirst = np.unique(keys, return_index=True)
-    pos_u, extra = crossing_positions(p[ufirst], ax[ufirst], ln[ufirst], cache=cache, max_level=max_level,
-                               smoothing=smoothing, edge_search=edge_search, sampler=sampler)
+    vertex_moves = bool(smoothing) or bool(edge_search)
+    # --- global sub-edges needing a vertex (one batch: edge search classifies once per step)
+    parts_p, parts_ax, parts_ln = [], [], []
+    if plain.size and vertex_moves:
+        lab8 = samples[plain, :8]
+        ec = T.EDGE_CORNERS.astype(np.int64)
+        cut = lab8[:, ec[:, 0]] != lab8[:, ec[:, 1]]  # (P,12) intersected edges
+        pl_own, pl_e = np.nonzero(cut)
+        parts_p.append(origin[plain][pl_own] + T.CORNER_OFFSETS[ec[pl_e, 0]] * size[plain][pl_own][:, None])
+        parts_ax.append(T.EDGE_AXIS.astype(np.int64)[pl_e])
+        parts_ln.append(size[plain][pl_own])
+    if trans.size:
+        ranks, labmap, nlab = _ranks(samples[trans], cache.MISSING)
+        first_i, inv = _unique_rows(ranks)
+        tab = _PatternTables([tr.pattern_topology(ranks[i].tobytes()) for i in first_i])
+        o_l, s_l = origin[trans], size[trans]
+        own, k = _expand(tab.nse[inv])
+        se = tab.se_flat[tab.se_off[inv[own]] + k]
+        parts_p.append(o_l[own] + (tr.GRID[tr.SUB_START[se]] * s_l[own][:, None]) // 2)
+        parts_ax.append(tr.SUB_AXIS[se])
+        parts_ln.append((tr.SUB_LEN[se] * s_l[own]) // 2)
+    extra = 0
+    if parts_p:
+        p = np.concatenate(parts_p)
+        ax = np.concatenate(parts_ax)
+        ln = np.concatenate(parts_ln)
+        ukeys, ufirst, uinv = np.unique(edge_keys(p, ax), return_index=True, return_inverse=True)
+        sh_u, extra = crossing_shifts(p[ufirst], ax[ufirst], ln[ufirst], cache=cache, max_level=max_level,
+                                      smoothing=smoothing, edge_search=edge_search, sampler=sampler)
+        shift = sh_u[uinv.ravel()].astype(np.int64)
+    counts = np.zeros(M, np.int64)
+    pieces = []
+    n_pl_entries = 0
+    if plain.size:
+        shifts = None
+        if vertex_moves:
+            shifts = np.full((plain.size, 12), 16, np.int16)
+            n_pl_entries = pl_own.size
+            shifts[pl_own, pl_e] = shift[:n_pl_entries]
+        ct = _cells.triangulate_cells(samples[plain, :8], origin[plain], size[plain], shifts=shifts)
+        counts[plain] = np.diff(ct.offsets)
+        pieces.append((plain, ct.offsets, ct.tris, ct.front, ct.back, ct.kind))
+    if trans.size:
+        sh_tr = shift[n_pl_entries:]
+        pos_entry = p[n_pl_entries:] * FINE
+        pos_entry[np.arange(pos_entry.shape[0]), ax[n_pl_entries:]] += sh_tr * ln[n_pl_entries:] * (FINE // 32)
+        t_off, t_tris, t_front, t_back, t_kind = _assemble(tab, inv, labmap, o_l, s_l, pos_entry)
+        counts[trans] = np.diff(t_off)
+        pieces.append((trans, t_off, t_tris, t_front, t_back, t_kind))
+    offsets = np.zeros(M + 1, np.int64)
+    np.cumsum(counts, out=offsets[1:])
+    Tn = int(offsets[-1])
+    tris = np.empty((Tn, 3, 3), np.int32)
+    front = np.empty(Tn, np.int16)
+    back = np.empty(Tn, np.int16)
+    kind = np.empty(Tn, np.uint8)
+    for leaves_i, off, tt, fr, bk, kd in pieces:
+        o2, j = _expand(np.diff(off))
+        dest = offsets[leaves_i[o2]] + j
+        tris[dest] = tt
+        front[dest] = fr
+        back[dest] = bk
+        kind[dest] = kd
+    return LeafMesh(offsets=offsets, triangles=tris, front=front, back=back, kind=kind, cell_kind=cell_kind,
+                    extra_classifications=int(extra))
+
+
+def _assemble(tab, inv, labmap, o_l, s_l, pos_entry):
+    """Triangles of transition leaves from their pattern topologies (vectorised gathers)."""
+    entry_base = np.cumsum(tab.nse[inv]) - tab.nse[inv]
 
     def vpos(leaf, vid):
-        """Fine positions of local vertices ``vid < CENT_V`` of live leaves ``leaf``."""
+        """Fine positions of local vertices ``vid < CENT_V`` of leaves ``leaf``."""
         out = np.empty((vid.shape[0], 3), np.int64)
         cr = vid < tr.N_SUB
         if cr.any():
-            e = vid[cr]
             lf = leaf[cr]
-            pk = o_l[lf] + (tr.GRID[tr.SUB_START[e]] * s_l[lf][:, None]) // 2
-            out[cr] = pos_u[np.searchsorted(ukeys, edge_keys(pk, tr.SUB_AXIS[e]))]
+            out[cr] = pos_entry[entry_base[lf] + tab.se_local[inv[lf], vid[cr]]]
         gp = ~cr
         if gp.any():
             lf = leaf[gp]
             out[gp] = o_l[lf] * FINE + tr.GRID[vid[gp] - tr.GRID_V] * (s_l[lf][:, None] * (FINE // 2))
         return out
 
-    # --- loop centroids (transition cells)
+    # loop centroids
     c_own, c_j = _expand(tab.ncent[inv])
     cid = tab.cent_off[inv[c_own]] + c_j  # global centroid template id
-    cent_base = np.zeros(live.size + 1, np.int64)
-    np.cumsum(tab.ncent[inv], out=cent_base[1:])
+    cent_base = np.cumsum(tab.ncent[inv]) - tab.ncent[inv]
     if cid.size:
         m_own, m_k = _expand(tab.nmem[cid])
         mv = tab.mem_flat[tab.mem_off[cid[m_own]] + m_k]
         mp = vpos(c_own[m_own], mv)
-        starts = np.zeros(cid.size, np.int64)
-        np.cumsum(tab.nmem[cid][:-1], out=starts[1:])
+        starts = np.cumsum(tab.nmem[cid]) - tab.nmem[cid]
         csum = np.add.reduceat(mp, starts, axis=0)
         cpos = np.floor(csum / tab.nmem[cid][:, None] + 0.5).astype(np.int64)
         lo = o_l[c_own] * FINE + 1
@@ -191,29 +248,40 @@ def mesh_leaves(leaves, *, cache, max_level: int, smoothing: float = 0.0, edge_s
         cpos = np.clip(cpos, lo, hi)
     else:
         cpos = np.zeros((0, 3), np.int64)
-    # --- triangles
+    # triangles
     ntri = tab.ntri[inv]
     t_own, t_j = _expand(ntri)
     row = tab.tri_off[inv[t_own]] + t_j
-    vids = tab.tri_flat[row]  # (T,3)
+    v = tab.tri_flat[row].ravel()
     lf3 = np.repeat(t_own, 3)
-    v = vids.ravel()
     pos = np.empty((v.shape[0], 3), np.int64)
     isc = v >= tr.CENT_V
     pos[~isc] = vpos(lf3[~isc], v[~isc])
     if isc.any():
         pos[isc] = cpos[cent_base[lf3[isc]] + (v[isc] - tr.CENT_V)]
     lm = labmap[t_own]
-    back = lm[np.arange(t_own.size), tab.back_flat[row]]
+    rr = np.arange(t_own.size)
+    back = lm[rr, tab.back_flat[row]]
     fr = tab.front_flat[row]
-    front = np.where(fr < 0, fr, lm[np.arange(t_own.size), np.maximum(fr, 0)]).astype(np.int16)
-    counts = np.zeros(M, np.int64)
-    counts[live] = ntri
-    offsets = np.zeros(M + 1, np.int64)
-    np.cumsum(counts, out=offsets[1:])
-    return LeafMesh(offsets=offsets, triangles=pos.reshape(-1, 3, 3).astype(np.int32), front=front,
-                    back=back.astype(np.int16), kind=tab.kind_flat[row], cell_kind=cell_kind,
-                    extra_classifications=extra)
+    front = np.where(fr < 0, fr, lm[rr, np.maximum(fr, 0)]).astype(np.int16)
+    offsets = np.zeros(inv.size + 1, np.int64)
+    np.cumsum(ntri, out=offsets[1:])
+    return offsets, pos.reshape(-1, 3, 3), front, back.astype(np.int16), tab.kind_flat[row]
+
+
+def _unique_rows(ranks: np.ndarray):
+    """(index of the first row of each distinct pattern, pattern index per row)."""
+    r = np.ascontiguousarray(ranks)
+    h = np.zeros(r.shape[0], np.uint64)
+    for j in range(r.shape[1]):  # FNV-style hash of the 26 bytes
+        h = (h ^ r[:, j].astype(np.uint64)) * np.uint64(0x100000001B3)
+    _, first_i, inv = np.unique(h, return_index=True, return_inverse=True)
+    inv = inv.ravel()
+    if not np.array_equal(r[first_i][inv], r):  # a hash collision: exact (slower) path
+        rows = r.view(np.dtype((np.void, r.shape[1]))).ravel()
+        _, first_i, inv = np.unique(rows, return_index=True, return_inverse=True)
+        inv = inv.ravel()
+    return first_i, inv
 
 
 def _expand(counts: np.ndarray):
@@ -238,6 +306,9 @@ class _PatternTables:
         self.nse = np.array([t.subedges.size for t in topos], np.int64)
         self.se_off = np.cumsum(self.nse) - self.nse
         self.se_flat = cat([t.subedges for t in topos], np.int64)
+        self.se_local = np.zeros((len(topos), tr.N_SUB), np.int64)  # sub-edge id -> index in its list
+        for u, t in enumerate(topos):
+            self.se_local[u, t.subedges] = np.arange(t.subedges.size)
         self.ncent = np.array([len(t.centroid_of) for t in topos], np.int64)
         self.cent_off = np.cumsum(self.ncent) - self.ncent
         mem = [c for t in topos for c in t.centroid_of]

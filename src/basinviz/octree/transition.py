@@ -4,8 +4,8 @@ A leaf is described by the labels at the points of its **3×3×3 half-step grid*
 (``g = x + 3y + 9z``, ``x, y, z ∈ {0, 1, 2}`` in half edges; ``g = 13``, the centre, never
 exists): the 8 corners always, an edge midpoint or face centre iff it is a corner of a finer
 neighbour (docs: ``forest.py`` invariant 2). A leaf with only its 8 corners is a plain
-Marching Cubes cell and uses the generated tables of :mod:`basinviz.mesh.tables`; any other
-non-empty leaf is a **transition cell** built constructively with
+Marching Cubes cell (:func:`basinviz.mesh.cells.triangulate_cells`, the generated tables); any
+other non-empty leaf is a **transition cell** built constructively with
 :mod:`basinviz.mesh.construct` (face polygons → directed segments → closed loops):
 
 * every face is cut into the polygons both leaves sharing it see alike: one polygon (its 4
@@ -200,15 +200,6 @@ def _loops_for(polys, rank_of_g, L):
     return out
 
 
-def _face_bits(corner_ranks, L) -> int:
-    bits = 0
-    for f in range(6):
-        labs = [corner_ranks[int(c)] for c in T.FACE_CORNERS[f]]
-        if polygon_connected(labs, L):
-            bits |= 1 << f
-    return bits
-
-
 def _canon_loop(lp):
     """(key of the loop, key of the same loop reversed) — cyclic sequences of vertex ids."""
     def canon(x):
@@ -216,10 +207,6 @@ def _canon_loop(lp):
         return tuple(x[i:] + x[:i])
     lp = list(lp)
     return canon(lp), canon(lp[::-1])
-
-
-def _canon_tri(t):
-    return _canon_loop(t)
 
 
 def _pair(per_label, labels_here, dissect, canon):
@@ -265,28 +252,19 @@ def _build(ranks: np.ndarray) -> Topology:
     dissect = labels_here[:1] if len(labels_here) == 2 else labels_here
     tris, back, front, kind, cents = [], [], [], [], []
     if plain:
-        corner_ranks = [int(r) for r in ranks[:8]]
-        per_label = {}
-        for L in dissect:
-            case = sum(1 << i for i in range(8) if corner_ranks[i] == L)
-            idx = T.table_index(case, _face_bits(corner_ranks, L))
-            per_label[L] = [tuple(int(e) for e in t) for t in T.TRI_EDGES[idx, : T.TRI_COUNT[idx]]]
-        entries = _pair(per_label, labels_here, dissect, _canon_tri)
-        for t, b, fr, k in entries:
-            tris.append(t); back.append(b); front.append(fr); kind.append(k)
-    else:
-        polys = [p for fp in _face_polygons(present) for p in fp]
-        per_label = {L: _loops_for(polys, rank_of_g, L) for L in dissect}
-        for lp, b, fr, k in _pair(per_label, labels_here, dissect, _canon_loop):
-            if len(lp) == 3:
-                vt = [tuple(lp[::-1])]
-            else:
-                c = CENT_V + len(cents)
-                cents.append(np.array(lp, np.int64))
-                rev = list(reversed(lp))
-                vt = [(c, rev[i], rev[(i + 1) % len(rev)]) for i in range(len(rev))]
-            tris.extend(vt)
-            back.extend([b] * len(vt)); front.extend([fr] * len(vt)); kind.extend([k] * len(vt))
+        raise ValueError("plain cells (only corner samples) use basinviz.mesh.cells.triangulate_cells")
+    polys = [p for fp in _face_polygons(present) for p in fp]
+    per_label = {L: _loops_for(polys, rank_of_g, L) for L in dissect}
+    for lp, b, fr, k in _pair(per_label, labels_here, dissect, _canon_loop):
+        if len(lp) == 3:
+            vt = [tuple(lp[::-1])]
+        else:
+            c = CENT_V + len(cents)
+            cents.append(np.array(lp, np.int64))
+            rev = list(reversed(lp))
+            vt = [(c, rev[i], rev[(i + 1) % len(rev)]) for i in range(len(rev))]
+        tris.extend(vt)
+        back.extend([b] * len(vt)); front.extend([fr] * len(vt)); kind.extend([k] * len(vt))
     used_sub = sorted({v for t in tris for v in t if v < N_SUB} | {v for c in cents for v in c if v < N_SUB})
     return Topology(
         tris=np.array(tris, np.int64).reshape(-1, 3),
