@@ -7,7 +7,8 @@ Public face:
   smoothing, edge search, domain-box caps).
 * Cell kernels for the octree: :func:`triangulate_cells` (vectorised cells → fine-unit
   triangles), :func:`cell_triangle_edges`, :func:`face_bits_for`, :func:`smooth_shifts`,
-  :func:`edge_search`, :func:`split_square` / :func:`face_caps` (boundary caps).
+  :func:`edge_search`, :func:`split_square` / :func:`face_caps` (boundary caps),
+  :func:`split_cell` / :func:`apex_position` (junctions="split", cell-local).
 * Reusable construction for transition cells: :mod:`basinviz.mesh.construct`
   (:func:`surface_from_polygons`).
 * Tables: :mod:`basinviz.mesh.tables` (:func:`tables_as_data` for the client).
@@ -19,6 +20,7 @@ from .boundary import face_caps, split_square
 from .cells import CellTriangles, cell_triangle_edges, face_bits_for, triangulate_cells
 from .construct import surface_from_polygons
 from .extract import extract
+from .junctions import apex_position, face_interfaces, split_cell
 from .mesh import KIND_BOUNDARY, KIND_INTERFACE, KIND_JUNCTION, Mesh
 from .smoothing import PointCache, edge_search, smooth_shifts
 from .tables import tables_as_data
@@ -33,4 +35,4 @@ def export_mesh(mesh, path, *, catalog=None):
 
 __all__ = ["extract", "Mesh", "export_mesh", "triangulate_cells", "CellTriangles", "cell_triangle_edges",
            "face_bits_for", "smooth_shifts", "edge_search", "PointCache", "split_square", "face_caps",
-           "surface_from_polygons", "tables_as_data", "KIND_INTERFACE", "KIND_JUNCTION", "KIND_BOUNDARY"]
+           "surface_from_polygons", "tables_as_data", "split_cell", "apex_position", "face_interfaces", "KIND_INTERFACE", "KIND_JUNCTION", "KIND_BOUNDARY"]

@@ -14,7 +14,7 @@ from .cells import _CORNER_OFF, _EDGE_AXIS, _EDGE_CORNERS, _FACE_CORNERS, _TRI_C
 from .junctions import split_junction_cells
 from .mesh import KIND_BOUNDARY, Mesh
 from .smoothing import FINE, PointCache, edge_search as _edge_search, smooth_shifts
-from .volume import count_cells, edge_bits, emit_cells, smoothing_counts, vertex_list
+from .volume import count_cells, edge_bits, edge_vids, emit_cells, smoothing_counts, vertex_list
 
 JUNCTION_MODES = ("undefined", "split")
 
@@ -73,11 +73,8 @@ def extract(labels_volume, *, lo=(0.0, 0.0, 0.0), hi=(1.0, 1.0, 1.0), smoothing:
     ncell = np.array(lab.shape, np.int64) - 1
     stats: dict = {}
     with _threads(threads):
-        bits, vlocal, vcount = edge_bits(lab)
-        plane_base = np.zeros(lab.shape[0] + 1, np.int64)
-        np.cumsum(vcount, out=plane_base[1:])
-        nv = int(plane_base[-1])
-        vpt, vax = vertex_list(bits, plane_base, nv)
+        bits, numbering, nv = edge_bits(lab)
+        vpt, vax = vertex_list(bits, numbering, nv)
         t1 = time.perf_counter()
         split = junctions == "split"
         counts = count_cells(lab, bits, _FACE_CORNERS, _TRI_COUNT, _TRI_EDGES, split)
@@ -88,7 +85,7 @@ def extract(labels_volume, *, lo=(0.0, 0.0, 0.0), hi=(1.0, 1.0, 1.0), smoothing:
         back = np.empty(nf, np.int16)
         front = np.empty(nf, np.int16)
         kind = np.empty(nf, np.uint8)
-        emit_cells(lab, bits, vlocal, plane_base, slab_base, _FACE_CORNERS, _TRI_COUNT, _TRI_EDGES, _EDGE_CORNERS, _EDGE_AXIS,
+        emit_cells(lab, bits, numbering, slab_base, _FACE_CORNERS, _TRI_COUNT, _TRI_EDGES, _EDGE_CORNERS, _EDGE_AXIS,
                    _CORNER_OFF, faces, back, front, kind, split)
         t2 = time.perf_counter()
         shifts = np.full(nv, 16, np.int16)
@@ -110,7 +107,7 @@ def extract(labels_volume, *, lo=(0.0, 0.0, 0.0), hi=(1.0, 1.0, 1.0), smoothing:
         t3 = time.perf_counter()
         parts, extra_back, extra_front, extra_kind = [], [], [], []
         if split:
-            sref, sext, sback, sfront, ncells = split_junction_cells(lab, bits, vlocal, plane_base, fine)
+            sref, sext, sback, sfront, ncells = split_junction_cells(lab, bits, numbering, fine)
             parts.append((sref, sext))
             extra_back.append(sback)
             extra_front.append(sfront)
@@ -118,7 +115,7 @@ def extract(labels_volume, *, lo=(0.0, 0.0, 0.0), hi=(1.0, 1.0, 1.0), smoothing:
             stats["split_cells"] = int(ncells)
             stats["split_faces"] = (int(faces.shape[0]), int(faces.shape[0] + sback.size))  # face index range
         if boundary:
-            bref, bext, bback = _boundary(lab, bits, vlocal, plane_base, ncell, split)
+            bref, bext, bback = _boundary(lab, bits, numbering, ncell, split)
             parts.append((bref, bext))
             extra_back.append(bback)
             extra_front.append(np.full(bback.size, OUTSIDE, np.int16))
@@ -137,14 +134,13 @@ def extract(labels_volume, *, lo=(0.0, 0.0, 0.0), hi=(1.0, 1.0, 1.0), smoothing:
     return Mesh(verts, fine, faces, front, back, kind, stats)
 
 
-def _edge_vids(q, ax, bits, vlocal, plane_base):
+def _edge_vids(q, ax, bits, numbering):
     """Vertex ids of lattice edges (start points q int[n,3], axes ax) — edge-indexed welding."""
-    b = bits[q[:, 0], q[:, 1], q[:, 2]].astype(np.int64)
-    mask = b & ((1 << np.asarray(ax, np.int64)) - 1)
-    return plane_base[q[:, 0]] + vlocal[q[:, 0], q[:, 1], q[:, 2]] + (mask & 1) + (mask >> 1)
+    q = np.ascontiguousarray(q, np.int64).reshape(-1, 3)
+    return edge_vids(bits, numbering, q, np.ascontiguousarray(np.broadcast_to(np.asarray(ax, np.int64), (q.shape[0],))))
 
 
-def _boundary(lab, bits, vlocal, plane_base, ncell, split):
+def _boundary(lab, bits, numbering, ncell, split):
     """Caps on the 6 box sides (§4). Returns ``(refs int64[T,3], extras int64[E,3], back)``:
     ``refs >= 0`` are interior vertex ids, ``refs < 0`` extra vertex ``-1 - ref`` (fine coords;
     grid points, rectangle and square centres), welded later by position."""
@@ -177,7 +173,7 @@ def _boundary(lab, bits, vlocal, plane_base, ncell, split):
         ref = np.full(codes.size, -1, np.int64)
         for t_, ax in ((1, ua), (2, va)):
             m = typ == t_
-            ref[m] = _edge_vids(p[m], np.full(int(m.sum()), ax), bits, vlocal, plane_base)
+            ref[m] = _edge_vids(p[m], ax, bits, numbering)
         ext = p * FINE
         rc = m3 & (idx < nr)  # rectangle centres
         r = idx[rc]

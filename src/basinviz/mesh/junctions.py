@@ -44,10 +44,11 @@ def face_interfaces(l4: tuple) -> tuple:
     return tuple(sorted(out))
 
 
-def split_cell(l8, origin) -> list:
+def split_cell(l8, origin, size: int = 1) -> list:
     """Triangles of one general cell as ``(v0, v1, v2, back, front)`` with vertex keys
-    ``("e", (x, y, z), axis)`` (lattice edge, unit cells) or ``("c", origin)``, the cell's
-    apex vertex (placed by :func:`apex_position`)."""
+    ``("e", (x, y, z), axis)`` (the cell edge starting at lattice point (x, y, z)) or
+    ``("c", origin)``, the cell's apex vertex (placed by :func:`apex_position`). Cell-local:
+    the octree can call it per general leaf (``size`` in lattice units)."""
     o = np.asarray(origin, np.int64)
     centre = ("c", tuple(int(v) for v in o))
     tris = []
@@ -58,7 +59,7 @@ def split_cell(l8, origin) -> list:
             continue
         def key(code):
             e = int(T.FACE_EDGES[f][code - 4])
-            start = o + T.CORNER_OFFSETS[T.EDGE_CORNERS[e, 0]]
+            start = o + size * T.CORNER_OFFSETS[T.EDGE_CORNERS[e, 0]]
             return ("e", tuple(int(v) for v in start), int(T.EDGE_AXIS[e]))
 
         for p, q, A, B in face_interfaces(l4):
@@ -75,7 +76,7 @@ def apex_position(origin, size, vertex_fine):
     return np.clip(m, o + size, o + (FINE - 1) * size)
 
 
-def split_junction_cells(lab, bits, vlocal, plane_base, fine):
+def split_junction_cells(lab, bits, numbering, fine):
     """All general cells of a uniform volume, split (see module doc). Returns ``(refs
     int64[T,3], extras int64[E,3] fine coords, back int16[T], front int16[T], n_cells)``;
     ``refs >= 0`` are interior (lattice-edge) vertex ids, ``refs < 0`` extra vertex ``-1 - ref``."""
@@ -101,7 +102,7 @@ def split_junction_cells(lab, bits, vlocal, plane_base, fine):
         z = np.zeros((0, 3), np.int64)
         return z, z.copy(), np.zeros(0, np.int16), np.zeros(0, np.int16), len(origins)
     refs = np.array(refs, np.int64)
-    vids = _edge_vids(np.array(edge_pts, np.int64), np.array(edge_ax, np.int64), bits, vlocal, plane_base)
+    vids = _edge_vids(np.array(edge_pts, np.int64), np.array(edge_ax, np.int64), bits, numbering)
     pos = refs >= 0
     refs[pos] = vids[refs[pos]]
     # apex per cell: mean of the cell's surface vertices (every triangle has the apex first)

@@ -4,9 +4,8 @@ Passes, each parallel over x-slabs (numba ``prange``):
 
 1. :func:`edge_bits` — per lattice point, 3 bits "the edge to +x / +y / +z changes label";
    counts vertices per slab.
-   The same pass numbers the vertices (one per intersected lattice edge, in (x, y, z, axis)
-   order) plane-locally: the vertex of edge ``(p, a)`` is ``plane_base[x] + vlocal[p] +
-   popcount(bits[p] & ((1<<a)-1))`` — edge-indexed welding, no hashing.
+   Vertices (one per intersected lattice edge) are numbered in (x, y, z, axis) order from
+   per-row bases: edge-indexed welding, no hashing, no dense index array.
 2. :func:`vertex_list` — lattice point and axis of each vertex.
 3. :func:`count_cells` / :func:`emit_cells` — count pass + emit pass over the cells. Cells whose
    12 edges are all unintersected are skipped at once by a branch-free row scan of the edge
@@ -24,24 +23,17 @@ POPC = np.array([bin(i).count("1") for i in range(8)], np.int64)
 
 
 @njit(cache=True, parallel=True)
-def edge_bits(lab):
-    """Edge bits per point and the plane-local vertex numbering ``vlocal`` (one pass)."""
+def _bits_pass(lab):
     X, Y, Z = lab.shape
     bits = np.empty((X, Y, Z), np.uint8)
-    vlocal = np.empty((X, Y, Z), np.int32)
-    counts = np.zeros(X, np.int64)
     for x in prange(X):
-        k = 0
-        hx = x + 1 < X
         for y in range(Y):
-            hy = y + 1 < Y
             row = lab[x, y]
             brow = bits[x, y]
-            vrow = vlocal[x, y]
-            if hx and hy:
+            if x + 1 < X and y + 1 < Y:
                 rx = lab[x + 1, y]
                 ry = lab[x, y + 1]
-                for z in range(Z - 1):  # branch-free, vectorisable
+                for z in range(Z - 1):  # branch-free, vectorised
                     v = row[z]
                     brow[z] = np.uint8(rx[z] != v) | (np.uint8(ry[z] != v) << 1) | (np.uint8(row[z + 1] != v) << 2)
                 v = row[Z - 1]
@@ -50,31 +42,95 @@ def edge_bits(lab):
                 for z in range(Z):
                     v = row[z]
                     b = 0
-                    if hx and lab[x + 1, y, z] != v:
+                    if x + 1 < X and lab[x + 1, y, z] != v:
                         b |= 1
-                    if hy and lab[x, y + 1, z] != v:
+                    if y + 1 < Y and lab[x, y + 1, z] != v:
                         b |= 2
                     if z + 1 < Z and row[z + 1] != v:
                         b |= 4
                     brow[z] = b
-            for z in range(Z):  # vlocal is only defined (and only read) where bits != 0
-                b = brow[z]
-                if b:
-                    vrow[z] = k
+    return bits
+
+
+@njit(cache=True, parallel=True)
+def _row_counts(bits):
+    """Vertices per z-row and ``rank8[x, y, j]``: vertices in the row before point ``8j``."""
+    X, Y, Z = bits.shape
+    NB = (Z + 7) // 8
+    counts = np.empty((X, Y), np.int64)
+    rank8 = np.empty((X, Y, NB), np.uint16)
+    for x in prange(X):
+        for y in range(Y):
+            brow = bits[x, y]
+            rrow = rank8[x, y]
+            k = 0
+            for j in range(NB):
+                rrow[j] = k
+                for z in range(8 * j, min(8 * j + 8, Z)):
+                    b = brow[z]
                     k += (b & 1) + ((b >> 1) & 1) + (b >> 2)
-        counts[x] = k
-    return bits, vlocal, counts
+            counts[x, y] = k
+    return counts, rank8
+
+
+def edge_bits(lab):
+    """Edge bits per point plus the vertex numbering ``(rowbase int64[X,Y], rank8 uint16[X,Y,Z/8])``.
+
+    No 4-byte index per point is stored (its page faults alone cost more than the whole
+    extraction): the vertex of edge ``(p, a)`` is ``rowbase[x,y] + rank8[x,y,z>>3]`` plus the
+    popcount of the row's bits from ``z & ~7`` to ``z`` plus ``popcount(bits[p] & ((1<<a)-1))``.
+    """
+    if lab.shape[2] > 21845:
+        raise ValueError("z extent too large for the 16-bit row ranks")
+    bits = _bits_pass(lab)
+    counts, rank8 = _row_counts(bits)
+    rowbase = np.zeros(counts.size + 1, np.int64)
+    np.cumsum(counts.ravel(), out=rowbase[1:])
+    return bits, (rowbase[:-1].reshape(counts.shape), rank8), int(rowbase[-1])
+
+
+@njit(cache=True, inline="always")
+def _point_base(bits, rowbase, rank8, x, y, z):
+    """Id of the first vertex at lattice point (x, y, z)."""
+    brow = bits[x, y]
+    k = rowbase[x, y] + rank8[x, y, z >> 3]
+    for zz in range(z & ~7, z):
+        b = brow[zz]
+        k += (b & 1) + ((b >> 1) & 1) + (b >> 2)
+    return k
 
 
 @njit(cache=True)
-def vertex_list(bits, plane_base, nv):
-    """Lattice point and axis of every vertex, in numbering order."""
+def _edge_vids(bits, rowbase, rank8, q, ax):
+    n = q.shape[0]
+    out = np.empty(n, np.int64)
+    for i in range(n):
+        x, y, z = q[i, 0], q[i, 1], q[i, 2]
+        m = bits[x, y, z] & ((1 << ax[i]) - 1)
+        out[i] = _point_base(bits, rowbase, rank8, x, y, z) + (m & 1) + (m >> 1)
+    return out
+
+
+def edge_vids(bits, numbering, q, ax):
+    """Vertex ids of lattice edges (start points ``q int64[n,3]``, axes ``ax``)."""
+    rowbase, rank8 = numbering
+    return _edge_vids(bits, rowbase, rank8, q, ax)
+
+
+def vertex_list(bits, numbering, nv):
+    """Lattice point and axis of every vertex, in numbering order (x, y, z, axis)."""
+    return _vertex_list(bits, numbering[0], nv)
+
+
+@njit(cache=True)
+def _vertex_list(bits, rowbase, nv):
+    """Lattice point and axis of every vertex, in numbering order (x, y, z, axis)."""
     X, Y, Z = bits.shape
     vpt = np.empty((nv, 3), np.int32)
     vax = np.empty(nv, np.int8)
     for x in range(X):  # serial: cheap, and a parallel region costs a wake-up on a loaded machine
-        k = plane_base[x]
         for y in range(Y):
+            k = rowbase[x, y]
             brow = bits[x, y]
             for z in range(Z):
                 b = brow[z]
@@ -167,14 +223,17 @@ def count_cells(lab, bits, face_corners, tri_count, tri_edges, skip_general):
 
 
 @njit(cache=True, inline="always")
-def _vid(plane_base, vlocal, bits, x, y, z, a):
-    b = bits[x, y, z] & ((1 << a) - 1)
-    return plane_base[x] + vlocal[x, y, z] + (b & 1) + (b >> 1)
+def _popc(b):
+    return (b & 1) + ((b >> 1) & 1) + (b >> 2)
+
+
+def emit_cells(lab, bits, numbering, *args):
+    return _emit_cells(lab, bits, numbering[0], numbering[1], *args)
 
 
 @njit(cache=True, parallel=True)
-def emit_cells(lab, bits, vlocal, plane_base, slab_base, face_corners, tri_count, tri_edges, edge_corners, edge_axis,
-               corner_off, faces, back, front, kind, skip_general):
+def _emit_cells(lab, bits, rowbase, rank8, slab_base, face_corners, tri_count, tri_edges, edge_corners, edge_axis,
+                corner_off, faces, back, front, kind, skip_general):
     X, Y, Z = lab.shape
     for x in prange(X - 1):
         l8 = np.empty(8, np.int16)
@@ -184,6 +243,7 @@ def emit_cells(lab, bits, vlocal, plane_base, slab_base, face_corners, tri_count
         bk = np.empty(MAX_CELL_TRIS, np.int16)
         fr = np.empty(MAX_CELL_TRIS, np.int16)
         kd = np.empty(MAX_CELL_TRIS, np.uint8)
+        base = np.empty(8, np.int64)  # id of the first vertex at each corner point
         o = slab_base[x]
         for y in range(Y - 1):
             if _mixed_row(bits, x, y, flags) == 0:
@@ -192,10 +252,16 @@ def emit_cells(lab, bits, vlocal, plane_base, slab_base, face_corners, tri_count
                 if flags[z] == 0:
                     continue
                 _gather(lab, x, y, z, l8)
+                for r in range(4):  # first vertex ids at the 8 corners (4 point rows, z and z+1)
+                    px, py = x + (r & 1), y + (r >> 1)
+                    c = _point_base(bits, rowbase, rank8, px, py, z)
+                    base[r] = c
+                    base[r + 4] = c + _popc(bits[px, py, z])
                 for ed in range(12):
                     sc = edge_corners[ed, 0]
-                    vid[ed] = _vid(plane_base, vlocal, bits, x + corner_off[sc, 0], y + corner_off[sc, 1],
-                                   z + corner_off[sc, 2], edge_axis[ed])
+                    dx, dy, dz = corner_off[sc, 0], corner_off[sc, 1], corner_off[sc, 2]
+                    m = bits[x + dx, y + dy, z + dz] & ((1 << edge_axis[ed]) - 1)
+                    vid[ed] = base[dx + 2 * dy + 4 * dz] + (m & 1) + (m >> 1)
                 case, a, b = _binary_case(l8)
                 if case >= 0:
                     idx = case * 64 + 63
