@@ -64,11 +64,18 @@ def _row_counts(bits):
             brow = bits[x, y]
             rrow = rank8[x, y]
             k = 0
-            for j in range(NB):
+            for j in range(NB - 1):
                 rrow[j] = k
-                for z in range(8 * j, min(8 * j + 8, Z)):
+                z0 = 8 * j
+                t = np.int64(0)
+                for z in range(z0, z0 + 8):  # fixed trip count: unrolled
                     b = brow[z]
-                    k += (b & 1) + ((b >> 1) & 1) + (b >> 2)
+                    t += (b & 1) + ((b >> 1) & 1) + (b >> 2)
+                k += t
+            rrow[NB - 1] = k
+            for z in range(8 * (NB - 1), Z):
+                b = brow[z]
+                k += (b & 1) + ((b >> 1) & 1) + (b >> 2)
             counts[x, y] = k
     return counts, rank8
 
