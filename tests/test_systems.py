@@ -76,6 +76,8 @@ def test_settings_validation():
         ClassifierSettings(max_iter=0)
     with pytest.raises(SpecError, match="dt must be > 0"):
         system("lorenz").with_settings(dt=-1.0)
+    with pytest.raises(SpecError, match="diverge_norm must be <= 1e150"):
+        ClassifierSettings(diverge_norm=1e200)
     with pytest.raises(SpecError, match="unknown classifier setting"):
         system("lorenz").with_settings(speed=3)
     with pytest.raises(SpecError, match="admissible"):

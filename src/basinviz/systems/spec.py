@@ -116,6 +116,8 @@ class ClassifierSettings:
             if v <= 0:
                 raise SpecError(f"classifier setting {name} must be > 0, got {v!r}")
             object.__setattr__(self, name, v)
+        if self.diverge_norm > 1e150:  # kernels compare squared norms: keep the square finite
+            raise SpecError(f"classifier setting diverge_norm must be <= 1e150, got {self.diverge_norm!r}")
         for name in ("admissible", "grid_box"):
             v = getattr(self, name)
             if v is not None:
