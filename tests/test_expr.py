@@ -80,7 +80,8 @@ REJECTED = [
     ("().__class__", "attribute access not allowed", 1),
     ("x\ny", "one line", None),
     ("x\x00", "null character", 2),
-    ("µ + x", "unknown name", 1),
+    ("µ + x", "non-ASCII character 'µ' not allowed", 1),
+    ("x + ﬁ", "non-ASCII character", 5),
     ("yield x", "syntax error", None),
     ("await x", "await not allowed", 1),
     ("...", "literal Ellipsis not allowed", 1),
@@ -153,6 +154,9 @@ def test_text_errors_map_to_user_line_and_column():
     with pytest.raises(ExpressionError) as info:
         system_from_expressions("x' = x\n  y' = y.imag\nz' = z")
     assert (info.value.line, info.value.col) == (2, 8) and "attribute access" in info.value.message
+    with pytest.raises(ExpressionError) as info:  # comments may hold anything; expressions are ASCII
+        system_from_expressions("x' = x  # µ\ny' = 2 * μ\nz' = z")
+    assert (info.value.line, info.value.col) == (2, 10) and "non-ASCII" in info.value.message
 
 
 @pytest.mark.parametrize("text,fragment,line", [
@@ -381,6 +385,9 @@ def test_nan_and_overflow_propagate_instead_of_raising():
     assert math.isinf(fx) and math.isnan(fy) and math.isinf(fz)
     fx, fy, fz = f(-0.0, 0.0, float("nan"), spec.param_array())
     assert fx == -math.inf and fy == -math.inf and math.isnan(fz)
+    pw = system_from_expressions("x' = x ** -1\ny' = y ** 0.5\nz' = z ** 2000")
+    out = compile_rhs(pw)(0.0, -4.0, 10.0, pw.param_array())
+    assert out[0] == math.inf and math.isnan(out[1]) and out[2] == math.inf
     mod0 = system_from_expressions("x' = mod(x, 0)\ny' = x / y\nz' = 0 / z")
     out = compile_rhs(mod0)(1.0, 0.0, 0.0, mod0.param_array())
     assert math.isnan(out[0]) and math.isinf(out[1]) and math.isnan(out[2])

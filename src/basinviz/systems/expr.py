@@ -189,6 +189,9 @@ def check_expression(text: str, *, names: Mapping[str, str], name: str | None = 
         raise fail("an expression must be on one line")
     if "\x00" in text:
         raise fail("null character in expression", text.index("\x00"))
+    if not text.isascii():  # names are ASCII; this also keeps columns = characters = bytes
+        i = next(k for k, ch in enumerate(text) if not ch.isascii())
+        raise fail(f"non-ASCII character {text[i]!r} not allowed", i)
     stripped = text.lstrip()
     lead = len(text) - len(stripped)  # ast.parse rejects leading blanks; keep columns right
     try:
