@@ -162,7 +162,8 @@ def mesh_leaves(leaves, *, cache, max_level: int, smoothing: float = 0.0, edge_s
     if trans.size:
         ranks, labmap, nlab = _ranks(samples[trans], cache.MISSING)
         first_i, inv = _unique_rows(ranks)
-        tab = _PatternTables([tr.pattern_topology(ranks[i].tobytes()) for i in first_i])
+        tab = _TABLES
+        inv = tab.ids([ranks[i].tobytes() for i in first_i])[inv]  # global pattern id per leaf
         o_l, s_l = origin[trans], size[trans]
         own, k = _expand(tab.nse[inv])
         se = tab.se_flat[tab.se_off[inv[own]] + k]
@@ -293,28 +294,62 @@ def _expand(counts: np.ndarray):
 
 
 class _PatternTables:
-    """Topologies of the unique patterns of one call, flattened for vectorised gathers."""
+    """All memoised transition topologies, flattened for vectorised gathers; grows as new
+    patterns appear (process-wide, so a call only pays for patterns it sees first)."""
 
-    def __init__(self, topos):
-        self.ntri = np.array([t.tris.shape[0] for t in topos], np.int64)
-        self.tri_off = np.cumsum(self.ntri) - self.ntri
-        cat = lambda xs, dt, w=None: (np.concatenate(xs).astype(dt) if xs else np.zeros((0,) if w is None else (0, w), dt))
-        self.tri_flat = cat([t.tris for t in topos], np.int64, 3)
-        self.back_flat = cat([t.back for t in topos], np.int64)
-        self.front_flat = cat([t.front for t in topos], np.int64)
-        self.kind_flat = cat([t.kind for t in topos], np.uint8)
-        self.nse = np.array([t.subedges.size for t in topos], np.int64)
-        self.se_off = np.cumsum(self.nse) - self.nse
-        self.se_flat = cat([t.subedges for t in topos], np.int64)
-        self.se_local = np.zeros((len(topos), tr.N_SUB), np.int64)  # sub-edge id -> index in its list
+    def __init__(self):
+        self.index: dict = {}
+        z = lambda *shape, dt=np.int64: np.zeros(shape, dt)
+        self.ntri, self.tri_off, self.nse, self.se_off, self.ncent, self.cent_off = (z(0) for _ in range(6))
+        self.tri_flat = z(0, 3)
+        self.back_flat, self.front_flat, self.se_flat, self.nmem, self.mem_off, self.mem_flat = (z(0) for _ in range(6))
+        self.kind_flat = z(0, dt=np.uint8)
+        self.se_local = z(0, tr.N_SUB)
+
+    def ids(self, patterns) -> np.ndarray:
+        """Global ids of the given pattern byte strings (adding the new ones)."""
+        new = [p for p in dict.fromkeys(patterns) if p not in self.index]
+        if new:
+            self._extend(new)
+        return np.array([self.index[p] for p in patterns], np.int64)
+
+    def _extend(self, patterns):
+        topos = [tr.pattern_topology(p) for p in patterns]
+        base = len(self.index)
+        for i, p in enumerate(patterns):
+            self.index[p] = base + i
+        cat = np.concatenate
+
+        def offs(old_n, old_off, n):
+            start = (old_off[-1] + old_n[-1]) if old_n.size else 0
+            return start + np.cumsum(n) - n
+
+        ntri = np.array([t.tris.shape[0] for t in topos], np.int64)
+        self.tri_off = cat([self.tri_off, offs(self.ntri, self.tri_off, ntri)])
+        self.ntri = cat([self.ntri, ntri])
+        self.tri_flat = cat([self.tri_flat] + [t.tris.reshape(-1, 3) for t in topos])
+        self.back_flat = cat([self.back_flat] + [t.back for t in topos])
+        self.front_flat = cat([self.front_flat] + [t.front for t in topos])
+        self.kind_flat = cat([self.kind_flat] + [t.kind for t in topos])
+        nse = np.array([t.subedges.size for t in topos], np.int64)
+        self.se_off = cat([self.se_off, offs(self.nse, self.se_off, nse)])
+        self.nse = cat([self.nse, nse])
+        self.se_flat = cat([self.se_flat] + [t.subedges for t in topos])
+        loc = np.zeros((len(topos), tr.N_SUB), np.int64)  # sub-edge id -> index in its list
         for u, t in enumerate(topos):
-            self.se_local[u, t.subedges] = np.arange(t.subedges.size)
-        self.ncent = np.array([len(t.centroid_of) for t in topos], np.int64)
-        self.cent_off = np.cumsum(self.ncent) - self.ncent
+            loc[u, t.subedges] = np.arange(t.subedges.size)
+        self.se_local = cat([self.se_local, loc])
+        ncent = np.array([len(t.centroid_of) for t in topos], np.int64)
+        self.cent_off = cat([self.cent_off, offs(self.ncent, self.cent_off, ncent)])
+        self.ncent = cat([self.ncent, ncent])
         mem = [c for t in topos for c in t.centroid_of]
-        self.nmem = np.array([c.size for c in mem], np.int64)
-        self.mem_off = np.cumsum(self.nmem) - self.nmem
-        self.mem_flat = cat(mem, np.int64)
+        nmem = np.array([c.size for c in mem], np.int64)
+        self.mem_off = cat([self.mem_off, offs(self.nmem, self.mem_off, nmem)])
+        self.nmem = cat([self.nmem, nmem])
+        self.mem_flat = cat([self.mem_flat] + mem)
+
+
+_TABLES = _PatternTables()
 
 
 def _empty(M, cell_kind):
