@@ -151,9 +151,10 @@ def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, epe
     dt = fset[0]
     div2 = fset[1]
     delta = fset[14]
-    bx = np.empty(BLOCK)
-    by = np.empty(BLOCK)
-    bz = np.empty(BLOCK)
+    pt = _ptuple(p)  # parameters as SSA values: no reloads in the lockstep loop
+    bx = np.zeros(BLOCK)
+    by = np.zeros(BLOCK)
+    bz = np.zeros(BLOCK)
     bi = np.empty(BLOCK, np.int64)
     bit = np.empty(BLOCK, np.int64)
     bwork = np.empty(BLOCK, np.int64)
@@ -175,13 +176,23 @@ def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, epe
         na += 1
         nxt += 1
     while na > 0:
-        # lockstep: all active lanes advance ``check`` samples
-        for s in range(check):
-            for l in range(na):
-                x, y, z = advance(bx[l], by[l], bz[l], p, dt, nsub)
-                bx[l] = x
-                by[l] = y
-                bz[l] = z
+        # lockstep: all active lanes advance ``check`` samples. A constant trip count lets LLVM
+        # unroll and vectorise completely, so while at least a quarter of the block is active the
+        # whole block is advanced (lanes >= na hold copies of active lanes: harmless finite work)
+        if 4 * na > BLOCK:
+            for s in range(check):
+                for l in range(BLOCK):
+                    x, y, z = advance(bx[l], by[l], bz[l], pt, dt, nsub)
+                    bx[l] = x
+                    by[l] = y
+                    bz[l] = z
+        else:
+            for s in range(check):
+                for l in range(na):
+                    x, y, z = advance(bx[l], by[l], bz[l], pt, dt, nsub)
+                    bx[l] = x
+                    by[l] = y
+                    bz[l] = z
         l = 0
         while l < na:
             bit[l] += check
@@ -248,6 +259,10 @@ def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, epe
                     bx[l] = bx[na]
                     by[l] = by[na]
                     bz[l] = bz[na]
+                    if na > 0 and l < na:  # the vacated lane repeats an active one
+                        bx[na] = bx[l]
+                        by[na] = by[l]
+                        bz[na] = bz[l]
                     bi[l] = bi[na]
                     bit[l] = bit[na]
                     bwork[l] = bwork[na]
@@ -280,8 +295,9 @@ def run_points(pts, starts, tries_in, p, iset, fset, grid, epts, eper, erad2, ec
 def trajectory(x, y, z, p, dt, nsub, out):
     """Record ``out.shape[0]`` samples after (x, y, z); returns how many are finite."""
     n = out.shape[0]
+    pt = _ptuple(p)
     for i in range(n):
-        x, y, z = advance(x, y, z, p, dt, nsub)
+        x, y, z = advance(x, y, z, pt, dt, nsub)
         if not (math.isfinite(x) and math.isfinite(y) and math.isfinite(z)):
             return i
         out[i, 0] = x
@@ -293,10 +309,20 @@ def trajectory(x, y, z, p, dt, nsub, out):
 @njit(cache=True, nogil=True, error_model='numpy')
 def advance_k(x, y, z, p, dt, nsub, k):
     """k samples of the map / flow (used for numerical Jacobians of cycles)."""
+    pt = _ptuple(p)
     for _ in range(k):
-        x, y, z = advance(x, y, z, p, dt, nsub)
+        x, y, z = advance(x, y, z, pt, dt, nsub)
     return x, y, z
 '''
+
+
+def _ptuple_source(n: int) -> str:
+    items = "".join(f"p[{i}], " for i in range(n))
+    return f"""
+@njit(cache=True, inline='always', error_model='numpy')
+def _ptuple(p):
+    return ({items})
+"""
 
 
 def module_source(spec) -> str:
@@ -304,7 +330,8 @@ def module_source(spec) -> str:
     from .. import systems
 
     adv = _ADVANCE_FLOW if spec.kind == "flow" else _ADVANCE_MAP
-    return _HEADER + "\n" + systems.rhs_source(spec) + "\n" + adv + _TEMPLATE
+    return (_HEADER + "\n" + systems.rhs_source(spec) + "\n" + _ptuple_source(len(spec.param_names)) + adv
+            + _TEMPLATE)
 
 
 _modules: dict[str, object] = {}
