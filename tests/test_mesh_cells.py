@@ -122,3 +122,18 @@ def test_coarse_cells_and_shifts():
         assert "1..31" in str(e)
     else:
         raise AssertionError("shift 0 accepted")
+
+
+def test_triangulate_cells_split_matches_extract():
+    rng = np.random.default_rng(11)
+    lab = rng.integers(0, 4, (6, 7, 5)).astype(np.int16)
+    c8, o = _cells_of(lab)
+    ct = triangulate_cells(c8, o, np.ones(len(o), np.int64), junctions="split")
+    m = extract(lab, boundary=False, junctions="split")
+    a = {(tuple(sorted(map(tuple, t))), b, f) for t, b, f in zip(ct.tris.tolist(), ct.back.tolist(), ct.front.tolist())}
+    tri = m.fine[m.faces]
+    b = {(tuple(sorted(map(tuple, t))), bb, ff) for t, bb, ff in zip(tri.tolist(), m.back.tolist(), m.front.tolist())}
+    assert a == b and not np.any(ct.front == UNDEFINED)
+    assert np.all(np.diff(ct.cell) >= 0) and ct.offsets[-1] == len(ct.cell)
+    assert np.all(ct.cell[ct.offsets[:-1][np.diff(ct.offsets) > 0]] == np.flatnonzero(np.diff(ct.offsets) > 0))
+    assert np.any(ct.edges == 12)  # apex vertices of split cells

@@ -34,6 +34,7 @@ MAX_CELL_TRIS = 96  # 8 dissections × ≤ 10 triangles, with room
 FINE = 32
 
 _FACE_CORNERS = np.ascontiguousarray(T.FACE_CORNERS)
+_FACE_EDGES = np.ascontiguousarray(T.FACE_EDGES)
 _EDGE_CORNERS = np.ascontiguousarray(T.EDGE_CORNERS)
 _EDGE_AXIS = np.ascontiguousarray(T.EDGE_AXIS)
 _CORNER_OFF = np.ascontiguousarray(T.CORNER_OFFSETS)
@@ -200,7 +201,8 @@ class CellTriangles:
     """Triangles of a batch of cells (fine units, ARCHITECTURE.md "Seams").
 
     ``tris int64[T,3,3]`` vertex coordinates in fine units; ``edges int8[T,3]`` the cell edge of
-    each vertex (for the §3.3 symbolic encoding: 4-bit edge id + 5-bit shift); ``front/back
+    each vertex (for the §3.3 symbolic encoding: 4-bit edge id + 5-bit shift; 12 = the apex of a
+    ``junctions="split"`` cell, an arbitrary fine position inside it); ``front/back
     int16[T]``; ``kind uint8[T]`` (0 interface, 1 junction); ``cell int64[T]`` owning cell
     index; ``offsets int64[M+1]`` so cell ``c`` owns ``offsets[c]:offsets[c+1]``.
     """
@@ -214,14 +216,18 @@ class CellTriangles:
     offsets: np.ndarray
 
 
-def triangulate_cells(labels, origins, sizes, *, shifts=None) -> CellTriangles:
+def triangulate_cells(labels, origins, sizes, *, shifts=None, junctions: str = "undefined") -> CellTriangles:
     """Triangulate many cells at once (§2.1 binary, §2.2 general), cell-locally.
 
     ``labels int16[M,8]`` corner labels, ``origins int64[M,3]`` lattice origins, ``sizes
     int64[M]`` edge lengths in lattice units, ``shifts`` optional ``int[M,12]``: vertex
     position on each cell edge in 1/32 of the edge from its start corner (1..31; default 16,
     the midpoint; use :func:`basinviz.mesh.smoothing.smooth_shifts` or edge search to fill it).
+    ``junctions="split"`` resolves general cells as cones from an apex vertex
+    (:mod:`basinviz.mesh.junctions`, no -4 faces); the apex has edge id 12 in ``edges``.
     """
+    if junctions not in ("undefined", "split"):
+        raise ValueError(f"junctions must be 'undefined' or 'split', got {junctions!r}")
     labels = np.ascontiguousarray(labels, np.int16)
     if labels.ndim != 2 or labels.shape[1] != 8:
         raise ValueError(f"labels must have shape (M, 8), got {labels.shape}")
@@ -236,6 +242,14 @@ def triangulate_cells(labels, origins, sizes, *, shifts=None) -> CellTriangles:
         shifts = np.ascontiguousarray(shifts, np.int16).reshape(m, 12)
         if np.any((shifts < 1) | (shifts > 31)):
             raise ValueError("edge shifts must lie in 1..31 (1/32 of the edge, strictly inside)")
+    if junctions == "split":
+        srt = np.sort(labels, axis=1)
+        general = np.flatnonzero((np.diff(srt, axis=1) != 0).sum(axis=1) >= 2)
+        if general.size:
+            plain = labels.copy()
+            plain[general] = plain[general, :1]  # handled below
+            base = triangulate_cells(plain, origins, sizes, shifts=shifts)
+            return _merge_split(base, _split_cells(labels, origins, sizes, shifts, general), m)
     counts = _count_cells(labels, _FACE_CORNERS, _TRI_COUNT, _TRI_EDGES)
     offsets = np.zeros(m + 1, np.int64)
     np.cumsum(counts, out=offsets[1:])
@@ -266,3 +280,44 @@ def face_bits_for(labels8, label) -> int:
     """Face bits of the dissection ``label`` inside (the face-ambiguity rule of ARCHITECTURE.md)."""
     lab = np.ascontiguousarray(labels8, np.int16).reshape(8)
     return int(_face_bits(lab, np.int16(label), _FACE_CORNERS))
+
+
+def _split_cells(labels, origins, sizes, shifts, general):
+    """junctions="split" triangles of the general cells (see :mod:`basinviz.mesh.junctions`)."""
+    from .junctions import face_interfaces
+
+    tris, edges, back, front, cell = [], [], [], [], []
+    for c in general.tolist():
+        l8 = labels[c]
+        o = origins[c] * FINE
+        s = int(sizes[c])
+        pos = o + _CORNER_OFF[_EDGE_CORNERS[:, 0]] * s * FINE
+        pos[np.arange(12), _EDGE_AXIS] += shifts[c] * s
+        local = []
+        for f in range(6):
+            l4 = tuple(int(l8[k]) for k in _FACE_CORNERS[f])
+            if len(set(l4)) == 1:
+                continue
+            for p_, q_, a, b in face_interfaces(l4):
+                local.append((int(_FACE_EDGES[f][q_ - 4]), int(_FACE_EDGES[f][p_ - 4]), a, b))
+        used = sorted({e for t in local for e in t[:2]})
+        apex = np.clip(np.rint(pos[used].mean(axis=0)).astype(np.int64), o + s, o + (FINE - 1) * s)
+        for eq, ep, a, b in local:
+            tris.append([apex, pos[eq], pos[ep]])
+            edges.append([12, eq, ep])
+            back.append(a)
+            front.append(b)
+            cell.append(c)
+    return (np.array(tris, np.int64).reshape(-1, 3, 3), np.array(edges, np.int8).reshape(-1, 3),
+            np.array(back, np.int16), np.array(front, np.int16), np.array(cell, np.int64))
+
+
+def _merge_split(base, extra, m):
+    tris, edges, back, front, cell = extra
+    allcell = np.concatenate([base.cell, cell])
+    order = np.argsort(allcell, kind="stable")
+    offsets = np.zeros(m + 1, np.int64)
+    np.cumsum(np.bincount(allcell, minlength=m), out=offsets[1:])
+    return CellTriangles(np.concatenate([base.tris, tris])[order], np.concatenate([base.edges, edges])[order],
+                         np.concatenate([base.front, front])[order], np.concatenate([base.back, back])[order],
+                         np.concatenate([base.kind, np.zeros(len(back), np.uint8)])[order], allcell[order], offsets)

@@ -105,13 +105,12 @@ def split_junction_cells(lab, bits, numbering, fine):
     vids = _edge_vids(np.array(edge_pts, np.int64), np.array(edge_ax, np.int64), bits, numbering)
     pos = refs >= 0
     refs[pos] = vids[refs[pos]]
-    # apex per cell: mean of the cell's surface vertices (every triangle has the apex first)
+    # apex per cell: mean of the cell's distinct surface vertices (every triangle has the apex first)
     cell = -1 - refs[:, 0]
+    pairs = np.unique(np.concatenate([np.stack([cell, refs[:, 1]], 1), np.stack([cell, refs[:, 2]], 1)]), axis=0)
     sums = np.zeros((len(origins), 3), np.float64)
-    cnt = np.zeros(len(origins), np.int64)
-    for k in (1, 2):
-        np.add.at(sums, cell, fine[refs[:, k]])
-        np.add.at(cnt, cell, 1)
+    np.add.at(sums, pairs[:, 0], fine[pairs[:, 1]])
+    cnt = np.bincount(pairs[:, 0], minlength=len(origins))
     mean = np.rint(sums / np.maximum(cnt, 1)[:, None]).astype(np.int64)
     o = origins * FINE
     ext = np.clip(mean, o + 1, o + FINE - 1)
