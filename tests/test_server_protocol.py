@@ -229,7 +229,11 @@ def test_binary_oversize_and_limits(client):
     limit = client.hello["limits"]["max_level"]
     client.send({"type": "start", "system": "game3d", "settings": {"max_level": limit + 1}})
     assert f"server limit {limit}" in client.next("error")["message"]
+    client.send({"type": "start", "system": "game3d", "settings": {"max_level": 4, "max_iter": 10**9}})
+    assert "max_iter" in client.next("error")["message"]
     client.send({"type": "slice_preview", "axis": 0, "at": 0.5})
+    assert "start" in client.next("error")["message"]
+    client.send({"type": "pick", "point": [0, 0, 0], "steps": 20000})
     assert "start" in client.next("error")["message"]
     client.send({"type": "ping"})
     client.next("pong")
@@ -344,3 +348,19 @@ def test_token_gate_http_and_websocket(tmp_path):
         tc.cookies.set("basinviz_token", "sekrit")
         with tc.websocket_connect("/ws") as ws:
             assert ws.receive_json()["type"] == "hello"
+
+
+def test_concurrent_session_limit(tmp_path):
+    from fastapi.testclient import TestClient
+
+    from basinviz.server import Limits, create_app
+
+    app = create_app(data_dir=tmp_path, limits=Limits(max_sessions=1))
+    with TestClient(app) as tc:
+        with tc.websocket_connect("/ws") as first:
+            assert first.receive_json()["type"] == "hello"
+            with tc.websocket_connect("/ws") as second:
+                m = second.receive_json()
+                assert m["type"] == "error" and m["fatal"] and "server limit is 1" in m["message"]
+        with tc.websocket_connect("/ws") as third:  # the slot is free again
+            assert third.receive_json()["type"] == "hello"

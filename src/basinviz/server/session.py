@@ -55,6 +55,7 @@ class Session:
         self._out_lock = asyncio.Lock()
         self.bytes_sent = 0
         self.frames_sent = 0
+        self._last_geom = None  # time of the last geometry frame of this generation
         self.coalesced = 0  # change sets merged into others because the client was slower
         self.steps = 0
         self.started_at = time.monotonic()
@@ -217,6 +218,7 @@ class Session:
         self.start_msg = m
         self.pending = []
         self._snap_seq = self._seq
+        self._last_geom = None
         self.steps = 0
         self.started_at = time.monotonic()
         self._catalog_sent = None
@@ -301,6 +303,17 @@ class Session:
         eng, gen = self.engine, self.generation
         if eng is None:
             return
+        # pace geometry frames: the first of a generation goes at once, later ones at most every
+        # `interval` (growing with the session's age up to 2 s); everything produced meanwhile is
+        # merged into one frame — fewer, larger messages compress better (range-coder contexts
+        # adapt within a message) and a slow client never builds a queue.
+        if self._last_geom is not None and self.pending and not eng.stats().done:
+            interval = min(2.0, max(0.1, (time.monotonic() - self.started_at) / 10.0))
+            wait = self._last_geom + interval - time.monotonic()
+            if wait > 0:
+                await asyncio.sleep(wait)
+                if gen != self.generation:
+                    return
         batch, self.pending = [c for q, c in self.pending if q > self._snap_seq], []
         if batch:
             merged = batch[0] if len(batch) == 1 else await loop.run_in_executor(self.pool, eng.merge, batch)
@@ -308,6 +321,7 @@ class Session:
             if gen != self.generation:
                 return
             self.coalesced += len(batch) - 1
+            self._last_geom = time.monotonic()
             await self._send_catalog_if_changed()
             await self._send_frames(frames)
         elif self._catalog_sent is None:
