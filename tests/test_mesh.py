@@ -210,6 +210,8 @@ def test_extract_rejects_bad_input():
         extract(np.zeros((3, 3, 3), np.int16), lo=(0, 0, 0), hi=(1, 0, 1))
     with pytest.raises(ValueError, match="classify_points"):
         extract(np.zeros((3, 3, 3), np.int16), edge_search=2)
+    with pytest.raises(ValueError, match="reserved"):
+        extract(np.full((3, 3, 3), -3, np.int16))
     with pytest.raises(ValueError, match="junctions"):
         extract(np.zeros((3, 3, 3), np.int16), junctions="bogus")
     with pytest.raises(ValueError, match="0..5"):

@@ -60,6 +60,9 @@ def extract(labels_volume, *, lo=(0.0, 0.0, 0.0), hi=(1.0, 1.0, 1.0), smoothing:
             raise ValueError("labels do not fit int16")
         lab = lab.astype(np.int16)
     lab = np.ascontiguousarray(lab)
+    if lab.size and lab.min() < -2:
+        raise ValueError(f"label {int(lab.min())} in labels_volume: -3 (outside) and -4 (not defined) are reserved "
+                         "for the mesh; region labels are >= -2")
     if junctions not in JUNCTION_MODES:
         raise ValueError(f"junctions must be one of {JUNCTION_MODES}, got {junctions!r}")
     if edge_search and classify_points is None:
