@@ -24,8 +24,13 @@ POPC = np.array([bin(i).count("1") for i in range(8)], np.int64)
 
 @njit(cache=True, parallel=True)
 def _bits_pass(lab):
+    """Edge bits per point, vertices per z-row, and ``rank8[x, y, j]`` (vertices in the row
+    before point ``8j``) — one parallel pass."""
     X, Y, Z = lab.shape
+    NB = (Z + 7) // 8
     bits = np.empty((X, Y, Z), np.uint8)
+    counts = np.empty((X, Y), np.int64)
+    rank8 = np.empty((X, Y, NB), np.uint16)
     for x in prange(X):
         for y in range(Y):
             row = lab[x, y]
@@ -49,19 +54,6 @@ def _bits_pass(lab):
                     if z + 1 < Z and row[z + 1] != v:
                         b |= 4
                     brow[z] = b
-    return bits
-
-
-@njit(cache=True, parallel=True)
-def _row_counts(bits):
-    """Vertices per z-row and ``rank8[x, y, j]``: vertices in the row before point ``8j``."""
-    X, Y, Z = bits.shape
-    NB = (Z + 7) // 8
-    counts = np.empty((X, Y), np.int64)
-    rank8 = np.empty((X, Y, NB), np.uint16)
-    for x in prange(X):
-        for y in range(Y):
-            brow = bits[x, y]
             rrow = rank8[x, y]
             k = 0
             for j in range(NB - 1):
@@ -77,7 +69,7 @@ def _row_counts(bits):
                 b = brow[z]
                 k += (b & 1) + ((b >> 1) & 1) + (b >> 2)
             counts[x, y] = k
-    return counts, rank8
+    return bits, counts, rank8
 
 
 def edge_bits(lab):
@@ -89,8 +81,7 @@ def edge_bits(lab):
     """
     if lab.shape[2] > 21845:
         raise ValueError("z extent too large for the 16-bit row ranks")
-    bits = _bits_pass(lab)
-    counts, rank8 = _row_counts(bits)
+    bits, counts, rank8 = _bits_pass(lab)
     rowbase = np.zeros(counts.size + 1, np.int64)
     np.cumsum(counts.ravel(), out=rowbase[1:])
     return bits, (rowbase[:-1].reshape(counts.shape), rank8), int(rowbase[-1])
