@@ -359,7 +359,7 @@ def test_thomas_two_fixed_points_attract_everything():
     assert 0.3 < frac < 0.7
 
 
-def test_lorenz84_fixed_point_and_large_attractor():
+def test_lorenz84_fixed_point_and_two_large_attractors():
     s = system("lorenz84")
     f, p = compile_rhs(s), s.param_array()
     from scipy.optimize import fsolve
@@ -369,14 +369,19 @@ def test_lorenz84_fixed_point_and_large_attractor():
     assert np.allclose(f(*fp, p), 0, atol=1e-10)
     assert np.linalg.eigvals(num_jacobian(f, fp, p)).real.max() < 0
     fun = lambda u: np.array(ref_lorenz84(u.T, p)).T
-    u = rk4(fun, np.array([[1.5, 0.0, 0.0]]), 0.02, 5000)
+    # two large-amplitude attractors (docs/SYSTEMS.md): start on each, record the extent
+    u = rk4(fun, np.array([[1.1876, -0.4172, 0.0133], [-0.3723, 0.8613, -0.7941], [1.5, 0.0, 0.0]]), 0.02, 2500)
     lo, hi = u.copy(), u.copy()
-    for _ in range(100):
-        u = rk4(fun, u, 0.02, 25)
+    for _ in range(1500):
+        u = rk4(fun, u, 0.02, 4)
         lo, hi = np.minimum(lo, u), np.maximum(hi, u)
+    np.testing.assert_allclose(lo[0], [-0.62, -1.70, -1.72], atol=0.03)
+    np.testing.assert_allclose(hi[0], [2.18, 2.06, 1.58], atol=0.03)
+    np.testing.assert_allclose(lo[1], [-0.43, -1.76, -1.65], atol=0.03)
+    np.testing.assert_allclose(hi[1], [2.10, 1.85, 1.67], atol=0.03)
     assert np.all(hi - lo > 1.0)  # large amplitude, not converging to the fixed point
     dlo, dhi = np.array(s.domain)
-    assert np.all(lo > dlo) and np.all(hi < dhi)  # the attractor lies in the default domain
+    assert np.all(lo > dlo) and np.all(hi < dhi)  # the attractors lie in the default domain
 
 
 def newton_roots(a=2.0):

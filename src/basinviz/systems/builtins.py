@@ -90,8 +90,9 @@ def _lorenz84() -> SystemSpec:
         settings=ClassifierSettings(max_iter=3000, check_every=16, diverge_norm=1e6, dt=0.01,
                                     sample_steps=20, tol=1e-5, max_period=16, grid_res=64, confirm=3),
         description=("Lorenz' 1984 low-order model of the general circulation. At the defaults a stable "
-                     "fixed point near (0.0175, 1.3033, 0.0926) coexists with a large-amplitude attractor "
-                     "(x from -0.6 to 2.2; nearby orbits do not separate exponentially in our check)."),
+                     "fixed point near (0.0175, 1.3033, 0.0926) coexists with two large-amplitude attractors "
+                     "(x in [-0.62, 2.18] and x in [-0.43, 2.10]; nearby orbits do not separate exponentially) "
+                     "and a small one (x in [0.65, 1.42]) with a tiny basin."),
         source=("E. N. Lorenz, 'Irregularity: a fundamental property of the atmosphere', Tellus 36A (1984) "
                 "98-110; coexisting attractors at F=6.846, G=1.287 as in the basinviz issue."),
     )
