@@ -86,16 +86,19 @@ def test_real_session_round_trip_and_replay(sessions, name):
 
 def test_real_sessions_cover_every_cell_kind_and_path(sessions):
     kinds = set()
-    paths = {"implied": 0, "explicit": 0, "free": 0}
+    paths = {"implied": 0, "explicit": 0, "centroid": 0}
     for _, css in sessions.values():
         for cs in css:
             kinds |= set(np.unique(cs.kind).tolist())
             _, s = codec.encode_changes(cs, return_stats=True)
             paths["implied"] += s["implied_cells"]
             paths["explicit"] += s["explicit_cells"]
-            paths["free"] += s["free_vertices"]
+            paths["centroid"] += s["centroid_vertices"]
     assert kinds >= {1, 2, 3}
     assert all(v > 0 for v in paths.values()), paths
+    # free vertices (not on a line, not a fan centre) are exercised by the random change sets
+    assert sum(codec.encode_changes(random_change_set(i), return_stats=True)[1]["free_vertices"]
+               for i in range(20)) > 0
 
 
 def test_implied_cells_are_much_smaller_than_explicit(sessions):
@@ -396,3 +399,38 @@ def test_fuzz_decoder_only_raises_codec_error(data):
             codec.decode(candidate)
         except CodecError:
             pass
+
+
+# ---------------------------------------------------------------- streams (flag CONTINUE)
+
+def test_stream_encoder_is_lossless_smaller_and_needs_order():
+    r = Refiner(systems.system("spheres"), max_level=5, smoothing=1.0, curvature=20.0)
+    css = []
+    while not r.done:  # the server's schedule: several small steps per pass
+        p = int(r.upass[~r.udone].min()) if r.initialized and (~r.udone).any() else 3
+        css.append(r.step(None, units=max(1, 64 >> max(0, p - 4))))
+    enc = codec.ChangesEncoder()
+    stream = [enc.encode(cs) for cs in css]
+    client = codec.ClientModel()
+    client.feed(codec.encode_tables())
+    for cs, m in zip(css, stream):
+        assert_same(cs, client.feed(m))
+    stateless = sum(len(codec.encode_changes(cs)) for cs in css)
+    assert sum(len(m) for m in stream) < 0.95 * stateless
+    # a continuing message cannot be decoded alone, nor after its predecessor was skipped
+    with pytest.raises(CodecError, match="continues a stream"):
+        codec.decode(stream[2])
+    st = codec.StreamState()
+    codec.decode(stream[0], state=st)
+    from basinviz.codec.framing import get_varint
+
+    bad = bytearray(stream[1])
+    _, body = get_varint(bad, 4, len(bad), "length")
+    bad[body] = 17  # max_level out of range
+    with pytest.raises(CodecError, match="max_level"):
+        codec.decode(_refresh_crc(bad), state=st)
+    with pytest.raises(CodecError, match="continues a stream"):  # the failure invalidated the state
+        codec.decode(stream[2], state=st)
+    enc.reset()
+    first = enc.encode(css[3])
+    assert_same(css[3], codec.decode(first))  # after reset the next message stands alone

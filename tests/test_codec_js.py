@@ -18,9 +18,15 @@ from test_codec import random_change_set
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def _session(name, **kw):
+def _session(name, *, stream=False, **kw):
     r = Refiner(systems.system(name), **kw)
     css = []
+    if stream:  # the server's schedule: several small steps per pass, one continuing stream
+        while not r.done:
+            p = int(r.upass[~r.udone].min()) if r.initialized and (~r.udone).any() else 3
+            css.append(r.step(None, units=max(1, 64 >> max(0, p - 4))))
+        enc = codec.ChangesEncoder()
+        return [codec.encode_catalog(r.catalog)] + [enc.encode(cs) for cs in css]
     r.run(on_change=css.append)
     return [codec.encode_catalog(r.catalog)] + [codec.encode_changes(cs) for cs in css]
 
@@ -33,6 +39,7 @@ def test_js_decoder_matches_python(tmp_path):
     sessions = {
         "game3d": [tables] + _session("game3d", max_level=5),
         "voronoi": [tables] + _session("voronoi", max_level=4, smoothing=1.0, curvature=20.0),
+        "spheresStream": [tables] + _session("spheres", stream=True, max_level=5, smoothing=1.0, curvature=20.0),
         "randomA": [tables] + [codec.encode_changes(random_change_set(s), implied=bool(s % 3))
                                for s in range(100, 140)],
     }

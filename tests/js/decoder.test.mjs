@@ -68,6 +68,13 @@ for (const dir of dirs) {
           if (!name.startsWith('random')) model.apply(msg);
         }
         for (const [k, a] of Object.entries(arrays)) sameArray(get(msg, k), a, `${f} ${k}`);
+        if (meta.type === 'changes') { // float32 lattice positions are exactly fine / 32
+          for (const part of ['triangles', 'patches']) {
+            const { positions, fine } = msg[part];
+            assert.equal(positions.length, fine.length);
+            for (let i = 0; i < fine.length; i++) if (positions[i] !== fine[i] / 32) assert.fail(`${f} ${part}.positions[${i}]`);
+          }
+        }
       }
       const arr = model.arrays();
       assert.equal(arr.front.length, model.triangleCount);

@@ -28,12 +28,23 @@ def build_sessions(level: int = 4) -> dict:
     css = []
     r.run(on_change=css.append)
     out["spheres"] = [tables, codec.encode_catalog(r.catalog)] + [codec.encode_changes(cs) for cs in css]
+    r = Refiner(systems.system("torus"), max_level=level, smoothing=0.5)
+    enc = codec.ChangesEncoder()
+    msgs = [tables]
+    while not r.done:  # the server's schedule, one continuing stream (flag CONTINUE)
+        p = int(r.upass[~r.udone].min()) if r.initialized and (~r.udone).any() else 3
+        msgs.append(enc.encode(r.step(None, units=max(1, 64 >> max(0, p - 4)))))
+    out["torusStream"] = msgs
     out["random"] = [tables] + [codec.encode_changes(random_change_set(s), implied=bool(s % 2)) for s in range(6)]
     return out
 
 
 if __name__ == "__main__":
+    import tempfile
+
     d = HERE / "vectors"
-    shutil.rmtree(d, ignore_errors=True)
-    files = write_vectors(d, build_sessions(3 if "--tiny" in sys.argv else 4))
+    with tempfile.TemporaryDirectory() as tmp:  # replace the committed vectors only on success
+        files = write_vectors(Path(tmp) / "v", build_sessions(3 if "--tiny" in sys.argv else 4))
+        shutil.rmtree(d, ignore_errors=True)
+        shutil.copytree(Path(tmp) / "v", d)
     print(len(files), "messages,", sum(p.stat().st_size for p in d.iterdir()), "bytes in", d)

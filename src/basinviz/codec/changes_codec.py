@@ -17,13 +17,47 @@ import numpy as np
 from ..lattice import FINE, LEVEL_SHIFT, MAX_LEVEL
 from .errors import CodecError
 from .framing import T_CHANGES, frame, get_varint, put_varint
-from .kernels import ERRORS, decode_changes_kernel, encode_changes_kernel
-from .models import MAX_PALETTE
+from .kernels import CACHE_BITS, ERRORS, decode_changes_kernel, encode_changes_kernel
+from .models import MAX_PALETTE, N_PROBS
 from .tables_codec import Tables, default_tables
 
 FLAG_TABLES = 1
 FLAG_LABELS_EXACT = 2  # a lattice point's label repeats exactly: known corners cost nothing
 FLAG_POSITIONS_EXACT = 4  # a global segment's vertex repeats exactly: known vertices cost nothing
+FLAG_CONTINUE = 8  # models and caches continue from the previous changes message of the stream
+
+
+class StreamState:
+    """Adaptive probabilities and caches carried from one ``changes`` message to the next.
+
+    One per connection and direction (``ChangesEncoder`` on the server, ``ClientModel`` / the JS
+    ``Decoder`` on the client); messages must then be decoded in the order they were encoded.
+    """
+
+    def __init__(self):
+        self.valid = False
+        self.max_level = -1
+        self.arrays = None
+
+    @staticmethod
+    def fresh():
+        n = 1 << CACHE_BITS
+        return [np.full(N_PROBS, 1024, np.int32), np.full(n, -1, np.int64), np.zeros(n, np.int64),
+                np.full(n, -1, np.int64), np.zeros(n, np.int64)]
+
+    def start(self, N: int, cont: bool):
+        if cont and self.valid and self.max_level == N:
+            return [a.copy() for a in self.arrays]
+        return self.fresh()
+
+    def commit(self, arrays, N: int):
+        self.arrays = arrays
+        self.max_level = N
+        self.valid = True
+
+    def invalidate(self):
+        self.valid = False
+        self.arrays = None
 
 
 @dataclass(frozen=True)
@@ -81,12 +115,14 @@ def _order(lev, mor, N):
 
 
 def encode_changes(change_set, *, max_level: int | None = None, tables: Tables | None = None,
-                   implied: bool = True, return_stats: bool = False):
+                   implied: bool = True, state: StreamState | None = None, return_stats: bool = False):
     """Encode one change set (an ``octree.ChangeSet`` or any object with its fields) → bytes.
 
     ``max_level``: N of the lattice (default ``change_set.max_level``). ``tables``: the MC tables
     the client received (default: the generated ones). ``implied=False`` sends every cell's
-    triangles explicitly (a valid, larger encoding).
+    triangles explicitly (a valid, larger encoding). ``state``: a :class:`StreamState` carried
+    across the messages of one connection (smaller messages: the adaptive models and caches
+    continue); the decoder must then see every message in order (``ClientModel`` does).
     """
     cs = change_set
     N = int(max_level if max_level is not None else getattr(cs, "max_level"))
@@ -149,15 +185,18 @@ def encode_changes(change_set, *, max_level: int | None = None, tables: Tables |
     use_tables = bool(implied and tb is not None)
     tc = tb.tri_count if use_tables else np.zeros(1, np.uint8)
     te = tb.tri_edges if use_tables else np.zeros((1, 1, 3), np.int8)
-    flags = (FLAG_TABLES if use_tables else 0) | FLAG_LABELS_EXACT | FLAG_POSITIONS_EXACT
+    cont = bool(state is not None and state.valid and state.max_level == N)
+    flags = ((FLAG_TABLES if use_tables else 0) | FLAG_LABELS_EXACT | FLAG_POSITIONS_EXACT
+             | (FLAG_CONTINUE if cont else 0))
     cap = 256 + 8 * C + 16 * T + 16 * BT + 8 * removed.shape[0] + 4 * P + 4 * palette.shape[0]
     z = np.zeros(0, np.int64)
     for _ in range(12):
         buf = np.zeros(cap, np.uint8)
+        arrs = state.start(N, cont) if state is not None else StreamState.fresh()
         err, st, stats = encode_changes_kernel(
             buf, N, r_lev[r_perm], r_key, a_lev[a_perm], a_key, a_mor[a_perm], a_perm, kind, labels, offsets,
             tris, front, back, palette, use_tables, tc, te,
-            z, z, z, pl[p_perm], pm[p_perm], face[p_perm], p_perm, b_off, b_tris, b_front, b_back, flags)
+            z, z, z, pl[p_perm], pm[p_perm], face[p_perm], p_perm, b_off, b_tris, b_front, b_back, flags, *arrs)
         if err == 101:
             cap *= 4
         elif err == 106:
@@ -176,15 +215,26 @@ def encode_changes(change_set, *, max_level: int | None = None, tables: Tables |
     for v in (step, level, removed.shape[0], C, T, P, BT, palette.shape[0]):
         put_varint(head, int(v))
     out = frame(T_CHANGES, bytes(head) + buf[: st[4]].tobytes())
+    if state is not None:
+        state.commit(arrs, N)
     if return_stats:
         return out, {"flags": flags, "implied_cells": int(stats[0]), "explicit_cells": int(stats[1]),
-                     "free_vertices": int(stats[2]), "bytes_palette": int(stats[4]),
+                     "free_vertices": int(stats[2]), "centroid_vertices": int(stats[3]), "bytes_palette": int(stats[4]),
                      "bytes_trees": int(stats[5] - stats[4]), "bytes_cells": int(stats[6] - stats[5]),
                      "bytes_patches": int(st[4] - stats[6])}
     return out
 
 
-def decode_changes_body(body: memoryview, tables: Tables | None) -> DecodedChanges:
+def decode_changes_body(body: memoryview, tables: Tables | None, state: StreamState | None = None) -> DecodedChanges:
+    try:
+        return _decode_changes_body(body, tables, state)
+    except CodecError:
+        if state is not None:
+            state.invalidate()  # a failed message leaves no usable stream state
+        raise
+
+
+def _decode_changes_body(body, tables, state):
     n = len(body)
     if n < 2:
         raise CodecError("truncated changes message")
@@ -192,9 +242,13 @@ def decode_changes_body(body: memoryview, tables: Tables | None) -> DecodedChang
     flags = body[1]
     if N > MAX_LEVEL:
         raise CodecError(f"changes: max_level {N} > {MAX_LEVEL}")
-    if flags & ~(FLAG_TABLES | FLAG_LABELS_EXACT | FLAG_POSITIONS_EXACT):
+    if flags & ~(FLAG_TABLES | FLAG_LABELS_EXACT | FLAG_POSITIONS_EXACT | FLAG_CONTINUE):
         raise CodecError(f"changes: unknown flags {flags:#x}")
     pos = 2
+    cont = bool(flags & FLAG_CONTINUE)
+    if cont and (state is None or not state.valid or state.max_level != N):
+        raise CodecError("changes message continues a stream: decode every message of the connection in order "
+                         "with one state (ClientModel, or decode(..., state=StreamState()))")
     use_tables = bool(flags & FLAG_TABLES)
     if use_tables:
         if pos + 4 > n:
@@ -235,11 +289,16 @@ def decode_changes_body(body: memoryview, tables: Tables | None) -> DecodedChang
     tc = tables.tri_count if use_tables else np.zeros(1, np.uint8)
     te = tables.tri_edges if use_tables else np.zeros((1, 1, 3), np.int8)
     z = i64(0)
+    arrs = state.start(N, cont) if state is not None else StreamState.fresh()
     err = decode_changes_kernel(arr, pos, N, R, C, T, 0, P, BT, NP, flags, tc, te,
                                 r_lev, r_mor, a_lev, a_mor, kind, labels, offsets, tris, front, back,
-                                z, z, z, pa_lev, pa_mor, pa_face, p_off, p_tris, p_front, p_back, palette)
+                                z, z, z, pa_lev, pa_mor, pa_face, p_off, p_tris, p_front, p_back, palette, *arrs)
     if err:
+        if state is not None:
+            state.invalidate()
         raise CodecError(f"corrupt changes message: {ERRORS.get(int(err), err)}")
+    if state is not None:
+        state.commit(arrs, N)
     removed = (r_lev << LEVEL_SHIFT) | r_mor
     ids = (a_lev << LEVEL_SHIFT) | a_mor
     b_ids = (((pa_lev << LEVEL_SHIFT) | pa_mor) << 3) | pa_face
@@ -247,3 +306,22 @@ def decode_changes_body(body: memoryview, tables: Tables | None) -> DecodedChang
                           labels=labels, offsets=offsets, triangles=tris, front=front, back=back,
                           boundary_ids=b_ids, boundary_offsets=p_off, boundary_triangles=p_tris,
                           boundary_back=p_back, boundary_front=p_front)
+
+
+class ChangesEncoder:
+    """Encoder side of one connection: ``encode(change_set) -> bytes`` with models and caches
+    continuing across messages (flag ``CONTINUE``). Every message must reach the client, in order."""
+
+    def __init__(self, *, max_level: int | None = None, tables: Tables | None = None, implied: bool = True):
+        self.max_level = max_level
+        self.tables = tables
+        self.implied = implied
+        self.state = StreamState()
+
+    def encode(self, change_set, *, return_stats: bool = False):
+        return encode_changes(change_set, max_level=self.max_level, tables=self.tables, implied=self.implied,
+                              state=self.state, return_stats=return_stats)
+
+    def reset(self) -> None:
+        """Start a fresh stream (e.g. after a client resync): the next message does not continue."""
+        self.state = StreamState()

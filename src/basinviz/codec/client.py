@@ -6,14 +6,15 @@ import numpy as np
 from .errors import CodecError
 from .framing import T_CATALOG, T_CHANGES, T_TABLES, unframe
 from .catalog_codec import decode_catalog_body
-from .changes_codec import DecodedChanges, decode_changes_body
+from .changes_codec import DecodedChanges, StreamState, decode_changes_body
 from .tables_codec import Tables, decode_tables_body
 
 
-def decode(message, *, tables: Tables | None = None):
+def decode(message, *, tables: Tables | None = None, state: StreamState | None = None):
     """Decode one message → :class:`Tables`, a catalog ``dict``, or :class:`DecodedChanges`.
 
     ``tables``: the tables a ``changes`` message refers to (default: the generated ones).
+    ``state``: the connection's :class:`StreamState` (needed for messages that continue a stream).
     Raises :class:`CodecError` on truncated, corrupt or wrong-version input.
     """
     mtype, body = unframe(message)
@@ -21,7 +22,7 @@ def decode(message, *, tables: Tables | None = None):
         return decode_tables_body(body)
     if mtype == T_CATALOG:
         return decode_catalog_body(body)
-    return decode_changes_body(body, tables)
+    return decode_changes_body(body, tables, state)
 
 
 class ClientModel:
@@ -38,11 +39,12 @@ class ClientModel:
         self.catalog: dict | None = None
         self.cells: dict[int, tuple] = {}
         self.patches: dict[int, tuple] = {}
+        self.state = StreamState()
         self.bytes_received = 0
         self.messages = 0
 
     def feed(self, message):
-        m = decode(message, tables=self.tables)
+        m = decode(message, tables=self.tables, state=self.state)
         self.bytes_received += len(message)
         self.messages += 1
         if isinstance(m, Tables):

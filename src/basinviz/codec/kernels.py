@@ -37,6 +37,7 @@ ERRORS = {
     21: "patch counts do not match the header",
     22: "invalid cell kind",
     23: "cell level deeper than max_level",
+    24: "fan centre without line vertices",
     # encoder-side
     101: "encoder buffer overflow",
     106: "(internal) vertex positions are not consistent across cells",
@@ -111,19 +112,19 @@ def _hfind(hk, key):
     return s
 
 
-CACHE_BITS = 15  # direct-mapped caches of 2**15 entries (docs/FORMAT.md, "Caches")
-_SPREAD5 = np.array([sum(((v >> i) & 1) << (3 * i) for i in range(5)) for v in range(32)], np.int64)
+CACHE_BITS = 18  # direct-mapped caches of 2**18 entries (docs/FORMAT.md, "Caches")
+_SPREAD6 = np.array([sum(((v >> i) & 1) << (3 * i) for i in range(6)) for v in range(64)], np.int64)
 
 
 @njit(cache=True)
 def _fold5(a, b, c):
-    """Cache slot: XOR of the 15-bit Morton codes of the 5-bit chunks of (a, b, c) (each < 2**20)."""
+    """Cache slot: XOR of the 18-bit Morton codes of the 6-bit chunks of (a, b, c) (each < 2**18)."""
     h = 0
-    for _ in range(4):
-        h ^= _SPREAD5[a & 31] | (_SPREAD5[b & 31] << 1) | (_SPREAD5[c & 31] << 2)
-        a >>= 5
-        b >>= 5
-        c >>= 5
+    for _ in range(3):
+        h ^= _SPREAD6[a & 63] | (_SPREAD6[b & 63] << 1) | (_SPREAD6[c & 63] << 2)
+        a >>= 6
+        b >>= 6
+        c >>= 6
     return h
 
 
@@ -134,12 +135,83 @@ def _slot3(a, b, c):
 
 @njit(cache=True)
 def _seg_slot(px, py, pz, a):
-    return _fold5(px >> 4, py >> 4, pz >> 4) ^ (a << 13)
+    return _fold5(px >> 4, py >> 4, pz >> 4) ^ (a << 16)
 
 
 @njit(cache=True)
 def _seg_key(px, py, pz, a):
     return ((((px >> 3) << 19 | (py >> 3)) << 19 | (pz >> 3)) << 2) | a
+
+
+# ------------------------------------------------------------------ shared cell helpers
+
+@njit(cache=True)
+def _classify_vertex(px, py, pz, ox, oy, oz, S):
+    """(line, t) of a fine-unit point on the cell's surface lines, else (FREE_LINE, 0)."""
+    r0 = px - ox
+    r1 = py - oy
+    r2 = pz - oz
+    if not (0 <= r0 <= S and 0 <= r1 <= S and 0 <= r2 <= S):
+        return M.FREE_LINE, 0
+    rel = (r0, r1, r2)
+    on0 = r0 == 0 or r0 == S
+    on1 = r1 == 0 or r1 == S
+    on2 = r2 == 0 or r2 == S
+    nbd = int(on0) + int(on1) + int(on2)
+    if nbd >= 2:
+        if on1 and on2:
+            a = 0
+        elif on0 and on2:
+            a = 1
+        else:
+            a = 2
+        if a == 0:
+            b, cax = 1, 2
+        elif a == 1:
+            b, cax = 0, 2
+        else:
+            b, cax = 0, 1
+        return a * 4 + (1 if rel[b] == S else 0) + (2 if rel[cax] == S else 0), rel[a]
+    if nbd == 1:
+        fa = 0 if on0 else (1 if on1 else 2)
+        fs = 1 if rel[fa] == S else 0
+        if fa == 0:
+            b, cax = 1, 2
+        elif fa == 1:
+            b, cax = 0, 2
+        else:
+            b, cax = 0, 1
+        f = 2 * fa + fs
+        if 2 * rel[cax] == S:
+            return 12 + 2 * f, rel[b]
+        if 2 * rel[b] == S:
+            return 12 + 2 * f + 1, rel[cax]
+    return M.FREE_LINE, 0
+
+
+@njit(cache=True)
+def _centroid(tvi, nt, q, vline, vx, vy, vz, vmark):
+    """Rounded mean of the distinct line vertices sharing a triangle with vertex q (FORMAT.md 4.4)."""
+    sx = 0
+    sy = 0
+    sz = 0
+    n = 0
+    for j in range(nt):
+        if tvi[3 * j] == q or tvi[3 * j + 1] == q or tvi[3 * j + 2] == q:
+            for w in range(3):
+                r = tvi[3 * j + w]
+                if r != q and vline[r] < M.N_LINES and vmark[r] != q + 1:
+                    vmark[r] = q + 1
+                    sx += vx[r]
+                    sy += vy[r]
+                    sz += vz[r]
+                    n += 1
+    for j in range(nt):
+        for w in range(3):
+            vmark[tvi[3 * j + w]] = 0
+    if n == 0:
+        return 0, 0, 0, 0
+    return (2 * sx + n) // (2 * n), (2 * sy + n) // (2 * n), (2 * sz + n) // (2 * n), n
 
 
 # ------------------------------------------------------------------ encoder
@@ -304,13 +376,12 @@ def _choose_m(hk, hv, line, t, ox, oy, oz, S):
 def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kind, labels, offsets, tris,
                           front, back, palette, use_tables, tri_count, tri_edges,
                           pr_lev, pr_mor, pr_face, pa_lev, pa_mor, pa_face, pa_perm, p_offsets, p_tris,
-                          p_front, p_back, flags):
+                          p_front, p_back, flags, pr, ck, cv, hk, hv):
     lexact = (flags & 2) != 0
     pexact = (flags & 4) != 0
     st = np.zeros(6, np.int64)
     st[1] = 0xFFFFFFFF
     st[3] = 1
-    pr = np.full(M.N_PROBS, 1024, np.int32)
     stats = np.zeros(8, np.int64)  # implied cells, explicit cells, free vertices, -, bytes after: palette, trees, cells
     P = palette.shape[0]
     pbits = _bitlen(P - 1) if P > 1 else 0
@@ -330,17 +401,20 @@ def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kin
     if err:
         return err, st, stats
     stats[5] = st[4]
-    hk = np.full(1 << CACHE_BITS, -1, np.int64)
-    hv = np.zeros(1 << CACHE_BITS, np.int64)
     prev_kind = 0
-    ck = np.full(1 << CACHE_BITS, -1, np.int64)
-    cv = np.zeros(1 << CACHE_BITS, np.int64)
     run = np.zeros(8, np.int64)
     lst = np.zeros(8, np.int64)
     edge_t = np.zeros(12, np.int64)
     vx = np.zeros(256, np.int64)
     vy = np.zeros(256, np.int64)
     vz = np.zeros(256, np.int64)
+    vline = np.zeros(256, np.int64)
+    vt = np.zeros(256, np.int64)
+    vmark = np.zeros(256, np.int64)
+    maxnt = 1
+    for ci_ in range(a_lev.shape[0]):
+        maxnt = max(maxnt, offsets[ci_ + 1] - offsets[ci_])
+    tvi = np.zeros(3 * maxnt, np.int64)
     for s in range(a_lev.shape[0]):
         ci = a_perm[s]
         L = a_lev[s]
@@ -463,9 +537,8 @@ def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kin
             stats[1] += 1
             nt = t1 - t0
             enc_uint(st, buf, pr, M.NT + k * UG, nt)
+            # pre-pass: distinct vertices (first-use order), their lines, centroid placeholders
             cnt = 0
-            pf = lst[nl - 1]
-            pb = lst[0]
             for j in range(nt):
                 for vv in range(3):
                     px = np.int64(tris[t0 + j, vv, 0])
@@ -476,74 +549,54 @@ def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kin
                         if vx[q] == px and vy[q] == py and vz[q] == pz:
                             found = q
                             break
-                    if cnt > 0:
-                        enc_bit(st, buf, pr, M.VNEW + vv, 1 if found < 0 else 0)
-                    if found >= 0:
-                        nb = _bitlen(cnt - 1)
-                        enc_tree(st, buf, pr, M.VIDX + (vv * 9 + nb) * 256, nb, found)
+                    if found < 0:
+                        if cnt == M.MAX_CELL_VERTICES:
+                            return 103, st, stats
+                        vx[cnt] = px
+                        vy[cnt] = py
+                        vz[cnt] = pz
+                        vline[cnt], vt[cnt] = _classify_vertex(px, py, pz, ox, oy, oz, S)
+                        found = cnt
+                        cnt += 1
+                    tvi[3 * j + vv] = found
+            for q in range(cnt):
+                if vline[q] == M.FREE_LINE:
+                    cx, cy, cz, n_ = _centroid(tvi, nt, q, vline, vx, vy, vz, vmark)
+                    if n_ > 0:
+                        cx = min(max(cx, ox + 1), ox + S - 1)
+                        cy = min(max(cy, oy + 1), oy + S - 1)
+                        cz = min(max(cz, oz + 1), oz + S - 1)
+                        if cx == vx[q] and cy == vy[q] and cz == vz[q]:
+                            vline[q] = M.CENTROID_LINE
+            pf = lst[nl - 1]
+            pb = lst[0]
+            cnt2 = 0
+            for j in range(nt):
+                for vv in range(3):
+                    q = tvi[3 * j + vv]
+                    isnew = 1 if q == cnt2 else 0
+                    if cnt2 > 0:
+                        enc_bit(st, buf, pr, M.VNEW + vv, isnew)
+                    if isnew == 0:
+                        nb = _bitlen(cnt2 - 1)
+                        enc_tree(st, buf, pr, M.VIDX + (vv * 9 + nb) * 256, nb, q)
                         continue
-                    if cnt == M.MAX_CELL_VERTICES:
-                        return 103, st, stats
-                    vx[cnt] = px
-                    vy[cnt] = py
-                    vz[cnt] = pz
-                    cnt += 1
-                    r0 = px - ox
-                    r1 = py - oy
-                    r2 = pz - oz
-                    rel = (r0, r1, r2)
-                    on0 = r0 == 0 or r0 == S
-                    on1 = r1 == 0 or r1 == S
-                    on2 = r2 == 0 or r2 == S
-                    in0 = 0 <= r0 <= S
-                    in1 = 0 <= r1 <= S
-                    in2 = 0 <= r2 <= S
-                    line = M.FREE_LINE
-                    t = 0
-                    if in0 and in1 and in2:
-                        nbd = int(on0) + int(on1) + int(on2)
-                        if nbd >= 2:
-                            if on1 and on2:
-                                a = 0
-                            elif on0 and on2:
-                                a = 1
-                            else:
-                                a = 2
-                            if a == 0:
-                                b, cax = 1, 2
-                            elif a == 1:
-                                b, cax = 0, 2
-                            else:
-                                b, cax = 0, 1
-                            line = a * 4 + (1 if rel[b] == S else 0) + (2 if rel[cax] == S else 0)
-                            t = rel[a]
-                        elif nbd == 1:
-                            fa = 0 if on0 else (1 if on1 else 2)
-                            fs = 1 if rel[fa] == S else 0
-                            if fa == 0:
-                                b, cax = 1, 2
-                            elif fa == 1:
-                                b, cax = 0, 2
-                            else:
-                                b, cax = 0, 1
-                            f = 2 * fa + fs
-                            if 2 * rel[cax] == S:
-                                line = 12 + 2 * f
-                                t = rel[b]
-                            elif 2 * rel[b] == S:
-                                line = 12 + 2 * f + 1
-                                t = rel[cax]
+                    cnt2 += 1
+                    line = vline[q]
                     enc_tree(st, buf, pr, M.LINE + k * 32, 5, line)
                     if line < M.N_LINES:
+                        t = vt[q]
                         m = _choose_m(hk, hv, line, t, ox, oy, oz, S)
                         enc_tree(st, buf, pr, M.MSEL + (1 if line >= 12 else 0) * 4, 2, m)
                         if _enc_line_vertex(st, buf, pr, hk, hv, line, m, t, ox, oy, oz, S, 0, pexact):
                             return 106, st, stats
-                    else:
+                    elif line == M.FREE_LINE:
                         stats[2] += 1
-                        enc_sint(st, buf, pr, M.FREE + 0 * UG, r0 - (S >> 1))
-                        enc_sint(st, buf, pr, M.FREE + 1 * UG, r1 - (S >> 1))
-                        enc_sint(st, buf, pr, M.FREE + 2 * UG, r2 - (S >> 1))
+                        enc_sint(st, buf, pr, M.FREE + 0 * UG, vx[q] - ox - (S >> 1))
+                        enc_sint(st, buf, pr, M.FREE + 1 * UG, vy[q] - oy - (S >> 1))
+                        enc_sint(st, buf, pr, M.FREE + 2 * UG, vz[q] - oz - (S >> 1))
+                    else:
+                        stats[3] += 1
                 f_ = np.int64(front[t0 + j])
                 b_ = np.int64(back[t0 + j])
                 same = 1 if (f_ == pf and b_ == pb) else 0
@@ -795,14 +848,13 @@ def decode_changes_kernel(buf, start, N, n_rem, n_add, n_tri, n_prem, n_padd, n_
                           tri_count, tri_edges,
                           r_lev, r_mor, a_lev, a_mor, kind, labels, offsets, tris, front, back,
                           prr_lev, prr_mor, prr_face, pa_lev, pa_mor, pa_face, p_offsets, p_tris, p_front,
-                          p_back, palette):
+                          p_back, palette, pr, ck, cv, hk, hv):
     use_tables = (flags & 1) != 0
     lexact = (flags & 2) != 0
     pexact = (flags & 4) != 0
     ds = np.zeros(4, np.int64)
     if not dec_init(ds, buf, start):
         return 1
-    pr = np.full(M.N_PROBS, 1024, np.int32)
     P = dec_uint(ds, buf, pr, M.PAL)
     if P != n_pal or P > M.MAX_PALETTE:
         return 4
@@ -825,11 +877,7 @@ def decode_changes_kernel(buf, start, N, n_rem, n_add, n_tri, n_prem, n_padd, n_
     err = _dec_cellset(ds, buf, pr, M.TREE_A, N, a_lev, a_mor, n_add, r_key, r_lev)
     if err:
         return 3 if err < 0 else err
-    hk = np.full(1 << CACHE_BITS, -1, np.int64)
-    hv = np.zeros(1 << CACHE_BITS, np.int64)
     prev_kind = 0
-    ck = np.full(1 << CACHE_BITS, -1, np.int64)
-    cv = np.zeros(1 << CACHE_BITS, np.int64)
     run = np.zeros(8, np.int64)
     lst = np.zeros(10, np.int64)
     edge_t = np.zeros(12, np.int64)
@@ -837,6 +885,9 @@ def decode_changes_kernel(buf, start, N, n_rem, n_add, n_tri, n_prem, n_padd, n_
     vy = np.zeros(256, np.int64)
     vz = np.zeros(256, np.int64)
     dom = np.int64(32) << N
+    vline = np.zeros(256, np.int64)
+    vmark = np.zeros(256, np.int64)
+    tvi = np.zeros(3 * n_tri + 3, np.int64)
     T = 0
     offsets[0] = 0
     for s in range(n_add):
@@ -955,6 +1006,7 @@ def decode_changes_kernel(buf, start, N, n_rem, n_add, n_tri, n_prem, n_padd, n_
             if T + nt > n_tri:
                 return 8
             cnt = 0
+            ncent = 0
             pf = lst[nl - 1]
             pb = lst[0]
             for j in range(nt):
@@ -976,7 +1028,7 @@ def decode_changes_kernel(buf, start, N, n_rem, n_add, n_tri, n_prem, n_padd, n_
                         if cnt == M.MAX_CELL_VERTICES:
                             return 10
                         line = dec_tree(ds, buf, pr, M.LINE + k * 32, 5)
-                        if line > M.FREE_LINE:
+                        if line > M.CENTROID_LINE:
                             return 11
                         if line < M.N_LINES:
                             m = dec_tree(ds, buf, pr, M.MSEL + (1 if line >= 12 else 0) * 4, 2)
@@ -995,16 +1047,24 @@ def decode_changes_kernel(buf, start, N, n_rem, n_add, n_tri, n_prem, n_padd, n_
                                 py += t
                             else:
                                 pz += t
-                        else:
+                        elif line == M.FREE_LINE:
                             px = ox + (S >> 1) + dec_sint(ds, buf, pr, M.FREE + 0 * UG)
                             py = oy + (S >> 1) + dec_sint(ds, buf, pr, M.FREE + 1 * UG)
                             pz = oz + (S >> 1) + dec_sint(ds, buf, pr, M.FREE + 2 * UG)
                             if px < 0 or px > dom or py < 0 or py > dom or pz < 0 or pz > dom:
                                 return 14
+                        else:
+                            px = ox
+                            py = oy
+                            pz = oz
+                            ncent += 1
+                        q = cnt
                         vx[cnt] = px
                         vy[cnt] = py
                         vz[cnt] = pz
+                        vline[cnt] = line
                         cnt += 1
+                    tvi[3 * j + vv] = q
                     tris[T + j, vv, 0] = px
                     tris[T + j, vv, 1] = py
                     tris[T + j, vv, 2] = pz
@@ -1026,6 +1086,22 @@ def decode_changes_kernel(buf, start, N, n_rem, n_add, n_tri, n_prem, n_padd, n_
                             pb = v
                 front[T + j] = pf
                 back[T + j] = pb
+            if ncent:  # fan centres: rounded mean of their line neighbours, strictly inside the cell
+                for q in range(cnt):
+                    if vline[q] == M.CENTROID_LINE:
+                        cx, cy, cz, n_ = _centroid(tvi, nt, q, vline, vx, vy, vz, vmark)
+                        if n_ == 0:
+                            return 24
+                        vx[q] = min(max(cx, ox + 1), ox + S - 1)
+                        vy[q] = min(max(cy, oy + 1), oy + S - 1)
+                        vz[q] = min(max(cz, oz + 1), oz + S - 1)
+                for j in range(nt):
+                    for vv in range(3):
+                        q = tvi[3 * j + vv]
+                        if vline[q] == M.CENTROID_LINE:
+                            tris[T + j, vv, 0] = vx[q]
+                            tris[T + j, vv, 1] = vy[q]
+                            tris[T + j, vv, 2] = vz[q]
             T += nt
         offsets[s + 1] = T
     if T != n_tri:

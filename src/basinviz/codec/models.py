@@ -12,6 +12,7 @@ MAX_PALETTE = 4096
 MAX_CELL_VERTICES = 256
 N_LINES = 24
 FREE_LINE = 24
+CENTROID_LINE = 25  # a fan centre: rounded mean of the line vertices sharing a triangle with it
 DELTA_GROUPS = 18
 
 _SIZES = [

@@ -12,15 +12,15 @@ from pathlib import Path
 
 import numpy as np
 
-from .changes_codec import DecodedChanges
+from .changes_codec import DecodedChanges, StreamState
 from .client import decode
 from .tables_codec import Tables
 
 
-def expected_arrays(msg, tables=None) -> dict:
-    d = decode(msg, tables=tables)
+def expected_arrays(msg, tables=None, state=None) -> dict:
+    d = decode(msg, tables=tables, state=state)
     if isinstance(d, Tables):
-        return {"type": "tables", "arrays": {"index": d.index.astype("<i4"), "offsets": d.offsets.astype("<i4"),
+        return {"type": "tables", "arrays": {"index": d.index.astype("<i2"), "offsets": d.offsets.astype("<i4"),
                                              "edges": d.edges.astype("u1")}, "hash": d.hash, "decoded": d}
     if isinstance(d, dict):
         return {"type": "catalog", "catalog": d, "arrays": {}, "decoded": d}
@@ -33,7 +33,6 @@ def expected_arrays(msg, tables=None) -> dict:
         "cells.level": (d.ids >> 48).astype("u1"), "cells.origin": org.astype("<i4").ravel(),
         "cells.labels": d.labels.astype("<i2").ravel(), "cells.triStart": d.offsets.astype("<u4"),
         "triangles.fine": d.triangles.astype("<i4").ravel(),
-        "triangles.positions": (d.triangles.astype(np.float32) / np.float32(32)).astype("<f4").ravel(),
         "triangles.front": d.front.astype("<i2"), "triangles.back": d.back.astype("<i2"),
         "patches.ids": d.boundary_ids.astype("<f8"), "patches.triStart": d.boundary_offsets.astype("<u4"),
         "patches.fine": d.boundary_triangles.astype("<i4").ravel(),
@@ -50,10 +49,11 @@ def write_vectors(directory, sessions: dict) -> list[Path]:
     tables_done = set()
     for name, messages in sessions.items():
         tables = None
+        state = StreamState()
         for i, msg in enumerate(messages):
             path = directory / f"{name}.{i:03d}.msg"
             path.write_bytes(msg)
-            e = expected_arrays(msg, tables)
+            e = expected_arrays(msg, tables, state)
             if e["type"] == "tables":
                 tables = e["decoded"]
                 if e["hash"] in tables_done:  # arrays of identical tables are checked once

@@ -29,6 +29,10 @@
 //     { positions: Float32Array(9T), front: Int16Array(T), back: Int16Array(T), boundary: Uint8Array(T) }
 //     (cells in id order, then patches); .triangleCount.
 //
+// Streams: a changes message with flag CONTINUE (server: codec.ChangesEncoder) continues the adaptive models
+// and caches of the previous changes message decoded by the same Decoder — feed every message of a connection,
+// in order, to one Decoder (after a resync, use a new Decoder). Stateless messages decode anywhere.
+//
 // Errors: every malformed input (bad magic, wrong version, truncated, CRC mismatch, impossible counts,
 // out-of-range symbols) throws CodecError with a message naming the problem. Every read is bounds-checked and
 // every loop is bounded by counts validated against the message length.
@@ -97,10 +101,10 @@ const LINE_START = new Int32Array(72); // half-edge units
 
 // ------------------------------------------------------------------ range decoder
 class RangeDecoder {
-  constructor(buf, start, end, nprobs) {
+  constructor(buf, start, end, probs) { // probs: a count (fresh model) or a Uint16Array to continue
     this.buf = buf; this.pos = start; this.end = end; this.overrun = 0;
     this.range = 0xFFFFFFFF; this.code = 0;
-    this.pr = new Uint16Array(nprobs).fill(1024);
+    this.pr = typeof probs === 'number' ? new Uint16Array(probs).fill(1024) : probs;
     const first = this.next();
     for (let k = 0; k < 4; k++) this.code = this.code * 256 + this.next();
     if (first !== 0) throw new CodecError('corrupt message: range-coded stream does not start with a 0 byte');
@@ -252,16 +256,16 @@ function decodeCatalog(buf, start, end) {
 }
 
 // ------------------------------------------------------------------ direct-mapped caches (FORMAT.md "Caches")
-const CACHE_BITS = 15;
-const SPREAD5 = new Int32Array(32);
-for (let v = 0; v < 32; v++) for (let i = 0; i < 5; i++) SPREAD5[v] |= ((v >> i) & 1) << (3 * i);
-// slot = XOR of the 15-bit Morton codes of the 5-bit chunks of (a, b, c), each < 2^20: cells arrive in Morton
+const CACHE_BITS = 18;
+const SPREAD6 = new Int32Array(64);
+for (let v = 0; v < 64; v++) for (let i = 0; i < 6; i++) SPREAD6[v] |= ((v >> i) & 1) << (3 * i);
+// slot = XOR of the 18-bit Morton codes of the 6-bit chunks of (a, b, c), each < 2^18: cells arrive in Morton
 // order, so consecutive lookups hit nearby slots (cache friendly).
-function fold5(a, b, c) {
+function fold6(a, b, c) {
   let h = 0;
-  for (let k = 0; k < 4; k++) {
-    h ^= SPREAD5[a & 31] | (SPREAD5[b & 31] << 1) | (SPREAD5[c & 31] << 2);
-    a >>= 5; b >>= 5; c >>= 5;
+  for (let k = 0; k < 3; k++) {
+    h ^= SPREAD6[a & 63] | (SPREAD6[b & 63] << 1) | (SPREAD6[c & 63] << 2);
+    a >>= 6; b >>= 6; c >>= 6;
   }
   return h;
 }
@@ -325,12 +329,16 @@ function decodeCellSet(rc, base, N, n, outLev, outMor, outOrg, rKey, rLev) {
   if (got !== n) throw new CodecError('corrupt changes message: cell count does not match the header');
 }
 
-function decodeChanges(buf, start, end, tables, wantFine) {
+function decodeChanges(buf, start, end, tables, wantFine, stream) {
   const n = end - start;
   if (n < 2) throw new CodecError('truncated changes message');
   const N = buf[start], flags = buf[start + 1];
   if (N > 16) throw new CodecError(`changes: max_level ${N} > 16`);
-  if (flags & ~7) throw new CodecError(`changes: unknown flags 0x${flags.toString(16)}`);
+  if (flags & ~15) throw new CodecError(`changes: unknown flags 0x${flags.toString(16)}`);
+  const cont = (flags & 8) !== 0;
+  if (cont && (!stream || stream.N !== N)) {
+    throw new CodecError('changes message continues a stream: decode every message of the connection in order with one Decoder');
+  }
   const lexact = (flags & 2) !== 0, pexact = (flags & 4) !== 0;
   let pos = start + 2;
   const useTables = (flags & 1) === 1;
@@ -354,7 +362,13 @@ function decodeChanges(buf, start, end, tables, wantFine) {
   if (R > budget || C > budget || P > budget || NP > MAX_PALETTE || T > 16 * budget || BT > 16 * budget) {
     throw new CodecError(`corrupt changes message: counts (${R}, ${C}, ${T}, ${P}, ${BT}) impossible for ${rcLen} coded bytes`);
   }
-  const rc = new RangeDecoder(buf, pos, end, N_PROBS);
+  const NC = 1 << CACHE_BITS;
+  const st = cont ? stream : {
+    N, pr: new Uint16Array(N_PROBS).fill(1024),
+    segK1: new Float64Array(NC).fill(-1), segK2: new Int32Array(NC), segV: new Int32Array(NC),
+    ptK: new Float64Array(NC).fill(-1), ptV: new Int16Array(NC),
+  };
+  const rc = new RangeDecoder(buf, pos, end, st.pr);
   // palette
   const Pn = rc.uint(O.PAL);
   if (Pn !== NP) throw new CodecError('corrupt changes message: palette is not strictly increasing or leaves the int16 range');
@@ -378,14 +392,13 @@ function decodeChanges(buf, start, end, tables, wantFine) {
   const ids = new Float64Array(C), levelArr = new Uint8Array(C);
   for (let i = 0; i < C; i++) { ids[i] = aLev[i] * P2_48 + aMor[i]; levelArr[i] = aLev[i]; }
   // cells
-  const NC = 1 << CACHE_BITS;
-  const segK1 = new Float64Array(NC).fill(-1), segK2 = new Int32Array(NC), segV = new Int32Array(NC);
-  const ptK = new Float64Array(NC).fill(-1), ptV = new Int16Array(NC);
+  const { segK1, segK2, segV, ptK, ptV } = st;
   const kind = new Uint8Array(C), labels = new Int16Array(8 * C), triStart = new Uint32Array(C + 1);
   const positions = new Float32Array(9 * T), front = new Int16Array(T), back = new Int16Array(T);
   const fine = wantFine ? new Int32Array(9 * T) : null;
   const run = new Int32Array(8), lst = new Int32Array(10), edgeT = new Int32Array(12);
   const vx = new Int32Array(256), vy = new Int32Array(256), vz = new Int32Array(256);
+  const vline = new Int32Array(256), vmark = new Int32Array(256), tvi = new Int32Array(3 * T + 3);
   const dom = 32 * Math.pow(2, N);
   const tIndex = useTables ? tables.index : null, tOff = useTables ? tables.offsets : null, tEdges = useTables ? tables.edges : null;
   let prevKind = 0, nT = 0;
@@ -400,7 +413,7 @@ function decodeChanges(buf, start, end, tables, wantFine) {
     let kx = sx, ky = sy, kz = sz, sa;
     if (a === 0) { kx += base; sa = sx; } else if (a === 1) { ky += base; sa = sy; } else { kz += base; sa = sz; }
     const k1 = (kx >> 3) * 524288 + (ky >> 3), k2 = (kz >> 3) * 4 + a;
-    const s = fold5(kx >> 4, ky >> 4, kz >> 4) ^ (a << 13);
+    const s = fold6(kx >> 4, ky >> 4, kz >> 4) ^ (a << 16);
     let t = -1;
     if (segK1[s] === k1 && segK2[s] === k2) {
       if (pexact || rc.bit(O.VSAME + implied * 2 + (m !== 0 ? 1 : 0))) t = segV[s] - sa;
@@ -425,7 +438,7 @@ function decodeChanges(buf, start, end, tables, wantFine) {
     for (let c = 0; c < 8; c++) {
       const px = olx + (c & 1) * sz, py = oly + ((c >> 1) & 1) * sz, pz = olz + ((c >> 2) & 1) * sz;
       const key = (px * 131072 + py) * 131072 + pz;
-      const slot = fold5(px, py, pz);
+      const slot = fold6(px, py, pz);
       let done = false, v = 0;
       if (ptK[slot] === key && (lexact || rc.bit(O.CKNOWN + Math.min(kk, 2)))) { v = ptV[slot]; done = true; }
       if (!done) {
@@ -489,22 +502,22 @@ function decodeChanges(buf, start, end, tables, wantFine) {
     } else {
       const nt = rc.uint(O.NT + k * UG);
       if (nT + nt > T) throw new CodecError('corrupt changes message: more triangles than the header declares');
-      let cnt = 0, pf = lst[nl - 1], pb = lst[0];
+      let cnt = 0, ncent = 0, pf = lst[nl - 1], pb = lst[0];
       for (let j = 0; j < nt; j++) {
         rc.check();
         const tb = 9 * (nT + j);
         for (let vv = 0; vv < 3; vv++) {
-          let isnew = 1, px, py, pz;
+          let isnew = 1, px, py, pz, q;
           if (cnt > 0) isnew = rc.bit(O.VNEW + vv);
           if (isnew === 0) {
             const nb = bitlen(cnt - 1);
-            const q = rc.tree(O.VIDX + (vv * 9 + nb) * 256, nb);
+            q = rc.tree(O.VIDX + (vv * 9 + nb) * 256, nb);
             if (q >= cnt) throw new CodecError('corrupt changes message: vertex index out of range');
             px = vx[q]; py = vy[q]; pz = vz[q];
           } else {
             if (cnt === 256) throw new CodecError('corrupt changes message: too many vertices in one cell');
             const line = rc.tree(O.LINE + k * 32, 5);
-            if (line > 24) throw new CodecError('corrupt changes message: invalid line id');
+            if (line > 25) throw new CodecError('corrupt changes message: invalid line id');
             if (line < 24) {
               const m = rc.tree(O.MSEL + (line >= 12 ? 4 : 0), 2);
               if (m > 2) throw new CodecError('corrupt changes message: invalid segment selector');
@@ -513,14 +526,16 @@ function decodeChanges(buf, start, end, tables, wantFine) {
               px = ox + LINE_START[3 * line] * h; py = oy + LINE_START[3 * line + 1] * h; pz = oz + LINE_START[3 * line + 2] * h;
               const a = LINE_AXIS[line];
               if (a === 0) px += t; else if (a === 1) py += t; else pz += t;
-            } else {
+            } else if (line === 24) {
               px = ox + (S >> 1) + rc.sint(O.FREE);
               py = oy + (S >> 1) + rc.sint(O.FREE + UG);
               pz = oz + (S >> 1) + rc.sint(O.FREE + 2 * UG);
               if (px < 0 || px > dom || py < 0 || py > dom || pz < 0 || pz > dom) throw new CodecError('corrupt changes message: vertex outside the domain');
-            }
-            vx[cnt] = px; vy[cnt] = py; vz[cnt] = pz; cnt++;
+            } else { px = ox; py = oy; pz = oz; ncent++; } // fan centre, resolved after the cell
+            q = cnt;
+            vx[cnt] = px; vy[cnt] = py; vz[cnt] = pz; vline[cnt] = line; cnt++;
           }
+          tvi[3 * j + vv] = q;
           positions[tb + 3 * vv] = px * 0.03125; positions[tb + 3 * vv + 1] = py * 0.03125; positions[tb + 3 * vv + 2] = pz * 0.03125;
           if (fine) { fine[tb + 3 * vv] = px; fine[tb + 3 * vv + 1] = py; fine[tb + 3 * vv + 2] = pz; }
         }
@@ -538,6 +553,34 @@ function decodeChanges(buf, start, end, tables, wantFine) {
           }
         }
         front[nT + j] = pf; back[nT + j] = pb;
+      }
+      if (ncent) { // fan centres: rounded mean of the distinct line vertices sharing a triangle, inside the cell
+        for (let q = 0; q < cnt; q++) {
+          if (vline[q] !== 25) continue;
+          let sx = 0, sy = 0, szz = 0, nn = 0;
+          for (let j = 0; j < nt; j++) {
+            if (tvi[3 * j] !== q && tvi[3 * j + 1] !== q && tvi[3 * j + 2] !== q) continue;
+            for (let w = 0; w < 3; w++) {
+              const r = tvi[3 * j + w];
+              if (r !== q && vline[r] < 24 && vmark[r] !== q + 1) { vmark[r] = q + 1; sx += vx[r]; sy += vy[r]; szz += vz[r]; nn++; }
+            }
+          }
+          for (let j = 0; j < 3 * nt; j++) vmark[tvi[j]] = 0;
+          if (nn === 0) throw new CodecError('corrupt changes message: fan centre without line vertices');
+          const cl = (v, o) => Math.min(Math.max(v, o + 1), o + S - 1);
+          vx[q] = cl(Math.floor((2 * sx + nn) / (2 * nn)), ox);
+          vy[q] = cl(Math.floor((2 * sy + nn) / (2 * nn)), oy);
+          vz[q] = cl(Math.floor((2 * szz + nn) / (2 * nn)), oz);
+        }
+        for (let j = 0; j < nt; j++) {
+          const tb = 9 * (nT + j);
+          for (let vv = 0; vv < 3; vv++) {
+            const q = tvi[3 * j + vv];
+            if (vline[q] !== 25) continue;
+            positions[tb + 3 * vv] = vx[q] * 0.03125; positions[tb + 3 * vv + 1] = vy[q] * 0.03125; positions[tb + 3 * vv + 2] = vz[q] * 0.03125;
+            if (fine) { fine[tb + 3 * vv] = vx[q]; fine[tb + 3 * vv + 1] = vy[q]; fine[tb + 3 * vv + 2] = vz[q]; }
+          }
+        }
       }
       nT += nt;
     }
@@ -638,6 +681,7 @@ function decodeChanges(buf, start, end, tables, wantFine) {
   const pPos = new Float32Array(9 * BT);
   for (let i = 0; i < 9 * BT; i++) pPos[i] = pFine[i] * 0.03125;
   return {
+    stream: st,
     type: 'changes', step, level, maxLevel: N, removed,
     cells: { count: C, ids, level: levelArr, origin: aOrg, kind, labels, triStart },
     triangles: { count: T, positions, fine, front, back },
@@ -647,7 +691,7 @@ function decodeChanges(buf, start, end, tables, wantFine) {
 
 // ------------------------------------------------------------------ public
 export class Decoder {
-  constructor() { this.tables = null; }
+  constructor() { this.tables = null; this.stream = null; }
 
   /** Decode one binary message (ArrayBuffer / Uint8Array); see the module header for the result.
    *  Option `fine: true` also returns the exact integer fine-unit coordinates (Int32Array) next to `positions`. */
@@ -656,7 +700,13 @@ export class Decoder {
     let msg;
     if (type === T_TABLES) { msg = decodeTables(buf, start, end); this.tables = msg; }
     else if (type === T_CATALOG) msg = decodeCatalog(buf, start, end);
-    else msg = decodeChanges(buf, start, end, this.tables, fine);
+    else {
+      const stream = this.stream;
+      this.stream = null; // a failed message leaves no usable stream state
+      msg = decodeChanges(buf, start, end, this.tables, fine, stream);
+      this.stream = msg.stream;
+      delete msg.stream;
+    }
     msg.bytes = buf.length;
     return msg;
   }
