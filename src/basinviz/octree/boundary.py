@@ -10,7 +10,8 @@ midpoints of its edges (a box face has no other side, so never a centre):
   of one label merge into their parent square (quadtree, §4) up to the patch's root level.
 * **mixed**: cut by the very segments the interior surface has on that face (same polygon
   rule and same global sub-edge vertices as :mod:`basinviz.octree.surface`); each label's
-  region is a polygon, ear-clipped.
+  region is a polygon, ear-clipped. Where three labels meet on a leaf face the part no label
+  claims (the §2.2 not-defined region) is capped with ``back = -4``, so the caps tile the box.
 
 Every cap triangle has ``back`` = the label, ``front`` = ``-3`` (``labels.OUTSIDE``), normal
 out of the box. A square is triangulated over **all its perimeter points** (the cached
@@ -39,7 +40,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import lattice
-from ..labels import OUTSIDE
+from ..labels import OUTSIDE, UNDEFINED
 from ..mesh import tables as T
 from ..mesh.construct import edge_vertex, polygon_segments
 from . import transition as tr
@@ -145,13 +146,21 @@ def boundary_patch(leaves, *, face: int, cache, max_level: int, smoothing: float
                     return cpos[(int(m), tr._SUB_OF_PAIR[v])]
                 return o * FINE + tr.GRID[v] * (s * FINE // 2)
 
+            chords = []
             for L in sorted(set(rank_of_g.values())):
-                for region in _regions(poly, rank_of_g, L):
+                regions, ch = _regions(poly, rank_of_g, L)
+                chords += ch
+                for region in regions:
                     pts = np.array([xyz(v) for v in region], np.int64)
                     t = _ear_clip(pts, face)
                     tris.extend(t)
                     backs.extend([int(labmap[j, L])] * len(t))
                     trect.extend([-1] * len(t))
+            for hole in _holes(chords):  # ≥ 3 labels: the not-defined region gets a -4 cap
+                t = _ear_clip(np.array([xyz(v) for v in hole], np.int64), face)
+                tris.extend(t)
+                backs.extend([UNDEFINED] * len(t))
+                trect.extend([-1] * len(t))
     Tn = len(tris)
     return BoundaryPatch(
         face=np.full(r_origin.shape[0], face, np.uint8),
@@ -274,6 +283,7 @@ def _regions(poly, rank_of_g, L):
     where = {v: i for i, v in enumerate(seq)}
     seen = set()
     out = []
+    chords = []
     for k in range(n):
         if not ins[k] or poly[k] in seen:
             continue
@@ -293,10 +303,43 @@ def _regions(poly, rank_of_g, L):
                 g = tr.degenerate_through(v, w)
                 if g is not None:
                     region.append(g)  # segment along the side through a one-point run
+                    chords += [(v, g), (g, w)]
+                else:
+                    chords.append((v, w))
                 region.append(w)  # entering crossing
                 i = (where[w] + 1) % len(seq)
         out.append(region)
-    return out
+    return out, chords
+
+
+def _holes(chords):
+    """Polygons (ccw from outside) of the not-defined parts of a face (§2.2): bounded by the
+    chords of the label regions that no other label's region shares (reversed)."""
+    cnt: dict = {}
+    for e in chords:
+        cnt[e] = cnt.get(e, 0) + 1
+    left = []
+    for (a, b), n in cnt.items():
+        k = n - cnt.get((b, a), 0)
+        left.extend([(b, a)] * max(k, 0))
+    nxt = {}
+    for a, b in left:
+        nxt.setdefault(a, []).append(b)
+    loops = []
+    while nxt:
+        start = next(iter(nxt))
+        loop = [start]
+        v = start
+        while True:
+            w = nxt[v].pop()
+            if not nxt[v]:
+                del nxt[v]
+            if w == start:
+                break
+            loop.append(w)
+            v = w
+        loops.append(loop)
+    return loops
 
 
 def _ear_clip(pts: np.ndarray, face: int) -> list:

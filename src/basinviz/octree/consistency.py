@@ -21,7 +21,7 @@ import numpy as np
 from numba import njit
 
 from .cache import hash_get
-from .forest import locate_one
+from .forest import _cid, locate_one
 from .validity import adaptive_valid_faces, ambiguous_centre_face, face_grids_from_cube, mc_valid_faces
 
 M = -32768
@@ -35,15 +35,33 @@ def _key(x, y, z):
 
 
 @njit(cache=True)
+def _coarser(x, y, z, level, N, nk, nv):
+    """True if the leaf containing (x, y, z) is coarser than ``level`` (the level cell is no node)."""
+    top = np.int64(1) << N
+    if x < 0 or y < 0 or z < 0 or x >= top or y >= top or z >= top:
+        return False
+    return hash_get(nk, nv, _cid(level, x, y, z, N), np.int32(-2)) == -2
+
+
+@njit(cache=True)
 def check_leaves(slots, org, lev, N, ck, cv, nk, nv):
     """Returns (leaf slots to subdivide (may repeat), flags uint8[len(slots)])."""
     flags = np.zeros(slots.shape[0], np.uint8)
-    subk = np.full((slots.shape[0], 19), -1, np.int64)
+    out = np.empty(64 + slots.shape[0] // 8, np.int64)
+    nout = 0
+    g = np.empty((3, 3, 3), np.int16)
+    faces = np.empty((6, 3, 3), np.int16)
+    sub = np.empty(19, np.int64)
+    ns = 0
     for k in range(slots.shape[0]):
-        g = np.empty((3, 3, 3), np.int16)
-        faces = np.empty((6, 3, 3), np.int16)
+        if nout + 19 > out.shape[0]:
+            out2 = np.empty(2 * out.shape[0], np.int64)
+            out2[:nout] = out[:nout]
+            out = out2
+        for t in range(ns):
+            out[nout] = sub[t]
+            nout += 1
         ns = 0
-        sub = subk[k]
         i = slots[k]
         l = np.int64(lev[i])
         s = np.int64(1) << (N - l)
@@ -102,7 +120,7 @@ def check_leaves(slots, org, lev, N, ck, cv, nk, nv):
         else:
             bad = corners_uniform
             # --- balance: any cached point on the quarter grid that is not on the half grid
-            if not bad and s >= 4:
+            if not bad and extra and s >= 4:  # a finer-by-2 neighbour implies half-grid samples
                 q = s // 4
                 for a in range(5):
                     if bad:
@@ -157,9 +175,8 @@ def check_leaves(slots, org, lev, N, ck, cv, nk, nv):
             qx = ox + (off if ax == 0 else 0)
             qy = oy + (off if ax == 1 else 0)
             qz = oz + (off if ax == 2 else 0)
-            j = locate_one(qx, qy, qz, N, nk, nv)
-            if j >= 0 and np.int64(lev[j]) < l - 1:
-                sub[ns] = j
+            if _coarser(qx, qy, qz, l - 1, N, nk, nv):
+                sub[ns] = locate_one(qx, qy, qz, N, nk, nv)
                 ns += 1
         for e in range(12):
             ax = e // 4
@@ -192,12 +209,17 @@ def check_leaves(slots, org, lev, N, ck, cv, nk, nv):
             qo = np.zeros(3, np.int64)
             qo[p1] = -1 if bb == 0 else s
             qo[p2] = -1 if cc == 0 else s
-            j = locate_one(ox + qo[0], oy + qo[1], oz + qo[2], N, nk, nv)
-            if j >= 0 and np.int64(lev[j]) < l - 1:
-                sub[ns] = j
+            if _coarser(ox + qo[0], oy + qo[1], oz + qo[2], l - 1, N, nk, nv):
+                sub[ns] = locate_one(ox + qo[0], oy + qo[1], oz + qo[2], N, nk, nv)
                 ns += 1
-    flat = subk.ravel()
-    return flat[flat >= 0], flags
+    if nout + 19 > out.shape[0]:
+        out2 = np.empty(nout + 19, np.int64)
+        out2[:nout] = out[:nout]
+        out = out2
+    for t in range(ns):
+        out[nout] = sub[t]
+        nout += 1
+    return out[:nout], flags
 
 
 def check(forest, slots):

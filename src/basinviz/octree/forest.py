@@ -127,6 +127,27 @@ def locate_one(x, y, z, N, nk, nv):
 
 
 @njit(cache=True)
+def locate_near(x, y, z, start, N, nk, nv):
+    """Like :func:`locate_one` but probing from level ``start`` (1–2 hash probes near a 2:1 tree):
+    the leaf slot if its level ≤ ``start``, ``-3`` if the leaf there is finer than ``start``,
+    ``-2`` outside the box."""
+    top = np.int64(1) << N
+    if x < 0 or y < 0 or z < 0 or x >= top or y >= top or z >= top:
+        return -2
+    st = min(max(start, 3), N)
+    v = hash_get(nk, nv, _cid(st, x, y, z, N), np.int32(-2))
+    if v >= 0:
+        return v
+    if v == -1:
+        return -3
+    for lev in range(st - 1, 2, -1):
+        v = hash_get(nk, nv, _cid(lev, x, y, z, N), np.int32(-2))
+        if v >= 0:
+            return v
+    return -2
+
+
+@njit(cache=True)
 def _locate_many(pts, N, nk, nv):
     out = np.empty(pts.shape[0], np.int64)
     for i in range(pts.shape[0]):
@@ -135,13 +156,9 @@ def _locate_many(pts, N, nk, nv):
 
 
 @njit(cache=True)
-def _touching(slots, org, lev, N, nk, nv, max_dlev):
-    """Leaves touching each given leaf (closed boxes share a point) with level ≤ own + max_dlev.
-
-    Queries the 56 points around the leaf at offsets {-1, 0, h, s} per axis (not all inside).
-    """
-    out = np.empty(slots.shape[0] * 56, np.int64)
-    n = 0
+def _touching(slots, org, lev, N, nk, nv, max_dlev, mask):
+    """Mark (in ``mask``) the leaves touching each given leaf (closed boxes share a point) with
+    level ≤ own + max_dlev. Queries the 56 points around the leaf at offsets {-1, 0, h, s} per axis."""
     for k in range(slots.shape[0]):
         i = slots[k]
         s = np.int64(1) << (N - lev[i])
@@ -156,11 +173,9 @@ def _touching(slots, org, lev, N, nk, nv, max_dlev):
                     ox = (-1, 0, h, s)[ax]
                     oy = (-1, 0, h, s)[ay]
                     oz = (-1, 0, h, s)[az]
-                    j = locate_one(org[i, 0] + ox, org[i, 1] + oy, org[i, 2] + oz, N, nk, nv)
-                    if j >= 0 and j != i and lev[j] <= lev[i] + max_dlev:
-                        out[n] = j
-                        n += 1
-    return out[:n]
+                    j = locate_near(org[i, 0] + ox, org[i, 1] + oy, org[i, 2] + oz, lev[i] + max_dlev, N, nk, nv)
+                    if j >= 0 and j != i:
+                        mask[j] = True
 
 
 @njit(cache=True)
@@ -436,8 +451,9 @@ class Forest:
         s = np.ascontiguousarray(slots, np.int64)
         if s.size == 0:
             return s
-        t = _touching(s, self.org, self.lev, self.max_level, self.nodes.keys_arr, self.nodes.vals_arr, max_dlev)
-        return self.unique_slots(t)
+        m = np.zeros(self.n, np.bool_)
+        _touching(s, self.org, self.lev, self.max_level, self.nodes.keys_arr, self.nodes.vals_arr, max_dlev, m)
+        return np.flatnonzero(m)
 
     def unique_slots(self, *arrays) -> np.ndarray:
         """Sorted union of slot arrays (mask-based, O(n))."""

@@ -39,7 +39,7 @@ from ..lattice import ROOT_LEVEL, _spread3
 from .cache import MISSING, HashTable, LabelCache, hash_get
 from .changes import ChangeSet, Model
 from .consistency import check
-from .forest import INTERNAL, Forest, locate_one
+from .forest import INTERNAL, Forest, locate_near, locate_one
 
 _ALPHA = np.array([0.8191725133961645, 0.6710436067037893, 0.5497004779019703])  # R3 sequence (Roberts)
 
@@ -165,8 +165,8 @@ def _curvature(slots, org, lev, kind, lab, normal, N, nk, nv):
                         continue
                     if h == 0 and (ax == 2 or ay == 2 or az == 2):
                         continue
-                    j = locate_one(org[i, 0] + (-1, 0, h, s)[ax], org[i, 1] + (-1, 0, h, s)[ay],
-                                   org[i, 2] + (-1, 0, h, s)[az], N, nk, nv)
+                    j = locate_near(org[i, 0] + (-1, 0, h, s)[ax], org[i, 1] + (-1, 0, h, s)[ay],
+                                    org[i, 2] + (-1, 0, h, s)[az], lev[i] + 1, N, nk, nv)
                     if j < 0 or j == i or kind[j] != 1 or lab[j, 0] != lab[i, 0] or lab[j, 1] != lab[i, 1]:
                         continue
                     nj = normal[j]
@@ -192,6 +192,29 @@ class RefinerSettings:
 
     def to_dict(self) -> dict:
         return dict(self.__dict__)
+
+
+@dataclass(frozen=True)
+class _Mesh:
+    offsets: np.ndarray
+    triangles: np.ndarray
+    front: np.ndarray
+    back: np.ndarray
+    cell_kind: np.ndarray
+
+
+def _concat_mesh(parts):
+    if len(parts) == 1:
+        return parts[0]
+    offs = [np.zeros(1, np.int64)]
+    base = 0
+    for p in parts:
+        o = np.asarray(p.offsets, np.int64)
+        offs.append(o[1:] + base)
+        base += int(o[-1])
+    return _Mesh(np.concatenate(offs), np.concatenate([np.asarray(p.triangles, np.int32).reshape(-1, 3, 3) for p in parts]),
+                 np.concatenate([p.front for p in parts]), np.concatenate([p.back for p in parts]),
+                 np.concatenate([p.cell_kind for p in parts]))
 
 
 def _default_mesher():
@@ -673,27 +696,48 @@ class Refiner:
         return preview_slice(self.forest, self.spec.domain, axis=axis, at=at, res=res, res_v=res_v, extent=extent)
 
     # ------------------------------------------------------------------ models and stats
-    def current_model(self) -> Model:
-        """The model re-triangulated from scratch (for checking change-set replay)."""
+    def soup(self):
+        """Current model as arrays, re-triangulated from scratch: (triangles int32[T,3,3], front, back,
+        kind uint8[T] (0 surface, 2 domain boundary), cell ids int64[T] (patch id for caps))."""
         f = self.forest
         live = f.live()
-        mesher = self._mesher or _default_mesher()
         sl = live[f.kind[live] > 0]
-        leaves = f.leaves(sl)
-        res = mesher(leaves, cache=f.cache, max_level=self.max_level, smoothing=self.settings.smoothing,
-                     edge_search=self.settings.edge_search, sampler=self.sampler)
+        mesher = self._mesher or _default_mesher()
+        ids = f.cid[sl]
+        parts = []
+        chunk = 1 << 14  # bounded meshing temporaries
+        for a in range(0, max(1, len(sl)), chunk):
+            b = min(len(sl), a + chunk)
+            part = f.leaves(sl[a:b])
+            parts.append(mesher(part, cache=f.cache, max_level=self.max_level, smoothing=self.settings.smoothing,
+                                edge_search=self.settings.edge_search, sampler=self.sampler))
+        res = _concat_mesh(parts)
+        off = np.asarray(res.offsets, np.int64)
+        self._sync()
+        self.ntri[sl] = np.diff(off)
+        bids, boff, btri, bback = self._build_patches(self._patches_of_roots(np.arange(512, dtype=np.int64)))
+        tris = np.concatenate([np.asarray(res.triangles, np.int32).reshape(-1, 3, 3), btri])
+        front = np.concatenate([np.asarray(res.front, np.int16), np.full(len(btri), -3, np.int16)])
+        back = np.concatenate([np.asarray(res.back, np.int16), bback])
+        kind = np.concatenate([np.zeros(off[-1], np.uint8), np.full(len(btri), 2, np.uint8)])
+        owner = np.concatenate([np.repeat(ids, np.diff(off)), np.repeat(bids, np.diff(boff))])
+        return tris, front, back, kind, owner, (sl, ids, res, bids, boff, btri, bback)
+
+    def current_model(self) -> Model:
+        """The model re-triangulated from scratch (for checking change-set replay)."""
+        tris_all, _, _, _, _, (sl, cids, res, bids, boff, btri, bback) = self.soup()
+        labels = self.forest.labels_of(sl)
         off = np.asarray(res.offsets, np.int64)
         m = Model()
         tris = np.asarray(res.triangles, np.int32).reshape(-1, 3, 3)
-        self._sync()
-        self.ntri[sl] = np.diff(off)
-        for k in range(len(sl)):
+        fr = np.asarray(res.front, np.int16)
+        bk = np.asarray(res.back, np.int16)
+        nz = np.flatnonzero(np.diff(off) > 0)
+        ids = cids.tolist()
+        ck = res.cell_kind
+        for k in nz.tolist():
             a, b = off[k], off[k + 1]
-            if b > a:
-                m.cells[int(leaves.id[k])] = (int(res.cell_kind[k]), leaves.labels[k], tris[a:b],
-                                               np.asarray(res.front[a:b], np.int16), np.asarray(res.back[a:b], np.int16))
-        N = self.max_level
-        bids, boff, btri, bback = self._build_patches(self._patches_of_roots(np.arange(512, dtype=np.int64)))
+            m.cells[ids[k]] = (int(ck[k]), labels[k], tris[a:b], fr[a:b], bk[a:b])
         for k, pid in enumerate(bids.tolist()):
             a, b = boff[k], boff[k + 1]
             if b > a:
