@@ -211,6 +211,18 @@ def check_all(f, smoothing=0.0, tjunctions=True):
     assert_no_duplicates_or_degenerates(tri)
     if tjunctions:
         assert_no_t_junctions(tri)
+    # the caps (-4 caps of junctions' not-defined parts included) tile the box surface exactly once
+    side = float((1 << f.N) * lattice.FINE)
+    cb = b.triangles.astype(np.float64)
+    cr = np.cross(cb[:, 1] - cb[:, 0], cb[:, 2] - cb[:, 0])
+    outward = np.where(b.tri_face % 2 == 1, 1.0, -1.0) * cr[np.arange(len(cr)), b.tri_face // 2]
+    assert (outward > 0).all(), "a cap points into the box"
+    for face in range(6):
+        area = outward[b.tri_face == face].sum() / 2
+        assert abs(area - side * side) < 1e-6 * side * side
+    # squares and their triangles agree
+    sq = b.tri_rect >= 0
+    assert (b.back[sq] == b.rect_label[b.tri_rect[sq]]).all()
     # every label's closed surface encloses positive volume (normals out of the label)
     for L in set(back.tolist()) - {OUTSIDE, UNDEFINED}:
         t = np.concatenate([tri[back == L], tri[front == L][:, ::-1]]).astype(np.float64)
@@ -261,7 +273,7 @@ def test_voronoi_triple_lines_and_box_cut(smoothing):
     m, b, tri, front, back = check_all(f, smoothing)
     assert (m.cell_kind == GENERAL).any()
     assert (front == UNDEFINED).any()  # junctions of the §2.2 dissection
-    assert set(b.back.tolist()) == {0, 1, 2, 3}  # every region cut by the box
+    assert set(b.back.tolist()) == {UNDEFINED, 0, 1, 2, 3}  # every region cut by the box, -4 at triple points
 
 
 def test_smoothing_moves_vertices_but_keeps_them_on_edges():
@@ -300,6 +312,29 @@ def test_random_refinements_random_labels_closed(seed, k, rounds, p, smoothing):
         f.subdivide(near & (rng.random(f.origin.shape[0]) < p))
         f.balance()
     check_all(f, smoothing, tjunctions=smoothing == 0.0)
+
+
+def test_random_forests_exercise_every_face_sampling():
+    """The generator produces transition leaves with split edges but no face centre (finer edge
+    neighbours only) and with 3×3 faces, plain leaves and general leaves."""
+    from basinviz.octree.surface import leaf_samples
+    N = 5
+    f = MiniForest(N, random_field(11, 3))
+    rng = np.random.default_rng(11)
+    near = (f.origin < (1 << (N - 2))).all(axis=1)
+    f.subdivide(near & (rng.random(f.origin.shape[0]) < 0.5))
+    f.balance()
+    lv = f.leaves()
+    s = leaf_samples(lv.origin, lv.level, lv.labels, cache=f.cache, max_level=N)
+    opt = s[:, 8:] != f.cache.MISSING
+    from basinviz.octree import transition as tr
+    centre_cols = [i for i, g in enumerate(tr.OPTIONAL_G) if (tr.GRID[g] == 1).sum() == 2]
+    mid_cols = [i for i in range(18) if i not in centre_cols]
+    edge_only = opt[:, mid_cols].any(1) & ~opt[:, centre_cols].any(1)
+    with_centre = opt[:, centre_cols].any(1)
+    assert edge_only.sum() > 5 and with_centre.sum() > 5
+    m, b, tri, front, back = check_all(f)
+    assert (m.cell_kind == TRANSITION).sum() > 10 and (m.cell_kind == GENERAL).sum() > 10
 
 
 def test_every_transition_configuration_of_one_face_side():
