@@ -138,15 +138,18 @@ int main(int argc, char **argv) {
     int repeats = atoi(argv[3]);
     long chunk = 256, nchunks = (n + chunk - 1) / chunk;
     for (int r = 0; r < repeats; r++) {
-        struct timespec t0, t1;
+        struct timespec t0, t1, c0, c1;
         clock_gettime(CLOCK_MONOTONIC, &t0);
+        clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c0);
 #pragma omp parallel for schedule(dynamic, 1)
         for (long c = 0; c < nchunks; c++) {
             long s = c * chunk, e = s + chunk < n ? s + chunk : n;
             run_chunk(s, e);
         }
         clock_gettime(CLOCK_MONOTONIC, &t1);
-        printf("%.9f\n", (t1.tv_sec - t0.tv_sec) + 1e-9 * (t1.tv_nsec - t0.tv_nsec));
+        clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c1);
+        printf("%.9f %.9f\n", (t1.tv_sec - t0.tv_sec) + 1e-9 * (t1.tv_nsec - t0.tv_nsec),
+               (c1.tv_sec - c0.tv_sec) + 1e-9 * (c1.tv_nsec - c0.tv_nsec));
     }
     FILE *o = fopen(argv[2], "wb");
     fwrite(labels, sizeof(short), n, o);
@@ -210,20 +213,21 @@ def main(argv=None):
     rows = []
     lab_nb, _, it_nb, _ = prep.run(cat, pts, threads=1)  # warm-up (and the labels to compare)
     iters = int(it_nb.sum())
+    def timed(fn, repeats):
+        ws, cs = [], []
+        for _ in range(repeats):
+            t, c = time.perf_counter(), time.process_time()
+            fn()
+            ws.append(time.perf_counter() - t)
+            cs.append(time.process_time() - c)
+        return float(np.median(ws)), float(np.median(cs))
+
     for threads in (1, 2):
-        ts = []
-        for _ in range(args.repeats):
-            t = time.perf_counter()
-            prep.run(cat, pts, threads=threads)
-            ts.append(time.perf_counter() - t)
-        rows.append(("basinviz kernel (numba)", threads, float(np.median(ts))))
+        rows.append(("basinviz kernel (numba)", threads,
+                     *timed(lambda: prep.run(cat, pts, threads=threads), args.repeats)))
     for threads in (1, 2):
-        ts = []
-        for _ in range(max(2, args.repeats // 2)):
-            t = time.perf_counter()
-            classify(spec, pts, catalog=cat, threads=threads)
-            ts.append(time.perf_counter() - t)
-        rows.append(("basinviz classify() end-to-end", threads, float(np.median(ts))))
+        rows.append(("basinviz classify() end-to-end", threads,
+                     *timed(lambda: classify(spec, pts, catalog=cat, threads=threads), max(2, args.repeats // 2))))
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
         exes = build_c(tmp)
@@ -233,19 +237,23 @@ def main(argv=None):
             env = dict(os.environ, OMP_NUM_THREADS=str(threads))
             r = subprocess.run([str(exe), str(tmp / "in.bin"), str(tmp / "out.bin"), str(args.repeats)],
                                capture_output=True, text=True, env=env, check=True)
-            ts = [float(x) for x in r.stdout.split()]
+            ts = np.array([float(x) for x in r.stdout.split()]).reshape(-1, 2)
             raw = (tmp / "out.bin").read_bytes()
             lab_c = np.frombuffer(raw[:2 * n], np.int16)
             it_c = np.frombuffer(raw[2 * n:], np.int64)
             agree[threads] = (float(np.mean(lab_c == lab_nb)), int(it_c.sum()))
             rows.append((f"C gcc -O3 -march=native{' -fopenmp' if threads > 1 else ''}", threads,
-                         float(np.median(ts))))
-    c1 = next(t for name, th, t in rows if name.startswith("C") and th == 1)
+                         float(np.median(ts[:, 0])), float(np.median(ts[:, 1]))))
+    c1, c1cpu = next((t, c) for name, th, t, c in rows if name.startswith("C") and th == 1)
+    load = os.getloadavg()[0]
     print(f"Game3D default slice q3 = 1-1/(2mu), {args.res}x{args.res} = {n:,} points, "
-          f"{iters / n:.1f} iterations/point on average, median of {args.repeats}")
-    print(f"{'implementation':<34} {'thr':>3} {'time s':>8} {'Mpoints/s':>10} {'Miter/s':>9} {'vs C 1 thr':>10}")
-    for name, th, t in rows:
-        print(f"{name:<34} {th:>3} {t:>8.4f} {n / t / 1e6:>10.2f} {iters / t / 1e6:>9.1f} {c1 / t:>10.2f}")
+          f"{iters / n:.1f} iterations/point on average, median of {args.repeats}, load average {load:.1f}")
+    print("wall: elapsed time; CPU: process CPU time summed over threads (less sensitive to other jobs)")
+    print(f"{'implementation':<34} {'thr':>3} {'wall s':>7} {'Mpoints/s':>9} {'Miter/s':>8} {'vs C1':>6}"
+          f" {'CPU s':>7} {'Mpts/CPU-s':>10} {'vs C1':>6}")
+    for name, th, t, c in rows:
+        print(f"{name:<34} {th:>3} {t:>7.4f} {n / t / 1e6:>9.2f} {iters / t / 1e6:>8.1f} {c1 / t:>6.2f}"
+              f" {c:>7.4f} {n / c / 1e6:>10.2f} {c1cpu / c:>6.2f}")
     for th, (a, it_c) in agree.items():
         print(f"C ({th} thr) labels identical to basinviz on {100 * a:.4f} % of points; "
               f"iterations {it_c:,} vs {iters:,}")

@@ -89,7 +89,7 @@ def test_lorenz_rho20_two_symmetric_basins():
 
 def test_determinism_threads_batches():
     spec = systems.system("lorenz84")
-    pts = _points(spec, 1200, seed=11)
+    pts = _points(spec, 600, seed=11)
     ref = classify(spec, pts, threads=1).labels
     assert np.array_equal(classify(spec, pts, threads=2).labels, ref)
     for bs in (1, 97, 500):

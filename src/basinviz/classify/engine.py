@@ -49,7 +49,7 @@ class Prepared:
         starts = pts if starts is None else np.ascontiguousarray(starts, np.float64)
         tries = np.zeros(n, np.int64) if tries is None else np.ascontiguousarray(tries, np.int64)
         labels = np.empty(n, np.int16)
-        state = np.empty((n, 3))
+        state = np.empty((n, 3))  # written for unresolved (-2) points only
         iters = np.empty(n, np.int64)
         tries_out = np.empty(n, np.int64)
         st = self.settings

@@ -74,14 +74,12 @@ def _perturb(x0, y0, z0, t, delta):
 
 
 @njit(cache=True, inline='always', error_model='numpy')
-def _lookup(x, y, z, grid, fset):
-    g0 = grid.shape[0]
-    g1 = grid.shape[1]
-    g2 = grid.shape[2]
-    fx = (x - fset[8]) * fset[11]
-    fy = (y - fset[9]) * fset[12]
-    fz = (z - fset[10]) * fset[13]
-    if fx >= 0.0 and fx < g0 and fy >= 0.0 and fy < g1 and fz >= 0.0 and fz < g2:
+def _lookup(x, y, z, grid, g):
+    """Coarse grid cell value at (x, y, z); ``g`` = (lo0, lo1, lo2, inv0, inv1, inv2)."""
+    fx = (x - g[0]) * g[3]
+    fy = (y - g[1]) * g[4]
+    fz = (z - g[2]) * g[5]
+    if fx >= 0.0 and fx < grid.shape[0] and fy >= 0.0 and fy < grid.shape[1] and fz >= 0.0 and fz < grid.shape[2]:
         return np.int64(grid[int(fx), int(fy), int(fz)])
     return np.int64(EMPTY)
 
@@ -98,14 +96,14 @@ def _dist2(x, y, z, e, epts, eper):
 
 
 @njit(cache=True, inline='always', error_model='numpy')
-def _in_set(x, y, z, e, grid, fset, ecoff, ecells):
+def _in_set(x, y, z, e, grid, g, ecoff, ecells):
     """Is the point's fine cell among the (dilated, sorted) fine cells of cell-set entry e?"""
     r0 = grid.shape[0] * FINE
     r1 = grid.shape[1] * FINE
     r2 = grid.shape[2] * FINE
-    ix = min(r0 - 1, max(0, int((x - fset[8]) * fset[11] * FINE)))
-    iy = min(r1 - 1, max(0, int((y - fset[9]) * fset[12] * FINE)))
-    iz = min(r2 - 1, max(0, int((z - fset[10]) * fset[13] * FINE)))
+    ix = min(r0 - 1, max(0, int((x - g[0]) * g[3] * FINE)))
+    iy = min(r1 - 1, max(0, int((y - g[1]) * g[4] * FINE)))
+    iz = min(r2 - 1, max(0, int((z - g[2]) * g[5] * FINE)))
     key = (ix * r1 + iy) * r2 + iz
     lo = ecoff[e]
     hi = ecoff[e + 1]
@@ -119,12 +117,12 @@ def _in_set(x, y, z, e, grid, fset, ecoff, ecells):
 
 
 @njit(cache=True, inline='always', error_model='numpy')
-def _near(x, y, z, g, grid, fset, epts, eper, erad2, ecoff, ecells):
+def _near(x, y, z, g, grid, gb, epts, eper, erad2, ecoff, ecells):
     """Catalog entry the point is near: cell sets by their fine cells, fixed points / cycles
     only within their validated trapping radius; ``MULTI`` cells are resolved by scanning."""
     if g >= 0:
         if eper[g] == 0:
-            if _in_set(x, y, z, g, grid, fset, ecoff, ecells):
+            if _in_set(x, y, z, g, grid, gb, ecoff, ecells):
                 return g
         elif _dist2(x, y, z, g, epts, eper) <= erad2[g]:
             return g
@@ -134,7 +132,7 @@ def _near(x, y, z, g, grid, fset, epts, eper, erad2, ecoff, ecells):
             if eper[e] > 0:
                 if _dist2(x, y, z, e, epts, eper) <= erad2[e]:
                     return e
-            elif _in_set(x, y, z, e, grid, fset, ecoff, ecells):
+            elif _in_set(x, y, z, e, grid, gb, ecoff, ecells):
                 return e
     return EMPTY
 
@@ -152,6 +150,13 @@ def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, epe
     div2 = fset[1]
     delta = fset[14]
     pt = _ptuple(p)  # parameters as SSA values: no reloads in the lockstep loop
+    gb = (fset[8], fset[9], fset[10], fset[11], fset[12], fset[13])  # grid box, hoisted
+    blo0 = fset[2]
+    blo1 = fset[3]
+    blo2 = fset[4]
+    bhi0 = fset[5]
+    bhi1 = fset[6]
+    bhi2 = fset[7]
     bx = np.zeros(BLOCK)
     by = np.zeros(BLOCK)
     bz = np.zeros(BLOCK)
@@ -202,13 +207,13 @@ def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, epe
             z = bz[l]
             lab = -3
             r2 = x * x + y * y + z * z
-            if not (r2 <= div2 and x >= fset[2] and x <= fset[5] and y >= fset[3] and y <= fset[6]
-                    and z >= fset[4] and z <= fset[7]):
+            if not (r2 <= div2 and x >= blo0 and x <= bhi0 and y >= blo1 and y <= bhi1
+                    and z >= blo2 and z <= bhi2):
                 lab = -1
             else:
-                g = _lookup(x, y, z, grid, fset)
+                g = _lookup(x, y, z, grid, gb)
                 if g != EMPTY:
-                    g = _near(x, y, z, g, grid, fset, epts, eper, erad2, ecoff, ecells)
+                    g = _near(x, y, z, g, grid, gb, epts, eper, erad2, ecoff, ecells)
                 if g == EMPTY:
                     bcnt[l] = 0
                     blab[l] = EMPTY
@@ -237,9 +242,10 @@ def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, epe
             if lab != -3:
                 i = bi[l]
                 labels[i] = lab
-                state[i, 0] = x
-                state[i, 1] = y
-                state[i, 2] = z
+                if lab == -2:  # only unresolved orbits are continued (engine.resolve)
+                    state[i, 0] = x
+                    state[i, 1] = y
+                    state[i, 2] = z
                 iters[i] = bwork[l]
                 tries_out[i] = btry[l]
                 if nxt < end:
