@@ -109,3 +109,13 @@ def test_bad_input_is_reported():
     lv.labels[0, 0] = f.cache.MISSING
     with pytest.raises(ValueError, match="corner"):
         mesh_leaves(lv, cache=f.cache, max_level=N)
+
+
+def test_unbalanced_forest_is_refused():
+    """A leaf beside a neighbour two levels finer (2:1 violated) is an error, not a crack."""
+    N = 5
+    f = MiniForest(N, sphere_field(N, (0.0, 0.0, 0.0), 4.2 / 32))  # crosses root (1,0,0)'s y-edge at x=4
+    f.subdivide((f.origin == 0).all(axis=1))
+    f.subdivide((f.origin == [2, 0, 0]).all(axis=1))  # level-5 leaves now touch the level-3 root (1,0,0)
+    with pytest.raises(ValueError, match="2:1"):
+        mesh_leaves(f.leaves(), cache=f.cache, max_level=N)

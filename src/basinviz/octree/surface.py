@@ -170,6 +170,7 @@ def mesh_leaves(leaves, *, cache, max_level: int, smoothing: float = 0.0, edge_s
         parts_p.append(o_l[own] + (tr.GRID[tr.SUB_START[se]] * s_l[own][:, None]) // 2)
         parts_ax.append(tr.SUB_AXIS[se])
         parts_ln.append((tr.SUB_LEN[se] * s_l[own]) // 2)
+        _check_sampling(parts_p[-1], parts_ax[-1], parts_ln[-1], cache)
     extra = 0
     if parts_p:
         p = np.concatenate(parts_p)
@@ -214,6 +215,21 @@ def mesh_leaves(leaves, *, cache, max_level: int, smoothing: float = 0.0, edge_s
         kind[dest] = kd
     return LeafMesh(offsets=offsets, triangles=tris, front=front, back=back, kind=kind, cell_kind=cell_kind,
                     extra_classifications=int(extra))
+
+
+def _check_sampling(p, ax, ln, cache):
+    """A crossing sub-edge must be a *global* sub-edge (no cached point inside it); otherwise a
+    neighbour is more than one level finer (forest invariant 2) and the surface would crack."""
+    long = ln >= 2
+    if not long.any():
+        return
+    mid = p[long].copy()
+    mid[np.arange(mid.shape[0]), ax[long]] += ln[long] // 2
+    bad = cache.get(lattice.point_keys(mid)) != cache.MISSING
+    if bad.any():
+        q = mid[np.flatnonzero(bad)[0]]
+        raise ValueError(f"leaf sampled finer than its 3×3 face grids at lattice point {q.tolist()}: a neighbour "
+                         "is more than one level finer (2:1 balance, forest invariant 2)")
 
 
 def _assemble(tab, inv, labmap, o_l, s_l, pos_entry):
