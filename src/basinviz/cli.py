@@ -234,6 +234,7 @@ def _cmd_compute(args) -> int:
     if args.out:
         _out_kind(args.out, ("bvz",))
     spec = _spec_from_args(args)
+    Refiner(spec, max_level=4).run()  # load compiled kernels before measuring memory
     tracemalloc.start()
     t0 = time.perf_counter()
     if args.resume:
@@ -265,7 +266,7 @@ def _cmd_compute(args) -> int:
             r.run(progress=update, emit=False)
         except KeyboardInterrupt:
             interrupted = True
-        mesh_tris = sum(len(v[2]) for v in r.current_model().cells.values()) if not interrupted else 0
+        mesh_tris = int((r.soup()[3] == 0).sum()) if not interrupted else 0
         prog.update(task, tris=f"{r.stats()['triangles']:,}")
     secs = time.perf_counter() - t0
     if args.out:
