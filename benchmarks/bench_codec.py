@@ -53,6 +53,14 @@ for (let r = 0; r < repeat; r++) {
   }
   out.session.push({ tris, cpu, wall });
   out.last.push({ tris: lastTris, cpu: lastCpu, wall: lastWall });
+  // reference loop in the same run: write 9 floats per triangle of the largest message (the decoder's
+  // minimum output work) — tells how loaded the machine is
+  const f = new Float32Array(9 * lastTris);
+  const c0 = process.cpuUsage();
+  for (let i = 0; i < f.length; i++) f[i] = i * 0.03125;
+  const c = process.cpuUsage(c0);
+  out.ref = out.ref || [];
+  out.ref.push({ tris: lastTris, cpu: (c.user + c.system) / 1e6 });
 }
 console.log(JSON.stringify(out));
 """
@@ -249,6 +257,8 @@ def main(argv=None):
                 res["js_largest_message_Mtri_s_cpu"] = statistics.median(
                     x["tris"] / x["cpu"] for x in j["last"]) / 1e6
                 res["js_best_Mtri_s_cpu"] = max(x["tris"] / x["cpu"] for x in j["session"]) / 1e6
+                res["js_reference_fill_Mtri_s_cpu"] = statistics.median(
+                    x["tris"] / max(x["cpu"], 1e-6) for x in j["ref"]) / 1e6
             else:
                 res["js_error"] = p.stderr[-500:]
     print("\nsession:")

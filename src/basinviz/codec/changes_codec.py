@@ -267,8 +267,10 @@ def _decode_changes_body(body, tables, state):
         vals.append(v)
     step, level, R, C, T, P, BT, NP = vals
     rc_len = n - pos
-    budget = 400 * (rc_len + 8)  # every adaptive decision costs > 1/45 bit; see FORMAT.md §4.1
-    if R > budget or C > budget or P > budget or NP > MAX_PALETTE or T > 16 * budget or BT > 16 * budget:
+    budget = 400 * (rc_len + 8)  # every adaptive decision costs > 1/45 bit; see FORMAT.md §4.0
+    mt = int(tables.tri_count.max()) if use_tables else 0
+    if (R > budget or C > budget or P > budget or NP > MAX_PALETTE or T > mt * C + 100 * (rc_len + 8)
+            or BT > 100 * (rc_len + 8)):
         raise CodecError(f"corrupt changes message: counts ({R}, {C}, {T}, {P}, {BT}) impossible for "
                          f"{rc_len} coded bytes")
     arr = np.frombuffer(body, np.uint8)

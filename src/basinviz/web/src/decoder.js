@@ -238,7 +238,9 @@ function decodeTables(buf, start, end) {
   }
   if (nseen !== nEntries) throw new CodecError('corrupt tables message: entry index out of range');
   rc.check();
-  return { type: 'tables', version, hash, index, offsets, edges };
+  let maxTris = 0;
+  for (let u = 0; u < nEntries; u++) maxTris = Math.max(maxTris, offsets[u + 1] - offsets[u]);
+  return { type: 'tables', version, hash, index, offsets, edges, maxTris };
 }
 
 // ------------------------------------------------------------------ catalog
@@ -359,7 +361,8 @@ function decodeChanges(buf, start, end, tables, wantFine, stream) {
   const [step, level, R, C, T, P, BT, NP] = vals;
   const rcLen = end - pos;
   const budget = 400 * (rcLen + 8);
-  if (R > budget || C > budget || P > budget || NP > MAX_PALETTE || T > 16 * budget || BT > 16 * budget) {
+  const mt = useTables ? tables.maxTris : 0;
+  if (R > budget || C > budget || P > budget || NP > MAX_PALETTE || T > mt * C + 100 * (rcLen + 8) || BT > 100 * (rcLen + 8)) {
     throw new CodecError(`corrupt changes message: counts (${R}, ${C}, ${T}, ${P}, ${BT}) impossible for ${rcLen} coded bytes`);
   }
   const NC = 1 << CACHE_BITS;
@@ -435,10 +438,14 @@ function decodeChanges(buf, start, end, tables, wantFine, stream) {
     const S = 32 << sh, sz = 1 << sh;
     // corner labels
     let kk = 0;
+    // fold6 is an XOR of per-axis parts: fold6(x, y, z) = F(x) ^ F(y) << 1 ^ F(z) << 2
+    const fx0 = fold6(olx, 0, 0), fx1 = fold6(olx + sz, 0, 0), fy0 = fold6(0, oly, 0), fy1 = fold6(0, oly + sz, 0);
+    const fz0 = fold6(0, 0, olz), fz1 = fold6(0, 0, olz + sz);
+    const kxy0 = (olx * 131072 + oly) * 131072, kx1 = sz * 17179869184, ky1 = sz * 131072;
     for (let c = 0; c < 8; c++) {
-      const px = olx + (c & 1) * sz, py = oly + ((c >> 1) & 1) * sz, pz = olz + ((c >> 2) & 1) * sz;
-      const key = (px * 131072 + py) * 131072 + pz;
-      const slot = fold6(px, py, pz);
+      const bx = c & 1, by = (c >> 1) & 1, bz = c >> 2;
+      const key = kxy0 + bx * kx1 + by * ky1 + olz + bz * sz;
+      const slot = (bx ? fx1 : fx0) ^ (by ? fy1 : fy0) ^ (bz ? fz1 : fz0);
       let done = false, v = 0;
       if (ptK[slot] === key && (lexact || rc.bit(O.CKNOWN + Math.min(kk, 2)))) { v = ptV[slot]; done = true; }
       if (!done) {
