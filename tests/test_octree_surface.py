@@ -311,7 +311,7 @@ def test_random_refinements_random_labels_closed(seed, k, rounds, p, smoothing):
         near = (f.origin < (1 << (N - 2))).all(axis=1)
         f.subdivide(near & (rng.random(f.origin.shape[0]) < p))
         f.balance()
-    check_all(f, smoothing, tjunctions=smoothing == 0.0)
+    check_all(f, smoothing)
 
 
 def test_random_forests_exercise_every_face_sampling():
