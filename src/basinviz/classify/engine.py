@@ -20,6 +20,7 @@ from .detect import analyse, halton
 from .kernels import I_NATTR, kernel_module, module_source, thread_count
 
 DEFAULT_BATCH = 1 << 18
+SERIAL_BELOW = 512  # requests this small run on the calling thread (no parallel launch)
 
 
 @dataclass
@@ -29,6 +30,20 @@ class Classification:
     labels: np.ndarray
     catalog: AttractorCatalog
     iterations: int = 0  # samples computed by the kernels (for benchmarks)
+
+
+_prepared: dict[str, "Prepared"] = {}
+
+
+def prepare(spec) -> "Prepared":
+    """The :class:`Prepared` of ``spec`` (memoised by spec hash: small calls stay cheap)."""
+    h = _spec.spec_hash(spec)
+    prep = _prepared.get(h)
+    if prep is None:
+        if len(_prepared) > 64:
+            _prepared.clear()
+        prep = _prepared[h] = Prepared(spec)
+    return prep
 
 
 class Prepared:
@@ -57,9 +72,13 @@ class Prepared:
             grid, epts, eper, erad2, n_attr, ecoff, ecells = catalog.kernel_arrays()
             iset = st.iset(max_iter)
             iset[I_NATTR] = n_attr
-            with thread_count(threads):
-                self.mod.run_points(pts, starts, tries, self.p, iset, st.fset(), grid, epts, eper, erad2,
-                                    ecoff, ecells, labels, state, iters, tries_out)
+            args = (pts, starts, tries, self.p, iset, st.fset(), grid, epts, eper, erad2, ecoff, ecells,
+                    labels, state, iters, tries_out)
+            if n <= SERIAL_BELOW or threads == 1:
+                self.mod.run_points_serial(*args)
+            else:
+                with thread_count(threads):
+                    self.mod.run_points(*args)
         return labels, state, iters, tries_out
 
     def empty_catalog(self) -> AttractorCatalog:
@@ -221,7 +240,7 @@ def classify(spec, points, *, catalog=None, threads=None, executor=None, batch_s
         from .field import classify_field
 
         return classify_field(spec, pts, catalog=catalog, threads=threads, progress=progress)
-    prep = Prepared(spec)
+    prep = prepare(spec)
     if catalog is None:
         catalog = seeded_catalog(prep, threads=threads)
     else:

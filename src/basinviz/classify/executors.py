@@ -24,10 +24,10 @@ def _dask_task(spec_json: str, catalog_json: str, pts: np.ndarray, threads):
     """Worker side: rebuild spec and catalog, compile (disk-cached) and run the kernel."""
     from . import _spec
     from .catalog import AttractorCatalog
-    from .engine import Prepared
+    from .engine import prepare
 
     spec = _spec.spec_from_json(spec_json)
-    prep = Prepared(spec)
+    prep = prepare(spec)
     cat = AttractorCatalog.from_json(catalog_json)
     return prep.run(cat, pts, threads=threads)
 
