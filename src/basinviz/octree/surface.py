@@ -1,20 +1,28 @@
 """Surface of the current octree leaves, crack-free across cell sizes (§2, §3.1.2, §2.3).
 
-Public face: :func:`mesh_leaves` → :class:`LeafMesh`.
+Public face: :func:`mesh_leaves` → :class:`LeafMesh`; the octree calls::
+
+    res = mesh_leaves(forest.leaves(slots), cache=forest.cache, max_level=N,
+                      smoothing=0.0, edge_search=0, sampler=None)
+    res.offsets int64[M+1], res.triangles int32[T,3,3] (fine units), res.front/back int16[T],
+    res.kind uint8[T] (0 interface, 1 junction), res.cell_kind uint8[M] (0 empty, 1 binary,
+    2 general, 3 transition), res.extra_classifications (edge search)
 
 Per leaf the samples are its 8 corners plus the edge midpoints / face centres that are in
 the label cache (corners of finer neighbours; forest invariants 1–2). A leaf with only its
-corners is a plain Marching Cubes cell (generated tables of :mod:`basinviz.mesh.tables`,
-binary §2.1 / general §2.2 dissection with ``-4`` junction faces); a non-empty leaf with more
-samples is a transition cell (§3.1.2, Fig. 4) built in :mod:`basinviz.octree.transition`.
+corners is a plain Marching Cubes cell, triangulated by the mesh engineer's numba kernel
+:func:`basinviz.mesh.cells.triangulate_cells` (generated tables, binary §2.1 / general §2.2
+dissection with ``-4`` junction faces); a non-empty leaf with more samples is a transition
+cell (§3.1.2, Fig. 4) built in :mod:`basinviz.octree.transition`.
 Both decide each face from that face's samples alone, with the rule the cell on the other
 side uses, and place each vertex once per global sub-edge
 (:mod:`basinviz.octree.surface_edges`), so the union over all leaves is closed per label and
 free of cracks and T-junctions.
 
-Speed: leaves are grouped by their normalised sample pattern (label ranks, 26 bytes); the
-topology of each pattern is built once and memoised, positions are assembled with numpy per
-group.
+Speed: transition leaves are grouped by their normalised sample pattern (label ranks, 26
+bytes); the topology of each pattern is built once per process and kept in flattened tables,
+positions are gathered with numpy. A crossing sub-edge with a cached point inside (a
+neighbour two levels finer) raises ``ValueError`` instead of cracking.
 """
 from __future__ import annotations
 
