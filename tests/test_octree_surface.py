@@ -356,3 +356,50 @@ def test_every_transition_configuration_of_one_face_side():
             assert_closed_per_label(tri, front, back)
             assert_no_duplicates_or_degenerates(tri)
             assert_no_t_junctions(tri)
+
+
+def _patches(f, roots=None):
+    """{(root origin, face): set of cap triangles} via boundary_patch per (root, box face)."""
+    from basinviz.octree.boundary import boundary_patch
+    lv = f.leaves()
+    r = 1 << (f.N - 3)
+    root_of = lv.origin // r
+    out = {}
+    keys = {tuple(x) for x in root_of.tolist()} if roots is None else roots
+    for ro in keys:
+        sel = (root_of == ro).all(axis=1)
+        sub = Leaves(lv.origin[sel], lv.level[sel], lv.labels[sel])
+        for face in range(6):
+            a, side = face // 2, face % 2
+            if ro[a] != (7 if side else 0):
+                continue
+            bp = boundary_patch(sub, face=face, cache=f.cache, max_level=f.N)
+            out[(ro, face)] = {(tuple(map(tuple, t)), int(b)) for t, b in zip(bp.triangles.tolist(), bp.back.tolist())}
+    return out
+
+
+def test_boundary_patches_are_local():
+    """Re-emitting only the patches whose leaves changed or whose leaves' samples changed (the
+    leaves re-meshed beside a refinement) reproduces the full recomputation."""
+    from basinviz.octree.surface import leaf_samples
+    N = 5
+    fn = voronoi_field(N, [(0.1, 0.2, 0.3), (0.6, 0.1, 0.5), (0.3, 0.7, 0.2)])
+    f = MiniForest(N, fn)
+    before = _patches(f)
+    old = f.leaves()
+    old_s = leaf_samples(old.origin, old.level, old.labels, cache=f.cache, max_level=N)
+    old_map = {(tuple(o), int(l)): s.tobytes() for o, l, s in zip(old.origin.tolist(), old.level.tolist(), old_s)}
+    rng = np.random.default_rng(7)
+    f.subdivide(f.nonempty_corners() & (rng.random(f.origin.shape[0]) < 0.3))
+    f.balance()
+    new = f.leaves()
+    new_s = leaf_samples(new.origin, new.level, new.labels, cache=f.cache, max_level=N)
+    r = 1 << (N - 3)
+    touched = {tuple((o // r).tolist()) for o, l, s in zip(new.origin, new.level.tolist(), new_s)
+               if old_map.get((tuple(o.tolist()), l)) != s.tobytes()}
+    assert 0 < len(touched) < 512
+    after = dict(before)
+    after.update(_patches(f, touched))
+    full = _patches(f)
+    assert after.keys() == full.keys()
+    assert all(after[k] == full[k] for k in full)
