@@ -237,7 +237,36 @@ def _rctx(r_key, r_lev, N, L, Mc):
 
 
 @njit(cache=True)
-def _enc_cellset(st, buf, pr, base, N, lev, fkey, n, r_key, r_lev):
+def _split_extra(ck, cv, N, L, Mc, out):
+    """Per child of the split cell (L, Mc): 1 + intersected parent edges at that child's corner when
+    all 8 parent corner labels are in the corner cache, else 0 (FORMAT.md 4.3)."""
+    sh = N - L
+    x = _compact3(Mc) << sh
+    y = _compact3(Mc >> 1) << sh
+    z = _compact3(Mc >> 2) << sh
+    sz = np.int64(1) << sh
+    lab = np.zeros(8, np.int64)
+    for c in range(8):
+        px = x + (c & 1) * sz
+        py = y + ((c >> 1) & 1) * sz
+        pz = z + ((c >> 2) & 1) * sz
+        key = (px << 34) | (py << 17) | pz
+        slot = _slot3(px, py, pz)
+        if ck[slot] != key:
+            for q in range(8):
+                out[q] = 0
+            return
+        lab[c] = cv[slot]
+    for c in range(8):
+        n = 0
+        for a in range(3):
+            if lab[c] != lab[c ^ (1 << a)]:
+                n += 1
+        out[c] = 1 + n
+
+
+@njit(cache=True)
+def _enc_cellset(st, buf, pr, base, N, lev, fkey, n, r_key, r_lev, ck, cv):
     if n == 0:
         return 0
     sl = np.zeros(8 * 20, np.int64)
@@ -251,6 +280,7 @@ def _enc_cellset(st, buf, pr, base, N, lev, fkey, n, r_key, r_lev):
     s1[0] = n
     cr0 = np.zeros(8, np.int64)
     cr1 = np.zeros(8, np.int64)
+    extra = np.zeros(8, np.int64)
     while sp > 0:
         sp -= 1
         L = sl[sp]
@@ -276,12 +306,17 @@ def _enc_cellset(st, buf, pr, base, N, lev, fkey, n, r_key, r_lev):
             cr0[c] = j
             cr1[c] = j1
             j = j1
+        if _rctx(r_key, r_lev, N, L, Mc) == 1:
+            _split_extra(ck, cv, N, L, Mc, extra)
+        else:
+            for c in range(8):
+                extra[c] = 0
         count = 0
         for c in range(8):
             ne = 1 if cr1[c] > cr0[c] else 0
             if not (c == 7 and count == 0):
                 rc = _rctx(r_key, r_lev, N, L + 1, Mc * 8 + c)
-                enc_bit(st, buf, pr, base + 68 + ((L + 1) * 3 + min(count, 2)) * 4 + rc, ne)
+                enc_bit(st, buf, pr, base + 68 + ((((L + 1) * 3 + min(count, 2)) * 4 + rc) * 5 + extra[c]), ne)
             count += ne
         for c in range(7, -1, -1):
             if cr1[c] > cr0[c]:
@@ -394,10 +429,10 @@ def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kin
             enc_uint(st, buf, pr, M.PAL, np.int64(palette[i]) - np.int64(palette[i - 1]) - 1)
     stats[4] = st[4]
     z0 = np.zeros(0, np.int64)
-    err = _enc_cellset(st, buf, pr, M.TREE_R, N, r_lev, r_key, r_lev.shape[0], z0, z0)
+    err = _enc_cellset(st, buf, pr, M.TREE_R, N, r_lev, r_key, r_lev.shape[0], z0, z0, ck, cv)
     if err:
         return err, st, stats
-    err = _enc_cellset(st, buf, pr, M.TREE_A, N, a_lev, a_key, a_lev.shape[0], r_key, r_lev)
+    err = _enc_cellset(st, buf, pr, M.TREE_A, N, a_lev, a_key, a_lev.shape[0], r_key, r_lev, ck, cv)
     if err:
         return err, st, stats
     stats[5] = st[4]
@@ -757,12 +792,13 @@ def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kin
 # ------------------------------------------------------------------ decoder
 
 @njit(cache=True)
-def _dec_cellset(ds, buf, pr, base, N, out_lev, out_mor, n, r_key, r_lev):
+def _dec_cellset(ds, buf, pr, base, N, out_lev, out_mor, n, r_key, r_lev, ck, cv):
     if n == 0:
         return 0
     sl = np.zeros(8 * 20, np.int64)
     sm = np.zeros(8 * 20, np.int64)
     ne = np.zeros(8, np.int64)
+    extra = np.zeros(8, np.int64)
     sp = 1
     sl[0] = 0
     sm[0] = 0
@@ -783,13 +819,18 @@ def _dec_cellset(ds, buf, pr, base, N, out_lev, out_mor, n, r_key, r_lev):
             out_mor[got] = Mc
             got += 1
             continue
+        if _rctx(r_key, r_lev, N, L, Mc) == 1:
+            _split_extra(ck, cv, N, L, Mc, extra)
+        else:
+            for c in range(8):
+                extra[c] = 0
         count = 0
         for c in range(8):
             if c == 7 and count == 0:
                 ne[c] = 1
             else:
                 rc = _rctx(r_key, r_lev, N, L + 1, Mc * 8 + c)
-                ne[c] = dec_bit(ds, buf, pr, base + 68 + ((L + 1) * 3 + min(count, 2)) * 4 + rc)
+                ne[c] = dec_bit(ds, buf, pr, base + 68 + ((((L + 1) * 3 + min(count, 2)) * 4 + rc) * 5 + extra[c]))
             count += ne[c]
         for c in range(7, -1, -1):
             if ne[c]:
@@ -870,11 +911,11 @@ def decode_changes_kernel(buf, start, N, n_rem, n_add, n_tri, n_prem, n_padd, n_
             return 18
     pbits = _bitlen(P - 1) if P > 1 else 0
     z0 = np.zeros(0, np.int64)
-    err = _dec_cellset(ds, buf, pr, M.TREE_R, N, r_lev, r_mor, n_rem, z0, z0)
+    err = _dec_cellset(ds, buf, pr, M.TREE_R, N, r_lev, r_mor, n_rem, z0, z0, ck, cv)
     if err:
         return 2 if err < 0 else err
     r_key = r_mor << (3 * (N - r_lev))
-    err = _dec_cellset(ds, buf, pr, M.TREE_A, N, a_lev, a_mor, n_add, r_key, r_lev)
+    err = _dec_cellset(ds, buf, pr, M.TREE_A, N, a_lev, a_mor, n_add, r_key, r_lev, ck, cv)
     if err:
         return 3 if err < 0 else err
     prev_kind = 0

@@ -16,8 +16,8 @@ CENTROID_LINE = 25  # a fan centre: rounded mean of the line vertices sharing a 
 DELTA_GROUPS = 18
 
 _SIZES = [
-    ("TREE_R", 272),  # removed-cell tree: is-cell [17 levels * 4 rctx] + non-empty [17 * 3 count * 4 rctx]
-    ("TREE_A", 272),  # added-cell tree (rctx: relation of the node to the removed cells)
+    ("TREE_R", 1088),  # removed-cell tree: is-cell [17 levels * 4 rctx] + non-empty [17 * 3 count * 4 rctx * 5 split]
+    ("TREE_A", 1088),  # added-cell tree (rctx: relation of the node to the removed cells)
     ("PAL", UG),  # palette size and label deltas
     ("CKNOWN", 3),  # corner label equals the label already known for that lattice point, ctx min(k, 2)
     ("CINLIST", 4),  # corner label is one of the cell's k labels so far, ctx min(k, 4) - 1

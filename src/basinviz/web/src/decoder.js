@@ -65,7 +65,7 @@ export function crc32(bytes, start, end) {
 const UG = 1056; // uint group: 32 unary + 32*32 mantissa
 const MAX_PALETTE = 4096;
 const SIZES = [
-  ['TREE_R', 272], ['TREE_A', 272], ['PAL', UG], ['CKNOWN', 3], ['CINLIST', 4], ['CLIDX', 64],
+  ['TREE_R', 1088], ['TREE_A', 1088], ['PAL', UG], ['CKNOWN', 3], ['CINLIST', 4], ['CLIDX', 64],
   ['CPAL', 2 * MAX_PALETTE], ['KIND', 48], ['MODE', 4], ['VSAME', 4], ['VDELTA', 18 * UG], ['NT', 4 * UG],
   ['VNEW', 3], ['VIDX', 3 * 9 * 256], ['LINE', 128], ['MSEL', 8], ['FREE', 3 * UG], ['TLSAME', 4],
   ['TLIDX', 32], ['TLPAL', 2 * MAX_PALETTE], ['PLEVEL', 32], ['PMORTON', 2 * UG], ['PFACE', 16], ['PNT', UG],
@@ -276,7 +276,7 @@ function fold6(a, b, c) {
 const P2_48 = 281474976710656;
 const POW8 = Array.from({ length: 18 }, (_, i) => Math.pow(8, i));
 
-function decodeCellSet(rc, base, N, n, outLev, outMor, outOrg, rKey, rLev) {
+function decodeCellSet(rc, base, N, n, outLev, outMor, outOrg, rKey, rLev, ptK, ptV) {
   // Octree-coded cell set (FORMAT.md §4.3). Context rctx of a node: 0 no removed cell overlaps it, 1 it is a
   // removed cell, 2 it lies inside one, 3 it contains some; computed from the removed cells (ascending keys)
   // whose keys fall in the node's range, carried down the DFS stack as an index range.
@@ -285,6 +285,7 @@ function decodeCellSet(rc, base, N, n, outLev, outMor, outOrg, rKey, rLev) {
   const sl = new Int32Array(SZ), sm = new Float64Array(SZ), sx = new Int32Array(SZ), sy = new Int32Array(SZ), sz = new Int32Array(SZ);
   const sj0 = new Int32Array(SZ), sj1 = new Int32Array(SZ), src = new Int32Array(SZ);
   const ne = new Int32Array(8), cj0 = new Int32Array(8), cj1 = new Int32Array(8), crc = new Int32Array(8);
+  const extra = new Int32Array(8), plab = new Int32Array(8);
   let sp = 1, got = 0;
   const R = rKey.length;
   sj1[0] = R;
@@ -313,10 +314,24 @@ function decodeCellSet(rc, base, N, n, outLev, outMor, outOrg, rKey, rLev) {
       else if (p > cj0[c]) crc[c] = rKey[cj0[c]] === lo && rLev[cj0[c]] === L + 1 ? 1 : 3;
       else crc[c] = 0;
     }
+    extra.fill(0);
+    if (r === 1) { // a removed cell split: children near its intersected edges are likely non-empty
+      const sh = N - L, s1 = 1 << sh;
+      let known = true;
+      for (let c = 0; c < 8 && known; c++) {
+        const px = (x << sh) + (c & 1) * s1, py = (y << sh) + ((c >> 1) & 1) * s1, pz = (z << sh) + (c >> 2) * s1;
+        const slot = fold6(px, py, pz);
+        if (ptK[slot] !== (px * 131072 + py) * 131072 + pz) known = false;
+        else plab[c] = ptV[slot];
+      }
+      if (known) {
+        for (let c = 0; c < 8; c++) extra[c] = 1 + (plab[c] !== plab[c ^ 1]) + (plab[c] !== plab[c ^ 2]) + (plab[c] !== plab[c ^ 4]);
+      }
+    }
     let count = 0;
     for (let c = 0; c < 8; c++) {
       if (c === 7 && count === 0) ne[c] = 1;
-      else ne[c] = rc.bit(base + 68 + ((L + 1) * 3 + Math.min(count, 2)) * 4 + crc[c]);
+      else ne[c] = rc.bit(base + 68 + ((((L + 1) * 3 + Math.min(count, 2)) * 4 + crc[c]) * 5 + extra[c]));
       count += ne[c];
     }
     for (let c = 7; c >= 0; c--) {
@@ -385,11 +400,11 @@ function decodeChanges(buf, start, end, tables, wantFine, stream) {
   const pbits = NP > 1 ? bitlen(NP - 1) : 0;
   // cell trees
   const rLev = new Int32Array(R), rMor = new Float64Array(R), rOrg = new Int32Array(3 * R);
-  decodeCellSet(rc, O.TREE_R, N, R, rLev, rMor, rOrg, new Float64Array(0), new Int32Array(0));
+  decodeCellSet(rc, O.TREE_R, N, R, rLev, rMor, rOrg, new Float64Array(0), new Int32Array(0), st.ptK, st.ptV);
   const rKey = new Float64Array(R);
   for (let i = 0; i < R; i++) rKey[i] = rMor[i] * POW8[N - rLev[i]];
   const aLev = new Int32Array(C), aMor = new Float64Array(C), aOrg = new Int32Array(3 * C);
-  decodeCellSet(rc, O.TREE_A, N, C, aLev, aMor, aOrg, rKey, rLev);
+  decodeCellSet(rc, O.TREE_A, N, C, aLev, aMor, aOrg, rKey, rLev, st.ptK, st.ptV);
   const removed = new Float64Array(R);
   for (let i = 0; i < R; i++) removed[i] = rLev[i] * P2_48 + rMor[i];
   const ids = new Float64Array(C), levelArr = new Uint8Array(C);
