@@ -20,7 +20,7 @@ from .detect import analyse, halton
 from .kernels import I_NATTR, kernel_module, module_source, thread_count
 
 DEFAULT_BATCH = 1 << 18
-SERIAL_BELOW = 512  # requests this small run on the calling thread (no parallel launch)
+SERIAL_BELOW = 512  # requests this small run with one thread
 
 
 @dataclass
@@ -74,11 +74,9 @@ class Prepared:
             iset[I_NATTR] = n_attr
             args = (pts, starts, tries, self.p, iset, st.fset(), grid, epts, eper, erad2, ecoff, ecells,
                     labels, state, iters, tries_out)
-            if n <= SERIAL_BELOW or threads == 1:
-                self.mod.run_points_serial(*args)
-            else:
-                with thread_count(threads):
-                    self.mod.run_points(*args)
+            # small requests on one thread: waking the pool costs more than they do
+            with thread_count(1 if n <= SERIAL_BELOW else threads):
+                self.mod.run_points(*args)
         return labels, state, iters, tries_out
 
     def empty_catalog(self) -> AttractorCatalog:

@@ -298,19 +298,6 @@ def run_points(pts, starts, tries_in, p, iset, fset, grid, epts, eper, erad2, ec
 
 
 @njit(cache=True, nogil=True, error_model='numpy')
-def run_points_serial(pts, starts, tries_in, p, iset, fset, grid, epts, eper, erad2, ecoff, ecells, labels, state,
-                      iters, tries_out):
-    """:func:`run_points` on the calling thread only (small requests: no thread wake-up)."""
-    n = pts.shape[0]
-    chunk = iset[5]
-    for c in range((n + chunk - 1) // chunk):
-        s = c * chunk
-        e = min(n, s + chunk)
-        _run_chunk(s, e, pts, starts, tries_in, p, iset, fset, grid, epts, eper, erad2, ecoff, ecells, labels,
-                   state, iters, tries_out)
-
-
-@njit(cache=True, nogil=True, error_model='numpy')
 def trajectory(x, y, z, p, dt, nsub, out):
     """Record ``out.shape[0]`` samples after (x, y, z); returns how many are finite."""
     n = out.shape[0]
