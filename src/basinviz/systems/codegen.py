@@ -79,15 +79,17 @@ class _Emitter:
             op = _BIN[type(node.op)]
             return f"({e(node.left)} {op} {e(node.right, exponent=op == '**')})"
         if isinstance(node, ast.UnaryOp):
+            if isinstance(node.op, ast.Not):
+                return f"((not {e(node.operand)}) * 1.0)"
             return f"({_UN[type(node.op)]}{e(node.operand)})"
         if isinstance(node, ast.Compare):
             parts = [e(node.left)]
             for op, c in zip(node.ops, node.comparators):
                 parts += [_CMP[type(op)], e(c)]
-            return "(" + " ".join(parts) + ")"
+            return "((" + " ".join(parts) + ") * 1.0)"  # truth values are the floats 1.0 / 0.0
         if isinstance(node, ast.BoolOp):
             word = " and " if isinstance(node.op, ast.And) else " or "
-            return "(" + word.join(f"bool({e(v)})" for v in node.values) + ")"
+            return "((" + word.join(f"bool({e(v)})" for v in node.values) + ") * 1.0)"
         if isinstance(node, ast.Call):
             name = node.func.id
             args = [e(a) for a in node.args]
