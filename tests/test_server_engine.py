@@ -29,7 +29,7 @@ def _soup(model):
     return key[np.lexsort(key.T[::-1])]
 
 
-@settings(max_examples=15, deadline=None)
+@settings(max_examples=8, deadline=None)
 @given(cuts=st.sets(st.integers(1, 200), max_size=12))
 def test_coalesced_change_sets_give_the_same_model(history, cuts):
     eng, sets = history

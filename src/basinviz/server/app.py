@@ -87,8 +87,7 @@ def create_app(*, data_dir: str | os.PathLike | None = None, token: str | None =
     app.state.limits = limits
     app.state.scheduler = scheduler
     app.state.pool = pool
-    if scheduler:
-        os.environ.setdefault("BASINVIZ_SCHEDULER", scheduler)
+    executor = _LazyDask(scheduler) if scheduler else None
 
     @app.get("/api/health")
     def health():
@@ -146,7 +145,7 @@ def create_app(*, data_dir: str | os.PathLike | None = None, token: str | None =
                                            f"too many sessions: the server limit is {limits.max_sessions}"}))
             await ws.close(code=1013)
             return
-        s = Session(ws, pool=pool, store=store, limits=limits, registry=sessions)
+        s = Session(ws, pool=pool, store=store, limits=limits, registry=sessions, executor=executor)
         try:
             await s.run()
         finally:
@@ -166,6 +165,21 @@ def create_app(*, data_dir: str | os.PathLike | None = None, token: str | None =
     gated.state = app.state  # convenient for tests
     gated.fastapi = app
     return gated
+
+
+class _LazyDask:
+    """One ``DaskExecutor`` per app, connected on first use (``--scheduler tcp://…``)."""
+
+    def __init__(self, address: str):
+        self.address = address
+        self._ex = None
+
+    def get(self):
+        if self._ex is None:
+            from ..classify import DaskExecutor
+
+            self._ex = DaskExecutor(self.address)
+        return self._ex
 
 
 SPECIAL_COLORS = {-1: (110, 110, 110), -2: (40, 40, 40), -3: (0, 0, 0), -4: (200, 200, 200)}

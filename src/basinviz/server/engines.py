@@ -14,12 +14,12 @@ class EngineError(ValueError):
         self.extra = extra
 
 
-def make_engine(m: P.Start, *, settings: dict, store=None, cancel=None):
+def make_engine(m: P.Start, *, settings: dict, store=None, cancel=None, executor=None):
     """The engine for a ``start`` message: octree refiner + codec + store."""
     from .refiner_engine import RefinerEngine, build_spec
 
     spec = build_spec(m)
-    return RefinerEngine(spec, settings=settings, store=store, cancel=cancel)
+    return RefinerEngine(spec, settings=settings, store=store, cancel=cancel, executor=executor)
 
 
 def orbit(engine, point: np.ndarray, steps: int):

@@ -44,17 +44,6 @@ def build_spec(m):
     return spec
 
 
-def _executor():
-    import os
-
-    addr = os.environ.get("BASINVIZ_SCHEDULER")
-    if not addr:
-        return None
-    from ..classify import DaskExecutor
-
-    return DaskExecutor(addr)
-
-
 def _refiner_class():
     try:
         from ..octree import Refiner
@@ -64,7 +53,7 @@ def _refiner_class():
 
 
 class RefinerEngine:
-    def __init__(self, spec, *, settings: dict, store=None, cancel: threading.Event | None = None):
+    def __init__(self, spec, *, settings: dict, store=None, cancel: threading.Event | None = None, executor=None):
         from ..classify import AttractorCatalog
 
         self.spec = spec
@@ -86,7 +75,7 @@ class RefinerEngine:
         self.refiner = Refiner(spec, max_level=N, curvature=float(settings.get("curvature") or 0.0),
                                smoothing=float(settings.get("smoothing") or 0.0),
                                edge_search=int(settings.get("edge_search") or 0), catalog=catalog,
-                               executor=_executor())
+                               executor=executor)
         self._orig_classify = self.refiner._classify_domain
         self.refiner._classify_domain = self._classify_domain
         self._catalog_json = ds.load_catalog() if ds is not None else None
@@ -140,12 +129,13 @@ class RefinerEngine:
         if r.done:
             self._refresh_stats()
             return None
-        # several progressive units per step keep the per-step overhead low at coarse levels and
-        # steps short at fine ones (to follow the view and stop quickly, §3.2). The schedule is
+        # several progressive units per step keep the per-step overhead low (measured at level 8:
+        # 64 >> (p-4) units took 128 s, 512 >> (p-5) 34 s with ≤ 3 s steps) while steps stay short
+        # enough at fine levels (to follow the view and stop quickly, §3.2). The schedule is
         # deterministic: the final model depends on how units are grouped, and equal requests must
         # give equal models.
         p = int(r.upass[~r.udone].min()) if r.initialized and (~r.udone).any() else 3
-        units = max(1, 64 >> max(0, p - 4))
+        units = max(1, 512 >> max(0, p - 5))  # all 512 units up to pass 5, halving per pass after
         try:
             cs = r.step(view_dir, units=units)
         except _Cancelled:

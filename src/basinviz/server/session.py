@@ -33,12 +33,14 @@ DEFAULTS = dict(max_level=8, curvature=20.0, smoothing=0.0, edge_search=0, max_i
 
 
 class Session:
-    def __init__(self, ws: WebSocket, *, pool: ThreadPoolExecutor, store, limits: Limits, registry: dict):
+    def __init__(self, ws: WebSocket, *, pool: ThreadPoolExecutor, store, limits: Limits, registry: dict,
+                 executor=None):
         self.ws = ws
         self.pool = pool
         self.store = store
         self.limits = limits
         self.registry = registry
+        self.executor = executor  # lazily connected Dask executor (or None: local threads)
         self.id = secrets.token_urlsafe(9)
         self.engine = None
         self.engine_lock = threading.Lock()
@@ -208,7 +210,8 @@ class Session:
         loop = asyncio.get_running_loop()
         # build the engine (spec compile, store load) off the loop
         engine = await loop.run_in_executor(
-            self.pool, lambda: make_engine(m, settings=settings, store=self.store, cancel=self.cancel))
+            self.pool, lambda: make_engine(m, settings=settings, store=self.store, cancel=self.cancel,
+                                           executor=self.executor.get() if self.executor else None))
         old = self.engine
         self.generation += 1
         self.cancel = threading.Event()
@@ -309,11 +312,12 @@ class Session:
         # adapt within a message) and a slow client never builds a queue.
         if self._last_geom is not None and self.pending and not eng.stats().done:
             interval = min(2.0, max(0.1, (time.monotonic() - self.started_at) / 10.0))
-            wait = self._last_geom + interval - time.monotonic()
-            if wait > 0:
-                await asyncio.sleep(wait)
+            while (wait := self._last_geom + interval - time.monotonic()) > 0:
+                await asyncio.sleep(min(wait, 0.5))
                 if gen != self.generation:
                     return
+                if wait > 0.5:  # keep the progress panel live while geometry is held back
+                    await self.send_json(self.progress())
         batch, self.pending = [c for q, c in self.pending if q > self._snap_seq], []
         if batch:
             merged = batch[0] if len(batch) == 1 else await loop.run_in_executor(self.pool, eng.merge, batch)
