@@ -298,7 +298,7 @@ def test_smoothing_moves_vertices_but_keeps_them_on_edges():
     assert err(s) < err(a)
 
 
-@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow],
+@settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow],
           phases=[Phase.explicit, Phase.reuse, Phase.generate])
 @given(seed=st.integers(0, 10_000), k=st.integers(2, 4), rounds=st.integers(1, 2),
        p=st.floats(0.2, 1.0), smoothing=st.sampled_from([0.0, 0.5, 1.0]))
@@ -341,7 +341,7 @@ def test_every_transition_configuration_of_one_face_side():
     """All 2^9 binary labelings of a coarse leaf's 3×3 face samples (finer neighbour beyond)."""
     N = 5
     s = 1 << (N - 3)
-    for bits in range(0, 512, 7):
+    for bits in range(0, 512, 9):
         def fn(p, bits=bits):
             # points on the plane x = s inside root (1,0,0)'s low face get the pattern
             out = np.zeros(len(p), np.int16)

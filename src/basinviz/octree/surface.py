@@ -267,7 +267,8 @@ def _assemble(tab, inv, labmap, o_l, s_l, pos_entry):
         mp = vpos(c_own[m_own], mv)
         starts = np.cumsum(tab.nmem[cid]) - tab.nmem[cid]
         csum = np.add.reduceat(mp, starts, axis=0)
-        cpos = np.floor(csum / tab.nmem[cid][:, None] + 0.5).astype(np.int64)
+        n = tab.nmem[cid][:, None]
+        cpos = (2 * csum + n) // (2 * n)  # round half up, exact integers (docs/FORMAT.md fan centre)
         lo = o_l[c_own] * FINE + 1
         hi = (o_l[c_own] + s_l[c_own][:, None]) * FINE - 1
         cpos = np.clip(cpos, lo, hi)
