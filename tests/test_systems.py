@@ -159,6 +159,15 @@ def test_json_errors():
         SystemSpec.from_json(json.dumps(d))
 
 
+@pytest.mark.parametrize("name", list_systems())
+def test_to_text_round_trip(name):
+    s = system(name)
+    back = system_from_expressions(s.to_text(), kind=s.kind, variables=s.variables, params=s.params,
+                                   domain=s.domain, name=s.name, settings=s.settings)
+    assert back.equations == s.equations and back.definitions == s.definitions
+    assert back.hash == s.hash
+
+
 def test_custom_system_round_trip():
     s = system_from_expressions("r = x*x\nx' = a*r\ny' = y\nz' = where(z > 0, z, -z)",
                                 params={"a": (0.5, 0.0, 1.0)}, name="c", domain=((0, 0, 0), (1, 2, 3)))

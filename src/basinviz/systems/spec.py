@@ -265,6 +265,16 @@ class SystemSpec:
             raise SpecError(f"unknown classifier setting(s) {unknown}; valid: {sorted(known)}")
         return dataclasses.replace(self, settings=dataclasses.replace(self.settings, **kw))
 
+    def to_text(self) -> str:
+        """The expressions in the user text form (``name = …`` definitions, ``x' = …``
+        equations or ``label = …``), as accepted by ``system_from_expressions``."""
+        lines = [f"{n} = {e}" for n, e in self.definitions]
+        if self.kind == "field":
+            lines.append(f"label = {self.equations[0]}")
+        else:
+            lines += [f"{v}' = {e}" for v, e in zip(self.variables, self.equations)]
+        return "\n".join(lines) + "\n"
+
     # ---- serialisation and hash ---------------------------------------------------------
     def to_dict(self) -> dict:
         return {
