@@ -154,7 +154,7 @@ def test_thomas_reference():
     def rhs(x, y, z):
         return np.array([np.sin(y) - b * x, np.sin(z) - b * y, np.sin(x) - b * z])
 
-    final = _flow_reference(rhs, pts, 200.0)
+    final = _flow_reference(rhs, pts, 100.0, rtol=1e-7)
     ref, centres = _cluster(final, 1e-2)
     assert len(centres) == 2
     c = classify(spec, pts)
