@@ -151,7 +151,8 @@ function updateProgress() {
   $('#sTri').textContent = fmtInt(model.triangleCount);
   $('#sBytes').textContent = `${fmtBytes(bytesReceived)}${model.triangleCount ? ` · ${(bytesReceived / model.triangleCount).toFixed(2)} B/tri` : ''}`;
   $('#sRate').textContent = progress.done ? '–' : `${fmtInt(Math.max(0, rate))} points/s`;
-  $('#sStatus').textContent = progress.done ? 'done' : (paused ? 'paused' : 'refining');
+  $('#sStatus').textContent = progress.done ? 'done' : (paused ? 'paused'
+    : (model.triangleCount ? 'refining' : 'preparing (compiling, seeding attractors)…'));
   const ml = progress.max_level || 8;
   $('#progBar').style.width = `${progress.done ? 100 : Math.max(0, Math.min(100, ((progress.level - 3) / Math.max(1, ml - 3)) * 100))}%`;
 }
