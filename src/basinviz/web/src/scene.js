@@ -152,20 +152,24 @@ export class BasinScene {
     const sphere = new THREE.SphereGeometry(r, 18, 12);
     for (const a of attractors) {
       const col = new THREE.Color(colorOf(a.id));
-      const mat = new THREE.MeshStandardMaterial({ color: col, emissive: col.clone().multiplyScalar(0.35), roughness: 0.3 });
+      // glyphs stay visible through the (often opaque) basin that surrounds each attractor
+      const mat = new THREE.MeshBasicMaterial({ color: col, depthTest: false, transparent: true });
       const pts = a.points.slice(0, 64);
       for (const p of pts) {
         const s = new THREE.Mesh(sphere, mat);
         s.position.set(p[0], p[1], p[2]);
-        const ring = new THREE.Mesh(new THREE.SphereGeometry(r * 1.45, 18, 12),
-          new THREE.MeshBasicMaterial({ color: 0x000000, side: THREE.BackSide }));
+        s.renderOrder = 11;
+        const ring = new THREE.Mesh(new THREE.SphereGeometry(r * 1.5, 18, 12),
+          new THREE.MeshBasicMaterial({ color: 0xffffff, side: THREE.BackSide, depthTest: false, transparent: true }));
+        ring.renderOrder = 10;
         s.add(ring);
         this.glyphs.add(s);
       }
       if (pts.length > 1) {
         const g = new THREE.BufferGeometry().setFromPoints(pts.map(p => new THREE.Vector3(...p)));
-        const line = a.kind === 'cycle' ? new THREE.LineLoop(g, new THREE.LineBasicMaterial({ color: col }))
-          : new THREE.Points(g, new THREE.PointsMaterial({ color: col, size: r }));
+        const line = a.kind === 'cycle' ? new THREE.LineLoop(g, new THREE.LineBasicMaterial({ color: col, depthTest: false, transparent: true }))
+          : new THREE.Points(g, new THREE.PointsMaterial({ color: col, size: r, depthTest: false, transparent: true }));
+        line.renderOrder = 11;
         this.glyphs.add(line);
       }
     }
