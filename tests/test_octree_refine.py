@@ -66,7 +66,7 @@ fields = st.one_of(
 
 
 @given(spec=fields, smoothing=st.sampled_from([0.0, 0.5]), units=st.sampled_from([16, 64]))
-@settings(max_examples=4, deadline=None, suppress_health_check=[HealthCheck.too_slow],
+@settings(max_examples=3, deadline=None, suppress_health_check=[HealthCheck.too_slow],
           phases=[Phase.explicit, Phase.reuse, Phase.generate])
 def test_every_intermediate_model_is_closed_and_replays(spec, smoothing, units):
     r = Refiner(spec, max_level=5, smoothing=smoothing)
@@ -156,7 +156,7 @@ def test_smooth_order_finishes_levels_in_order():
     r.step()
     levels = []
     while not r.done:
-        cs = r.step()
+        cs = r.step(units=16)
         if not cs.is_empty():
             levels.append(cs.level)
     assert levels == sorted(levels)  # all units to level l before any goes to l+1

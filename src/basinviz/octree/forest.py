@@ -99,10 +99,6 @@ class Leaves:
     def __len__(self) -> int:
         return int(self.index.shape[0])
 
-    @property
-    def size(self) -> np.ndarray:
-        return np.int64(1) << (self._N - self.level) if hasattr(self, "_N") else None
-
 
 @njit(cache=True, inline="always")
 def _cid(level, x, y, z, N):

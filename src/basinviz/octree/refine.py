@@ -39,7 +39,7 @@ from ..lattice import ROOT_LEVEL, _spread3
 from .cache import MISSING, HashTable, LabelCache, hash_get
 from .changes import ChangeSet, Model
 from .consistency import check
-from .forest import INTERNAL, Forest, locate_near, locate_one
+from .forest import Forest, locate_near, locate_one
 
 _ALPHA = np.array([0.8191725133961645, 0.6710436067037893, 0.5497004779019703])  # R3 sequence (Roberts)
 
@@ -156,17 +156,15 @@ def _curvature(slots, org, lev, kind, lab, normal, N, nk, nv):
             out[k] = np.inf
             continue
         s = np.int64(1) << (N - lev[i])
-        h = s // 2
         best = np.inf
-        for ax in range(4):
-            for ay in range(4):
-                for az in range(4):
-                    if 0 < ax < 3 and 0 < ay < 3 and 0 < az < 3:
+        for ax in range(3):
+            for ay in range(3):
+                for az in range(3):
+                    if ax == 1 and ay == 1 and az == 1:
                         continue
-                    if h == 0 and (ax == 2 or ay == 2 or az == 2):
-                        continue
-                    j = locate_near(org[i, 0] + (-1, 0, h, s)[ax], org[i, 1] + (-1, 0, h, s)[ay],
-                                    org[i, 2] + (-1, 0, h, s)[az], lev[i] + 1, N, nk, nv)
+                    j = locate_near(org[i, 0] + (-1, 0, s)[ax] + (ax == 1) * (s // 2),
+                                    org[i, 1] + (-1, 0, s)[ay] + (ay == 1) * (s // 2),
+                                    org[i, 2] + (-1, 0, s)[az] + (az == 1) * (s // 2), lev[i] + 1, N, nk, nv)
                     if j < 0 or j == i or kind[j] != 1 or lab[j, 0] != lab[i, 0] or lab[j, 1] != lab[i, 1]:
                         continue
                     nj = normal[j]
@@ -246,6 +244,10 @@ class Refiner:
             raise ValueError(f"curvature threshold must be in [0, 180] degrees, got {curvature}")
         if int(probes) < 0 or int(edge_search) < 0:
             raise ValueError("probes and edge_search must be ≥ 0")
+        if not (0.0 <= float(smoothing) <= 4.0):
+            raise ValueError(f"smoothing factor must be in [0, 4], got {smoothing}")
+        if int(edge_search) > 0 and N > 15:
+            raise ValueError("edge_search needs max_level ≤ 15 (fine-unit keys of 21 bits per axis)")
         self.spec = spec
         self.settings = RefinerSettings(N, int(start_level), float(curvature), float(smoothing), int(edge_search),
                                         int(probes), int(unit_level))

@@ -16,9 +16,12 @@ other non-empty leaf is a **transition cell** built constructively with
   ``L`` is the smallest label that forms several runs. On a plain quad this is exactly the
   face-ambiguity rule of docs/ARCHITECTURE.md, so a transition cell agrees with a table cell,
   and on any polygon the two labels of a binary polygon decide alike;
-* loops of 3 vertices are one triangle; longer loops are fanned from a **centroid vertex**
-  (rounded to fine units, strictly inside the cell), so no triangle edge lies in a cell face
-  except the face segments themselves — no T-junctions with the finer neighbours;
+* a loop is fanned from its smallest vertex that shares no cube-face plane with any
+  non-adjacent loop vertex (so every chord runs strictly inside the cell and no fan triangle
+  can degenerate, whatever the smoothing shifts); when no vertex qualifies it is fanned from
+  a **centroid vertex** (rounded to fine units, strictly inside the cell). Either way no
+  triangle edge lies in a cell face except the face segments themselves — no T-junctions
+  with the finer neighbours;
 * with ≥ 3 labels every label is dissected; a loop of ``L`` equal to the reversed loop of
   ``M`` is emitted once (``back = L``, ``front = M``), unmatched loops get ``front = -4``.
 
@@ -234,6 +237,35 @@ def _pair(per_label, labels_here, dissect, canon):
     return out
 
 
+def _planes(v: int) -> frozenset:
+    """Cube-face planes ``(axis, 0|2)`` that contain local vertex ``v`` wherever it slides on
+    its sub-edge (a grid point: the planes through it)."""
+    if v < N_SUB:
+        a, b = GRID[SUB_START[v]], GRID[SUB_END[v]]
+    else:
+        a = b = GRID[v - GRID_V]
+    return frozenset((ax, int(a[ax])) for ax in range(3) if a[ax] == b[ax] and a[ax] in (0, 2))
+
+
+_PLANES = [_planes(v) for v in range(CENT_V)]
+
+
+def _fan_root(loop):
+    """Index of the smallest loop vertex that shares no cube-face plane with any vertex not
+    adjacent to it in the loop, or None. Fanning from it puts every chord strictly inside the
+    cell (no chord in a face: no T-junction, no triangle in a face) and no fan triangle can be
+    degenerate whatever the vertices' shifts along their sub-edges (each triangle has a face
+    segment and an apex off that face's plane)."""
+    k = len(loop)
+    if k == 3:
+        return 0
+    for r in sorted(range(k), key=lambda i: loop[i]):
+        pv = _PLANES[loop[r]]
+        if all(not (pv & _PLANES[loop[(r + d) % k]]) for d in range(2, k - 1)):
+            return r
+    return None
+
+
 def pattern_topology(pattern: bytes) -> Topology:
     """Topology of a leaf whose 26 samples (``SAMPLE_G`` order) have label ranks ``pattern``."""
     topo = _MEMO.get(pattern)
@@ -256,12 +288,15 @@ def _build(ranks: np.ndarray) -> Topology:
     polys = [p for fp in _face_polygons(present) for p in fp]
     per_label = {L: _loops_for(polys, rank_of_g, L) for L in dissect}
     for lp, b, fr, k in _pair(per_label, labels_here, dissect, _canon_loop):
-        if len(lp) == 3:
-            vt = [tuple(lp[::-1])]
+        rev = list(reversed(lp))
+        r = _fan_root(rev)
+        if r is not None:
+            k = len(rev)
+            o = rev[r:] + rev[:r]
+            vt = [(o[0], o[i], o[i + 1]) for i in range(1, k - 1)]
         else:
             c = CENT_V + len(cents)
             cents.append(np.array(lp, np.int64))
-            rev = list(reversed(lp))
             vt = [(c, rev[i], rev[(i + 1) % len(rev)]) for i in range(len(rev))]
         tris.extend(vt)
         back.extend([b] * len(vt)); front.extend([fr] * len(vt)); kind.extend([k] * len(vt))

@@ -22,8 +22,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .cache import MISSING, hash_get
-from ..lattice import point_keys
+from .cache import hash_get
 
 M = -32768
 
