@@ -157,6 +157,8 @@ def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, epe
     bhi0 = fset[5]
     bhi1 = fset[6]
     bhi2 = fset[7]
+    use_box = (blo0 > -np.inf or blo1 > -np.inf or blo2 > -np.inf or bhi0 < np.inf or bhi1 < np.inf
+               or bhi2 < np.inf)
     bx = np.zeros(BLOCK)
     by = np.zeros(BLOCK)
     bz = np.zeros(BLOCK)
@@ -207,8 +209,8 @@ def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, epe
             z = bz[l]
             lab = -3
             r2 = x * x + y * y + z * z
-            if not (r2 <= div2 and x >= blo0 and x <= bhi0 and y >= blo1 and y <= bhi1
-                    and z >= blo2 and z <= bhi2):
+            if not (r2 <= div2) or (use_box and not (x >= blo0 and x <= bhi0 and y >= blo1 and y <= bhi1
+                                                      and z >= blo2 and z <= bhi2)):
                 lab = -1
             else:
                 g = _lookup(x, y, z, grid, gb)
