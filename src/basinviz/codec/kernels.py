@@ -606,23 +606,34 @@ def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kin
             pf = lst[nl - 1]
             pb = lst[0]
             cnt2 = 0
+            prevline = 26
             for j in range(nt):
                 for vv in range(3):
                     q = tvi[3 * j + vv]
                     isnew = 1 if q == cnt2 else 0
                     if cnt2 > 0:
-                        enc_bit(st, buf, pr, M.VNEW + vv, isnew)
+                        sym = 0
+                        if isnew == 0:
+                            sym = 4
+                            if j > 0:
+                                for u in range(3):
+                                    if tvi[3 * (j - 1) + u] == q:
+                                        sym = 1 + u
+                                        break
+                        enc_tree(st, buf, pr, M.VREF + (vv + (3 if j > 0 else 0)) * 8, 3, sym)
+                        if sym == 4:
+                            nb = _bitlen(cnt2 - 1)
+                            enc_tree(st, buf, pr, M.VIDX + (vv * 9 + nb) * 256, nb, q)
                     if isnew == 0:
-                        nb = _bitlen(cnt2 - 1)
-                        enc_tree(st, buf, pr, M.VIDX + (vv * 9 + nb) * 256, nb, q)
                         continue
                     cnt2 += 1
                     line = vline[q]
-                    enc_tree(st, buf, pr, M.LINE + k * 32, 5, line)
+                    enc_tree(st, buf, pr, M.LINE + (k * 27 + prevline) * 32, 5, line)
+                    prevline = line
                     if line < M.N_LINES:
                         t = vt[q]
                         m = _choose_m(hk, hv, line, t, ox, oy, oz, S)
-                        enc_tree(st, buf, pr, M.MSEL + (1 if line >= 12 else 0) * 4, 2, m)
+                        enc_tree(st, buf, pr, M.MSEL + line * 4, 2, m)
                         if _enc_line_vertex(st, buf, pr, hk, hv, line, m, t, ox, oy, oz, S, 0, pexact):
                             return 106, st, stats
                     elif line == M.FREE_LINE:
@@ -1048,6 +1059,7 @@ def decode_changes_kernel(buf, start, N, n_rem, n_add, n_tri, n_prem, n_padd, n_
                 return 8
             cnt = 0
             ncent = 0
+            prevline = 26
             pf = lst[nl - 1]
             pb = lst[0]
             for j in range(nt):
@@ -1055,24 +1067,33 @@ def decode_changes_kernel(buf, start, N, n_rem, n_add, n_tri, n_prem, n_padd, n_
                     return 18
                 for vv in range(3):
                     isnew = 1
+                    q = -1
                     if cnt > 0:
-                        isnew = dec_bit(ds, buf, pr, M.VNEW + vv)
-                    if isnew == 0:
-                        nb = _bitlen(cnt - 1)
-                        q = dec_tree(ds, buf, pr, M.VIDX + (vv * 9 + nb) * 256, nb)
-                        if q >= cnt:
+                        sym = dec_tree(ds, buf, pr, M.VREF + (vv + (3 if j > 0 else 0)) * 8, 3)
+                        if sym > 4 or (j == 0 and 1 <= sym <= 3):
                             return 9
+                        if sym != 0:
+                            isnew = 0
+                            if sym == 4:
+                                nb = _bitlen(cnt - 1)
+                                q = dec_tree(ds, buf, pr, M.VIDX + (vv * 9 + nb) * 256, nb)
+                                if q >= cnt:
+                                    return 9
+                            else:
+                                q = tvi[3 * (j - 1) + sym - 1]
+                    if isnew == 0:
                         px = vx[q]
                         py = vy[q]
                         pz = vz[q]
                     else:
                         if cnt == M.MAX_CELL_VERTICES:
                             return 10
-                        line = dec_tree(ds, buf, pr, M.LINE + k * 32, 5)
+                        line = dec_tree(ds, buf, pr, M.LINE + (k * 27 + prevline) * 32, 5)
+                        prevline = line
                         if line > M.CENTROID_LINE:
                             return 11
                         if line < M.N_LINES:
-                            m = dec_tree(ds, buf, pr, M.MSEL + (1 if line >= 12 else 0) * 4, 2)
+                            m = dec_tree(ds, buf, pr, M.MSEL + line * 4, 2)
                             if m > 2:
                                 return 12
                             t = _dec_line_vertex(ds, buf, pr, hk, hv, line, m, ox, oy, oz, S, 0, pexact)

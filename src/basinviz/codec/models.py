@@ -28,10 +28,10 @@ _SIZES = [
     ("VSAME", 4),  # cached position reused, ctx implied*2 + (m != 0)
     ("VDELTA", DELTA_GROUPS * UG),  # sint offset from the segment midpoint, ctx log2(seg)-4
     ("NT", 4 * UG),  # triangles of an explicit cell, ctx kind
-    ("VNEW", 3),  # new vertex flag, ctx j
+    ("VREF", 6 * 8),  # vertex reference (3-bit tree: new, prev v0/v1/v2, index), ctx j + 3*(t>0)
     ("VIDX", 3 * 9 * 256),  # vertex index tree, ctx j, nbits
-    ("LINE", 4 * 32),  # 5-bit tree, ctx kind
-    ("MSEL", 2 * 4),  # 2-bit tree, ctx cross-line
+    ("LINE", 4 * 27 * 32),  # 5-bit tree, ctx (kind, line of the previous new vertex or 26)
+    ("MSEL", 24 * 4),  # 2-bit tree, ctx line
     ("FREE", 3 * UG),  # sint free-vertex coordinate relative to the cell origin, ctx axis
     ("TLSAME", 4),  # triangle labels equal the previous triangle's, ctx kind
     ("TLIDX", 2 * 16),  # candidate index tree (4 bits), ctx front/back
@@ -71,7 +71,7 @@ MODE = OFFSETS["MODE"]
 VSAME = OFFSETS["VSAME"]
 VDELTA = OFFSETS["VDELTA"]
 NT = OFFSETS["NT"]
-VNEW = OFFSETS["VNEW"]
+VREF = OFFSETS["VREF"]
 VIDX = OFFSETS["VIDX"]
 LINE = OFFSETS["LINE"]
 MSEL = OFFSETS["MSEL"]

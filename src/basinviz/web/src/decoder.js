@@ -67,7 +67,7 @@ const MAX_PALETTE = 4096;
 const SIZES = [
   ['TREE_R', 1088], ['TREE_A', 1088], ['PAL', UG], ['CKNOWN', 3], ['CINLIST', 4], ['CLIDX', 64],
   ['CPAL', 2 * MAX_PALETTE], ['KIND', 48], ['MODE', 4], ['VSAME', 4], ['VDELTA', 18 * UG], ['NT', 4 * UG],
-  ['VNEW', 3], ['VIDX', 3 * 9 * 256], ['LINE', 128], ['MSEL', 8], ['FREE', 3 * UG], ['TLSAME', 4],
+  ['VREF', 48], ['VIDX', 3 * 9 * 256], ['LINE', 4 * 27 * 32], ['MSEL', 96], ['FREE', 3 * UG], ['TLSAME', 4],
   ['TLIDX', 32], ['TLPAL', 2 * MAX_PALETTE], ['PLEVEL', 32], ['PMORTON', 2 * UG], ['PFACE', 16], ['PNT', UG],
   ['PREF', 48], ['PBACK', 3 * UG], ['PCOORD', 3 * UG], ['PBSAME', 1], ['PFOUT', 1], ['PLPAL', 2 * MAX_PALETTE],
 ];
@@ -524,24 +524,33 @@ function decodeChanges(buf, start, end, tables, wantFine, stream) {
     } else {
       const nt = rc.uint(O.NT + k * UG);
       if (nT + nt > T) throw new CodecError('corrupt changes message: more triangles than the header declares');
-      let cnt = 0, ncent = 0, pf = lst[nl - 1], pb = lst[0];
+      let cnt = 0, ncent = 0, prevline = 26, pf = lst[nl - 1], pb = lst[0];
       for (let j = 0; j < nt; j++) {
         rc.check();
         const tb = 9 * (nT + j);
         for (let vv = 0; vv < 3; vv++) {
-          let isnew = 1, px, py, pz, q;
-          if (cnt > 0) isnew = rc.bit(O.VNEW + vv);
+          let isnew = 1, px, py, pz, q = -1;
+          if (cnt > 0) {
+            const sym = rc.tree(O.VREF + (vv + (j > 0 ? 3 : 0)) * 8, 3);
+            if (sym > 4 || (j === 0 && sym >= 1 && sym <= 3)) throw new CodecError('corrupt changes message: vertex index out of range');
+            if (sym !== 0) {
+              isnew = 0;
+              if (sym === 4) {
+                const nb = bitlen(cnt - 1);
+                q = rc.tree(O.VIDX + (vv * 9 + nb) * 256, nb);
+                if (q >= cnt) throw new CodecError('corrupt changes message: vertex index out of range');
+              } else q = tvi[3 * (j - 1) + sym - 1];
+            }
+          }
           if (isnew === 0) {
-            const nb = bitlen(cnt - 1);
-            q = rc.tree(O.VIDX + (vv * 9 + nb) * 256, nb);
-            if (q >= cnt) throw new CodecError('corrupt changes message: vertex index out of range');
             px = vx[q]; py = vy[q]; pz = vz[q];
           } else {
             if (cnt === 256) throw new CodecError('corrupt changes message: too many vertices in one cell');
-            const line = rc.tree(O.LINE + k * 32, 5);
+            const line = rc.tree(O.LINE + (k * 27 + prevline) * 32, 5);
+            prevline = line;
             if (line > 25) throw new CodecError('corrupt changes message: invalid line id');
             if (line < 24) {
-              const m = rc.tree(O.MSEL + (line >= 12 ? 4 : 0), 2);
+              const m = rc.tree(O.MSEL + line * 4, 2);
               if (m > 2) throw new CodecError('corrupt changes message: invalid segment selector');
               const t = lineVertex(line, m, ox, oy, oz, S, 0);
               const h = S >> 1;
