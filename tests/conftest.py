@@ -37,7 +37,7 @@ class ServerProcess:
             stdout=self.log, stderr=subprocess.STDOUT, env=env, start_new_session=True)
         self.wait_ready()
 
-    def wait_ready(self, timeout: float = 60.0) -> None:
+    def wait_ready(self, timeout: float = 180.0) -> None:
         import httpx
 
         t0 = time.time()

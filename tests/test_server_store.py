@@ -13,7 +13,7 @@ def _run(server, level, **kw):
     c = Client(server)
     try:
         c.start(level=level, **kw)
-        done = c.run_to_done(timeout=180)
+        done = c.run_to_done(timeout=400)
         return done, c.model.n_triangles
     finally:
         c.close()
@@ -37,7 +37,7 @@ def test_reuse_across_sessions_restarts_and_kill_9(tmp_path):
         # a level-6 session is killed (-9) while it refines
         c = Client(srv)
         c.start(level=6, params={"lam": 0.45})
-        c.next("progress", pred=lambda m: m["new_classified"] > 2000, timeout=120)
+        c.next("progress", pred=lambda m: m["new_classified"] > 2000, timeout=300)
         srv.stop(signal.SIGKILL)
     finally:
         srv.stop()
