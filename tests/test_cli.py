@@ -81,3 +81,10 @@ def test_console_script_help_and_error_exit_code(tmp_path):
     assert r.returncode == 0
     names = [s["name"] for s in json.loads(r.stdout)]
     assert {"game3d", "lorenz"} <= set(names)
+
+
+def test_help_does_not_import_heavy_modules():
+    code = ("import sys; from basinviz.cli import build_parser; build_parser(['--help']); "
+            "print(sorted(m for m in ('numba', 'fastapi', 'scipy', 'dask') if m in sys.modules))")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0 and r.stdout.strip() == "[]", r.stdout + r.stderr

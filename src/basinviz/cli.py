@@ -355,7 +355,17 @@ def _add_common(p, *, scheduler=True):
     p.add_argument("--json", action="store_true", help="print label fractions and attractors as JSON")
 
 
-def build_parser() -> argparse.ArgumentParser:
+def _command_of(argv) -> str | None:
+    """The subcommand named in ``argv`` (first non-option word), if any."""
+    for a in sys.argv[1:] if argv is None else argv:
+        if not a.startswith("-"):
+            return a
+    return None
+
+
+def build_parser(argv=None) -> argparse.ArgumentParser:
+    """The parser; subcommands whose options need heavy imports get them only when named."""
+    command = _command_of(argv)
     parser = argparse.ArgumentParser(prog="basinviz", description="Basins of attraction of 3D dynamical systems.")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     sub.required = True
@@ -406,9 +416,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_cmd_export)
 
     p = sub.add_parser("serve", help="serve the web app (§5): one refinement session per browser tab")
-    from .server.serve import add_serve_arguments
+    if command == "serve":  # importing the server pulls in fastapi + numba: keep `basinviz --help` fast
+        from .server.serve import add_serve_arguments
 
-    add_serve_arguments(p)
+        add_serve_arguments(p)
     p.set_defaults(func=_cmd_serve)
 
     p = sub.add_parser("systems", help="list built-in systems with parameters and ranges")
@@ -419,7 +430,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv=None) -> int:
-    parser = build_parser()
+    parser = build_parser(argv)
     args = parser.parse_args(argv)
     try:
         return int(args.func(args) or 0)
