@@ -364,3 +364,25 @@ def test_concurrent_session_limit(tmp_path):
                 assert m["type"] == "error" and m["fatal"] and "server limit is 1" in m["message"]
         with tc.websocket_connect("/ws") as third:  # the slot is free again
             assert third.receive_json()["type"] == "hello"
+
+
+def test_scheduler_option_classifies_on_dask(tmp_path):
+    """``basinviz serve --scheduler tcp://…``: the session's classifications run on the Dask cluster."""
+    from distributed import LocalCluster
+    from fastapi.testclient import TestClient
+
+    from basinviz.server import create_app
+
+    with LocalCluster(n_workers=1, threads_per_worker=1, processes=False, dashboard_address=None) as cluster:
+        app = create_app(data_dir=tmp_path, scheduler=cluster.scheduler_address)
+        with TestClient(app) as tc, tc.websocket_connect("/ws") as ws:
+            assert ws.receive_json()["type"] == "hello"
+            ws.send_text(json.dumps({"type": "start", "system": "game3d", "settings": {"max_level": 4}}))
+            while True:
+                m = ws.receive()
+                if m.get("text") and '"done":true' in m["text"]:
+                    done = json.loads(m["text"])
+                    break
+            assert done["new_classified"] > 500 and done["triangles"] > 0
+        tasks = cluster.scheduler.task_prefixes if hasattr(cluster.scheduler, "task_prefixes") else {}
+        assert any("dask_task" in k for k in tasks), list(tasks)

@@ -78,6 +78,8 @@ def create_app(*, data_dir: str | os.PathLike | None = None, token: str | None =
         for s in list(sessions.values()):
             s.cancel.set()
         pool.shutdown(wait=False, cancel_futures=True)
+        if executor is not None and executor._ex is not None:
+            executor._ex.close()
 
     app = FastAPI(title="basinviz", version=__version__, lifespan=lifespan)
     pool = ThreadPoolExecutor(max_workers=workers or max(2, (os.cpu_count() or 2)), thread_name_prefix="basinviz")
