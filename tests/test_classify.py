@@ -230,3 +230,27 @@ def test_progress_and_local_executor():
     c = classify(spec, pts, executor=LocalExecutor(threads=1), batch_size=1000, progress=lambda d, t: seen.append(d))
     assert seen == [0, 1000, 2000, 3000, 4000, 5000]
     assert c.iterations > 0 and c.labels.shape == (5000,)
+
+
+def _recurrent_run_slow(cells, k):
+    first, run = set(), 0
+    for i, c in enumerate(cells):
+        if c in first:
+            run += 1
+            if run >= k:
+                return i
+        else:
+            first.add(c)
+            run = 0
+    return -1
+
+
+from hypothesis import given, settings, strategies as hst  # noqa: E402
+
+
+@settings(max_examples=150, deadline=None)
+@given(hst.lists(hst.integers(0, 40), max_size=300), hst.integers(1, 40))
+def test_recurrence_run_matches_sequential_definition(cells, k):
+    from basinviz.classify.detect import _first_recurrent_run
+
+    assert _first_recurrent_run(np.array(cells, np.int64), k) == _recurrent_run_slow(cells, k)

@@ -42,6 +42,20 @@ def halton(n: int, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     return lo + out * (hi - lo)
 
 
+def _first_recurrent_run(cells: np.ndarray, k: int) -> int:
+    """Index where the first run of ``k`` consecutive visits of already-visited cells ends, or -1."""
+    _, first, inv = np.unique(cells, return_index=True, return_inverse=True)
+    hit = first[inv] < np.arange(cells.size)  # this cell was visited before
+    if cells.size < k:
+        return -1
+    # run length of hits ending at each index
+    idx = np.arange(cells.size)
+    last_miss = np.maximum.accumulate(np.where(hit, -1, idx))
+    run = idx - last_miss
+    ok = np.flatnonzero(run >= k)
+    return int(ok[0]) if ok.size else -1
+
+
 def spectral_radius(mod, pt, p, st, k) -> float:
     """Spectral radius of the Jacobian of the k-fold sample map at ``pt`` (central differences)."""
     J = np.empty((3, 3))
@@ -132,18 +146,7 @@ def analyse(mod, state: np.ndarray, p: np.ndarray, st, catalog: AttractorCatalog
     cells = catalog.cell_of(traj)
     if np.any(cells < 0):
         return "unresolved", None
-    first = {}
-    run = 0
-    found = -1
-    for i, c in enumerate(cells.tolist()):
-        if c in first:
-            run += 1
-            if run >= RECUR:
-                found = i
-                break
-        else:
-            first[c] = i
-            run = 0
+    found = _first_recurrent_run(cells, RECUR)
     if found < 0:
         return "unresolved", None
     more = np.empty((SET_RECORD, 3))
