@@ -2,8 +2,15 @@
 
 Public face: :func:`classify`, :func:`slice`, :class:`Classification`, :class:`SliceResult`,
 :class:`AttractorCatalog`, :class:`LocalExecutor`, :class:`DaskExecutor`.
+
+The module itself is callable — ``basinviz.classify(spec, points)`` is :func:`classify` — because
+``basinviz.classify`` is the public function *and* this subpackage: once the subpackage is imported
+the attribute ``basinviz.classify`` is this module, so calling it delegates to :func:`classify`.
 """
 from __future__ import annotations
+
+import sys
+import types
 
 from .catalog import Attractor, AttractorCatalog
 from .engine import Classification, classify
@@ -12,3 +19,13 @@ from .slices import SliceResult, slice
 
 __all__ = ["classify", "slice", "Classification", "SliceResult", "Attractor", "AttractorCatalog",
            "LocalExecutor", "DaskExecutor"]
+
+
+class _CallableModule(types.ModuleType):
+    """``basinviz.classify`` module that can be called like :func:`classify`."""
+
+    def __call__(self, spec, points, **options):
+        return classify(spec, points, **options)
+
+
+sys.modules[__name__].__class__ = _CallableModule
