@@ -218,3 +218,21 @@ def test_game3d_level6_closed_with_all_five_regions():
     labels = set(np.unique(np.concatenate([fr, bk])).tolist()) - {-3, -4}
     assert labels == {-1, 0, 1, 2, 3}
     assert r.stats()["classified_points"] < 0.3 * 65 ** 3
+
+
+def test_full_changeset_after_batch_run_and_mid_session():
+    spec = system("torus")
+    r = Refiner(spec, max_level=5)
+    r.run(until_level=4, emit=False)  # batch: no change sets
+    m = Model()
+    m.apply(r.full_changeset())
+    assert all(np.array_equal(x, y) for x, y in zip(m.soup(), r.current_model().soup()))
+    # continue progressively on the same client model, then resend everything mid-session
+    for _ in range(3):
+        m.apply(r.step(units=8))
+    m.apply(r.full_changeset())  # removes what was emitted, adds the whole model
+    while not r.done:
+        m.apply(r.step(units=64))
+    tri, fr, bk, _ = m.soup()
+    assert closed_per_label(tri, fr, bk)
+    assert all(np.array_equal(x, y) for x, y in zip(m.soup(), r.current_model().soup()))

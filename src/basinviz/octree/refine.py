@@ -672,21 +672,27 @@ class Refiner:
             on_change=None, emit: bool | None = None) -> "Refiner":
         """Step until done (or every open unit's pass reached ``until_level``). ``units``: units per
         step (default: all units of a pass at once without a view direction, 1 with one);
-        ``progress(refiner)`` after each step; ``on_change(change_set)`` receives every change set."""
+        ``progress(refiner)`` after each step; ``on_change(change_set)`` receives every change set.
+        ``emit=False`` builds no change sets during this call (batch computation; a client then needs
+        :meth:`full_changeset`)."""
+        prev = self.emit
         if emit is not None:
             self.emit = bool(emit)
         lim = self.max_level if until_level is None else int(until_level)
         k = units if units is not None else (1 if view_dir is not None else self.upass.shape[0])
-        while True:
-            if self.initialized:
-                open_ = ~self.udone
-                if not open_.any() or self.upass[open_].min() >= lim:
-                    break
-            cs = self.step(view_dir, units=k)
-            if on_change is not None:
-                on_change(cs)
-            if progress is not None:
-                progress(self)
+        try:
+            while True:
+                if self.initialized:
+                    open_ = ~self.udone
+                    if not open_.any() or self.upass[open_].min() >= lim:
+                        break
+                cs = self.step(view_dir, units=k)
+                if on_change is not None:
+                    on_change(cs)
+                if progress is not None:
+                    progress(self)
+        finally:
+            self.emit = prev
         return self
 
     def preview_slice(self, axis, at, res, extent=None, *, res_v=None) -> np.ndarray:
