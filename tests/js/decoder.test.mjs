@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import { readFileSync, readdirSync, existsSync } from 'node:fs';
 import { join, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { Decoder, MeshModel, CodecError } from '../../src/basinviz/web/src/decoder.js';
+import { Decoder, MeshModel, CodecError, crc32 } from '../../src/basinviz/web/src/decoder.js';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const dirs = [join(here, 'vectors')];
@@ -95,6 +95,27 @@ for (const dir of dirs) {
         }
       }
       assert.ok(threw > 150, `most mutations are detected (${threw}/200)`);
+    });
+
+    test(`vectors ${name}: mutated bodies with a valid checksum reach the decoder: only CodecError`, () => {
+      const rng = lcg(777);
+      const bytes = files.map((f) => readFileSync(f));
+      let threw = 0, ok = 0;
+      for (let it = 0; it < 300; it++) {
+        const dec = new Decoder();
+        for (let k = 0; k < bytes.length; k++) { // replay a prefix so streams and tables are in place
+          const i = rng() * bytes.length | 0;
+          if (k === i || k === bytes.length - 1) {
+            const m = mutate(bytes[k], rng);
+            if (m.length > 9) { const c = crc32(m, 0, m.length - 4); m[m.length - 4] = c & 255; m[m.length - 3] = (c >>> 8) & 255; m[m.length - 2] = (c >>> 16) & 255; m[m.length - 1] = c >>> 24; }
+            try { dec.decode(m); ok++; } catch (e) { if (!(e instanceof CodecError)) throw e; threw++; }
+            break;
+          }
+          dec.decode(bytes[k]);
+        }
+      }
+      assert.equal(threw + ok, 300);
+      assert.ok(threw > 0);
     });
   }
 }
