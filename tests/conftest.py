@@ -56,8 +56,10 @@ class ServerProcess:
         """One short session so numba caches are loaded and the seeding sample is known (warm server)."""
         import json
 
+        import httpx
         from websockets.sync.client import connect
 
+        httpx.get(self.url + "/api/systems", timeout=60)  # built once per process
         with connect(self.url.replace("http", "ws") + "/ws", max_size=None) as ws:
             ws.recv(timeout=30)
             ws.send(json.dumps({"type": "start", "system": "game3d", "settings": {"max_level": level}}))

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import asyncio
+import functools
 from contextlib import asynccontextmanager
 import io
 import json
@@ -203,22 +204,22 @@ def slice_png(labels: np.ndarray, catalog: list[dict]) -> bytes:
     return buf.getvalue()
 
 
+@functools.lru_cache(maxsize=1)
+def _systems_cached() -> tuple:
+    return tuple(_list_systems())
+
+
 def list_systems_json() -> list[dict]:
-    """Built-in systems with their parameters (empty list if the systems stage is missing)."""
-    try:
-        from ..systems import list_systems, system
-    except Exception:
-        return [{"name": "game3d", "kind": "map", "params": [
-            {"name": "mu", "default": 1.95, "lo": 0.0, "hi": 4.0, "doc": ""},
-            {"name": "lam", "default": 0.5, "lo": 0.0, "hi": 1.0, "doc": ""}],
-            "domain": [[-0.5, -0.5, -0.5], [1.8, 1.8, 1.8]], "doc": "stand-in"}]
+    """Built-in systems with their parameters (built once per process)."""
+    return [dict(s) for s in _systems_cached()]
+
+
+def _list_systems() -> list[dict]:
+    from ..systems import list_systems, system
+
     out = []
     for name in list_systems():
-        try:
-            spec = system(name)
-        except Exception:
-            continue
-        out.append(describe_spec(spec))
+        out.append(describe_spec(system(name)))
     return out
 
 

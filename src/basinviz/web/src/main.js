@@ -19,7 +19,7 @@ let dirty = false, lastBuild = 0, bytesReceived = 0, generation = 0, started = f
 let progress = { level: 0, classified: 0, triangles: 0, done: false };
 let paused = false, limits = null, domainKey = '';
 let rateWindow = [];
-const timing = { connected: null, firstSurface: null };
+const timing = { connected: null, startSent: null, started: null, firstFrame: null, firstSurface: null };
 
 const systems = new SystemPanel({
   state,
@@ -57,7 +57,10 @@ function onBinary(buf) {
   if (resyncing) return;  // frames before the server's reset refer to the model we dropped
   try {
     const msg = decoder.decode(buf);
-    if (msg.type === 'changes') { model.apply(msg); dirty = true; }
+    if (msg.type === 'changes') {
+      if (timing.firstFrame === null) timing.firstFrame = performance.now();
+      model.apply(msg); dirty = true;
+    }
   } catch (e) {
     // a frame we cannot decode or apply: ask for the whole model again instead of drawing garbage
     console.warn(`lost sync with the server model (${e.message}); resynchronising`);
@@ -77,6 +80,7 @@ function onJson(m) {
       break;
     case 'started': {
       generation = m.generation; started = true;
+      if (timing.started === null) timing.started = performance.now();
       decoder = new Decoder(); model = new MeshModel(); dirty = true; bytesReceived = 0; resyncing = false;
       scene.clearModel();
       const key = JSON.stringify([m.system, m.domain]);
@@ -136,6 +140,7 @@ function onJson(m) {
 }
 
 function startSystem(msg) {
+  if (timing.startSent === null) timing.startSent = performance.now();
   send({ ...msg, settings: settingsFromUi(), view: scene.viewDir() });
 }
 
