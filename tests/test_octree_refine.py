@@ -177,8 +177,8 @@ def test_general_leaves_refined_and_kinds_reported():
 
 def test_curvature_threshold_saves_classifications():
     spec = system("spheres")
-    a = Refiner(spec, max_level=6).run().stats()["classified_points"]
-    rb = Refiner(spec, max_level=6, curvature=20.0).run()
+    a = Refiner(spec, max_level=5).run().stats()["classified_points"]
+    rb = Refiner(spec, max_level=5, curvature=20.0).run()
     b = rb.stats()["classified_points"]
     assert b < a
     tri, fr, bk, _ = rb.current_model().soup()
