@@ -123,19 +123,37 @@ def _flow_reference(rhs, pts, T, *, rtol=1e-8):
     return sol.y[:, -1].reshape(3, -1).T
 
 
+def _rk4_numpy(rhs, pts, dt, n):
+    """Classical RK4 with a fixed step, vectorised over points in plain numpy (independent of the
+    generated numba kernels; its accuracy is checked against solve_ivp in test_classify.py)."""
+    u = pts.T.copy()
+    h2, h6 = 0.5 * dt, dt / 6.0
+    with np.errstate(all="ignore"):
+        for _ in range(n):
+            k1 = rhs(*u)
+            k2 = rhs(*(u + h2 * k1))
+            k3 = rhs(*(u + h2 * k2))
+            k4 = rhs(*(u + dt * k3))
+            u = u + h6 * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
+    return u.T
+
+
 def test_lorenz_reference():
-    # rho = 13 (< 13.93: no chaotic saddle yet), so each point's fate is well conditioned. At the
-    # default rho = 20 transient chaos makes ~2 % of random points depend on the integration
-    # error itself (two scipy references at rtol 1e-8 / 1e-10 disagree on 1.9 %); there the
-    # acceptance is the symmetry test in test_classify.py. See docs/CLASSIFY.md.
-    spec = systems.system("lorenz", rho=13.0)
+    # the default rho = 20 has a chaotic saddle (transient chaos): for ~2 % of random points the
+    # fate depends on the integration error itself (two scipy references at rtol 1e-8 / 1e-10
+    # disagree on 1.9 %), so the reference integrates with the documented method and step
+    # (RK4, dt = settings.dt) — its own numpy code — for t = 150 (all orbits are within 0.5 of
+    # C± by t = 82) and assigns each point to the nearer fixed point. See docs/CLASSIFY.md.
+    spec = systems.system("lorenz")
     pts = _points(spec)
-    s, r, b = 10.0, 13.0, 8 / 3
+    s, r, b = 10.0, 20.0, 8 / 3
+    assert dict(zip(spec.param_names, spec.param_array())) == {"sigma": s, "rho": r, "beta": b}
 
     def rhs(x, y, z):
         return np.array([s * (y - x), x * (r - z) - y, x * y - b * z])
 
-    final = _flow_reference(rhs, pts, 150.0)
+    dt = spec.settings.dt
+    final = _rk4_numpy(rhs, pts, dt, int(round(150.0 / dt)))
     c0 = np.sqrt(b * (r - 1))
     fixed = np.array([[-c0, -c0, r - 1], [c0, c0, r - 1]])
     d = np.linalg.norm(final[:, None] - fixed[None], axis=2)
@@ -144,6 +162,7 @@ def test_lorenz_reference():
     c = classify(spec, pts)
     agree, mapping = _agreement(c.labels, ref)
     assert agree >= 0.99, (agree, mapping)
+    assert len(c.catalog) == 2
 
 
 def test_thomas_reference():
@@ -164,9 +183,11 @@ def test_thomas_reference():
 
 @pytest.mark.slow
 def test_lorenz84_reference():
-    # dt = 0.0025 (same 0.2 sample time): with RK4 at dt = 0.01 the integration error (~1e-7 by
-    # t = 2) flips the fate of ~1.5 % of random points near the fractal basin boundaries.
-    spec = systems.system("lorenz84").with_settings(dt=0.0025, sample_steps=80)
+    # at the defaults (dt = 0.0025, 80 steps per sample): with RK4 at dt = 0.01 the integration
+    # error (~1e-7 by t = 2) flipped the fate of ~1.5 % of random points near the fractal basin
+    # boundaries, hence that default (docs/SYSTEMS.md).
+    spec = systems.system("lorenz84")
+    assert spec.settings.dt == 0.0025
     pts = _points(spec)
     a, b, F, G = 0.25, 4.0, 6.846, 1.287
 

@@ -87,8 +87,8 @@ def _lorenz84() -> SystemSpec:
             Param("G", 1.287, 0.0, 5.0, "asymmetric thermal forcing"),
         ),
         domain=((-1.5, -2.5, -2.5), (2.5, 2.5, 2.5)),
-        settings=ClassifierSettings(max_iter=3000, check_every=16, diverge_norm=1e6, dt=0.01,
-                                    sample_steps=20, tol=1e-5, max_period=16, grid_res=64, confirm=3),
+        settings=ClassifierSettings(max_iter=3000, check_every=16, diverge_norm=1e6, dt=0.0025,
+                                    sample_steps=80, tol=1e-5, max_period=16, grid_res=64, confirm=3),
         description=("Lorenz' 1984 low-order model of the general circulation. At the defaults a stable "
                      "fixed point near (0.0175, 1.3033, 0.0926) coexists with two large-amplitude attractors "
                      "(x in [-0.62, 2.18] and x in [-0.43, 2.10]; nearby orbits do not separate exponentially) "
