@@ -60,14 +60,17 @@ class ServerProcess:
         from websockets.sync.client import connect
 
         httpx.get(self.url + "/api/systems", timeout=60)  # built once per process
-        with connect(self.url.replace("http", "ws") + "/ws", max_size=None) as ws:
-            ws.recv(timeout=30)
-            ws.send(json.dumps({"type": "start", "system": "game3d", "settings": {"max_level": level}}))
-            t0 = time.time()
-            while time.time() - t0 < 120:
-                m = ws.recv(timeout=120)
-                if isinstance(m, str) and '"done":true' in m:
-                    return
+        # default Game3D, and λ = 0.47 at level 3 only (the browser test refines it further)
+        for params, lv in (({}, level), ({"lam": 0.47}, 3)):
+            with connect(self.url.replace("http", "ws") + "/ws", max_size=None) as ws:
+                ws.recv(timeout=30)
+                ws.send(json.dumps({"type": "start", "system": "game3d", "params": params,
+                                    "settings": {"max_level": lv}}))
+                t0 = time.time()
+                while time.time() - t0 < 120:
+                    m = ws.recv(timeout=120)
+                    if isinstance(m, str) and '"done":true' in m:
+                        break
 
     def read_log(self) -> str:
         self.log.flush()

@@ -48,16 +48,19 @@ def wait_for(pg, cond, timeout=60.0, what="condition"):
 
 
 def test_loads_without_errors_first_surface_fast_and_grows(page, server):
-    page.goto(view_url(server, settings={"max_level": 5, "curvature": 20, "smoothing": 0, "edge_search": 0}))
+    # λ = 0.47 is known to the store only at level 3 (conftest warm-up): levels 4-6 must be refined
+    page.goto(view_url(server, mode="builtin", system="game3d", params={"lam": 0.47},
+                       settings={"max_level": 6, "curvature": 20, "smoothing": 0, "edge_search": 0}))
     page.wait_for_function("window.basinviz && window.basinviz.timing().firstSurfaceMs !== null", timeout=20000)
     first = page.evaluate("window.basinviz.timing().firstSurfaceMs")
     assert first < 2000, f"first surface after {first:.0f} ms"
     s1 = stats(page)
     s2 = wait_for(page, lambda s: s["triangles"] > s1["triangles"] * 1.5 or s["done"], what="triangles to grow")
+    assert not s1["done"]
     assert s2["triangles"] > s1["triangles"] and s2["bytesReceived"] > s1["bytesReceived"]
     assert s2["level"] >= s1["level"]
     done = wait_for(page, lambda s: s["done"], timeout=120, what="refinement to finish")
-    assert done["level"] == 5 and done["classified"] > 0
+    assert done["level"] == 6 and done["classified"] > 0
     # the canvas shows a surface: many distinct colours, not just the background
     img = np.asarray(Image.open(io.BytesIO(page.locator("#gl").screenshot())).convert("RGB"))
     bg = np.array([14, 17, 22])
