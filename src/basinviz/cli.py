@@ -227,15 +227,12 @@ def _cmd_compute(args) -> int:
     import os
     import resource
     import time
-    import tracemalloc
 
     from .octree import Refiner, bvz
 
     if args.out:
         _out_kind(args.out, ("bvz",))
     spec = _spec_from_args(args)
-    Refiner(spec, max_level=4).run()  # load compiled kernels before measuring memory
-    tracemalloc.start()
     t0 = time.perf_counter()
     if args.resume:
         r = bvz.load(args.resume, executor=_executor(args))
@@ -271,8 +268,7 @@ def _cmd_compute(args) -> int:
     secs = time.perf_counter() - t0
     if args.out:
         bvz.save(r, args.out)
-    _, peak = tracemalloc.get_traced_memory()
-    tracemalloc.stop()
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024  # Linux: KiB
     s = r.stats()
     full = (2 ** r.max_level + 1) ** 3
     info = {"system": spec.name, "params": dict(spec.values), "level": r.max_level, "done": s["done"],
@@ -280,7 +276,7 @@ def _cmd_compute(args) -> int:
             "fraction_of_full_grid": s["classified_points"] / full, "leaves": s["leaves"],
             "leaves_by_kind": s["leaves_by_kind"], "triangles": s["triangles"], "surface_triangles": mesh_tris,
             "seconds": round(secs, 3), "peak_memory_bytes": int(peak),
-            "max_rss_bytes": int(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss) * 1024,
+            "octree_state_bytes": int(s["memory_bytes"]),
             "probe_hits": s["probe_hits"], "out": os.path.abspath(args.out) if args.out else None,
             "interrupted": interrupted}
     if args.json:
