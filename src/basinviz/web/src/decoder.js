@@ -346,7 +346,27 @@ function decodeCellSet(rc, base, N, n, outLev, outMor, outOrg, rKey, rLev, ptK, 
   if (got !== n) throw new CodecError('corrupt changes message: cell count does not match the header');
 }
 
-function decodeChanges(buf, start, end, tables, wantFine, stream) {
+function newState(N) {
+  const NC = 1 << CACHE_BITS;
+  return {
+    N, pr: new Uint16Array(N_PROBS).fill(1024),
+    segK1: new Float64Array(NC).fill(-1), segK2: new Int32Array(NC), segV: new Int32Array(NC),
+    ptK: new Float64Array(NC).fill(-1), ptV: new Int16Array(NC),
+    segLog: new Int32Array(NC), segN: 0, ptLog: new Int32Array(NC), ptN: 0, // slots filled since the reset
+  };
+}
+
+function resetState(st, N) {
+  if (!st) return newState(N);
+  st.N = N;
+  st.pr.fill(1024);
+  for (let i = 0; i < st.segN; i++) st.segK1[st.segLog[i]] = -1;
+  for (let i = 0; i < st.ptN; i++) st.ptK[st.ptLog[i]] = -1;
+  st.segN = 0; st.ptN = 0;
+  return st;
+}
+
+function decodeChanges(buf, start, end, tables, wantFine, stream, pool) {
   const n = end - start;
   if (n < 2) throw new CodecError('truncated changes message');
   const N = buf[start], flags = buf[start + 1];
@@ -381,11 +401,8 @@ function decodeChanges(buf, start, end, tables, wantFine, stream) {
     throw new CodecError(`corrupt changes message: counts (${R}, ${C}, ${T}, ${P}, ${BT}) impossible for ${rcLen} coded bytes`);
   }
   const NC = 1 << CACHE_BITS;
-  const st = cont ? stream : {
-    N, pr: new Uint16Array(N_PROBS).fill(1024),
-    segK1: new Float64Array(NC).fill(-1), segK2: new Int32Array(NC), segV: new Int32Array(NC),
-    ptK: new Float64Array(NC).fill(-1), ptV: new Int16Array(NC),
-  };
+  // fresh state: reuse the connection's arrays, clearing only the slots filled since the last reset
+  const st = cont ? stream : resetState(pool, N);
   const rc = new RangeDecoder(buf, pos, end, st.pr);
   // palette
   const Pn = rc.uint(O.PAL);
@@ -410,7 +427,7 @@ function decodeChanges(buf, start, end, tables, wantFine, stream) {
   const ids = new Float64Array(C), levelArr = new Uint8Array(C);
   for (let i = 0; i < C; i++) { ids[i] = aLev[i] * P2_48 + aMor[i]; levelArr[i] = aLev[i]; }
   // cells
-  const { segK1, segK2, segV, ptK, ptV } = st;
+  const { segK1, segK2, segV, ptK, ptV, segLog, ptLog } = st;
   const kind = new Uint8Array(C), labels = new Int16Array(8 * C), triStart = new Uint32Array(C + 1);
   const positions = new Float32Array(9 * T), front = new Int16Array(T), back = new Int16Array(T);
   const fine = wantFine ? new Int32Array(9 * T) : null;
@@ -441,6 +458,7 @@ function decodeChanges(buf, start, end, tables, wantFine, stream) {
       t = base + rc.sint(O.VDELTA + g * UG);
     }
     if (t < 0 || t > S) throw new CodecError('corrupt changes message: vertex offset outside its line');
+    if (segK1[s] === -1) segLog[st.segN++] = s;
     segK1[s] = k1; segK2[s] = k2; segV[s] = sa + t;
     return t;
   };
@@ -479,6 +497,7 @@ function decodeChanges(buf, start, end, tables, wantFine, stream) {
       let isnew = true;
       for (let u = 0; u < kk; u++) if (run[u] === v) { isnew = false; break; }
       if (isnew) run[kk++] = v;
+      if (ptK[slot] === -1) ptLog[st.ptN++] = slot;
       ptK[slot] = key; ptV[slot] = v;
       labels[8 * s + c] = v;
     }
@@ -722,7 +741,7 @@ function decodeChanges(buf, start, end, tables, wantFine, stream) {
 
 // ------------------------------------------------------------------ public
 export class Decoder {
-  constructor() { this.tables = null; this.stream = null; }
+  constructor() { this.tables = null; this.stream = null; this.pool = null; }
 
   /** Decode one binary message (ArrayBuffer / Uint8Array); see the module header for the result.
    *  Option `fine: true` also returns the exact integer fine-unit coordinates (Int32Array) next to `positions`. */
@@ -734,8 +753,9 @@ export class Decoder {
     else {
       const stream = this.stream;
       this.stream = null; // a failed message leaves no usable stream state
-      msg = decodeChanges(buf, start, end, this.tables, fine, stream);
+      msg = decodeChanges(buf, start, end, this.tables, fine, stream, this.pool);
       this.stream = msg.stream;
+      this.pool = msg.stream;
       delete msg.stream;
     }
     msg.bytes = buf.length;
