@@ -37,3 +37,19 @@ def test_bad_inputs_exit_2_with_one_line(tmp_path, capsys):
     assert "max_level" in capsys.readouterr().err
     assert main(["compute", "torus", "--level", "5", "--out", str(tmp_path / "x.txt")]) == 2
     assert "unsupported file type" in capsys.readouterr().err
+
+
+def test_compute_resume_continues_and_checks_the_system(tmp_path, capsys):
+    from basinviz.octree import Refiner, bvz
+    from basinviz.systems import system
+
+    part = tmp_path / "part.bvz"
+    bvz.save(Refiner(system("torus"), max_level=5).run(until_level=4, emit=False), part)
+    assert main(["compute", "torus", "--level", "5", "--resume", str(part), "--json"]) == 0
+    resumed = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert main(["compute", "torus", "--level", "5", "--json"]) == 0
+    fresh = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert resumed["done"] and resumed["classified_points"] == fresh["classified_points"]
+    assert resumed["triangles"] == fresh["triangles"]
+    assert main(["compute", "torus", "--level", "5", "--param", "R=0.5", "--resume", str(part)]) == 2
+    assert "saved for torus" in capsys.readouterr().err

@@ -238,6 +238,9 @@ def _cmd_compute(args) -> int:
         r = bvz.load(args.resume, executor=_executor(args))
         if args.level != r.max_level:
             raise CliError(f"--level {args.level}: {args.resume} was computed with max level {r.max_level}")
+        if r.spec != spec:
+            raise CliError(f"--resume {args.resume}: saved for {r.spec.name} {dict(r.spec.values)}, "
+                           f"not {spec.name} {dict(spec.values)}")
     else:
         r = Refiner(spec, max_level=args.level, start_level=args.start_level, curvature=args.curvature,
                     smoothing=args.smoothing, probes=args.probes, executor=_executor(args))
