@@ -240,6 +240,45 @@ def _check_sampling(p, ax, ln, cache):
                          "is more than one level finer (2:1 balance, forest invariant 2)")
 
 
+_NUDGE = np.array([(1, 0, 0), (0, 1, 0), (0, 0, 1), (-1, 0, 0), (0, -1, 0), (0, 0, -1), (1, 1, 0), (0, 1, 1),
+                   (1, 0, 1), (-1, -1, 0), (0, -1, -1), (-1, 0, -1)], np.int64)
+
+
+def _separate_centroids(cand, toff, ntri, ncent, cent_base, P, V, cpos, o_l, s_l):
+    """In a leaf with several loops, a centroid vertex must not lie on another triangle's edge
+    nor on another vertex (a T-junction inside the cell): nudge it by one fine unit until it
+    does not (rare; the leaves here are few)."""
+    for l in cand.tolist():
+        a, b = int(toff[l]), int(toff[l] + ntri[l])
+        lo = o_l[l] * FINE + 1
+        hi = (o_l[l] + s_l[l]) * FINE - 1
+        for j in range(int(ncent[l])):
+            cid = tr.CENT_V + j
+            g = int(cent_base[l] + j)
+            ids = V[a:b]
+            own = (ids == cid)
+            others = ~own.any(axis=1)
+            for attempt in range(len(_NUDGE) + 1):
+                c = cpos[g]
+                T3 = P[a:b][others]
+                u = T3.reshape(-1, 3)
+                hit = (u == c).all(axis=1).any()
+                if not hit and T3.size:
+                    e0 = np.concatenate([T3[:, 0], T3[:, 1], T3[:, 2]])
+                    e1 = np.concatenate([T3[:, 1], T3[:, 2], T3[:, 0]])
+                    d = e1 - e0
+                    q = c - e0
+                    col = (np.cross(d, q) == 0).all(axis=1)
+                    t = (q * d).sum(axis=1)
+                    hit = (col & (t > 0) & (t < (d * d).sum(axis=1))).any()
+                if not hit or attempt == len(_NUDGE):
+                    break
+                cpos[g] = np.clip(cpos[g] + _NUDGE[attempt], lo, hi)
+                blk = P[a:b]
+                blk[own] = cpos[g]
+                P[a:b] = blk
+
+
 def _assemble(tab, inv, labmap, o_l, s_l, pos_entry):
     """Triangles of transition leaves from their pattern topologies (vectorised gathers)."""
     entry_base = np.cumsum(tab.nse[inv]) - tab.nse[inv]
@@ -285,6 +324,11 @@ def _assemble(tab, inv, labmap, o_l, s_l, pos_entry):
     pos[~isc] = vpos(lf3[~isc], v[~isc])
     if isc.any():
         pos[isc] = cpos[cent_base[lf3[isc]] + (v[isc] - tr.CENT_V)]
+    cand = np.flatnonzero(tab.check[inv])
+    if cand.size:
+        toff = np.cumsum(ntri) - ntri
+        _separate_centroids(cand, toff, ntri, tab.ncent[inv], cent_base, pos.reshape(-1, 3, 3),
+                            tab.tri_flat[row], cpos, o_l, s_l)
     lm = labmap[t_own]
     rr = np.arange(t_own.size)
     back = lm[rr, tab.back_flat[row]]
@@ -330,6 +374,7 @@ class _PatternTables:
         self.back_flat, self.front_flat, self.se_flat, self.nmem, self.mem_off, self.mem_flat = (z(0) for _ in range(6))
         self.kind_flat = z(0, dt=np.uint8)
         self.se_local = z(0, tr.N_SUB)
+        self.check = z(0, dt=bool)  # patterns whose centroids must be kept off other edges
 
     def ids(self, patterns) -> np.ndarray:
         """Global ids of the given pattern byte strings (adding the new ones)."""
@@ -365,6 +410,9 @@ class _PatternTables:
             loc[u, t.subedges] = np.arange(t.subedges.size)
         self.se_local = cat([self.se_local, loc])
         ncent = np.array([len(t.centroid_of) for t in topos], np.int64)
+        chk = np.array([len(t.centroid_of) >= 2 or (len(t.centroid_of) == 1 and bool((t.tris < tr.CENT_V).all(axis=1).any()))
+                        for t in topos], bool)
+        self.check = cat([self.check, chk])
         self.cent_off = cat([self.cent_off, offs(self.ncent, self.cent_off, ncent)])
         self.ncent = cat([self.ncent, ncent])
         mem = [c for t in topos for c in t.centroid_of]

@@ -18,10 +18,11 @@ other non-empty leaf is a **transition cell** built constructively with
   and on any polygon the two labels of a binary polygon decide alike;
 * a loop is fanned from its smallest vertex that shares no cube-face plane with any
   non-adjacent loop vertex (so every chord runs strictly inside the cell and no fan triangle
-  can degenerate, whatever the smoothing shifts); when no vertex qualifies it is fanned from
-  a **centroid vertex** (rounded to fine units, strictly inside the cell). Either way no
-  triangle edge lies in a cell face except the face segments themselves — no T-junctions
-  with the finer neighbours;
+  can degenerate, whatever the smoothing shifts); when some loop of the cell has no such
+  vertex, every loop of that cell is fanned from a **centroid vertex** (rounded to fine
+  units, strictly inside the cell) instead, so an interior vertex never lies on a chord.
+  Either way no triangle edge lies in a cell face except the face segments themselves — no
+  T-junctions with the finer neighbours;
 * with ≥ 3 labels every label is dissected; a loop of ``L`` equal to the reversed loop of
   ``M`` is emitted once (``back = L``, ``front = M``), unmatched loops get ``front = -4``.
 
@@ -282,24 +283,43 @@ def _build(ranks: np.ndarray) -> Topology:
     labels_here = sorted(set(rank_of_g.values()))
     plain = not present[OPTIONAL_G].any()
     dissect = labels_here[:1] if len(labels_here) == 2 else labels_here
-    tris, back, front, kind, cents = [], [], [], [], []
+    tris, back, front, kind = [], [], [], []
     if plain:
         raise ValueError("plain cells (only corner samples) use basinviz.mesh.cells.triangulate_cells")
     polys = [p for fp in _face_polygons(present) for p in fp]
     per_label = {L: _loops_for(polys, rank_of_g, L) for L in dissect}
-    for lp, b, fr, k in _pair(per_label, labels_here, dissect, _canon_loop):
+    cents = []
+    loops = _pair(per_label, labels_here, dissect, _canon_loop)
+    # root fans only when every loop of the cell has a root: then the cell has no interior
+    # vertex, and its chords (strictly inside the cell) cannot pass through any vertex
+    use_roots = all(_fan_root(list(reversed(lp))) is not None for lp, *_ in loops)
+
+    def fan(lp):
+        """Triangles of one loop (normal out of its inside label): root fan, else centroid fan."""
         rev = list(reversed(lp))
-        r = _fan_root(rev)
+        r = _fan_root(rev) if (use_roots or len(rev) == 3) else None
         if r is not None:
-            k = len(rev)
             o = rev[r:] + rev[:r]
-            vt = [(o[0], o[i], o[i + 1]) for i in range(1, k - 1)]
-        else:
-            c = CENT_V + len(cents)
-            cents.append(np.array(lp, np.int64))
-            vt = [(c, rev[i], rev[(i + 1) % len(rev)]) for i in range(len(rev))]
+            return [(o[0], o[i], o[i + 1]) for i in range(1, len(o) - 1)]
+        c = CENT_V + len(cents)
+        cents.append(np.array(lp, np.int64))
+        return [(c, rev[i], rev[(i + 1) % len(rev)]) for i in range(len(rev))]
+
+    def emit(vt, b, fr, kd):
         tris.extend(vt)
-        back.extend([b] * len(vt)); front.extend([fr] * len(vt)); kind.extend([k] * len(vt))
+        back.extend([b] * len(vt)); front.extend([fr] * len(vt)); kind.extend([kd] * len(vt))
+
+    # identical loops of two labels: one triangulation, emitted once
+    for lp, b, fr, kd in loops:
+        if fr != UNDEFINED:
+            emit(fan(lp), b, fr, kd)
+    # the other loops of a ≥ 3-label cell: triangulate, then pair equal triangles (§2.2)
+    rest = {L: [] for L in dissect}
+    for lp, b, fr, kd in loops:
+        if fr == UNDEFINED:
+            rest[b].extend(fan(lp))
+    for t, b, fr, kd in _pair(rest, labels_here, dissect, _canon_loop):
+        emit([t], b, fr, kd)
     used_sub = sorted({v for t in tris for v in t if v < N_SUB} | {v for c in cents for v in c if v < N_SUB})
     return Topology(
         tris=np.array(tris, np.int64).reshape(-1, 3),
