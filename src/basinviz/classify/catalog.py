@@ -176,6 +176,57 @@ class AttractorCatalog:
         ecells = np.concatenate(sets) if sets else np.zeros(0, np.int64)
         self._grid = g
         self._arrays = (g, epts, eper, erad2, len(self.attractors), ecoff, ecells.astype(np.int64))
+        self._excl = self._exclusive(ents, g)
+
+    def _exclusive(self, ents, grid) -> np.ndarray:
+        """``excl[e] = 1`` when the kernel may skip the grid for point entry ``e``: every point
+        within its radius is labelled ``e`` by the full grid test anyway — the ball lies inside the
+        3×3×3 cells claimed around each cycle point (and inside the grid), no earlier point entry's
+        ball meets it, and no earlier cell set claims those cells. The kernel's shortcut (test the entry the lane was near at its previous check first) is
+        therefore exact: same labels as the plain grid lookup."""
+        E = len(ents)
+        excl = np.zeros(E, np.int64)
+        res = np.asarray(self.grid_res)
+        inv = res / (self.grid_hi - self.grid_lo)
+        for e, (pts, per, rad, cells) in enumerate(ents):
+            if per == 0 or not rad > 0.0:
+                continue
+            c = self.cell_of(pts)
+            if np.any(c < 0):
+                continue
+            idx = np.stack(np.unravel_index(c, tuple(res)), 1)
+            r = rad * (1 + 1e-9)  # margin for rounding in the kernel's cell arithmetic
+            with np.errstate(invalid="ignore", over="ignore"):
+                lo_i = np.floor((pts - r - self.grid_lo) * inv)
+                hi_i = np.floor((pts + r - self.grid_lo) * inv)
+            if not (np.all(lo_i >= np.maximum(idx - 1, 0)) and np.all(hi_i <= np.minimum(idx + 1, res - 1))):
+                continue  # the ball reaches beyond the claimed cells (or the grid)
+            ok = True
+            mine = self._dilate(c, self.grid_res)
+            for f in range(e):
+                qpts, qper, qrad, qcells = ents[f]
+                if qper == 0:
+                    fres = self._fine_res()
+                    fine = self._dilate(qcells, fres)
+                    ix, iy, iz = np.unravel_index(fine, fres)
+                    coarse = np.ravel_multi_index((ix // FINE, iy // FINE, iz // FINE), self.grid_res)
+                    if np.intersect1d(coarse, mine).size:
+                        ok = False
+                        break
+                else:
+                    d = np.sqrt(((pts[:, None, :] - qpts[None]) ** 2).sum(-1)).min()
+                    if not (d > (rad + qrad) * (1 + 1e-6) + 1e-300):
+                        ok = False
+                        break
+            excl[e] = 1 if ok else 0
+        return excl
+
+    def exclusive_entries(self) -> np.ndarray:
+        """Per catalog entry (attractors then saddles): 1 if the kernel's nearest-entry shortcut
+        is exact for it (see ``_exclusive``), else 0."""
+        if self._grid is None:
+            self._build()
+        return self._excl
 
     def set_overlap(self, fine_cells: np.ndarray) -> tuple[int | None, float]:
         """The cell-set attractor whose dilated cells hold the largest fraction of ``fine_cells``."""

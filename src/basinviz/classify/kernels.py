@@ -138,8 +138,8 @@ def _near(x, y, z, g, grid, gb, epts, eper, erad2, ecoff, ecells):
 
 
 @njit(cache=True, nogil=True, error_model='numpy')
-def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, eper, erad2, ecoff, ecells, labels,
-               state, iters, tries_out):
+def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, eper, erad2, ecoff, ecells, eexcl,
+               labels, state, iters, tries_out):
     max_iter = iset[0]
     check = iset[1]
     confirm = iset[2]
@@ -151,6 +151,15 @@ def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, epe
     delta = fset[14]
     pt = _ptuple(p)  # parameters as SSA values: no reloads in the lockstep loop
     gb = (fset[8], fset[9], fset[10], fset[11], fset[12], fset[13])  # grid box, hoisted
+    gb0 = fset[8]
+    gb1 = fset[9]
+    gb2 = fset[10]
+    gi0 = fset[11]
+    gi1 = fset[12]
+    gi2 = fset[13]
+    gs0 = float(grid.shape[0])
+    gs1 = float(grid.shape[1])
+    gs2 = float(grid.shape[2])
     blo0 = fset[2]
     blo1 = fset[3]
     blo2 = fset[4]
@@ -213,9 +222,39 @@ def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, epe
                                                       and z >= blo2 and z <= bhi2)):
                 lab = -1
             else:
-                g = _lookup(x, y, z, grid, gb)
-                if g != EMPTY:
-                    g = _near(x, y, z, g, grid, gb, epts, eper, erad2, ecoff, ecells)
+                # the entry this lane was near at its previous check first: when that entry is
+                # exclusive (catalog.exclusive_entries) being within its radius decides the
+                # grid test's answer, so the lookup is skipped (same labels, fewer loads).
+                # Written out inline: a helper taking arrays costs an atomic incref/decref pair
+                # per call and spills the lane registers.
+                g = blab[l]
+                hit = False
+                if g >= 0 and eexcl[g] != 0:
+                    d = np.inf
+                    for k in range(eper[g]):
+                        dx = x - epts[g, k, 0]
+                        dy = y - epts[g, k, 1]
+                        dz = z - epts[g, k, 2]
+                        d = min(d, dx * dx + dy * dy + dz * dz)
+                    hit = d <= erad2[g]
+                if not hit:
+                    fx = (x - gb0) * gi0
+                    fy = (y - gb1) * gi1
+                    fz = (z - gb2) * gi2
+                    g = EMPTY
+                    if fx >= 0.0 and fx < gs0 and fy >= 0.0 and fy < gs1 and fz >= 0.0 and fz < gs2:
+                        g = np.int64(grid[int(fx), int(fy), int(fz)])
+                    if g >= 0 and eper[g] > 0:
+                        d = np.inf
+                        for k in range(eper[g]):
+                            dx = x - epts[g, k, 0]
+                            dy = y - epts[g, k, 1]
+                            dz = z - epts[g, k, 2]
+                            d = min(d, dx * dx + dy * dy + dz * dz)
+                        if not (d <= erad2[g]):
+                            g = EMPTY
+                    elif g != EMPTY:  # a cell set or a MULTI cell (rare): the general test
+                        g = _near(x, y, z, g, grid, gb, epts, eper, erad2, ecoff, ecells)
                 if g == EMPTY:
                     bcnt[l] = 0
                     blab[l] = EMPTY
@@ -282,8 +321,8 @@ def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, epe
 
 
 @njit(cache=True, parallel=True, nogil=True, error_model='numpy')
-def run_points(pts, starts, tries_in, p, iset, fset, grid, epts, eper, erad2, ecoff, ecells, labels, state, iters,
-               tries_out):
+def run_points(pts, starts, tries_in, p, iset, fset, grid, epts, eper, erad2, ecoff, ecells, eexcl, labels, state,
+               iters, tries_out):
     """Classify ``pts`` (current states; ``starts`` are the original start points used for
     saddle restarts). Catalog entries ``0..n_attr-1`` are attractors, the rest saddles
     (``epts`` points, ``eper`` period or 0 for cell sets, ``erad2`` squared radius).
@@ -295,8 +334,8 @@ def run_points(pts, starts, tries_in, p, iset, fset, grid, epts, eper, erad2, ec
     for c in prange(nchunks):
         s = c * chunk
         e = min(n, s + chunk)
-        _run_chunk(s, e, pts, starts, tries_in, p, iset, fset, grid, epts, eper, erad2, ecoff, ecells, labels,
-                   state, iters, tries_out)
+        _run_chunk(s, e, pts, starts, tries_in, p, iset, fset, grid, epts, eper, erad2, ecoff, ecells, eexcl,
+                   labels, state, iters, tries_out)
 
 
 @njit(cache=True, nogil=True, error_model='numpy')
