@@ -98,3 +98,20 @@ def test_preview_slice_uses_known_labels_only(history):
     assert img.shape == (64, 64) and img.dtype == np.int16
     assert eng.new_classified == before
     assert {-1, 0}.issubset(set(np.unique(img).tolist()))
+
+
+def test_selective_refinement_follows_the_view(tmp_path):
+    """§3.2: with a view direction the units nearest the viewer are refined first."""
+    from basinviz.lattice import cell_from_ids
+
+    mean_z = {}
+    for vz in (1.0, -1.0):
+        eng = RefinerEngine(system("game3d"), settings=dict(SETTINGS, max_level=7), store=Store(tmp_path))
+        zs = []
+        for _ in range(14):  # the initial passes cover every unit; later steps follow the view
+            r = eng.step(np.array([0.0, 0.0, vz]))
+            lev, org = cell_from_ids(r.changes.ids, max_level=7)
+            zs.append(org[:, 2] / 128.0)
+        mean_z[vz] = float(np.concatenate(zs[6:]).mean())
+    # looking along +z the viewer sits at low z: those units come first, and vice versa
+    assert mean_z[1.0] < mean_z[-1.0] - 0.05, mean_z

@@ -129,13 +129,15 @@ class RefinerEngine:
         if r.done:
             self._refresh_stats()
             return None
-        # several progressive units per step keep the per-step overhead low (measured at level 8:
-        # 64 >> (p-4) units took 128 s, 512 >> (p-5) 34 s with ≤ 3 s steps) while steps stay short
-        # enough at fine levels (to follow the view and stop quickly, §3.2). The schedule is
-        # deterministic: the final model depends on how units are grouped, and equal requests must
-        # give equal models.
-        p = int(r.upass[~r.udone].min()) if r.initialized and (~r.udone).any() else 3
-        units = max(1, 512 >> max(0, p - 5))  # all 512 units up to pass 5, halving per pass after
+        # Several progressive units per step keep the refiner's fixed per-step cost low, while
+        # later passes take several steps so selective refinement (nearest units first, §3.2) and
+        # cancellation stay responsive: pass p takes ceil(open / 2^(p-5)) units per step (one step
+        # per pass up to 5, then 2, 4, 8, … steps). Measured at level 8 (in-process, view along
+        # +z): 134 steps, 26.6 s, longest step 1.7 s; the earlier fixed 64 >> (p-4) units: 128 s.
+        # Deterministic given the view directions: the final model depends on the grouping.
+        open_ = ~r.udone
+        p = int(r.upass[open_].min()) if r.initialized and open_.any() else 3
+        units = max(1, -(-int(open_.sum()) // (1 << max(0, p - 5))))
         try:
             cs = r.step(view_dir, units=units)
         except _Cancelled:
