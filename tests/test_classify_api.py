@@ -70,3 +70,47 @@ def test_module_call_forwards_keyword_options():
     assert callable(mod) and basinviz.classify is mod
     r = basinviz.classify(basinviz.system("game3d"), pts, threads=1, batch_size=7)
     assert np.array_equal(r.labels, classify(systems.system("game3d"), pts).labels)
+
+
+def _run_kernel(prep, cat, pts, excl):
+    from basinviz.classify.kernels import I_NATTR, thread_count
+
+    n = len(pts)
+    grid, epts, eper, erad2, n_attr, ecoff, ecells = cat.kernel_arrays()
+    iset = prep.settings.iset(None)
+    iset[I_NATTR] = n_attr
+    out = (np.empty(n, np.int16), np.empty((n, 3)), np.empty(n, np.int64), np.empty(n, np.int64))
+    with thread_count(1):
+        prep.mod.run_points(pts, pts, np.zeros(n, np.int64), prep.p, iset, prep.settings.fset(), grid, epts, eper,
+                            erad2, ecoff, ecells, excl, *out)
+    return out[0], out[2]
+
+
+def test_nearest_entry_shortcut_is_exact():
+    """The kernel skips the grid lookup for a lane still within the radius of the (exclusive) entry
+    it was near at its previous check; labels and sample counts must equal the plain grid test."""
+    from basinviz.classify.engine import Prepared, seeded_catalog
+
+    for name in ("game3d", "newton3d", "lorenz84"):
+        spec = systems.system(name)
+        prep = Prepared(spec)
+        cat = seeded_catalog(prep)
+        excl = cat.exclusive_entries()
+        assert excl.any(), name  # the shortcut is actually exercised
+        lo, hi = np.array(spec.domain)
+        pts = lo + np.random.default_rng(2).random((3000 if spec.kind == "map" else 300, 3)) * (hi - lo)
+        lab_a, it_a = _run_kernel(prep, cat, pts, excl)
+        lab_b, it_b = _run_kernel(prep, cat, pts, np.zeros_like(excl))
+        assert np.array_equal(lab_a, lab_b) and np.array_equal(it_a, it_b), name
+
+
+def test_exclusive_entries_conservative():
+    from basinviz.classify.catalog import AttractorCatalog
+
+    cat = AttractorCatalog(spec_hash="x", grid_lo=(0, 0, 0), grid_hi=(1, 1, 1), grid_res=(10, 10, 10))
+    cat.add("fixed point", 1, [[0.55, 0.55, 0.55]], radius=0.1)
+    cat.add("fixed point", 1, [[0.25, 0.25, 0.25]], radius=0.1)   # far apart: both exclusive
+    cat.add("fixed point", 1, [[0.40, 0.55, 0.55]], radius=0.1)   # ball meets entry 0's ball
+    cat.add("fixed point", 1, [[0.05, 0.5, 0.5]], radius=0.1)     # ball reaches the grid border
+    cat.add("fixed point", 1, [[0.8, 0.8, 0.2]], radius=0.3)      # ball beyond its 3x3x3 cells
+    assert cat.exclusive_entries().tolist() == [1, 1, 0, 0, 0]
