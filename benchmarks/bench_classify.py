@@ -6,7 +6,7 @@ then the catalog's cell grid + validated trapping radius, ``confirm`` consecutiv
 refill/compact finished lanes, and run chunks of 256 points with dynamic scheduling. The C code
 gets the very catalog basinviz seeded, so both must give identical labels (checked).
 
-    .venv/bin/python benchmarks/bench_classify.py [--res 1024] [--repeats 5]
+    .venv/bin/python benchmarks/bench_classify.py [--res 1024] [--repeats 9]
 """
 from __future__ import annotations
 
@@ -192,7 +192,7 @@ def write_input(path: Path, prep, catalog, pts):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--res", type=int, default=1024)
-    ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--repeats", type=int, default=9)
     args = ap.parse_args(argv)
     if shutil.which("gcc") is None:
         sys.exit("gcc not found")
@@ -210,44 +210,49 @@ def main(argv=None):
     n = len(pts)
     prep = Prepared(spec)
     cat = seeded_catalog(prep)
-    rows = []
     lab_nb, _, it_nb, _ = prep.run(cat, pts, threads=1)  # warm-up (and the labels to compare)
     iters = int(it_nb.sum())
-    def timed(fn, repeats):
-        ws, cs = [], []
-        for _ in range(repeats):
-            t, c = time.perf_counter(), time.process_time()
-            fn()
-            ws.append(time.perf_counter() - t)
-            cs.append(time.process_time() - c)
-        return float(np.median(ws)), float(np.median(cs))
+    classify(spec, pts, catalog=cat, threads=1)
 
-    for threads in (1, 2):
-        rows.append(("basinviz kernel (numba)", threads,
-                     *timed(lambda: prep.run(cat, pts, threads=threads), args.repeats)))
-    for threads in (1, 2):
-        rows.append(("basinviz classify() end-to-end", threads,
-                     *timed(lambda: classify(spec, pts, catalog=cat, threads=threads), max(2, args.repeats // 2))))
+    def timed(fn):
+        t, c = time.perf_counter(), time.process_time()
+        fn()
+        return time.perf_counter() - t, time.process_time() - c
+
+    names = [("basinviz kernel (numba)", 1), ("basinviz kernel (numba)", 2),
+             ("basinviz classify() end-to-end", 1), ("basinviz classify() end-to-end", 2),
+             ("C gcc -O3 -march=native", 1), ("C gcc -O3 -march=native -fopenmp", 2)]
+    samples = {k: [] for k in names}
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
         exes = build_c(tmp)
         write_input(tmp / "in.bin", prep, cat, pts)
         agree = {}
-        for threads, exe in exes.items():
+
+        def run_c(threads):
             env = dict(os.environ, OMP_NUM_THREADS=str(threads))
-            r = subprocess.run([str(exe), str(tmp / "in.bin"), str(tmp / "out.bin"), str(args.repeats)],
+            r = subprocess.run([str(exes[threads]), str(tmp / "in.bin"), str(tmp / "out.bin"), "1"],
                                capture_output=True, text=True, env=env, check=True)
-            ts = np.array([float(x) for x in r.stdout.split()]).reshape(-1, 2)
             raw = (tmp / "out.bin").read_bytes()
             lab_c = np.frombuffer(raw[:2 * n], np.int16)
             it_c = np.frombuffer(raw[2 * n:], np.int64)
             agree[threads] = (float(np.mean(lab_c == lab_nb)), int(it_c.sum()))
-            rows.append((f"C gcc -O3 -march=native{' -fopenmp' if threads > 1 else ''}", threads,
-                         float(np.median(ts[:, 0])), float(np.median(ts[:, 1]))))
+            return tuple(float(x) for x in r.stdout.split()[:2])  # timed inside C: no start-up, no I/O
+
+        # rounds interleave all six so that the (shared, noisy) machine load hits them alike
+        for _ in range(args.repeats):
+            for th in (1, 2):
+                samples[names[th - 1]].append(timed(lambda: prep.run(cat, pts, threads=th)))
+            for th in (1, 2):
+                samples[names[1 + th]].append(timed(lambda: classify(spec, pts, catalog=cat, threads=th)))
+            for th in (1, 2):
+                samples[names[3 + th]].append(run_c(th))
+    rows = [(name, th, float(np.median([w for w, _ in samples[(name, th)]])),
+             float(np.median([c for _, c in samples[(name, th)]]))) for name, th in names]
     c1, c1cpu = next((t, c) for name, th, t, c in rows if name.startswith("C") and th == 1)
     load = os.getloadavg()[0]
     print(f"Game3D default slice q3 = 1-1/(2mu), {args.res}x{args.res} = {n:,} points, "
-          f"{iters / n:.1f} iterations/point on average, median of {args.repeats}, load average {load:.1f}")
+          f"{iters / n:.1f} iterations/point on average, median of {args.repeats} interleaved rounds, load average {load:.1f}")
     print("wall: elapsed time; CPU: process CPU time summed over threads (less sensitive to other jobs)")
     print(f"{'implementation':<34} {'thr':>3} {'wall s':>7} {'Mpoints/s':>9} {'Miter/s':>8} {'vs C1':>6}"
           f" {'CPU s':>7} {'Mpts/CPU-s':>10} {'vs C1':>6}")

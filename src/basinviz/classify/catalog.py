@@ -182,8 +182,9 @@ class AttractorCatalog:
         """``excl[e] = 1`` when the kernel may skip the grid for point entry ``e``: every point
         within its radius is labelled ``e`` by the full grid test anyway — the ball lies inside the
         3×3×3 cells claimed around each cycle point (and inside the grid), no earlier point entry's
-        ball meets it, and no earlier cell set claims those cells. The kernel's shortcut (test the entry the lane was near at its previous check first) is
-        therefore exact: same labels as the plain grid lookup."""
+        ball meets it, and no earlier cell set claims those cells. The kernel's shortcut (test
+        the entry the lane was near at its previous check first) is therefore exact: same labels
+        as the plain grid lookup."""
         E = len(ents)
         excl = np.zeros(E, np.int64)
         res = np.asarray(self.grid_res)
