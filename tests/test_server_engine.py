@@ -56,6 +56,7 @@ def test_snapshot_is_the_whole_model(history):
     eng, sets = history
     client = ClientModel()
     client.feed(encode_tables())
+    eng.reset_stream()  # a fresh client: a fresh codec stream
     for frame in eng.encode(eng.snapshot()):
         client.feed(frame)
     assert client.n_triangles == eng.stats().triangles

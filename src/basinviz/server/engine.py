@@ -53,7 +53,11 @@ class Engine(Protocol):
         """Merge consecutive change sets into one (backpressure: coalescing)."""
 
     def encode(self, changes) -> list[bytes]:
-        """Binary frames for one (merged) change set."""
+        """Binary frames for one (merged) change set, continuing the engine's codec stream:
+        call it only for frames that are sent at once and in order."""
+
+    def reset_stream(self) -> None:
+        """Restart the codec stream (the client made a new decoder: resync)."""
 
     def stats(self) -> EngineStats: ...
 

@@ -85,6 +85,9 @@ class RefinerEngine:
         self.triangles = 0
         self._stats = EngineStats(reused=self.known.loaded)
         self._closed = False
+        from ..codec import ChangesEncoder
+
+        self.encoder = ChangesEncoder(max_level=N)  # one stream per session generation
 
     # -------------------------------------------------------------- classification
     def _classify_domain(self, X: np.ndarray) -> np.ndarray:
@@ -209,9 +212,14 @@ class RefinerEngine:
             boundary_back=cat([v[1] for v in pv], (0,), np.int16))
 
     def encode(self, cs) -> list[bytes]:
-        from ..codec import encode_changes
+        """Frames for one change set on this engine's stream (``codec.ChangesEncoder``): the
+        adaptive models and caches continue from the previous message (§3.3), so every frame
+        returned here must reach the client, in order — encode only what is sent right away."""
+        return [self.encoder.encode(cs)]
 
-        return [encode_changes(cs, max_level=self.max_level)]
+    def reset_stream(self) -> None:
+        """Start a fresh stream (client resync: it makes a new ``Decoder``)."""
+        self.encoder.reset()
 
     # --------------------------------------------------------------------- state
     def stats(self) -> EngineStats:

@@ -8,7 +8,10 @@ Three coroutines per session:
   (numba releases the GIL), always with the latest view direction (selective refinement);
 * the *sender* takes every change set produced since its last send, merges them into one
   (backpressure: a slow client gets fewer, larger updates instead of an unbounded queue),
-  encodes and sends them.
+  encodes and sends them. Geometry frames are one ``codec.ChangesEncoder`` stream per
+  generation (models and caches continue across frames, §3.3): a change set is encoded only
+  right before it is sent, every encoded frame is sent in order, and a ``resync`` resets the
+  stream before the snapshot (the client makes a new ``Decoder`` on ``reset``/``started``).
 
 Closing the socket cancels the coroutines and sets the engine's cancel flag; at most the
 step in flight finishes (steps are one progressive unit, well under a second).
@@ -28,6 +31,19 @@ from starlette.websockets import WebSocket, WebSocketDisconnect
 from . import protocol as P
 from .engines import EngineError, make_engine, orbit, full_slice
 from .limits import LimitError, Limits
+
+GEOM_AGE_FRACTION = 0.5  # geometry frame interval = this × session age …
+GEOM_MAX_INTERVAL = 5.0  # … capped (seconds); progress JSON still goes every 0.5 s
+
+
+def geom_interval(age: float) -> float:
+    """Seconds between geometry frames ``age`` seconds into a generation (see ``_send_once``).
+
+    Frames at geometrically growing ages: level-8 Game3D, stream encoder, same change sets
+    (docs/PERFORMANCE.md "Web session"): min(2, age/10) → 14 frames, 1.46 B/final triangle;
+    min(5, age/2) → 6 frames, 1.12; one frame at the end → 0.73."""
+    return min(GEOM_MAX_INTERVAL, max(0.1, age * GEOM_AGE_FRACTION))
+
 
 DEFAULTS = dict(max_level=8, curvature=20.0, smoothing=0.0, edge_search=0, max_iter=None)
 
@@ -55,6 +71,10 @@ class Session:
         self._wake = asyncio.Event()
         self._send_evt = asyncio.Event()
         self._out_lock = asyncio.Lock()
+        # geometry frames continue one codec stream (engine.encode): encoding and sending them,
+        # resyncs (stream reset) and generation switches are serialised by this lock, so every
+        # encoded frame is sent, in encoding order, and none is encoded before it can be sent
+        self._geom_lock = asyncio.Lock()
         self.bytes_sent = 0
         self.frames_sent = 0
         self._last_geom = None  # time of the last geometry frame of this generation
@@ -186,14 +206,17 @@ class Session:
         def snap():
             with self.engine_lock:
                 return self._seq, eng.snapshot()
-        seq, cs = await loop.run_in_executor(self.pool, snap)
-        frames = await loop.run_in_executor(self.pool, eng.encode, cs)
-        if gen != self.generation:
-            return
-        self._snap_seq = seq
-        self.pending = [(q, c) for q, c in self.pending if q > seq]
-        await self.send_json({"type": "reset", "generation": gen})
-        await self._send_frames(eng.prologue() + frames)
+        async with self._geom_lock:
+            if gen != self.generation:
+                return
+            seq, cs = await loop.run_in_executor(self.pool, snap)
+            eng.reset_stream()  # the client makes a new Decoder on 'reset'
+            frames = await loop.run_in_executor(self.pool, eng.encode, cs)
+            self._snap_seq = seq
+            self.pending = [(q, c) for q, c in self.pending if q > seq]
+            await self.send_json({"type": "reset", "generation": gen})
+            await self._send_frames(eng.prologue() + frames)
+            self._last_geom = time.monotonic()
         await self.send_json(self.progress())
 
     def _check_settings(self, s: dict) -> dict:
@@ -212,28 +235,29 @@ class Session:
         engine = await loop.run_in_executor(
             self.pool, lambda: make_engine(m, settings=settings, store=self.store, cancel=self.cancel,
                                            executor=self.executor.get() if self.executor else None))
-        old = self.engine
-        self.generation += 1
-        self.cancel = threading.Event()
-        engine.cancel = self.cancel
-        self.engine = engine
-        self.settings = settings
-        self.start_msg = m
-        self.pending = []
-        self._snap_seq = self._seq
-        self._last_geom = None
-        self.steps = 0
-        self.started_at = time.monotonic()
-        self._catalog_sent = None
-        if m.view is not None:
-            self.view_dir = np.asarray(m.view, np.float64)
-        if old is not None:
-            old.close()
-        await self.send_json({"type": "started", "generation": self.generation, **engine.describe(),
-                              "settings": settings})
-        frames = engine.prologue()
-        if frames:
-            await self._send_frames(frames)
+        async with self._geom_lock:  # no frame of the old generation goes after 'started'
+            old = self.engine
+            self.generation += 1
+            self.cancel = threading.Event()
+            engine.cancel = self.cancel
+            self.engine = engine
+            self.settings = settings
+            self.start_msg = m
+            self.pending = []
+            self._snap_seq = self._seq
+            self._last_geom = None
+            self.steps = 0
+            self.started_at = time.monotonic()
+            self._catalog_sent = None
+            if m.view is not None:
+                self.view_dir = np.asarray(m.view, np.float64)
+            if old is not None:
+                old.close()
+            await self.send_json({"type": "started", "generation": self.generation, **engine.describe(),
+                                  "settings": settings})
+            frames = engine.prologue()
+            if frames:
+                await self._send_frames(frames)
         self._wake.set()
 
     async def change_settings(self, m: P.SetSettings) -> None:
@@ -307,29 +331,34 @@ class Session:
         if eng is None:
             return
         # pace geometry frames: the first of a generation goes at once, later ones at most every
-        # `interval` (growing with the session's age up to 2 s); everything produced meanwhile is
-        # merged into one frame — fewer, larger messages compress better (range-coder contexts
-        # adapt within a message) and a slow client never builds a queue.
+        # `interval` (half the session's age, at most GEOM_MAX_INTERVAL); everything produced
+        # meanwhile is merged into one frame. Fewer, larger frames cost fewer bytes: coarse cells
+        # replaced before the next frame are never sent, and a slow client never builds a queue.
         if self._last_geom is not None and self.pending and not eng.stats().done:
-            interval = min(2.0, max(0.1, (time.monotonic() - self.started_at) / 10.0))
+            interval = geom_interval(time.monotonic() - self.started_at)
             while (wait := self._last_geom + interval - time.monotonic()) > 0:
                 await asyncio.sleep(min(wait, 0.5))
                 if gen != self.generation:
                     return
+                if eng.stats().done:  # the last step is in: send the final model now
+                    break
                 if wait > 0.5:  # keep the progress panel live while geometry is held back
                     await self.send_json(self.progress())
-        batch, self.pending = [c for q, c in self.pending if q > self._snap_seq], []
-        if batch:
-            merged = batch[0] if len(batch) == 1 else await loop.run_in_executor(self.pool, eng.merge, batch)
-            frames = await loop.run_in_executor(self.pool, eng.encode, merged)
+        async with self._geom_lock:
             if gen != self.generation:
                 return
-            self.coalesced += len(batch) - 1
-            self._last_geom = time.monotonic()
-            await self._send_catalog_if_changed()
-            await self._send_frames(frames)
-        elif self._catalog_sent is None:
-            await self._send_catalog_if_changed()
+            # merge first, encode last, send at once: an encoded frame continues the codec
+            # stream, so it is never dropped or re-merged (start/resync wait for this lock)
+            batch, self.pending = [c for q, c in self.pending if q > self._snap_seq], []
+            if batch:
+                merged = batch[0] if len(batch) == 1 else await loop.run_in_executor(self.pool, eng.merge, batch)
+                frames = await loop.run_in_executor(self.pool, eng.encode, merged)
+                self.coalesced += len(batch) - 1
+                self._last_geom = time.monotonic()
+                await self._send_catalog_if_changed()
+                await self._send_frames(frames)
+            elif self._catalog_sent is None:
+                await self._send_catalog_if_changed()
         await self.send_json(self.progress())
 
     # ------------------------------------------------------------- slices, orbits
