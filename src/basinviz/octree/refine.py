@@ -6,11 +6,23 @@ forest's node hash; see :mod:`.forest`) — by one level ("pass" ``p``), followi
 pseudo-code:
 
 1. *Refinement*: leaves of the unit with level ≤ ``p`` are subdivided if they are general, or
-   binary with a curvature estimate ≥ ``curvature`` degrees (§3.1.1: a representative normal per
-   cell = normalised sum of its Thürmer angle-weighted vertex normals, from the cell's own
-   triangles; the estimate is the *minimum* angle to the representative normals of touching
-   binary cells with the same label pair, as the paper states; a cell not meshed yet, or without
-   such a neighbour, counts as infinitely curved). ``curvature=0`` refines every surface cell. Simple
+   binary with a curvature estimate ≥ ``curvature`` degrees (§3.1.1). Representative normal of a
+   binary cell: the normalised sum of the area-weighted normals of the discrete surface over the
+   cell and its touching binary cells of the same label pair (what summing the vertex normals of
+   the cell's vertices gathers, since those normals take their triangles from every incident
+   cell); per cell only the *vector area* ``Σ ½ (b−a)×(c−a)`` of its piece is stored, and that
+   depends only on the piece's boundary loops, not on the triangulation (MC table, root fan or
+   centroid fan of a transition cell give the same value). The estimate is the **maximum** angle
+   between the cell's representative normal and those of its touching surface cells. The paper
+   says "minimum"; read literally, a cell on any smooth surface has some neighbour with almost
+   the same normal (along the less curved direction, or beside it), so the minimum stays small on
+   a torus or sphere and refinement stopped at level 3–4 — the opposite of what a user asking
+   for 20° expects. The maximum refines wherever the surface turns by more than the threshold
+   towards any neighbour and keeps planes coarse (tests/test_octree_curvature.py); averaging over
+   the 1-ring keeps the staircase of unsmoothed label surfaces from looking curved. A cell not
+   meshed yet, or without such neighbours (a small closed piece inside one cell), counts as
+   infinitely curved.
+   ``curvature=0`` refines every surface cell. Simple
    leaves get ``probes`` deterministic quasi-random interior probe points (missed-parts guard, not
    in the paper); a probe with another label makes the leaf containing it subdivide until the
    probe point is a corner.
@@ -92,89 +104,106 @@ def _collect(level, ox, oy, oz, N, nk, nv):
 
 
 @njit(cache=True)
-def _rep_normals(tris, offsets, out):
-    """Representative normal per cell (§3.1.1): normalised sum of Thürmer vertex normals."""
+def _vector_areas(tris, offsets, front, back, out):
+    """Vector area of each cell's surface piece, ``Σ ½ (b−a)×(c−a)``, oriented towards the higher
+    label of each triangle. It depends only on the piece's boundary loops (Stokes), so the
+    triangulation of a cell — MC table or transition fan — does not change it."""
     for c in range(offsets.shape[0] - 1):
-        a0 = offsets[c]
-        a1 = offsets[c + 1]
-        k = a1 - a0
-        out[c, 0] = 0.0
-        out[c, 1] = 0.0
-        out[c, 2] = 0.0
-        if k == 0:
-            continue
-        vx = np.empty((3 * k, 3), np.int64)
-        vn = np.zeros((3 * k, 3))
-        nv = 0
-        for t in range(a0, a1):
-            p = tris[t].astype(np.float64)
-            e1 = p[1] - p[0]
-            e2 = p[2] - p[0]
-            n = np.cross(e1, e2)
-            ln = np.sqrt((n * n).sum())
-            if ln == 0.0:
-                continue
-            n = n / ln
-            for j in range(3):
-                u = p[(j + 1) % 3] - p[j]
-                w = p[(j + 2) % 3] - p[j]
-                cu = np.sqrt((u * u).sum()) * np.sqrt((w * w).sum())
-                ang = np.arccos(min(1.0, max(-1.0, (u * w).sum() / cu))) if cu > 0 else 0.0
-                q = -1
-                for m in range(nv):
-                    if vx[m, 0] == tris[t, j, 0] and vx[m, 1] == tris[t, j, 1] and vx[m, 2] == tris[t, j, 2]:
-                        q = m
-                        break
-                if q < 0:
-                    q = nv
-                    vx[q, 0] = tris[t, j, 0]
-                    vx[q, 1] = tris[t, j, 1]
-                    vx[q, 2] = tris[t, j, 2]
-                    nv += 1
-                vn[q] += ang * n
-        s = np.zeros(3)
-        for m in range(nv):
-            ln = np.sqrt((vn[m] * vn[m]).sum())
-            if ln > 0:
-                s += vn[m] / ln
-        ln = np.sqrt((s * s).sum())
-        if ln > 0:
-            out[c, 0] = s[0] / ln
-            out[c, 1] = s[1] / ln
-            out[c, 2] = s[2] / ln
+        sx = 0.0
+        sy = 0.0
+        sz = 0.0
+        for t in range(offsets[c], offsets[c + 1]):
+            ax = np.float64(tris[t, 1, 0] - tris[t, 0, 0])
+            ay = np.float64(tris[t, 1, 1] - tris[t, 0, 1])
+            az = np.float64(tris[t, 1, 2] - tris[t, 0, 2])
+            bx = np.float64(tris[t, 2, 0] - tris[t, 0, 0])
+            by = np.float64(tris[t, 2, 1] - tris[t, 0, 1])
+            bz = np.float64(tris[t, 2, 2] - tris[t, 0, 2])
+            sg = 0.5 if front[t] > back[t] else -0.5
+            sx += sg * (ay * bz - az * by)
+            sy += sg * (az * bx - ax * bz)
+            sz += sg * (ax * by - ay * bx)
+        out[c, 0] = sx
+        out[c, 1] = sy
+        out[c, 2] = sz
 
 
 @njit(cache=True)
-def _curvature(slots, org, lev, kind, lab, normal, N, nk, nv):
-    """Smallest angle (degrees) between a binary leaf's normal and its touching binary neighbours'
-    (same label pair) — §3.1.1 literally; ``inf`` without a normal or without such neighbours."""
-    out = np.zeros(slots.shape[0])
+def _near(i, ax, ay, az, org, lev, N, nk, nv):
+    """The leaf just outside face/edge/corner ``(ax, ay, az) ∈ {0,1,2}³`` of leaf ``i`` (at most one
+    level finer; ``-1`` if none or finer)."""
+    s = np.int64(1) << (N - lev[i])
+    x = org[i, 0] + (-1, 0, s)[ax] + (ax == 1) * (s // 2)
+    y = org[i, 1] + (-1, 0, s)[ay] + (ay == 1) * (s // 2)
+    z = org[i, 2] + (-1, 0, s)[az] + (az == 1) * (s // 2)
+    j = locate_near(x, y, z, lev[i] + 1, N, nk, nv)
+    return j if j >= 0 and j != i else -1
+
+
+@njit(cache=True)
+def _rep_normals(slots, org, lev, kind, lab, area, N, nk, nv, out):
+    """Representative normal per binary leaf (§3.1.1): the normalised sum of the area-weighted
+    normals of the discrete surface over the leaf and its touching surface leaves of the same
+    label pair (the vertex normals of the leaf's vertices gather their triangles from all incident
+    cells). Zero when the leaf has no surface yet."""
     for k in range(slots.shape[0]):
         i = slots[k]
-        ni = normal[i]
-        if ni[0] == 0 and ni[1] == 0 and ni[2] == 0:
-            out[k] = np.inf
+        a = area[i]
+        out[i, 0] = 0.0
+        out[i, 1] = 0.0
+        out[i, 2] = 0.0
+        if a[0] == 0 and a[1] == 0 and a[2] == 0:
             continue
-        s = np.int64(1) << (N - lev[i])
-        best = np.inf
+        sx = np.float64(a[0])
+        sy = np.float64(a[1])
+        sz = np.float64(a[2])
         for ax in range(3):
             for ay in range(3):
                 for az in range(3):
                     if ax == 1 and ay == 1 and az == 1:
                         continue
-                    j = locate_near(org[i, 0] + (-1, 0, s)[ax] + (ax == 1) * (s // 2),
-                                    org[i, 1] + (-1, 0, s)[ay] + (ay == 1) * (s // 2),
-                                    org[i, 2] + (-1, 0, s)[az] + (az == 1) * (s // 2), lev[i] + 1, N, nk, nv)
-                    if j < 0 or j == i or kind[j] != 1 or lab[j, 0] != lab[i, 0] or lab[j, 1] != lab[i, 1]:
+                    j = _near(i, ax, ay, az, org, lev, N, nk, nv)
+                    if j < 0 or kind[j] != 1 or lab[j, 0] != lab[i, 0] or lab[j, 1] != lab[i, 1]:
                         continue
-                    nj = normal[j]
+                    sx += area[j, 0]
+                    sy += area[j, 1]
+                    sz += area[j, 2]
+        ln = np.sqrt(sx * sx + sy * sy + sz * sz)
+        if ln > 0:
+            out[i, 0] = sx / ln
+            out[i, 1] = sy / ln
+            out[i, 2] = sz / ln
+
+
+@njit(cache=True)
+def _curvature(slots, org, lev, kind, lab, rep, N, nk, nv):
+    """Largest angle (degrees) between a binary leaf's representative normal and those of its
+    touching binary leaves with the same label pair; ``inf`` without a normal (not meshed yet) or
+    without such neighbours (a closed piece inside the cell)."""
+    out = np.zeros(slots.shape[0])
+    for k in range(slots.shape[0]):
+        i = slots[k]
+        ni = rep[i]
+        if ni[0] == 0 and ni[1] == 0 and ni[2] == 0:
+            out[k] = np.inf
+            continue
+        worst = -1.0
+        for ax in range(3):
+            for ay in range(3):
+                for az in range(3):
+                    if ax == 1 and ay == 1 and az == 1:
+                        continue
+                    j = _near(i, ax, ay, az, org, lev, N, nk, nv)
+                    if j < 0 or kind[j] != 1 or lab[j, 0] != lab[i, 0] or lab[j, 1] != lab[i, 1]:
+                        continue
+                    nj = rep[j]
                     if nj[0] == 0 and nj[1] == 0 and nj[2] == 0:
                         continue
                     d = ni[0] * nj[0] + ni[1] * nj[1] + ni[2] * nj[2]
-                    a = np.degrees(np.arccos(min(1.0, max(-1.0, d))))
-                    if a < best:
-                        best = a
-        out[k] = best
+                    ang = np.degrees(np.arccos(min(1.0, max(-1.0, d))))
+                    if ang > worst:
+                        worst = ang
+        out[k] = worst if worst >= 0 else np.inf
     return out
 
 
@@ -371,9 +400,9 @@ class Refiner:
         nt = np.diff(off)
         self._sync()
         if self.settings.curvature > 0:
-            normals = np.zeros((len(slots), 3))
-            _rep_normals(tris, off, normals)
-            self.normal[slots] = normals
+            va = np.zeros((len(slots), 3))
+            _vector_areas(tris, off, np.asarray(res.front, np.int16), np.asarray(res.back, np.int16), va)
+            self.normal[slots] = va
         if normals_only:
             return None
         self.ntri[slots] = nt
@@ -530,6 +559,18 @@ class Refiner:
         else:
             self.upass[u] = p + 1
 
+    def curvature_of(self, slots) -> np.ndarray:
+        """Curvature estimate (degrees, §3.1.1) of binary leaves ``slots``; see the module docstring."""
+        f = self.forest
+        N = self.max_level
+        slots = np.ascontiguousarray(slots, np.int64)
+        self._sync()
+        nb = f.touching(slots, max_dlev=1)
+        nb = f.unique_slots(slots, nb[f.kind[nb] == 1])
+        rep = np.zeros((f.n, 3))
+        _rep_normals(nb, f.org, f.lev, f.kind, f.lab, self.normal, N, f.nodes.keys_arr, f.nodes.vals_arr, rep)
+        return _curvature(slots, f.org, f.lev, f.kind, f.lab, rep, N, f.nodes.keys_arr, f.nodes.vals_arr)
+
     def _probe(self, slots) -> np.ndarray:
         """Probe simple leaves (missed-parts guard); returns probe points (lattice) that disagree."""
         k = self.settings.probes
@@ -581,8 +622,7 @@ class Refiner:
         binary = slots[binm]
         if self.settings.curvature > 0 and binary.size:
             self._sync()
-            curv = _curvature(binary, f.org, f.lev, f.kind, f.lab, self.normal, N, f.nodes.keys_arr,
-                              f.nodes.vals_arr)
+            curv = self.curvature_of(binary)
             binary = binary[curv >= self.settings.curvature]
         focus = self._probe(slots[cand & (kind == 0)])
         targets = np.concatenate([gen, binary])
