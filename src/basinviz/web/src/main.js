@@ -51,6 +51,10 @@ function send(obj) {
   if (ws && ws.readyState === WebSocket.OPEN) ws.send(JSON.stringify(obj));
 }
 
+// Geometry frames are one codec stream per generation (server: codec.ChangesEncoder): each frame
+// continues the decoder state of the previous one, so every binary frame goes, in order, to the one
+// `decoder` — none may be skipped except while resyncing. A fresh stream starts with a new Decoder on
+// 'started' (new generation) and on 'reset' (the server resets its encoder before the snapshot).
 let resyncing = false;
 function onBinary(buf) {
   bytesReceived += buf.byteLength;
@@ -63,6 +67,7 @@ function onBinary(buf) {
     }
   } catch (e) {
     // a frame we cannot decode or apply: ask for the whole model again instead of drawing garbage
+    // (the rest of this stream is useless to the decoder: drop frames until the server's 'reset')
     console.warn(`lost sync with the server model (${e.message}); resynchronising`);
     resyncing = true;
     send({ type: 'resync' });
