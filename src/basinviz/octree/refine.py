@@ -141,68 +141,77 @@ def _near(i, ax, ay, az, org, lev, N, nk, nv):
 
 
 @njit(cache=True)
-def _rep_normals(slots, org, lev, kind, lab, area, N, nk, nv, out):
-    """Representative normal per binary leaf (§3.1.1): the normalised sum of the area-weighted
-    normals of the discrete surface over the leaf and its touching surface leaves of the same
-    label pair (the vertex normals of the leaf's vertices gather their triangles from all incident
-    cells). Zero when the leaf has no surface yet."""
-    for k in range(slots.shape[0]):
-        i = slots[k]
-        a = area[i]
-        out[i, 0] = 0.0
-        out[i, 1] = 0.0
-        out[i, 2] = 0.0
-        if a[0] == 0 and a[1] == 0 and a[2] == 0:
-            continue
-        sx = np.float64(a[0])
-        sy = np.float64(a[1])
-        sz = np.float64(a[2])
-        for ax in range(3):
-            for ay in range(3):
-                for az in range(3):
-                    if ax == 1 and ay == 1 and az == 1:
-                        continue
-                    j = _near(i, ax, ay, az, org, lev, N, nk, nv)
-                    if j < 0 or kind[j] != 1 or lab[j, 0] != lab[i, 0] or lab[j, 1] != lab[i, 1]:
-                        continue
-                    sx += area[j, 0]
-                    sy += area[j, 1]
-                    sz += area[j, 2]
-        ln = np.sqrt(sx * sx + sy * sy + sz * sz)
-        if ln > 0:
-            out[i, 0] = sx / ln
-            out[i, 1] = sy / ln
-            out[i, 2] = sz / ln
+def _rep_normal(i, org, lev, kind, lab, area, N, nk, nv, rep, done, nb):
+    """Representative normal of binary leaf ``i`` (§3.1.1), memoised in ``rep``/``done``: the
+    normalised sum of the area-weighted normals of the discrete surface over the leaf and its
+    touching binary leaves of the same label pair (the vertex normals of the leaf's vertices
+    gather their triangles from all incident cells); zero when the leaf has no surface yet.
+    Writes those neighbours to ``nb`` and returns their number."""
+    m = 0
+    for ax in range(3):
+        for ay in range(3):
+            for az in range(3):
+                if ax == 1 and ay == 1 and az == 1:
+                    continue
+                j = _near(i, ax, ay, az, org, lev, N, nk, nv)
+                if j < 0 or kind[j] != 1 or lab[j, 0] != lab[i, 0] or lab[j, 1] != lab[i, 1]:
+                    continue
+                nb[m] = j
+                m += 1
+    if done[i]:
+        return m
+    done[i] = True
+    a = area[i]
+    rep[i, 0] = 0.0
+    rep[i, 1] = 0.0
+    rep[i, 2] = 0.0
+    if a[0] == 0 and a[1] == 0 and a[2] == 0:
+        return m
+    sx = np.float64(a[0])
+    sy = np.float64(a[1])
+    sz = np.float64(a[2])
+    for q in range(m):
+        j = nb[q]
+        sx += area[j, 0]
+        sy += area[j, 1]
+        sz += area[j, 2]
+    ln = np.sqrt(sx * sx + sy * sy + sz * sz)
+    if ln > 0:
+        rep[i, 0] = sx / ln
+        rep[i, 1] = sy / ln
+        rep[i, 2] = sz / ln
+    return m
 
 
 @njit(cache=True)
-def _curvature(slots, org, lev, kind, lab, rep, N, nk, nv):
+def _curvature(slots, org, lev, kind, lab, area, N, nk, nv):
     """Largest angle (degrees) between a binary leaf's representative normal and those of its
     touching binary leaves with the same label pair; ``inf`` without a normal (not meshed yet) or
     without such neighbours (a closed piece inside the cell)."""
     out = np.zeros(slots.shape[0])
+    rep = np.zeros((area.shape[0], 3), np.float32)
+    done = np.zeros(area.shape[0], np.bool_)
+    nb = np.empty(26, np.int64)
+    nb2 = np.empty(26, np.int64)
     for k in range(slots.shape[0]):
         i = slots[k]
+        m = _rep_normal(i, org, lev, kind, lab, area, N, nk, nv, rep, done, nb)
         ni = rep[i]
         if ni[0] == 0 and ni[1] == 0 and ni[2] == 0:
             out[k] = np.inf
             continue
         worst = -1.0
-        for ax in range(3):
-            for ay in range(3):
-                for az in range(3):
-                    if ax == 1 and ay == 1 and az == 1:
-                        continue
-                    j = _near(i, ax, ay, az, org, lev, N, nk, nv)
-                    if j < 0 or kind[j] != 1 or lab[j, 0] != lab[i, 0] or lab[j, 1] != lab[i, 1]:
-                        continue
-                    nj = rep[j]
-                    if nj[0] == 0 and nj[1] == 0 and nj[2] == 0:
-                        continue
-                    d = ni[0] * nj[0] + ni[1] * nj[1] + ni[2] * nj[2]
-                    ang = np.degrees(np.arccos(min(1.0, max(-1.0, d))))
-                    if ang > worst:
-                        worst = ang
+        for q in range(m):
+            j = nb[q]
+            if not done[j]:
+                _rep_normal(j, org, lev, kind, lab, area, N, nk, nv, rep, done, nb2)
+            nj = rep[j]
+            if nj[0] == 0 and nj[1] == 0 and nj[2] == 0:
+                continue
+            d = np.float64(ni[0]) * nj[0] + np.float64(ni[1]) * nj[1] + np.float64(ni[2]) * nj[2]
+            ang = np.degrees(np.arccos(min(1.0, max(-1.0, d))))
+            if ang > worst:
+                worst = ang
         out[k] = worst if worst >= 0 else np.inf
     return out
 
@@ -565,11 +574,7 @@ class Refiner:
         N = self.max_level
         slots = np.ascontiguousarray(slots, np.int64)
         self._sync()
-        nb = f.touching(slots, max_dlev=1)
-        nb = f.unique_slots(slots, nb[f.kind[nb] == 1])
-        rep = np.zeros((f.n, 3))
-        _rep_normals(nb, f.org, f.lev, f.kind, f.lab, self.normal, N, f.nodes.keys_arr, f.nodes.vals_arr, rep)
-        return _curvature(slots, f.org, f.lev, f.kind, f.lab, rep, N, f.nodes.keys_arr, f.nodes.vals_arr)
+        return _curvature(slots, f.org, f.lev, f.kind, f.lab, self.normal, N, f.nodes.keys_arr, f.nodes.vals_arr)
 
     def _probe(self, slots) -> np.ndarray:
         """Probe simple leaves (missed-parts guard); returns probe points (lattice) that disagree."""
