@@ -239,18 +239,24 @@ class _Mesh:
     cell_kind: np.ndarray
 
 
-def _concat_mesh(parts):
-    if len(parts) == 1:
-        return parts[0]
+def _concat_mesh(parts, extra):
+    """One mesh from per-chunk meshes; its triangles are a view of one array that also holds
+    ``extra`` triangles after them (one copy of the soup, not two)."""
     offs = [np.zeros(1, np.int64)]
     base = 0
     for p in parts:
         o = np.asarray(p.offsets, np.int64)
         offs.append(o[1:] + base)
         base += int(o[-1])
-    return _Mesh(np.concatenate(offs), np.concatenate([np.asarray(p.triangles, np.int32).reshape(-1, 3, 3) for p in parts]),
-                 np.concatenate([p.front for p in parts]), np.concatenate([p.back for p in parts]),
-                 np.concatenate([p.cell_kind for p in parts]))
+    alltri = np.empty((base + len(extra), 3, 3), np.int32)
+    k = 0
+    for p in parts:
+        t = np.asarray(p.triangles, np.int32).reshape(-1, 3, 3)
+        alltri[k:k + len(t)] = t
+        k += len(t)
+    alltri[base:] = extra
+    return _Mesh(np.concatenate(offs), alltri[:base], np.concatenate([p.front for p in parts]),
+                 np.concatenate([p.back for p in parts]), np.concatenate([p.cell_kind for p in parts])), alltri
 
 
 def _default_mesher():
@@ -400,6 +406,11 @@ class Refiner:
         f = self.forest
         slots = np.asarray(slots, np.int64)
         slots = slots[f.kind[slots] > 0]
+        chunk = 1 << 13  # normals only: bounded meshing temporaries (the peak of a batch run)
+        if normals_only and len(slots) > chunk:
+            for a in range(0, len(slots), chunk):
+                self._mesh(slots[a:a + chunk], normals_only=True)
+            return None
         mesher = self._mesher or _default_mesher()
         leaves = f.leaves(slots)
         res = mesher(leaves, cache=f.cache, max_level=self.max_level, smoothing=self.settings.smoothing,
@@ -764,12 +775,12 @@ class Refiner:
             part = f.leaves(sl[a:b])
             parts.append(mesher(part, cache=f.cache, max_level=self.max_level, smoothing=self.settings.smoothing,
                                 edge_search=self.settings.edge_search, sampler=self.sampler))
-        res = _concat_mesh(parts)
+        bids, boff, btri, bback = self._build_patches(self._patches_of_roots(np.arange(512, dtype=np.int64)))
+        res, tris = _concat_mesh(parts, btri)
+        del parts
         off = np.asarray(res.offsets, np.int64)
         self._sync()
         self.ntri[sl] = np.diff(off)
-        bids, boff, btri, bback = self._build_patches(self._patches_of_roots(np.arange(512, dtype=np.int64)))
-        tris = np.concatenate([np.asarray(res.triangles, np.int32).reshape(-1, 3, 3), btri])
         front = np.concatenate([np.asarray(res.front, np.int16), np.full(len(btri), -3, np.int16)])
         back = np.concatenate([np.asarray(res.back, np.int16), bback])
         kind = np.concatenate([np.zeros(off[-1], np.uint8), np.full(len(btri), 2, np.uint8)])
