@@ -102,17 +102,27 @@ def test_preview_slice_uses_known_labels_only(history):
 
 
 def test_selective_refinement_follows_the_view(tmp_path):
-    """§3.2: with a view direction the units nearest the viewer are refined first."""
+    """§3.2: with a view direction the units nearest the viewer are refined first.
+
+    Curvature 0 keeps every surface unit refining to the max level, so the later passes are split
+    over several steps (the engine's schedule: pass p in 2^(p-5) steps); the first step that takes
+    only part of the open units must take those nearest the viewer.
+    """
     from basinviz.lattice import cell_from_ids
 
-    mean_z = {}
+    first_partial = {}
     for vz in (1.0, -1.0):
-        eng = RefinerEngine(system("game3d"), settings=dict(SETTINGS, max_level=7), store=Store(tmp_path))
-        zs = []
-        for _ in range(14):  # the initial passes cover every unit; later steps follow the view
+        eng = RefinerEngine(system("game3d"), settings=dict(SETTINGS, max_level=7, curvature=0.0),
+                            store=Store(tmp_path / str(vz)))
+        for _ in range(20):
+            open_before = int((~eng.refiner.udone).sum()) if eng.refiner.initialized else -1
             r = eng.step(np.array([0.0, 0.0, vz]))
-            lev, org = cell_from_ids(r.changes.ids, max_level=7)
-            zs.append(org[:, 2] / 128.0)
-        mean_z[vz] = float(np.concatenate(zs[6:]).mean())
+            assert r is not None, "refinement ended before any partial (selective) step"
+            open_after = int((~eng.refiner.udone).sum())
+            if 0 < open_after and open_before == 512 and open_after < open_before:
+                lev, org = cell_from_ids(r.changes.ids, max_level=7)
+                first_partial[vz] = float((org[:, 2] / 128.0).mean())
+                break
     # looking along +z the viewer sits at low z: those units come first, and vice versa
-    assert mean_z[1.0] < mean_z[-1.0] - 0.05, mean_z
+    assert set(first_partial) == {1.0, -1.0}, first_partial
+    assert first_partial[1.0] < first_partial[-1.0] - 0.2, first_partial
