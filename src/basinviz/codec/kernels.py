@@ -9,6 +9,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from ..lattice import _compact3
 from . import models as M
 from .rc import (UINT_GROUP as UG, dec_bit, dec_init, dec_sint, dec_tree, dec_uint, enc_bit, enc_flush,
                  enc_sint, enc_tree, enc_uint)
@@ -85,16 +86,6 @@ def _bitlen(x):
     while (x >> n) != 0:
         n += 1
     return n
-
-
-@njit(cache=True)
-def _compact3(v):
-    v = v & 0x249249249249
-    v = (v | (v >> 2)) & 0x0C30C30C30C3
-    v = (v | (v >> 4)) & 0x00F00F00F00F
-    v = (v | (v >> 8)) & 0x0000FF0000FF
-    v = (v | (v >> 16)) & 0xFFFF
-    return v
 
 
 @njit(cache=True)
