@@ -20,6 +20,10 @@ Fields (numpy, C-contiguous):
   box, face ``f`` = axis ``f//2``, side ``f%2``); ``boundary_offsets int64[P+1]``,
   ``boundary_triangles int32[B,3,3]`` (fine units), ``boundary_back int16[B]`` (the label; the front
   is always ``-3``, outside, with the normal out of the box).
+* ``optional int16[C,18]`` or ``None`` — labels of each added cell's 18 optional samples (edge
+  midpoints and face centres, ``transition.SAMPLE_G[8:]`` order; ``cache.MISSING`` = -32768 where
+  the point is not sampled): what its triangulation was computed from (lets the codec send a
+  transition cell as its samples instead of its triangles). ``None`` when unknown (a custom mesher).
 * ``step`` (0 = the initial model), ``level`` (the pass level refined), ``unit`` (cell id of the
   progressive unit, -1 for the initial model), ``max_level`` (N of the lattice).
 """
@@ -54,6 +58,7 @@ class ChangeSet:
     boundary_offsets: np.ndarray = field(default_factory=lambda: np.zeros(1, np.int64))
     boundary_triangles: np.ndarray = field(default_factory=lambda: np.zeros((0, 3, 3), np.int32))
     boundary_back: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int16))
+    optional: np.ndarray | None = None
 
     def __post_init__(self):
         C = self.ids.shape[0]
@@ -65,6 +70,8 @@ class ChangeSet:
         P = self.boundary_ids.shape[0]
         if self.boundary_offsets.shape != (P + 1,) or self.boundary_offsets[-1] != self.boundary_triangles.shape[0]:
             raise ValueError("change set: boundary arrays disagree with offsets")
+        if self.optional is not None and self.optional.shape != (C, 18):
+            raise ValueError("change set: optional samples must be int16[C,18]")
 
     @property
     def n_triangles(self) -> int:
@@ -86,6 +93,7 @@ class Model:
     def __init__(self):
         self.cells: dict[int, tuple] = {}
         self.patches: dict[int, tuple] = {}
+        self.optional: dict[int, np.ndarray] = {}  #: cell id -> int16[18] optional samples (when known)
         self.steps = 0
 
     def apply(self, cs: ChangeSet) -> None:
@@ -93,13 +101,17 @@ class Model:
             if cid not in self.cells:
                 raise KeyError(f"change set {cs.step}: removes unknown cell id {cid}")
             del self.cells[cid]
+            self.optional.pop(cid, None)
         o = cs.offsets
+        opt = getattr(cs, "optional", None)
         for k, cid in enumerate(cs.ids.tolist()):
             if cid in self.cells:
                 raise KeyError(f"change set {cs.step}: adds cell id {cid} that is already present")
             a, b = int(o[k]), int(o[k + 1])
             self.cells[cid] = (int(cs.kind[k]), cs.labels[k].copy(), cs.triangles[a:b].copy(),
                                cs.front[a:b].copy(), cs.back[a:b].copy())
+            if opt is not None:
+                self.optional[cid] = np.asarray(opt[k], np.int16).copy()
         bo = cs.boundary_offsets
         for k, pid in enumerate(cs.boundary_ids.tolist()):
             a, b = int(bo[k]), int(bo[k + 1])

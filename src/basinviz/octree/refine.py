@@ -401,7 +401,8 @@ class Refiner:
 
     # ------------------------------------------------------------------ meshing
     def _mesh(self, slots, *, normals_only=False):
-        """Triangulate leaves; returns (ids, kind, labels, offsets, tris, front, back) of non-empty ones.
+        """Triangulate leaves; returns (slots, ids, kind, labels, offsets, tris, front, back, optional) of
+        non-empty ones (``optional``: int16[C,18] sample labels, None if the mesher gives none).
         Stores triangle counts and (if a curvature threshold is set) representative normals."""
         f = self.forest
         slots = np.asarray(slots, np.int64)
@@ -430,9 +431,11 @@ class Refiner:
         cell_kind = np.asarray(res.cell_kind, np.uint8)
         offk = np.concatenate([[0], np.cumsum(nt[keep])]).astype(np.int64)
         tri_keep = np.repeat(keep, nt)
+        smp = getattr(res, "samples", None)
+        opt = None if smp is None else np.ascontiguousarray(np.asarray(smp, np.int16)[keep, 8:])
         return (slots[keep], leaves.id[keep], cell_kind[keep], leaves.labels[keep], offk,
                 np.ascontiguousarray(tris[tri_keep]), np.asarray(res.front, np.int16)[tri_keep],
-                np.asarray(res.back, np.int16)[tri_keep])
+                np.asarray(res.back, np.int16)[tri_keep], opt)
 
     def _root_codes(self, slots) -> np.ndarray:
         """Morton codes (level 3) of the roots holding the given leaves."""
@@ -480,14 +483,14 @@ class Refiner:
         return (np.array(ids, np.int64), np.array(offs, np.int64), np.concatenate(tris), np.concatenate(backs))
 
     def _changeset(self, level, unit, removed, mesh_slots, patch_ids) -> ChangeSet:
-        sl, ids, kind, labels, off, tris, fr, bk = self._mesh(mesh_slots)
+        sl, ids, kind, labels, off, tris, fr, bk, opt = self._mesh(mesh_slots)
         self.emitted[np.asarray(mesh_slots, np.int64)] = False
         self.emitted[sl] = True
         bids, boff, btri, bback = self._build_patches(patch_ids)
         cs = ChangeSet(step=self.steps, level=int(level), unit=int(unit), max_level=self.max_level,
                        removed=np.asarray(removed, np.int64), ids=ids, kind=kind, labels=labels, offsets=off,
                        triangles=tris, front=fr, back=bk, boundary_ids=bids, boundary_offsets=boff,
-                       boundary_triangles=btri, boundary_back=bback)
+                       boundary_triangles=btri, boundary_back=bback, optional=opt)
         self.steps += 1
         return cs
 

@@ -50,7 +50,9 @@ class LeafMesh:
     ``triangles int32[T,3,3]`` fine units (``lattice.FINE`` per lattice unit), right-hand
     normal into ``front``; ``front/back int16[T]``; ``kind uint8[T]`` (0 interface, 1
     junction = one side ``-4``); ``cell_kind uint8[M]`` (0 empty, 1 binary, 2 general,
-    3 transition); ``extra_classifications``: points edge search sent to the sampler.
+    3 transition); ``extra_classifications``: points edge search sent to the sampler;
+    ``samples int16[M,26]``: the labels each leaf was triangulated from (``transition.SAMPLE_G``
+    order, ``cache.MISSING`` where absent), ``None`` from meshers that do not give them.
     """
 
     offsets: np.ndarray
@@ -60,6 +62,7 @@ class LeafMesh:
     kind: np.ndarray
     cell_kind: np.ndarray
     extra_classifications: int = 0  #: points edge search asked the sampler for
+    samples: np.ndarray | None = None  #: int16[M,26] labels of the 26 samples per leaf
 
     @property
     def transition(self) -> np.ndarray:
@@ -155,7 +158,7 @@ def mesh_leaves(leaves, *, cache, max_level: int, smoothing: float = 0.0, edge_s
         cell_kind[plain] = np.where(nl == 2, BINARY, GENERAL)
     cell_kind[trans] = TRANSITION
     if plain.size == 0 and trans.size == 0:
-        return _empty(M, cell_kind)
+        return _empty(M, cell_kind, samples)
     vertex_moves = bool(smoothing) or bool(edge_search)
     # --- global sub-edges needing a vertex (one batch: edge search classifies once per step)
     parts_p, parts_ax, parts_ln = [], [], []
@@ -222,7 +225,7 @@ def mesh_leaves(leaves, *, cache, max_level: int, smoothing: float = 0.0, edge_s
         back[dest] = bk
         kind[dest] = kd
     return LeafMesh(offsets=offsets, triangles=tris, front=front, back=back, kind=kind, cell_kind=cell_kind,
-                    extra_classifications=int(extra))
+                    extra_classifications=int(extra), samples=samples)
 
 
 def _check_sampling(p, ax, ln, cache):
@@ -425,7 +428,7 @@ class _PatternTables:
 _TABLES = _PatternTables()
 
 
-def _empty(M, cell_kind):
+def _empty(M, cell_kind, samples=None):
     return LeafMesh(offsets=np.zeros(M + 1, np.int64), triangles=np.zeros((0, 3, 3), np.int32),
                     front=np.zeros(0, np.int16), back=np.zeros(0, np.int16), kind=np.zeros(0, np.uint8),
-                    cell_kind=cell_kind)
+                    cell_kind=cell_kind, samples=samples)

@@ -183,9 +183,10 @@ class RefinerEngine:
                     removed_set.add(cid)
                     removed.append(cid)
             o = cs.offsets
+            opt = getattr(cs, "optional", None)
             for k, cid in enumerate(cs.ids.tolist()):
                 added[cid] = (cs.kind[k], cs.labels[k], cs.triangles[o[k]:o[k + 1]], cs.front[o[k]:o[k + 1]],
-                              cs.back[o[k]:o[k + 1]])
+                              cs.back[o[k]:o[k + 1]], None if opt is None else opt[k])
             bo = cs.boundary_offsets
             for k, pid in enumerate(cs.boundary_ids.tolist()):
                 patches[pid] = (cs.boundary_triangles[bo[k]:bo[k + 1]], cs.boundary_back[bo[k]:bo[k + 1]])
@@ -209,7 +210,9 @@ class RefinerEngine:
             offsets=offs, triangles=cat([v[2] for v in vals], (0, 3, 3), np.int32),
             front=cat([v[3] for v in vals], (0,), np.int16), back=cat([v[4] for v in vals], (0,), np.int16),
             boundary_ids=pids, boundary_offsets=boffs, boundary_triangles=cat([v[0] for v in pv], (0, 3, 3), np.int32),
-            boundary_back=cat([v[1] for v in pv], (0,), np.int16))
+            boundary_back=cat([v[1] for v in pv], (0,), np.int16),
+            optional=(None if any(v[5] is None for v in vals)  # optional samples only if known for every cell
+                      else cat([v[5][None] for v in vals], (0, 18), np.int16)))
 
     def encode(self, cs) -> list[bytes]:
         """Frames for one change set on this engine's stream (``codec.ChangesEncoder``): the
