@@ -201,28 +201,33 @@ function facePolygons(present) {
 
 /** transition.polygon_connected: `label` with several cyclic runs is connected across the polygon iff
  *  it is the smallest label that forms several runs (the face-ambiguity rule on a quad). */
+const RUNS = new Int32Array(256); // scratch: runs per label (reset after use)
 function polygonConnected(labs, label) {
   const n = labs.length;
-  const runs = new Map();
-  for (let k = 0; k < n; k++) {
-    const prev = labs[(k + n - 1) % n];
-    if (labs[k] !== prev) runs.set(labs[k], (runs.get(labs[k]) || 0) + 1);
-  }
-  if (runs.size === 0) runs.set(labs[0], 1);
-  let min = Infinity;
-  for (const [q, r] of runs) if (r >= 2 && q < min) min = q;
-  return min !== Infinity && label === min && (runs.get(label) || 0) >= 2;
+  let nRuns = 0;
+  for (let k = 0; k < n; k++) if (labs[k] !== labs[(k + n - 1) % n]) { RUNS[labs[k]]++; nRuns++; }
+  if (nRuns === 0) return false; // homogeneous: one run
+  let min = 256;
+  for (let k = 0; k < n; k++) if (RUNS[labs[k]] >= 2 && labs[k] < min) min = labs[k];
+  const res = min !== 256 && label === min && RUNS[label] >= 2;
+  for (let k = 0; k < n; k++) RUNS[labs[k]] = 0;
+  return res;
 }
 
 /** construct.polygon_segments: directed segments [from, to] (pair codes), inside on the left. */
-function polygonSegments(corners, ins, connected, segs) {
+// `inside` of corner k is labs[k] === L (the dissection of label L).
+const CK = new Int32Array(16), LEAVING = new Uint8Array(16);
+function polygonSegments(corners, labs, L, segs) {
   const n = corners.length;
   let nIn = 0;
-  for (let k = 0; k < n; k++) if (ins[k]) nIn++;
+  for (let k = 0; k < n; k++) if (labs[k] === L) nIn++;
   if (nIn === 0 || nIn === n) return;
-  const ck = [], leaving = [];
-  for (let k = 0; k < n; k++) if (ins[k] !== ins[(k + 1) % n]) { ck.push(k); leaving.push(ins[k]); }
-  const m = ck.length;
+  let m = 0;
+  for (let k = 0; k < n; k++) {
+    const a = labs[k] === L;
+    if (a !== (labs[(k + 1) % n] === L)) { CK[m] = k; LEAVING[m++] = a ? 1 : 0; }
+  }
+  const ck = CK, leaving = LEAVING, connected = m > 2 && polygonConnected(labs, L);
   const vert = (k) => pairCode(corners[k], corners[(k + 1) % n]);
   const step = m === 2 || connected ? 1 : m - 1;
   for (let i = 0; i < m; i++) {
@@ -234,31 +239,35 @@ function polygonSegments(corners, ins, connected, segs) {
 }
 
 /** construct.chain_loops: closed loops (pair codes), each from its smallest vertex, by start vertex. */
+const NXT = new Int16Array(729).fill(-1), INC = new Int16Array(729).fill(-1), SEEN = new Uint8Array(729);
 function chainLoops(segs) {
-  const nxt = new Int16Array(729).fill(-1), inc = new Int16Array(729).fill(-1);
-  const starts = [];
-  for (let i = 0; i < segs.length; i += 2) {
-    const a = segs[i], b = segs[i + 1];
-    if (nxt[a] >= 0 || inc[b] >= 0) {
-      throw new TransitionError(`surface vertex ${nxt[a] >= 0 ? a : b} used twice in one direction`);
+  try {
+    const starts = [];
+    for (let i = 0; i < segs.length; i += 2) {
+      const a = segs[i], b = segs[i + 1];
+      if (NXT[a] >= 0 || INC[b] >= 0) {
+        throw new TransitionError(`surface vertex ${NXT[a] >= 0 ? a : b} used twice in one direction`);
+      }
+      NXT[a] = b; INC[b] = a;
+      starts.push(a);
     }
-    nxt[a] = b; inc[b] = a;
-    starts.push(a);
+    // as many starts as ends and none twice: the sets agree iff every start is also an end
+    for (const a of starts) {
+      if (INC[a] < 0) throw new TransitionError('open surface boundary: segments do not form closed loops');
+    }
+    starts.sort((p, q) => p - q);
+    const loops = [];
+    for (const s of starts) {
+      if (SEEN[s]) continue;
+      const loop = [s];
+      SEEN[s] = 1;
+      for (let v = NXT[s]; v !== s; v = NXT[v]) { loop.push(v); SEEN[v] = 1; }
+      loops.push(loop);
+    }
+    return loops;
+  } finally {
+    for (let i = 0; i < segs.length; i++) { NXT[segs[i]] = -1; INC[segs[i]] = -1; SEEN[segs[i]] = 0; }
   }
-  // as many starts as ends and none twice: the sets agree iff every start is also an end
-  for (const a of starts) {
-    if (inc[a] < 0) throw new TransitionError('open surface boundary: segments do not form closed loops');
-  }
-  starts.sort((p, q) => p - q);
-  const seen = new Uint8Array(729), loops = [];
-  for (const s of starts) {
-    if (seen[s]) continue;
-    const loop = [s];
-    seen[s] = 1;
-    for (let v = nxt[s]; v !== s; v = nxt[v]) { loop.push(v); seen[v] = 1; }
-    loops.push(loop);
-  }
-  return loops;
 }
 
 /** transition.degenerate_through: grid point g if crossings v, w (pair codes) lie on a straight
@@ -274,13 +283,9 @@ function degenerateThrough(v, w) {
 }
 
 /** transition._loops_for: loops of dissection L as local vertex ids. */
-function loopsFor(polys, rankOfG, L) {
+function loopsFor(polys, polyLabs, L) {
   const segs = [];
-  for (const poly of polys) {
-    const labs = poly.map((g) => rankOfG[g]);
-    const ins = labs.map((lab) => lab === L);
-    polygonSegments(poly, ins, polygonConnected(labs, L), segs);
-  }
+  for (let i = 0; i < polys.length; i++) polygonSegments(polys[i], polyLabs[i], L, segs);
   const out = [];
   for (const lp of chainLoops(segs)) {
     if (lp.length < 3) continue;
@@ -302,7 +307,10 @@ function canonKeys(lp) {
   const canon = (x) => {
     let i = 0;
     for (let k = 1; k < x.length; k++) if (x[k] < x[i]) i = k;
-    return x.slice(i).concat(x.slice(0, i)).join(',');
+    let key = '';
+    for (let k = i; k < x.length; k++) key += String.fromCharCode(x[k]);
+    for (let k = 0; k < i; k++) key += String.fromCharCode(x[k]);
+    return key;
   };
   return [canon(lp), canon(lp.slice().reverse())];
 }
@@ -351,8 +359,6 @@ function fanRoot(loop) {
   return -1;
 }
 
-const EMPTY = Object.freeze(new Int16Array(0));
-
 /** transition._build: the topology of one pattern (no memo). */
 export function buildTopology(bytes, offset = 0) {
   if (!bytes || bytes.length < offset + N_PATTERN) {
@@ -364,6 +370,7 @@ export function buildTopology(bytes, offset = 0) {
   let optional = false;
   for (let i = 0; i < N_PATTERN; i++) {
     const r = bytes[offset + i];
+    if (!(r >= 0 && r <= 255 && r === (r | 0))) throw new TransitionError(`transition pattern: byte ${i} is ${r}, not 0..255`);
     if (r === ABSENT) {
       if (i < 8) throw new TransitionError(`transition pattern: corner ${i} is absent (every corner is sampled)`);
       continue;
@@ -378,58 +385,84 @@ export function buildTopology(bytes, offset = 0) {
   const labelsHere = [...seenLab].sort((p, q) => p - q);
   const dissect = labelsHere.length === 2 ? labelsHere.slice(0, 1) : labelsHere;
   const polys = facePolygons(present);
+  const polyLabs = polys.map((poly) => poly.map((g) => rankOfG[g]));
   const perLabel = new Map();
-  for (const L of dissect) perLabel.set(L, loopsFor(polys, rankOfG, L));
+  for (const L of dissect) perLabel.set(L, loopsFor(polys, polyLabs, L));
   const loops = pair(perLabel, labelsHere, dissect);
   let useRoots = true;
   for (const [lp] of loops) if (fanRoot(lp.slice().reverse()) < 0) { useRoots = false; break; }
 
+  // fan(lp, out): triangles of one loop (normal out of its inside label) appended to `out` as vertex
+  // triples: root fan, else centroid fan (centroid ids numbered in call order)
   const cents = [];
-  const fan = (lp) => {
+  const fan = (lp, out) => {
+    const k = lp.length;
     const rev = lp.slice().reverse();
-    const r = useRoots || rev.length === 3 ? fanRoot(rev) : -1;
-    const out = [];
+    const r = useRoots || k === 3 ? fanRoot(rev) : -1;
     if (r >= 0) {
-      const o = rev.slice(r).concat(rev.slice(0, r));
-      for (let i = 1; i < o.length - 1; i++) out.push([o[0], o[i], o[i + 1]]);
-      return out;
+      const r0 = rev[r];
+      for (let i = 1; i < k - 1; i++) out.push(r0, rev[(r + i) % k], rev[(r + i + 1) % k]);
+      return;
     }
     const c = CENT_V + cents.length;
     cents.push(lp);
-    for (let i = 0; i < rev.length; i++) out.push([c, rev[i], rev[(i + 1) % rev.length]]);
-    return out;
+    for (let i = 0; i < k; i++) out.push(c, rev[i], rev[(i + 1) % k]);
   };
   const tris = [], back = [], front = [], kind = [];
-  const emit = (vt, b, fr, kd) => {
-    for (const t of vt) { tris.push(t); back.push(b); front.push(fr); kind.push(kd); }
-  };
   // identical loops of two labels: one triangulation, emitted once
-  for (const [lp, b, fr, kd] of loops) if (fr !== UNDEFINED) emit(fan(lp), b, fr, kd);
+  for (const [lp, b, fr, kd] of loops) {
+    if (fr === UNDEFINED) continue;
+    const t0 = tris.length;
+    fan(lp, tris);
+    for (let t = t0; t < tris.length; t += 3) { back.push(b); front.push(fr); kind.push(kd); }
+  }
   // the other loops of a >= 3-label cell: triangulate, then pair equal triangles (§2.2)
-  const rest = new Map(dissect.map((L) => [L, []]));
-  for (const [lp, b, fr] of loops) if (fr === UNDEFINED) rest.get(b).push(...fan(lp));
-  for (const [t, b, fr, kd] of pair(rest, labelsHere, dissect)) emit([t], b, fr, kd);
+  if (loops.length && loops.some((x) => x[2] === UNDEFINED)) {
+    const rest = new Map(dissect.map((L) => [L, []]));
+    const flat = [];
+    for (const [lp, b, fr] of loops) {
+      if (fr !== UNDEFINED) continue;
+      flat.length = 0;
+      fan(lp, flat);
+      const items = rest.get(b);
+      for (let t = 0; t < flat.length; t += 3) items.push([flat[t], flat[t + 1], flat[t + 2]]);
+    }
+    for (const [t, b, fr, kd] of pair(rest, labelsHere, dissect)) {
+      tris.push(t[0], t[1], t[2]); back.push(b); front.push(fr); kind.push(kd);
+    }
+  }
 
   const used = new Uint8Array(N_SUB);
-  for (const t of tris) for (const v of t) if (v < N_SUB) used[v] = 1;
-  for (const c of cents) for (const v of c) if (v < N_SUB) used[v] = 1;
-  const subedges = [];
-  for (let v = 0; v < N_SUB; v++) if (used[v]) subedges.push(v);
-  const nt = tris.length;
-  const triArr = new Int16Array(3 * nt);
-  for (let i = 0; i < nt; i++) { triArr[3 * i] = tris[i][0]; triArr[3 * i + 1] = tris[i][1]; triArr[3 * i + 2] = tris[i][2]; }
-  const centroidStart = new Int32Array(cents.length + 1);
-  for (let j = 0; j < cents.length; j++) centroidStart[j + 1] = centroidStart[j] + cents[j].length;
-  const centroidVerts = cents.length ? Int16Array.from(cents.flat()) : EMPTY;
+  for (const v of tris) if (v < N_SUB) used[v] = 1;
+  let nCv = 0;
+  for (const c of cents) { nCv += c.length; for (const v of c) if (v < N_SUB) used[v] = 1; }
+  let nse = 0;
+  for (let v = 0; v < N_SUB; v++) nse += used[v];
+  // all arrays of one topology share one buffer
+  const nt = back.length, nc = cents.length;
+  const i16 = 3 * nt + 2 * nt + nse + nCv;
+  const buf = new ArrayBuffer(4 * (nc + 1) + 2 * i16 + nt);
+  const centroidStart = new Int32Array(buf, 0, nc + 1);
+  let o = 4 * (nc + 1);
+  const view16 = (n) => { const a = new Int16Array(buf, o, n); o += 2 * n; return a; };
+  const triArr = view16(3 * nt), backArr = view16(nt), frontArr = view16(nt);
+  const subedges = view16(nse), centroidVerts = view16(nCv);
+  const kindArr = new Uint8Array(buf, o, nt);
+  triArr.set(tris); backArr.set(back); frontArr.set(front); kindArr.set(kind);
+  for (let v = 0, j = 0; v < N_SUB; v++) if (used[v]) subedges[j++] = v;
+  for (let j = 0; j < nc; j++) {
+    centroidVerts.set(cents[j], centroidStart[j]);
+    centroidStart[j + 1] = centroidStart[j] + cents[j].length;
+  }
   const centroidOf = Object.freeze(cents.map((_, j) => centroidVerts.subarray(centroidStart[j], centroidStart[j + 1])));
   return Object.freeze({
     nTris: nt,
     tris: triArr,
-    back: Int16Array.from(back),
-    front: Int16Array.from(front),
-    kind: Uint8Array.from(kind),
-    subedges: Int16Array.from(subedges),
-    nCentroids: cents.length,
+    back: backArr,
+    front: frontArr,
+    kind: kindArr,
+    subedges,
+    nCentroids: nc,
     centroidOf,
     centroidStart,
     centroidVerts,
@@ -437,18 +470,20 @@ export function buildTopology(bytes, offset = 0) {
 }
 
 // ------------------------------------------------------------------ memo
-// Open-addressing hash table over the 26 pattern bytes: keys stored in one byte pool, verified on hit.
+// Open-addressing hash table keyed by the 26 pattern bytes packed into 7 little-endian int32 words
+// (the last one holds 2 bytes); the words are stored per entry and compared on a hash match.
+const KW = 7;
 let mCap = 0, mMask = 0, mCount = 0;
 let mSlots = new Int32Array(0); // entry index + 1, 0 = empty
 let mHash = new Int32Array(0); // per entry: its hash
-let mKeys = new Uint8Array(0); // per entry: 26 bytes
+let mKeys = new Int32Array(0); // per entry: KW key words
 let mTopo = []; // per entry: the topology
 
 function memoInit(cap) {
   mCap = cap; mMask = cap - 1; mCount = 0;
   mSlots = new Int32Array(cap);
   mHash = new Int32Array(cap >> 1);
-  mKeys = new Uint8Array((cap >> 1) * N_PATTERN);
+  mKeys = new Int32Array((cap >> 1) * KW);
   mTopo = [];
 }
 memoInit(1 << 12);
@@ -456,7 +491,7 @@ memoInit(1 << 12);
 function memoGrow() {
   const oldHash = mHash, oldKeys = mKeys, oldTopo = mTopo, n = mCount;
   memoInit(mCap * 2);
-  mKeys.set(oldKeys.subarray(0, n * N_PATTERN));
+  mKeys.set(oldKeys.subarray(0, n * KW));
   mHash.set(oldHash.subarray(0, n));
   mTopo = oldTopo;
   mCount = n;
@@ -469,29 +504,38 @@ function memoGrow() {
 
 /** Memoised topology of the 26-byte pattern bytes[offset .. offset+26) (see the module header). */
 export function patternTopology(bytes, offset = 0) {
-  if (bytes.length < offset + N_PATTERN) {
+  const b = bytes, o = offset;
+  if (!(o >= 0 && b.length >= o + N_PATTERN)) {
     throw new TransitionError(`transition pattern needs ${N_PATTERN} bytes at offset ${offset}`);
   }
-  let h = -2128831035; // FNV-1a, 32 bit
-  for (let i = 0; i < N_PATTERN; i++) h = Math.imul(h ^ bytes[offset + i], 16777619);
+  const w0 = b[o] | (b[o + 1] << 8) | (b[o + 2] << 16) | (b[o + 3] << 24);
+  const w1 = b[o + 4] | (b[o + 5] << 8) | (b[o + 6] << 16) | (b[o + 7] << 24);
+  const w2 = b[o + 8] | (b[o + 9] << 8) | (b[o + 10] << 16) | (b[o + 11] << 24);
+  const w3 = b[o + 12] | (b[o + 13] << 8) | (b[o + 14] << 16) | (b[o + 15] << 24);
+  const w4 = b[o + 16] | (b[o + 17] << 8) | (b[o + 18] << 16) | (b[o + 19] << 24);
+  const w5 = b[o + 20] | (b[o + 21] << 8) | (b[o + 22] << 16) | (b[o + 23] << 24);
+  const w6 = b[o + 24] | (b[o + 25] << 8);
+  let h = Math.imul(w0 ^ 0x2545f491, 0x9e3779b1);
+  h = Math.imul(h ^ (h >>> 15) ^ w1, 0x85ebca77);
+  h = Math.imul(h ^ (h >>> 13) ^ w2, 0xc2b2ae3d);
+  h = Math.imul(h ^ (h >>> 16) ^ w3, 0x27d4eb2f);
+  h = Math.imul(h ^ (h >>> 15) ^ w4, 0x165667b1);
+  h = Math.imul(h ^ (h >>> 13) ^ w5, 0x9e3779b1);
+  h = Math.imul(h ^ (h >>> 16) ^ w6, 0x85ebca77);
   h ^= h >>> 15;
   let s = h & mMask;
   for (;;) {
     const e1 = mSlots[s];
     if (e1 === 0) break;
-    const e = e1 - 1;
-    if (mHash[e] === h) {
-      const base = e * N_PATTERN;
-      let i = 0;
-      while (i < N_PATTERN && mKeys[base + i] === bytes[offset + i]) i++;
-      if (i === N_PATTERN) return mTopo[e];
-    }
+    const e = e1 - 1, k = e * KW;
+    if (mHash[e] === h && mKeys[k] === w0 && mKeys[k + 1] === w1 && mKeys[k + 2] === w2 && mKeys[k + 3] === w3
+        && mKeys[k + 4] === w4 && mKeys[k + 5] === w5 && mKeys[k + 6] === w6) return mTopo[e];
     s = (s + 1) & mMask;
   }
   const topo = buildTopology(bytes, offset); // throws on an invalid pattern (nothing memoised)
-  const e = mCount++;
+  const e = mCount++, k = e * KW;
   mHash[e] = h;
-  for (let i = 0; i < N_PATTERN; i++) mKeys[e * N_PATTERN + i] = bytes[offset + i];
+  mKeys[k] = w0; mKeys[k + 1] = w1; mKeys[k + 2] = w2; mKeys[k + 3] = w3; mKeys[k + 4] = w4; mKeys[k + 5] = w5; mKeys[k + 6] = w6;
   mTopo.push(topo);
   mSlots[s] = e + 1;
   if (2 * mCount >= mCap) memoGrow();
