@@ -72,6 +72,54 @@ function diff(topo, v) {
   return null;
 }
 
+/** Invariants of any topology, independent of Python (null or the first violation). */
+function invariants(topo, pattern) {
+  const ranks = new Set(Array.from(pattern).filter((r) => r !== TR.ABSENT));
+  const nV = TR.CENT_V + topo.nCentroids;
+  const used = new Set();
+  for (let t = 0; t < topo.nTris; t++) {
+    const [a, b, c] = topo.tris.subarray(3 * t, 3 * t + 3);
+    if (a === b || b === c || a === c) return `triangle ${t} repeats a vertex`;
+    for (const v of [a, b, c]) {
+      if (v < 0 || v >= nV) return `triangle ${t}: vertex ${v} out of range`;
+      if (v < TR.N_SUB) used.add(v);
+    }
+    if (!ranks.has(topo.back[t])) return `triangle ${t}: back ${topo.back[t]} is not a rank of the pattern`;
+    if (topo.front[t] !== TR.UNDEFINED && !ranks.has(topo.front[t])) return `triangle ${t}: bad front`;
+    if (topo.front[t] === topo.back[t]) return `triangle ${t}: front = back`;
+    if ((topo.kind[t] === 1) !== (topo.front[t] === TR.UNDEFINED)) return `triangle ${t}: kind 1 iff front = -4`;
+  }
+  for (const c of topo.centroidOf) for (const v of c) if (v < TR.N_SUB) used.add(v);
+  const se = [...used].sort((p, q) => p - q);
+  if (se.join() !== Array.from(topo.subedges).join()) return 'subedges are not the sorted used sub-edges';
+  // per label (inside = back as is, front flipped) the surface inside the cell is closed up to
+  // segments in the cell's faces: every unbalanced directed edge joins two vertices of one cube face
+  const planes = (v) => {
+    if (v >= TR.CENT_V) return 0;
+    const [ga, gb] = v < TR.N_SUB ? [TR.SUB_START[v], TR.SUB_END[v]] : [v - TR.GRID_V, v - TR.GRID_V];
+    let m = 0;
+    for (let a = 0; a < 3; a++) {
+      const x = TR.GRID[3 * ga + a];
+      if (x === TR.GRID[3 * gb + a] && x !== 1) m |= 1 << (2 * a + x / 2);
+    }
+    return m;
+  };
+  for (const L of ranks) {
+    const net = new Map();
+    const add = (a, b) => { net.set(a * 256 + b, (net.get(a * 256 + b) || 0) + 1); net.set(b * 256 + a, (net.get(b * 256 + a) || 0) - 1); };
+    for (let t = 0; t < topo.nTris; t++) {
+      const [a, b, c] = topo.tris.subarray(3 * t, 3 * t + 3);
+      if (topo.back[t] === L) { add(a, b); add(b, c); add(c, a); }
+      if (topo.front[t] === L) { add(a, c); add(c, b); add(b, a); }
+    }
+    for (const [k, n] of net) {
+      const a = Math.floor(k / 256), b = k % 256;
+      if (n !== 0 && !(planes(a) & planes(b))) return `label ${L}: open edge ${a}-${b} inside the cell`;
+    }
+  }
+  return null;
+}
+
 for (const base of sets) {
   if (!existsSync(base + '.json')) {
     test(`transition vectors ${base}`, () => assert.fail(`missing vector set ${base}.json (run tests/js/make_transition_vectors.py)`));
@@ -100,7 +148,7 @@ for (const base of sets) {
         if (!err) why = 'Python rejects the pattern, JS built a topology';
         else if (!(err instanceof TR.TransitionError)) why = `JS threw ${err}, not a TransitionError`;
       } else if (err) why = `JS threw: ${err.message}`;
-      else why = diff(topo, v);
+      else why = diff(topo, v) || invariants(topo, v.pattern);
       // the memoised path (cold then hot) gives the same result, the hot one the very same object
       if (!why && v.ok) {
         const m1 = TR.patternTopology(v.pattern), m2 = TR.patternTopology(Uint8Array.from(v.pattern));
