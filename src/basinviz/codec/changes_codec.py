@@ -17,9 +17,11 @@ import numpy as np
 from ..lattice import FINE, LEVEL_SHIFT, MAX_LEVEL
 from .errors import CodecError
 from .framing import T_CHANGES, frame, get_varint, put_varint
-from .kernels import CACHE_BITS, ERRORS, decode_changes_kernel, encode_changes_kernel
-from .models import MAX_PALETTE, N_PROBS
+from .kernels import (CACHE_BITS, ERRORS, MISSING, decode_changes_kernel, encode_changes_kernel,
+                      transition_ranks_kernel, transition_verify_kernel)
+from .models import MAX_PALETTE, MAX_TRANSITION_TRIS, N_PROBS
 from .tables_codec import Tables, default_tables
+from . import transitions as _tr
 
 FLAG_TABLES = 1
 FLAG_LABELS_EXACT = 2  # a lattice point's label repeats exactly: known corners cost nothing
@@ -84,6 +86,7 @@ class DecodedChanges:
     boundary_triangles: np.ndarray
     boundary_back: np.ndarray
     boundary_front: np.ndarray
+    optional: np.ndarray | None = None  #: int16[C,18] samples of implied transition cells (MISSING elsewhere)
     stats: dict | None = None
 
     type = "changes"
@@ -185,6 +188,7 @@ def encode_changes(change_set, *, max_level: int | None = None, tables: Tables |
     use_tables = bool(implied and tb is not None)
     tc = tb.tri_count if use_tables else np.zeros(1, np.uint8)
     te = tb.tri_edges if use_tables else np.zeros((1, 1, 3), np.int8)
+    tr_arrays, tr_cand = _transition_prepass(cs, N, ids, kind, labels, offsets, tris, front, back, use_tables)
     cont = bool(state is not None and state.valid and state.max_level == N)
     flags = ((FLAG_TABLES if use_tables else 0) | FLAG_LABELS_EXACT | FLAG_POSITIONS_EXACT
              | (FLAG_CONTINUE if cont else 0))
@@ -196,7 +200,8 @@ def encode_changes(change_set, *, max_level: int | None = None, tables: Tables |
         err, st, stats = encode_changes_kernel(
             buf, N, r_lev[r_perm], r_key, a_lev[a_perm], a_key, a_mor[a_perm], a_perm, kind, labels, offsets,
             tris, front, back, palette, use_tables, tc, te,
-            z, z, z, pl[p_perm], pm[p_perm], face[p_perm], p_perm, b_off, b_tris, b_front, b_back, flags, *arrs)
+            z, z, z, pl[p_perm], pm[p_perm], face[p_perm], p_perm, b_off, b_tris, b_front, b_back, flags,
+            *tr_arrays, _tr.TABLES.hdr, _tr.TABLES.se, *arrs)
         if err == 101:
             cap *= 4
         elif err == 106:
@@ -218,8 +223,11 @@ def encode_changes(change_set, *, max_level: int | None = None, tables: Tables |
     if state is not None:
         state.commit(arrs, N)
     if return_stats:
+        n_tr = int((kind == 3).sum())
         return out, {"flags": flags, "implied_cells": int(stats[0]), "explicit_cells": int(stats[1]),
-                     "free_vertices": int(stats[2]), "centroid_vertices": int(stats[3]), "bytes_palette": int(stats[4]),
+                     "implied_transition_cells": int(stats[3]), "transition_cells": n_tr,
+                     "transition_candidates": tr_cand, "transition_fallbacks": tr_cand - int(stats[3]),
+                     "free_vertices": int(stats[2]), "centroid_vertices": int(stats[7]), "bytes_palette": int(stats[4]),
                      "bytes_trees": int(stats[5] - stats[4]), "bytes_cells": int(stats[6] - stats[5]),
                      "bytes_patches": int(st[4] - stats[6])}
     return out
@@ -268,7 +276,7 @@ def _decode_changes_body(body, tables, state):
     step, level, R, C, T, P, BT, NP = vals
     rc_len = n - pos
     budget = 400 * (rc_len + 8)  # every adaptive decision costs > 1/45 bit; see FORMAT.md §4.0
-    mt = int(tables.tri_count.max()) if use_tables else 0
+    mt = max(MAX_TRANSITION_TRIS, int(tables.tri_count.max())) if use_tables else 0
     if (R > budget or C > budget or P > budget or NP > MAX_PALETTE or T > mt * C + 100 * (rc_len + 8)
             or BT > 100 * (rc_len + 8)):
         raise CodecError(f"corrupt changes message: counts ({R}, {C}, {T}, {P}, {BT}) impossible for "
@@ -291,10 +299,19 @@ def _decode_changes_body(body, tables, state):
     tc = tables.tri_count if use_tables else np.zeros(1, np.uint8)
     te = tables.tri_edges if use_tables else np.zeros((1, 1, 3), np.int8)
     z = i64(0)
+    optional = np.full((C, 18), MISSING, np.int16)
+    rs = i64(8)
+    need = np.zeros(26, np.uint8)
     arrs = state.start(N, cont) if state is not None else StreamState.fresh()
-    err = decode_changes_kernel(arr, pos, N, R, C, T, 0, P, BT, NP, flags, tc, te,
-                                r_lev, r_mor, a_lev, a_mor, kind, labels, offsets, tris, front, back,
-                                z, z, z, pa_lev, pa_mor, pa_face, p_off, p_tris, p_front, p_back, palette, *arrs)
+    while True:
+        tb = _tr.TABLES
+        err = decode_changes_kernel(arr, pos, N, R, C, T, 0, P, BT, NP, flags, tc, te,
+                                    r_lev, r_mor, a_lev, a_mor, kind, labels, offsets, tris, front, back,
+                                    z, z, z, pa_lev, pa_mor, pa_face, p_off, p_tris, p_front, p_back, palette,
+                                    optional, tb.hdr, tb.tri, tb.se, tb.cent, tb.mem, tb.pats, tb.hs, rs, need, *arrs)
+        if err != -7:
+            break
+        _tr.topology_id(need.tobytes())  # a pattern seen for the first time: build its topology, resume
     if err:
         if state is not None:
             state.invalidate()
@@ -307,7 +324,51 @@ def _decode_changes_body(body, tables, state):
     return DecodedChanges(step=step, level=level, max_level=N, removed=removed, ids=ids, kind=kind,
                           labels=labels, offsets=offsets, triangles=tris, front=front, back=back,
                           boundary_ids=b_ids, boundary_offsets=p_off, boundary_triangles=p_tris,
-                          boundary_back=p_back, boundary_front=p_front)
+                          boundary_back=p_back, boundary_front=p_front, optional=optional)
+
+
+def _transition_prepass(cs, N, ids, kind, labels, offsets, tris, front, back, use_tables):
+    """Which transition cells the decoder can rebuild from their samples (FORMAT.md 4.4), and the
+    sub-edge offsets / centroid corrections to send for them. Returns (kernel arrays, candidates)."""
+    C = ids.shape[0]
+    opt = getattr(cs, "optional", None)
+    cells = np.flatnonzero(kind == 3) if (use_tables and opt is not None) else np.zeros(0, np.int64)
+    ok_c = np.zeros(C, np.int8)
+    tid_c = np.full(C, -1, np.int64)
+    t_off = np.zeros(C + 1, np.int64)
+    c_off = np.zeros(C + 1, np.int64)
+    if cells.size == 0:
+        optional = np.full((C, 18), MISSING, np.int16)
+        return (ok_c, tid_c, optional, t_off, np.zeros(0, np.int64), c_off, np.zeros((0, 3), np.int64)), 0
+    optional = np.ascontiguousarray(opt, np.int16).reshape(C, 18)
+    Ct = cells.size
+    ranks = np.zeros((Ct, 26), np.uint8)
+    dls = np.zeros((Ct, 26), np.int64)
+    pok = np.zeros(Ct, np.int8)
+    transition_ranks_kernel(labels, optional, cells, ranks, dls, pok)
+    rows = ranks.view(np.dtype((np.void, 26))).ravel()
+    uniq, inv = np.unique(rows, return_inverse=True)
+    uid = _tr.TABLES.ids([u.tobytes() for u in uniq])
+    tid = np.where(pok == 1, uid[inv.ravel()], -1)
+    hdr = _tr.TABLES.hdr
+    good = tid >= 0
+    nse = np.where(good, hdr[np.maximum(tid, 0), 2], 0)
+    ncent = np.where(good, hdr[np.maximum(tid, 0), 4], 0)
+    cnt_t = np.zeros(C, np.int64)
+    cnt_c = np.zeros(C, np.int64)
+    cnt_t[cells] = nse
+    cnt_c[cells] = ncent
+    np.cumsum(cnt_t, out=t_off[1:])
+    np.cumsum(cnt_c, out=c_off[1:])
+    t_out = np.zeros(int(t_off[-1]), np.int64)
+    c_out = np.zeros((int(c_off[-1]), 3), np.int64)
+    lev, mor = _split_ids(ids, N)
+    vok = np.zeros(Ct, np.int8)
+    transition_verify_kernel(N, cells, tid, dls, lev, mor, offsets, tris, front, back, hdr, _tr.TABLES.tri,
+                             _tr.TABLES.se, _tr.TABLES.cent, _tr.TABLES.mem, t_off, t_out, c_off, c_out, vok)
+    ok_c[cells] = vok
+    tid_c[cells] = tid
+    return (ok_c, tid_c, optional, t_off, t_out, c_off, c_out), int(Ct)
 
 
 class ChangesEncoder:

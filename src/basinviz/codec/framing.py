@@ -6,7 +6,7 @@ import zlib
 from .errors import CodecError
 
 MAGIC = b"BV"
-VERSION = 1
+VERSION = 2
 T_TABLES, T_CATALOG, T_CHANGES = 1, 2, 3
 TYPE_NAMES = {T_TABLES: "tables", T_CATALOG: "catalog", T_CHANGES: "changes"}
 MAX_BODY = (1 << 32) - 1

@@ -11,6 +11,9 @@ from numba import njit
 
 from ..lattice import _compact3
 from . import models as M
+from .transitions import (CENT_V as TR_CENT_V, FACE_MIDS as TR_FACE_MIDS, GRID as TR_GRID,
+                          GRID_V as TR_GRID_V, OPT_ORDER as TR_OPT_ORDER, SAMPLE_G as TR_SAMPLE_G,
+                          SUB_LINE as TR_SUB_LINE, SUB_M as TR_SUB_M, pattern_find)
 from .rc import (UINT_GROUP as UG, dec_bit, dec_init, dec_sint, dec_tree, dec_uint, enc_bit, enc_flush,
                  enc_sint, enc_tree, enc_uint)
 
@@ -39,6 +42,7 @@ ERRORS = {
     22: "invalid cell kind",
     23: "cell level deeper than max_level",
     24: "fan centre without line vertices",
+    25: "invalid transition pattern (implied transition cell)",
     # encoder-side
     101: "encoder buffer overflow",
     106: "(internal) vertex positions are not consistent across cells",
@@ -398,17 +402,412 @@ def _choose_m(hk, hv, line, t, ox, oy, oz, S):
     return 0
 
 
+# ------------------------------------------------------------------ transition cells and label prediction
+
+MISSING = -32768  # absent sample (octree.cache.MISSING)
+
+
+@njit(cache=True)
+def _cache_get(ck, cv, px, py, pz):
+    """(held, label) of lattice point p in the corner cache."""
+    key = (px << 34) | (py << 17) | pz
+    slot = _slot3(px, py, pz)
+    if ck[slot] == key:
+        return True, cv[slot]
+    return False, 0
+
+
+@njit(cache=True)
+def _cache_put(ck, cv, px, py, pz, v):
+    slot = _slot3(px, py, pz)
+    ck[slot] = (px << 34) | (py << 17) | pz
+    cv[slot] = v
+
+
+@njit(cache=True)
+def _predict(ck, cv, px, py, pz, h):
+    """(class, predicted label) of lattice point p from its parents at step h (FORMAT.md 4.4)."""
+    ax = np.zeros(3, np.int64)
+    n = 0
+    if (px // h) & 1:
+        ax[n] = 0
+        n += 1
+    if (py // h) & 1:
+        ax[n] = 1
+        n += 1
+    if (pz // h) & 1:
+        ax[n] = 2
+        n += 1
+    if n == 0:
+        return 0, 0
+    nf = 0
+    pred = 0
+    agree = True
+    for j in range(1 << n):
+        q0 = px
+        q1 = py
+        q2 = pz
+        for i in range(n):
+            d = h if (j >> i) & 1 else -h
+            if ax[i] == 0:
+                q0 += d
+            elif ax[i] == 1:
+                q1 += d
+            else:
+                q2 += d
+        held, lab = _cache_get(ck, cv, q0, q1, q2)
+        if held:
+            if nf == 0:
+                pred = lab
+            elif lab != pred:
+                agree = False
+            nf += 1
+    if nf == 0:
+        return 0, 0
+    u = 0 if (agree and nf == (1 << n)) else 1
+    return 1 + 2 * (n - 1) + u, pred
+
+
+@njit(cache=True)
+def _opt_point(ol0, ol1, ol2, sz, i):
+    g = TR_SAMPLE_G[i]
+    h = sz >> 1
+    return ol0 + TR_GRID[g, 0] * h, ol1 + TR_GRID[g, 1] * h, ol2 + TR_GRID[g, 2] * h
+
+
+@njit(cache=True)
+def _hopt(ck, ol0, ol1, ol2, sz):
+    """1 if the cell (lattice origin, size) has size >= 2 and an optional point in the corner cache."""
+    if sz < 2:
+        return 0
+    for i in range(8, 26):
+        px, py, pz = _opt_point(ol0, ol1, ol2, sz, i)
+        if ck[_slot3(px, py, pz)] == ((px << 34) | (py << 17) | pz):
+            return 1
+    return 0
+
+
+@njit(cache=True)
+def _ranks26(slab, present, rank, dl):
+    """Pattern of 26 samples: rank per sample (255 absent), dl = sorted distinct labels; returns their count."""
+    n = 0
+    for j in range(26):
+        if not present[j]:
+            continue
+        v = slab[j]
+        k = 0
+        while k < n and dl[k] < v:
+            k += 1
+        if k < n and dl[k] == v:
+            continue
+        for m in range(n, k, -1):
+            dl[m] = dl[m - 1]
+        dl[k] = v
+        n += 1
+    for j in range(26):
+        if present[j]:
+            k = 0
+            while dl[k] != slab[j]:
+                k += 1
+            rank[j] = k
+        else:
+            rank[j] = 255
+    return n
+
+
+@njit(cache=True)
+def _tr_pattern_ok(present):
+    """At least one optional sample, and every present face centre has its face's 4 edge midpoints."""
+    anyopt = False
+    for i in range(8, 26):
+        if present[i]:
+            anyopt = True
+            if TR_FACE_MIDS[i, 0] >= 0:
+                for q in range(4):
+                    if not present[TR_FACE_MIDS[i, q]]:
+                        return False
+    return anyopt
+
+
+@njit(cache=True)
+def _line_start(line, ox, oy, oz, S):
+    return (ox + LINE_START[line, 0] * (S >> 1), oy + LINE_START[line, 1] * (S >> 1),
+            oz + LINE_START[line, 2] * (S >> 1))
+
+
+@njit(cache=True)
+def _tr_rule(u, j, hdr, cent, mem, vp, ox, oy, oz, S):
+    """Centroid rule of loop j of topology u: rounded mean of its members, clamped inside the cell."""
+    c = hdr[u, 5] + j
+    n = cent[c, 0]
+    m0 = cent[c, 1]
+    sx = 0
+    sy = 0
+    sz = 0
+    for q in range(n):
+        v = mem[m0 + q]
+        if v < TR_GRID_V:
+            sx += vp[v, 0]
+            sy += vp[v, 1]
+            sz += vp[v, 2]
+        else:
+            g = v - TR_GRID_V
+            sx += ox + TR_GRID[g, 0] * (S >> 1)
+            sy += oy + TR_GRID[g, 1] * (S >> 1)
+            sz += oz + TR_GRID[g, 2] * (S >> 1)
+    cx = min(max((2 * sx + n) // (2 * n), ox + 1), ox + S - 1)
+    cy = min(max((2 * sy + n) // (2 * n), oy + 1), oy + S - 1)
+    cz = min(max((2 * sz + n) // (2 * n), oz + 1), oz + S - 1)
+    return cx, cy, cz
+
+
+@njit(cache=True)
+def transition_ranks_kernel(labels, optional, cells, ranks, dls, ok):
+    """Patterns of the given cells (corner labels + optional samples); ok = pattern usable."""
+    present = np.zeros(26, np.bool_)
+    slab = np.zeros(26, np.int64)
+    rank = np.zeros(26, np.int64)
+    dl = np.zeros(26, np.int64)
+    for r in range(cells.shape[0]):
+        ci = cells[r]
+        for i in range(26):
+            v = np.int64(labels[ci, i]) if i < 8 else np.int64(optional[ci, i - 8])
+            present[i] = v != MISSING
+            slab[i] = v
+        ok[r] = 1 if _tr_pattern_ok(present) else 0
+        for i in range(8):
+            if not present[i]:
+                ok[r] = 0
+        n = _ranks26(slab, present, rank, dl)
+        for i in range(26):
+            ranks[r, i] = rank[i]
+            dls[r, i] = dl[i] if i < n else 0
+
+
+@njit(cache=True)
+def transition_verify_kernel(N, cells, tid, dls, lev, mor, offsets, tris, front, back, hdr, tri, se, cent, mem,
+                             t_off, t_out, c_off, c_out, ok):
+    """Per candidate cell: does the decoder's reconstruction (FORMAT.md 4.4 steps 3–5) give exactly
+    the cell's triangles? Fills the sub-edge offsets t (line units) and centroid corrections."""
+    vp = np.zeros((TR_GRID_V, 3), np.int64)
+    vset = np.zeros(TR_GRID_V, np.int64)
+    cp = np.zeros((64 * 3, 3), np.int64)
+    cset = np.zeros(64 * 3, np.int64)
+    for r in range(cells.shape[0]):
+        ci = cells[r]
+        u = tid[r]
+        ok[r] = 0
+        if u < 0 or hdr[u, 0] < 0:
+            continue
+        nt = hdr[u, 0]
+        t0 = offsets[ci]
+        if offsets[ci + 1] - t0 != nt:
+            continue
+        sh = N - lev[ci]
+        ox = _compact3(mor[ci]) << sh << 5
+        oy = _compact3(mor[ci] >> 1) << sh << 5
+        oz = _compact3(mor[ci] >> 2) << sh << 5
+        S = np.int64(32) << sh
+        if S < 64:
+            continue
+        for v in range(TR_GRID_V):
+            vset[v] = 0
+        ncent = hdr[u, 4]
+        if ncent > cp.shape[0]:
+            continue
+        for j in range(ncent):
+            cset[j] = 0
+        good = True
+        for j in range(nt):
+            row = hdr[u, 1] + j
+            b_ = dls[r, tri[row, 3]]
+            f_ = -4 if tri[row, 4] < 0 else dls[r, tri[row, 4]]
+            if np.int64(back[t0 + j]) != b_ or np.int64(front[t0 + j]) != f_:
+                good = False
+                break
+            for w in range(3):
+                v = tri[row, w]
+                px = np.int64(tris[t0 + j, w, 0])
+                py = np.int64(tris[t0 + j, w, 1])
+                pz = np.int64(tris[t0 + j, w, 2])
+                if v < TR_GRID_V:
+                    if vset[v]:
+                        if vp[v, 0] != px or vp[v, 1] != py or vp[v, 2] != pz:
+                            good = False
+                    else:
+                        line = TR_SUB_LINE[v]
+                        a = LINE_AXIS[line]
+                        s0, s1, s2 = _line_start(line, ox, oy, oz, S)
+                        if a == 0:
+                            t = px - s0
+                            on = py == s1 and pz == s2
+                        elif a == 1:
+                            t = py - s1
+                            on = px == s0 and pz == s2
+                        else:
+                            t = pz - s2
+                            on = px == s0 and py == s1
+                        if not on or t < 0 or t > S:
+                            good = False
+                        vset[v] = 1
+                        vp[v, 0] = px
+                        vp[v, 1] = py
+                        vp[v, 2] = pz
+                elif v < TR_CENT_V:
+                    g = v - TR_GRID_V
+                    if (px != ox + TR_GRID[g, 0] * (S >> 1) or py != oy + TR_GRID[g, 1] * (S >> 1)
+                            or pz != oz + TR_GRID[g, 2] * (S >> 1)):
+                        good = False
+                else:
+                    c = v - TR_CENT_V
+                    if c >= ncent:
+                        good = False
+                    elif cset[c]:
+                        if cp[c, 0] != px or cp[c, 1] != py or cp[c, 2] != pz:
+                            good = False
+                    else:
+                        cset[c] = 1
+                        cp[c, 0] = px
+                        cp[c, 1] = py
+                        cp[c, 2] = pz
+                if not good:
+                    break
+            if not good:
+                break
+        if not good:
+            continue
+        nse = hdr[u, 2]
+        if t_off[ci + 1] - t_off[ci] != nse or c_off[ci + 1] - c_off[ci] != ncent:
+            continue
+        for q in range(nse):
+            v = se[hdr[u, 3] + q]
+            if not vset[v]:
+                good = False
+                break
+            line = TR_SUB_LINE[v]
+            s0, s1, s2 = _line_start(line, ox, oy, oz, S)
+            a = LINE_AXIS[line]
+            t_out[t_off[ci] + q] = vp[v, a] - (s0, s1, s2)[a]
+        for c in range(ncent):
+            if not good or not cset[c]:
+                good = False
+                break
+            for m_ in range(cent[hdr[u, 5] + c, 0]):
+                w_ = mem[cent[hdr[u, 5] + c, 1] + m_]
+                if w_ < TR_GRID_V and not vset[w_]:
+                    good = False
+            if not good:
+                break
+            rx, ry, rz = _tr_rule(u, c, hdr, cent, mem, vp, ox, oy, oz, S)
+            if not (ox <= cp[c, 0] <= ox + S and oy <= cp[c, 1] <= oy + S and oz <= cp[c, 2] <= oz + S):
+                good = False
+                break
+            c_out[c_off[ci] + c, 0] = cp[c, 0] - rx
+            c_out[c_off[ci] + c, 1] = cp[c, 1] - ry
+            c_out[c_off[ci] + c, 2] = cp[c, 2] - rz
+        ok[r] = 1 if good else 0
+
+
+@njit(cache=True)
+def _tr_cache_ok(ck, cv, ol0, ol1, ol2, sz, optrow, sk, sv, ss):
+    """Dry run of the samples step: every cached optional point must be a present sample with the
+    cached label (the cache is left as it was)."""
+    nsave = 0
+    good = True
+    for idx in range(18):
+        i = TR_OPT_ORDER[idx]
+        px, py, pz = _opt_point(ol0, ol1, ol2, sz, i)
+        key = (px << 34) | (py << 17) | pz
+        slot = _slot3(px, py, pz)
+        v = np.int64(optrow[i - 8])
+        if ck[slot] == key:
+            if v == MISSING or cv[slot] != v:
+                good = False
+                break
+        elif v != MISSING:
+            sk[nsave] = ck[slot]
+            sv[nsave] = cv[slot]
+            ss[nsave] = slot
+            nsave += 1
+            ck[slot] = key
+            cv[slot] = v
+    for q in range(nsave - 1, -1, -1):
+        ck[ss[q]] = sk[q]
+        cv[ss[q]] = sv[q]
+    return good
+
+
+
+@njit(cache=True)
+def _enc_transition(st, buf, pr, ck, cv, hk, hv, ol0, ol1, ol2, sz, ox, oy, oz, S, optrow, palette, pbits,
+                    tp_hdr, tp_se, u, tr_t, t0, tr_c, c0, pexact):
+    """Samples, sub-edge vertices and centroids of an implied transition cell (FORMAT.md 4.4)."""
+    npm = 0
+    present = np.zeros(26, np.bool_)
+    for i in range(8):
+        present[i] = True
+    for idx in range(18):
+        i = TR_OPT_ORDER[idx]
+        px, py, pz = _opt_point(ol0, ol1, ol2, sz, i)
+        v = np.int64(optrow[i - 8])
+        held, _ = _cache_get(ck, cv, px, py, pz)
+        if not held:
+            if TR_FACE_MIDS[i, 0] < 0:
+                ctx = min(npm, 4)
+            else:
+                ctx = 5
+                for q in range(4):
+                    if present[TR_FACE_MIDS[i, q]]:
+                        ctx += 1
+            enc_bit(st, buf, pr, M.OPRES + ctx, 1 if v != MISSING else 0)
+            if v != MISSING:
+                cls, pred = _predict(ck, cv, px, py, pz, sz >> 1)
+                hit = 0
+                if cls > 0:
+                    hit = 1 if pred == v else 0
+                    enc_bit(st, buf, pr, M.CPRED + 8 + cls, hit)
+                if hit == 0:
+                    pi = _pal_index(palette, v)
+                    if pi < 0:
+                        return 105
+                    enc_tree(st, buf, pr, M.OPAL, pbits, pi)
+                _cache_put(ck, cv, px, py, pz, v)
+        present[i] = v != MISSING
+        if present[i] and TR_FACE_MIDS[i, 0] < 0:
+            npm += 1
+    for q in range(tp_hdr[u, 2]):
+        w = tp_se[tp_hdr[u, 3] + q]
+        if _enc_line_vertex(st, buf, pr, hk, hv, TR_SUB_LINE[w], TR_SUB_M[w], tr_t[t0 + q], ox, oy, oz, S, 1, pexact):
+            return 106
+    for j in range(tp_hdr[u, 4]):
+        dx = tr_c[c0 + j, 0]
+        dy = tr_c[c0 + j, 1]
+        dz = tr_c[c0 + j, 2]
+        eq = 1 if (dx == 0 and dy == 0 and dz == 0) else 0
+        enc_bit(st, buf, pr, M.CEQ, eq)
+        if eq == 0:
+            enc_sint(st, buf, pr, M.CDELTA + 0 * UG, dx)
+            enc_sint(st, buf, pr, M.CDELTA + 1 * UG, dy)
+            enc_sint(st, buf, pr, M.CDELTA + 2 * UG, dz)
+    return 0
+
+
 @njit(cache=True)
 def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kind, labels, offsets, tris,
                           front, back, palette, use_tables, tri_count, tri_edges,
                           pr_lev, pr_mor, pr_face, pa_lev, pa_mor, pa_face, pa_perm, p_offsets, p_tris,
-                          p_front, p_back, flags, pr, ck, cv, hk, hv):
+                          p_front, p_back, flags, tr_ok, tr_tid, optional, tr_toff, tr_t, tr_coff, tr_c,
+                          tp_hdr, tp_se, pr, ck, cv, hk, hv):
     lexact = (flags & 2) != 0
     pexact = (flags & 4) != 0
+    sk = np.zeros(18, np.int64)
+    sv = np.zeros(18, np.int64)
+    ss = np.zeros(18, np.int64)
     st = np.zeros(6, np.int64)
     st[1] = 0xFFFFFFFF
     st[3] = 1
-    stats = np.zeros(8, np.int64)  # implied cells, explicit cells, free vertices, -, bytes after: palette, trees, cells
+    stats = np.zeros(8, np.int64)  # implied, explicit, free vertices, implied transition cells, bytes after:
+    # palette, trees, cells; centroid vertices
     P = palette.shape[0]
     pbits = _bitlen(P - 1) if P > 1 else 0
     # palette
@@ -470,6 +869,12 @@ def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kin
                 else:
                     enc_bit(st, buf, pr, M.CKNOWN + min(kk, 2), ok)
                     done = ok == 1
+            if not done:
+                cls, pred = _predict(ck, cv, ol0 + (c & 1) * sz, ol1 + ((c >> 1) & 1) * sz, ol2 + ((c >> 2) & 1) * sz, sz)
+                if cls > 0:
+                    hit = 1 if pred == v else 0
+                    enc_bit(st, buf, pr, M.CPRED + cls, hit)
+                    done = hit == 1
             q = -1
             for u in range(kk):
                 if run[u] == v:
@@ -501,12 +906,18 @@ def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kin
                 lst[u - 1] = tmp
                 u -= 1
         k = np.int64(kind[ci])
-        enc_tree(st, buf, pr, M.KIND + ((min(nl, 3) - 1) * 4 + prev_kind) * 4, 2, k)
+        hopt = _hopt(ck, ol0, ol1, ol2, sz)
+        enc_tree(st, buf, pr, M.KIND + ((hopt * 3 + min(nl, 3) - 1) * 4 + prev_kind) * 4, 2, k)
         prev_kind = k
         t0 = offsets[ci]
         t1 = offsets[ci + 1]
         implied = 0
-        if use_tables and nl == 2:
+        if use_tables and k == 3:
+            ok = tr_ok[ci] == 1 and _tr_cache_ok(ck, cv, ol0, ol1, ol2, sz, optional[ci], sk, sv, ss)
+            enc_bit(st, buf, pr, M.MODE + 3, 1 if ok else 0)
+            if ok:
+                implied = 2
+        elif use_tables and nl == 2:
             A = lst[0]
             B = lst[1]
             case = 0
@@ -548,7 +959,13 @@ def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kin
                 j += 1
             implied = 1 if ok else 0
             enc_bit(st, buf, pr, M.MODE + k, implied)
-        if implied:
+        if implied == 2:
+            stats[3] += 1
+            err = _enc_transition(st, buf, pr, ck, cv, hk, hv, ol0, ol1, ol2, sz, ox, oy, oz, S, optional[ci],
+                                  palette, pbits, tp_hdr, tp_se, tr_tid[ci], tr_t, tr_toff[ci], tr_c, tr_coff[ci], pexact)
+            if err:
+                return err, st, stats
+        elif implied:
             stats[0] += 1
             seen = 0
             for j in range(nt):
@@ -633,7 +1050,7 @@ def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kin
                         enc_sint(st, buf, pr, M.FREE + 1 * UG, vy[q] - oy - (S >> 1))
                         enc_sint(st, buf, pr, M.FREE + 2 * UG, vz[q] - oz - (S >> 1))
                     else:
-                        stats[3] += 1
+                        stats[7] += 1
                 f_ = np.int64(front[t0 + j])
                 b_ = np.int64(back[t0 + j])
                 same = 1 if (f_ == pf and b_ == pb) else 0
@@ -891,36 +1308,54 @@ def decode_changes_kernel(buf, start, N, n_rem, n_add, n_tri, n_prem, n_padd, n_
                           tri_count, tri_edges,
                           r_lev, r_mor, a_lev, a_mor, kind, labels, offsets, tris, front, back,
                           prr_lev, prr_mor, prr_face, pa_lev, pa_mor, pa_face, p_offsets, p_tris, p_front,
-                          p_back, palette, pr, ck, cv, hk, hv):
+                          p_back, palette, optional, tp_hdr, tp_tri, tp_se, tp_cent, tp_mem, tp_pats, tp_hs,
+                          rs, need, pr, ck, cv, hk, hv):
+    """Returns 0, an error code, or -7: the topology of pattern ``need`` is unknown — add it to the
+    tables and call again with the same arrays (``rs`` holds where to resume)."""
     use_tables = (flags & 1) != 0
     lexact = (flags & 2) != 0
     pexact = (flags & 4) != 0
     ds = np.zeros(4, np.int64)
-    if not dec_init(ds, buf, start):
-        return 1
-    P = dec_uint(ds, buf, pr, M.PAL)
-    if P != n_pal or P > M.MAX_PALETTE:
-        return 4
-    for i in range(P):
-        if i == 0:
-            v = dec_sint(ds, buf, pr, M.PAL)
-        else:
-            v = np.int64(palette[i - 1]) + 1 + dec_uint(ds, buf, pr, M.PAL)
-        if v < -32768 or v > 32767:
+    resume = rs[0] == 1
+    s0 = 0
+    if not resume:
+        if not dec_init(ds, buf, start):
+            return 1
+        P = dec_uint(ds, buf, pr, M.PAL)
+        if P != n_pal or P > M.MAX_PALETTE:
             return 4
-        palette[i] = v
-        if ds[3] > 8:
-            return 18
+        for i in range(P):
+            if i == 0:
+                v = dec_sint(ds, buf, pr, M.PAL)
+            else:
+                v = np.int64(palette[i - 1]) + 1 + dec_uint(ds, buf, pr, M.PAL)
+            if v < -32768 or v > 32767:
+                return 4
+            palette[i] = v
+            if ds[3] > 8:
+                return 18
+        z0 = np.zeros(0, np.int64)
+        err = _dec_cellset(ds, buf, pr, M.TREE_R, N, r_lev, r_mor, n_rem, z0, z0, ck, cv)
+        if err:
+            return 2 if err < 0 else err
+        r_key = r_mor << (3 * (N - r_lev))
+        err = _dec_cellset(ds, buf, pr, M.TREE_A, N, a_lev, a_mor, n_add, r_key, r_lev, ck, cv)
+        if err:
+            return 3 if err < 0 else err
+    else:
+        P = n_pal
+        for i in range(4):
+            ds[i] = rs[4 + i]
+        s0 = rs[1]
     pbits = _bitlen(P - 1) if P > 1 else 0
-    z0 = np.zeros(0, np.int64)
-    err = _dec_cellset(ds, buf, pr, M.TREE_R, N, r_lev, r_mor, n_rem, z0, z0, ck, cv)
-    if err:
-        return 2 if err < 0 else err
-    r_key = r_mor << (3 * (N - r_lev))
-    err = _dec_cellset(ds, buf, pr, M.TREE_A, N, a_lev, a_mor, n_add, r_key, r_lev, ck, cv)
-    if err:
-        return 3 if err < 0 else err
-    prev_kind = 0
+    prev_kind = 0 if not resume else rs[3]
+    vp = np.zeros((TR_GRID_V, 3), np.int64)
+    cp = np.zeros((64, 3), np.int64)
+    present = np.zeros(26, np.bool_)
+    slab = np.zeros(26, np.int64)
+    rank = np.zeros(26, np.int64)
+    dl = np.zeros(26, np.int64)
+    pat = np.zeros(26, np.uint8)
     run = np.zeros(8, np.int64)
     lst = np.zeros(10, np.int64)
     edge_t = np.zeros(12, np.int64)
@@ -931,11 +1366,12 @@ def decode_changes_kernel(buf, start, N, n_rem, n_add, n_tri, n_prem, n_padd, n_
     vline = np.zeros(256, np.int64)
     vmark = np.zeros(256, np.int64)
     tvi = np.zeros(3 * n_tri + 3, np.int64)
-    T = 0
+    T = 0 if not resume else rs[2]
     offsets[0] = 0
-    for s in range(n_add):
+    for s in range(s0, n_add):
         if ds[3] > 8:
             return 18
+        headless = resume and s == s0  # resuming this cell after its samples (the pattern is now known)
         L = a_lev[s]
         mor = a_mor[s]
         sh = N - L
@@ -949,6 +1385,17 @@ def decode_changes_kernel(buf, start, N, n_rem, n_add, n_tri, n_prem, n_padd, n_
         ol2 = oz >> 5
         sz = np.int64(1) << sh
         for c in range(8):
+            if headless:
+                v = np.int64(labels[s, c])
+                isnew = True
+                for u in range(kk):
+                    if run[u] == v:
+                        isnew = False
+                        break
+                if isnew:
+                    run[kk] = v
+                    kk += 1
+                continue
             key = ((ol0 + (c & 1) * sz) << 34) | ((ol1 + ((c >> 1) & 1) * sz) << 17) | (ol2 + ((c >> 2) & 1) * sz)
             slot = _slot3(ol0 + (c & 1) * sz, ol1 + ((c >> 1) & 1) * sz, ol2 + ((c >> 2) & 1) * sz)
             done = False
@@ -956,6 +1403,11 @@ def decode_changes_kernel(buf, start, N, n_rem, n_add, n_tri, n_prem, n_padd, n_
             if ck[slot] == key:
                 if lexact or dec_bit(ds, buf, pr, M.CKNOWN + min(kk, 2)):
                     v = cv[slot]
+                    done = True
+            if not done:
+                cls, pred = _predict(ck, cv, ol0 + (c & 1) * sz, ol1 + ((c >> 1) & 1) * sz, ol2 + ((c >> 2) & 1) * sz, sz)
+                if cls > 0 and dec_bit(ds, buf, pr, M.CPRED + cls):
+                    v = pred
                     done = True
             if not done:
                 inl = 0
@@ -994,13 +1446,129 @@ def decode_changes_kernel(buf, start, N, n_rem, n_add, n_tri, n_prem, n_padd, n_
                 u -= 1
         lst[nl] = -4
         lst[nl + 1] = -3
-        k = dec_tree(ds, buf, pr, M.KIND + ((min(nl, 3) - 1) * 4 + prev_kind) * 4, 2)
-        kind[s] = k
+        if headless:
+            k = np.int64(kind[s])
+            implied = 2
+        else:
+            hopt = _hopt(ck, ol0, ol1, ol2, sz)
+            k = dec_tree(ds, buf, pr, M.KIND + ((hopt * 3 + min(nl, 3) - 1) * 4 + prev_kind) * 4, 2)
+            kind[s] = k
+            implied = 0
+            if use_tables and k == 3:
+                implied = 2 if dec_bit(ds, buf, pr, M.MODE + 3) else 0
+            elif use_tables and nl == 2:
+                implied = dec_bit(ds, buf, pr, M.MODE + k)
         prev_kind = k
-        implied = 0
-        if use_tables and nl == 2:
-            implied = dec_bit(ds, buf, pr, M.MODE + k)
-        if implied:
+        if implied == 2:
+            # ---- implied transition cell: samples, pattern -> topology, vertices, centroids, triangles
+            if sz < 2:
+                return 25
+            for i in range(8):
+                present[i] = True
+                slab[i] = labels[s, i]
+            if not headless:
+                npm = 0
+                for idx in range(18):
+                    i = TR_OPT_ORDER[idx]
+                    px, py, pz = _opt_point(ol0, ol1, ol2, sz, i)
+                    held, v = _cache_get(ck, cv, px, py, pz)
+                    if not held:
+                        if TR_FACE_MIDS[i, 0] < 0:
+                            ctx = min(npm, 4)
+                        else:
+                            ctx = 5
+                            for q in range(4):
+                                if present[TR_FACE_MIDS[i, q]]:
+                                    ctx += 1
+                        if dec_bit(ds, buf, pr, M.OPRES + ctx):
+                            held = True
+                            cls, pred = _predict(ck, cv, px, py, pz, sz >> 1)
+                            if cls > 0 and dec_bit(ds, buf, pr, M.CPRED + 8 + cls):
+                                v = pred
+                            else:
+                                q = dec_tree(ds, buf, pr, M.OPAL, pbits)
+                                if q >= P:
+                                    return 5
+                                v = np.int64(palette[q])
+                            _cache_put(ck, cv, px, py, pz, v)
+                    present[i] = held
+                    slab[i] = v if held else 0
+                    optional[s, i - 8] = v if held else MISSING
+                    if held and TR_FACE_MIDS[i, 0] < 0:
+                        npm += 1
+                if ds[3] > 8:
+                    return 18
+            else:
+                for i in range(8, 26):
+                    present[i] = optional[s, i - 8] != MISSING
+                    slab[i] = optional[s, i - 8]
+            if not _tr_pattern_ok(present):
+                return 25
+            nd = _ranks26(slab, present, rank, dl)
+            for i in range(26):
+                pat[i] = rank[i]
+            u = pattern_find(tp_hs, tp_pats, pat)
+            if u < 0:
+                for i in range(26):
+                    need[i] = pat[i]
+                rs[0] = 1
+                rs[1] = s
+                rs[2] = T
+                rs[3] = k
+                for i in range(4):
+                    rs[4 + i] = ds[i]
+                return -7
+            nt = tp_hdr[u, 0]
+            if nt < 0:
+                return 25
+            if T + nt > n_tri:
+                return 8
+            for q in range(tp_hdr[u, 2]):
+                w = tp_se[tp_hdr[u, 3] + q]
+                line = TR_SUB_LINE[w]
+                t = _dec_line_vertex(ds, buf, pr, hk, hv, line, TR_SUB_M[w], ox, oy, oz, S, 1, pexact)
+                if t < 0:
+                    return 13
+                s0_, s1_, s2_ = _line_start(line, ox, oy, oz, S)
+                vp[w, 0] = s0_
+                vp[w, 1] = s1_
+                vp[w, 2] = s2_
+                vp[w, LINE_AXIS[line]] += t
+            for j in range(tp_hdr[u, 4]):
+                cx, cy, cz = _tr_rule(u, j, tp_hdr, tp_cent, tp_mem, vp, ox, oy, oz, S)
+                if dec_bit(ds, buf, pr, M.CEQ) == 0:
+                    cx += dec_sint(ds, buf, pr, M.CDELTA + 0 * UG)
+                    cy += dec_sint(ds, buf, pr, M.CDELTA + 1 * UG)
+                    cz += dec_sint(ds, buf, pr, M.CDELTA + 2 * UG)
+                    if not (ox <= cx <= ox + S and oy <= cy <= oy + S and oz <= cz <= oz + S):
+                        return 13
+                cp[j, 0] = cx
+                cp[j, 1] = cy
+                cp[j, 2] = cz
+            for j in range(nt):
+                row = tp_hdr[u, 1] + j
+                for w in range(3):
+                    v = tp_tri[row, w]
+                    if v < TR_GRID_V:
+                        px = vp[v, 0]
+                        py = vp[v, 1]
+                        pz = vp[v, 2]
+                    elif v < TR_CENT_V:
+                        g = v - TR_GRID_V
+                        px = ox + TR_GRID[g, 0] * (S >> 1)
+                        py = oy + TR_GRID[g, 1] * (S >> 1)
+                        pz = oz + TR_GRID[g, 2] * (S >> 1)
+                    else:
+                        px = cp[v - TR_CENT_V, 0]
+                        py = cp[v - TR_CENT_V, 1]
+                        pz = cp[v - TR_CENT_V, 2]
+                    tris[T + j, w, 0] = px
+                    tris[T + j, w, 1] = py
+                    tris[T + j, w, 2] = pz
+                back[T + j] = dl[tp_tri[row, 3]]
+                front[T + j] = -4 if tp_tri[row, 4] < 0 else dl[tp_tri[row, 4]]
+            T += nt
+        elif implied:
             A = lst[0]
             B = lst[1]
             case = 0

@@ -23,7 +23,7 @@ _SIZES = [
     ("CINLIST", 4),  # corner label is one of the cell's k labels so far, ctx min(k, 4) - 1
     ("CLIDX", 8 * 8),  # which of them (3-bit tree), ctx k - 1
     ("CPAL", 2 * MAX_PALETTE),  # a new label: palette index tree, ctx (k > 0)
-    ("KIND", 3 * 4 * 4),  # 2-bit tree, ctx (min(nlab, 3) - 1, previous kind)
+    ("KIND", 2 * 3 * 4 * 4),  # 2-bit tree, ctx (hopt, min(nlab, 3) - 1, previous kind)
     ("MODE", 4),  # implied (1) / explicit (0), ctx kind
     ("VSAME", 4),  # cached position reused, ctx implied*2 + (m != 0)
     ("VDELTA", DELTA_GROUPS * UG),  # sint offset from the segment midpoint, ctx log2(seg)-4
@@ -46,6 +46,11 @@ _SIZES = [
     ("PBSAME", 1),  # back label equals previous triangle's
     ("PFOUT", 1),  # front label is -3 (outside)
     ("PLPAL", 2 * MAX_PALETTE),  # palette index tree, ctx front/back
+    ("CPRED", 16),  # label equals the parents' prediction, ctx type * 8 + class (FORMAT.md 4.4)
+    ("OPRES", 10),  # optional sample present: edge midpoint min(npm, 4), face centre 5 + nfm
+    ("OPAL", MAX_PALETTE),  # optional sample label: palette index tree
+    ("CEQ", 1),  # transition centroid equals the rule
+    ("CDELTA", 3 * UG),  # centroid correction, ctx axis
 ]
 
 
@@ -89,3 +94,9 @@ PCOORD = OFFSETS["PCOORD"]
 PBSAME = OFFSETS["PBSAME"]
 PFOUT = OFFSETS["PFOUT"]
 PLPAL = OFFSETS["PLPAL"]
+CPRED = OFFSETS["CPRED"]
+OPRES = OFFSETS["OPRES"]
+OPAL = OFFSETS["OPAL"]
+CEQ = OFFSETS["CEQ"]
+CDELTA = OFFSETS["CDELTA"]
+MAX_TRANSITION_TRIS = 64  # an implied transition cell has at most this many triangles
