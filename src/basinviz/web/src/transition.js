@@ -304,6 +304,12 @@ function loopsFor(polys, polyLabs, L) {
 
 /** transition._canon_loop: [key, key of the reversed loop] (rotation starting at the first minimum). */
 function canonKeys(lp) {
+  if (lp.length === 3) { // a triangle: the rotations packed into numbers (vertex ids < 256)
+    const [a, b, c] = lp; // rotation from the first minimum, of (a, b, c) and of (c, b, a)
+    const key = a <= b && a <= c ? (a << 16) | (b << 8) | c : b <= c ? (b << 16) | (c << 8) | a : (c << 16) | (a << 8) | b;
+    const rkey = c <= b && c <= a ? (c << 16) | (b << 8) | a : b <= a ? (b << 16) | (a << 8) | c : (a << 16) | (c << 8) | b;
+    return [key, rkey];
+  }
   const canon = (x) => {
     let i = 0;
     for (let k = 1; k < x.length; k++) if (x[k] < x[i]) i = k;
@@ -349,8 +355,15 @@ function pair(perLabel, labelsHere, dissect) {
 function fanRoot(loop) {
   const k = loop.length;
   if (k === 3) return 0;
-  const order = Array.from({ length: k }, (_, i) => i).sort((p, q) => loop[p] - loop[q] || p - q);
-  for (const r of order) {
+  // candidates in ascending (vertex id, index) order, as Python's stable sort by vertex id
+  let prevV = -1, prevI = -1;
+  for (let n = 0; n < k; n++) {
+    let r = -1;
+    for (let i = 0; i < k; i++) {
+      const v = loop[i];
+      if ((v > prevV || (v === prevV && i > prevI)) && (r < 0 || v < loop[r])) r = i;
+    }
+    prevV = loop[r]; prevI = r;
     const pv = PLANES[loop[r]];
     let ok = true;
     for (let d = 2; d < k - 1; d++) if (pv & PLANES[loop[(r + d) % k]]) { ok = false; break; }
@@ -359,6 +372,11 @@ function fanRoot(loop) {
   return -1;
 }
 
+const LABEL_SEEN = new Uint8Array(256); // scratch (all 0 between calls)
+
+// shared by every topology without centroid fans (most): empty, read-only in spirit
+const NO_CENTROIDS = Object.freeze([]), NO_CENTROID_START = new Int32Array(1), NO_VERTS = new Int16Array(0);
+
 /** transition._build: the topology of one pattern (no memo). */
 export function buildTopology(bytes, offset = 0) {
   if (!bytes || bytes.length < offset + N_PATTERN) {
@@ -366,39 +384,48 @@ export function buildTopology(bytes, offset = 0) {
   }
   const rankOfG = new Int16Array(27).fill(-1);
   const present = new Uint8Array(27);
-  const seenLab = new Set();
+  const seenLab = LABEL_SEEN;
+  let maxLab = 0;
   let optional = false;
   for (let i = 0; i < N_PATTERN; i++) {
     const r = bytes[offset + i];
-    if (!(r >= 0 && r <= 255 && r === (r | 0))) throw new TransitionError(`transition pattern: byte ${i} is ${r}, not 0..255`);
+    if (!(r >= 0 && r <= 255 && r === (r | 0))) {
+      LABEL_SEEN.fill(0);
+      throw new TransitionError(`transition pattern: byte ${i} is ${r}, not 0..255`);
+    }
     if (r === ABSENT) {
-      if (i < 8) throw new TransitionError(`transition pattern: corner ${i} is absent (every corner is sampled)`);
+      if (i < 8) {
+        LABEL_SEEN.fill(0);
+        throw new TransitionError(`transition pattern: corner ${i} is absent (every corner is sampled)`);
+      }
       continue;
     }
     const g = SAMPLE_G[i];
-    rankOfG[g] = r; present[g] = 1; seenLab.add(r);
+    rankOfG[g] = r; present[g] = 1; seenLab[r] = 1;
+    if (r > maxLab) maxLab = r;
     if (i >= 8) optional = true;
   }
+  const labelsHere = [];
+  for (let r = 0; r <= maxLab; r++) if (seenLab[r]) { labelsHere.push(r); seenLab[r] = 0; }
   if (!optional) {
     throw new TransitionError('plain cells (only corner samples) use the Marching Cubes tables, not transition topology');
   }
-  const labelsHere = [...seenLab].sort((p, q) => p - q);
   const dissect = labelsHere.length === 2 ? labelsHere.slice(0, 1) : labelsHere;
   const polys = facePolygons(present);
   const polyLabs = polys.map((poly) => poly.map((g) => rankOfG[g]));
   const perLabel = new Map();
   for (const L of dissect) perLabel.set(L, loopsFor(polys, polyLabs, L));
   const loops = pair(perLabel, labelsHere, dissect);
-  let useRoots = true;
-  for (const [lp] of loops) if (fanRoot(lp.slice().reverse()) < 0) { useRoots = false; break; }
+  const revs = loops.map(([lp]) => lp.slice().reverse());
+  const roots = revs.map(fanRoot);
+  const useRoots = roots.every((r) => r >= 0);
 
-  // fan(lp, out): triangles of one loop (normal out of its inside label) appended to `out` as vertex
+  // fan(j, out): triangles of loop j (normal out of its inside label) appended to `out` as vertex
   // triples: root fan, else centroid fan (centroid ids numbered in call order)
   const cents = [];
-  const fan = (lp, out) => {
-    const k = lp.length;
-    const rev = lp.slice().reverse();
-    const r = useRoots || k === 3 ? fanRoot(rev) : -1;
+  const fan = (j, out) => {
+    const lp = loops[j][0], rev = revs[j], k = lp.length;
+    const r = useRoots || k === 3 ? roots[j] : -1;
     if (r >= 0) {
       const r0 = rev[r];
       for (let i = 1; i < k - 1; i++) out.push(r0, rev[(r + i) % k], rev[(r + i + 1) % k]);
@@ -410,20 +437,22 @@ export function buildTopology(bytes, offset = 0) {
   };
   const tris = [], back = [], front = [], kind = [];
   // identical loops of two labels: one triangulation, emitted once
-  for (const [lp, b, fr, kd] of loops) {
+  for (let j = 0; j < loops.length; j++) {
+    const [, b, fr, kd] = loops[j];
     if (fr === UNDEFINED) continue;
     const t0 = tris.length;
-    fan(lp, tris);
+    fan(j, tris);
     for (let t = t0; t < tris.length; t += 3) { back.push(b); front.push(fr); kind.push(kd); }
   }
   // the other loops of a >= 3-label cell: triangulate, then pair equal triangles (§2.2)
   if (loops.length && loops.some((x) => x[2] === UNDEFINED)) {
     const rest = new Map(dissect.map((L) => [L, []]));
     const flat = [];
-    for (const [lp, b, fr] of loops) {
+    for (let j = 0; j < loops.length; j++) {
+      const [, b, fr] = loops[j];
       if (fr !== UNDEFINED) continue;
       flat.length = 0;
-      fan(lp, flat);
+      fan(j, flat);
       const items = rest.get(b);
       for (let t = 0; t < flat.length; t += 3) items.push([flat[t], flat[t + 1], flat[t + 2]]);
     }
@@ -441,9 +470,10 @@ export function buildTopology(bytes, offset = 0) {
   // all arrays of one topology share one buffer
   const nt = back.length, nc = cents.length;
   const i16 = 3 * nt + 2 * nt + nse + nCv;
-  const buf = new ArrayBuffer(4 * (nc + 1) + 2 * i16 + nt);
-  const centroidStart = new Int32Array(buf, 0, nc + 1);
-  let o = 4 * (nc + 1);
+  const nStart = nc ? nc + 1 : 0;
+  const buf = new ArrayBuffer(4 * nStart + 2 * i16 + nt);
+  const centroidStart = new Int32Array(buf, 0, nStart);
+  let o = 4 * nStart;
   const view16 = (n) => { const a = new Int16Array(buf, o, n); o += 2 * n; return a; };
   const triArr = view16(3 * nt), backArr = view16(nt), frontArr = view16(nt);
   const subedges = view16(nse), centroidVerts = view16(nCv);
@@ -453,6 +483,10 @@ export function buildTopology(bytes, offset = 0) {
   for (let j = 0; j < nc; j++) {
     centroidVerts.set(cents[j], centroidStart[j]);
     centroidStart[j + 1] = centroidStart[j] + cents[j].length;
+  }
+  if (nc === 0) {
+    return Object.freeze({ nTris: nt, tris: triArr, back: backArr, front: frontArr, kind: kindArr, subedges,
+      nCentroids: 0, centroidOf: NO_CENTROIDS, centroidStart: NO_CENTROID_START, centroidVerts: NO_VERTS });
   }
   const centroidOf = Object.freeze(cents.map((_, j) => centroidVerts.subarray(centroidStart[j], centroidStart[j + 1])));
   return Object.freeze({
