@@ -17,7 +17,7 @@ import numpy as np
 from ..lattice import FINE, LEVEL_SHIFT, MAX_LEVEL
 from .errors import CodecError
 from .framing import T_CHANGES, frame, get_varint, put_varint
-from .kernels import (CACHE_BITS, ERRORS, MISSING, decode_changes_kernel, encode_changes_kernel,
+from .kernels import (ACCOUNT, CACHE_BITS, ERRORS, MISSING, decode_changes_kernel, encode_changes_kernel,
                       transition_ranks_kernel, transition_verify_kernel)
 from .models import MAX_PALETTE, MAX_TRANSITION_TRIS, N_PROBS
 from .tables_codec import Tables, default_tables
@@ -229,7 +229,8 @@ def encode_changes(change_set, *, max_level: int | None = None, tables: Tables |
                      "transition_candidates": tr_cand, "transition_fallbacks": tr_cand - int(stats[3]),
                      "free_vertices": int(stats[2]), "centroid_vertices": int(stats[7]), "bytes_palette": int(stats[4]),
                      "bytes_trees": int(stats[5] - stats[4]), "bytes_cells": int(stats[6] - stats[5]),
-                     "bytes_patches": int(st[4] - stats[6])}
+                     "bytes_patches": int(st[4] - stats[6]),
+                     "parts_bytes": _parts(stats)}
     return out
 
 
@@ -325,6 +326,13 @@ def _decode_changes_body(body, tables, state):
                           labels=labels, offsets=offsets, triangles=tris, front=front, back=back,
                           boundary_ids=b_ids, boundary_offsets=p_off, boundary_triangles=p_tris,
                           boundary_back=p_back, boundary_front=p_front, optional=optional)
+
+
+def _parts(stats) -> dict:
+    """Bytes per part of the message (information accounting of the encoder, FORMAT.md §4 order)."""
+    out = {name: stats[i] / 8000.0 for i, name in ACCOUNT.items()}
+    out["transition_vertices"] -= out["transition_samples"]  # the kernel counts the whole geometry
+    return out
 
 
 def _transition_prepass(cs, N, ids, kind, labels, offsets, tris, front, back, use_tables):

@@ -9,9 +9,9 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from ..lattice import _compact3
+from ..lattice import _compact3, _spread3
 from . import models as M
-from .transitions import (CENT_V as TR_CENT_V, FACE_MIDS as TR_FACE_MIDS, GRID as TR_GRID,
+from .transitions import (CENT_V as TR_CENT_V, FACE_MIDS as TR_FACE_MIDS, GRID as TR_GRID, MID_FACES as TR_MID_FACES,
                           GRID_V as TR_GRID_V, OPT_ORDER as TR_OPT_ORDER, SAMPLE_G as TR_SAMPLE_G,
                           SUB_LINE as TR_SUB_LINE, SUB_M as TR_SUB_M, pattern_find)
 from .rc import (UINT_GROUP as UG, dec_bit, dec_init, dec_sint, dec_tree, dec_uint, enc_bit, enc_flush,
@@ -276,6 +276,7 @@ def _enc_cellset(st, buf, pr, base, N, lev, fkey, n, r_key, r_lev, ck, cv):
     cr0 = np.zeros(8, np.int64)
     cr1 = np.zeros(8, np.int64)
     extra = np.zeros(8, np.int64)
+    prevx = 0
     while sp > 0:
         sp -= 1
         L = sl[sp]
@@ -284,7 +285,12 @@ def _enc_cellset(st, buf, pr, base, N, lev, fkey, n, r_key, r_lev, ck, cv):
         i1 = s1[sp]
         iscell = 1 if (i1 - i0 == 1 and lev[i0] == L) else 0
         if L < N:
-            enc_bit(st, buf, pr, base + L * 4 + _rctx(r_key, r_lev, N, L, Mc), iscell)
+            rc = _rctx(r_key, r_lev, N, L, Mc)
+            if rc == 1:
+                enc_bit(st, buf, pr, M.TREE_X + L * 3 + prevx, iscell)
+                prevx = 1 + iscell
+            else:
+                enc_bit(st, buf, pr, base + L * 4 + rc, iscell)
         elif iscell == 0:
             return 102
         if iscell == 1:
@@ -426,7 +432,8 @@ def _cache_put(ck, cv, px, py, pz, v):
 
 @njit(cache=True)
 def _predict(ck, cv, px, py, pz, h):
-    """(class, predicted label) of lattice point p from its parents at step h (FORMAT.md 4.4)."""
+    """(class, first candidate, second candidate, has second) of lattice point p from its parents at
+    step h (FORMAT.md 4.4 "Parent prediction")."""
     ax = np.zeros(3, np.int64)
     n = 0
     if (px // h) & 1:
@@ -439,10 +446,11 @@ def _predict(ck, cv, px, py, pz, h):
         ax[n] = 2
         n += 1
     if n == 0:
-        return 0, 0
+        return 0, 0, 0, False
+    labs = np.zeros(8, np.int64)
+    cnts = np.zeros(8, np.int64)
+    nd = 0
     nf = 0
-    pred = 0
-    agree = True
     for j in range(1 << n):
         q0 = px
         q1 = py
@@ -457,15 +465,76 @@ def _predict(ck, cv, px, py, pz, h):
                 q2 += d
         held, lab = _cache_get(ck, cv, q0, q1, q2)
         if held:
-            if nf == 0:
-                pred = lab
-            elif lab != pred:
-                agree = False
             nf += 1
+            k = 0
+            while k < nd and labs[k] != lab:
+                k += 1
+            if k == nd:
+                labs[nd] = lab
+                nd += 1
+            cnts[k] += 1
     if nf == 0:
-        return 0, 0
-    u = 0 if (agree and nf == (1 << n)) else 1
-    return 1 + 2 * (n - 1) + u, pred
+        return 0, 0, 0, False
+    b1 = 0
+    for k in range(1, nd):
+        if cnts[k] > cnts[b1]:
+            b1 = k
+    b2 = -1
+    for k in range(nd):
+        if k != b1 and (b2 < 0 or cnts[k] > cnts[b2]):
+            b2 = k
+    u = 0 if (nd == 1 and nf == (1 << n)) else 1
+    if b2 < 0:
+        return 1 + 2 * (n - 1) + u, labs[b1], 0, False
+    return 1 + 2 * (n - 1) + u, labs[b1], labs[b2], True
+
+
+@njit(cache=True)
+def _enc_pred(st, buf, pr, typ, cls, pred, pred2, has2, v):
+    """Prediction bits of label v; returns True if v was coded (equals a candidate)."""
+    if cls == 0:
+        return False
+    hit = 1 if v == pred else 0
+    enc_bit(st, buf, pr, M.CPRED + typ * 8 + cls, hit)
+    if hit:
+        return True
+    if has2:
+        hit = 1 if v == pred2 else 0
+        enc_bit(st, buf, pr, M.CPRED2 + typ * 8 + cls, hit)
+        return hit == 1
+    return False
+
+
+@njit(cache=True)
+def _dec_pred(ds, buf, pr, typ, cls, pred, pred2, has2):
+    """(decoded, label) from the prediction bits."""
+    if cls == 0:
+        return False, 0
+    if dec_bit(ds, buf, pr, M.CPRED + typ * 8 + cls):
+        return True, pred
+    if has2 and dec_bit(ds, buf, pr, M.CPRED2 + typ * 8 + cls):
+        return True, pred2
+    return False, 0
+
+
+@njit(cache=True)
+def _nadd(a_key, a_lev, px, py, pz, l1, sz, N):
+    """How many level-l1 cells (edge sz/2... lattice step h = sz/2) with lattice point p as a corner are
+    among this message's added cells (a_key: ascending Morton keys at level N)."""
+    h = sz >> 1
+    top = (np.int64(1) << N) - h
+    n = 0
+    for c in range(8):
+        qx = px - (c & 1) * h
+        qy = py - ((c >> 1) & 1) * h
+        qz = pz - ((c >> 2) & 1) * h
+        if qx < 0 or qy < 0 or qz < 0 or qx > top or qy > top or qz > top:
+            continue
+        key = _spread3(qx) | (_spread3(qy) << 1) | (_spread3(qz) << 2)
+        j = np.searchsorted(a_key, key)
+        if j < a_key.shape[0] and a_key[j] == key and a_lev[j] == l1:
+            n += 1
+    return n
 
 
 @njit(cache=True)
@@ -473,6 +542,17 @@ def _opt_point(ol0, ol1, ol2, sz, i):
     g = TR_SAMPLE_G[i]
     h = sz >> 1
     return ol0 + TR_GRID[g, 0] * h, ol1 + TR_GRID[g, 1] * h, ol2 + TR_GRID[g, 2] * h
+
+
+@njit(cache=True)
+def _opres_ctx(i, present, npc, npm, a_key, a_lev, px, py, pz, l1, sz, N):
+    """Context of the presence bit of uncached optional sample i, or -1: implied present (a midpoint
+    on a face whose centre is present). Face centres come first (FORMAT.md 4.4 step 1)."""
+    if TR_FACE_MIDS[i, 0] >= 0:  # face centre
+        return min(_nadd(a_key, a_lev, px, py, pz, l1, sz, N), 2) + 3 * min(npc, 1)
+    if present[TR_MID_FACES[i, 0]] or present[TR_MID_FACES[i, 1]]:
+        return -1
+    return 6 + 2 * min(_nadd(a_key, a_lev, px, py, pz, l1, sz, N), 2) + min(npm, 1)
 
 
 @njit(cache=True)
@@ -738,11 +818,30 @@ def _tr_cache_ok(ck, cv, ol0, ol1, ol2, sz, optrow, sk, sv, ss):
 
 
 
+
+ACCOUNT = {8: "tree_removed", 9: "tree_added", 10: "corner_labels", 11: "kind_mode", 12: "binary_vertices",
+           13: "transition_samples", 14: "transition_vertices", 15: "explicit_cells", 16: "patches"}
+
+
 @njit(cache=True)
-def _enc_transition(st, buf, pr, ck, cv, hk, hv, ol0, ol1, ol2, sz, ox, oy, oz, S, optrow, palette, pbits,
-                    tp_hdr, tp_se, u, tr_t, t0, tr_c, c0, pexact):
+def _bits(st):
+    """Information coded so far, in bits (up to a constant): output bytes + pending, minus log2(range)."""
+    return 8.0 * (st[4] + st[3]) - np.log2(float(st[1]))
+
+
+@njit(cache=True)
+def _acct(stats, i, st, b0):
+    b = _bits(st)
+    stats[i] += np.int64(1000.0 * (b - b0))
+    return b
+
+@njit(cache=True)
+def _enc_transition(stats, st, buf, pr, ck, cv, hk, hv, ol0, ol1, ol2, sz, ox, oy, oz, S, optrow, palette, pbits,
+                    tp_hdr, tp_se, u, tr_t, t0, tr_c, c0, pexact, a_key, a_lev, L, N):
     """Samples, sub-edge vertices and centroids of an implied transition cell (FORMAT.md 4.4)."""
+    b0 = _bits(st)
     npm = 0
+    npc = 0
     present = np.zeros(26, np.bool_)
     for i in range(8):
         present[i] = True
@@ -752,29 +851,26 @@ def _enc_transition(st, buf, pr, ck, cv, hk, hv, ol0, ol1, ol2, sz, ox, oy, oz, 
         v = np.int64(optrow[i - 8])
         held, _ = _cache_get(ck, cv, px, py, pz)
         if not held:
-            if TR_FACE_MIDS[i, 0] < 0:
-                ctx = min(npm, 4)
-            else:
-                ctx = 5
-                for q in range(4):
-                    if present[TR_FACE_MIDS[i, q]]:
-                        ctx += 1
-            enc_bit(st, buf, pr, M.OPRES + ctx, 1 if v != MISSING else 0)
+            ctx = _opres_ctx(i, present, npc, npm, a_key, a_lev, px, py, pz, L + 1, sz, N)
+            if ctx >= 0:
+                enc_bit(st, buf, pr, M.OPRES + ctx, 1 if v != MISSING else 0)
+            elif v == MISSING:
+                return 108  # (internal) an implied-present midpoint is absent: checked by the prepass
             if v != MISSING:
-                cls, pred = _predict(ck, cv, px, py, pz, sz >> 1)
-                hit = 0
-                if cls > 0:
-                    hit = 1 if pred == v else 0
-                    enc_bit(st, buf, pr, M.CPRED + 8 + cls, hit)
-                if hit == 0:
+                cls, pred, pred2, has2 = _predict(ck, cv, px, py, pz, sz >> 1)
+                if not _enc_pred(st, buf, pr, 1, cls, pred, pred2, has2, v):
                     pi = _pal_index(palette, v)
                     if pi < 0:
                         return 105
                     enc_tree(st, buf, pr, M.OPAL, pbits, pi)
                 _cache_put(ck, cv, px, py, pz, v)
         present[i] = v != MISSING
-        if present[i] and TR_FACE_MIDS[i, 0] < 0:
-            npm += 1
+        if present[i]:
+            if TR_FACE_MIDS[i, 0] < 0:
+                npm += 1
+            else:
+                npc += 1
+    _acct(stats, 13, st, b0)
     for q in range(tp_hdr[u, 2]):
         w = tp_se[tp_hdr[u, 3] + q]
         if _enc_line_vertex(st, buf, pr, hk, hv, TR_SUB_LINE[w], TR_SUB_M[w], tr_t[t0 + q], ox, oy, oz, S, 1, pexact):
@@ -806,8 +902,8 @@ def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kin
     st = np.zeros(6, np.int64)
     st[1] = 0xFFFFFFFF
     st[3] = 1
-    stats = np.zeros(8, np.int64)  # implied, explicit, free vertices, implied transition cells, bytes after:
-    # palette, trees, cells; centroid vertices
+    stats = np.zeros(24, np.int64)  # implied, explicit, free vertices, implied transition cells, bytes after:
+    # palette, trees, cells; centroid vertices; then millibits per part (see ACCOUNT)
     P = palette.shape[0]
     pbits = _bitlen(P - 1) if P > 1 else 0
     # palette
@@ -819,12 +915,15 @@ def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kin
             enc_uint(st, buf, pr, M.PAL, np.int64(palette[i]) - np.int64(palette[i - 1]) - 1)
     stats[4] = st[4]
     z0 = np.zeros(0, np.int64)
+    b0 = _bits(st)
     err = _enc_cellset(st, buf, pr, M.TREE_R, N, r_lev, r_key, r_lev.shape[0], z0, z0, ck, cv)
     if err:
         return err, st, stats
+    b1 = _acct(stats, 8, st, b0)
     err = _enc_cellset(st, buf, pr, M.TREE_A, N, a_lev, a_key, a_lev.shape[0], r_key, r_lev, ck, cv)
     if err:
         return err, st, stats
+    b1 = _acct(stats, 9, st, b1)
     stats[5] = st[4]
     prev_kind = 0
     run = np.zeros(8, np.int64)
@@ -855,6 +954,7 @@ def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kin
         ol1 = oy >> 5
         ol2 = oz >> 5
         sz = np.int64(1) << sh
+        b1 = _bits(st)
         for c in range(8):
             key = ((ol0 + (c & 1) * sz) << 34) | ((ol1 + ((c >> 1) & 1) * sz) << 17) | (ol2 + ((c >> 2) & 1) * sz)
             slot = _slot3(ol0 + (c & 1) * sz, ol1 + ((c >> 1) & 1) * sz, ol2 + ((c >> 2) & 1) * sz)
@@ -870,11 +970,9 @@ def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kin
                     enc_bit(st, buf, pr, M.CKNOWN + min(kk, 2), ok)
                     done = ok == 1
             if not done:
-                cls, pred = _predict(ck, cv, ol0 + (c & 1) * sz, ol1 + ((c >> 1) & 1) * sz, ol2 + ((c >> 2) & 1) * sz, sz)
-                if cls > 0:
-                    hit = 1 if pred == v else 0
-                    enc_bit(st, buf, pr, M.CPRED + cls, hit)
-                    done = hit == 1
+                cls, pred, pred2, has2 = _predict(ck, cv, ol0 + (c & 1) * sz, ol1 + ((c >> 1) & 1) * sz,
+                                                  ol2 + ((c >> 2) & 1) * sz, sz)
+                done = _enc_pred(st, buf, pr, 0, cls, pred, pred2, has2, v)
             q = -1
             for u in range(kk):
                 if run[u] == v:
@@ -906,6 +1004,7 @@ def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kin
                 lst[u - 1] = tmp
                 u -= 1
         k = np.int64(kind[ci])
+        b1 = _acct(stats, 10, st, b1)
         hopt = _hopt(ck, ol0, ol1, ol2, sz)
         enc_tree(st, buf, pr, M.KIND + ((hopt * 3 + min(nl, 3) - 1) * 4 + prev_kind) * 4, 2, k)
         prev_kind = k
@@ -959,12 +1058,15 @@ def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kin
                 j += 1
             implied = 1 if ok else 0
             enc_bit(st, buf, pr, M.MODE + k, implied)
+        b1 = _acct(stats, 11, st, b1)
         if implied == 2:
             stats[3] += 1
-            err = _enc_transition(st, buf, pr, ck, cv, hk, hv, ol0, ol1, ol2, sz, ox, oy, oz, S, optional[ci],
-                                  palette, pbits, tp_hdr, tp_se, tr_tid[ci], tr_t, tr_toff[ci], tr_c, tr_coff[ci], pexact)
+            err = _enc_transition(stats, st, buf, pr, ck, cv, hk, hv, ol0, ol1, ol2, sz, ox, oy, oz, S, optional[ci],
+                                  palette, pbits, tp_hdr, tp_se, tr_tid[ci], tr_t, tr_toff[ci], tr_c, tr_coff[ci], pexact,
+                                  a_key, a_lev, L, N)
             if err:
                 return err, st, stats
+            b1 = _acct(stats, 14, st, b1)
         elif implied:
             stats[0] += 1
             seen = 0
@@ -976,6 +1078,7 @@ def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kin
                     seen |= 1 << e
                     if _enc_line_vertex(st, buf, pr, hk, hv, e, 0, edge_t[e], ox, oy, oz, S, 1, pexact):
                         return 106, st, stats
+            b1 = _acct(stats, 12, st, b1)
         else:
             stats[1] += 1
             nt = t1 - t0
@@ -1076,7 +1179,9 @@ def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kin
                             enc_tree(st, buf, pr, M.TLPAL + w * M.MAX_PALETTE, pbits, pi)
                 pf = f_
                 pb = b_
+            b1 = _acct(stats, 15, st, b1)
     stats[6] = st[4]
+    b1 = _bits(st)
     # ---- boundary patches
     for part in range(2):
         if part == 0:
@@ -1202,6 +1307,7 @@ def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kin
                 enc_tree(st, buf, pr, M.PLPAL, pbits, pi2)
         for q in range(nused):
             pk[used[q]] = -1
+    b1 = _acct(stats, 16, st, b1)
     enc_flush(st, buf)
     if st[5]:
         return 101, st, stats
@@ -1222,6 +1328,7 @@ def _dec_cellset(ds, buf, pr, base, N, out_lev, out_mor, n, r_key, r_lev, ck, cv
     sl[0] = 0
     sm[0] = 0
     got = 0
+    prevx = 0
     while sp > 0:
         if ds[3] > 8:
             return 18
@@ -1230,7 +1337,12 @@ def _dec_cellset(ds, buf, pr, base, N, out_lev, out_mor, n, r_key, r_lev, ck, cv
         Mc = sm[sp]
         iscell = 1
         if L < N:
-            iscell = dec_bit(ds, buf, pr, base + L * 4 + _rctx(r_key, r_lev, N, L, Mc))
+            rc = _rctx(r_key, r_lev, N, L, Mc)
+            if rc == 1:
+                iscell = dec_bit(ds, buf, pr, M.TREE_X + L * 3 + prevx)
+                prevx = 1 + iscell
+            else:
+                iscell = dec_bit(ds, buf, pr, base + L * 4 + rc)
         if iscell:
             if got >= n:
                 return -1
@@ -1348,6 +1460,7 @@ def decode_changes_kernel(buf, start, N, n_rem, n_add, n_tri, n_prem, n_padd, n_
             ds[i] = rs[4 + i]
         s0 = rs[1]
     pbits = _bitlen(P - 1) if P > 1 else 0
+    a_key = a_mor << (3 * (N - a_lev))
     prev_kind = 0 if not resume else rs[3]
     vp = np.zeros((TR_GRID_V, 3), np.int64)
     cp = np.zeros((64, 3), np.int64)
@@ -1405,10 +1518,9 @@ def decode_changes_kernel(buf, start, N, n_rem, n_add, n_tri, n_prem, n_padd, n_
                     v = cv[slot]
                     done = True
             if not done:
-                cls, pred = _predict(ck, cv, ol0 + (c & 1) * sz, ol1 + ((c >> 1) & 1) * sz, ol2 + ((c >> 2) & 1) * sz, sz)
-                if cls > 0 and dec_bit(ds, buf, pr, M.CPRED + cls):
-                    v = pred
-                    done = True
+                cls, pred, pred2, has2 = _predict(ck, cv, ol0 + (c & 1) * sz, ol1 + ((c >> 1) & 1) * sz,
+                                                  ol2 + ((c >> 2) & 1) * sz, sz)
+                done, v = _dec_pred(ds, buf, pr, 0, cls, pred, pred2, has2)
             if not done:
                 inl = 0
                 if kk > 0:
@@ -1468,24 +1580,18 @@ def decode_changes_kernel(buf, start, N, n_rem, n_add, n_tri, n_prem, n_padd, n_
                 slab[i] = labels[s, i]
             if not headless:
                 npm = 0
+                npc = 0
                 for idx in range(18):
                     i = TR_OPT_ORDER[idx]
                     px, py, pz = _opt_point(ol0, ol1, ol2, sz, i)
                     held, v = _cache_get(ck, cv, px, py, pz)
                     if not held:
-                        if TR_FACE_MIDS[i, 0] < 0:
-                            ctx = min(npm, 4)
-                        else:
-                            ctx = 5
-                            for q in range(4):
-                                if present[TR_FACE_MIDS[i, q]]:
-                                    ctx += 1
-                        if dec_bit(ds, buf, pr, M.OPRES + ctx):
+                        ctx = _opres_ctx(i, present, npc, npm, a_key, a_lev, px, py, pz, L + 1, sz, N)
+                        if ctx < 0 or dec_bit(ds, buf, pr, M.OPRES + ctx):
                             held = True
-                            cls, pred = _predict(ck, cv, px, py, pz, sz >> 1)
-                            if cls > 0 and dec_bit(ds, buf, pr, M.CPRED + 8 + cls):
-                                v = pred
-                            else:
+                            cls, pred, pred2, has2 = _predict(ck, cv, px, py, pz, sz >> 1)
+                            done, v = _dec_pred(ds, buf, pr, 1, cls, pred, pred2, has2)
+                            if not done:
                                 q = dec_tree(ds, buf, pr, M.OPAL, pbits)
                                 if q >= P:
                                     return 5
@@ -1494,8 +1600,11 @@ def decode_changes_kernel(buf, start, N, n_rem, n_add, n_tri, n_prem, n_padd, n_
                     present[i] = held
                     slab[i] = v if held else 0
                     optional[s, i - 8] = v if held else MISSING
-                    if held and TR_FACE_MIDS[i, 0] < 0:
-                        npm += 1
+                    if held:
+                        if TR_FACE_MIDS[i, 0] < 0:
+                            npm += 1
+                        else:
+                            npc += 1
                 if ds[3] > 8:
                     return 18
             else:

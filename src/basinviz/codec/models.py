@@ -46,8 +46,10 @@ _SIZES = [
     ("PBSAME", 1),  # back label equals previous triangle's
     ("PFOUT", 1),  # front label is -3 (outside)
     ("PLPAL", 2 * MAX_PALETTE),  # palette index tree, ctx front/back
-    ("CPRED", 16),  # label equals the parents' prediction, ctx type * 8 + class (FORMAT.md 4.4)
-    ("OPRES", 10),  # optional sample present: edge midpoint min(npm, 4), face centre 5 + nfm
+    ("TREE_X", 17 * 3),  # added tree: is a removed cell re-added as itself? ctx level * 3 + previous such answer
+    ("CPRED", 16),  # label equals the parents' first candidate, ctx type * 8 + class (FORMAT.md 4.4)
+    ("CPRED2", 16),  # label equals the parents' second candidate, ctx type * 8 + class
+    ("OPRES", 12),  # optional sample present (FORMAT.md 4.4 step 1)
     ("OPAL", MAX_PALETTE),  # optional sample label: palette index tree
     ("CEQ", 1),  # transition centroid equals the rule
     ("CDELTA", 3 * UG),  # centroid correction, ctx axis
@@ -94,7 +96,9 @@ PCOORD = OFFSETS["PCOORD"]
 PBSAME = OFFSETS["PBSAME"]
 PFOUT = OFFSETS["PFOUT"]
 PLPAL = OFFSETS["PLPAL"]
+TREE_X = OFFSETS["TREE_X"]
 CPRED = OFFSETS["CPRED"]
+CPRED2 = OFFSETS["CPRED2"]
 OPRES = OFFSETS["OPRES"]
 OPAL = OFFSETS["OPAL"]
 CEQ = OFFSETS["CEQ"]

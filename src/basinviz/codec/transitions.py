@@ -21,8 +21,8 @@ GRID_V = tr.GRID_V  # 60
 CENT_V = tr.CENT_V  # 87
 
 _ones = (GRID[SAMPLE_G] == 1).sum(axis=1)
-#: sample indices (8…25) in coding order: the 12 edge midpoints, then the 6 face centres (ascending g each)
-OPT_ORDER = np.array([i for i in range(8, 26) if _ones[i] == 1] + [i for i in range(8, 26) if _ones[i] == 2], np.int64)
+#: sample indices (8…25) in coding order: the 6 face centres, then the 12 edge midpoints (ascending g each)
+OPT_ORDER = np.array([i for i in range(8, 26) if _ones[i] == 2] + [i for i in range(8, 26) if _ones[i] == 1], np.int64)
 assert OPT_ORDER.shape == (18,)
 #: per face centre (sample index): the sample indices of its face's 4 edge midpoints (-1 for midpoints)
 FACE_MIDS = np.full((26, 4), -1, np.int64)
@@ -34,6 +34,13 @@ for _i in range(8, 26):
               and sum(int(GRID[SAMPLE_G[j], a] == 1) for a in range(3) if a != _fa) == 1]
         assert len(_m) == 4
         FACE_MIDS[_i] = _m
+#: per edge midpoint (sample index): the sample indices of the centres of the 2 faces holding its edge
+MID_FACES = np.full((26, 2), -1, np.int64)
+for _i in range(8, 26):
+    if _ones[_i] == 1:
+        _f = [j for j in range(8, 26) if _i in FACE_MIDS[j]]
+        assert len(_f) == 2
+        MID_FACES[_i] = _f
 
 
 def _sublines():
