@@ -7,9 +7,11 @@ Python rejects it). ``tests/js/transition.test.mjs`` checks the JS port reproduc
 Sources (deduplicated in this order, each vector tagged with the first source that produced it):
 
 * ``game3d-L7-c20``, ``game3d-L7-c0``: every pattern a real Game3D level-7 session produces
-  (``octree.surface._TABLES.index`` after ``Refiner(game3d, max_level=7, curvature=...).run()``); plus
-  ``voronoi-L6-c20`` and ``spheres-L6-c20`` (other geometry; real sessions only produce 2-label
-  transition cells, so ≥ 3 labels come from the random sources);
+  (``octree.surface._TABLES.index`` after ``Refiner(game3d, max_level=7, curvature=...).run()``;
+  curvature 0 refines uniformly, so it has no transition cells); plus ``game3d-L8-c20`` (the
+  patterns new at level 8), ``voronoi-L6-c20``, ``spheres-L6-c20``, ``torus-L7-c20`` (other
+  geometry; real sessions only produce 2-label transition cells, so ≥ 3 labels come from the
+  random sources);
 * ``random-iid``: forest-valid presence (a face centre implies its 4 edge midpoints), 1–5 labels drawn
   independently per sample;
 * ``random-voronoi``: forest-valid presence, labels of 1–5 random sites nearest to each (jittered)
@@ -209,8 +211,8 @@ def main(argv=None) -> int:
     ap.add_argument("--no-sessions", action="store_true", help="random patterns only (fast)")
     a = ap.parse_args(argv)
     tagged: list[tuple[str, bytes]] = []
-    sessions = [] if a.no_sessions else [("game3d", 7, 20.0), ("game3d", 7, 0.0), ("voronoi", 6, 20.0),
-                                         ("spheres", 6, 20.0)]
+    sessions = [] if a.no_sessions else [("game3d", 7, 20.0), ("game3d", 7, 0.0), ("game3d", 8, 20.0),
+                                         ("voronoi", 6, 20.0), ("spheres", 6, 20.0), ("torus", 7, 20.0)]
     produced = {}  # patterns per session before deduplication (curvature 0 refines uniformly: none)
     for name, level, curv in sessions:
         ps = session_patterns(name, level, curv)
