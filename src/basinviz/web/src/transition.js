@@ -540,7 +540,7 @@ function memoGrow() {
 /** Memoised topology of the 26-byte pattern bytes[offset .. offset+26) (see the module header). */
 export function patternTopology(bytes, offset = 0) {
   const b = bytes, o = offset;
-  if (!(o >= 0 && b.length >= o + N_PATTERN)) {
+  if (!b || !(o >= 0 && b.length >= o + N_PATTERN)) {
     throw new TransitionError(`transition pattern needs ${N_PATTERN} bytes at offset ${offset}`);
   }
   const w0 = b[o] | (b[o + 1] << 8) | (b[o + 2] << 16) | (b[o + 3] << 24);
