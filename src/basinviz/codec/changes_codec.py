@@ -27,6 +27,7 @@ FLAG_TABLES = 1
 FLAG_LABELS_EXACT = 2  # a lattice point's label repeats exactly: known corners cost nothing
 FLAG_POSITIONS_EXACT = 4  # a global segment's vertex repeats exactly: known vertices cost nothing
 FLAG_CONTINUE = 8  # models and caches continue from the previous changes message of the stream
+FLAG_LIVE = 16  # removed cells are coded against the stream's live cells (needs CONTINUE)
 
 
 class StreamState:
@@ -40,6 +41,7 @@ class StreamState:
         self.valid = False
         self.max_level = -1
         self.arrays = None
+        self.live = None  # transitions.LiveSet: cells added and not removed by the stream so far
 
     @staticmethod
     def fresh():
@@ -52,14 +54,24 @@ class StreamState:
             return [a.copy() for a in self.arrays]
         return self.fresh()
 
-    def commit(self, arrays, N: int):
+    def live_for(self, N: int, cont: bool):
+        """The live cells a message starts from (empty unless it continues the stream)."""
+        if cont and self.valid and self.max_level == N and self.live is not None:
+            return self.live
+        return _tr.LiveSet()
+
+    def commit(self, arrays, N: int, live=None, removed=None, added=None):
         self.arrays = arrays
         self.max_level = N
         self.valid = True
+        if live is not None:
+            live.apply(removed, added, N)
+            self.live = live
 
     def invalidate(self):
         self.valid = False
         self.arrays = None
+        self.live = None
 
 
 @dataclass(frozen=True)
@@ -190,8 +202,9 @@ def encode_changes(change_set, *, max_level: int | None = None, tables: Tables |
     te = tb.tri_edges if use_tables else np.zeros((1, 1, 3), np.int8)
     tr_arrays, tr_cand = _transition_prepass(cs, N, ids, kind, labels, offsets, tris, front, back, use_tables)
     cont = bool(state is not None and state.valid and state.max_level == N)
+    live = state.live_for(N, cont) if state is not None else _tr.LiveSet()
     flags = ((FLAG_TABLES if use_tables else 0) | FLAG_LABELS_EXACT | FLAG_POSITIONS_EXACT
-             | (FLAG_CONTINUE if cont else 0))
+             | (FLAG_CONTINUE if cont else 0) | (FLAG_LIVE if (cont and removed.size) else 0))
     cap = 256 + 8 * C + 16 * T + 16 * BT + 8 * removed.shape[0] + 4 * P + 4 * palette.shape[0]
     z = np.zeros(0, np.int64)
     for _ in range(12):
@@ -201,13 +214,15 @@ def encode_changes(change_set, *, max_level: int | None = None, tables: Tables |
             buf, N, r_lev[r_perm], r_key, a_lev[a_perm], a_key, a_mor[a_perm], a_perm, kind, labels, offsets,
             tris, front, back, palette, use_tables, tc, te,
             z, z, z, pl[p_perm], pm[p_perm], face[p_perm], p_perm, b_off, b_tris, b_front, b_back, flags,
-            *tr_arrays, _tr.TABLES.hdr, _tr.TABLES.se, *arrs)
+            *tr_arrays, _tr.TABLES.hdr, _tr.TABLES.se, live.keys, live.vals, *arrs)
         if err == 101:
             cap *= 4
         elif err == 106:
             flags &= ~FLAG_POSITIONS_EXACT
         elif err == 107:
             flags &= ~FLAG_LABELS_EXACT
+        elif err == 109:
+            flags &= ~FLAG_LIVE
         else:
             break
     if err:
@@ -221,7 +236,7 @@ def encode_changes(change_set, *, max_level: int | None = None, tables: Tables |
         put_varint(head, int(v))
     out = frame(T_CHANGES, bytes(head) + buf[: st[4]].tobytes())
     if state is not None:
-        state.commit(arrs, N)
+        state.commit(arrs, N, live, removed, ids)
     if return_stats:
         n_tr = int((kind == 3).sum())
         return out, {"flags": flags, "implied_cells": int(stats[0]), "explicit_cells": int(stats[1]),
@@ -251,8 +266,10 @@ def _decode_changes_body(body, tables, state):
     flags = body[1]
     if N > MAX_LEVEL:
         raise CodecError(f"changes: max_level {N} > {MAX_LEVEL}")
-    if flags & ~(FLAG_TABLES | FLAG_LABELS_EXACT | FLAG_POSITIONS_EXACT | FLAG_CONTINUE):
+    if flags & ~(FLAG_TABLES | FLAG_LABELS_EXACT | FLAG_POSITIONS_EXACT | FLAG_CONTINUE | FLAG_LIVE):
         raise CodecError(f"changes: unknown flags {flags:#x}")
+    if flags & FLAG_LIVE and not flags & FLAG_CONTINUE:
+        raise CodecError("changes: flag LIVE without CONTINUE")
     pos = 2
     cont = bool(flags & FLAG_CONTINUE)
     if cont and (state is None or not state.valid or state.max_level != N):
@@ -304,12 +321,14 @@ def _decode_changes_body(body, tables, state):
     rs = i64(8)
     need = np.zeros(26, np.uint8)
     arrs = state.start(N, cont) if state is not None else StreamState.fresh()
+    live = state.live_for(N, cont) if state is not None else _tr.LiveSet()
     while True:
         tb = _tr.TABLES
         err = decode_changes_kernel(arr, pos, N, R, C, T, 0, P, BT, NP, flags, tc, te,
                                     r_lev, r_mor, a_lev, a_mor, kind, labels, offsets, tris, front, back,
                                     z, z, z, pa_lev, pa_mor, pa_face, p_off, p_tris, p_front, p_back, palette,
-                                    optional, tb.hdr, tb.tri, tb.se, tb.cent, tb.mem, tb.pats, tb.hs, rs, need, *arrs)
+                                    optional, tb.hdr, tb.tri, tb.se, tb.cent, tb.mem, tb.pats, tb.hs, rs, need,
+                                    live.keys, live.vals, *arrs)
         if err != -7:
             break
         _tr.topology_id(need.tobytes())  # a pattern seen for the first time: build its topology, resume
@@ -317,10 +336,10 @@ def _decode_changes_body(body, tables, state):
         if state is not None:
             state.invalidate()
         raise CodecError(f"corrupt changes message: {ERRORS.get(int(err), err)}")
-    if state is not None:
-        state.commit(arrs, N)
     removed = (r_lev << LEVEL_SHIFT) | r_mor
     ids = (a_lev << LEVEL_SHIFT) | a_mor
+    if state is not None:
+        state.commit(arrs, N, live, removed, ids)
     b_ids = (((pa_lev << LEVEL_SHIFT) | pa_mor) << 3) | pa_face
     return DecodedChanges(step=step, level=level, max_level=N, removed=removed, ids=ids, kind=kind,
                           labels=labels, offsets=offsets, triangles=tris, front=front, back=back,

@@ -13,7 +13,7 @@ from ..lattice import _compact3, _spread3
 from . import models as M
 from .transitions import (CENT_V as TR_CENT_V, FACE_MIDS as TR_FACE_MIDS, GRID as TR_GRID, MID_FACES as TR_MID_FACES,
                           GRID_V as TR_GRID_V, OPT_ORDER as TR_OPT_ORDER, SAMPLE_G as TR_SAMPLE_G,
-                          SUB_LINE as TR_SUB_LINE, SUB_M as TR_SUB_M, pattern_find)
+                          SUB_LINE as TR_SUB_LINE, SUB_M as TR_SUB_M, live_get, pattern_find)
 from .rc import (UINT_GROUP as UG, dec_bit, dec_init, dec_sint, dec_tree, dec_uint, enc_bit, enc_flush,
                  enc_sint, enc_tree, enc_uint)
 
@@ -47,6 +47,8 @@ ERRORS = {
     101: "encoder buffer overflow",
     106: "(internal) vertex positions are not consistent across cells",
     107: "(internal) corner labels are not consistent across cells",
+    108: "(internal) an implied-present optional sample is absent",
+    109: "(internal) removed cells cannot be coded against the live cells",
     102: "cell set is not an antichain (a cell and its descendant / a duplicate id)",
     103: "a cell has more than 256 distinct vertices",
     104: "value too large to encode",
@@ -326,6 +328,129 @@ def _enc_cellset(st, buf, pr, base, N, lev, fkey, n, r_key, r_lev, ck, cv):
                 s0[sp] = cr0[c]
                 s1[sp] = cr1[c]
                 sp += 1
+    return 0
+
+
+
+@njit(cache=True)
+def _live_ctx(L1, child_live, count, prev):
+    return M.TREE_L + (((L1 * 2 + child_live) * 3 + min(count, 2)) * 2 + prev)
+
+
+@njit(cache=True)
+def _enc_removed_live(st, buf, pr, N, lev, fkey, n, lk, lv):
+    """Removed cells against the stream's live cells (flag LIVE, FORMAT.md 4.3): only nodes holding
+    live cells are visited; a live node reached is a removed cell. 109: not codable this way."""
+    if n == 0:
+        return 0
+    sl = np.zeros(8 * 20, np.int64)
+    sm = np.zeros(8 * 20, np.int64)
+    s0 = np.zeros(8 * 20, np.int64)
+    s1 = np.zeros(8 * 20, np.int64)
+    sp = 1
+    s1[0] = n
+    cr0 = np.zeros(8, np.int64)
+    cr1 = np.zeros(8, np.int64)
+    cl = np.zeros(8, np.int64)
+    while sp > 0:
+        sp -= 1
+        L = sl[sp]
+        Mc = sm[sp]
+        i0 = s0[sp]
+        i1 = s1[sp]
+        v = live_get(lk, lv, (L << 48) | Mc)
+        if v & 1:
+            if i1 - i0 == 1 and lev[i0] == L and v == 3:
+                continue
+            return 109
+        if L >= N:
+            return 109
+        shift = 3 * (N - L - 1)
+        j = i0
+        last = -1
+        for c in range(8):
+            hi = (Mc * 8 + c + 1) << shift
+            j1 = j
+            while j1 < i1 and fkey[j1] < hi:
+                j1 += 1
+            cr0[c] = j
+            cr1[c] = j1
+            j = j1
+            cl[c] = live_get(lk, lv, ((L + 1) << 48) | (Mc * 8 + c))
+            if cl[c] >= 2:
+                last = c
+            elif j1 > cr0[c]:
+                return 109  # a removed cell that is not live
+        count = 0
+        prev = 0
+        for c in range(8):
+            if cl[c] < 2:
+                continue
+            ne = 1 if cr1[c] > cr0[c] else 0
+            if not (c == last and count == 0):
+                enc_bit(st, buf, pr, _live_ctx(L + 1, cl[c] & 1, count, prev), ne)
+            count += ne
+            prev = ne
+        for c in range(7, -1, -1):
+            if cr1[c] > cr0[c]:
+                sl[sp] = L + 1
+                sm[sp] = Mc * 8 + c
+                s0[sp] = cr0[c]
+                s1[sp] = cr1[c]
+                sp += 1
+    return 0
+
+
+@njit(cache=True)
+def _dec_removed_live(ds, buf, pr, N, out_lev, out_mor, n, lk, lv):
+    if n == 0:
+        return 0
+    sl = np.zeros(8 * 20, np.int64)
+    sm = np.zeros(8 * 20, np.int64)
+    cl = np.zeros(8, np.int64)
+    ne = np.zeros(8, np.int64)
+    sp = 1
+    got = 0
+    while sp > 0:
+        if ds[3] > 8:
+            return 18
+        sp -= 1
+        L = sl[sp]
+        Mc = sm[sp]
+        v = live_get(lk, lv, (L << 48) | Mc)
+        if v & 1:
+            if got >= n:
+                return -1
+            out_lev[got] = L
+            out_mor[got] = Mc
+            got += 1
+            continue
+        if L >= N or v < 2:
+            return 2
+        last = -1
+        for c in range(8):
+            cl[c] = live_get(lk, lv, ((L + 1) << 48) | (Mc * 8 + c))
+            if cl[c] >= 2:
+                last = c
+        count = 0
+        prev = 0
+        for c in range(8):
+            ne[c] = 0
+            if cl[c] < 2:
+                continue
+            if c == last and count == 0:
+                ne[c] = 1
+            else:
+                ne[c] = dec_bit(ds, buf, pr, _live_ctx(L + 1, cl[c] & 1, count, prev))
+            count += ne[c]
+            prev = ne[c]
+        for c in range(7, -1, -1):
+            if ne[c]:
+                sl[sp] = L + 1
+                sm[sp] = Mc * 8 + c
+                sp += 1
+    if got != n:
+        return 19
     return 0
 
 
@@ -893,7 +1018,7 @@ def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kin
                           front, back, palette, use_tables, tri_count, tri_edges,
                           pr_lev, pr_mor, pr_face, pa_lev, pa_mor, pa_face, pa_perm, p_offsets, p_tris,
                           p_front, p_back, flags, tr_ok, tr_tid, optional, tr_toff, tr_t, tr_coff, tr_c,
-                          tp_hdr, tp_se, pr, ck, cv, hk, hv):
+                          tp_hdr, tp_se, lk, lv, pr, ck, cv, hk, hv):
     lexact = (flags & 2) != 0
     pexact = (flags & 4) != 0
     sk = np.zeros(18, np.int64)
@@ -916,7 +1041,10 @@ def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kin
     stats[4] = st[4]
     z0 = np.zeros(0, np.int64)
     b0 = _bits(st)
-    err = _enc_cellset(st, buf, pr, M.TREE_R, N, r_lev, r_key, r_lev.shape[0], z0, z0, ck, cv)
+    if (flags & 16) != 0:
+        err = _enc_removed_live(st, buf, pr, N, r_lev, r_key, r_lev.shape[0], lk, lv)
+    else:
+        err = _enc_cellset(st, buf, pr, M.TREE_R, N, r_lev, r_key, r_lev.shape[0], z0, z0, ck, cv)
     if err:
         return err, st, stats
     b1 = _acct(stats, 8, st, b0)
@@ -1421,7 +1549,7 @@ def decode_changes_kernel(buf, start, N, n_rem, n_add, n_tri, n_prem, n_padd, n_
                           r_lev, r_mor, a_lev, a_mor, kind, labels, offsets, tris, front, back,
                           prr_lev, prr_mor, prr_face, pa_lev, pa_mor, pa_face, p_offsets, p_tris, p_front,
                           p_back, palette, optional, tp_hdr, tp_tri, tp_se, tp_cent, tp_mem, tp_pats, tp_hs,
-                          rs, need, pr, ck, cv, hk, hv):
+                          rs, need, lk, lv, pr, ck, cv, hk, hv):
     """Returns 0, an error code, or -7: the topology of pattern ``need`` is unknown — add it to the
     tables and call again with the same arrays (``rs`` holds where to resume)."""
     use_tables = (flags & 1) != 0
@@ -1447,7 +1575,10 @@ def decode_changes_kernel(buf, start, N, n_rem, n_add, n_tri, n_prem, n_padd, n_
             if ds[3] > 8:
                 return 18
         z0 = np.zeros(0, np.int64)
-        err = _dec_cellset(ds, buf, pr, M.TREE_R, N, r_lev, r_mor, n_rem, z0, z0, ck, cv)
+        if (flags & 16) != 0:
+            err = _dec_removed_live(ds, buf, pr, N, r_lev, r_mor, n_rem, lk, lv)
+        else:
+            err = _dec_cellset(ds, buf, pr, M.TREE_R, N, r_lev, r_mor, n_rem, z0, z0, ck, cv)
         if err:
             return 2 if err < 0 else err
         r_key = r_mor << (3 * (N - r_lev))

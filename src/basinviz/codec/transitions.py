@@ -186,3 +186,92 @@ def topology_id(pattern: bytes) -> int:
     if TABLES.hdr[u, 0] < 0:
         raise CodecError("corrupt changes message: invalid transition pattern")
     return u
+
+
+# ------------------------------------------------------------------ live cells of a stream (FORMAT.md 4.8)
+
+@njit(cache=True)
+def _lslot(key, mask):
+    h = key * np.int64(-7046029254386353131)
+    return (h ^ (h >> 31)) & mask
+
+
+@njit(cache=True)
+def live_get(lk, lv, key):
+    """2·(live cells equal to or inside node ``key``) + (node is itself live); 0 if unknown."""
+    mask = lk.shape[0] - 1
+    s = _lslot(key, mask)
+    while lk[s] != -1:
+        if lk[s] == key:
+            return lv[s]
+        s = (s + 1) & mask
+    return 0
+
+
+@njit(cache=True)
+def _live_add(lk, lv, key, d):
+    mask = lk.shape[0] - 1
+    s = _lslot(key, mask)
+    while lk[s] != -1 and lk[s] != key:
+        s = (s + 1) & mask
+    new = lk[s] == -1
+    lk[s] = key
+    lv[s] += d
+    return 1 if new else 0
+
+
+@njit(cache=True)
+def _live_update(lk, lv, ids, sign, N):
+    """Remove (sign -1) or add (+1) the given cells and count them in all their ancestors."""
+    used = 0
+    for i in range(ids.shape[0]):
+        cid = ids[i]
+        L = cid >> 48
+        M = cid & ((np.int64(1) << 48) - 1)
+        v = live_get(lk, lv, cid)
+        if (v & 1) == (1 if sign > 0 else 0):
+            continue  # already live / not live: nothing changes
+        used += _live_add(lk, lv, cid, 3 * sign)
+        for l in range(L - 1, -1, -1):
+            M >>= 3
+            used += _live_add(lk, lv, (np.int64(l) << 48) | M, 2 * sign)
+    return used
+
+
+class LiveSet:
+    """The cells a stream has added and not removed, with per-node counts (an exact map: its
+    layout is not part of the format, only ``live_get``'s answers)."""
+
+    def __init__(self):
+        self.keys = np.full(1 << 12, -1, np.int64)
+        self.vals = np.zeros(1 << 12, np.int64)
+        self.used = 0
+
+    def apply(self, removed, added, N: int) -> None:
+        removed = np.ascontiguousarray(removed, np.int64)
+        added = np.ascontiguousarray(added, np.int64)
+        need = self.used + (added.size + 1) * (N + 1)
+        if 2 * need > self.keys.shape[0]:
+            size = self.keys.shape[0]
+            while 2 * need > size:
+                size *= 4
+            old_k, old_v = self.keys, self.vals
+            self.keys = np.full(size, -1, np.int64)
+            self.vals = np.zeros(size, np.int64)
+            self.used = _rehash(old_k, old_v, self.keys, self.vals)
+        self.used += _live_update(self.keys, self.vals, removed, -1, N)
+        self.used += _live_update(self.keys, self.vals, added, 1, N)
+
+    def copy(self):
+        c = LiveSet()
+        c.keys, c.vals, c.used = self.keys.copy(), self.vals.copy(), self.used
+        return c
+
+
+@njit(cache=True)
+def _rehash(ok, ov, nk, nv):
+    n = 0
+    for i in range(ok.shape[0]):
+        if ok[i] != -1 and ov[i] != 0:
+            n += _live_add(nk, nv, ok[i], ov[i])
+    return n
