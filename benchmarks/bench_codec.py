@@ -29,41 +29,24 @@ from basinviz.octree.refine import Refiner
 
 ROOT = Path(__file__).resolve().parents[1]
 
-JS_BENCH = r"""
-import { readFileSync, readdirSync } from 'node:fs';
-import { Decoder } from '%DECODER%';
-const dir = process.argv[2], repeat = +process.argv[3];
-const files = readdirSync(dir).filter((f) => f.endsWith('.msg')).sort();
-const msgs = files.map((f) => readFileSync(dir + '/' + f));
-const out = { session: [], last: [] };
-for (let r = 0; r < repeat; r++) {
-  const dec = new Decoder();
-  let tris = 0, cpu = 0, wall = 0, lastCpu = 0, lastWall = 0, lastTris = 0;
-  for (const m of msgs) {
-    const c0 = process.cpuUsage(), t0 = performance.now();
-    const d = dec.decode(m);
-    const w = (performance.now() - t0) / 1000, c = process.cpuUsage(c0);
-    const cs = (c.user + c.system) / 1e6;
-    cpu += cs; wall += w;
-    if (d.type === 'changes') {
-      const t = d.triangles.count + d.patches.positions.length / 9;
-      tris += t;
-      if (t >= lastTris) { lastTris = t; lastCpu = cs; lastWall = w; }
-    }
-  }
-  out.session.push({ tris, cpu, wall });
-  out.last.push({ tris: lastTris, cpu: lastCpu, wall: lastWall });
-  // reference loop in the same run: write 9 floats per triangle of the largest message (the decoder's
-  // minimum output work) — tells how loaded the machine is
-  const f = new Float32Array(9 * lastTris);
-  const c0 = process.cpuUsage();
-  for (let i = 0; i < f.length; i++) f[i] = i * 0.03125;
-  const c = process.cpuUsage(c0);
-  out.ref = out.ref || [];
-  out.ref.push({ tris: lastTris, cpu: (c.user + c.system) / 1e6 });
-}
-console.log(JSON.stringify(out));
-"""
+JS_BENCH = ROOT / "benchmarks" / "js" / "decode_bench.mjs"  # the JS decoder's harness (see its header)
+
+
+def js_decode_bench(node, messages, snapshot_msg, *, rounds=7, warmup=3):
+    """Run the JS decoder harness on the session's messages (in order) and the snapshot message."""
+    with tempfile.TemporaryDirectory() as tmp:
+        for i, m in enumerate(messages):
+            Path(tmp, f"m{i:04d}.msg").write_bytes(m)
+        Path(tmp, "snapshot.bin").write_bytes(snapshot_msg)
+        p = subprocess.run([node, str(JS_BENCH), tmp, "--rounds", str(rounds), "--warmup", str(warmup)],
+                           capture_output=True, text=True, timeout=1800)
+    if p.returncode != 0:
+        return {"js_error": p.stderr[-500:]}
+    j = json.loads(p.stdout)
+    d = j["decoders"][0]
+    return {"js_session_Mtri_s": d["session_Mtri_s"], "js_snapshot_Mtri_s": d["snapshot_Mtri_s"],
+            "js_reference_loop_Mtri_s": j["reference_Mtri_s"],
+            "js_snapshot_vs_reference": d["snapshot_Mtri_s"] / j["reference_Mtri_s"]}
 
 
 def snapshot(model, *, max_level, step=0) -> ChangeSet:
@@ -241,26 +224,11 @@ def main(argv=None):
         res["zstd_of_messages_ratio"] = len(zstandard.ZstdCompressor(level=19).compress(blob)) / len(blob)
     except ImportError:
         pass
-    # JavaScript decoder under node
+    # JavaScript decoder under node: whole stream session and the snapshot, wall time over the whole loop,
+    # median of the timed rounds, and a reference loop writing the same output (benchmarks/js/decode_bench.mjs)
     node = shutil.which("node")
     if node:
-        with tempfile.TemporaryDirectory() as tmp:
-            for i, m in enumerate([tables_msg, catalog_msg] + stream_msgs):
-                Path(tmp, f"m{i:04d}.msg").write_bytes(m)
-            js = Path(tmp, "bench.mjs")
-            js.write_text(JS_BENCH.replace("%DECODER%", (ROOT / "src/basinviz/web/src/decoder.js").as_uri()))
-            p = subprocess.run([node, str(js), tmp, str(a.repeat)], capture_output=True, text=True, timeout=1800)
-            if p.returncode == 0:
-                j = json.loads(p.stdout)
-                res["js_session_Mtri_s_cpu"] = statistics.median(x["tris"] / x["cpu"] for x in j["session"]) / 1e6
-                res["js_session_Mtri_s_wall"] = statistics.median(x["tris"] / x["wall"] for x in j["session"]) / 1e6
-                res["js_largest_message_Mtri_s_cpu"] = statistics.median(
-                    x["tris"] / x["cpu"] for x in j["last"]) / 1e6
-                res["js_best_Mtri_s_cpu"] = max(x["tris"] / x["cpu"] for x in j["session"]) / 1e6
-                res["js_reference_fill_Mtri_s_cpu"] = statistics.median(
-                    x["tris"] / max(x["cpu"], 1e-6) for x in j["ref"]) / 1e6
-            else:
-                res["js_error"] = p.stderr[-500:]
+        res.update(js_decode_bench(node, [tables_msg, catalog_msg] + stream_msgs, snap, rounds=max(5, a.repeat)))
     print("\nsession:")
     for k, v in res.items():
         print(f"  {k:<42} {v:.4g}" if isinstance(v, float) else f"  {k:<42} {v}")

@@ -45,21 +45,23 @@ export class CodecError extends Error {
 }
 
 // ------------------------------------------------------------------ CRC-32 (IEEE, as zlib.crc32)
-const CRC_TABLE = (() => {
-  const t = new Uint32Array(256);
+const CRC_TABLE = (() => { // int32 entries: the loop stays in int32 arithmetic
+  const t = new Int32Array(256);
   for (let n = 0; n < 256; n++) {
     let c = n;
     for (let k = 0; k < 8; k++) c = c & 1 ? 0xEDB88320 ^ (c >>> 1) : c >>> 1;
-    t[n] = c >>> 0;
+    t[n] = c | 0;
   }
   return t;
 })();
 
-export function crc32(bytes, start, end) {
-  let c = 0xFFFFFFFF;
+function crcLoop(bytes, start, end) { // nothing after the loop: its OSR code never lacks type feedback
+  let c = -1;
   for (let i = start; i < end; i++) c = CRC_TABLE[(c ^ bytes[i]) & 0xFF] ^ (c >>> 8);
-  return (c ^ 0xFFFFFFFF) >>> 0;
+  return c;
 }
+export function crc32(bytes, start, end) { return (crcLoop(bytes, start, end) ^ -1) >>> 0; }
+crc32(new Uint8Array(64), 0, 64); // type feedback for every operation before the first real message
 
 // ------------------------------------------------------------------ context layout (models.py)
 const UG = 1056; // uint group: 32 unary + 32*32 mantissa
@@ -75,6 +77,9 @@ const O = {};
 let N_PROBS = 0;
 for (const [name, size] of SIZES) { O[name] = N_PROBS; N_PROBS += size; }
 export const LAYOUT = { offsets: O, size: N_PROBS };
+// the contexts of the hottest loop as plain constants
+const O_CKNOWN = O.CKNOWN, O_CINLIST = O.CINLIST, O_CLIDX = O.CLIDX, O_CPAL = O.CPAL, O_KIND = O.KIND, O_MODE = O.MODE;
+const O_VSAME = O.VSAME, O_VDELTA = O.VDELTA;
 
 // lines of the cell surface half-grid: 12 edges, then per face 2 cross lines
 const LINE_AXIS = new Int32Array(24);
@@ -100,60 +105,77 @@ const LINE_START = new Int32Array(72); // half-edge units
 })();
 
 // ------------------------------------------------------------------ range decoder
+// One instance per stream. range and code are uint32 (int32 operations and `>>> 0`, no floating point);
+// `pos` runs past `end` by the number of overrun bytes (read as 0). The hottest loop (decodeCells) keeps
+// range / code / pos in locals and inlines the bit decoding (see BIT there); it syncs them back into this
+// object around the rarer symbols, which use the methods below.
 class RangeDecoder {
-  constructor(buf, start, end, probs) { // probs: a count (fresh model) or a Uint16Array to continue
-    this.buf = buf; this.pos = start; this.end = end; this.overrun = 0;
-    this.range = 0xFFFFFFFF; this.code = 0;
-    this.pr = typeof probs === 'number' ? new Uint16Array(probs).fill(1024) : probs;
+  constructor(buf, start, end, pr) {
+    this.buf = buf; this.pos = start; this.end = end;
+    this.range = 0xFFFFFFFF; this.code = 0; this.pr = pr;
     const first = this.next();
-    for (let k = 0; k < 4; k++) this.code = this.code * 256 + this.next();
+    let code = 0;
+    for (let k = 0; k < 4; k++) code = ((code << 8) | this.next()) >>> 0;
+    this.code = code;
     if (first !== 0) throw new CodecError('corrupt message: range-coded stream does not start with a 0 byte');
   }
   next() {
-    if (this.pos < this.end) return this.buf[this.pos++];
+    const b = this.pos < this.end ? this.buf[this.pos] : 0;
     this.pos++;
-    this.overrun++;
-    return 0;
+    return b;
   }
   check() {
-    if (this.overrun > 8) throw new CodecError('corrupt message: stream overrun (truncated or corrupt payload)');
+    if (this.pos - this.end > 8) throw new CodecError(OVERRUN);
   }
   bit(i) {
     const pr = this.pr;
     const p = pr[i];
-    let range = this.range, code = this.code, bit;
-    const bound = (range >>> 11) * p;
-    if (code < bound) { range = bound; pr[i] = p + ((2048 - p) >> 5); bit = 0; }
-    else { code -= bound; range -= bound; pr[i] = p - (p >> 5); bit = 1; }
-    while (range < 16777216) {
-      range *= 256;
-      let b = 0;
-      if (this.pos < this.end) b = this.buf[this.pos]; else this.overrun++;
-      this.pos++;
-      code = code * 256 + b;
-    }
-    this.range = range; this.code = code;
+    let range = this.range;
+    const code = this.code;
+    const bound = Math.imul(range >>> 11, p) >>> 0;
+    let bit = 0;
+    if (code < bound) { range = bound; pr[i] = p + ((2048 - p) >> 5); }
+    else { this.code = (code - bound) >>> 0; range = (range - bound) >>> 0; pr[i] = p - (p >> 5); bit = 1; }
+    if (range < 16777216) this.refill(range);
+    else this.range = range;
     return bit;
+  }
+  refill(range) {
+    let code = this.code, pos = this.pos;
+    const buf = this.buf, end = this.end;
+    do {
+      range = (range << 8) >>> 0;
+      code = ((code << 8) | (pos < end ? buf[pos] : 0)) >>> 0;
+      pos++;
+    } while (range < 16777216);
+    this.range = range; this.code = code; this.pos = pos;
   }
   tree(base, nbits) {
     let m = 1;
-    for (let k = 0; k < nbits; k++) m = 2 * m + this.bit(base + m);
+    for (let k = 0; k < nbits; k++) m = (m << 1) | this.bit(base + m);
     return m - (1 << nbits);
   }
   uint(base) {
-    let n = 0;
+    if (this.bit(base) === 0) return 0; // the common case, one decision
+    return this.uintRest(base);
+  }
+  uintRest(base) { // uint(base) after its first unary bit was 1
+    let n = 1;
     while (n < 30 && this.bit(base + n) === 1) n++;
     let x = 1;
-    for (let k = n - 1; k >= 0; k--) x = 2 * x + this.bit(base + 32 + n * 32 + k);
+    const b = base + 32 + n * 32;
+    for (let k = n - 1; k >= 0; k--) x = 2 * x + this.bit(b + k);
     return x - 1;
   }
   sint(base) {
     const z = this.uint(base);
-    return z % 2 === 1 ? -(z + 1) / 2 : z / 2;
+    return (z & 1) === 1 ? -(z + 1) / 2 : z / 2;
   }
 }
+const OVERRUN = 'corrupt message: stream overrun (truncated or corrupt payload)';
 
 function bitlen(x) { return 32 - Math.clz32(x); } // x < 2^32
+
 
 // ------------------------------------------------------------------ framing
 function readVarint(buf, pos, end, what) {
@@ -171,7 +193,7 @@ function readVarint(buf, pos, end, what) {
 const TYPE_NAMES = { 1: 'tables', 2: 'catalog', 3: 'changes' };
 
 function asBytes(input) {
-  if (input instanceof Uint8Array) return input;
+  if (input instanceof Uint8Array && input.constructor === Uint8Array) return input; // (a Buffer is re-viewed: one map)
   if (input instanceof ArrayBuffer) return new Uint8Array(input);
   if (ArrayBuffer.isView(input)) return new Uint8Array(input.buffer, input.byteOffset, input.byteLength);
   throw new CodecError('message must be an ArrayBuffer or a typed array');
@@ -206,7 +228,7 @@ function decodeTables(buf, start, end) {
   [nTris, pos] = readVarint(buf, pos, end, 'tables triangle count');
   if (nEntries > N_INDEX || nTris > 64 * N_INDEX) throw new CodecError(`tables: implausible sizes (${nEntries} entries, ${nTris} triangles)`);
   const TNT = 0, TEDGE = UG, TPRED = UG + 48, TNEW = UG + 49, TIDX = UG + 50;
-  const rc = new RangeDecoder(buf, pos, end, 2 * UG + 50);
+  const rc = new RangeDecoder(buf, pos, end, new Uint16Array(2 * UG + 50).fill(1024));
   const offsets = new Int32Array(nEntries + 1);
   const edges = new Uint8Array(3 * nTris);
   for (let u = 0; u < nEntries; u++) {
@@ -261,22 +283,25 @@ function decodeCatalog(buf, start, end) {
 const CACHE_BITS = 18;
 const SPREAD6 = new Int32Array(64);
 for (let v = 0; v < 64; v++) for (let i = 0; i < 6; i++) SPREAD6[v] |= ((v >> i) & 1) << (3 * i);
-// slot = XOR of the 18-bit Morton codes of the 6-bit chunks of (a, b, c), each < 2^18: cells arrive in Morton
-// order, so consecutive lookups hit nearby slots (cache friendly).
-function fold6(a, b, c) {
-  let h = 0;
-  for (let k = 0; k < 3; k++) {
-    h ^= SPREAD6[a & 63] | (SPREAD6[b & 63] << 1) | (SPREAD6[c & 63] << 2);
-    a >>= 6; b >>= 6; c >>= 6;
-  }
-  return h;
-}
+// fold6(a, b, c) = F(a) ^ F(b) << 1 ^ F(c) << 2 with F(v) = S6[v & 63] ^ S6[(v >> 6) & 63] ^ S6[v >> 12] (the
+// XOR of the Morton codes of the 6-bit chunks): cells arrive in Morton order, so lookups hit nearby slots.
+// FOLD12[v] = F(v) for v < 4096, so F(v) = FOLD12[v & 4095] ^ SPREAD6[v >> 12] (v < 2^18).
+const FOLD12 = new Int32Array(4096);
+for (let v = 0; v < 4096; v++) FOLD12[v] = SPREAD6[v & 63] ^ SPREAD6[v >> 6];
+function fold1(v) { return FOLD12[v & 4095] ^ SPREAD6[(v >> 12) & 63]; }
+function fold6(a, b, c) { return fold1(a) ^ (fold1(b) << 1) ^ (fold1(c) << 2); }
 
 // ------------------------------------------------------------------ changes
 const P2_48 = 281474976710656;
 const POW8 = Array.from({ length: 18 }, (_, i) => Math.pow(8, i));
+// cube edge e: start offset (units of the cell edge S) and axis
+const EDGE_START = new Int32Array(36), EDGE_AXIS = new Int32Array(12);
+for (let e = 0; e < 12; e++) {
+  EDGE_AXIS[e] = LINE_AXIS[e];
+  for (let a = 0; a < 3; a++) EDGE_START[3 * e + a] = LINE_START[3 * e + a] >> 1;
+}
 
-function decodeCellSet(rc, base, N, n, outLev, outMor, outOrg, rKey, rLev, ptK, ptV) {
+function decodeCellSet(rc, base, N, n, outLev, outMor, outOrg, rKey, rLev, pt) {
   // Octree-coded cell set (FORMAT.md §4.3). Context rctx of a node: 0 no removed cell overlaps it, 1 it is a
   // removed cell, 2 it lies inside one, 3 it contains some; computed from the removed cells (ascending keys)
   // whose keys fall in the node's range, carried down the DFS stack as an index range.
@@ -288,14 +313,22 @@ function decodeCellSet(rc, base, N, n, outLev, outMor, outOrg, rKey, rLev, ptK, 
   const extra = new Int32Array(8), plab = new Int32Array(8);
   let sp = 1, got = 0;
   const R = rKey.length;
+  const buf = rc.buf, end = rc.end, pr = rc.pr;
+  let range = rc.range, code = rc.code, pos = rc.pos, p = 0, bound = 0;
   sj1[0] = R;
   src[0] = R === 0 ? 0 : (rKey[0] === 0 && rLev[0] === 0 ? 1 : 3);
   while (sp > 0) {
-    rc.check();
+    if (pos - end > 8) throw new CodecError(OVERRUN);
     sp--;
     const L = sl[sp], Mc = sm[sp], x = sx[sp], y = sy[sp], z = sz[sp], j0 = sj0[sp], j1 = sj1[sp], r = src[sp];
     let iscell = 1;
-    if (L < N) iscell = rc.bit(base + L * 4 + r);
+    if (L < N) {
+      const i = base + L * 4 + r;
+      // BIT(i) -> iscell (the range decoder inlined, see decodeCells)
+      p = pr[i]; bound = Math.imul(range >>> 11, p) >>> 0;
+      if (code < bound) { range = bound; pr[i] = p + ((2048 - p) >> 5); iscell = 0; } else { code = (code - bound) >>> 0; range = (range - bound) >>> 0; pr[i] = p - (p >> 5); iscell = 1; }
+      while (range < 16777216) { range = (range << 8) >>> 0; code = ((code << 8) | (pos < end ? buf[pos] : 0)) >>> 0; pos++; }
+    }
     if (iscell) {
       if (got >= n) throw new CodecError('corrupt changes message: more cells in a cell tree than the header declares');
       outLev[got] = L; outMor[got] = Mc;
@@ -303,36 +336,48 @@ function decodeCellSet(rc, base, N, n, outLev, outMor, outOrg, rKey, rLev, ptK, 
       got++;
       continue;
     }
-    const span = POW8[N - L - 1];
-    let p = j0;
-    for (let c = 0; c < 8; c++) {
-      const lo = (Mc * 8 + c) * span, hi = lo + span;
-      cj0[c] = p;
-      while (p < j1 && rKey[p] < hi) p++;
-      cj1[c] = p;
-      if (r === 1 || r === 2) crc[c] = 2;
-      else if (p > cj0[c]) crc[c] = rKey[cj0[c]] === lo && rLev[cj0[c]] === L + 1 ? 1 : 3;
-      else crc[c] = 0;
+    if (R === 0) {
+      for (let c = 0; c < 8; c++) crc[c] = 0;
+    } else {
+      const span = POW8[N - L - 1];
+      let q = j0;
+      for (let c = 0; c < 8; c++) {
+        const lo = (Mc * 8 + c) * span, hi = lo + span;
+        cj0[c] = q;
+        while (q < j1 && rKey[q] < hi) q++;
+        cj1[c] = q;
+        if (r === 1 || r === 2) crc[c] = 2;
+        else if (q > cj0[c]) crc[c] = rKey[cj0[c]] === lo && rLev[cj0[c]] === L + 1 ? 1 : 3;
+        else crc[c] = 0;
+      }
     }
-    extra.fill(0);
+    for (let c = 0; c < 8; c++) extra[c] = 0;
     if (r === 1) { // a removed cell split: children near its intersected edges are likely non-empty
       const sh = N - L, s1 = 1 << sh;
       let known = true;
       for (let c = 0; c < 8 && known; c++) {
         const px = (x << sh) + (c & 1) * s1, py = (y << sh) + ((c >> 1) & 1) * s1, pz = (z << sh) + (c >> 2) * s1;
-        const slot = fold6(px, py, pz);
-        if (ptK[slot] !== (px * 131072 + py) * 131072 + pz) known = false;
-        else plab[c] = ptV[slot];
+        const slot = 2 * fold6(px, py, pz);
+        if (pt[slot] !== ((px >> 6) * 1025 + (py >> 6)) * 1025 + (pz >> 6)) known = false;
+        else plab[c] = pt[slot + 1];
       }
       if (known) {
         for (let c = 0; c < 8; c++) extra[c] = 1 + (plab[c] !== plab[c ^ 1]) + (plab[c] !== plab[c ^ 2]) + (plab[c] !== plab[c ^ 4]);
       }
     }
     let count = 0;
+    const b0 = base + 68 + (L + 1) * 60;
     for (let c = 0; c < 8; c++) {
-      if (c === 7 && count === 0) ne[c] = 1;
-      else ne[c] = rc.bit(base + 68 + ((((L + 1) * 3 + Math.min(count, 2)) * 4 + crc[c]) * 5 + extra[c]));
-      count += ne[c];
+      let bit = 1;
+      if (c !== 7 || count !== 0) {
+        const i = b0 + ((count < 2 ? count : 2) * 4 + crc[c]) * 5 + extra[c];
+        // BIT(i) -> bit
+        p = pr[i]; bound = Math.imul(range >>> 11, p) >>> 0;
+        if (code < bound) { range = bound; pr[i] = p + ((2048 - p) >> 5); bit = 0; } else { code = (code - bound) >>> 0; range = (range - bound) >>> 0; pr[i] = p - (p >> 5); bit = 1; }
+        while (range < 16777216) { range = (range << 8) >>> 0; code = ((code << 8) | (pos < end ? buf[pos] : 0)) >>> 0; pos++; }
+      }
+      ne[c] = bit;
+      count += bit;
     }
     for (let c = 7; c >= 0; c--) {
       if (ne[c]) {
@@ -343,6 +388,7 @@ function decodeCellSet(rc, base, N, n, outLev, outMor, outOrg, rKey, rLev, ptK, 
       }
     }
   }
+  rc.range = range; rc.code = code; rc.pos = pos;
   if (got !== n) throw new CodecError('corrupt changes message: cell count does not match the header');
 }
 
@@ -350,9 +396,9 @@ function newState(N) {
   const NC = 1 << CACHE_BITS;
   return {
     N, pr: new Uint16Array(N_PROBS).fill(1024),
-    segK1: new Float64Array(NC).fill(-1), segK2: new Int32Array(NC), segV: new Int32Array(NC),
-    ptK: new Float64Array(NC).fill(-1), ptV: new Int16Array(NC),
+    seg: new Int32Array(2 * NC).fill(-1), pt: new Int32Array(2 * NC).fill(-1),
     segLog: new Int32Array(NC), segN: 0, ptLog: new Int32Array(NC), ptN: 0, // slots filled since the reset
+    tvi: new Int32Array(768), // per-cell scratch (3 per triangle), grown on demand
   };
 }
 
@@ -360,284 +406,374 @@ function resetState(st, N) {
   if (!st) return newState(N);
   st.N = N;
   st.pr.fill(1024);
-  for (let i = 0; i < st.segN; i++) st.segK1[st.segLog[i]] = -1;
-  for (let i = 0; i < st.ptN; i++) st.ptK[st.ptLog[i]] = -1;
+  for (let i = 0; i < st.segN; i++) st.seg[st.segLog[i]] = -1;
+  for (let i = 0; i < st.ptN; i++) st.pt[st.ptLog[i]] = -1;
   st.segN = 0; st.ptN = 0;
   return st;
 }
 
-function decodeChanges(buf, start, end, tables, wantFine, stream, pool) {
-  const n = end - start;
-  if (n < 2) throw new CodecError('truncated changes message');
-  const N = buf[start], flags = buf[start + 1];
-  if (N > 16) throw new CodecError(`changes: max_level ${N} > 16`);
-  if (flags & ~15) throw new CodecError(`changes: unknown flags 0x${flags.toString(16)}`);
-  const cont = (flags & 8) !== 0;
-  if (cont && (!stream || stream.N !== N)) {
-    throw new CodecError('changes message continues a stream: decode every message of the connection in order with one Decoder');
+/** Everything the per-cell decoding functions share (one monomorphic object per message). */
+class CellCtx {
+  constructor(st, rc, flags, N, palette, tables, T, wantFine) {
+    this.st = st; this.rc = rc;
+    this.lexact = (flags & 2) !== 0; this.pexact = (flags & 4) !== 0; this.useTables = (flags & 1) !== 0;
+    this.N = N; this.dom = 32 * Math.pow(2, N);
+    this.palette = palette; this.NP = palette.length; this.pbits = palette.length > 1 ? bitlen(palette.length - 1) : 0;
+    this.seg = st.seg; this.segLog = st.segLog; this.segN = st.segN;
+    this.pt = st.pt; this.ptLog = st.ptLog; this.ptN = st.ptN;
+    const t = tables || EMPTY_TABLES;
+    this.tIndex = t.index; this.tOff = t.offsets; this.tEdges = t.edges;
+    this.T = T; this.nT = 0;
+    this.positions = new Float32Array(9 * T); this.front = new Int16Array(T); this.back = new Int16Array(T);
+    this.fine = wantFine ? new Int32Array(9 * T) : null;
+    this.run = new Int32Array(8); this.lst = new Int32Array(10);
+    this.ev = new Int32Array(36); this.evf = new Float32Array(36); // implied cell: fine / lattice edge vertices
+    this.vx = new Int32Array(256); this.vy = new Int32Array(256); this.vz = new Int32Array(256);
+    this.vline = new Int32Array(256); this.vmark = new Int32Array(256);
+    this.tvi = st.tvi;
   }
-  const lexact = (flags & 2) !== 0, pexact = (flags & 4) !== 0;
-  let pos = start + 2;
-  const useTables = (flags & 1) === 1;
-  if (useTables) {
-    if (pos + 4 > end) throw new CodecError('truncated changes message (tables hash)');
-    let hp = '';
-    for (let i = 0; i < 4; i++) hp += buf[pos + i].toString(16).padStart(2, '0');
-    pos += 4;
-    if (!tables) throw new CodecError('changes message needs the MC tables: send the tables message first');
-    if (tables.hash.slice(0, 8) !== hp) throw new CodecError(`changes message needs MC tables ${hp}…, decoder has ${tables.hash.slice(0, 8)}…`);
+  finish() { this.st.segN = this.segN; this.st.ptN = this.ptN; this.st.tvi = this.tvi; }
+}
+const EMPTY_TABLES = { index: new Int32Array(0), offsets: new Int32Array(1), edges: new Uint8Array(0) };
+
+// Segment cache layout. Slot s (FORMAT.md §4.7) = fold6(K / 16) ^ axis << 16 is stored at SEGLOC(s) =
+// 2 * (((s & 0xFFFF) << 2) | s >> 16) (a bijection: the three axes of one place share a cache line), 2 words:
+// K is a multiple of 8 and s fixes the low 6 bits of K / 16 given the higher ones and the axis, so (K, axis)
+// is kept as the 13-bit X = (K_x >> 10) * 2 + bit 3 of K_x (likewise Y, Z):
+// word 0 = (X & 63) << 26 | Y << 13 | Z, word 1 = X >> 6 | axis << 7 | absolute coordinate << 9 (-1: empty).
+// Point cache: slot fold6(p) at 2 * slot, words (x >> 6) * 1025^2 + (y >> 6) * 1025 + (z >> 6) (p <= 2^16; -1:
+// empty) and the label. Both hit exactly when the specification's caches do.
+
+/** Offset t of a vertex on `line` of the cell with fine origin (ox, oy, oz) and edge S, segment m (§4.4). */
+function lineVertex(cx, rc, line, m, ox, oy, oz, S, implied) {
+  const a = LINE_AXIS[line];
+  const h = S >> 1;
+  const sx = ox + LINE_START[3 * line] * h, sy = oy + LINE_START[3 * line + 1] * h, sz = oz + LINE_START[3 * line + 2] * h;
+  let base = h, segLen = S;
+  if (m === 1) { base = S >> 2; segLen = h; } else if (m === 2) { base = 3 * (S >> 2); segLen = h; }
+  let kx = sx, ky = sy, kz = sz, sa;
+  if (a === 0) { kx += base; sa = sx; } else if (a === 1) { ky += base; sa = sy; } else { kz += base; sa = sz; }
+  const X = ((kx >> 10) << 1) | ((kx >> 3) & 1);
+  const k0 = ((X & 63) << 26) | ((((ky >> 10) << 1) | ((ky >> 3) & 1)) << 13) | (((kz >> 10) << 1) | ((kz >> 3) & 1));
+  const k1 = (X >> 6) | (a << 7);
+  const s18 = fold6(kx >> 4, ky >> 4, kz >> 4) ^ (a << 16);
+  const s = 2 * (((s18 & 0xFFFF) << 2) | (s18 >> 16));
+  const seg = cx.seg;
+  const hv = seg[s + 1];
+  let t = -1;
+  if ((hv & 511) === k1 && seg[s] === k0 && hv !== -1) {
+    if (cx.pexact || rc.bit(O.VSAME + implied * 2 + (m !== 0 ? 1 : 0))) t = (hv >> 9) - sa;
   }
-  const vals = [];
-  for (const what of ['step', 'level', 'removed count', 'cell count', 'triangle count', 'patch count', 'patch triangle count', 'palette size']) {
-    let v;
-    [v, pos] = readVarint(buf, pos, end, what);
-    vals.push(v);
+  if (t < 0) {
+    let g = bitlen(segLen) - 5;
+    g = g < 0 ? 0 : (g > 17 ? 17 : g);
+    t = base + rc.sint(O.VDELTA + g * UG);
   }
-  const [step, level, R, C, T, P, BT, NP] = vals;
-  const rcLen = end - pos;
-  const budget = 400 * (rcLen + 8);
-  const mt = useTables ? tables.maxTris : 0;
-  if (R > budget || C > budget || P > budget || NP > MAX_PALETTE || T > mt * C + 100 * (rcLen + 8) || BT > 100 * (rcLen + 8)) {
-    throw new CodecError(`corrupt changes message: counts (${R}, ${C}, ${T}, ${P}, ${BT}) impossible for ${rcLen} coded bytes`);
-  }
-  const NC = 1 << CACHE_BITS;
-  // fresh state: reuse the connection's arrays, clearing only the slots filled since the last reset
-  const st = cont ? stream : resetState(pool, N);
-  const rc = new RangeDecoder(buf, pos, end, st.pr);
-  // palette
-  const Pn = rc.uint(O.PAL);
-  if (Pn !== NP) throw new CodecError('corrupt changes message: palette is not strictly increasing or leaves the int16 range');
-  const palette = new Int32Array(NP);
-  for (let i = 0; i < NP; i++) {
-    const v = i === 0 ? rc.sint(O.PAL) : palette[i - 1] + 1 + rc.uint(O.PAL);
-    if (v < -32768 || v > 32767) throw new CodecError('corrupt changes message: palette is not strictly increasing or leaves the int16 range');
-    palette[i] = v;
+  if (t < 0 || t > S) throw new CodecError(BAD_OFFSET);
+  if (hv === -1) cx.segLog[cx.segN++] = s + 1;
+  seg[s] = k0; seg[s + 1] = k1 | ((sa + t) << 9);
+  return t;
+}
+const BAD_OFFSET = 'corrupt changes message: vertex offset outside its line';
+
+/** Explicit cell: triangles as references to the cell's surface lines, labels per triangle (§4.4). */
+function decodeExplicit(cx, rc, s, k, nl, ox, oy, oz, S) {
+  const nt = rc.uint(O.NT + k * UG);
+  const nT = cx.nT;
+  if (nT + nt > cx.T) throw new CodecError('corrupt changes message: more triangles than the header declares');
+  if (cx.tvi.length < 3 * nt + 3) cx.tvi = new Int32Array(Math.max(3 * nt + 3, 2 * cx.tvi.length));
+  const tvi = cx.tvi, vx = cx.vx, vy = cx.vy, vz = cx.vz, vline = cx.vline, vmark = cx.vmark, lst = cx.lst;
+  const positions = cx.positions, fine = cx.fine, front = cx.front, back = cx.back, palette = cx.palette;
+  const dom = cx.dom, NP = cx.NP, pbits = cx.pbits;
+  let cnt = 0, ncent = 0, prevline = 26, pf = lst[nl - 1], pb = lst[0];
+  for (let j = 0; j < nt; j++) {
     rc.check();
+    const tb = 9 * (nT + j);
+    for (let vv = 0; vv < 3; vv++) {
+      let isnew = 1, px = 0, py = 0, pz = 0, q = -1;
+      if (cnt > 0) {
+        const sym = rc.tree(O.VREF + (vv + (j > 0 ? 3 : 0)) * 8, 3);
+        if (sym > 4 || (j === 0 && sym >= 1 && sym <= 3)) throw new CodecError('corrupt changes message: vertex index out of range');
+        if (sym !== 0) {
+          isnew = 0;
+          if (sym === 4) {
+            const nb = bitlen(cnt - 1);
+            q = rc.tree(O.VIDX + (vv * 9 + nb) * 256, nb);
+            if (q >= cnt) throw new CodecError('corrupt changes message: vertex index out of range');
+          } else q = tvi[3 * (j - 1) + sym - 1];
+        }
+      }
+      if (isnew === 0) {
+        px = vx[q]; py = vy[q]; pz = vz[q];
+      } else {
+        if (cnt === 256) throw new CodecError('corrupt changes message: too many vertices in one cell');
+        const line = rc.tree(O.LINE + (k * 27 + prevline) * 32, 5);
+        prevline = line;
+        if (line > 25) throw new CodecError('corrupt changes message: invalid line id');
+        if (line < 24) {
+          const m = rc.tree(O.MSEL + line * 4, 2);
+          if (m > 2) throw new CodecError('corrupt changes message: invalid segment selector');
+          const t = lineVertex(cx, rc, line, m, ox, oy, oz, S, 0);
+          const h = S >> 1;
+          px = ox + LINE_START[3 * line] * h; py = oy + LINE_START[3 * line + 1] * h; pz = oz + LINE_START[3 * line + 2] * h;
+          const a = LINE_AXIS[line];
+          if (a === 0) px += t; else if (a === 1) py += t; else pz += t;
+        } else if (line === 24) {
+          px = ox + (S >> 1) + rc.sint(O.FREE);
+          py = oy + (S >> 1) + rc.sint(O.FREE + UG);
+          pz = oz + (S >> 1) + rc.sint(O.FREE + 2 * UG);
+          if (px < 0 || px > dom || py < 0 || py > dom || pz < 0 || pz > dom) throw new CodecError('corrupt changes message: vertex outside the domain');
+        } else { px = ox; py = oy; pz = oz; ncent++; } // fan centre, resolved after the cell
+        q = cnt;
+        vx[cnt] = px; vy[cnt] = py; vz[cnt] = pz; vline[cnt] = line; cnt++;
+      }
+      tvi[3 * j + vv] = q;
+      const o = tb + 3 * vv;
+      positions[o] = px * 0.03125; positions[o + 1] = py * 0.03125; positions[o + 2] = pz * 0.03125;
+      if (fine !== null) { fine[o] = px; fine[o + 1] = py; fine[o + 2] = pz; }
+    }
+    if (rc.bit(O.TLSAME + k) === 0) {
+      for (let w = 0; w < 2; w++) {
+        const q = rc.tree(O.TLIDX + w * 16, 4);
+        let v;
+        if (q === 15) {
+          const q2 = rc.tree(O.TLPAL + w * MAX_PALETTE, pbits);
+          if (q2 >= NP) throw new CodecError('corrupt changes message: triangle label index out of range');
+          v = palette[q2];
+        } else if (q < nl + 2) v = lst[q];
+        else throw new CodecError('corrupt changes message: triangle label index out of range');
+        if (w === 0) pf = v; else pb = v;
+      }
+    }
+    front[nT + j] = pf; back[nT + j] = pb;
   }
-  const pbits = NP > 1 ? bitlen(NP - 1) : 0;
-  // cell trees
-  const rLev = new Int32Array(R), rMor = new Float64Array(R), rOrg = new Int32Array(3 * R);
-  decodeCellSet(rc, O.TREE_R, N, R, rLev, rMor, rOrg, new Float64Array(0), new Int32Array(0), st.ptK, st.ptV);
-  const rKey = new Float64Array(R);
-  for (let i = 0; i < R; i++) rKey[i] = rMor[i] * POW8[N - rLev[i]];
-  const aLev = new Int32Array(C), aMor = new Float64Array(C), aOrg = new Int32Array(3 * C);
-  decodeCellSet(rc, O.TREE_A, N, C, aLev, aMor, aOrg, rKey, rLev, st.ptK, st.ptV);
-  const removed = new Float64Array(R);
-  for (let i = 0; i < R; i++) removed[i] = rLev[i] * P2_48 + rMor[i];
-  const ids = new Float64Array(C), levelArr = new Uint8Array(C);
-  for (let i = 0; i < C; i++) { ids[i] = aLev[i] * P2_48 + aMor[i]; levelArr[i] = aLev[i]; }
-  // cells
-  const { segK1, segK2, segV, ptK, ptV, segLog, ptLog } = st;
-  const kind = new Uint8Array(C), labels = new Int16Array(8 * C), triStart = new Uint32Array(C + 1);
-  const positions = new Float32Array(9 * T), front = new Int16Array(T), back = new Int16Array(T);
-  const fine = wantFine ? new Int32Array(9 * T) : null;
-  const run = new Int32Array(8), lst = new Int32Array(10), edgeT = new Int32Array(12);
-  const vx = new Int32Array(256), vy = new Int32Array(256), vz = new Int32Array(256);
-  const vline = new Int32Array(256), vmark = new Int32Array(256), tvi = new Int32Array(3 * T + 3);
-  const dom = 32 * Math.pow(2, N);
-  const tIndex = useTables ? tables.index : null, tOff = useTables ? tables.offsets : null, tEdges = useTables ? tables.edges : null;
-  let prevKind = 0, nT = 0;
+  if (ncent) resolveFanCentres(cx, nt, cnt, ox, oy, oz, S);
+  cx.nT = nT + nt;
+}
 
-  // decode the offset t of a vertex on `line` with segment selector m (returns t, throws on range errors)
-  const lineVertex = (line, m, ox, oy, oz, S, implied) => {
-    const a = LINE_AXIS[line];
-    const h = S >> 1;
-    const sx = ox + LINE_START[3 * line] * h, sy = oy + LINE_START[3 * line + 1] * h, sz = oz + LINE_START[3 * line + 2] * h;
-    let base, segLen;
-    if (m === 0) { base = S >> 1; segLen = S; } else if (m === 1) { base = S >> 2; segLen = S >> 1; } else { base = 3 * (S >> 2); segLen = S >> 1; }
-    let kx = sx, ky = sy, kz = sz, sa;
-    if (a === 0) { kx += base; sa = sx; } else if (a === 1) { ky += base; sa = sy; } else { kz += base; sa = sz; }
-    const k1 = (kx >> 3) * 524288 + (ky >> 3), k2 = (kz >> 3) * 4 + a;
-    const s = fold6(kx >> 4, ky >> 4, kz >> 4) ^ (a << 16);
-    let t = -1;
-    if (segK1[s] === k1 && segK2[s] === k2) {
-      if (pexact || rc.bit(O.VSAME + implied * 2 + (m !== 0 ? 1 : 0))) t = segV[s] - sa;
+/** Fan centres (line 25): rounded mean of the distinct line vertices sharing a triangle, inside the cell. */
+function resolveFanCentres(cx, nt, cnt, ox, oy, oz, S) {
+  const tvi = cx.tvi, vx = cx.vx, vy = cx.vy, vz = cx.vz, vline = cx.vline, vmark = cx.vmark;
+  const positions = cx.positions, fine = cx.fine, nT = cx.nT;
+  const cl = (v, o) => Math.min(Math.max(v, o + 1), o + S - 1);
+  for (let q = 0; q < cnt; q++) {
+    if (vline[q] !== 25) continue;
+    let sx = 0, sy = 0, szz = 0, nn = 0;
+    for (let j = 0; j < nt; j++) {
+      if (tvi[3 * j] !== q && tvi[3 * j + 1] !== q && tvi[3 * j + 2] !== q) continue;
+      for (let w = 0; w < 3; w++) {
+        const r = tvi[3 * j + w];
+        if (r !== q && vline[r] < 24 && vmark[r] !== q + 1) { vmark[r] = q + 1; sx += vx[r]; sy += vy[r]; szz += vz[r]; nn++; }
+      }
     }
-    if (t < 0) {
-      const g = Math.min(Math.max(bitlen(segLen) - 1 - 4, 0), 17);
-      t = base + rc.sint(O.VDELTA + g * UG);
+    for (let j = 0; j < 3 * nt; j++) vmark[tvi[j]] = 0;
+    if (nn === 0) throw new CodecError('corrupt changes message: fan centre without line vertices');
+    vx[q] = cl(Math.floor((2 * sx + nn) / (2 * nn)), ox);
+    vy[q] = cl(Math.floor((2 * sy + nn) / (2 * nn)), oy);
+    vz[q] = cl(Math.floor((2 * szz + nn) / (2 * nn)), oz);
+  }
+  for (let j = 0; j < nt; j++) {
+    const tb = 9 * (nT + j);
+    for (let vv = 0; vv < 3; vv++) {
+      const q = tvi[3 * j + vv];
+      if (vline[q] !== 25) continue;
+      const o = tb + 3 * vv;
+      positions[o] = vx[q] * 0.03125; positions[o + 1] = vy[q] * 0.03125; positions[o + 2] = vz[q] * 0.03125;
+      if (fine !== null) { fine[o] = vx[q]; fine[o + 1] = vy[q]; fine[o + 2] = vz[q]; }
     }
-    if (t < 0 || t > S) throw new CodecError('corrupt changes message: vertex offset outside its line');
-    if (segK1[s] === -1) segLog[st.segN++] = s;
-    segK1[s] = k1; segK2[s] = k2; segV[s] = sa + t;
-    return t;
-  };
+  }
+}
 
+/** The added cells' payloads, in set order (§4.4): corner labels, kind, mode, then an implied cell's table
+ *  triangles (this loop) or an explicit cell's coded triangles (decodeExplicit). The range decoder's state lives
+ *  in locals here; every `BIT(ctx) -> b` block is the inlined RangeDecoder.bit, and the state is synced back
+ *  into `rc` around the rarer symbols decoded by its methods. */
+function decodeCells(cx, rc, C, aLev, aOrg, kind, labels, triStart) {
+  const N = cx.N, useTables = cx.useTables, lexact = cx.lexact, pexact = cx.pexact;
+  const pt = cx.pt, seg = cx.seg, ptLog = cx.ptLog, segLog = cx.segLog;
+  const run = cx.run, lst = cx.lst, palette = cx.palette, NP = cx.NP, pbits = cx.pbits;
+  const tIndex = cx.tIndex, tOff = cx.tOff, tEdges = cx.tEdges, T = cx.T;
+  const positions = cx.positions, fine = cx.fine, front = cx.front, back = cx.back, ev = cx.ev, evf = cx.evf;
+  const buf = rc.buf, end = rc.end, pr = rc.pr;
+  let range = rc.range, code = rc.code, pos = rc.pos;
+  let ptN = cx.ptN, segN = cx.segN, nT = cx.nT;
+  let prevKind = 0, p = 0, bound = 0, b = 0;
   for (let s = 0; s < C; s++) {
-    rc.check();
-    const L = aLev[s], sh = N - L;
-    const olx = aOrg[3 * s], oly = aOrg[3 * s + 1], olz = aOrg[3 * s + 2];
-    const ox = olx * 32, oy = oly * 32, oz = olz * 32;
-    const S = 32 << sh, sz = 1 << sh;
-    // corner labels
+    if (pos - end > 8) throw new CodecError(OVERRUN);
+    const sh = N - aLev[s];
+    const olx = aOrg[3 * s], oly = aOrg[3 * s + 1], olz = aOrg[3 * s + 2], sz = 1 << sh;
+    // ---- corner labels: point cache (fold6 is an XOR of per-axis parts), then run / palette coding
+    const fx0 = fold1(olx), fx1 = fold1(olx + sz), fy0 = fold1(oly) << 1, fy1 = fold1(oly + sz) << 1;
+    const fz0 = fold1(olz) << 2, fz1 = fold1(olz + sz) << 2;
+    const kx0 = (olx >> 6) * 1050625, kx1 = ((olx + sz) >> 6) * 1050625, ky0 = (oly >> 6) * 1025, ky1 = ((oly + sz) >> 6) * 1025;
+    const kz0 = olz >> 6, kz1 = (olz + sz) >> 6;
     let kk = 0;
-    // fold6 is an XOR of per-axis parts: fold6(x, y, z) = F(x) ^ F(y) << 1 ^ F(z) << 2
-    const fx0 = fold6(olx, 0, 0), fx1 = fold6(olx + sz, 0, 0), fy0 = fold6(0, oly, 0), fy1 = fold6(0, oly + sz, 0);
-    const fz0 = fold6(0, 0, olz), fz1 = fold6(0, 0, olz + sz);
-    const kxy0 = (olx * 131072 + oly) * 131072, kx1 = sz * 17179869184, ky1 = sz * 131072;
     for (let c = 0; c < 8; c++) {
       const bx = c & 1, by = (c >> 1) & 1, bz = c >> 2;
-      const key = kxy0 + bx * kx1 + by * ky1 + olz + bz * sz;
-      const slot = (bx ? fx1 : fx0) ^ (by ? fy1 : fy0) ^ (bz ? fz1 : fz0);
-      let done = false, v = 0;
-      if (ptK[slot] === key && (lexact || rc.bit(O.CKNOWN + Math.min(kk, 2)))) { v = ptV[slot]; done = true; }
-      if (!done) {
-        let inl = 0;
-        if (kk > 0) inl = rc.bit(O.CINLIST + Math.min(kk, 4) - 1);
-        if (inl) {
-          const q = rc.tree(O.CLIDX + (kk - 1) * 8, 3);
+      const key = (bx ? kx1 : kx0) + (by ? ky1 : ky0) + (bz ? kz1 : kz0);
+      const slot = 2 * ((bx ? fx1 : fx0) ^ (by ? fy1 : fy0) ^ (bz ? fz1 : fz0));
+      const hk = pt[slot];
+      let v = 0, known = 0;
+      if (hk === key) {
+        if (lexact) known = 1;
+        else {
+          const i = O_CKNOWN + (kk < 2 ? kk : 2);
+          // BIT(i) -> b
+          p = pr[i]; bound = Math.imul(range >>> 11, p) >>> 0;
+          if (code < bound) { range = bound; pr[i] = p + ((2048 - p) >> 5); b = 0; } else { code = (code - bound) >>> 0; range = (range - bound) >>> 0; pr[i] = p - (p >> 5); b = 1; }
+          while (range < 16777216) { range = (range << 8) >>> 0; code = ((code << 8) | (pos < end ? buf[pos] : 0)) >>> 0; pos++; }
+          known = b;
+        }
+      }
+      if (known) v = pt[slot + 1];
+      else {
+        b = 0;
+        if (kk > 0) {
+          const i = O_CINLIST + (kk < 4 ? kk : 4) - 1;
+          // BIT(i) -> b
+          p = pr[i]; bound = Math.imul(range >>> 11, p) >>> 0;
+          if (code < bound) { range = bound; pr[i] = p + ((2048 - p) >> 5); b = 0; } else { code = (code - bound) >>> 0; range = (range - bound) >>> 0; pr[i] = p - (p >> 5); b = 1; }
+          while (range < 16777216) { range = (range << 8) >>> 0; code = ((code << 8) | (pos < end ? buf[pos] : 0)) >>> 0; pos++; }
+        }
+        // tree(base, nb): q = index into run (b = 1) or into the palette
+        const base = b ? O_CLIDX + (kk - 1) * 8 : O_CPAL + (kk > 0 ? MAX_PALETTE : 0);
+        const nb = b ? 3 : pbits;
+        let m = 1;
+        for (let k = 0; k < nb; k++) {
+          const i = base + m;
+          // BIT(i) -> m
+          p = pr[i]; bound = Math.imul(range >>> 11, p) >>> 0;
+          if (code < bound) { range = bound; pr[i] = p + ((2048 - p) >> 5); m = m << 1; } else { code = (code - bound) >>> 0; range = (range - bound) >>> 0; pr[i] = p - (p >> 5); m = (m << 1) | 1; }
+          while (range < 16777216) { range = (range << 8) >>> 0; code = ((code << 8) | (pos < end ? buf[pos] : 0)) >>> 0; pos++; }
+        }
+        const q = m - (1 << nb);
+        if (b) {
           if (q >= kk) throw new CodecError('corrupt changes message: corner label index out of range');
           v = run[q];
         } else {
-          const q = rc.tree(O.CPAL + (kk > 0 ? 1 : 0) * MAX_PALETTE, pbits);
           if (q >= NP) throw new CodecError('corrupt changes message: palette index out of range');
           v = palette[q];
         }
       }
-      let isnew = true;
-      for (let u = 0; u < kk; u++) if (run[u] === v) { isnew = false; break; }
-      if (isnew) run[kk++] = v;
-      if (ptK[slot] === -1) ptLog[st.ptN++] = slot;
-      ptK[slot] = key; ptV[slot] = v;
+      let u = 0;
+      while (u < kk && run[u] !== v) u++;
+      if (u === kk) run[kk++] = v;
+      if (hk === -1) ptLog[ptN++] = slot;
+      pt[slot] = key; pt[slot + 1] = v;
       labels[8 * s + c] = v;
     }
-    const nl = kk;
-    for (let q = 0; q < nl; q++) lst[q] = run[q];
-    for (let q = 1; q < nl; q++) {
+    for (let q = 0; q < kk; q++) { // lst = run sorted ascending, then -4, -3
+      const v = run[q];
       let u = q;
-      while (u > 0 && lst[u - 1] > lst[u]) { const tmp = lst[u]; lst[u] = lst[u - 1]; lst[u - 1] = tmp; u--; }
+      while (u > 0 && lst[u - 1] > v) { lst[u] = lst[u - 1]; u--; }
+      lst[u] = v;
     }
-    lst[nl] = -4; lst[nl + 1] = -3;
-    const k = rc.tree(O.KIND + ((Math.min(nl, 3) - 1) * 4 + prevKind) * 4, 2);
-    kind[s] = k;
-    prevKind = k;
-    let implied = 0;
-    if (useTables && nl === 2) implied = rc.bit(O.MODE + k);
-    if (implied) {
-      const A = lst[0], B = lst[1];
-      let cs = 0;
-      for (let c = 0; c < 8; c++) if (labels[8 * s + c] === A) cs |= 1 << c;
-      const u = tIndex[cs * 64 + 63];
-      const e0 = 3 * tOff[u], nt = tOff[u + 1] - tOff[u];
-      if (nT + nt > T) throw new CodecError('corrupt changes message: more triangles than the header declares');
-      let seen = 0;
-      for (let j = 0; j < nt; j++) {
-        const tb = 9 * (nT + j);
-        for (let vv = 0; vv < 3; vv++) {
-          const e = tEdges[e0 + 3 * j + vv];
-          if (((seen >> e) & 1) === 0) {
-            seen |= 1 << e;
-            edgeT[e] = lineVertex(e, 0, ox, oy, oz, S, 1);
+    lst[kk] = -4; lst[kk + 1] = -3;
+    const nl = kk;
+    // ---- kind: tree(KIND + ..., 2)
+    let m = 1;
+    const kbase = O_KIND + (((nl < 3 ? nl : 3) - 1) * 4 + prevKind) * 4;
+    for (let k = 0; k < 2; k++) {
+      const i = kbase + m;
+      // BIT(i) -> m
+      p = pr[i]; bound = Math.imul(range >>> 11, p) >>> 0;
+      if (code < bound) { range = bound; pr[i] = p + ((2048 - p) >> 5); m = m << 1; } else { code = (code - bound) >>> 0; range = (range - bound) >>> 0; pr[i] = p - (p >> 5); m = (m << 1) | 1; }
+      while (range < 16777216) { range = (range << 8) >>> 0; code = ((code << 8) | (pos < end ? buf[pos] : 0)) >>> 0; pos++; }
+    }
+    const kd = m - 4;
+    kind[s] = kd;
+    prevKind = kd;
+    // ---- mode
+    b = 0;
+    if (useTables && nl === 2) {
+      const i = O_MODE + kd;
+      // BIT(i) -> b
+      p = pr[i]; bound = Math.imul(range >>> 11, p) >>> 0;
+      if (code < bound) { range = bound; pr[i] = p + ((2048 - p) >> 5); b = 0; } else { code = (code - bound) >>> 0; range = (range - bound) >>> 0; pr[i] = p - (p >> 5); b = 1; }
+      while (range < 16777216) { range = (range << 8) >>> 0; code = ((code << 8) | (pos < end ? buf[pos] : 0)) >>> 0; pos++; }
+    }
+    const ox = olx * 32, oy = oly * 32, oz = olz * 32, S = 32 << sh, h = 16 << sh;
+    if (b === 0) { // explicit cell
+      rc.range = range; rc.code = code; rc.pos = pos; cx.ptN = ptN; cx.segN = segN; cx.nT = nT;
+      decodeExplicit(cx, rc, s, kd, nl, ox, oy, oz, S);
+      range = rc.range; code = rc.code; pos = rc.pos; segN = cx.segN; nT = cx.nT;
+      triStart[s + 1] = nT;
+      continue;
+    }
+    // ---- implied cell: the table entry of the case (corners labelled A = lst[0]), front B, back A
+    const A = lst[0], B = lst[1];
+    let cs = 0;
+    for (let c = 0; c < 8; c++) if (labels[8 * s + c] === A) cs |= 1 << c;
+    const u = tIndex[cs * 64 + 63];
+    const e0 = 3 * tOff[u], nt = tOff[u + 1] - tOff[u];
+    if (nT + nt > T) throw new CodecError('corrupt changes message: more triangles than the header declares');
+    const g = 1 + sh; // VDELTA group of a whole edge (segment length S = 32 << sh)
+    let seen = 0;
+    for (let j = 0; j < nt; j++) {
+      let o = 9 * (nT + j);
+      for (let vv = 0; vv < 3; vv++) {
+        const e = tEdges[e0 + 3 * j + vv], e3 = 3 * e;
+        if (((seen >> e) & 1) === 0) { // first use of edge e: vertex(line = e, m = 0, implied = 1)
+          seen |= 1 << e;
+          const a = EDGE_AXIS[e];
+          const sx = ox + EDGE_START[e3] * S, sy = oy + EDGE_START[e3 + 1] * S, szz = oz + EDGE_START[e3 + 2] * S;
+          const kx = a === 0 ? sx + h : sx, ky = a === 1 ? sy + h : sy, kz = a === 2 ? szz + h : szz;
+          const sa = a === 0 ? sx : (a === 1 ? sy : szz);
+          const X = ((kx >> 10) << 1) | ((kx >> 3) & 1);
+          const k0 = ((X & 63) << 26) | ((((ky >> 10) << 1) | ((ky >> 3) & 1)) << 13) | (((kz >> 10) << 1) | ((kz >> 3) & 1));
+          const k1 = (X >> 6) | (a << 7);
+          const s18 = fold6(kx >> 4, ky >> 4, kz >> 4) ^ (a << 16);
+          const sl = 2 * (((s18 & 0xFFFF) << 2) | (s18 >> 16));
+          const hv = seg[sl + 1];
+          let t = -1;
+          if ((hv & 511) === k1 && seg[sl] === k0 && hv !== -1) {
+            b = 1;
+            if (!pexact) {
+              const i = O_VSAME + 2;
+              // BIT(i) -> b
+              p = pr[i]; bound = Math.imul(range >>> 11, p) >>> 0;
+              if (code < bound) { range = bound; pr[i] = p + ((2048 - p) >> 5); b = 0; } else { code = (code - bound) >>> 0; range = (range - bound) >>> 0; pr[i] = p - (p >> 5); b = 1; }
+              while (range < 16777216) { range = (range << 8) >>> 0; code = ((code << 8) | (pos < end ? buf[pos] : 0)) >>> 0; pos++; }
+            }
+            if (b) t = (hv >> 9) - sa;
           }
-          const a = (e / 4) | 0, jj = e & 3;
-          let px = ox, py = oy, pz = oz;
-          if (a === 0) { px += edgeT[e]; py += (jj & 1) * S; pz += (jj >> 1) * S; }
-          else if (a === 1) { py += edgeT[e]; px += (jj & 1) * S; pz += (jj >> 1) * S; }
-          else { pz += edgeT[e]; px += (jj & 1) * S; py += (jj >> 1) * S; }
-          positions[tb + 3 * vv] = px * 0.03125; positions[tb + 3 * vv + 1] = py * 0.03125; positions[tb + 3 * vv + 2] = pz * 0.03125;
-          if (fine) { fine[tb + 3 * vv] = px; fine[tb + 3 * vv + 1] = py; fine[tb + 3 * vv + 2] = pz; }
-        }
-        front[nT + j] = B; back[nT + j] = A;
-      }
-      nT += nt;
-    } else {
-      const nt = rc.uint(O.NT + k * UG);
-      if (nT + nt > T) throw new CodecError('corrupt changes message: more triangles than the header declares');
-      let cnt = 0, ncent = 0, prevline = 26, pf = lst[nl - 1], pb = lst[0];
-      for (let j = 0; j < nt; j++) {
-        rc.check();
-        const tb = 9 * (nT + j);
-        for (let vv = 0; vv < 3; vv++) {
-          let isnew = 1, px, py, pz, q = -1;
-          if (cnt > 0) {
-            const sym = rc.tree(O.VREF + (vv + (j > 0 ? 3 : 0)) * 8, 3);
-            if (sym > 4 || (j === 0 && sym >= 1 && sym <= 3)) throw new CodecError('corrupt changes message: vertex index out of range');
-            if (sym !== 0) {
-              isnew = 0;
-              if (sym === 4) {
-                const nb = bitlen(cnt - 1);
-                q = rc.tree(O.VIDX + (vv * 9 + nb) * 256, nb);
-                if (q >= cnt) throw new CodecError('corrupt changes message: vertex index out of range');
-              } else q = tvi[3 * (j - 1) + sym - 1];
+          if (t < 0) { // t = S/2 + sint(VDELTA + g)
+            const i = O_VDELTA + g * UG;
+            // BIT(i) -> b
+            p = pr[i]; bound = Math.imul(range >>> 11, p) >>> 0;
+            if (code < bound) { range = bound; pr[i] = p + ((2048 - p) >> 5); b = 0; } else { code = (code - bound) >>> 0; range = (range - bound) >>> 0; pr[i] = p - (p >> 5); b = 1; }
+            while (range < 16777216) { range = (range << 8) >>> 0; code = ((code << 8) | (pos < end ? buf[pos] : 0)) >>> 0; pos++; }
+            t = h;
+            if (b) {
+              rc.range = range; rc.code = code; rc.pos = pos;
+              const z = rc.uintRest(i);
+              range = rc.range; code = rc.code; pos = rc.pos;
+              t += (z & 1) === 1 ? -(z + 1) / 2 : z / 2;
             }
           }
-          if (isnew === 0) {
-            px = vx[q]; py = vy[q]; pz = vz[q];
-          } else {
-            if (cnt === 256) throw new CodecError('corrupt changes message: too many vertices in one cell');
-            const line = rc.tree(O.LINE + (k * 27 + prevline) * 32, 5);
-            prevline = line;
-            if (line > 25) throw new CodecError('corrupt changes message: invalid line id');
-            if (line < 24) {
-              const m = rc.tree(O.MSEL + line * 4, 2);
-              if (m > 2) throw new CodecError('corrupt changes message: invalid segment selector');
-              const t = lineVertex(line, m, ox, oy, oz, S, 0);
-              const h = S >> 1;
-              px = ox + LINE_START[3 * line] * h; py = oy + LINE_START[3 * line + 1] * h; pz = oz + LINE_START[3 * line + 2] * h;
-              const a = LINE_AXIS[line];
-              if (a === 0) px += t; else if (a === 1) py += t; else pz += t;
-            } else if (line === 24) {
-              px = ox + (S >> 1) + rc.sint(O.FREE);
-              py = oy + (S >> 1) + rc.sint(O.FREE + UG);
-              pz = oz + (S >> 1) + rc.sint(O.FREE + 2 * UG);
-              if (px < 0 || px > dom || py < 0 || py > dom || pz < 0 || pz > dom) throw new CodecError('corrupt changes message: vertex outside the domain');
-            } else { px = ox; py = oy; pz = oz; ncent++; } // fan centre, resolved after the cell
-            q = cnt;
-            vx[cnt] = px; vy[cnt] = py; vz[cnt] = pz; vline[cnt] = line; cnt++;
-          }
-          tvi[3 * j + vv] = q;
-          positions[tb + 3 * vv] = px * 0.03125; positions[tb + 3 * vv + 1] = py * 0.03125; positions[tb + 3 * vv + 2] = pz * 0.03125;
-          if (fine) { fine[tb + 3 * vv] = px; fine[tb + 3 * vv + 1] = py; fine[tb + 3 * vv + 2] = pz; }
+          if (t < 0 || t > S) throw new CodecError(BAD_OFFSET);
+          if (hv === -1) segLog[segN++] = sl + 1;
+          seg[sl] = k0; seg[sl + 1] = k1 | ((sa + t) << 9);
+          const px = a === 0 ? sx + t : sx, py = a === 1 ? sy + t : sy, pz = a === 2 ? szz + t : szz;
+          ev[e3] = px; ev[e3 + 1] = py; ev[e3 + 2] = pz;
+          evf[e3] = px * 0.03125; evf[e3 + 1] = py * 0.03125; evf[e3 + 2] = pz * 0.03125;
         }
-        if (rc.bit(O.TLSAME + k) === 0) {
-          for (let w = 0; w < 2; w++) {
-            const q = rc.tree(O.TLIDX + w * 16, 4);
-            let v;
-            if (q === 15) {
-              const q2 = rc.tree(O.TLPAL + w * MAX_PALETTE, pbits);
-              if (q2 >= NP) throw new CodecError('corrupt changes message: triangle label index out of range');
-              v = palette[q2];
-            } else if (q < nl + 2) v = lst[q];
-            else throw new CodecError('corrupt changes message: triangle label index out of range');
-            if (w === 0) pf = v; else pb = v;
-          }
-        }
-        front[nT + j] = pf; back[nT + j] = pb;
+        positions[o] = evf[e3]; positions[o + 1] = evf[e3 + 1]; positions[o + 2] = evf[e3 + 2];
+        if (fine !== null) { fine[o] = ev[e3]; fine[o + 1] = ev[e3 + 1]; fine[o + 2] = ev[e3 + 2]; }
+        o += 3;
       }
-      if (ncent) { // fan centres: rounded mean of the distinct line vertices sharing a triangle, inside the cell
-        for (let q = 0; q < cnt; q++) {
-          if (vline[q] !== 25) continue;
-          let sx = 0, sy = 0, szz = 0, nn = 0;
-          for (let j = 0; j < nt; j++) {
-            if (tvi[3 * j] !== q && tvi[3 * j + 1] !== q && tvi[3 * j + 2] !== q) continue;
-            for (let w = 0; w < 3; w++) {
-              const r = tvi[3 * j + w];
-              if (r !== q && vline[r] < 24 && vmark[r] !== q + 1) { vmark[r] = q + 1; sx += vx[r]; sy += vy[r]; szz += vz[r]; nn++; }
-            }
-          }
-          for (let j = 0; j < 3 * nt; j++) vmark[tvi[j]] = 0;
-          if (nn === 0) throw new CodecError('corrupt changes message: fan centre without line vertices');
-          const cl = (v, o) => Math.min(Math.max(v, o + 1), o + S - 1);
-          vx[q] = cl(Math.floor((2 * sx + nn) / (2 * nn)), ox);
-          vy[q] = cl(Math.floor((2 * sy + nn) / (2 * nn)), oy);
-          vz[q] = cl(Math.floor((2 * szz + nn) / (2 * nn)), oz);
-        }
-        for (let j = 0; j < nt; j++) {
-          const tb = 9 * (nT + j);
-          for (let vv = 0; vv < 3; vv++) {
-            const q = tvi[3 * j + vv];
-            if (vline[q] !== 25) continue;
-            positions[tb + 3 * vv] = vx[q] * 0.03125; positions[tb + 3 * vv + 1] = vy[q] * 0.03125; positions[tb + 3 * vv + 2] = vz[q] * 0.03125;
-            if (fine) { fine[tb + 3 * vv] = vx[q]; fine[tb + 3 * vv + 1] = vy[q]; fine[tb + 3 * vv + 2] = vz[q]; }
-          }
-        }
-      }
-      nT += nt;
+      front[nT + j] = B; back[nT + j] = A;
     }
+    nT += nt;
     triStart[s + 1] = nT;
   }
+  rc.range = range; rc.code = code; rc.pos = pos; cx.ptN = ptN; cx.segN = segN; cx.nT = nT;
   if (nT !== T) throw new CodecError('corrupt changes message: triangle count does not match the header');
-  // boundary patches: ids
+}
+
+/** Domain-boundary patches: ids, then triangles (§4.5). */
+function decodePatches(cx, rc, P, BT, wantFine) {
+  const N = cx.N, dom = cx.dom, palette = cx.palette, NP = cx.NP, pbits = cx.pbits;
   const pLev = new Int32Array(P), pMor = new Float64Array(P), pFace = new Int32Array(P);
   {
     let prevL = -1, prevM = 0, prevF = 0;
@@ -660,7 +796,6 @@ function decodeChanges(buf, start, end, tables, wantFine, stream, pool) {
       prevL = lv; prevM = mo; prevF = f;
     }
   }
-  // boundary patches: triangles
   const pIds = new Float64Array(P), pStart = new Uint32Array(P + 1);
   const pFine = new Int32Array(9 * BT), pFront = new Int16Array(BT), pBack = new Int16Array(BT);
   const pv = new Int32Array(3 * (3 * BT + 3));
@@ -730,12 +865,87 @@ function decodeChanges(buf, start, end, tables, wantFine, stream, pool) {
   rc.check();
   const pPos = new Float32Array(9 * BT);
   for (let i = 0; i < 9 * BT; i++) pPos[i] = pFine[i] * 0.03125;
+  return { count: P, ids: pIds, triStart: pStart, positions: pPos, fine: wantFine ? pFine : null, front: pFront, back: pBack };
+}
+
+const COUNT_NAMES = ['step', 'level', 'removed count', 'cell count', 'triangle count', 'patch count', 'patch triangle count', 'palette size'];
+
+/** Decode a changes body; on success the decoder's stream state is the one this message leaves. */
+function decodeChanges(dec, buf, start, end, wantFine) {
+  const tables = dec.tables, stream = dec.stream;
+  const n = end - start;
+  if (n < 2) throw new CodecError('truncated changes message');
+  const N = buf[start], flags = buf[start + 1];
+  if (N > 16) throw new CodecError(`changes: max_level ${N} > 16`);
+  if (flags & ~15) throw new CodecError(`changes: unknown flags 0x${flags.toString(16)}`);
+  const cont = (flags & 8) !== 0;
+  if (cont && (!stream || stream.N !== N)) {
+    throw new CodecError('changes message continues a stream: decode every message of the connection in order with one Decoder');
+  }
+  let pos = start + 2;
+  const useTables = (flags & 1) === 1;
+  if (useTables) {
+    if (pos + 4 > end) throw new CodecError('truncated changes message (tables hash)');
+    let hp = '';
+    for (let i = 0; i < 4; i++) hp += buf[pos + i].toString(16).padStart(2, '0');
+    pos += 4;
+    if (!tables) throw new CodecError('changes message needs the MC tables: send the tables message first');
+    if (tables.hash.slice(0, 8) !== hp) throw new CodecError(`changes message needs MC tables ${hp}…, decoder has ${tables.hash.slice(0, 8)}…`);
+  }
+  const vals = [0, 0, 0, 0, 0, 0, 0, 0];
+  for (let i = 0; i < 8; i++) {
+    let v;
+    [v, pos] = readVarint(buf, pos, end, COUNT_NAMES[i]);
+    vals[i] = v;
+  }
+  const [step, level, R, C, T, P, BT, NP] = vals;
+  const rcLen = end - pos;
+  const budget = 400 * (rcLen + 8);
+  const mt = useTables ? tables.maxTris : 0;
+  if (R > budget || C > budget || P > budget || NP > MAX_PALETTE || T > mt * C + 100 * (rcLen + 8) || BT > 100 * (rcLen + 8)) {
+    throw new CodecError(`corrupt changes message: counts (${R}, ${C}, ${T}, ${P}, ${BT}) impossible for ${rcLen} coded bytes`);
+  }
+  dec.stream = null; // a failed message leaves no usable stream state
+  // fresh state: reuse the connection's arrays, clearing only the slots filled since the last reset
+  const st = cont ? stream : resetState(dec.pool, N);
+  dec.pool = st;
+  const rc = new RangeDecoder(buf, pos, end, st.pr);
+  // palette
+  const Pn = rc.uint(O.PAL);
+  if (Pn !== NP) throw new CodecError('corrupt changes message: palette is not strictly increasing or leaves the int16 range');
+  const palette = new Int32Array(NP);
+  for (let i = 0; i < NP; i++) {
+    const v = i === 0 ? rc.sint(O.PAL) : palette[i - 1] + 1 + rc.uint(O.PAL);
+    if (v < -32768 || v > 32767) throw new CodecError('corrupt changes message: palette is not strictly increasing or leaves the int16 range');
+    palette[i] = v;
+    rc.check();
+  }
+  // cell trees
+  const rLev = new Int32Array(R), rMor = new Float64Array(R), rOrg = new Int32Array(3 * R);
+  decodeCellSet(rc, O.TREE_R, N, R, rLev, rMor, rOrg, new Float64Array(0), new Int32Array(0), st.pt);
+  const rKey = new Float64Array(R);
+  for (let i = 0; i < R; i++) rKey[i] = rMor[i] * POW8[N - rLev[i]];
+  const aLev = new Int32Array(C), aMor = new Float64Array(C), aOrg = new Int32Array(3 * C);
+  decodeCellSet(rc, O.TREE_A, N, C, aLev, aMor, aOrg, rKey, rLev, st.pt);
+  const removed = new Float64Array(R);
+  for (let i = 0; i < R; i++) removed[i] = rLev[i] * P2_48 + rMor[i];
+  const ids = new Float64Array(C), levelArr = new Uint8Array(C);
+  for (let i = 0; i < C; i++) { ids[i] = aLev[i] * P2_48 + aMor[i]; levelArr[i] = aLev[i]; }
+  // cells
+  const cx = new CellCtx(st, rc, flags, N, palette, useTables ? tables : null, T, wantFine);
+  const kind = new Uint8Array(C), labels = new Int16Array(8 * C), triStart = new Uint32Array(C + 1);
+  try {
+    decodeCells(cx, rc, C, aLev, aOrg, kind, labels, triStart);
+  } finally {
+    cx.finish(); // the cache logs must stay complete even after an error (the arrays are reused)
+  }
+  const patches = decodePatches(cx, rc, P, BT, wantFine);
+  dec.stream = st;
   return {
-    stream: st,
     type: 'changes', step, level, maxLevel: N, removed,
     cells: { count: C, ids, level: levelArr, origin: aOrg, kind, labels, triStart },
-    triangles: { count: T, positions, fine, front, back },
-    patches: { count: P, ids: pIds, triStart: pStart, positions: pPos, fine: wantFine ? pFine : null, front: pFront, back: pBack },
+    triangles: { count: T, positions: cx.positions, fine: cx.fine, front: cx.front, back: cx.back },
+    patches,
   };
 }
 
@@ -750,14 +960,7 @@ export class Decoder {
     let msg;
     if (type === T_TABLES) { msg = decodeTables(buf, start, end); this.tables = msg; }
     else if (type === T_CATALOG) msg = decodeCatalog(buf, start, end);
-    else {
-      const stream = this.stream;
-      this.stream = null; // a failed message leaves no usable stream state
-      msg = decodeChanges(buf, start, end, this.tables, fine, stream, this.pool);
-      this.stream = msg.stream;
-      this.pool = msg.stream;
-      delete msg.stream;
-    }
+    else msg = decodeChanges(this, buf, start, end, fine);
     msg.bytes = buf.length;
     return msg;
   }

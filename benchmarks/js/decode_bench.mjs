@@ -1,0 +1,113 @@
+// JS decoder throughput (issue 5 target: >= 20 M triangles/s), called by benchmarks/bench_codec.py or alone:
+//
+//   node benchmarks/js/decode_bench.mjs DIR [--rounds 7] [--warmup 3] [--decoder a.js --decoder b.js ...]
+//
+// DIR holds a whole session as m0000.msg, m0001.msg, ... (tables, catalog, changes messages in the order the
+// server sent them) and optionally snapshot.bin (the final model as one stateless changes message). Each round
+// decodes, per decoder (rounds interleave the decoders so they see the same machine load):
+//   session  — every message in order with one fresh Decoder (wall time of the whole loop, performance.now()),
+//   snapshot — the snapshot message, with a Decoder that already holds the tables,
+//   reference — a loop producing the same output as the snapshot (9 float32 positions + front/back int16 per
+//               triangle, freshly allocated like the decoder's arrays): an upper bound for any decoder.
+// Warm-up rounds are discarded; the medians of the timed rounds are printed as JSON (M triangles/s) and, with
+// --table, as a table with ratios measured in the same run.
+import { readFileSync, readdirSync, existsSync } from 'node:fs';
+import { resolve, join, dirname } from 'node:path';
+import { pathToFileURL, fileURLToPath } from 'node:url';
+
+const args = process.argv.slice(2);
+const dir = args[0];
+if (!dir) { console.error('usage: decode_bench.mjs DIR [--rounds N] [--warmup N] [--decoder PATH]... [--table]'); process.exit(2); }
+let rounds = 7, warmup = 3, table = false;
+const decoders = [];
+for (let i = 1; i < args.length; i++) {
+  if (args[i] === '--rounds') rounds = Math.max(1, +args[++i]);
+  else if (args[i] === '--warmup') warmup = Math.max(0, +args[++i]);
+  else if (args[i] === '--decoder') decoders.push(resolve(args[++i]));
+  else if (args[i] === '--table') table = true;
+  else { console.error(`unknown option ${args[i]}`); process.exit(2); }
+}
+if (!decoders.length) decoders.push(join(dirname(fileURLToPath(import.meta.url)), '../../src/basinviz/web/src/decoder.js'));
+
+const msgs = readdirSync(dir).filter((f) => /^m\d+\.msg$/.test(f)).sort().map((f) => new Uint8Array(readFileSync(join(dir, f))));
+const snapPath = join(dir, 'snapshot.bin');
+const snap = existsSync(snapPath) ? new Uint8Array(readFileSync(snapPath)) : null;
+if (!msgs.length) { console.error(`no m*.msg files in ${dir}`); process.exit(2); }
+const tablesMsg = msgs.find((m) => m[3] === 1);
+
+const mods = [];
+for (const p of decoders) mods.push({ path: p, Decoder: (await import(pathToFileURL(p).href)).Decoder });
+
+const tris = (d) => (d.type === 'changes' ? d.triangles.count + d.patches.front.length : 0);
+const cpuMs = (c0) => { const c = process.cpuUsage(c0); return (c.user + c.system) / 1000; };
+function timeSession(Decoder) {
+  const c0 = process.cpuUsage(), t0 = performance.now();
+  const dec = new Decoder();
+  let n = 0;
+  for (let i = 0; i < msgs.length; i++) n += tris(dec.decode(msgs[i]));
+  return { ms: performance.now() - t0, cpu: cpuMs(c0), tris: n };
+}
+function timeSnapshot(Decoder) {
+  const dec = new Decoder();
+  if (tablesMsg) dec.decode(tablesMsg);
+  const c0 = process.cpuUsage(), t0 = performance.now();
+  const d = dec.decode(snap);
+  return { ms: performance.now() - t0, cpu: cpuMs(c0), tris: tris(d) };
+}
+let sink = 0;
+function timeReference(T) { // the decoder's minimum output work for T triangles
+  const c0 = process.cpuUsage(), t0 = performance.now();
+  const pos = new Float32Array(9 * T), front = new Int16Array(T), back = new Int16Array(T);
+  let x = 0;
+  for (let t = 0; t < T; t++) {
+    const b = 9 * t;
+    for (let k = 0; k < 9; k++) { pos[b + k] = x * 0.03125; x = (x + 7) & 0xFFFF; }
+    front[t] = x & 7; back[t] = (x >> 3) & 7;
+  }
+  sink += pos[T > 0 ? 9 * T - 1 : 0] + front[T >> 1];
+  return { ms: performance.now() - t0, cpu: cpuMs(c0), tris: T };
+}
+
+const median = (a) => { const s = [...a].sort((x, y) => x - y); const n = s.length; return n % 2 ? s[(n - 1) / 2] : (s[n / 2 - 1] + s[n / 2]) / 2; };
+const res = mods.map(() => ({ session: [], snapshot: [], sessionCpu: [], snapshotCpu: [] }));
+const ref = [], refCpu = [];
+let sessionTris = 0, snapTris = 0;
+for (let r = 0; r < warmup + rounds; r++) {
+  for (let k = 0; k < mods.length; k++) {
+    const s = timeSession(mods[k].Decoder);
+    sessionTris = s.tris;
+    if (r >= warmup) { res[k].session.push(s.ms); res[k].sessionCpu.push(s.cpu); }
+    if (snap) {
+      const q = timeSnapshot(mods[k].Decoder);
+      snapTris = q.tris;
+      if (r >= warmup) { res[k].snapshot.push(q.ms); res[k].snapshotCpu.push(q.cpu); }
+    }
+  }
+  const q = timeReference(snapTris || sessionTris);
+  if (r >= warmup) { ref.push(q.ms); refCpu.push(q.cpu); }
+}
+const mtps = (n, ms) => n / ms / 1000;
+const out = {
+  messages: msgs.length, session_triangles: sessionTris, snapshot_triangles: snapTris, rounds, warmup,
+  reference_Mtri_s: mtps(snapTris || sessionTris, median(ref)), reference_ms: median(ref),
+  reference_Mtri_s_cpu: mtps(snapTris || sessionTris, median(refCpu)),
+  decoders: mods.map((m, k) => ({
+    path: m.path,
+    session_ms: median(res[k].session), session_Mtri_s: mtps(sessionTris, median(res[k].session)),
+    snapshot_ms: snap ? median(res[k].snapshot) : null, snapshot_Mtri_s: snap ? mtps(snapTris, median(res[k].snapshot)) : null,
+    session_Mtri_s_cpu: mtps(sessionTris, median(res[k].sessionCpu)),
+    snapshot_Mtri_s_cpu: snap ? mtps(snapTris, median(res[k].snapshotCpu)) : null,
+  })),
+  sink,
+};
+if (table) {
+  console.log(`${msgs.length} messages, session ${sessionTris} triangles, snapshot ${snapTris}; median of ${rounds} rounds after ${warmup} warm-up`);
+  console.log('M triangles/s, wall (performance.now) and CPU (process.cpuUsage) time of the whole loop');
+  console.log(`${'decoder'.padEnd(44)} ${'session'.padStart(8)} ${'cpu'.padStart(6)} ${'snapshot'.padStart(9)} ${'cpu'.padStart(6)} ${'snap/ref'.padStart(9)} ${'vs first'.padStart(9)}`);
+  const d0 = out.decoders[0], f = (x) => (x ?? NaN).toFixed(2);
+  for (const d of out.decoders) {
+    console.log(`${d.path.slice(-44).padEnd(44)} ${f(d.session_Mtri_s).padStart(8)} ${f(d.session_Mtri_s_cpu).padStart(6)} ${f(d.snapshot_Mtri_s).padStart(9)} ` +
+      `${f(d.snapshot_Mtri_s_cpu).padStart(6)} ${((d.snapshot_Mtri_s ?? NaN) / out.reference_Mtri_s).toFixed(3).padStart(9)} ${(d0.session_ms / d.session_ms).toFixed(2).padStart(8)}x`);
+  }
+  console.log(`${'reference loop (same output as the snapshot)'.padEnd(44)} ${''.padStart(8)} ${''.padStart(6)} ${f(out.reference_Mtri_s).padStart(9)} ${f(out.reference_Mtri_s_cpu).padStart(6)}`);
+} else console.log(JSON.stringify(out));
