@@ -2,6 +2,7 @@
 message framing, clear errors, and fuzzing of the decoder (only CodecError, never a hang)."""
 from __future__ import annotations
 
+import dataclasses
 import zlib
 
 import numpy as np
@@ -44,10 +45,18 @@ def assert_same(cs, d):
     assert d.step == cs.step and d.level == cs.level
 
 
-def session(name, **kw):
+def session(name, *, stream=False, **kw):
+    """A refinement run's change sets: one per pass (``run``), or the server's schedule (several
+    steps per pass: transition cells next to finer units, removed cells re-added)."""
     r = Refiner(systems.system(name), **kw)
     css = []
-    r.run(on_change=css.append)
+    if stream:
+        while not r.done:
+            open_ = ~r.udone
+            p = int(r.upass[open_].min()) if r.initialized and open_.any() else 3
+            css.append(r.step(None, units=max(1, -(-int(open_.sum()) // (1 << max(0, p - 5))))))
+    else:
+        r.run(on_change=css.append)
     return r, css
 
 
@@ -57,20 +66,29 @@ def sessions():
         "game3d": session("game3d", max_level=5),
         "voronoi": session("voronoi", max_level=4, smoothing=1.0, curvature=20.0),
         "spheres": session("spheres", max_level=5, smoothing=0.5, curvature=30.0),
+        "game3d_c20": session("game3d", stream=True, max_level=6, curvature=20.0),
+        "game3d_c20_smooth_es": session("game3d", stream=True, max_level=5, curvature=20.0, smoothing=1.0,
+                                        edge_search=2),
+        "spheres_c0_smooth": session("spheres", stream=True, max_level=5, smoothing=0.5),
     }
 
 
 # ---------------------------------------------------------------- real change sets
 
-@pytest.mark.parametrize("name", ["game3d", "voronoi", "spheres"])
-def test_real_session_round_trip_and_replay(sessions, name):
+NAMES = ["game3d", "voronoi", "spheres", "game3d_c20", "game3d_c20_smooth_es", "spheres_c0_smooth"]
+
+
+@pytest.mark.parametrize("stream", [False, True])
+@pytest.mark.parametrize("name", NAMES)
+def test_real_session_round_trip_and_replay(sessions, name, stream):
     r, css = sessions[name]
     client = codec.ClientModel()
     client.feed(codec.encode_tables())
     client.feed(codec.encode_catalog(r.catalog))
     replay = Model()
+    enc = codec.ChangesEncoder()
     for cs in css:
-        msg = codec.encode_changes(cs)
+        msg = enc.encode(cs) if stream else codec.encode_changes(cs)
         d = client.feed(msg)
         assert_same(cs, d)
         replay.apply(cs)
@@ -86,14 +104,21 @@ def test_real_session_round_trip_and_replay(sessions, name):
 
 def test_real_sessions_cover_every_cell_kind_and_path(sessions):
     kinds = set()
-    paths = {"implied": 0, "explicit": 0, "centroid": 0}
+    paths = {"implied": 0, "explicit": 0, "implied_transition": 0, "centroid_explicit": 0, "live": 0}
     for _, css in sessions.values():
+        enc = codec.ChangesEncoder()
         for cs in css:
             kinds |= set(np.unique(cs.kind).tolist())
-            _, s = codec.encode_changes(cs, return_stats=True)
+            _, s = enc.encode(cs, return_stats=True)
             paths["implied"] += s["implied_cells"]
             paths["explicit"] += s["explicit_cells"]
-            paths["centroid"] += s["centroid_vertices"]
+            paths["implied_transition"] += s["implied_transition_cells"]
+            paths["live"] += bool(s["flags"] & 16)
+            assert s["transition_fallbacks"] == 0, s  # the octree's transition cells all verify
+            if (cs.kind == 3).any():  # without the samples a transition cell is sent explicitly
+                _, s2 = codec.encode_changes(dataclasses.replace(cs, optional=None), return_stats=True)
+                assert s2["implied_transition_cells"] == 0 and s2["transition_candidates"] == 0
+                paths["centroid_explicit"] += s2["centroid_vertices"]
     assert kinds >= {1, 2, 3}
     assert all(v > 0 for v in paths.values()), paths
     # free vertices (not on a line, not a fan centre) are exercised by the random change sets
@@ -342,8 +367,9 @@ def test_framing_errors_are_clear():
     msg = codec.encode_changes(random_change_set(1))
     with pytest.raises(CodecError, match="bad magic"):
         codec.decode(b"XX" + msg[2:])
-    with pytest.raises(CodecError, match="unsupported format version 2"):
-        codec.decode(msg[:2] + b"\x02" + msg[3:])
+    assert msg[2] == 2 == codec.VERSION
+    with pytest.raises(CodecError, match="unsupported format version 1"):
+        codec.decode(msg[:2] + b"\x01" + msg[3:])
     with pytest.raises(CodecError, match="unknown message type"):
         codec.decode(msg[:3] + b"\x09" + msg[4:])
     with pytest.raises(CodecError, match="truncated"):
@@ -434,3 +460,200 @@ def test_stream_encoder_is_lossless_smaller_and_needs_order():
     enc.reset()
     first = enc.encode(css[3])
     assert_same(css[3], codec.decode(first))  # after reset the next message stands alone
+
+
+# ---------------------------------------------------------------- implied transition cells (format v2)
+
+def _transition_set(sessions):
+    """The change set of the c20 session with the most transition cells."""
+    _, css = sessions["game3d_c20"]
+    return max(css, key=lambda cs: int((cs.kind == 3).sum()))
+
+
+def test_implied_transition_cells_are_much_smaller(sessions):
+    cs = _transition_set(sessions)
+    n_tr = int((cs.kind == 3).sum())
+    assert n_tr > 200
+    a, sa = codec.encode_changes(cs, return_stats=True)
+    b, sb = codec.encode_changes(dataclasses.replace(cs, optional=None), return_stats=True)
+    assert sa["implied_transition_cells"] == n_tr and sb["implied_transition_cells"] == 0
+    assert_same(cs, codec.decode(b))
+    d = codec.decode(a)
+    assert_same(cs, d)
+    # the decoder recovers the samples the transition cells were triangulated from
+    src = {int(i): k for k, i in enumerate(cs.ids)}
+    for k, cid in enumerate(d.ids.tolist()):
+        if d.kind[k] == 3:
+            np.testing.assert_array_equal(d.optional[k], cs.optional[src[cid]])
+    assert len(a) < 0.8 * len(b), (len(a), len(b))
+
+
+def _reordered(cs, cells):
+    """``cs`` with the triangles of the given cells in reverse order (not what the topology gives)."""
+    tris, fr, bk = cs.triangles.copy(), cs.front.copy(), cs.back.copy()
+    for k in cells:
+        a, b = int(cs.offsets[k]), int(cs.offsets[k + 1])
+        tris[a:b], fr[a:b], bk[a:b] = tris[a:b][::-1], fr[a:b][::-1], bk[a:b][::-1]
+    return dataclasses.replace(cs, triangles=tris, front=fr, back=bk)
+
+
+def test_transition_mismatch_falls_back_to_explicit(sessions):
+    """A transition cell whose triangles the decoder would not rebuild exactly (here: another
+    triangle order; also: a moved vertex, wrong optional samples) is sent explicitly, losslessly."""
+    cs = _transition_set(sessions)
+    tr = np.flatnonzero((cs.kind == 3) & (np.diff(cs.offsets) >= 2))
+    bad = [int(k) for k in tr[:5]
+           if len({tuple(t.ravel()) for t in cs.triangles[cs.offsets[k]:cs.offsets[k + 1]]}) > 1][:3]
+    assert bad
+    cs2 = _reordered(cs, bad)
+    opt = cs2.optional.copy()
+    k3 = int(tr[-1])
+    opt[k3] = -32768  # samples that do not give this cell's triangles (no optional point at all)
+    tris = cs2.triangles.copy()
+    k4 = int(tr[-2])
+    tris[cs.offsets[k4], 0, 0] += 1  # a vertex off its sub-edge
+    cs2 = dataclasses.replace(cs2, optional=opt, triangles=tris)
+    msg, s = codec.encode_changes(cs2, return_stats=True)
+    assert s["transition_fallbacks"] == len(bad) + 2, s
+    assert s["implied_transition_cells"] == int((cs.kind == 3).sum()) - len(bad) - 2
+    assert_same(cs2, codec.decode(msg))
+    enc = codec.ChangesEncoder()  # and inside a stream (flag LIVE from the second message on)
+    client = codec.ClientModel()
+    _, css = sessions["game3d_c20"]
+    for c in css:
+        c = cs2 if c is cs else c
+        assert_same(c, client.feed(enc.encode(c)))
+
+
+def test_cached_samples_must_match_or_the_cell_is_explicit():
+    """The dry run of step 1: a cached optional point must be a present sample with the cached
+    label; the check leaves the corner cache as it was."""
+    from basinviz.codec.kernels import _tr_cache_ok, _slot3
+
+    ck = np.full(1 << 18, -1, np.int64)
+    cv = np.zeros(1 << 18, np.int64)
+    o, s = (8, 16, 0), 4  # lattice origin and size; optional sample 8 (g = 1) is o + (2, 0, 0)
+    p = (10, 16, 0)
+    slot = _slot3(*p)
+    ck[slot] = (p[0] << 34) | (p[1] << 17) | p[2]
+    cv[slot] = 5
+    row = np.full(18, -32768, np.int16)
+    row[1] = 7  # another sample (g = 3) present, not cached: written during the dry run, then undone
+    save = [np.zeros(18, np.int64) for _ in range(3)]
+    ck0, cv0 = ck.copy(), cv.copy()
+    assert not _tr_cache_ok(ck, cv, *o, s, row, *save)  # cached but absent
+    row[0] = 3
+    assert not _tr_cache_ok(ck, cv, *o, s, row, *save)  # cached with another label
+    row[0] = 5
+    assert _tr_cache_ok(ck, cv, *o, s, row, *save)
+    np.testing.assert_array_equal(ck, ck0)
+    np.testing.assert_array_equal(cv, cv0)
+
+
+def test_topology_tables_match_pattern_topology():
+    """The flattened tables the kernels read are pattern_topology's output, pattern for pattern."""
+    from basinviz.codec import transitions as T
+    from basinviz.octree import transition as otr
+
+    rng = np.random.default_rng(3)
+    pats = []
+    while len(pats) < 40:
+        lab = rng.integers(0, 3, 26)
+        present = np.concatenate([np.ones(8, bool), rng.random(18) < 0.4])
+        for i in range(8, 26):  # a present face centre comes with its face's midpoints (octree rule)
+            if present[i] and T.FACE_MIDS[i, 0] >= 0:
+                present[T.FACE_MIDS[i]] = True
+        if not present[8:].any():
+            continue
+        dl = np.unique(lab[present])
+        r = np.where(present, np.searchsorted(dl, lab), 255).astype(np.uint8)
+        pats.append(r.tobytes())
+    ids = T.TABLES.ids(pats)
+    for p, u in zip(pats, ids.tolist()):
+        try:
+            topo = otr.pattern_topology(p)
+        except Exception:  # noqa: BLE001
+            assert T.TABLES.hdr[u, 0] == -1
+            continue
+        nt, t0, nse, s0, nc, c0 = T.TABLES.hdr[u]
+        if topo.tris.shape[0] > 64:
+            assert nt == -1
+            continue
+        np.testing.assert_array_equal(T.TABLES.tri[t0:t0 + nt, :3], topo.tris)
+        np.testing.assert_array_equal(T.TABLES.tri[t0:t0 + nt, 3], topo.back)
+        np.testing.assert_array_equal(T.TABLES.tri[t0:t0 + nt, 4], topo.front)
+        np.testing.assert_array_equal(T.TABLES.se[s0:s0 + nse], topo.subedges)
+        assert nc == len(topo.centroid_of)
+        from basinviz.codec.transitions import pattern_find
+
+        assert pattern_find(T.TABLES.hs, T.TABLES.pats, np.frombuffer(p, np.uint8)) == u
+
+
+def test_live_flag_needs_a_stream(sessions):
+    _, css = sessions["game3d_c20"]
+    enc = codec.ChangesEncoder()
+    msgs = [enc.encode(cs) for cs in css]
+    from basinviz.codec.framing import get_varint
+
+    live = [m for m in msgs if _flags(m) & 16]
+    assert live, "the stream codes removed cells against the live cells"
+    bad = bytearray(live[0])
+    _, body = get_varint(bad, 4, len(bad), "length")
+    bad[body + 1] &= ~8  # LIVE without CONTINUE
+    with pytest.raises(CodecError, match="LIVE without CONTINUE"):
+        codec.decode(_refresh_crc(bad))
+    # stateless messages never need the live cells and are larger
+    assert sum(len(codec.encode_changes(cs)) for cs in css) > sum(len(m) for m in msgs)
+
+
+def _flags(msg):
+    from basinviz.codec.framing import get_varint
+
+    _, body = get_varint(msg, 4, len(msg), "length")
+    return msg[body + 1]
+
+
+_STREAM_FUZZ = None
+
+
+def _stream_fuzz_base():
+    """A short level-5 c20 stream: (state after message 0, message 1 (flag LIVE, transition cells))."""
+    global _STREAM_FUZZ
+    if _STREAM_FUZZ is None:
+        _, css = session("game3d", stream=True, max_level=5, curvature=20.0)
+        enc = codec.ChangesEncoder()
+        msgs = [enc.encode(cs) for cs in css[:4]]
+        st = codec.StreamState()
+        for m in msgs[:-1]:
+            codec.decode(m, state=st)
+        assert _flags(msgs[-1]) & 16
+        _STREAM_FUZZ = (st, msgs[-1], codec.encode_changes(css[-1]))
+    return _STREAM_FUZZ
+
+
+def _copy_state(st):
+    c = codec.StreamState()
+    c.valid, c.max_level = st.valid, st.max_level
+    c.arrays = [a.copy() for a in st.arrays]
+    c.live = st.live.copy()
+    return c
+
+
+@pytest.mark.timeout(120)
+@settings(max_examples=120, deadline=2000, suppress_health_check=[HealthCheck.too_slow])
+@given(st.data())
+def test_fuzz_stream_and_transition_messages(data):
+    """Mutated v2 messages (implied transition cells, LIVE-coded removed cells) only raise CodecError."""
+    state, live_msg, tr_msg = _stream_fuzz_base()
+    which = data.draw(st.booleans())
+    m = bytearray(live_msg if which else tr_msg)
+    for _ in range(data.draw(st.integers(1, 3))):
+        i = data.draw(st.integers(0, len(m) - 1))
+        m[i] ^= 1 << data.draw(st.integers(0, 7))
+    if data.draw(st.booleans()):
+        m = m[: data.draw(st.integers(0, len(m) - 1))]
+    for candidate in (bytes(m), _refresh_crc(m)):
+        try:
+            codec.decode(candidate, state=_copy_state(state) if which else None)
+        except CodecError:
+            pass
