@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import { readFileSync, readdirSync, existsSync } from 'node:fs';
 import { join, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { Decoder, MeshModel, CodecError, crc32 } from '../../src/basinviz/web/src/decoder.js';
+import { Decoder, MeshModel, CodecError, crc32, FORMAT_VERSION, SUB_LINE, SUB_M } from '../../src/basinviz/web/src/decoder.js';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const dirs = [join(here, 'vectors')];
@@ -57,6 +57,8 @@ for (const dir of dirs) {
     test(`vectors ${name} (${files.length} messages) decode exactly as in Python`, () => {
       const dec = new Decoder();
       const model = new MeshModel();
+      // random change sets and the encoder-fallback pair (one change set coded twice) are not a model's history
+      const history = !/^(random|fallback)/.test(name);
       for (const f of files) {
         const msg = dec.decode(readFileSync(f), { fine: true });
         const { meta, arrays } = expected(f);
@@ -65,9 +67,9 @@ for (const dir of dirs) {
         if (meta.type === 'catalog') assert.deepEqual(msg.catalog, meta.catalog);
         if (meta.type === 'changes') {
           assert.equal(msg.step, meta.step); assert.equal(msg.level, meta.level); assert.equal(msg.maxLevel, meta.maxLevel);
-          if (!name.startsWith('random')) model.apply(msg);
         }
         for (const [k, a] of Object.entries(arrays)) sameArray(get(msg, k), a, `${f} ${k}`);
+        if (meta.type === 'changes' && history) model.apply(msg);
         if (meta.type === 'changes') { // float32 lattice positions are exactly fine / 32
           for (const part of ['triangles', 'patches']) {
             const { positions, fine } = msg[part];
@@ -122,8 +124,37 @@ for (const dir of dirs) {
 
 test('wrong version, bad magic and truncation give clear errors', () => {
   const dec = new Decoder();
+  assert.equal(FORMAT_VERSION, 2);
   assert.throws(() => dec.decode(new Uint8Array([0x42, 0x56, 9, 3, 0, 0, 0, 0, 0])), /unsupported format version 9/);
+  assert.throws(() => dec.decode(new Uint8Array([0x42, 0x56, 1, 3, 0, 0, 0, 0, 0])), /unsupported format version 1 \(this decoder reads version 2\)/);
   assert.throws(() => dec.decode(new Uint8Array([1, 2, 3, 4])), /bad magic/);
-  assert.throws(() => dec.decode(new Uint8Array([0x42, 0x56, 1, 3, 50])), /truncated/);
-  assert.throws(() => dec.decode(new Uint8Array([0x42, 0x56, 1, 7, 0, 0, 0, 0, 0])), /unknown message type 7/);
+  assert.throws(() => dec.decode(new Uint8Array([0x42, 0x56, 2, 3, 50])), /truncated/);
+  assert.throws(() => dec.decode(new Uint8Array([0x42, 0x56, 2, 7, 0, 0, 0, 0, 0])), /unknown message type 7/);
+});
+
+function frame(type, body) { // a valid frame around `body` (magic, version 2, type, varint length, CRC-32)
+  const len = [];
+  let n = body.length;
+  do { len.push((n & 127) | (n > 127 ? 128 : 0)); n >>= 7; } while (n > 0);
+  const m = new Uint8Array(4 + len.length + body.length + 4);
+  m.set([0x42, 0x56, 2, type, ...len]); m.set(body, 4 + len.length);
+  const c = crc32(m, 0, m.length - 4);
+  m.set([c & 255, (c >>> 8) & 255, (c >>> 16) & 255, c >>> 24], m.length - 4);
+  return m;
+}
+
+test('changes header: LIVE without CONTINUE, unknown flags, a CONTINUE message without its stream', () => {
+  const dec = new Decoder();
+  const body = (flags) => Uint8Array.from([4, flags, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]);
+  assert.throws(() => dec.decode(frame(3, body(16))), /flag LIVE without CONTINUE/);
+  assert.throws(() => dec.decode(frame(3, body(32))), /unknown flags 0x20/);
+  assert.throws(() => dec.decode(frame(3, body(8 | 16))), /continues a stream/);
+  const m = dec.decode(frame(3, body(0))); // an empty stateless change set decodes
+  assert.equal(m.cells.count, 0);
+});
+
+test('sub-edge (line, segment) table is FORMAT.md\'s SUBLINE', () => {
+  const spec = readFileSync(join(here, '../../docs/FORMAT.md'), 'utf8').match(/`\d+:\d+\/\d`/g).map((x) => x.slice(1, -1));
+  assert.equal(spec.length, 60);
+  assert.deepEqual(Array.from(SUB_LINE, (l, v) => `${v}:${l}/${SUB_M[v]}`), spec);
 });

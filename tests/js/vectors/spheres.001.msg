@@ -1,1 +1,1 @@
-BVå{"attractors":[],"special":[{"label":-4,"name":"not defined","color":"#9a9a9a"},{"label":-3,"name":"outside","color":"#000000"},{"label":-2,"name":"unresolved","color":"#ffffff"},{"label":-1,"name":"diverged","color":"#3b3b3b"}]}ü¶¤
+BVå{"attractors":[],"special":[{"label":-4,"name":"not defined","color":"#9a9a9a"},{"label":-3,"name":"outside","color":"#000000"},{"label":-2,"name":"unresolved","color":"#ffffff"},{"label":-1,"name":"diverged","color":"#3b3b3b"}]}†Aw

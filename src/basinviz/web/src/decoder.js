@@ -37,7 +37,12 @@
 // out-of-range symbols) throws CodecError with a message naming the problem. Every read is bounds-checked and
 // every loop is bounded by counts validated against the message length.
 
-export const FORMAT_VERSION = 1;
+import {
+  patternTopology, TransitionError, GRID as TR_GRID, SAMPLE_G as TR_SAMPLE_G, SUB_START as TR_SUB_START,
+  SUB_AXIS as TR_SUB_AXIS, N_SUB as TR_N_SUB, GRID_V as TR_GRID_V,
+} from './transition.js';
+
+export const FORMAT_VERSION = 2;
 export const T_TABLES = 1, T_CATALOG = 2, T_CHANGES = 3;
 
 export class CodecError extends Error {
@@ -68,10 +73,12 @@ const UG = 1056; // uint group: 32 unary + 32*32 mantissa
 const MAX_PALETTE = 4096;
 const SIZES = [
   ['TREE_R', 1088], ['TREE_A', 1088], ['PAL', UG], ['CKNOWN', 3], ['CINLIST', 4], ['CLIDX', 64],
-  ['CPAL', 2 * MAX_PALETTE], ['KIND', 48], ['MODE', 4], ['VSAME', 4], ['VDELTA', 18 * UG], ['NT', 4 * UG],
+  ['CPAL', 2 * MAX_PALETTE], ['KIND', 96], ['MODE', 4], ['VSAME', 4], ['VDELTA', 18 * UG], ['NT', 4 * UG],
   ['VREF', 48], ['VIDX', 3 * 9 * 256], ['LINE', 4 * 27 * 32], ['MSEL', 96], ['FREE', 3 * UG], ['TLSAME', 4],
   ['TLIDX', 32], ['TLPAL', 2 * MAX_PALETTE], ['PLEVEL', 32], ['PMORTON', 2 * UG], ['PFACE', 16], ['PNT', UG],
   ['PREF', 48], ['PBACK', 3 * UG], ['PCOORD', 3 * UG], ['PBSAME', 1], ['PFOUT', 1], ['PLPAL', 2 * MAX_PALETTE],
+  ['TREE_X', 51], ['TREE_L', 204], ['CPRED', 16], ['CPRED2', 16], ['OPRES', 12], ['OPAL', MAX_PALETTE], ['CEQ', 1],
+  ['CDELTA', 3 * UG],
 ];
 const O = {};
 let N_PROBS = 0;
@@ -79,7 +86,54 @@ for (const [name, size] of SIZES) { O[name] = N_PROBS; N_PROBS += size; }
 export const LAYOUT = { offsets: O, size: N_PROBS };
 // the contexts of the hottest loop as plain constants
 const O_CKNOWN = O.CKNOWN, O_CINLIST = O.CINLIST, O_CLIDX = O.CLIDX, O_CPAL = O.CPAL, O_KIND = O.KIND, O_MODE = O.MODE;
-const O_VSAME = O.VSAME, O_VDELTA = O.VDELTA;
+const O_VSAME = O.VSAME, O_VDELTA = O.VDELTA, O_CPRED = O.CPRED, O_CPRED2 = O.CPRED2;
+const MAX_TRANSITION_TRIS = 64, O_TREE_X = O.TREE_X, O_TREE_L = O.TREE_L;
+
+// implied transition cells (FORMAT.md §4.4): sample order, coding order of the optional samples, faces / edge
+// midpoints, and the (line, segment) of every sub-edge — derived from transition.js's grid like the Python
+const SAMPLE_X = new Int32Array(26), SAMPLE_Y = new Int32Array(26), SAMPLE_Z = new Int32Array(26);
+const SAMPLE_ONES = new Int32Array(26);
+for (let i = 0; i < 26; i++) {
+  const g = TR_SAMPLE_G[i];
+  SAMPLE_X[i] = TR_GRID[3 * g]; SAMPLE_Y[i] = TR_GRID[3 * g + 1]; SAMPLE_Z[i] = TR_GRID[3 * g + 2];
+  SAMPLE_ONES[i] = (SAMPLE_X[i] === 1) + (SAMPLE_Y[i] === 1) + (SAMPLE_Z[i] === 1);
+}
+const OPT_ORDER = Int32Array.from([
+  ...Array.from({ length: 18 }, (_, k) => k + 8).filter((i) => SAMPLE_ONES[i] === 2),
+  ...Array.from({ length: 18 }, (_, k) => k + 8).filter((i) => SAMPLE_ONES[i] === 1)]);
+const FACE_MIDS = new Int32Array(26 * 4).fill(-1), MID_FACES = new Int32Array(26 * 2).fill(-1);
+(() => {
+  const xyz = (i) => [SAMPLE_X[i], SAMPLE_Y[i], SAMPLE_Z[i]];
+  for (let i = 8; i < 26; i++) {
+    if (SAMPLE_ONES[i] !== 2) continue;
+    const c = xyz(i), fa = [0, 1, 2].find((a) => c[a] !== 1);
+    let n = 0;
+    for (let j = 8; j < 26; j++) {
+      const d = xyz(j);
+      if (SAMPLE_ONES[j] === 1 && d[fa] === c[fa] && [0, 1, 2].filter((a) => a !== fa && d[a] === 1).length === 1) FACE_MIDS[4 * i + n++] = j;
+    }
+    if (n !== 4) throw new Error('decoder.js: a face centre needs 4 edge midpoints');
+  }
+  for (let i = 8; i < 26; i++) {
+    if (SAMPLE_ONES[i] !== 1) continue;
+    let n = 0;
+    for (let j = 8; j < 26; j++) for (let q = 0; q < 4; q++) if (FACE_MIDS[4 * j + q] === i) MID_FACES[2 * i + n++] = j;
+    if (n !== 2) throw new Error('decoder.js: an edge midpoint lies on 2 faces');
+  }
+})();
+export const SUB_LINE = new Int32Array(TR_N_SUB), SUB_M = new Int32Array(TR_N_SUB);
+for (let u = 0; u < TR_N_SUB; u++) {
+  const g = TR_SUB_START[u], c = [TR_GRID[3 * g], TR_GRID[3 * g + 1], TR_GRID[3 * g + 2]], a = TR_SUB_AXIS[u];
+  if (u < 12) { SUB_LINE[u] = u; SUB_M[u] = 0; continue; }
+  const oth = [0, 1, 2].filter((x) => x !== a);
+  if (oth.every((o) => c[o] === 0 || c[o] === 2)) SUB_LINE[u] = 4 * a + c[oth[0]] / 2 + 2 * (c[oth[1]] / 2);
+  else {
+    const fa = oth.find((o) => c[o] === 0 || c[o] === 2), f = 2 * fa + c[fa] / 2;
+    const bc = [0, 1, 2].filter((x) => x !== fa);
+    SUB_LINE[u] = 12 + 2 * f + (a === bc[0] ? 0 : 1);
+  }
+  SUB_M[u] = c[a] === 0 ? 1 : 2;
+}
 
 // lines of the cell surface half-grid: 12 edges, then per face 2 cross lines
 const LINE_AXIS = new Int32Array(24);
@@ -314,7 +368,7 @@ function decodeCellSet(rc, base, N, n, outLev, outMor, outOrg, rKey, rLev, pt) {
   let sp = 1, got = 0;
   const R = rKey.length;
   const buf = rc.buf, end = rc.end, pr = rc.pr;
-  let range = rc.range, code = rc.code, pos = rc.pos, p = 0, bound = 0;
+  let range = rc.range, code = rc.code, pos = rc.pos, p = 0, bound = 0, prevx = 0;
   sj1[0] = R;
   src[0] = R === 0 ? 0 : (rKey[0] === 0 && rLev[0] === 0 ? 1 : 3);
   while (sp > 0) {
@@ -323,11 +377,12 @@ function decodeCellSet(rc, base, N, n, outLev, outMor, outOrg, rKey, rLev, pt) {
     const L = sl[sp], Mc = sm[sp], x = sx[sp], y = sy[sp], z = sz[sp], j0 = sj0[sp], j1 = sj1[sp], r = src[sp];
     let iscell = 1;
     if (L < N) {
-      const i = base + L * 4 + r;
+      const i = r === 1 ? O_TREE_X + 3 * L + prevx : base + L * 4 + r; // r = 1 only in the added tree
       // BIT(i) -> iscell (the range decoder inlined, see decodeCells)
       p = pr[i]; bound = Math.imul(range >>> 11, p) >>> 0;
       if (code < bound) { range = bound; pr[i] = p + ((2048 - p) >> 5); iscell = 0; } else { code = (code - bound) >>> 0; range = (range - bound) >>> 0; pr[i] = p - (p >> 5); iscell = 1; }
       while (range < 16777216) { range = (range << 8) >>> 0; code = ((code << 8) | (pos < end ? buf[pos] : 0)) >>> 0; pos++; }
+      if (r === 1) prevx = 1 + iscell;
     }
     if (iscell) {
       if (got >= n) throw new CodecError('corrupt changes message: more cells in a cell tree than the header declares');
@@ -392,6 +447,113 @@ function decodeCellSet(rc, base, N, n, outLev, outMor, outOrg, rKey, rLev, pt) {
   if (got !== n) throw new CodecError('corrupt changes message: cell count does not match the header');
 }
 
+// ------------------------------------------------------------------ live cells of a stream (FORMAT.md §4.8)
+/** Exact map node id (L·2^48 + M) → 2·(live cells equal to or inside the node) + (node is itself live).
+ *  Open addressing (Float64 keys, -1 empty); entries that drop to 0 are left until the next rehash. */
+class LiveSet {
+  constructor() { this.init(1 << 12); }
+  init(cap) { this.keys = new Float64Array(cap).fill(-1); this.vals = new Int32Array(cap); this.used = 0; this.mask = cap - 1; }
+  slot(key) {
+    const lo = key >>> 0, hi = (key / 4294967296) | 0;
+    let h = Math.imul(lo ^ Math.imul(hi, 0x27d4eb2f), 0x9e3779b1);
+    h ^= h >>> 15;
+    h = Math.imul(h, 0x85ebca77);
+    return (h ^ (h >>> 13)) & this.mask;
+  }
+  get(key) {
+    const keys = this.keys, mask = this.mask;
+    let s = this.slot(key);
+    for (;;) {
+      const k = keys[s];
+      if (k === key) return this.vals[s];
+      if (k === -1) return 0;
+      s = (s + 1) & mask;
+    }
+  }
+  add(key, d) {
+    const keys = this.keys, mask = this.mask;
+    let s = this.slot(key);
+    for (;;) {
+      const k = keys[s];
+      if (k === key) break;
+      if (k === -1) { keys[s] = key; this.used++; break; }
+      s = (s + 1) & mask;
+    }
+    this.vals[s] += d;
+  }
+  reserve(n) {
+    if (2 * (this.used + n) <= this.keys.length) return;
+    const ok = this.keys, ov = this.vals;
+    let live = 0;
+    for (let i = 0; i < ok.length; i++) if (ok[i] !== -1 && ov[i] !== 0) live++;
+    let cap = this.keys.length;
+    while (2 * (live + n) > cap) cap *= 2;
+    this.init(cap);
+    for (let i = 0; i < ok.length; i++) if (ok[i] !== -1 && ov[i] !== 0) this.add(ok[i], ov[i]);
+  }
+  /** After a message: remove its removed cells (not live: ignored), then add its cells (live: ignored). */
+  apply(rLev, rMor, aLev, aMor) {
+    this.update(rLev, rMor, -1);
+    this.update(aLev, aMor, 1);
+  }
+  update(lev, mor, sign) {
+    const n = lev.length;
+    let maxL = 0;
+    for (let i = 0; i < n; i++) if (lev[i] > maxL) maxL = lev[i];
+    this.reserve(n * (maxL + 1) + 1);
+    for (let i = 0; i < n; i++) {
+      const L = lev[i];
+      let M = mor[i];
+      const id = L * P2_48 + M;
+      if ((this.get(id) & 1) === (sign > 0 ? 1 : 0)) continue; // already live / not live: nothing changes
+      this.add(id, 3 * sign);
+      for (let l = L - 1; l >= 0; l--) {
+        M = Math.floor(M / 8);
+        this.add(l * P2_48 + M, 2 * sign);
+      }
+    }
+  }
+}
+
+/** Removed cells against the live cells (flag LIVE, FORMAT.md §4.3): only nodes holding live cells are visited. */
+function decodeRemovedLive(rc, N, n, outLev, outMor, live) {
+  if (n === 0) return;
+  const SZ = 8 * 20;
+  const sl = new Int32Array(SZ), sm = new Float64Array(SZ), cl = new Int32Array(8), ne = new Int32Array(8);
+  let sp = 1, got = 0;
+  while (sp > 0) {
+    rc.check();
+    sp--;
+    const L = sl[sp], Mc = sm[sp];
+    const v = live.get(L * P2_48 + Mc);
+    if (v & 1) {
+      if (got >= n) throw new CodecError('corrupt changes message: more cells in the removed-cell tree than the header declares');
+      outLev[got] = L; outMor[got] = Mc;
+      got++;
+      continue;
+    }
+    if (L >= N || v < 2) throw new CodecError('corrupt changes message: removed-cell tree leaves the live cells');
+    let last = -1;
+    for (let c = 0; c < 8; c++) {
+      cl[c] = live.get((L + 1) * P2_48 + Mc * 8 + c);
+      if (cl[c] >= 2) last = c;
+    }
+    let count = 0, prev = 0;
+    for (let c = 0; c < 8; c++) {
+      ne[c] = 0;
+      if (cl[c] < 2) continue;
+      if (c === last && count === 0) ne[c] = 1;
+      else ne[c] = rc.bit(O_TREE_L + (((L + 1) * 2 + (cl[c] & 1)) * 3 + (count < 2 ? count : 2)) * 2 + prev);
+      count += ne[c];
+      prev = ne[c];
+    }
+    for (let c = 7; c >= 0; c--) {
+      if (ne[c]) { sl[sp] = L + 1; sm[sp] = Mc * 8 + c; sp++; }
+    }
+  }
+  if (got !== n) throw new CodecError('corrupt changes message: cell count does not match the header');
+}
+
 function newState(N) {
   const NC = 1 << CACHE_BITS;
   return {
@@ -399,6 +561,7 @@ function newState(N) {
     seg: new Int32Array(2 * NC).fill(-1), pt: new Int32Array(2 * NC).fill(-1),
     segLog: new Int32Array(NC), segN: 0, ptLog: new Int32Array(NC), ptN: 0, // slots filled since the reset
     tvi: new Int32Array(768), // per-cell scratch (3 per triangle), grown on demand
+    live: new LiveSet(),
   };
 }
 
@@ -409,6 +572,7 @@ function resetState(st, N) {
   for (let i = 0; i < st.segN; i++) st.seg[st.segLog[i]] = -1;
   for (let i = 0; i < st.ptN; i++) st.pt[st.ptLog[i]] = -1;
   st.segN = 0; st.ptN = 0;
+  st.live = new LiveSet();
   return st;
 }
 
@@ -431,9 +595,15 @@ class CellCtx {
     this.vx = new Int32Array(256); this.vy = new Int32Array(256); this.vz = new Int32Array(256);
     this.vline = new Int32Array(256); this.vmark = new Int32Array(256);
     this.tvi = st.tvi;
+    this.pred = 0; this.pred2 = 0; this.has2 = false; // parent prediction (predict())
+    this.plabs = new Int32Array(8); this.pcnts = new Int32Array(8); this.podd = new Int32Array(3);
+    this.aKey = EMPTY_F64; this.aLev = EMPTY_I32; // added cells (nAdded())
+    this.present = new Uint8Array(26); this.slab = new Int32Array(26); this.dl = new Int32Array(26);
+    this.pat = new Uint8Array(26); this.vp = new Int32Array(3 * 60); this.cp = new Int32Array(3 * 64);
   }
   finish() { this.st.segN = this.segN; this.st.ptN = this.ptN; this.st.tvi = this.tvi; }
 }
+const EMPTY_F64 = new Float64Array(0), EMPTY_I32 = new Int32Array(0);
 const EMPTY_TABLES = { index: new Int32Array(0), offsets: new Int32Array(1), edges: new Uint8Array(0) };
 
 // Segment cache layout. Slot s (FORMAT.md §4.7) = fold6(K / 16) ^ axis << 16 is stored at SEGLOC(s) =
@@ -584,6 +754,214 @@ function resolveFanCentres(cx, nt, cnt, ox, oy, oz, S) {
   }
 }
 
+/** Corner cache lookup of lattice point p: slot index (2·fold6) if held, else -1. */
+function ptFind(pt, px, py, pz) {
+  const slot = 2 * fold6(px, py, pz);
+  return pt[slot] === ((px >> 6) * 1025 + (py >> 6)) * 1025 + (pz >> 6) ? slot : -1;
+}
+
+/** 1 if the corner cache holds one of the 18 optional points of the cell (lattice origin, half size hs). */
+function hasOptional(pt, olx, oly, olz, hs) {
+  for (let i = 8; i < 26; i++) {
+    if (ptFind(pt, olx + SAMPLE_X[i] * hs, oly + SAMPLE_Y[i] * hs, olz + SAMPLE_Z[i] * hs) >= 0) return 1;
+  }
+  return 0;
+}
+
+/** Parent prediction of lattice point p (a multiple of h) (FORMAT.md §4.4): returns class (0: no prediction)
+ *  and sets cx.pred, cx.pred2, cx.has2. */
+function predict(cx, px, py, pz, h) {
+  const pt = cx.pt, labs = cx.plabs, cnts = cx.pcnts, odd = cx.podd;
+  let n = 0;
+  if (((px / h) & 1) === 1) odd[n++] = 0;
+  if (((py / h) & 1) === 1) odd[n++] = 1;
+  if (((pz / h) & 1) === 1) odd[n++] = 2;
+  if (n === 0) return 0;
+  let nd = 0, nf = 0;
+  for (let j = 0; j < 1 << n; j++) {
+    let qx = px, qy = py, qz = pz;
+    for (let i = 0; i < n; i++) {
+      const d = (j >> i) & 1 ? h : -h, a = odd[i];
+      if (a === 0) qx += d; else if (a === 1) qy += d; else qz += d;
+    }
+    const slot = ptFind(pt, qx, qy, qz);
+    if (slot < 0) continue;
+    const lab = pt[slot + 1];
+    nf++;
+    let k = 0;
+    while (k < nd && labs[k] !== lab) k++;
+    if (k === nd) { labs[nd] = lab; cnts[nd] = 0; nd++; }
+    cnts[k]++;
+  }
+  if (nf === 0) return 0;
+  let b1 = 0;
+  for (let k = 1; k < nd; k++) if (cnts[k] > cnts[b1]) b1 = k;
+  let b2 = -1;
+  for (let k = 0; k < nd; k++) if (k !== b1 && (b2 < 0 || cnts[k] > cnts[b2])) b2 = k;
+  cx.pred = labs[b1];
+  cx.has2 = b2 >= 0;
+  cx.pred2 = b2 >= 0 ? labs[b2] : 0;
+  return 1 + 2 * (n - 1) + (nd === 1 && nf === 1 << n ? 0 : 1);
+}
+
+/** How many of the 8 level-l1 cells (lattice edge hs) with lattice point p as a corner are added cells of this
+ *  message (cx.aKey: their ascending Morton keys at level N, cx.aLev their levels). */
+function nAdded(cx, px, py, pz, l1, hs) {
+  const top = Math.pow(2, cx.N) - hs, aKey = cx.aKey, aLev = cx.aLev;
+  let n = 0;
+  for (let c = 0; c < 8; c++) {
+    const qx = px - (c & 1) * hs, qy = py - ((c >> 1) & 1) * hs, qz = pz - ((c >> 2) & 1) * hs;
+    if (qx < 0 || qy < 0 || qz < 0 || qx > top || qy > top || qz > top) continue;
+    const key = morton3(qx, qy, qz);
+    let lo = 0, hi = aKey.length;
+    while (lo < hi) { const mid = (lo + hi) >>> 1; if (aKey[mid] < key) lo = mid + 1; else hi = mid; }
+    if (lo < aKey.length && aKey[lo] === key && aLev[lo] === l1) n++;
+  }
+  return n;
+}
+const SPREAD8 = new Int32Array(256);
+for (let v = 0; v < 256; v++) for (let i = 0; i < 8; i++) SPREAD8[v] |= ((v >> i) & 1) << (3 * i);
+/** Morton code (x in bit 0) of a lattice point with coordinates < 2^16, as an exact double. */
+function morton3(x, y, z) {
+  const lo = SPREAD8[x & 255] | (SPREAD8[y & 255] << 1) | (SPREAD8[z & 255] << 2);
+  const hi = SPREAD8[(x >> 8) & 255] | (SPREAD8[(y >> 8) & 255] << 1) | (SPREAD8[(z >> 8) & 255] << 2);
+  return hi * 16777216 + lo;
+}
+
+const BAD_PATTERN = 'corrupt changes message: invalid transition pattern (implied transition cell)';
+
+/** Implied transition cell (FORMAT.md §4.4 steps 1–5): samples, pattern → transition.js topology, sub-edge
+ *  vertices, centroids, triangles. */
+function decodeTransition(cx, rc, labels, s, L, olx, oly, olz, sz, ox, oy, oz, S) {
+  if (sz < 2) throw new CodecError(BAD_PATTERN);
+  const pt = cx.pt, present = cx.present, slab = cx.slab, palette = cx.palette, NP = cx.NP, pbits = cx.pbits;
+  const hs = sz >> 1;
+  for (let i = 0; i < 8; i++) { present[i] = 1; slab[i] = labels[8 * s + i]; }
+  let npm = 0, npc = 0;
+  for (let idx = 0; idx < 18; idx++) {
+    const i = OPT_ORDER[idx];
+    const px = olx + SAMPLE_X[i] * hs, py = oly + SAMPLE_Y[i] * hs, pz = olz + SAMPLE_Z[i] * hs;
+    const slot = 2 * fold6(px, py, pz), key = ((px >> 6) * 1025 + (py >> 6)) * 1025 + (pz >> 6);
+    const hk = pt[slot];
+    let held = hk === key ? 1 : 0, v = held ? pt[slot + 1] : 0;
+    if (!held) {
+      let ctx;
+      if (FACE_MIDS[4 * i] >= 0) ctx = Math.min(nAdded(cx, px, py, pz, L + 1, hs), 2) + 3 * Math.min(npc, 1);
+      else if (present[MID_FACES[2 * i]] || present[MID_FACES[2 * i + 1]]) ctx = -1;
+      else ctx = 6 + 2 * Math.min(nAdded(cx, px, py, pz, L + 1, hs), 2) + Math.min(npm, 1);
+      if (ctx < 0 || rc.bit(O.OPRES + ctx)) {
+        held = 1;
+        const cls = predict(cx, px, py, pz, hs);
+        let got = 0;
+        if (cls > 0) {
+          if (rc.bit(O_CPRED + 8 + cls)) { v = cx.pred; got = 1; } else if (cx.has2 && rc.bit(O_CPRED2 + 8 + cls)) { v = cx.pred2; got = 1; }
+        }
+        if (!got) {
+          const q = rc.tree(O.OPAL, pbits);
+          if (q >= NP) throw new CodecError('corrupt changes message: palette index out of range');
+          v = palette[q];
+        }
+        if (hk === -1) cx.ptLog[cx.ptN++] = slot;
+        pt[slot] = key; pt[slot + 1] = v;
+      }
+    }
+    present[i] = held;
+    slab[i] = held ? v : 0;
+    if (held) { if (SAMPLE_ONES[i] === 1) npm++; else npc++; }
+  }
+  rc.check();
+  // pattern: ranks of the present samples' labels among their sorted distinct labels (dl), 255 absent
+  let anyOpt = 0;
+  for (let i = 8; i < 26; i++) {
+    if (!present[i]) continue;
+    anyOpt = 1;
+    if (FACE_MIDS[4 * i] >= 0) for (let q = 0; q < 4; q++) if (!present[FACE_MIDS[4 * i + q]]) throw new CodecError(BAD_PATTERN);
+  }
+  if (!anyOpt) throw new CodecError(BAD_PATTERN);
+  const dl = cx.dl, pat = cx.pat;
+  let nd = 0;
+  for (let j = 0; j < 26; j++) {
+    if (!present[j]) continue;
+    const v = slab[j];
+    let k = 0;
+    while (k < nd && dl[k] < v) k++;
+    if (k < nd && dl[k] === v) continue;
+    for (let m = nd; m > k; m--) dl[m] = dl[m - 1];
+    dl[k] = v;
+    nd++;
+  }
+  for (let j = 0; j < 26; j++) {
+    if (!present[j]) { pat[j] = 255; continue; }
+    let k = 0;
+    while (dl[k] !== slab[j]) k++;
+    pat[j] = k;
+  }
+  let topo;
+  try { topo = patternTopology(pat); } catch (e) {
+    if (e instanceof TransitionError) throw new CodecError(`${BAD_PATTERN}: ${e.message}`);
+    throw e;
+  }
+  const nt = topo.nTris;
+  if (nt > MAX_TRANSITION_TRIS) throw new CodecError(BAD_PATTERN);
+  const nT = cx.nT;
+  if (nT + nt > cx.T) throw new CodecError('corrupt changes message: more triangles than the header declares');
+  // sub-edge vertices (segment cache, like binary cells' edges)
+  const vp = cx.vp, se = topo.subedges, h = S >> 1;
+  for (let q = 0; q < se.length; q++) {
+    const w = se[q], line = SUB_LINE[w];
+    const t = lineVertex(cx, rc, line, SUB_M[w], ox, oy, oz, S, 1);
+    let px = ox + LINE_START[3 * line] * h, py = oy + LINE_START[3 * line + 1] * h, pz = oz + LINE_START[3 * line + 2] * h;
+    const a = LINE_AXIS[line];
+    if (a === 0) px += t; else if (a === 1) py += t; else pz += t;
+    vp[3 * w] = px; vp[3 * w + 1] = py; vp[3 * w + 2] = pz;
+  }
+  // centroids: the mesher's rule, or the rule + a correction
+  const nc = topo.nCentroids, cs = topo.centroidStart, cv = topo.centroidVerts, cp = cx.cp;
+  for (let j = 0; j < nc; j++) {
+    let sx = 0, sy = 0, szz = 0;
+    const n = cs[j + 1] - cs[j];
+    for (let q = cs[j]; q < cs[j + 1]; q++) {
+      const v = cv[q];
+      if (v < TR_GRID_V) { sx += vp[3 * v]; sy += vp[3 * v + 1]; szz += vp[3 * v + 2]; } else {
+        const g = v - TR_GRID_V;
+        sx += ox + TR_GRID[3 * g] * h; sy += oy + TR_GRID[3 * g + 1] * h; szz += oz + TR_GRID[3 * g + 2] * h;
+      }
+    }
+    let cxx = Math.min(Math.max(Math.floor((2 * sx + n) / (2 * n)), ox + 1), ox + S - 1);
+    let cyy = Math.min(Math.max(Math.floor((2 * sy + n) / (2 * n)), oy + 1), oy + S - 1);
+    let czz = Math.min(Math.max(Math.floor((2 * szz + n) / (2 * n)), oz + 1), oz + S - 1);
+    if (rc.bit(O.CEQ) === 0) {
+      cxx += rc.sint(O.CDELTA); cyy += rc.sint(O.CDELTA + UG); czz += rc.sint(O.CDELTA + 2 * UG);
+      if (cxx < ox || cxx > ox + S || cyy < oy || cyy > oy + S || czz < oz || czz > oz + S) throw new CodecError(BAD_OFFSET);
+    }
+    cp[3 * j] = cxx; cp[3 * j + 1] = cyy; cp[3 * j + 2] = czz;
+  }
+  // triangles
+  const tris = topo.tris, tb = topo.back, tf = topo.front;
+  const positions = cx.positions, fine = cx.fine, front = cx.front, back = cx.back;
+  for (let j = 0; j < nt; j++) {
+    let o = 9 * (nT + j);
+    for (let w = 0; w < 3; w++) {
+      const v = tris[3 * j + w];
+      let px, py, pz;
+      if (v < TR_GRID_V) { px = vp[3 * v]; py = vp[3 * v + 1]; pz = vp[3 * v + 2]; } else if (v < TR_GRID_V + 27) {
+        const g = v - TR_GRID_V;
+        px = ox + TR_GRID[3 * g] * h; py = oy + TR_GRID[3 * g + 1] * h; pz = oz + TR_GRID[3 * g + 2] * h;
+      } else {
+        const c = v - TR_GRID_V - 27;
+        if (c >= nc) throw new CodecError(BAD_PATTERN);
+        px = cp[3 * c]; py = cp[3 * c + 1]; pz = cp[3 * c + 2];
+      }
+      positions[o] = px * 0.03125; positions[o + 1] = py * 0.03125; positions[o + 2] = pz * 0.03125;
+      if (fine !== null) { fine[o] = px; fine[o + 1] = py; fine[o + 2] = pz; }
+      o += 3;
+    }
+    back[nT + j] = dl[tb[j]];
+    front[nT + j] = tf[j] < 0 ? -4 : dl[tf[j]];
+  }
+  cx.nT = nT + nt;
+}
+
 /** The added cells' payloads, in set order (§4.4): corner labels, kind, mode, then an implied cell's table
  *  triangles (this loop) or an explicit cell's coded triangles (decodeExplicit). The range decoder's state lives
  *  in locals here; every `BIT(ctx) -> b` block is the inlined RangeDecoder.bit, and the state is synced back
@@ -625,8 +1003,27 @@ function decodeCells(cx, rc, C, aLev, aOrg, kind, labels, triStart) {
           known = b;
         }
       }
+      let got = known;
       if (known) v = pt[slot + 1];
-      else {
+      else { // parent prediction (type 0)
+        const cls = predict(cx, olx + bx * sz, oly + by * sz, olz + bz * sz, sz);
+        if (cls > 0) {
+          const i = O_CPRED + cls;
+          // BIT(i) -> b
+          p = pr[i]; bound = Math.imul(range >>> 11, p) >>> 0;
+          if (code < bound) { range = bound; pr[i] = p + ((2048 - p) >> 5); b = 0; } else { code = (code - bound) >>> 0; range = (range - bound) >>> 0; pr[i] = p - (p >> 5); b = 1; }
+          while (range < 16777216) { range = (range << 8) >>> 0; code = ((code << 8) | (pos < end ? buf[pos] : 0)) >>> 0; pos++; }
+          if (b) { v = cx.pred; got = 1; } else if (cx.has2) {
+            const i2 = O_CPRED2 + cls;
+            // BIT(i2) -> b
+            p = pr[i2]; bound = Math.imul(range >>> 11, p) >>> 0;
+            if (code < bound) { range = bound; pr[i2] = p + ((2048 - p) >> 5); b = 0; } else { code = (code - bound) >>> 0; range = (range - bound) >>> 0; pr[i2] = p - (p >> 5); b = 1; }
+            while (range < 16777216) { range = (range << 8) >>> 0; code = ((code << 8) | (pos < end ? buf[pos] : 0)) >>> 0; pos++; }
+            if (b) { v = cx.pred2; got = 1; }
+          }
+        }
+      }
+      if (!got) {
         b = 0;
         if (kk > 0) {
           const i = O_CINLIST + (kk < 4 ? kk : 4) - 1;
@@ -670,9 +1067,10 @@ function decodeCells(cx, rc, C, aLev, aOrg, kind, labels, triStart) {
     }
     lst[kk] = -4; lst[kk + 1] = -3;
     const nl = kk;
-    // ---- kind: tree(KIND + ..., 2)
+    // ---- kind: tree(KIND + ..., 2), context hopt (an optional point of the cell is in the corner cache)
+    const hopt = sz >= 2 ? hasOptional(pt, olx, oly, olz, sz >> 1) : 0;
     let m = 1;
-    const kbase = O_KIND + (((nl < 3 ? nl : 3) - 1) * 4 + prevKind) * 4;
+    const kbase = O_KIND + ((hopt * 3 + (nl < 3 ? nl : 3) - 1) * 4 + prevKind) * 4;
     for (let k = 0; k < 2; k++) {
       const i = kbase + m;
       // BIT(i) -> m
@@ -683,17 +1081,26 @@ function decodeCells(cx, rc, C, aLev, aOrg, kind, labels, triStart) {
     const kd = m - 4;
     kind[s] = kd;
     prevKind = kd;
-    // ---- mode
+    // ---- mode: 0 explicit, 1 implied (table) cell, 2 implied transition cell
     b = 0;
-    if (useTables && nl === 2) {
+    let mode = 0;
+    if (useTables && (kd === 3 || nl === 2)) {
       const i = O_MODE + kd;
       // BIT(i) -> b
       p = pr[i]; bound = Math.imul(range >>> 11, p) >>> 0;
       if (code < bound) { range = bound; pr[i] = p + ((2048 - p) >> 5); b = 0; } else { code = (code - bound) >>> 0; range = (range - bound) >>> 0; pr[i] = p - (p >> 5); b = 1; }
       while (range < 16777216) { range = (range << 8) >>> 0; code = ((code << 8) | (pos < end ? buf[pos] : 0)) >>> 0; pos++; }
+      mode = b === 0 ? 0 : (kd === 3 ? 2 : 1);
     }
     const ox = olx * 32, oy = oly * 32, oz = olz * 32, S = 32 << sh, h = 16 << sh;
-    if (b === 0) { // explicit cell
+    if (mode === 2) { // implied transition cell
+      rc.range = range; rc.code = code; rc.pos = pos; cx.ptN = ptN; cx.segN = segN; cx.nT = nT;
+      decodeTransition(cx, rc, labels, s, aLev[s], olx, oly, olz, sz, ox, oy, oz, S);
+      range = rc.range; code = rc.code; pos = rc.pos; ptN = cx.ptN; segN = cx.segN; nT = cx.nT;
+      triStart[s + 1] = nT;
+      continue;
+    }
+    if (mode === 0) { // explicit cell
       rc.range = range; rc.code = code; rc.pos = pos; cx.ptN = ptN; cx.segN = segN; cx.nT = nT;
       decodeExplicit(cx, rc, s, kd, nl, ox, oy, oz, S);
       range = rc.range; code = rc.code; pos = rc.pos; segN = cx.segN; nT = cx.nT;
@@ -877,8 +1284,9 @@ function decodeChanges(dec, buf, start, end, wantFine) {
   if (n < 2) throw new CodecError('truncated changes message');
   const N = buf[start], flags = buf[start + 1];
   if (N > 16) throw new CodecError(`changes: max_level ${N} > 16`);
-  if (flags & ~15) throw new CodecError(`changes: unknown flags 0x${flags.toString(16)}`);
+  if (flags & ~31) throw new CodecError(`changes: unknown flags 0x${flags.toString(16)}`);
   const cont = (flags & 8) !== 0;
+  if ((flags & 16) !== 0 && !cont) throw new CodecError('changes: flag LIVE without CONTINUE');
   if (cont && (!stream || stream.N !== N)) {
     throw new CodecError('changes message continues a stream: decode every message of the connection in order with one Decoder');
   }
@@ -901,7 +1309,7 @@ function decodeChanges(dec, buf, start, end, wantFine) {
   const [step, level, R, C, T, P, BT, NP] = vals;
   const rcLen = end - pos;
   const budget = 400 * (rcLen + 8);
-  const mt = useTables ? tables.maxTris : 0;
+  const mt = useTables ? Math.max(MAX_TRANSITION_TRIS, tables.maxTris) : 0;
   if (R > budget || C > budget || P > budget || NP > MAX_PALETTE || T > mt * C + 100 * (rcLen + 8) || BT > 100 * (rcLen + 8)) {
     throw new CodecError(`corrupt changes message: counts (${R}, ${C}, ${T}, ${P}, ${BT}) impossible for ${rcLen} coded bytes`);
   }
@@ -922,7 +1330,8 @@ function decodeChanges(dec, buf, start, end, wantFine) {
   }
   // cell trees
   const rLev = new Int32Array(R), rMor = new Float64Array(R), rOrg = new Int32Array(3 * R);
-  decodeCellSet(rc, O.TREE_R, N, R, rLev, rMor, rOrg, new Float64Array(0), new Int32Array(0), st.pt);
+  if ((flags & 16) !== 0) decodeRemovedLive(rc, N, R, rLev, rMor, st.live);
+  else decodeCellSet(rc, O.TREE_R, N, R, rLev, rMor, rOrg, new Float64Array(0), new Int32Array(0), st.pt);
   const rKey = new Float64Array(R);
   for (let i = 0; i < R; i++) rKey[i] = rMor[i] * POW8[N - rLev[i]];
   const aLev = new Int32Array(C), aMor = new Float64Array(C), aOrg = new Int32Array(3 * C);
@@ -934,12 +1343,16 @@ function decodeChanges(dec, buf, start, end, wantFine) {
   // cells
   const cx = new CellCtx(st, rc, flags, N, palette, useTables ? tables : null, T, wantFine);
   const kind = new Uint8Array(C), labels = new Int16Array(8 * C), triStart = new Uint32Array(C + 1);
+  const aKey = new Float64Array(C);
+  for (let i = 0; i < C; i++) aKey[i] = aMor[i] * POW8[N - aLev[i]];
+  cx.aKey = aKey; cx.aLev = aLev;
   try {
     decodeCells(cx, rc, C, aLev, aOrg, kind, labels, triStart);
   } finally {
     cx.finish(); // the cache logs must stay complete even after an error (the arrays are reused)
   }
   const patches = decodePatches(cx, rc, P, BT, wantFine);
+  st.live.apply(rLev, rMor, aLev, aMor);
   dec.stream = st;
   return {
     type: 'changes', step, level, maxLevel: N, removed,
