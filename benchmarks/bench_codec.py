@@ -24,7 +24,7 @@ from pathlib import Path
 import numpy as np
 
 from basinviz import codec, systems
-from basinviz.octree.changes import ChangeSet
+from basinviz.octree.changes import ChangeSet, Model
 from basinviz.octree.refine import Refiner
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -50,7 +50,8 @@ def js_decode_bench(node, messages, snapshot_msg, *, rounds=7, warmup=3):
 
 
 def snapshot(model, *, max_level, step=0) -> ChangeSet:
-    """The final model as one change set (what a client joining late receives)."""
+    """The final model as one change set (what a client joining late receives); with the cells'
+    optional samples when the model has them for every cell (transition cells then go implied)."""
     ids = np.array(sorted(model.cells), np.int64)
     kind, labels, tris, fr, bk, off = [], [], [], [], [], [0]
     for cid in ids.tolist():
@@ -68,12 +69,16 @@ def snapshot(model, *, max_level, step=0) -> ChangeSet:
         pt.append(t)
         pb.append(b)
         po.append(po[-1] + len(t))
+    opt = getattr(model, "optional", {})
+    optional = (np.array([opt[c] for c in ids.tolist()], np.int16).reshape(-1, 18)
+                if all(c in opt for c in ids.tolist()) else None)
     return ChangeSet(step=step, level=max_level, unit=-1, max_level=max_level, removed=np.zeros(0, np.int64),
                      ids=ids, kind=np.array(kind, np.uint8), labels=np.array(labels, np.int16).reshape(-1, 8),
                      offsets=np.array(off, np.int64), triangles=np.concatenate(tris).astype(np.int32),
                      front=np.concatenate(fr).astype(np.int16), back=np.concatenate(bk).astype(np.int16),
                      boundary_ids=pids, boundary_offsets=np.array(po, np.int64),
-                     boundary_triangles=np.concatenate(pt).astype(np.int32), boundary_back=np.concatenate(pb))
+                     boundary_triangles=np.concatenate(pt).astype(np.int32), boundary_back=np.concatenate(pb),
+                     optional=optional)
 
 
 def indexed(tris_fine):
@@ -137,10 +142,11 @@ def main(argv=None):
         css = []
         if schedule == "pass":  # one change set per pass level (all units at once)
             r.run(on_change=css.append)
-        else:  # the server's schedule (server/refiner_engine.py): 64 units per step at coarse passes, fewer later
+        else:  # the server's schedule (server/refiner_engine.py step): ceil(open units / 2^(p-5)) per step
             while not r.done:
-                p = int(r.upass[~r.udone].min()) if r.initialized and (~r.udone).any() else 3
-                css.append(r.step(None, units=max(1, 64 >> max(0, p - 4))))
+                open_ = ~r.udone
+                p = int(r.upass[open_].min()) if r.initialized and open_.any() else 3
+                css.append(r.step(None, units=max(1, -(-int(open_.sum()) // (1 << max(0, p - 5))))))
         return r, css, time.perf_counter() - t0
 
     r1, css1, _ = run("pass")
@@ -149,8 +155,11 @@ def main(argv=None):
         len(codec.encode_changes(cs)) for cs in css1)
     del css1
     r, css, t_ref = run("server")
-    final = r.current_model()
+    final = Model()  # the client's model (replayed change sets: keeps the cells' optional samples)
+    for cs in css:
+        final.apply(cs)
     n_final = final.n_triangles
+    assert n_final == r.current_model().n_triangles
     print(f"Game3D session to level {a.level}, server schedule: {len(css)} change sets, {n_final} final triangles, "
           f"refinement {t_ref:.1f} s (smoothing {a.smoothing}, curvature {a.curvature})")
     print(f"(one change set per pass: {pass_bytes} bytes, {pass_bytes / n1:.3f} B per final triangle)")
@@ -161,7 +170,15 @@ def main(argv=None):
     catalog_msg = codec.encode_catalog(r.catalog)
     msgs, rows, enc_t, dec_t = [], [], [], []
     stream = codec.ChangesEncoder()
-    stream_msgs = [stream.encode(cs) for cs in css]  # what the server sends: one continuing stream
+    stream_msgs, stream_parts, stream_counts = [], {}, {}
+    for cs in css:  # what the server sends: one continuing stream
+        m, st = stream.encode(cs, return_stats=True)
+        stream_msgs.append(m)
+        for k, v in st["parts_bytes"].items():
+            stream_parts[k] = stream_parts.get(k, 0.0) + v
+        for k in ("transition_cells", "implied_transition_cells", "transition_fallbacks"):
+            stream_counts[k] = stream_counts.get(k, 0) + st[k]
+        stream_counts["live_messages"] = stream_counts.get("live_messages", 0) + bool(st["flags"] & 16)
     client = codec.ClientModel()
     client.feed(tables_msg)
     t = time.process_time()
@@ -198,7 +215,7 @@ def main(argv=None):
     total = changes_bytes + len(tables_msg) + len(catalog_msg)
     sent_tris = sum(r_[4] for r_ in rows)
     snap_cs = snapshot(final, max_level=a.level)
-    snap = codec.encode_changes(snap_cs)
+    snap, snap_st = codec.encode_changes(snap_cs, return_stats=True)
     d = codec.decode(snap)
     assert d.n_triangles == n_final
     stream_total = sum(len(m) for m in stream_msgs) + len(tables_msg) + len(catalog_msg)
@@ -212,6 +229,9 @@ def main(argv=None):
         "session_B_per_final_tri_without_tables": changes_bytes / n_final,
         "snapshot_bytes": len(snap), "snapshot_B_per_tri": len(snap) / n_final,
         "py_encode_Mtri_s": sent_tris / sum(enc_t) / 1e6, "py_decode_Mtri_s": sent_tris / sum(dec_t) / 1e6,
+        **{f"stream_{k}": v for k, v in stream_counts.items()},
+        "snapshot_transition_fallbacks": snap_st["transition_fallbacks"],
+        "snapshot_implied_transition_cells": snap_st["implied_transition_cells"],
     }
     # entropy coding leaves nothing for a general-purpose compressor (permessage-deflate etc.)
     blob = b"".join(msgs)
@@ -229,6 +249,14 @@ def main(argv=None):
     node = shutil.which("node")
     if node:
         res.update(js_decode_bench(node, [tables_msg, catalog_msg] + stream_msgs, snap, rounds=max(5, a.repeat)))
+    print("\nwhere the bytes go (information accounting of the encoder; bytes, share):")
+    tot_s, tot_n = sum(stream_parts.values()), sum(snap_st["parts_bytes"].values())
+    print(f"  {'part':<22} {'stream':>10} {'share':>6} {'snapshot':>10} {'share':>6}")
+    for k, v in stream_parts.items():
+        w = snap_st["parts_bytes"][k]
+        print(f"  {k:<22} {v:>10.0f} {v / tot_s:>6.1%} {w:>10.0f} {w / tot_n:>6.1%}")
+    res["stream_parts_bytes"] = stream_parts
+    res["snapshot_parts_bytes"] = snap_st["parts_bytes"]
     print("\nsession:")
     for k, v in res.items():
         print(f"  {k:<42} {v:.4g}" if isinstance(v, float) else f"  {k:<42} {v}")

@@ -40,6 +40,8 @@ def test_js_decoder_matches_python(tmp_path):
         "game3d": [tables] + _session("game3d", max_level=5),
         "voronoi": [tables] + _session("voronoi", max_level=4, smoothing=1.0, curvature=20.0),
         "spheresStream": [tables] + _session("spheres", stream=True, max_level=5, smoothing=1.0, curvature=20.0),
+        # format v2: implied transition cells, removed cells against the live cells (flag LIVE)
+        "game3dC20Stream": [tables] + _session("game3d", stream=True, max_level=6, curvature=20.0),
         "randomA": [tables] + [codec.encode_changes(random_change_set(s), implied=bool(s % 3))
                                for s in range(100, 140)],
     }

@@ -36,6 +36,22 @@ def build_sessions(level: int = 4) -> dict:
         msgs.append(enc.encode(r.step(None, units=max(1, 64 >> max(0, p - 4)))))
     out["torusStream"] = msgs
     out["random"] = [tables] + [codec.encode_changes(random_change_set(s), implied=bool(s % 2)) for s in range(6)]
+    # format v2: implied transition cells, removed cells against the live cells (flag LIVE), and
+    # transition cells the encoder had to send explicitly (reordered triangles, no samples)
+    import dataclasses
+
+    import numpy as np
+    from test_codec import _reordered, session
+
+    r, css = session("game3d", stream=True, max_level=level + 1, curvature=20.0)
+    enc = codec.ChangesEncoder()
+    out["game3dC20Stream"] = [tables, codec.encode_catalog(r.catalog)] + [enc.encode(cs) for cs in css]
+    cs = min((c for c in css if (c.kind == 3).sum() >= 10), key=lambda c: len(c.ids))  # small on purpose
+    tr = np.flatnonzero((cs.kind == 3) & (np.diff(cs.offsets) >= 3))
+    bad = _reordered(cs, [int(k) for k in tr[::3]])
+    _, st = codec.encode_changes(bad, return_stats=True)
+    assert st["transition_fallbacks"] > 0 and st["implied_transition_cells"] > 0, st
+    out["fallback"] = [tables, codec.encode_changes(bad), codec.encode_changes(dataclasses.replace(cs, optional=None))]
     return out
 
 

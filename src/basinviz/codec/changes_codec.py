@@ -17,7 +17,7 @@ import numpy as np
 from ..lattice import FINE, LEVEL_SHIFT, MAX_LEVEL
 from .errors import CodecError
 from .framing import T_CHANGES, frame, get_varint, put_varint
-from .kernels import (ACCOUNT, CACHE_BITS, ERRORS, MISSING, decode_changes_kernel, encode_changes_kernel,
+from .kernels import (ACCOUNT, ACCOUNT_DETAIL, CACHE_BITS, ERRORS, MISSING, decode_changes_kernel, encode_changes_kernel,
                       transition_ranks_kernel, transition_verify_kernel)
 from .models import MAX_PALETTE, MAX_TRANSITION_TRIS, N_PROBS
 from .tables_codec import Tables, default_tables
@@ -351,6 +351,7 @@ def _parts(stats) -> dict:
     """Bytes per part of the message (information accounting of the encoder, FORMAT.md §4 order)."""
     out = {name: stats[i] / 8000.0 for i, name in ACCOUNT.items()}
     out["transition_vertices"] -= out["transition_samples"]  # the kernel counts the whole geometry
+    out["detail"] = {name: stats[i] / 8000.0 for i, name in ACCOUNT_DETAIL.items()}  # parts of the trees
     return out
 
 

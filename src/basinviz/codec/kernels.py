@@ -234,9 +234,10 @@ def _rctx(r_key, r_lev, N, L, Mc):
 
 
 @njit(cache=True)
-def _split_extra(ck, cv, N, L, Mc, out):
+def _split_extra(ck, cv, N, L, Mc, out, pat):
     """Per child of the split cell (L, Mc): 1 + intersected parent edges at that child's corner when
-    all 8 parent corner labels are in the corner cache, else 0 (FORMAT.md 4.3)."""
+    all 8 parent corner labels are in the corner cache, else 0; ``pat``: bit j-1 = parent corner
+    c^j has another label than corner c (j = 1…7) (FORMAT.md 4.3)."""
     sh = N - L
     x = _compact3(Mc) << sh
     y = _compact3(Mc >> 1) << sh
@@ -260,10 +261,15 @@ def _split_extra(ck, cv, N, L, Mc, out):
             if lab[c] != lab[c ^ (1 << a)]:
                 n += 1
         out[c] = 1 + n
+        q = 0
+        for j in range(1, 8):
+            if lab[c ^ j] != lab[c]:
+                q |= 1 << (j - 1)
+        pat[c] = q
 
 
 @njit(cache=True)
-def _enc_cellset(st, buf, pr, base, N, lev, fkey, n, r_key, r_lev, ck, cv):
+def _enc_cellset(st, buf, pr, base, N, lev, fkey, n, r_key, r_lev, ck, cv, stats):
     if n == 0:
         return 0
     sl = np.zeros(8 * 20, np.int64)
@@ -278,7 +284,9 @@ def _enc_cellset(st, buf, pr, base, N, lev, fkey, n, r_key, r_lev, ck, cv):
     cr0 = np.zeros(8, np.int64)
     cr1 = np.zeros(8, np.int64)
     extra = np.zeros(8, np.int64)
+    pat = np.zeros(8, np.int64)
     prevx = 0
+    prevx2 = 0
     while sp > 0:
         sp -= 1
         L = sl[sp]
@@ -289,7 +297,10 @@ def _enc_cellset(st, buf, pr, base, N, lev, fkey, n, r_key, r_lev, ck, cv):
         if L < N:
             rc = _rctx(r_key, r_lev, N, L, Mc)
             if rc == 1:
-                enc_bit(st, buf, pr, M.TREE_X + L * 3 + prevx, iscell)
+                b0 = _bits(st)
+                enc_bit(st, buf, pr, M.TREE_X + (L * 3 + prevx2) * 3 + prevx, iscell)
+                _acct(stats, 17, st, b0)
+                prevx2 = prevx
                 prevx = 1 + iscell
             else:
                 enc_bit(st, buf, pr, base + L * 4 + rc, iscell)
@@ -309,18 +320,24 @@ def _enc_cellset(st, buf, pr, base, N, lev, fkey, n, r_key, r_lev, ck, cv):
             cr0[c] = j
             cr1[c] = j1
             j = j1
-        if _rctx(r_key, r_lev, N, L, Mc) == 1:
-            _split_extra(ck, cv, N, L, Mc, extra)
+        split = _rctx(r_key, r_lev, N, L, Mc) == 1
+        if split:
+            _split_extra(ck, cv, N, L, Mc, extra, pat)
         else:
             for c in range(8):
                 extra[c] = 0
         count = 0
+        b0 = _bits(st)
         for c in range(8):
             ne = 1 if cr1[c] > cr0[c] else 0
             if not (c == 7 and count == 0):
-                rc = _rctx(r_key, r_lev, N, L + 1, Mc * 8 + c)
-                enc_bit(st, buf, pr, base + 68 + ((((L + 1) * 3 + min(count, 2)) * 4 + rc) * 5 + extra[c]), ne)
+                if extra[c] > 0:
+                    enc_bit(st, buf, pr, M.TREE_S + min(count, 2) * 128 + pat[c], ne)
+                else:
+                    rc = _rctx(r_key, r_lev, N, L + 1, Mc * 8 + c)
+                    enc_bit(st, buf, pr, base + 68 + ((((L + 1) * 3 + min(count, 2)) * 4 + rc) * 5), ne)
             count += ne
+        _acct(stats, 18 if split else 19, st, b0)
         for c in range(7, -1, -1):
             if cr1[c] > cr0[c]:
                 sl[sp] = L + 1
@@ -946,6 +963,7 @@ def _tr_cache_ok(ck, cv, ol0, ol1, ol2, sz, optrow, sk, sv, ss):
 
 ACCOUNT = {8: "tree_removed", 9: "tree_added", 10: "corner_labels", 11: "kind_mode", 12: "binary_vertices",
            13: "transition_samples", 14: "transition_vertices", 15: "explicit_cells", 16: "patches"}
+ACCOUNT_DETAIL = {17: "tree_added_readded_or_split", 18: "tree_added_split_children", 19: "tree_other_children"}
 
 
 @njit(cache=True)
@@ -1044,11 +1062,11 @@ def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kin
     if (flags & 16) != 0:
         err = _enc_removed_live(st, buf, pr, N, r_lev, r_key, r_lev.shape[0], lk, lv)
     else:
-        err = _enc_cellset(st, buf, pr, M.TREE_R, N, r_lev, r_key, r_lev.shape[0], z0, z0, ck, cv)
+        err = _enc_cellset(st, buf, pr, M.TREE_R, N, r_lev, r_key, r_lev.shape[0], z0, z0, ck, cv, stats)
     if err:
         return err, st, stats
     b1 = _acct(stats, 8, st, b0)
-    err = _enc_cellset(st, buf, pr, M.TREE_A, N, a_lev, a_key, a_lev.shape[0], r_key, r_lev, ck, cv)
+    err = _enc_cellset(st, buf, pr, M.TREE_A, N, a_lev, a_key, a_lev.shape[0], r_key, r_lev, ck, cv, stats)
     if err:
         return err, st, stats
     b1 = _acct(stats, 9, st, b1)
@@ -1457,6 +1475,8 @@ def _dec_cellset(ds, buf, pr, base, N, out_lev, out_mor, n, r_key, r_lev, ck, cv
     sm[0] = 0
     got = 0
     prevx = 0
+    prevx2 = 0
+    pat = np.zeros(8, np.int64)
     while sp > 0:
         if ds[3] > 8:
             return 18
@@ -1467,7 +1487,8 @@ def _dec_cellset(ds, buf, pr, base, N, out_lev, out_mor, n, r_key, r_lev, ck, cv
         if L < N:
             rc = _rctx(r_key, r_lev, N, L, Mc)
             if rc == 1:
-                iscell = dec_bit(ds, buf, pr, M.TREE_X + L * 3 + prevx)
+                iscell = dec_bit(ds, buf, pr, M.TREE_X + (L * 3 + prevx2) * 3 + prevx)
+                prevx2 = prevx
                 prevx = 1 + iscell
             else:
                 iscell = dec_bit(ds, buf, pr, base + L * 4 + rc)
@@ -1479,7 +1500,7 @@ def _dec_cellset(ds, buf, pr, base, N, out_lev, out_mor, n, r_key, r_lev, ck, cv
             got += 1
             continue
         if _rctx(r_key, r_lev, N, L, Mc) == 1:
-            _split_extra(ck, cv, N, L, Mc, extra)
+            _split_extra(ck, cv, N, L, Mc, extra, pat)
         else:
             for c in range(8):
                 extra[c] = 0
@@ -1488,8 +1509,11 @@ def _dec_cellset(ds, buf, pr, base, N, out_lev, out_mor, n, r_key, r_lev, ck, cv
             if c == 7 and count == 0:
                 ne[c] = 1
             else:
-                rc = _rctx(r_key, r_lev, N, L + 1, Mc * 8 + c)
-                ne[c] = dec_bit(ds, buf, pr, base + 68 + ((((L + 1) * 3 + min(count, 2)) * 4 + rc) * 5 + extra[c]))
+                if extra[c] > 0:
+                    ne[c] = dec_bit(ds, buf, pr, M.TREE_S + min(count, 2) * 128 + pat[c])
+                else:
+                    rc = _rctx(r_key, r_lev, N, L + 1, Mc * 8 + c)
+                    ne[c] = dec_bit(ds, buf, pr, base + 68 + ((((L + 1) * 3 + min(count, 2)) * 4 + rc) * 5))
             count += ne[c]
         for c in range(7, -1, -1):
             if ne[c]:

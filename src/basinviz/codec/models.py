@@ -46,7 +46,8 @@ _SIZES = [
     ("PBSAME", 1),  # back label equals previous triangle's
     ("PFOUT", 1),  # front label is -3 (outside)
     ("PLPAL", 2 * MAX_PALETTE),  # palette index tree, ctx front/back
-    ("TREE_X", 17 * 3),
+    ("TREE_X", 17 * 9),  # added tree: is a removed cell re-added as itself? ctx (level, 2 previous answers)
+    ("TREE_S", 3 * 128),  # added tree: child of a split cell non-empty, ctx (count, parent-label pattern)
     ("TREE_L", 17 * 2 * 3 * 2),  # removed cells against the live cells: ctx (level, child live, count, previous)  # added tree: is a removed cell re-added as itself? ctx level * 3 + previous such answer
     ("CPRED", 16),  # label equals the parents' first candidate, ctx type * 8 + class (FORMAT.md 4.4)
     ("CPRED2", 16),  # label equals the parents' second candidate, ctx type * 8 + class
@@ -98,6 +99,7 @@ PBSAME = OFFSETS["PBSAME"]
 PFOUT = OFFSETS["PFOUT"]
 PLPAL = OFFSETS["PLPAL"]
 TREE_X = OFFSETS["TREE_X"]
+TREE_S = OFFSETS["TREE_S"]
 TREE_L = OFFSETS["TREE_L"]
 CPRED = OFFSETS["CPRED"]
 CPRED2 = OFFSETS["CPRED2"]
