@@ -145,3 +145,28 @@ def test_face_samples_reads_cache_in_documented_order():
     # its face 0 (x low) touches the refined cell: all 9 samples present; face 1 only corners
     assert (S[0] != M).all()
     assert (S[1][1, :] == M).all() and S[1][0, 0] != M
+
+
+def test_label_volumes_equal_corner_shares_of_every_leaf():
+    """The one-pass kernel gives each label the volume share of the explicit expansion: every
+    leaf's volume split equally among its 8 corner labels (simple, binary and general leaves)."""
+    N = 6
+
+    def three(P):  # three labels: general leaves where they meet
+        x = P / float(1 << N)
+        return np.where(x[:, 0] < 0.37, 0, np.where(x[:, 1] < 0.61, 1, 2)).astype(np.int16) - (
+            np.sqrt(((x - 0.52) ** 2).sum(1)) < 0.2).astype(np.int16) * 3
+    f = Forest(N)
+    f.init_uniform(3, three)
+    for _ in range(3):
+        live = f.live()
+        f.subdivide(live[(f.kind[live] > 0) & (f.lev[live] < N)], three)
+    live = f.live()
+    assert set(np.unique(f.kind[live]).tolist()) == {0, 1, 2}
+    lab = f.labels_of(live)
+    vol = np.repeat(f.size_of(live).astype(np.float64) ** 3 / 8.0, 8)
+    expect = {int(v): float(vol[lab.ravel() == v].sum() / vol.sum()) for v in np.unique(lab)}
+    got = f.label_volumes()
+    assert set(got) == set(expect) and {-3, -2, -1, 0, 1, 2} >= set(got)
+    assert all(abs(got[k] - expect[k]) < 1e-12 for k in expect)
+    assert abs(sum(got.values()) - 1.0) < 1e-12

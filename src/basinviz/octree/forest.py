@@ -263,6 +263,37 @@ def _place_kernel(slots, origins, levels, N, org, lev, alive, cid, ck, cv, lab):
             lab[k, c] = hash_get(ck, cv, key, np.int16(-32768))
 
 
+@njit(cache=True)
+def _label_volumes(n, alive, lev, kind, lab, mcase, gidx, glab, N):
+    """Volume per label (index ``label + 4``) with each leaf's volume shared by its 8 corners."""
+    top = np.int64(-4)
+    for i in range(n):
+        if alive[i]:
+            top = max(top, np.int64(lab[i, 0]), np.int64(lab[i, 1]))
+            if kind[i] == 2:
+                for c in range(8):
+                    top = max(top, np.int64(glab[gidx[i], c]))
+    out = np.zeros(top + 5)
+    for i in range(n):
+        if not alive[i]:
+            continue
+        s = np.float64(np.int64(1) << (N - lev[i]))
+        v = s * s * s / 8.0
+        if kind[i] == 0:
+            out[lab[i, 0] + 4] += 8 * v
+        elif kind[i] == 1:
+            k = 0
+            m = mcase[i]
+            for c in range(8):
+                k += (m >> c) & 1
+            out[lab[i, 1] + 4] += k * v
+            out[lab[i, 0] + 4] += (8 - k) * v
+        else:
+            for c in range(8):
+                out[glab[gidx[i], c] + 4] += v
+    return out
+
+
 class Forest:
     """Leaves of the octree forest in structure-of-arrays form (§3).
 
@@ -457,6 +488,16 @@ class Forest:
         for a in arrays:
             m[a] = True
         return np.flatnonzero(m)
+
+    def label_volumes(self) -> dict:
+        """Volume fraction per label, each leaf's volume shared equally by its 8 corners (one
+        pass over the leaf arrays, no per-leaf label expansion)."""
+        if self.n == 0:
+            return {}
+        v = _label_volumes(self.n, self.alive, self.lev, self.kind, self.lab, self.mcase, self.gidx, self.glab,
+                           self.max_level)
+        tot = v.sum()
+        return {int(k) - 4: float(v[k] / tot) for k in np.flatnonzero(v)}
 
     def kind_counts(self) -> dict:
         live = self.live()

@@ -141,26 +141,28 @@ def _near(i, ax, ay, az, org, lev, N, nk, nv):
 
 
 @njit(cache=True)
-def _rep_normal(i, org, lev, kind, lab, area, N, nk, nv, rep, done, nb):
-    """Representative normal of binary leaf ``i`` (§3.1.1), memoised in ``rep``/``done``: the
-    normalised sum of the area-weighted normals of the discrete surface over the leaf and its
-    touching binary leaves of the same label pair (the vertex normals of the leaf's vertices
-    gather their triangles from all incident cells); zero when the leaf has no surface yet.
-    Writes those neighbours to ``nb`` and returns their number."""
+def _rep_normal(i, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, nb):
+    """Representative normal of binary leaf ``i`` (§3.1.1), memoised in ``rep`` (valid where
+    ``stamp == tick``): the normalised sum of the area-weighted normals of the discrete surface
+    over the leaf and its touching binary leaves of the same label pair (the vertex normals of the
+    leaf's vertices gather their triangles from all incident cells); zero when the leaf has no
+    surface yet. Writes those neighbours to ``nb`` and returns their number."""
     m = 0
+    l0 = lab[i, 0]
+    l1 = lab[i, 1]
     for ax in range(3):
         for ay in range(3):
             for az in range(3):
                 if ax == 1 and ay == 1 and az == 1:
                     continue
                 j = _near(i, ax, ay, az, org, lev, N, nk, nv)
-                if j < 0 or kind[j] != 1 or lab[j, 0] != lab[i, 0] or lab[j, 1] != lab[i, 1]:
+                if j < 0 or kind[j] != 1 or lab[j, 0] != l0 or lab[j, 1] != l1:
                     continue
                 nb[m] = j
                 m += 1
-    if done[i]:
+    if stamp[i] == tick:
         return m
-    done[i] = True
+    stamp[i] = tick
     a = area[i]
     rep[i, 0] = 0.0
     rep[i, 1] = 0.0
@@ -184,35 +186,35 @@ def _rep_normal(i, org, lev, kind, lab, area, N, nk, nv, rep, done, nb):
 
 
 @njit(cache=True)
-def _curvature(slots, org, lev, kind, lab, area, N, nk, nv):
+def _curvature(slots, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick):
     """Largest angle (degrees) between a binary leaf's representative normal and those of its
     touching binary leaves with the same label pair; ``inf`` without a normal (not meshed yet) or
-    without such neighbours (a closed piece inside the cell)."""
+    without such neighbours (a closed piece inside the cell). ``rep``/``stamp`` are scratch kept
+    by the caller across calls (a new ``tick`` per call), so a call costs only its own leaves."""
     out = np.zeros(slots.shape[0])
-    rep = np.zeros((area.shape[0], 3), np.float32)
-    done = np.zeros(area.shape[0], np.bool_)
     nb = np.empty(26, np.int64)
     nb2 = np.empty(26, np.int64)
     for k in range(slots.shape[0]):
         i = slots[k]
-        m = _rep_normal(i, org, lev, kind, lab, area, N, nk, nv, rep, done, nb)
-        ni = rep[i]
-        if ni[0] == 0 and ni[1] == 0 and ni[2] == 0:
+        m = _rep_normal(i, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, nb)
+        n0 = rep[i, 0]
+        n1 = rep[i, 1]
+        n2 = rep[i, 2]
+        if n0 == 0 and n1 == 0 and n2 == 0:
             out[k] = np.inf
             continue
-        worst = -1.0
+        best = 2.0  # smallest cosine = largest angle
         for q in range(m):
             j = nb[q]
-            if not done[j]:
-                _rep_normal(j, org, lev, kind, lab, area, N, nk, nv, rep, done, nb2)
-            nj = rep[j]
-            if nj[0] == 0 and nj[1] == 0 and nj[2] == 0:
+            if stamp[j] != tick:
+                _rep_normal(j, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, nb2)
+            if rep[j, 0] == 0 and rep[j, 1] == 0 and rep[j, 2] == 0:
                 continue
-            d = np.float64(ni[0]) * nj[0] + np.float64(ni[1]) * nj[1] + np.float64(ni[2]) * nj[2]
-            ang = np.degrees(np.arccos(min(1.0, max(-1.0, d))))
-            if ang > worst:
-                worst = ang
-        out[k] = worst if worst >= 0 else np.inf
+            d = np.float64(n0) * rep[j, 0] + np.float64(n1) * rep[j, 1] + np.float64(n2) * rep[j, 2]
+            d = min(1.0, max(-1.0, d))
+            if d < best:
+                best = d
+        out[k] = np.degrees(np.arccos(best)) if best <= 1.0 else np.inf
     return out
 
 
@@ -304,6 +306,9 @@ class Refiner:
         self.edge_cache = LabelCache()
         self._probed = HashTable(np.int8, 0)
         self.normal = np.zeros((0, 3), np.float32)
+        self._rep = np.zeros((0, 3), np.float32)  # curvature scratch, see curvature_of
+        self._stamp = np.zeros(0, np.int32)
+        self._tick = 0
         self.emitted = np.zeros(0, bool)
         self.ntri = np.zeros(0, np.int32)
         self.patch_ntri: dict[int, int] = {}
@@ -454,6 +459,24 @@ class Refiner:
             out.append((rid[m] << 3) | f)
         return np.unique(np.concatenate(out))
 
+    def _patches_of_slots(self, slots) -> np.ndarray:
+        """Patch ids of the box faces the given leaves lie on (a cap depends only on the leaves of
+        its root on that face and the samples on it; a leaf off the face adds no sample to it)."""
+        f = self.forest
+        slots = np.asarray(slots, np.int64)
+        if slots.size == 0:
+            return np.zeros(0, np.int64)
+        top = 1 << self.max_level
+        o = f.org[slots].astype(np.int64)
+        s = f.size_of(slots)
+        rid = (np.int64(ROOT_LEVEL) << lattice.LEVEL_SHIFT) | self._root_codes(slots)
+        out = []
+        for face in range(6):
+            a, side = face // 2, face % 2
+            m = (o[:, a] == 0) if side == 0 else (o[:, a] + s == top)
+            out.append((rid[m] << 3) | face)
+        return np.unique(np.concatenate(out))
+
     def _build_patches(self, pids):
         N = self.max_level
         top = 1 << N
@@ -525,18 +548,24 @@ class Refiner:
         return self._changeset(int(self.upass[~self.udone].min()) if (~self.udone).any() else self.max_level, -1,
                                np.sort(removed), live, self._patches_of_roots(np.arange(512, dtype=np.int64)))
 
-    def step(self, view_dir=None, *, units: int = 1) -> ChangeSet:
+    def step(self, view_dir=None, *, units: int = 1, order: str = "selective") -> ChangeSet:
         """Refine the next progressive unit by one level; the first call returns the initial model.
 
         ``units > 1`` refines up to that many units of the same pass level in one step (one change
-        set; fewer, larger steps — what :meth:`run` uses for batch computation).
+        set; fewer, larger steps — what :meth:`run` uses for batch computation). With ``view_dir``,
+        ``order="selective"`` refines the unit nearest the viewer to completion first (§3.2);
+        ``order="leveled"`` takes the open units of the lowest pass, nearest the viewer first, so
+        the region in view is one level ahead of its surroundings ("visualized with a higher level
+        of detail than its surrounding", §3.2) while levels still grow smoothly everywhere.
         """
+        if order not in ("selective", "leveled"):
+            raise ValueError(f"order must be 'selective' or 'leveled', got {order!r}")
         t0 = time.perf_counter()
         try:
             if not self.initialized:
                 return self._initial()
             while not self.udone.all():
-                us = self._pick(view_dir, max(1, int(units)))
+                us = self._pick(view_dir, max(1, int(units)), order)
                 p = int(self.upass[us[0]])
                 cs = self._unit_pass(us, p)
                 if cs is not None:
@@ -558,21 +587,40 @@ class Refiner:
         d = np.asarray(view_dir, np.float64).reshape(3)
         if not np.isfinite(d).all() or not np.any(d):
             raise ValueError(f"view_dir must be a finite non-zero 3-vector, got {view_dir!r}")
-        allu = np.arange(self.upass.shape[0], dtype=np.int64)
-        o = lattice.morton_decode(allu).astype(np.float64) + 0.5
-        lo, hi = (np.asarray(x, np.float64) for x in self.spec.domain)
-        c = lo + o / (1 << self.settings.unit_level) * (hi - lo)
-        return allu[np.lexsort((allu, c @ d))]
+        key = d.tobytes()
+        if getattr(self, "_order_key", None) != key:  # one sort per view direction, not per step
+            allu = np.arange(self.upass.shape[0], dtype=np.int64)
+            o = lattice.morton_decode(allu).astype(np.float64) + 0.5
+            lo, hi = (np.asarray(x, np.float64) for x in self.spec.domain)
+            c = lo + o / (1 << self.settings.unit_level) * (hi - lo)
+            self._order, self._order_key = allu[np.lexsort((allu, c @ d))], key
+        return self._order.copy()
 
-    def _pick(self, view_dir, k: int) -> np.ndarray:
+    def next_pass(self, view_dir=None, order: str = "selective") -> tuple[int, int]:
+        """(pass level, number of open units at it) of the units the next :meth:`step` takes from:
+        the lowest pass (smooth or leveled order) or the pass of the open unit nearest the viewer
+        (selective)."""
+        if not self.initialized:
+            return self.settings.start_level, int(self.upass.shape[0])
+        open_ = np.flatnonzero(~self.udone)
+        if open_.size == 0:
+            return self.max_level, 0
+        if view_dir is None or order == "leveled":
+            p = int(self.upass[open_].min())
+        else:
+            uo = self.unit_order(view_dir)
+            p = int(self.upass[uo[~self.udone[uo]][0]])
+        return p, int((self.upass[open_] == p).sum())
+
+    def _pick(self, view_dir, k: int, order: str = "selective") -> np.ndarray:
         open_ = np.flatnonzero(~self.udone)
         if view_dir is None:
             p = self.upass[open_].min()
             return open_[self.upass[open_] == p][:k]
-        order = self.unit_order(view_dir)
-        order = order[~self.udone[order]]
-        p = self.upass[order[0]]
-        return order[self.upass[order] == p][:k]
+        uo = self.unit_order(view_dir)
+        uo = uo[~self.udone[uo]]
+        p = self.upass[uo].min() if order == "leveled" else self.upass[uo[0]]
+        return uo[self.upass[uo] == p][:k]
 
     def _advance(self, u, p):
         N = self.max_level
@@ -588,7 +636,14 @@ class Refiner:
         N = self.max_level
         slots = np.ascontiguousarray(slots, np.int64)
         self._sync()
-        return _curvature(slots, f.org, f.lev, f.kind, f.lab, self.normal, N, f.nodes.keys_arr, f.nodes.vals_arr)
+        n = self.normal.shape[0]
+        if self._rep.shape[0] < n or self._tick >= np.iinfo(np.int32).max:
+            self._rep = np.zeros((n, 3), np.float32)
+            self._stamp = np.zeros(n, np.int32)
+            self._tick = 0
+        self._tick += 1
+        return _curvature(slots, f.org, f.lev, f.kind, f.lab, self.normal, N, f.nodes.keys_arr, f.nodes.vals_arr,
+                          self._rep, self._stamp, self._tick)
 
     def _probe(self, slots) -> np.ndarray:
         """Probe simple leaves (missed-parts guard); returns probe points (lattice) that disagree."""
@@ -701,7 +756,7 @@ class Refiner:
             removed.append(f.cid[targets[self.emitted[targets]]])
             self.emitted[targets] = False
             remesh.append(nb)
-            roots.append(self._root_codes(np.concatenate([targets, nb])))
+            roots.append(self._patches_of_slots(np.concatenate([targets, nb])))
             children = f.subdivide(targets, self._classify_lattice)
             self._sync()
             self.emitted[children] = False
@@ -716,7 +771,7 @@ class Refiner:
         self._sync()
         removed.append(f.cid[sl[self.emitted[sl]]])
         removed = np.unique(np.concatenate(removed))
-        patches = self._patches_of_roots(np.unique(np.concatenate(roots))) if roots else np.zeros(0, np.int64)
+        patches = np.unique(np.concatenate(roots)) if roots else np.zeros(0, np.int64)
         uid = (int(lattice.cell_ids([self.settings.unit_level], self._unit_origin(unit)[None], max_level=N)[0])
                if unit >= 0 else -2)
         if not self.emit:

@@ -20,6 +20,10 @@ class KnownLabels:
         else:
             self.keys, self.labels = np.empty(0, np.int64), np.empty(0, np.int16)
         self.loaded = int(self.keys.size)
+        from ..octree.cache import LabelCache
+
+        self.new = LabelCache()  # points recorded in this session (not in the sorted arrays)
+        self.count = self.loaded  # distinct points known (store + new)
         self.hits = 0
         self.misses = 0
 
@@ -27,29 +31,32 @@ class KnownLabels:
         """Labels for ``keys`` (int16, -2 where unknown) and the boolean mask of known ones."""
         keys = np.asarray(keys, np.int64)
         out = np.full(keys.shape, -2, np.int16)
-        if self.keys.size == 0 or keys.size == 0:
-            self.misses += int(keys.size)
-            return out, np.zeros(keys.shape, bool)
-        i = np.searchsorted(self.keys, keys)
-        i = np.minimum(i, self.keys.size - 1)
-        known = self.keys[i] == keys
-        out[known] = self.labels[i[known]]
+        known = np.zeros(keys.shape, bool)
+        if keys.size and self.keys.size:
+            i = np.minimum(np.searchsorted(self.keys, keys), self.keys.size - 1)
+            known = self.keys[i] == keys
+            out[known] = self.labels[i[known]]
+        if keys.size and len(self.new):
+            got = self.new.get(keys)
+            hit = ~known & (got != self.new.MISSING)
+            out[hit] = got[hit]
+            known |= hit
         self.hits += int(known.sum())
         self.misses += int((~known).sum())
         return out, known
 
     def record(self, keys: np.ndarray, labels: np.ndarray) -> None:
-        """Commit a newly classified batch (one store transaction) and remember it."""
+        """Commit a newly classified batch (one store transaction) and remember it.
+
+        Cost proportional to the batch: new points go to a hash table (``lookup`` consults it
+        after the sorted store arrays), not into a re-sorted copy of everything known."""
         keys = np.asarray(keys, np.int64)
         labels = np.asarray(labels, np.int16)
         if keys.size == 0:
             return
         if self.dataset is not None:
             self.dataset.add(keys, labels, max_level=self.max_level)
-        k = np.concatenate([self.keys, keys])
-        v = np.concatenate([self.labels, labels])
-        k, idx = np.unique(k[::-1], return_index=True)
-        self.keys, self.labels = k, v[::-1][idx]
+        self.count += self.new.put(keys, labels)
 
     def classify_through(self, keys: np.ndarray, classify_missing) -> np.ndarray:
         """Labels of ``keys``: from the store where known, else ``classify_missing(keys_missing)``."""

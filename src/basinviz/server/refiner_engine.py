@@ -8,7 +8,9 @@ octree engineer as a public hook ``Refiner(..., known_labels=(keys, labels))``.)
 """
 from __future__ import annotations
 
+import contextlib
 import threading
+import time
 
 import numpy as np
 
@@ -52,6 +54,31 @@ def _refiner_class():
     return Refiner
 
 
+SELECTIVE_FROM = 5
+ORDER = "leveled"
+FRACTIONS_INTERVAL = 0.25  # seconds (progress goes every 0.5 s)
+PARALLEL_CLASSIFY_MIN = 16384  # classification batches at least this large use all numba threads
+
+
+@contextlib.contextmanager
+def numba_threads(n: int | None):
+    """Run the block with ``n`` numba threads in this thread (``None``: the process default).
+
+    A session step is many small kernel calls (meshing, patches, checks); launching a parallel
+    region for each costs more than the work on a shared 2-core machine (a step waits for every
+    worker thread to be scheduled), so steps run single-threaded and only large classification
+    batches fan out. ``numba.set_num_threads`` is thread-local."""
+    import numba
+
+    old = numba.get_num_threads()
+    numba.set_num_threads(max(1, min(int(n if n is not None else numba.config.NUMBA_NUM_THREADS),
+                                     numba.config.NUMBA_NUM_THREADS)))
+    try:
+        yield
+    finally:
+        numba.set_num_threads(old)
+
+
 class RefinerEngine:
     def __init__(self, spec, *, settings: dict, store=None, cancel: threading.Event | None = None, executor=None):
         from ..classify import AttractorCatalog
@@ -84,6 +111,7 @@ class RefinerEngine:
         self.npatch: dict[int, int] = {}
         self.triangles = 0
         self._stats = EngineStats(reused=self.known.loaded)
+        self._fractions_at = -1e9
         self._closed = False
         from ..codec import ChangesEncoder
 
@@ -106,7 +134,9 @@ class RefinerEngine:
         need = np.ones(len(X), bool)
         need[ex_idx[known]] = False
         if need.any():
-            new = np.asarray(self._orig_classify(X[need]), np.int16)
+            big = int(need.sum()) >= PARALLEL_CLASSIFY_MIN
+            with numba_threads(None if big else 1):
+                new = np.asarray(self._orig_classify(X[need]), np.int16)
             lab[need] = new
             self.new_classified += int(need.sum())
             # commit lattice points (not edge-search samples) with the catalog they refer to
@@ -138,11 +168,11 @@ class RefinerEngine:
         # per pass up to 5, then 2, 4, 8, … steps). Measured at level 8 (in-process, view along
         # +z): 134 steps, 26.6 s, longest step 1.7 s; the earlier fixed 64 >> (p-4) units: 128 s.
         # Deterministic given the view directions: the final model depends on the grouping.
-        open_ = ~r.udone
-        p = int(r.upass[open_].min()) if r.initialized and open_.any() else 3
-        units = max(1, -(-int(open_.sum()) // (1 << max(0, p - 5))))
+        p, n = r.next_pass(view_dir, ORDER)
+        units = max(1, -(-n // (1 << max(0, p - SELECTIVE_FROM))))
         try:
-            cs = r.step(view_dir, units=units)
+            with numba_threads(1):
+                cs = r.step(view_dir, units=units, order=ORDER)
         except _Cancelled:
             return None
         for cid in cs.removed.tolist():
@@ -234,27 +264,23 @@ class RefinerEngine:
         s = EngineStats(reused=self._stats.reused)
         s.done = bool(r.done)
         s.level = self.max_level if r.done else (int(r.upass[~r.udone].min()) if r.initialized else 0)
-        s.classified = int(self.known.keys.size)
+        s.classified = int(self.known.count)
         s.new_classified = self.new_classified
         s.triangles = int(self.triangles)
-        s.fractions = self.fractions()
+        # the legend's volume fractions scan every leaf: at most every FRACTIONS_INTERVAL seconds
+        now = time.monotonic()
+        if s.done or now - self._fractions_at >= FRACTIONS_INTERVAL or not self._stats.fractions:
+            s.fractions = self.fractions()
+            self._fractions_at = now
+        else:
+            s.fractions = self._stats.fractions
         self._stats = s  # replaced atomically
 
     def fractions(self) -> dict:
         """Volume fraction per label: each leaf's corners share its volume (§6 legend)."""
-        f = self.refiner.forest
         if not self.refiner.initialized:
             return {}
-        live = f.live()
-        if len(live) == 0:
-            return {}
-        lab = f.labels_of(live)
-        vol = (f.size_of(live).astype(np.float64) ** 3) / 8.0
-        w = np.repeat(vol, 8)
-        vals, inv = np.unique(lab.ravel(), return_inverse=True)
-        tot = np.bincount(inv, weights=w)
-        tot /= tot.sum()
-        return {int(v): float(t) for v, t in zip(vals, tot)}
+        return self.refiner.forest.label_volumes()
 
     def catalog(self) -> list[dict]:
         cat = self.refiner.catalog
