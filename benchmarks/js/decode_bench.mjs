@@ -1,6 +1,7 @@
 // JS decoder throughput (issue 5 target: >= 20 M triangles/s), called by benchmarks/bench_codec.py or alone:
 //
-//   node benchmarks/js/decode_bench.mjs DIR [--rounds 7] [--warmup 3] [--decoder a.js --decoder b.js ...]
+//   node benchmarks/js/decode_bench.mjs DIR [--rounds 7] [--warmup 3] [--decoder a.js --decoder b.js ...] [--table]
+//                                          [--warm-memo]
 //
 // DIR holds a whole session as m0000.msg, m0001.msg, ... (tables, catalog, changes messages in the order the
 // server sent them) and optionally snapshot.bin (the final model as one stateless changes message). Each round
@@ -18,13 +19,14 @@ import { pathToFileURL, fileURLToPath } from 'node:url';
 const args = process.argv.slice(2);
 const dir = args[0];
 if (!dir) { console.error('usage: decode_bench.mjs DIR [--rounds N] [--warmup N] [--decoder PATH]... [--table]'); process.exit(2); }
-let rounds = 7, warmup = 3, table = false;
+let rounds = 7, warmup = 3, table = false, warmMemo = false;
 const decoders = [];
 for (let i = 1; i < args.length; i++) {
   if (args[i] === '--rounds') rounds = Math.max(1, +args[++i]);
   else if (args[i] === '--warmup') warmup = Math.max(0, +args[++i]);
   else if (args[i] === '--decoder') decoders.push(resolve(args[++i]));
   else if (args[i] === '--table') table = true;
+  else if (args[i] === '--warm-memo') warmMemo = true;
   else { console.error(`unknown option ${args[i]}`); process.exit(2); }
 }
 if (!decoders.length) decoders.push(join(dirname(fileURLToPath(import.meta.url)), '../../src/basinviz/web/src/decoder.js'));
@@ -35,8 +37,15 @@ const snap = existsSync(snapPath) ? new Uint8Array(readFileSync(snapPath)) : nul
 if (!msgs.length) { console.error(`no m*.msg files in ${dir}`); process.exit(2); }
 const tablesMsg = msgs.find((m) => m[3] === 1);
 
+// the transition topology memo (transition.js next to the decoder) is cleared before every timed decode:
+// a client starts with an empty memo (pass --warm-memo to keep it across rounds)
 const mods = [];
-for (const p of decoders) mods.push({ path: p, Decoder: (await import(pathToFileURL(p).href)).Decoder });
+for (const p of decoders) {
+  const url = pathToFileURL(p).href, trUrl = new URL('./transition.js', url).href;
+  let clear = () => {};
+  if (!warmMemo && existsSync(fileURLToPath(trUrl))) { const tr = await import(trUrl); if (tr.clearMemo) clear = tr.clearMemo; }
+  mods.push({ path: p, Decoder: (await import(url)).Decoder, clear });
+}
 
 const tris = (d) => (d.type === 'changes' ? d.triangles.count + d.patches.front.length : 0);
 const cpuMs = (c0) => { const c = process.cpuUsage(c0); return (c.user + c.system) / 1000; };
@@ -74,10 +83,12 @@ const ref = [], refCpu = [];
 let sessionTris = 0, snapTris = 0;
 for (let r = 0; r < warmup + rounds; r++) {
   for (let k = 0; k < mods.length; k++) {
+    mods[k].clear();
     const s = timeSession(mods[k].Decoder);
     sessionTris = s.tris;
     if (r >= warmup) { res[k].session.push(s.ms); res[k].sessionCpu.push(s.cpu); }
     if (snap) {
+      mods[k].clear();
       const q = timeSnapshot(mods[k].Decoder);
       snapTris = q.tris;
       if (r >= warmup) { res[k].snapshot.push(q.ms); res[k].snapshotCpu.push(q.cpu); }

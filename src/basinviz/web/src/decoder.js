@@ -77,7 +77,7 @@ const SIZES = [
   ['VREF', 48], ['VIDX', 3 * 9 * 256], ['LINE', 4 * 27 * 32], ['MSEL', 96], ['FREE', 3 * UG], ['TLSAME', 4],
   ['TLIDX', 32], ['TLPAL', 2 * MAX_PALETTE], ['PLEVEL', 32], ['PMORTON', 2 * UG], ['PFACE', 16], ['PNT', UG],
   ['PREF', 48], ['PBACK', 3 * UG], ['PCOORD', 3 * UG], ['PBSAME', 1], ['PFOUT', 1], ['PLPAL', 2 * MAX_PALETTE],
-  ['TREE_X', 51], ['TREE_L', 204], ['CPRED', 16], ['CPRED2', 16], ['OPRES', 12], ['OPAL', MAX_PALETTE], ['CEQ', 1],
+  ['TREE_X', 153], ['TREE_S', 384], ['TREE_L', 204], ['CPRED', 16], ['CPRED2', 16], ['OPRES', 12], ['OPAL', MAX_PALETTE], ['CEQ', 1],
   ['CDELTA', 3 * UG],
 ];
 const O = {};
@@ -87,7 +87,7 @@ export const LAYOUT = { offsets: O, size: N_PROBS };
 // the contexts of the hottest loop as plain constants
 const O_CKNOWN = O.CKNOWN, O_CINLIST = O.CINLIST, O_CLIDX = O.CLIDX, O_CPAL = O.CPAL, O_KIND = O.KIND, O_MODE = O.MODE;
 const O_VSAME = O.VSAME, O_VDELTA = O.VDELTA, O_CPRED = O.CPRED, O_CPRED2 = O.CPRED2;
-const MAX_TRANSITION_TRIS = 64, O_TREE_X = O.TREE_X, O_TREE_L = O.TREE_L;
+const MAX_TRANSITION_TRIS = 64, O_TREE_X = O.TREE_X, O_TREE_S = O.TREE_S, O_TREE_L = O.TREE_L;
 
 // implied transition cells (FORMAT.md §4.4): sample order, coding order of the optional samples, faces / edge
 // midpoints, and the (line, segment) of every sub-edge — derived from transition.js's grid like the Python
@@ -368,7 +368,7 @@ function decodeCellSet(rc, base, N, n, outLev, outMor, outOrg, rKey, rLev, pt) {
   let sp = 1, got = 0;
   const R = rKey.length;
   const buf = rc.buf, end = rc.end, pr = rc.pr;
-  let range = rc.range, code = rc.code, pos = rc.pos, p = 0, bound = 0, prevx = 0;
+  let range = rc.range, code = rc.code, pos = rc.pos, p = 0, bound = 0, prevx = 0, prevx2 = 0;
   sj1[0] = R;
   src[0] = R === 0 ? 0 : (rKey[0] === 0 && rLev[0] === 0 ? 1 : 3);
   while (sp > 0) {
@@ -377,12 +377,12 @@ function decodeCellSet(rc, base, N, n, outLev, outMor, outOrg, rKey, rLev, pt) {
     const L = sl[sp], Mc = sm[sp], x = sx[sp], y = sy[sp], z = sz[sp], j0 = sj0[sp], j1 = sj1[sp], r = src[sp];
     let iscell = 1;
     if (L < N) {
-      const i = r === 1 ? O_TREE_X + 3 * L + prevx : base + L * 4 + r; // r = 1 only in the added tree
+      const i = r === 1 ? O_TREE_X + (3 * L + prevx2) * 3 + prevx : base + L * 4 + r; // r = 1 only in TREE_A
       // BIT(i) -> iscell (the range decoder inlined, see decodeCells)
       p = pr[i]; bound = Math.imul(range >>> 11, p) >>> 0;
       if (code < bound) { range = bound; pr[i] = p + ((2048 - p) >> 5); iscell = 0; } else { code = (code - bound) >>> 0; range = (range - bound) >>> 0; pr[i] = p - (p >> 5); iscell = 1; }
       while (range < 16777216) { range = (range << 8) >>> 0; code = ((code << 8) | (pos < end ? buf[pos] : 0)) >>> 0; pos++; }
-      if (r === 1) prevx = 1 + iscell;
+      if (r === 1) { prevx2 = prevx; prevx = 1 + iscell; }
     }
     if (iscell) {
       if (got >= n) throw new CodecError('corrupt changes message: more cells in a cell tree than the header declares');
@@ -406,8 +406,8 @@ function decodeCellSet(rc, base, N, n, outLev, outMor, outOrg, rKey, rLev, pt) {
         else crc[c] = 0;
       }
     }
-    for (let c = 0; c < 8; c++) extra[c] = 0;
-    if (r === 1) { // a removed cell split: children near its intersected edges are likely non-empty
+    let split = 0;
+    if (r === 1) { // a removed cell split with all corners cached: child contexts from the corner-label pattern
       const sh = N - L, s1 = 1 << sh;
       let known = true;
       for (let c = 0; c < 8 && known; c++) {
@@ -417,7 +417,12 @@ function decodeCellSet(rc, base, N, n, outLev, outMor, outOrg, rKey, rLev, pt) {
         else plab[c] = pt[slot + 1];
       }
       if (known) {
-        for (let c = 0; c < 8; c++) extra[c] = 1 + (plab[c] !== plab[c ^ 1]) + (plab[c] !== plab[c ^ 2]) + (plab[c] !== plab[c ^ 4]);
+        split = 1;
+        for (let c = 0; c < 8; c++) {
+          let q = 0;
+          for (let j = 1; j < 8; j++) if (plab[c ^ j] !== plab[c]) q |= 1 << (j - 1);
+          extra[c] = q;
+        }
       }
     }
     let count = 0;
@@ -425,7 +430,7 @@ function decodeCellSet(rc, base, N, n, outLev, outMor, outOrg, rKey, rLev, pt) {
     for (let c = 0; c < 8; c++) {
       let bit = 1;
       if (c !== 7 || count !== 0) {
-        const i = b0 + ((count < 2 ? count : 2) * 4 + crc[c]) * 5 + extra[c];
+        const i = split ? O_TREE_S + (count < 2 ? count : 2) * 128 + extra[c] : b0 + ((count < 2 ? count : 2) * 4 + crc[c]) * 5;
         // BIT(i) -> bit
         p = pr[i]; bound = Math.imul(range >>> 11, p) >>> 0;
         if (code < bound) { range = bound; pr[i] = p + ((2048 - p) >> 5); bit = 0; } else { code = (code - bound) >>> 0; range = (range - bound) >>> 0; pr[i] = p - (p >> 5); bit = 1; }
