@@ -174,7 +174,7 @@ def main(argv=None):
     for cs in css:  # what the server sends: one continuing stream
         m, st = stream.encode(cs, return_stats=True)
         stream_msgs.append(m)
-        for k, v in st["parts_bytes"].items():
+        for k, v in {**st["parts_bytes"], **st["parts_detail"]}.items():
             stream_parts[k] = stream_parts.get(k, 0.0) + v
         for k in ("transition_cells", "implied_transition_cells", "transition_fallbacks"):
             stream_counts[k] = stream_counts.get(k, 0) + st[k]
@@ -250,13 +250,15 @@ def main(argv=None):
     if node:
         res.update(js_decode_bench(node, [tables_msg, catalog_msg] + stream_msgs, snap, rounds=max(5, a.repeat)))
     print("\nwhere the bytes go (information accounting of the encoder; bytes, share):")
-    tot_s, tot_n = sum(stream_parts.values()), sum(snap_st["parts_bytes"].values())
-    print(f"  {'part':<22} {'stream':>10} {'share':>6} {'snapshot':>10} {'share':>6}")
+    snap_parts = {**snap_st["parts_bytes"], **snap_st["parts_detail"]}
+    tot_s, tot_n = sum(stream_parts[k] for k in snap_st["parts_bytes"]), sum(snap_st["parts_bytes"].values())
+    print(f"  {'part':<30} {'stream':>10} {'share':>6} {'snapshot':>10} {'share':>6}")
     for k, v in stream_parts.items():
-        w = snap_st["parts_bytes"][k]
-        print(f"  {k:<22} {v:>10.0f} {v / tot_s:>6.1%} {w:>10.0f} {w / tot_n:>6.1%}")
-    res["stream_parts_bytes"] = stream_parts
-    res["snapshot_parts_bytes"] = snap_st["parts_bytes"]
+        w = snap_parts[k]
+        name = k if k in snap_st["parts_bytes"] else "  of which " + k
+        print(f"  {name:<30} {v:>10.0f} {v / tot_s:>6.1%} {w:>10.0f} {w / tot_n:>6.1%}")
+    res["stream_parts_bytes"] = {k: float(v) for k, v in stream_parts.items()}
+    res["snapshot_parts_bytes"] = {k: float(v) for k, v in snap_parts.items()}
     print("\nsession:")
     for k, v in res.items():
         print(f"  {k:<42} {v:.4g}" if isinstance(v, float) else f"  {k:<42} {v}")

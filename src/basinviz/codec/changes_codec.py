@@ -1,12 +1,14 @@
-"""``changes`` message (docs/FORMAT.md §4): exactly one octree change set, lossless.
+"""``changes`` message (docs/FORMAT.md §4, format version 2): exactly one octree change set, lossless.
 
-Encoder: cell ids → octree-coded sets (Morton order); per added cell its kind, corner labels
-(palette + MC case), and either *implied* triangles (a binary cell whose triangles equal the
-generated table's triangulation of its case, checked by recomputing: only the vertex offsets
-on its intersected edges are sent, each predicted from the same global edge coded earlier in
-the message) or *explicit* triangles (vertices on the cell's 24 surface lines — 12 edges + 12
-face cross lines of the 3×3×3 half-grid — or free points; labels per triangle). Domain-boundary
-patches follow as small triangle soups. Everything is range coded with adaptive models (§3.3).
+Encoder: cell ids → octree-coded sets (Morton order; removed cells against the stream's live
+cells when it continues, flag ``LIVE``); per added cell its kind, corner labels (cache, parent
+prediction, palette), and either *implied* triangles — a binary cell whose triangles equal the
+generated table's (only vertex offsets sent), or a transition cell (§3.1.2) sent as its 18
+optional samples, rebuilt by ``octree.transition.pattern_topology`` (each cell verified: the
+decoder's reconstruction must equal its triangles exactly, else it goes explicit) — or
+*explicit* triangles (vertices on the cell's 24 surface lines or free points; labels per
+triangle). Domain-boundary patches follow as small triangle soups. Everything is range coded
+with adaptive models (§3.3).
 """
 from __future__ import annotations
 
@@ -245,7 +247,8 @@ def encode_changes(change_set, *, max_level: int | None = None, tables: Tables |
                      "free_vertices": int(stats[2]), "centroid_vertices": int(stats[7]), "bytes_palette": int(stats[4]),
                      "bytes_trees": int(stats[5] - stats[4]), "bytes_cells": int(stats[6] - stats[5]),
                      "bytes_patches": int(st[4] - stats[6]),
-                     "parts_bytes": _parts(stats)}
+                     "parts_bytes": _parts(stats),  # sums to the message's coded bytes
+                     "parts_detail": {name: stats[i] / 8000.0 for i, name in ACCOUNT_DETAIL.items()}}
     return out
 
 
@@ -351,7 +354,6 @@ def _parts(stats) -> dict:
     """Bytes per part of the message (information accounting of the encoder, FORMAT.md §4 order)."""
     out = {name: stats[i] / 8000.0 for i, name in ACCOUNT.items()}
     out["transition_vertices"] -= out["transition_samples"]  # the kernel counts the whole geometry
-    out["detail"] = {name: stats[i] / 8000.0 for i, name in ACCOUNT_DETAIL.items()}  # parts of the trees
     return out
 
 
