@@ -1378,6 +1378,15 @@ def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kin
         ry = _compact3(mor >> 1) << sh << 5
         rz = _compact3(mor >> 2) << sh << 5
         enc_uint(st, buf, pr, M.PNT, t1 - t0)
+        gran = 0
+        if t1 > t0:  # granularity: every coordinate (and the root origin) is a multiple of 2^gran
+            acc = rx | ry | rz
+            for j in range(t0, t1):
+                for vv in range(3):
+                    acc |= np.int64(p_tris[j, vv, 0]) | np.int64(p_tris[j, vv, 1]) | np.int64(p_tris[j, vv, 2])
+            while gran < 15 and ((acc >> gran) & 1) == 0:
+                gran += 1
+            enc_tree(st, buf, pr, M.PGRAN, 4, gran)
         nused = 0
         cnt = 0
         lx, ly, lz = rx, ry, rz
@@ -1412,9 +1421,9 @@ def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kin
                 if found >= 0:
                     pass
                 else:
-                    enc_sint(st, buf, pr, M.PCOORD + 0 * UG, px - qx)
-                    enc_sint(st, buf, pr, M.PCOORD + 1 * UG, py - qy)
-                    enc_sint(st, buf, pr, M.PCOORD + 2 * UG, pz - qz)
+                    enc_sint(st, buf, pr, M.PCOORD + 0 * UG, (px - qx) >> gran)
+                    enc_sint(st, buf, pr, M.PCOORD + 1 * UG, (py - qy) >> gran)
+                    enc_sint(st, buf, pr, M.PCOORD + 2 * UG, (pz - qz) >> gran)
                     pk[s] = 1
                     pkx[s] = px
                     pky[s] = py
@@ -2039,6 +2048,7 @@ def decode_changes_kernel(buf, start, N, n_rem, n_add, n_tri, n_prem, n_padd, n_
         nt = dec_uint(ds, buf, pr, M.PNT)
         if PT + nt > n_ptri:
             return 21
+        gran = dec_tree(ds, buf, pr, M.PGRAN, 4) if nt > 0 else 0
         cnt = 0
         pb = 0
         for j in range(nt):
@@ -2064,9 +2074,9 @@ def decode_changes_kernel(buf, start, N, n_rem, n_add, n_tri, n_prem, n_padd, n_
                     py = pv[q, 1]
                     pz = pv[q, 2]
                 else:
-                    px = qx + dec_sint(ds, buf, pr, M.PCOORD + 0 * UG)
-                    py = qy + dec_sint(ds, buf, pr, M.PCOORD + 1 * UG)
-                    pz = qz + dec_sint(ds, buf, pr, M.PCOORD + 2 * UG)
+                    px = qx + (dec_sint(ds, buf, pr, M.PCOORD + 0 * UG) << gran)
+                    py = qy + (dec_sint(ds, buf, pr, M.PCOORD + 1 * UG) << gran)
+                    pz = qz + (dec_sint(ds, buf, pr, M.PCOORD + 2 * UG) << gran)
                     if px < 0 or px > dom or py < 0 or py > dom or pz < 0 or pz > dom:
                         return 14
                     pv[cnt, 0] = px

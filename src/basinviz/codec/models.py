@@ -55,6 +55,7 @@ _SIZES = [
     ("OPAL", MAX_PALETTE),  # optional sample label: palette index tree
     ("CEQ", 1),  # transition centroid equals the rule
     ("CDELTA", 3 * UG),  # centroid correction, ctx axis
+    ("PGRAN", 16),  # patch coordinate granularity (4-bit tree)
 ]
 
 
@@ -107,4 +108,5 @@ OPRES = OFFSETS["OPRES"]
 OPAL = OFFSETS["OPAL"]
 CEQ = OFFSETS["CEQ"]
 CDELTA = OFFSETS["CDELTA"]
+PGRAN = OFFSETS["PGRAN"]
 MAX_TRANSITION_TRIS = 64  # an implied transition cell has at most this many triangles
