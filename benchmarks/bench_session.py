@@ -4,7 +4,14 @@ seconds, wire bytes per final triangle and classifications; then revisits the sa
 the store's reuse. Targets: first surface ≤ 1 s (warm server), level 8 ≤ 15 s, ≤ 0.5 bytes/triangle,
 revisit ≤ 5 % new classifications.
 
-    .venv/bin/python benchmarks/bench_session.py [--level 8] [--view]
+    .venv/bin/python benchmarks/bench_session.py [--level 8] [--view] [--repeat 3] [--warm-level 4]
+
+``--view`` sends a view direction with ``start`` as the web client does (selective order, §3.2);
+without it the session runs in smooth order. ``--warm-level`` is the level of the warm-up session
+(other parameters, so the store stays cold): 4 loads the numba kernels; 8 also memoises the
+transition-cell patterns (``octree.transition``, per process) as a server that has served one
+deep session has them. ``--repeat`` runs that many cold/revisit pairs (fresh store each) and
+reports medians.
 """
 from __future__ import annotations
 
@@ -72,7 +79,30 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--level", type=int, default=8)
     ap.add_argument("--view", action="store_true", help="selective refinement with a fixed view direction")
+    ap.add_argument("--repeat", type=int, default=1, help="cold/revisit pairs (fresh store each); medians")
+    ap.add_argument("--warm-level", type=int, default=4, help="level of the warm-up session (other parameters)")
     args = ap.parse_args(argv)
+    runs = [one_run(args) for _ in range(max(1, args.repeat))]
+    import statistics
+
+    def med(key, which="cold"):
+        return statistics.median(r[which][key] for r in runs)
+
+    def med_level(L, which="cold"):
+        return statistics.median(r[which]["levels"][L] for r in runs)
+
+    cold = dict(first=med("first"), total=med("total"), triangles=int(med("triangles")), bytes=int(med("bytes")),
+                frames=int(med("frames")), new=int(med("new")),
+                levels={L: med_level(L) for L in runs[0]["cold"]["levels"]})
+    again = dict(first=med("first", "again"), new=int(med("new", "again")),
+                 levels={L: med_level(L, "again") for L in runs[0]["again"]["levels"]})
+    cpu = statistics.median(r["cpu"] for r in runs)
+    load = [r["load"] for r in runs]
+    report(args, cold, again, cpu, load, len(runs))
+    return 0
+
+
+def one_run(args) -> dict:
     port = free_port()
     with tempfile.TemporaryDirectory() as data:
         log = open(Path(data) / "server.log", "w")
@@ -90,18 +120,36 @@ def main(argv=None) -> int:
             url = base.replace("http", "ws") + "/ws"
             view = [-0.55, 0.7, -0.45] if args.view else None
             # warm the server (numba kernels, seeding) on *other* parameters: the store stays cold
-            session(url, level=4, params={"mu": 2.0})
+            session(url, level=args.warm_level, params={"mu": 2.0})
+            load = os.getloadavg()[0]
+            cpu0 = _cpu_seconds(proc.pid)
             cold = session(url, level=args.level, view=view)
+            cpu = _cpu_seconds(proc.pid) - cpu0
             again = session(url, level=args.level, view=view)
         finally:
             proc.terminate()
             proc.wait(20)
+    return dict(cold=cold, again=again, cpu=cpu, load=load)
+
+
+def _cpu_seconds(pid: int) -> float:
+    """User + system CPU seconds of a process so far (Linux /proc), 0 where unavailable."""
+    try:
+        with open(f"/proc/{pid}/stat") as fh:
+            f = fh.read().rsplit(")", 1)[1].split()
+        return (int(f[11]) + int(f[12])) / os.sysconf("SC_CLK_TCK")
+    except (OSError, IndexError, ValueError):
+        return 0.0
+
+
+def report(args, cold, again, cpu, load, n) -> None:
     L = args.level
     full = (2 ** L + 1) ** 3
     rows = [
         ("time to first surface (warm)", f"{cold['first']:.3f} s", "≤ 1 s", cold["first"] / 1.0),
         (f"time to level {L}", f"{cold['levels'][L]:.2f} s", "≤ 15 s", cold["levels"][L] / 15.0),
         ("total session", f"{cold['total']:.2f} s", "", None),
+        ("server CPU, first session", f"{cpu:.2f} s", "(both cores)", None),
         ("final triangles", f"{cold['triangles']:,}", "", None),
         ("wire bytes (whole session)", f"{cold['bytes']:,}", "", None),
         ("wire bytes / final triangle", f"{cold['bytes'] / max(1, cold['triangles']):.3f}", "≤ 0.5",
@@ -112,12 +160,12 @@ def main(argv=None) -> int:
         ("revisit: time to first surface", f"{again['first']:.3f} s", "", None),
         (f"revisit: time to level {L}", f"{again['levels'][L]:.2f} s", "", again["levels"][L] / cold["levels"][L]),
     ]
-    print(f"## Web session: Game3D default, level {L}, {'selective (view)' if args.view else 'smooth'} order")
+    print(f"## Web session: Game3D default, level {L}, {'selective (view)' if args.view else 'smooth'} order, "
+          f"warm-up level {args.warm_level}, median of {n} (load average {', '.join(f'{x:.1f}' for x in load)})")
     print(f"{'metric':<34} {'value':>14}  {'target':<22} ratio")
     for name, val, target, ratio in rows:
         print(f"{name:<34} {val:>14}  {target:<22} {'' if ratio is None else f'{ratio:.3f}'}")
     print("time to each level: " + ", ".join(f"L{k} {v:.2f} s" for k, v in sorted(cold["levels"].items())))
-    return 0
 
 
 if __name__ == "__main__":

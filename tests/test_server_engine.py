@@ -101,28 +101,49 @@ def test_preview_slice_uses_known_labels_only(history):
     assert {-1, 0}.issubset(set(np.unique(img).tolist()))
 
 
-def test_selective_refinement_follows_the_view(tmp_path):
-    """§3.2: with a view direction the units nearest the viewer are refined first.
+def test_selective_refinement_follows_the_view():
+    """§3.2 at the server's default settings (curvature 20°, the session schedule; max level 6 to
+    stay fast): a step takes the open units of the lowest pass nearest the viewer, so the half of
+    the model facing the viewer is refined first, and turning the view mid-session turns the order.
+    Deterministic (no timing): it checks which units each step refined."""
+    from basinviz.server import refiner_engine as RE
+    from basinviz.server.session import DEFAULTS
 
-    Curvature 0 keeps every surface unit refining to the max level, so the later passes are split
-    over several steps (the engine's schedule: pass p in 2^(p-5) steps); the first step that takes
-    only part of the open units must take those nearest the viewer.
-    """
-    from basinviz.lattice import cell_from_ids
+    settings = dict(DEFAULTS, max_level=6)
+    assert settings["curvature"] == 20.0 and RE.STEPS_PER_PASS >= 2
 
-    first_partial = {}
-    for vz in (1.0, -1.0):
-        eng = RefinerEngine(system("game3d"), settings=dict(SETTINGS, max_level=7, curvature=0.0),
-                            store=Store(tmp_path / str(vz)))
-        for _ in range(20):
-            open_before = int((~eng.refiner.udone).sum()) if eng.refiner.initialized else -1
-            r = eng.step(np.array([0.0, 0.0, vz]))
-            assert r is not None, "refinement ended before any partial (selective) step"
-            open_after = int((~eng.refiner.udone).sum())
-            if 0 < open_after and open_before == 512 and open_after < open_before:
-                lev, org = cell_from_ids(r.changes.ids, max_level=7)
-                first_partial[vz] = float((org[:, 2] / 128.0).mean())
-                break
-    # looking along +z the viewer sits at low z: those units come first, and vice versa
-    assert set(first_partial) == {1.0, -1.0}, first_partial
-    assert first_partial[1.0] < first_partial[-1.0] - 0.2, first_partial
+    def zc(units):  # unit centres along z (unit level 3: 8 units per axis), in [0, 1]
+        from basinviz.lattice import morton_decode
+
+        return (morton_decode(np.asarray(units, np.int64))[:, 2] + 0.5) / 8.0
+
+    def first_group(eng, view, pass_level):
+        """Units of the first step that refines ``pass_level`` (after ``view`` is set)."""
+        r = eng.refiner
+        for _ in range(400):
+            h0 = len(r.history)
+            open_at = np.flatnonzero(~r.udone & (r.upass == pass_level)) if r.initialized else None
+            assert eng.step(view) is not None, "refinement ended before the pass was reached"
+            got = [u for u, p in r.history[h0:] if p == pass_level]
+            if got:
+                return np.array(got), open_at
+        raise AssertionError("pass not reached")
+
+    up, down = np.array([0.0, 0.0, 1.0]), np.array([0.0, 0.0, -1.0])
+    means = {}
+    for name, views in (("steady", (up, up)), ("turned", (up, down))):
+        eng = RefinerEngine(system("game3d"), settings=settings, store=None)
+        eng.step(views[0])  # initial model
+        g4, open4 = first_group(eng, views[0], 4)
+        # the viewer looks along +z: the first pass-4 step is the nearer (low-z) half of the open units
+        order = eng.refiner.unit_order(views[0])
+        near = [u for u in order if u in set(open4.tolist())][: len(g4)]
+        assert sorted(g4.tolist()) == sorted(near) and len(g4) < len(open4)
+        assert zc(g4).mean() < 0.5 < zc(np.setdiff1d(open4, g4)).mean()
+        g5, open5 = first_group(eng, views[1], 5)  # after the (possibly turned) view
+        order = eng.refiner.unit_order(views[1])
+        near = [u for u in order if u in set(open5.tolist())][: len(g5)]
+        assert sorted(g5.tolist()) == sorted(near) and len(g5) < len(open5)
+        means[name] = zc(g5).mean()
+    # looking along -z the viewer sits at high z: those units come first once the view turned
+    assert means["steady"] < 0.5 < means["turned"], means

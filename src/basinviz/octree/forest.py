@@ -144,6 +144,30 @@ def locate_near(x, y, z, start, N, nk, nv):
 
 
 @njit(cache=True)
+def locate_adjacent(x, y, z, level, N, nk, nv):
+    """Slot of the leaf containing (x, y, z) if its level is ≤ ``level + 1``, else ``-1`` (also
+    outside the box). Same answer as ``locate_near(x, y, z, level + 1, …)`` for neighbours of a
+    level-``level`` leaf, but probes ``level`` first: most neighbours of a surface leaf have its
+    level (one probe), the rest are one level coarser or finer (two probes)."""
+    top = np.int64(1) << N
+    if x < 0 or y < 0 or z < 0 or x >= top or y >= top or z >= top:
+        return -1
+    v = hash_get(nk, nv, _cid(level, x, y, z, N), np.int32(-2))
+    if v >= 0:
+        return v
+    if v == INTERNAL:
+        if level + 1 > N:
+            return -1
+        v = hash_get(nk, nv, _cid(level + 1, x, y, z, N), np.int32(-2))
+        return v if v >= 0 else -1
+    for lev in range(level - 1, 2, -1):
+        v = hash_get(nk, nv, _cid(lev, x, y, z, N), np.int32(-2))
+        if v >= 0:
+            return v
+    return -1
+
+
+@njit(cache=True)
 def _locate_many(pts, N, nk, nv):
     out = np.empty(pts.shape[0], np.int64)
     for i in range(pts.shape[0]):

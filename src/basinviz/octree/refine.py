@@ -51,7 +51,7 @@ from ..lattice import ROOT_LEVEL, _spread3
 from .cache import MISSING, HashTable, LabelCache, hash_get
 from .changes import ChangeSet, Model
 from .consistency import check
-from .forest import Forest, locate_near, locate_one
+from .forest import Forest, locate_adjacent, locate_near, locate_one
 
 _ALPHA = np.array([0.8191725133961645, 0.6710436067037893, 0.5497004779019703])  # R3 sequence (Roberts)
 
@@ -136,8 +136,8 @@ def _near(i, ax, ay, az, org, lev, N, nk, nv):
     x = org[i, 0] + (-1, 0, s)[ax] + (ax == 1) * (s // 2)
     y = org[i, 1] + (-1, 0, s)[ay] + (ay == 1) * (s // 2)
     z = org[i, 2] + (-1, 0, s)[az] + (az == 1) * (s // 2)
-    j = locate_near(x, y, z, lev[i] + 1, N, nk, nv)
-    return j if j >= 0 and j != i else -1
+    j = locate_adjacent(x, y, z, np.int64(lev[i]), N, nk, nv)
+    return j if j != i else -1
 
 
 @njit(cache=True)
@@ -320,7 +320,7 @@ class Refiner:
         self.counters = dict(classified_points=0, classify_batches=0, probe_points=0, probe_hits=0,
                              probe_subdivisions=0, rounds=0, sampler_points=0)
         self.seconds = 0.0
-        self.history: list[tuple[int, int]] = []  # (unit index, pass level) per step, for order tests
+        self.history: list[tuple[int, int]] = []  # (unit, pass level) of every unit pass, in order
         self.emit = True  # False: steps build no change sets (batch compute); see full_changeset()
         self._touched = np.zeros(0, np.int64)
 
@@ -568,8 +568,8 @@ class Refiner:
                 us = self._pick(view_dir, max(1, int(units)), order)
                 p = int(self.upass[us[0]])
                 cs = self._unit_pass(us, p)
+                self.history.extend((int(u), p) for u in us)  # also units with nothing to refine
                 if cs is not None:
-                    self.history.extend((int(u), p) for u in us)
                     return cs
             return self._empty()
         finally:

@@ -54,7 +54,10 @@ def _refiner_class():
     return Refiner
 
 
-SELECTIVE_FROM = 5
+# Session schedule (§3.2), see RefinerEngine.step: passes from SPLIT_FROM on take STEPS_PER_PASS
+# steps, the open units nearest the viewer first ("leveled" order: lowest pass first)
+SPLIT_FROM = 4
+STEPS_PER_PASS = 2
 ORDER = "leveled"
 FRACTIONS_INTERVAL = 0.25  # seconds (progress goes every 0.5 s)
 PARALLEL_CLASSIFY_MIN = 16384  # classification batches at least this large use all numba threads
@@ -162,14 +165,16 @@ class RefinerEngine:
         if r.done:
             self._refresh_stats()
             return None
-        # Several progressive units per step keep the refiner's fixed per-step cost low, while
-        # later passes take several steps so selective refinement (nearest units first, §3.2) and
-        # cancellation stay responsive: pass p takes ceil(open / 2^(p-5)) units per step (one step
-        # per pass up to 5, then 2, 4, 8, … steps). Measured at level 8 (in-process, view along
-        # +z): 134 steps, 26.6 s, longest step 1.7 s; the earlier fixed 64 >> (p-4) units: 128 s.
-        # Deterministic given the view directions: the final model depends on the grouping.
+        # Schedule (§3.2): each step refines the open units of the lowest pass, nearest the viewer
+        # first (Refiner order "leveled"); from pass SPLIT_FROM on a pass takes STEPS_PER_PASS
+        # steps, so the half of the model facing the viewer gets every level first ("visualized
+        # with a higher level of detail than its surrounding") while levels grow everywhere.
+        # Reopened units (tracking reached them) come first, being at a lower pass. Level-8 Game3D,
+        # in-process CPU (docs/PERFORMANCE.md "Web session"): 2 steps per pass from pass 4, 7.7 s;
+        # 2^(p-3) steps per pass, 14.4 s (more reopen chains: every group reopens its neighbours);
+        # depth-first (nearest unit to completion), 25 s. Deterministic given the view directions.
         p, n = r.next_pass(view_dir, ORDER)
-        units = max(1, -(-n // (1 << max(0, p - SELECTIVE_FROM))))
+        units = max(1, -(-n // (STEPS_PER_PASS if p >= SPLIT_FROM else 1)))
         try:
             with numba_threads(1):
                 cs = r.step(view_dir, units=units, order=ORDER)
