@@ -78,7 +78,7 @@ const SIZES = [
   ['TLIDX', 32], ['TLPAL', 2 * MAX_PALETTE], ['PLEVEL', 32], ['PMORTON', 2 * UG], ['PFACE', 16], ['PNT', UG],
   ['PREF', 48], ['PBACK', 3 * UG], ['PCOORD', 3 * UG], ['PBSAME', 1], ['PFOUT', 1], ['PLPAL', 2 * MAX_PALETTE],
   ['TREE_X', 153], ['TREE_S', 384], ['TREE_L', 204], ['CPRED', 16], ['CPRED2', 16], ['OPRES', 12], ['OPAL', MAX_PALETTE], ['CEQ', 1],
-  ['CDELTA', 3 * UG],
+  ['CDELTA', 3 * UG], ['PGRAN', 16],
 ];
 const O = {};
 let N_PROBS = 0;
@@ -453,21 +453,24 @@ function decodeCellSet(rc, base, N, n, outLev, outMor, outOrg, rKey, rLev, pt) {
 }
 
 // ------------------------------------------------------------------ live cells of a stream (FORMAT.md §4.8)
+/** Hash of cell (L, M) (M < 2^48) for open addressing with linear probing: Fibonacci hashing of the mixed
+ *  words (Morton-consecutive cells must not fill consecutive slots: misses would walk long runs). */
+function cellHash(L, M, shift) {
+  const lo = M >>> 0, hi = (M / 4294967296) | 0;
+  return Math.imul(lo ^ Math.imul(hi * 32 + L, 0x27d4eb2f) ^ (lo >>> 16), 0x9e3779b1) >>> shift;
+}
 /** Exact map node id (L·2^48 + M) → 2·(live cells equal to or inside the node) + (node is itself live).
  *  Open addressing (Float64 keys, -1 empty); entries that drop to 0 are left until the next rehash. */
 class LiveSet {
   constructor() { this.init(1 << 12); }
-  init(cap) { this.keys = new Float64Array(cap).fill(-1); this.vals = new Int32Array(cap); this.used = 0; this.mask = cap - 1; }
-  slot(key) {
-    const lo = key >>> 0, hi = (key / 4294967296) | 0;
-    let h = Math.imul(lo ^ Math.imul(hi, 0x27d4eb2f), 0x9e3779b1);
-    h ^= h >>> 15;
-    h = Math.imul(h, 0x85ebca77);
-    return (h ^ (h >>> 13)) & this.mask;
+  init(cap) {
+    this.keys = new Float64Array(cap).fill(-1); this.vals = new Int32Array(cap); this.used = 0; this.mask = cap - 1;
+    this.shift = 32 - Math.log2(cap);
   }
-  get(key) {
-    const keys = this.keys, mask = this.mask;
-    let s = this.slot(key);
+  // node (L, M) → key L·2^48 + M
+  get(L, M) {
+    const keys = this.keys, mask = this.mask, key = L * P2_48 + M;
+    let s = cellHash(L, M, this.shift);
     for (;;) {
       const k = keys[s];
       if (k === key) return this.vals[s];
@@ -475,9 +478,9 @@ class LiveSet {
       s = (s + 1) & mask;
     }
   }
-  add(key, d) {
-    const keys = this.keys, mask = this.mask;
-    let s = this.slot(key);
+  add(L, M, d) {
+    const keys = this.keys, mask = this.mask, key = L * P2_48 + M;
+    let s = cellHash(L, M, this.shift);
     for (;;) {
       const k = keys[s];
       if (k === key) break;
@@ -494,7 +497,11 @@ class LiveSet {
     let cap = this.keys.length;
     while (2 * (live + n) > cap) cap *= 2;
     this.init(cap);
-    for (let i = 0; i < ok.length; i++) if (ok[i] !== -1 && ov[i] !== 0) this.add(ok[i], ov[i]);
+    for (let i = 0; i < ok.length; i++) {
+      if (ok[i] === -1 || ov[i] === 0) continue;
+      const L = Math.floor(ok[i] / P2_48);
+      this.add(L, ok[i] - L * P2_48, ov[i]);
+    }
   }
   /** After a message: remove its removed cells (not live: ignored), then add its cells (live: ignored). */
   apply(rLev, rMor, aLev, aMor) {
@@ -509,12 +516,11 @@ class LiveSet {
     for (let i = 0; i < n; i++) {
       const L = lev[i];
       let M = mor[i];
-      const id = L * P2_48 + M;
-      if ((this.get(id) & 1) === (sign > 0 ? 1 : 0)) continue; // already live / not live: nothing changes
-      this.add(id, 3 * sign);
+      if ((this.get(L, M) & 1) === (sign > 0 ? 1 : 0)) continue; // already live / not live: nothing changes
+      this.add(L, M, 3 * sign);
       for (let l = L - 1; l >= 0; l--) {
         M = Math.floor(M / 8);
-        this.add(l * P2_48 + M, 2 * sign);
+        this.add(l, M, 2 * sign);
       }
     }
   }
@@ -530,7 +536,7 @@ function decodeRemovedLive(rc, N, n, outLev, outMor, live) {
     rc.check();
     sp--;
     const L = sl[sp], Mc = sm[sp];
-    const v = live.get(L * P2_48 + Mc);
+    const v = live.get(L, Mc);
     if (v & 1) {
       if (got >= n) throw new CodecError('corrupt changes message: more cells in the removed-cell tree than the header declares');
       outLev[got] = L; outMor[got] = Mc;
@@ -540,7 +546,7 @@ function decodeRemovedLive(rc, N, n, outLev, outMor, live) {
     if (L >= N || v < 2) throw new CodecError('corrupt changes message: removed-cell tree leaves the live cells');
     let last = -1;
     for (let c = 0; c < 8; c++) {
-      cl[c] = live.get((L + 1) * P2_48 + Mc * 8 + c);
+      cl[c] = live.get(L + 1, Mc * 8 + c);
       if (cl[c] >= 2) last = c;
     }
     let count = 0, prev = 0;
@@ -602,7 +608,7 @@ class CellCtx {
     this.tvi = st.tvi;
     this.pred = 0; this.pred2 = 0; this.has2 = false; // parent prediction (predict())
     this.plabs = new Int32Array(8); this.pcnts = new Int32Array(8); this.podd = new Int32Array(3);
-    this.aKey = EMPTY_F64; this.aLev = EMPTY_I32; // added cells (nAdded())
+    this.aMor = EMPTY_F64; this.aLev = EMPTY_I32; this.added = null; this.lat = Math.pow(2, N); // nAdded()
     this.present = new Uint8Array(26); this.slab = new Int32Array(26); this.dl = new Int32Array(26);
     this.pat = new Uint8Array(26); this.vp = new Int32Array(3 * 60); this.cp = new Int32Array(3 * 64);
   }
@@ -809,18 +815,49 @@ function predict(cx, px, py, pz, h) {
   return 1 + 2 * (n - 1) + (nd === 1 && nf === 1 << n ? 0 : 1);
 }
 
+/** Open-addressing set of cells (level, Morton code) (-1: empty slot); slots by cellHash. */
+class KeySet {
+  constructor(n) {
+    let cap = 16;
+    while (cap < 2 * n) cap *= 2;
+    this.keys = new Float64Array(cap).fill(-1); this.mask = cap - 1; this.shift = 32 - Math.log2(cap);
+  }
+  // cell (L, M) → key M·32 + L
+  add(L, M) {
+    const keys = this.keys, mask = this.mask, key = M * 32 + L;
+    let s = cellHash(L, M, this.shift);
+    while (keys[s] !== -1 && keys[s] !== key) s = (s + 1) & mask;
+    keys[s] = key;
+  }
+  has(L, M) {
+    const keys = this.keys, mask = this.mask, key = M * 32 + L;
+    let s = cellHash(L, M, this.shift);
+    for (;;) {
+      const k = keys[s];
+      if (k === key) return true;
+      if (k === -1) return false;
+      s = (s + 1) & mask;
+    }
+  }
+}
+
 /** How many of the 8 level-l1 cells (lattice edge hs) with lattice point p as a corner are added cells of this
- *  message (cx.aKey: their ascending Morton keys at level N, cx.aLev their levels). */
-function nAdded(cx, px, py, pz, l1, hs) {
-  const top = Math.pow(2, cx.N) - hs, aKey = cx.aKey, aLev = cx.aLev;
+ *  message (cx.added: their (Morton code at their level)·32 + level, built on first use from cx.aMor / cx.aLev).
+ *  Those inside the current cell (origin o, edge 2·hs) are skipped: an added cell holds no other added cell. */
+function nAdded(cx, px, py, pz, l1, hs, olx, oly, olz) {
+  let set = cx.added;
+  if (set === null) {
+    const aMor = cx.aMor, aLev = cx.aLev;
+    set = cx.added = new KeySet(aMor.length);
+    for (let i = 0; i < aMor.length; i++) set.add(aLev[i], aMor[i]);
+  }
+  const top = cx.lat - hs, sz = 2 * hs;
   let n = 0;
   for (let c = 0; c < 8; c++) {
     const qx = px - (c & 1) * hs, qy = py - ((c >> 1) & 1) * hs, qz = pz - ((c >> 2) & 1) * hs;
     if (qx < 0 || qy < 0 || qz < 0 || qx > top || qy > top || qz > top) continue;
-    const key = morton3(qx, qy, qz);
-    let lo = 0, hi = aKey.length;
-    while (lo < hi) { const mid = (lo + hi) >>> 1; if (aKey[mid] < key) lo = mid + 1; else hi = mid; }
-    if (lo < aKey.length && aKey[lo] === key && aLev[lo] === l1) n++;
+    if (qx >= olx && qx < olx + sz && qy >= oly && qy < oly + sz && qz >= olz && qz < olz + sz) continue;
+    if (set.has(l1, morton3(qx / hs, qy / hs, qz / hs))) n++;
   }
   return n;
 }
@@ -851,9 +888,9 @@ function decodeTransition(cx, rc, labels, s, L, olx, oly, olz, sz, ox, oy, oz, S
     let held = hk === key ? 1 : 0, v = held ? pt[slot + 1] : 0;
     if (!held) {
       let ctx;
-      if (FACE_MIDS[4 * i] >= 0) ctx = Math.min(nAdded(cx, px, py, pz, L + 1, hs), 2) + 3 * Math.min(npc, 1);
+      if (FACE_MIDS[4 * i] >= 0) ctx = Math.min(nAdded(cx, px, py, pz, L + 1, hs, olx, oly, olz), 2) + 3 * Math.min(npc, 1);
       else if (present[MID_FACES[2 * i]] || present[MID_FACES[2 * i + 1]]) ctx = -1;
-      else ctx = 6 + 2 * Math.min(nAdded(cx, px, py, pz, L + 1, hs), 2) + Math.min(npm, 1);
+      else ctx = 6 + 2 * Math.min(nAdded(cx, px, py, pz, L + 1, hs, olx, oly, olz), 2) + Math.min(npm, 1);
       if (ctx < 0 || rc.bit(O.OPRES + ctx)) {
         held = 1;
         const cls = predict(cx, px, py, pz, hs);
@@ -1224,6 +1261,7 @@ function decodePatches(cx, rc, P, BT, wantFine) {
     let lx = (x << (N - L)) * 32, ly = (y << (N - L)) * 32, lz = (z << (N - L)) * 32;
     const nt = rc.uint(O.PNT);
     if (PT + nt > BT) throw new CodecError('corrupt changes message: patch counts do not match the header');
+    const unit = nt > 0 ? 1 << rc.tree(O.PGRAN, 4) : 1; // coordinates are multiples of 2^gran
     let cnt = 0, pb = 0;
     for (let j = 0; j < nt; j++) {
       rc.check();
@@ -1244,9 +1282,9 @@ function decodePatches(cx, rc, P, BT, wantFine) {
           const q = cnt - 1 - d;
           px = pv[3 * q]; py = pv[3 * q + 1]; pz = pv[3 * q + 2];
         } else {
-          px = qx + rc.sint(O.PCOORD);
-          py = qy + rc.sint(O.PCOORD + UG);
-          pz = qz + rc.sint(O.PCOORD + 2 * UG);
+          px = qx + rc.sint(O.PCOORD) * unit;
+          py = qy + rc.sint(O.PCOORD + UG) * unit;
+          pz = qz + rc.sint(O.PCOORD + 2 * UG) * unit;
           if (px < 0 || px > dom || py < 0 || py > dom || pz < 0 || pz > dom) throw new CodecError('corrupt changes message: vertex outside the domain');
           pv[3 * cnt] = px; pv[3 * cnt + 1] = py; pv[3 * cnt + 2] = pz;
           cnt++;
@@ -1348,9 +1386,7 @@ function decodeChanges(dec, buf, start, end, wantFine) {
   // cells
   const cx = new CellCtx(st, rc, flags, N, palette, useTables ? tables : null, T, wantFine);
   const kind = new Uint8Array(C), labels = new Int16Array(8 * C), triStart = new Uint32Array(C + 1);
-  const aKey = new Float64Array(C);
-  for (let i = 0; i < C; i++) aKey[i] = aMor[i] * POW8[N - aLev[i]];
-  cx.aKey = aKey; cx.aLev = aLev;
+  cx.aMor = aMor; cx.aLev = aLev;
   try {
     decodeCells(cx, rc, C, aLev, aOrg, kind, labels, triStart);
   } finally {
