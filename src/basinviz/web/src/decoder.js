@@ -462,7 +462,7 @@ function cellHash(L, M, shift) {
 /** Exact map node id (L·2^48 + M) → 2·(live cells equal to or inside the node) + (node is itself live).
  *  Open addressing (Float64 keys, -1 empty); entries that drop to 0 are left until the next rehash. */
 class LiveSet {
-  constructor() { this.init(1 << 12); }
+  constructor() { this.init(1 << 12); this.pendM = new Float64Array(17); this.pendC = new Int32Array(17); }
   init(cap) {
     this.keys = new Float64Array(cap).fill(-1); this.vals = new Int32Array(cap); this.used = 0; this.mask = cap - 1;
     this.shift = 32 - Math.log2(cap);
@@ -484,18 +484,21 @@ class LiveSet {
     for (;;) {
       const k = keys[s];
       if (k === key) break;
-      if (k === -1) { keys[s] = key; this.used++; break; }
+      if (k === -1) {
+        keys[s] = key; this.vals[s] = d;
+        if (2 * ++this.used > keys.length) this.grow();
+        return;
+      }
       s = (s + 1) & mask;
     }
     this.vals[s] += d;
   }
-  reserve(n) {
-    if (2 * (this.used + n) <= this.keys.length) return;
+  grow() { // rehash into a table 4x the live entries (entries at 0 are dropped)
     const ok = this.keys, ov = this.vals;
     let live = 0;
     for (let i = 0; i < ok.length; i++) if (ok[i] !== -1 && ov[i] !== 0) live++;
-    let cap = this.keys.length;
-    while (2 * (live + n) > cap) cap *= 2;
+    let cap = 1 << 12;
+    while (cap < 4 * live) cap *= 2;
     this.init(cap);
     for (let i = 0; i < ok.length; i++) {
       if (ok[i] === -1 || ov[i] === 0) continue;
@@ -509,20 +512,26 @@ class LiveSet {
     this.update(aLev, aMor, 1);
   }
   update(lev, mor, sign) {
-    const n = lev.length;
-    let maxL = 0;
-    for (let i = 0; i < n; i++) if (lev[i] > maxL) maxL = lev[i];
-    this.reserve(n * (maxL + 1) + 1);
-    for (let i = 0; i < n; i++) {
+    // the cells come in Morton order, so runs of them share ancestors: an ancestor's +-2 per cell is collected
+    // per level (pendM / pendC) and written once when the level's ancestor changes (sums commute; ancestors are
+    // not read during the update, a cell's own entry is written at once)
+    const pendM = this.pendM, pendC = this.pendC;
+    pendM.fill(-1);
+    for (let i = 0; i < lev.length; i++) {
       const L = lev[i];
       let M = mor[i];
       if ((this.get(L, M) & 1) === (sign > 0 ? 1 : 0)) continue; // already live / not live: nothing changes
       this.add(L, M, 3 * sign);
       for (let l = L - 1; l >= 0; l--) {
         M = Math.floor(M / 8);
-        this.add(l, M, 2 * sign);
+        if (pendM[l] === M) pendC[l] += 2 * sign;
+        else {
+          if (pendM[l] !== -1) this.add(l, pendM[l], pendC[l]);
+          pendM[l] = M; pendC[l] = 2 * sign;
+        }
       }
     }
+    for (let l = 0; l < pendM.length; l++) if (pendM[l] !== -1) this.add(l, pendM[l], pendC[l]);
   }
 }
 
@@ -609,6 +618,7 @@ class CellCtx {
     this.pred = 0; this.pred2 = 0; this.has2 = false; // parent prediction (predict())
     this.plabs = new Int32Array(8); this.pcnts = new Int32Array(8); this.podd = new Int32Array(3);
     this.aMor = EMPTY_F64; this.aLev = EMPTY_I32; this.added = null; this.lat = Math.pow(2, N); // nAdded()
+    this.pkeys = new Float64Array(8); this.pmasks = new Int32Array(8);
     this.present = new Uint8Array(26); this.slab = new Int32Array(26); this.dl = new Int32Array(26);
     this.pat = new Uint8Array(26); this.vp = new Int32Array(3 * 60); this.cp = new Int32Array(3 * 64);
   }
@@ -815,49 +825,57 @@ function predict(cx, px, py, pz, h) {
   return 1 + 2 * (n - 1) + (nd === 1 && nf === 1 << n ? 0 : 1);
 }
 
-/** Open-addressing set of cells (level, Morton code) (-1: empty slot); slots by cellHash. */
-class KeySet {
-  constructor(n) {
+/** Added cells of a message by parent: (L - 1, M >> 3) → bit mask of the children (M & 7) that are added
+ *  cells (open addressing, slots by cellHash, -1: empty). */
+class ChildMasks {
+  constructor(lev, mor) {
     let cap = 16;
-    while (cap < 2 * n) cap *= 2;
-    this.keys = new Float64Array(cap).fill(-1); this.mask = cap - 1; this.shift = 32 - Math.log2(cap);
+    while (cap < 2 * lev.length) cap *= 2;
+    this.keys = new Float64Array(cap).fill(-1); this.vals = new Int32Array(cap);
+    this.mask = cap - 1; this.shift = 32 - Math.log2(cap);
+    for (let i = 0; i < lev.length; i++) {
+      if (lev[i] === 0) continue;
+      const M = Math.floor(mor[i] / 8);
+      this.or(lev[i] - 1, M, 1 << (mor[i] - 8 * M));
+    }
   }
-  // cell (L, M) → key M·32 + L
-  add(L, M) {
-    const keys = this.keys, mask = this.mask, key = M * 32 + L;
+  or(L, M, bits) {
+    const keys = this.keys, mask = this.mask, key = L * P2_48 + M;
     let s = cellHash(L, M, this.shift);
     while (keys[s] !== -1 && keys[s] !== key) s = (s + 1) & mask;
-    keys[s] = key;
+    keys[s] = key; this.vals[s] |= bits;
   }
-  has(L, M) {
-    const keys = this.keys, mask = this.mask, key = M * 32 + L;
+  get(L, M) {
+    const keys = this.keys, mask = this.mask, key = L * P2_48 + M;
     let s = cellHash(L, M, this.shift);
     for (;;) {
       const k = keys[s];
-      if (k === key) return true;
-      if (k === -1) return false;
+      if (k === key) return this.vals[s];
+      if (k === -1) return 0;
       s = (s + 1) & mask;
     }
   }
 }
 
 /** How many of the 8 level-l1 cells (lattice edge hs) with lattice point p as a corner are added cells of this
- *  message (cx.added: their (Morton code at their level)·32 + level, built on first use from cx.aMor / cx.aLev).
- *  Those inside the current cell (origin o, edge 2·hs) are skipped: an added cell holds no other added cell. */
+ *  message (cx.added: ChildMasks of the added cells, built on first use). Those inside the current cell (origin
+ *  o, edge 2·hs) are skipped: an added cell holds no other added cell. The others have at most 3 parents (the
+ *  current cell's neighbours): one lookup each. */
 function nAdded(cx, px, py, pz, l1, hs, olx, oly, olz) {
   let set = cx.added;
-  if (set === null) {
-    const aMor = cx.aMor, aLev = cx.aLev;
-    set = cx.added = new KeySet(aMor.length);
-    for (let i = 0; i < aMor.length; i++) set.add(aLev[i], aMor[i]);
-  }
-  const top = cx.lat - hs, sz = 2 * hs;
-  let n = 0;
+  if (set === null) set = cx.added = new ChildMasks(cx.aLev, cx.aMor);
+  const top = cx.lat - hs, sz = 2 * hs, pk = cx.pkeys, pm = cx.pmasks;
+  let n = 0, np = 0;
   for (let c = 0; c < 8; c++) {
     const qx = px - (c & 1) * hs, qy = py - ((c >> 1) & 1) * hs, qz = pz - ((c >> 2) & 1) * hs;
     if (qx < 0 || qy < 0 || qz < 0 || qx > top || qy > top || qz > top) continue;
     if (qx >= olx && qx < olx + sz && qy >= oly && qy < oly + sz && qz >= olz && qz < olz + sz) continue;
-    if (set.has(l1, morton3(qx / hs, qy / hs, qz / hs))) n++;
+    const cx_ = qx / hs, cy_ = qy / hs, cz_ = qz / hs; // level-l1 cell coordinates
+    const par = morton3(cx_ >> 1, cy_ >> 1, cz_ >> 1), bit = 1 << ((cx_ & 1) | ((cy_ & 1) << 1) | ((cz_ & 1) << 2));
+    let k = 0;
+    while (k < np && pk[k] !== par) k++;
+    if (k === np) { pk[np] = par; pm[np] = set.get(l1 - 1, par); np++; }
+    if (pm[k] & bit) n++;
   }
   return n;
 }
