@@ -1118,7 +1118,8 @@ def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kin
             if not done:
                 cls, pred, pred2, has2 = _predict(ck, cv, ol0 + (c & 1) * sz, ol1 + ((c >> 1) & 1) * sz,
                                                   ol2 + ((c >> 2) & 1) * sz, sz)
-                done = _enc_pred(st, buf, pr, 0, cls, pred, pred2, has2, v)
+                # corners: only all-agreeing parents predict (class odd); else the cell's run codes better
+                done = _enc_pred(st, buf, pr, 0, cls if (cls & 1) else 0, pred, pred2, has2, v)
             q = -1
             for u in range(kk):
                 if run[u] == v:
@@ -1684,7 +1685,7 @@ def decode_changes_kernel(buf, start, N, n_rem, n_add, n_tri, n_prem, n_padd, n_
             if not done:
                 cls, pred, pred2, has2 = _predict(ck, cv, ol0 + (c & 1) * sz, ol1 + ((c >> 1) & 1) * sz,
                                                   ol2 + ((c >> 2) & 1) * sz, sz)
-                done, v = _dec_pred(ds, buf, pr, 0, cls, pred, pred2, has2)
+                done, v = _dec_pred(ds, buf, pr, 0, cls if (cls & 1) else 0, pred, pred2, has2)
             if not done:
                 inl = 0
                 if kk > 0:
