@@ -60,7 +60,12 @@ if __name__ == "__main__":
 
     d = HERE / "vectors"
     with tempfile.TemporaryDirectory() as tmp:  # replace the committed vectors only on success
-        files = write_vectors(Path(tmp) / "v", build_sessions(3 if "--tiny" in sys.argv else 4))
-        shutil.rmtree(d, ignore_errors=True)
-        shutil.copytree(Path(tmp) / "v", d)
+        sessions = build_sessions(3 if "--tiny" in sys.argv else 4)
+        files = write_vectors(Path(tmp) / "v", sessions)
+        d.mkdir(exist_ok=True)
+        for old in d.iterdir():  # only this script's files: other vectors (transition_patterns.*) stay
+            if old.name.split(".")[0] in sessions:
+                old.unlink()
+        for f in (Path(tmp) / "v").iterdir():
+            shutil.copy2(f, d / f.name)
     print(len(files), "messages,", sum(p.stat().st_size for p in d.iterdir()), "bytes in", d)
