@@ -618,7 +618,7 @@ class CellCtx {
     this.pred = 0; this.pred2 = 0; this.has2 = false; // parent prediction (predict())
     this.plabs = new Int32Array(8); this.pcnts = new Int32Array(8); this.podd = new Int32Array(3);
     this.aMor = EMPTY_F64; this.aLev = EMPTY_I32; this.added = null; this.lat = Math.pow(2, N); // nAdded()
-    this.pkeys = new Float64Array(8); this.pmasks = new Int32Array(8);
+    this.pkeys = new Float64Array(32); this.pmasks = new Int32Array(32); this.np = 0;
     this.present = new Uint8Array(26); this.slab = new Int32Array(26); this.dl = new Int32Array(26);
     this.pat = new Uint8Array(26); this.vp = new Int32Array(3 * 60); this.cp = new Int32Array(3 * 64);
   }
@@ -857,6 +857,25 @@ class ChildMasks {
   }
 }
 
+/** predict() for a corner (FORMAT.md §4.4): its class when all 2^n parents are held with one label (odd class,
+ *  cx.pred = that label, no second candidate), else 0 (not predicted) — stops at the first missing or other label. */
+function predictAgreed(pt, cx, px, py, pz, h) {
+  const ox = (px / h) & 1, oy = (py / h) & 1, oz = (pz / h) & 1, n = ox + oy + oz;
+  if (n === 0) return 0;
+  let lab = 0;
+  for (let j = 0; j < 8; j++) {
+    if (((j & 1) && !ox) || ((j & 2) && !oy) || ((j & 4) && !oz)) continue; // enumerate the parents' sign patterns
+    const qx = ox ? px + ((j & 1) ? h : -h) : px, qy = oy ? py + ((j & 2) ? h : -h) : py;
+    const qz = oz ? pz + ((j & 4) ? h : -h) : pz;
+    const slot = ptFind(pt, qx, qy, qz);
+    if (slot < 0) return 0;
+    const v = pt[slot + 1];
+    if (j === 0) lab = v; else if (v !== lab) return 0;
+  }
+  cx.pred = lab; cx.has2 = false;
+  return 2 * n - 1; // 1 + 2(n - 1) + u with u = 0
+}
+
 /** How many of the 8 level-l1 cells (lattice edge hs) with lattice point p as a corner are added cells of this
  *  message (cx.added: ChildMasks of the added cells, built on first use). Those inside the current cell (origin
  *  o, edge 2·hs) are skipped: an added cell holds no other added cell. The others have at most 3 parents (the
@@ -865,7 +884,7 @@ function nAdded(cx, px, py, pz, l1, hs, olx, oly, olz) {
   let set = cx.added;
   if (set === null) set = cx.added = new ChildMasks(cx.aLev, cx.aMor);
   const top = cx.lat - hs, sz = 2 * hs, pk = cx.pkeys, pm = cx.pmasks;
-  let n = 0, np = 0;
+  let n = 0, np = cx.np; // parents looked up for this cell so far (decodeTransition resets cx.np)
   for (let c = 0; c < 8; c++) {
     const qx = px - (c & 1) * hs, qy = py - ((c >> 1) & 1) * hs, qz = pz - ((c >> 2) & 1) * hs;
     if (qx < 0 || qy < 0 || qz < 0 || qx > top || qy > top || qz > top) continue;
@@ -877,6 +896,7 @@ function nAdded(cx, px, py, pz, l1, hs, olx, oly, olz) {
     if (k === np) { pk[np] = par; pm[np] = set.get(l1 - 1, par); np++; }
     if (pm[k] & bit) n++;
   }
+  cx.np = np;
   return n;
 }
 const SPREAD8 = new Int32Array(256);
@@ -896,6 +916,7 @@ function decodeTransition(cx, rc, labels, s, L, olx, oly, olz, sz, ox, oy, oz, S
   if (sz < 2) throw new CodecError(BAD_PATTERN);
   const pt = cx.pt, present = cx.present, slab = cx.slab, palette = cx.palette, NP = cx.NP, pbits = cx.pbits;
   const hs = sz >> 1;
+  cx.np = 0; // nAdded's memo of neighbour child masks (at most 6 face + 12 edge neighbours per cell)
   for (let i = 0; i < 8; i++) { present[i] = 1; slab[i] = labels[8 * s + i]; }
   let npm = 0, npc = 0;
   for (let idx = 0; idx < 18; idx++) {
@@ -1065,8 +1086,8 @@ function decodeCells(cx, rc, C, aLev, aOrg, kind, labels, triStart) {
       }
       let got = known;
       if (known) v = pt[slot + 1];
-      else { // parent prediction (type 0)
-        const cls = predict(cx, olx + bx * sz, oly + by * sz, olz + bz * sz, sz);
+      else { // parent prediction (type 0): only when all parents are held and agree (odd class)
+        const cls = predictAgreed(pt, cx, olx + bx * sz, oly + by * sz, olz + bz * sz, sz);
         if (cls > 0) {
           const i = O_CPRED + cls;
           // BIT(i) -> b
