@@ -657,3 +657,34 @@ def test_fuzz_stream_and_transition_messages(data):
             codec.decode(candidate, state=_copy_state(state) if which else None)
         except CodecError:
             pass
+
+
+def test_topology_tables_are_safe_across_threads(sessions, monkeypatch):
+    """Server sessions encode in several threads: tables growing under one thread never give
+    another thread an inconsistent snapshot (every round trip stays exact)."""
+    import threading
+
+    from basinviz.codec import transitions as T
+
+    monkeypatch.setattr(T, "TABLES", T.TopologyTables())  # start cold: every thread adds patterns
+    _, css = sessions["game3d_c20"]
+    errors = []
+
+    def work(order):
+        try:
+            enc, client = codec.ChangesEncoder(), codec.ClientModel()
+            for cs in (css if order else css[::-1]):
+                if order:
+                    assert_same(cs, client.feed(enc.encode(cs)))
+                else:
+                    assert_same(cs, codec.decode(codec.encode_changes(cs)))
+        except Exception as e:  # noqa: BLE001
+            errors.append(e)
+
+    threads = [threading.Thread(target=work, args=(i % 2,)) for i in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert not errors, errors
+    assert len(T.TABLES.index) > 50

@@ -202,7 +202,7 @@ def encode_changes(change_set, *, max_level: int | None = None, tables: Tables |
     use_tables = bool(implied and tb is not None)
     tc = tb.tri_count if use_tables else np.zeros(1, np.uint8)
     te = tb.tri_edges if use_tables else np.zeros((1, 1, 3), np.int8)
-    tr_arrays, tr_cand = _transition_prepass(cs, N, ids, kind, labels, offsets, tris, front, back, use_tables)
+    tr_arrays, tr_cand, tarr = _transition_prepass(cs, N, ids, kind, labels, offsets, tris, front, back, use_tables)
     cont = bool(state is not None and state.valid and state.max_level == N)
     live = state.live_for(N, cont) if state is not None else _tr.LiveSet()
     flags = ((FLAG_TABLES if use_tables else 0) | FLAG_LABELS_EXACT | FLAG_POSITIONS_EXACT
@@ -216,7 +216,7 @@ def encode_changes(change_set, *, max_level: int | None = None, tables: Tables |
             buf, N, r_lev[r_perm], r_key, a_lev[a_perm], a_key, a_mor[a_perm], a_perm, kind, labels, offsets,
             tris, front, back, palette, use_tables, tc, te,
             z, z, z, pl[p_perm], pm[p_perm], face[p_perm], p_perm, b_off, b_tris, b_front, b_back, flags,
-            *tr_arrays, _tr.TABLES.hdr, _tr.TABLES.se, live.keys, live.vals, *arrs)
+            *tr_arrays, tarr[0], tarr[2], live.keys, live.vals, *arrs)
         if err == 101:
             cap *= 4
         elif err == 106:
@@ -326,11 +326,11 @@ def _decode_changes_body(body, tables, state):
     arrs = state.start(N, cont) if state is not None else StreamState.fresh()
     live = state.live_for(N, cont) if state is not None else _tr.LiveSet()
     while True:
-        tb = _tr.TABLES
+        tarr = _tr.TABLES.arrays  # one consistent snapshot (hdr, tri, se, cent, mem, pats, hs)
         err = decode_changes_kernel(arr, pos, N, R, C, T, 0, P, BT, NP, flags, tc, te,
                                     r_lev, r_mor, a_lev, a_mor, kind, labels, offsets, tris, front, back,
                                     z, z, z, pa_lev, pa_mor, pa_face, p_off, p_tris, p_front, p_back, palette,
-                                    optional, tb.hdr, tb.tri, tb.se, tb.cent, tb.mem, tb.pats, tb.hs, rs, need,
+                                    optional, *tarr, rs, need,
                                     live.keys, live.vals, *arrs)
         if err != -7:
             break
@@ -369,7 +369,8 @@ def _transition_prepass(cs, N, ids, kind, labels, offsets, tris, front, back, us
     c_off = np.zeros(C + 1, np.int64)
     if cells.size == 0:
         optional = np.full((C, 18), MISSING, np.int16)
-        return (ok_c, tid_c, optional, t_off, np.zeros(0, np.int64), c_off, np.zeros((0, 3), np.int64)), 0
+        return ((ok_c, tid_c, optional, t_off, np.zeros(0, np.int64), c_off, np.zeros((0, 3), np.int64)), 0,
+                _tr.TABLES.arrays)
     optional = np.ascontiguousarray(opt, np.int16).reshape(C, 18)
     Ct = cells.size
     ranks = np.zeros((Ct, 26), np.uint8)
@@ -379,8 +380,9 @@ def _transition_prepass(cs, N, ids, kind, labels, offsets, tris, front, back, us
     rows = ranks.view(np.dtype((np.void, 26))).ravel()
     uniq, inv = np.unique(rows, return_inverse=True)
     uid = _tr.TABLES.ids([u.tobytes() for u in uniq])
+    tarr = _tr.TABLES.arrays  # a snapshot holding every id above (the tables only grow)
     tid = np.where(pok == 1, uid[inv.ravel()], -1)
-    hdr = _tr.TABLES.hdr
+    hdr = tarr[0]
     good = tid >= 0
     nse = np.where(good, hdr[np.maximum(tid, 0), 2], 0)
     ncent = np.where(good, hdr[np.maximum(tid, 0), 4], 0)
@@ -394,11 +396,11 @@ def _transition_prepass(cs, N, ids, kind, labels, offsets, tris, front, back, us
     c_out = np.zeros((int(c_off[-1]), 3), np.int64)
     lev, mor = _split_ids(ids, N)
     vok = np.zeros(Ct, np.int8)
-    transition_verify_kernel(N, cells, tid, dls, lev, mor, offsets, tris, front, back, hdr, _tr.TABLES.tri,
-                             _tr.TABLES.se, _tr.TABLES.cent, _tr.TABLES.mem, t_off, t_out, c_off, c_out, vok)
+    transition_verify_kernel(N, cells, tid, dls, lev, mor, offsets, tris, front, back, hdr, tarr[1],
+                             tarr[2], tarr[3], tarr[4], t_off, t_out, c_off, c_out, vok)
     ok_c[cells] = vok
     tid_c[cells] = tid
-    return (ok_c, tid_c, optional, t_off, t_out, c_off, c_out), int(Ct)
+    return (ok_c, tid_c, optional, t_off, t_out, c_off, c_out), int(Ct), tarr
 
 
 class ChangesEncoder:

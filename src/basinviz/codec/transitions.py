@@ -7,6 +7,8 @@ flattened into arrays the numba kernels read, with an open-addressing pattern â†
 """
 from __future__ import annotations
 
+import threading
+
 import numpy as np
 from numba import njit
 
@@ -116,28 +118,33 @@ class TopologyTables:
 
     def __init__(self):
         self.index: dict = {}
-        self.hdr = np.zeros((0, 6), np.int64)
-        self.tri = np.zeros((0, 5), np.int64)
-        self.se = np.zeros(0, np.int64)
-        self.cent = np.zeros((0, 2), np.int64)
-        self.mem = np.zeros(0, np.int64)
-        self.pats = np.zeros((0, 26), np.uint8)
-        self.hs = np.full(64, -1, np.int64)
+        self._lock = threading.Lock()  # sessions encode in several threads
+        #: one tuple, replaced whole on growth: (hdr, tri, se, cent, mem, pats, hs); a reader takes it
+        #: once and gets a consistent snapshot (old ids keep their rows: the tables only grow)
+        self.arrays = (np.zeros((0, 6), np.int64), np.zeros((0, 5), np.int64), np.zeros(0, np.int64),
+                       np.zeros((0, 2), np.int64), np.zeros(0, np.int64), np.zeros((0, 26), np.uint8),
+                       np.full(64, -1, np.int64))
 
-    @property
-    def arrays(self):
-        return self.hdr, self.tri, self.se, self.cent, self.mem, self.pats, self.hs
+    hdr = property(lambda self: self.arrays[0])
+    tri = property(lambda self: self.arrays[1])
+    se = property(lambda self: self.arrays[2])
+    cent = property(lambda self: self.arrays[3])
+    mem = property(lambda self: self.arrays[4])
+    pats = property(lambda self: self.arrays[5])
+    hs = property(lambda self: self.arrays[6])
 
     def ids(self, patterns) -> np.ndarray:
-        new = [p for p in dict.fromkeys(patterns) if p not in self.index]
-        if new:
-            self._extend(new)
-        return np.array([self.index[p] for p in patterns], np.int64)
+        with self._lock:
+            new = [p for p in dict.fromkeys(patterns) if p not in self.index]
+            if new:
+                self._extend(new)
+            return np.array([self.index[p] for p in patterns], np.int64)
 
     def _extend(self, patterns):
         hdr, tri, se, cent, mem = [], [], [], [], []
         n0 = len(self.index)
-        t_off, s_off, c_off, m_off = self.tri.shape[0], self.se.shape[0], self.cent.shape[0], self.mem.shape[0]
+        o_hdr, o_tri, o_se, o_cent, o_mem, o_pats, o_hs = self.arrays
+        t_off, s_off, c_off, m_off = o_tri.shape[0], o_se.shape[0], o_cent.shape[0], o_mem.shape[0]
         for p in patterns:
             try:
                 topo = tr.pattern_topology(p)
@@ -158,23 +165,25 @@ class TopologyTables:
             s_off += topo.subedges.size
             c_off += len(topo.centroid_of)
         cat = np.concatenate
-        self.hdr = cat([self.hdr, np.array(hdr, np.int64).reshape(-1, 6)])
-        self.tri = cat([self.tri] + [t.reshape(-1, 5) for t in tri])
-        self.se = cat([self.se] + se)
-        self.cent = cat([self.cent, np.array(cent, np.int64).reshape(-1, 2)])
-        self.mem = cat([self.mem] + mem)
-        self.pats = cat([self.pats, np.frombuffer(b"".join(patterns), np.uint8).reshape(-1, 26)])
-        for i, p in enumerate(patterns):
-            self.index[p] = n0 + i
-        n = len(self.index)
-        if 2 * n > self.hs.shape[0]:
-            size = self.hs.shape[0]
+        n_hdr = cat([o_hdr, np.array(hdr, np.int64).reshape(-1, 6)])
+        n_tri = cat([o_tri] + [t.reshape(-1, 5) for t in tri])
+        n_se = cat([o_se] + se)
+        n_cent = cat([o_cent, np.array(cent, np.int64).reshape(-1, 2)])
+        n_mem = cat([o_mem] + mem)
+        n_pats = cat([o_pats, np.frombuffer(b"".join(patterns), np.uint8).reshape(-1, 26)])
+        n = n0 + len(patterns)
+        if 2 * n > o_hs.shape[0]:
+            size = o_hs.shape[0]
             while 2 * n > size:
                 size *= 4
-            self.hs = np.full(size, -1, np.int64)
-            _insert(self.hs, self.pats, 0, n)
+            n_hs = np.full(size, -1, np.int64)
+            _insert(n_hs, n_pats, 0, n)
         else:
-            _insert(self.hs, self.pats, n0, n)
+            n_hs = o_hs.copy()  # never mutate a table a reader may hold
+            _insert(n_hs, n_pats, n0, n)
+        self.arrays = (n_hdr, n_tri, n_se, n_cent, n_mem, n_pats, n_hs)
+        for i, p in enumerate(patterns):
+            self.index[p] = n0 + i
 
 
 TABLES = TopologyTables()
