@@ -554,9 +554,10 @@ class Refiner:
         ``units > 1`` refines up to that many units of the same pass level in one step (one change
         set; fewer, larger steps — what :meth:`run` uses for batch computation). With ``view_dir``,
         ``order="selective"`` refines the unit nearest the viewer to completion first (§3.2);
-        ``order="leveled"`` takes the open units of the lowest pass, nearest the viewer first, so
-        the region in view is one level ahead of its surroundings ("visualized with a higher level
-        of detail than its surrounding", §3.2) while levels still grow smoothly everywhere.
+        ``order="leveled"`` takes open units by pass level, lowest first, and within a pass nearest
+        the viewer first (each unit refined from its own pass), so the region in view is one level
+        ahead of its surroundings ("visualized with a higher level of detail than its
+        surrounding", §3.2) while levels still grow smoothly everywhere.
         """
         if order not in ("selective", "leveled"):
             raise ValueError(f"order must be 'selective' or 'leveled', got {order!r}")
@@ -566,9 +567,9 @@ class Refiner:
                 return self._initial()
             while not self.udone.all():
                 us = self._pick(view_dir, max(1, int(units)), order)
-                p = int(self.upass[us[0]])
-                cs = self._unit_pass(us, p)
-                self.history.extend((int(u), p) for u in us)  # also units with nothing to refine
+                ps = self.upass[us].astype(np.int64)
+                cs = self._unit_pass(us, ps)
+                self.history.extend(zip(us.tolist(), ps.tolist()))  # also units with nothing to refine
                 if cs is not None:
                     return cs
             return self._empty()
@@ -614,12 +615,16 @@ class Refiner:
 
     def _pick(self, view_dir, k: int, order: str = "selective") -> np.ndarray:
         open_ = np.flatnonzero(~self.udone)
+        if order == "leveled":  # lowest pass first, then nearest the viewer (or index order)
+            uo = open_ if view_dir is None else self.unit_order(view_dir)
+            uo = uo[~self.udone[uo]]
+            return uo[np.argsort(self.upass[uo], kind="stable")][:k]
         if view_dir is None:
             p = self.upass[open_].min()
             return open_[self.upass[open_] == p][:k]
         uo = self.unit_order(view_dir)
         uo = uo[~self.udone[uo]]
-        p = self.upass[uo].min() if order == "leveled" else self.upass[uo[0]]
+        p = self.upass[uo[0]]
         return uo[self.upass[uo] == p][:k]
 
     def _advance(self, u, p):
@@ -683,14 +688,17 @@ class Refiner:
         self.counters["probe_hits"] += int(hit.sum())
         return P[hit]
 
-    def _unit_pass(self, us, p: int) -> ChangeSet | None:
+    def _unit_pass(self, us, p) -> ChangeSet | None:
+        """Refine units ``us`` by one level; ``p``: their pass level (one int, or one per unit)."""
         f = self.forest
         N = self.max_level
         us = np.atleast_1d(np.asarray(us, np.int64))
-        slots = np.concatenate([self.unit_leaves(int(u)) for u in us])
+        ps = np.broadcast_to(np.asarray(p, np.int64), us.shape).copy()
+        parts = [self.unit_leaves(int(u)) for u in us]
+        slots = np.concatenate(parts)
         lev = f.lev[slots].astype(np.int64)
         kind = f.kind[slots]
-        cand = (lev <= p) & (lev < N)
+        cand = (lev <= np.repeat(ps, [len(x) for x in parts])) & (lev < N)
         gen = slots[cand & (kind == 2)]
         binm = cand & (kind == 1)
         binary = slots[binm]
@@ -701,12 +709,12 @@ class Refiner:
         focus = self._probe(slots[cand & (kind == 0)])
         targets = np.concatenate([gen, binary])
         if targets.size == 0 and len(focus) == 0:
-            for u in us:
-                self._advance(int(u), p)
+            for u, q in zip(us.tolist(), ps.tolist()):
+                self._advance(u, q)
             return None
-        cs = self._refine(targets, focus, level=p, unit=int(us[0]) if len(us) == 1 else -2)
-        for u in us:
-            self._advance(int(u), p)
+        cs = self._refine(targets, focus, level=int(ps.min()), unit=int(us[0]) if len(us) == 1 else -2)
+        for u, q in zip(us.tolist(), ps.tolist()):
+            self._advance(u, q)
         self._reopen(self._touched)
         return cs
 

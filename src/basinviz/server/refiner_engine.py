@@ -54,11 +54,12 @@ def _refiner_class():
     return Refiner
 
 
-# Session schedule (§3.2), see RefinerEngine.step: passes from SPLIT_FROM on take STEPS_PER_PASS
-# steps, the open units nearest the viewer first ("leveled" order: lowest pass first)
+# Session schedule (§3.2), see RefinerEngine.step: once any unit is at pass SPLIT_FROM, a step takes
+# 1/STEPS_PER_PASS of the open units, lowest pass first, then nearest the viewer ("leveled" order)
 SPLIT_FROM = 4
 STEPS_PER_PASS = 2
 ORDER = "leveled"
+ROOT_PASS = 3
 FRACTIONS_INTERVAL = 0.25  # seconds (progress goes every 0.5 s)
 PARALLEL_CLASSIFY_MIN = 16384  # classification batches at least this large use all numba threads
 
@@ -165,15 +166,18 @@ class RefinerEngine:
         if r.done:
             self._refresh_stats()
             return None
-        # Schedule (§3.2): each step refines the open units of the lowest pass, nearest the viewer
-        # first (Refiner order "leveled"); from pass SPLIT_FROM on a pass takes STEPS_PER_PASS
-        # steps, so the half of the model facing the viewer gets every level first ("visualized
-        # with a higher level of detail than its surrounding") while levels grow everywhere.
-        # Reopened units (tracking reached them) come first, being at a lower pass. Level-8 Game3D,
-        # in-process CPU (docs/PERFORMANCE.md "Web session"): 2 steps per pass from pass 4, 7.7 s;
-        # 2^(p-3) steps per pass, 14.4 s (more reopen chains: every group reopens its neighbours);
-        # depth-first (nearest unit to completion), 25 s. Deterministic given the view directions.
-        p, n = r.next_pass(view_dir, ORDER)
+        # Schedule (§3.2): the first pass is one step; after it every step takes half of the open
+        # units (STEPS_PER_PASS = 2), ordered by pass level, lowest first, then nearest the viewer
+        # (Refiner order "leveled", each unit refined from its own pass). So the half of the model
+        # facing the viewer gets each level first ("visualized with a higher level of detail than
+        # its surrounding") while levels grow everywhere, and units reopened by tracking are taken
+        # with the next group instead of in chains of tiny steps. Level-8 Game3D in-process, warm
+        # (docs/PERFORMANCE.md "Web session"): 64 steps, 6.4 s CPU; lowest pass only and 2^(p-3)
+        # steps per pass: 572 steps, 14 s; depth-first (nearest unit to completion): 25 s.
+        # Deterministic given the view directions: the final model depends on the grouping.
+        open_ = ~r.udone
+        n = int(open_.sum()) if r.initialized else int(r.upass.shape[0])
+        p = int(r.upass[open_].max()) if r.initialized and n else ROOT_PASS  # split once any unit is past
         units = max(1, -(-n // (STEPS_PER_PASS if p >= SPLIT_FROM else 1)))
         try:
             with numba_threads(1):
