@@ -688,3 +688,27 @@ def test_topology_tables_are_safe_across_threads(sessions, monkeypatch):
         t.join()
     assert not errors, errors
     assert len(T.TABLES.index) > 50
+
+
+def test_server_merge_keeps_optional_samples(sessions):
+    """The engine coalesces change sets into one frame; the optional samples survive, so merged
+    frames still send transition cells implied (and stay lossless on a LIVE stream)."""
+    from basinviz.server.refiner_engine import RefinerEngine
+
+    _, css = sessions["game3d_c20"]
+    merged = RefinerEngine.merge(None, list(css[2:5]))  # merge uses no engine state
+    assert merged.optional is not None and merged.optional.shape == (len(merged.ids), 18)
+    last = {}
+    for cs in css[2:5]:
+        for k, cid in enumerate(cs.ids.tolist()):
+            last[cid] = cs.optional[k]
+    for k, cid in enumerate(merged.ids.tolist()):
+        np.testing.assert_array_equal(merged.optional[k], last[cid])
+    enc, client = codec.ChangesEncoder(), codec.ClientModel()
+    for cs in [css[0], css[1], merged]:
+        d = client.feed(enc.encode(cs))
+        assert_same(cs, d)
+    _, s = codec.ChangesEncoder().encode(merged, return_stats=True)
+    assert s["transition_cells"] > 0 and s["transition_fallbacks"] == 0
+    none = RefinerEngine.merge(None, [css[2], dataclasses.replace(css[3], optional=None)])
+    assert none.optional is None  # unknown for some cell: the encoder sends transition cells explicitly
