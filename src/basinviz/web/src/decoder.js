@@ -582,6 +582,7 @@ function newState(N) {
     segLog: new Int32Array(NC), segN: 0, ptLog: new Int32Array(NC), ptN: 0, // slots filled since the reset
     tvi: new Int32Array(768), // per-cell scratch (3 per triangle), grown on demand
     live: new LiveSet(),
+    cmDirect: null, cmLog: null, cmN: 0, // ChildMasks' direct arrays (nAdded)
   };
 }
 
@@ -826,18 +827,39 @@ function predict(cx, px, py, pz, h) {
 }
 
 /** Added cells of a message by parent: (L - 1, M >> 3) → bit mask of the children (M & 7) that are added
- *  cells (open addressing, slots by cellHash, -1: empty). */
+ *  cells. Parents at levels <= 7 in direct Morton-indexed byte arrays (kept by the stream state, cleared by a
+ *  log; neighbouring cells share cache lines), deeper ones in an open-addressing table (slots by cellHash). */
+const DIRECT_LEVELS = 8;
 class ChildMasks {
-  constructor(lev, mor) {
+  constructor(st, lev, mor) {
+    if (!st.cmDirect) { st.cmDirect = new Array(DIRECT_LEVELS).fill(null); st.cmLog = new Int32Array(1024); }
+    const direct = this.direct = st.cmDirect;
+    let nDeep = 0;
+    for (let i = 0; i < lev.length; i++) if (lev[i] > DIRECT_LEVELS) nDeep++;
     let cap = 16;
-    while (cap < 2 * lev.length) cap *= 2;
+    while (cap < 2 * nDeep) cap *= 2;
     this.keys = new Float64Array(cap).fill(-1); this.vals = new Int32Array(cap);
     this.mask = cap - 1; this.shift = 32 - Math.log2(cap);
+    let log = st.cmLog, nLog = 0;
+    if (log.length < lev.length) log = st.cmLog = new Int32Array(lev.length);
     for (let i = 0; i < lev.length; i++) {
-      if (lev[i] === 0) continue;
-      const M = Math.floor(mor[i] / 8);
-      this.or(lev[i] - 1, M, 1 << (mor[i] - 8 * M));
+      const L = lev[i];
+      if (L === 0) continue;
+      const M = Math.floor(mor[i] / 8), bit = 1 << (mor[i] - 8 * M);
+      if (L <= DIRECT_LEVELS) {
+        let a = direct[L - 1];
+        if (a === null) a = direct[L - 1] = new Uint8Array(POW8[L - 1]);
+        if (a[M] === 0) log[nLog++] = (L - 1) * 2097152 + M; // 8^7 = 2^21 entries at most
+        a[M] |= bit;
+      } else this.or(L - 1, M, bit);
     }
+    this.st = st; st.cmN = nLog;
+  }
+  /** Clear the direct arrays (after the message). */
+  clear() {
+    const log = this.st.cmLog, direct = this.direct;
+    for (let i = 0; i < this.st.cmN; i++) { const l = (log[i] / 2097152) | 0; direct[l][log[i] - l * 2097152] = 0; }
+    this.st.cmN = 0;
   }
   or(L, M, bits) {
     const keys = this.keys, mask = this.mask, key = L * P2_48 + M;
@@ -846,6 +868,7 @@ class ChildMasks {
     keys[s] = key; this.vals[s] |= bits;
   }
   get(L, M) {
+    if (L < DIRECT_LEVELS) { const a = this.direct[L]; return a === null ? 0 : a[M] | 0; }
     const keys = this.keys, mask = this.mask, key = L * P2_48 + M;
     let s = cellHash(L, M, this.shift);
     for (;;) {
@@ -882,14 +905,14 @@ function predictAgreed(pt, cx, px, py, pz, h) {
  *  current cell's neighbours): one lookup each. */
 function nAdded(cx, px, py, pz, l1, hs, olx, oly, olz) {
   let set = cx.added;
-  if (set === null) set = cx.added = new ChildMasks(cx.aLev, cx.aMor);
-  const top = cx.lat - hs, sz = 2 * hs, pk = cx.pkeys, pm = cx.pmasks;
+  if (set === null) set = cx.added = new ChildMasks(cx.st, cx.aLev, cx.aMor);
+  const top = cx.lat - hs, sz = 2 * hs, pk = cx.pkeys, pm = cx.pmasks, hsh = 31 - Math.clz32(hs);
   let n = 0, np = cx.np; // parents looked up for this cell so far (decodeTransition resets cx.np)
   for (let c = 0; c < 8; c++) {
     const qx = px - (c & 1) * hs, qy = py - ((c >> 1) & 1) * hs, qz = pz - ((c >> 2) & 1) * hs;
     if (qx < 0 || qy < 0 || qz < 0 || qx > top || qy > top || qz > top) continue;
     if (qx >= olx && qx < olx + sz && qy >= oly && qy < oly + sz && qz >= olz && qz < olz + sz) continue;
-    const cx_ = qx / hs, cy_ = qy / hs, cz_ = qz / hs; // level-l1 cell coordinates
+    const cx_ = qx >> hsh, cy_ = qy >> hsh, cz_ = qz >> hsh; // level-l1 cell coordinates
     const par = morton3(cx_ >> 1, cy_ >> 1, cz_ >> 1), bit = 1 << ((cx_ & 1) | ((cy_ & 1) << 1) | ((cz_ & 1) << 2));
     let k = 0;
     while (k < np && pk[k] !== par) k++;
@@ -1430,6 +1453,7 @@ function decodeChanges(dec, buf, start, end, wantFine) {
     decodeCells(cx, rc, C, aLev, aOrg, kind, labels, triStart);
   } finally {
     cx.finish(); // the cache logs must stay complete even after an error (the arrays are reused)
+    if (cx.added !== null) cx.added.clear();
   }
   const patches = decodePatches(cx, rc, P, BT, wantFine);
   st.live.apply(rLev, rMor, aLev, aMor);
