@@ -44,7 +44,9 @@ def js_decode_bench(node, messages, snapshot_msg, *, rounds=7, warmup=3):
         return {"js_error": p.stderr[-500:]}
     j = json.loads(p.stdout)
     d = j["decoders"][0]
-    return {"js_session_Mtri_s": d["session_Mtri_s"], "js_snapshot_Mtri_s": d["snapshot_Mtri_s"],
+    return {"js_session_Mtri_s": d["session_Mtri_s"], "js_session_Mtri_s_cpu": d["session_Mtri_s_cpu"],
+            "js_snapshot_Mtri_s": d["snapshot_Mtri_s"], "js_snapshot_Mtri_s_cpu": d["snapshot_Mtri_s_cpu"],
+            "js_first_session_Mtri_s": d["first_session_Mtri_s"],  # first decode in a fresh process (cold JIT)
             "js_reference_loop_Mtri_s": j["reference_Mtri_s"],
             "js_snapshot_vs_reference": d["snapshot_Mtri_s"] / j["reference_Mtri_s"]}
 

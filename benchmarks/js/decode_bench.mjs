@@ -78,7 +78,7 @@ function timeReference(T) { // the decoder's minimum output work for T triangles
 }
 
 const median = (a) => { const s = [...a].sort((x, y) => x - y); const n = s.length; return n % 2 ? s[(n - 1) / 2] : (s[n / 2 - 1] + s[n / 2]) / 2; };
-const res = mods.map(() => ({ session: [], snapshot: [], sessionCpu: [], snapshotCpu: [] }));
+const res = mods.map(() => ({ session: [], snapshot: [], sessionCpu: [], snapshotCpu: [], first: null }));
 const ref = [], refCpu = [];
 let sessionTris = 0, snapTris = 0;
 for (let r = 0; r < warmup + rounds; r++) {
@@ -87,6 +87,7 @@ for (let r = 0; r < warmup + rounds; r++) {
     const s = timeSession(mods[k].Decoder);
     sessionTris = s.tris;
     if (r >= warmup) { res[k].session.push(s.ms); res[k].sessionCpu.push(s.cpu); }
+    if (r === 0) res[k].first = s.ms; // the very first decode of the session: cold JIT, as in a fresh page
     if (snap) {
       mods[k].clear();
       const q = timeSnapshot(mods[k].Decoder);
@@ -107,6 +108,7 @@ const out = {
     session_ms: median(res[k].session), session_Mtri_s: mtps(sessionTris, median(res[k].session)),
     snapshot_ms: snap ? median(res[k].snapshot) : null, snapshot_Mtri_s: snap ? mtps(snapTris, median(res[k].snapshot)) : null,
     session_Mtri_s_cpu: mtps(sessionTris, median(res[k].sessionCpu)),
+    first_session_Mtri_s: mtps(sessionTris, res[k].first),
     snapshot_Mtri_s_cpu: snap ? mtps(snapTris, median(res[k].snapshotCpu)) : null,
   })),
   sink,
@@ -120,5 +122,6 @@ if (table) {
     console.log(`${d.path.slice(-44).padEnd(44)} ${f(d.session_Mtri_s).padStart(8)} ${f(d.session_Mtri_s_cpu).padStart(6)} ${f(d.snapshot_Mtri_s).padStart(9)} ` +
       `${f(d.snapshot_Mtri_s_cpu).padStart(6)} ${((d.snapshot_Mtri_s ?? NaN) / out.reference_Mtri_s).toFixed(3).padStart(9)} ${(d0.session_ms / d.session_ms).toFixed(2).padStart(8)}x`);
   }
+  for (const d of out.decoders) console.log(`first (cold JIT) session decode, ${d.path.slice(-30)}: ${f(d.first_session_Mtri_s)} M triangles/s`);
   console.log(`${'reference loop (same output as the snapshot)'.padEnd(44)} ${''.padStart(8)} ${''.padStart(6)} ${f(out.reference_Mtri_s).padStart(9)} ${f(out.reference_Mtri_s_cpu).padStart(6)}`);
 } else console.log(JSON.stringify(out));
