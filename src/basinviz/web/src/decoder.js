@@ -460,36 +460,39 @@ function cellHash(L, M, shift) {
   return Math.imul(lo ^ Math.imul(hi * 32 + L, 0x27d4eb2f) ^ (lo >>> 16), 0x9e3779b1) >>> shift;
 }
 /** Exact map node id (L·2^48 + M) → 2·(live cells equal to or inside the node) + (node is itself live).
- *  Open addressing (Float64 keys, -1 empty); entries that drop to 0 are left until the next rehash. */
+ *  Open addressing (Float64 keys, -1 empty) in buckets of 8: node (L, M) lives at offset M & 7 of the buckets
+ *  probed from cellHash(L, M >> 3), so siblings (consecutive in Morton order) share a cache line. Entries that
+ *  drop to 0 are left until the next rehash. */
 class LiveSet {
   constructor() { this.init(1 << 12); this.pendM = new Float64Array(17); this.pendC = new Int32Array(17); }
   init(cap) {
     this.keys = new Float64Array(cap).fill(-1); this.vals = new Int32Array(cap); this.used = 0; this.mask = cap - 1;
-    this.shift = 32 - Math.log2(cap);
+    this.shift = 32 - Math.log2(cap / 8);
+    this.colUsed = new Int32Array(8); // entries per bucket offset: each offset is probed like its own table
   }
   // node (L, M) → key L·2^48 + M
   get(L, M) {
-    const keys = this.keys, mask = this.mask, key = L * P2_48 + M;
-    let s = cellHash(L, M, this.shift);
+    const keys = this.keys, mask = this.mask, key = L * P2_48 + M, P = Math.floor(M / 8);
+    let s = (cellHash(L, P, this.shift) << 3) | (M - 8 * P);
     for (;;) {
       const k = keys[s];
       if (k === key) return this.vals[s];
       if (k === -1) return 0;
-      s = (s + 1) & mask;
+      s = (s + 8) & mask;
     }
   }
   add(L, M, d) {
-    const keys = this.keys, mask = this.mask, key = L * P2_48 + M;
-    let s = cellHash(L, M, this.shift);
+    const keys = this.keys, mask = this.mask, key = L * P2_48 + M, P = Math.floor(M / 8);
+    let s = (cellHash(L, P, this.shift) << 3) | (M - 8 * P);
     for (;;) {
       const k = keys[s];
       if (k === key) break;
       if (k === -1) {
-        keys[s] = key; this.vals[s] = d;
-        if (2 * ++this.used > keys.length) this.grow();
+        keys[s] = key; this.vals[s] = d; this.used++;
+        if (16 * ++this.colUsed[s & 7] > keys.length) this.grow(); // no offset more than half full
         return;
       }
-      s = (s + 1) & mask;
+      s = (s + 8) & mask;
     }
     this.vals[s] += d;
   }
@@ -499,6 +502,10 @@ class LiveSet {
     for (let i = 0; i < ok.length; i++) if (ok[i] !== -1 && ov[i] !== 0) live++;
     let cap = 1 << 12;
     while (cap < 4 * live) cap *= 2;
+    let col = 0;
+    const cols = this.colUsed;
+    for (let c = 0; c < 8; c++) if (cols[c] > col) col = cols[c];
+    while (cap < 32 * col) cap *= 2; // the fullest offset ends at most a quarter full
     this.init(cap);
     for (let i = 0; i < ok.length; i++) {
       if (ok[i] === -1 || ov[i] === 0) continue;
