@@ -12,6 +12,7 @@ with adaptive models (§3.3).
 """
 from __future__ import annotations
 
+import hashlib
 from dataclasses import dataclass
 
 import numpy as np
@@ -403,20 +404,79 @@ def _transition_prepass(cs, N, ids, kind, labels, offsets, tris, front, back, us
     return (ok_c, tid_c, optional, t_off, t_out, c_off, c_out), int(Ct), tarr
 
 
+class _Reduced:
+    """A change set with some boundary patches left out (duck-typed: the fields encode_changes reads)."""
+
+    def __init__(self, cs, keep):
+        for k in ("step", "level", "max_level", "removed", "ids", "kind", "labels", "offsets", "triangles", "front",
+                  "back", "optional"):
+            setattr(self, k, getattr(cs, k, None))
+        bo = np.asarray(cs.boundary_offsets, np.int64)
+        n = np.diff(bo)
+        self.boundary_ids = np.asarray(cs.boundary_ids, np.int64)[keep]
+        self.boundary_offsets = np.concatenate([[0], np.cumsum(n[keep])]).astype(np.int64)
+        rows = np.repeat(keep, n)
+        self.boundary_triangles = np.asarray(cs.boundary_triangles).reshape(-1, 3, 3)[rows]
+        self.boundary_back = np.asarray(cs.boundary_back)[rows]
+        bf = getattr(cs, "boundary_front", None)
+        self.boundary_front = None if bf is None else np.asarray(bf)[rows]
+
+
+def _patch_digests(cs) -> list:
+    bo = np.asarray(getattr(cs, "boundary_offsets", np.zeros(1, np.int64)), np.int64)
+    tri = np.ascontiguousarray(getattr(cs, "boundary_triangles", np.zeros((0, 3, 3), np.int32)), np.int32)
+    back = np.ascontiguousarray(getattr(cs, "boundary_back", np.zeros(0, np.int16)), np.int16)
+    bf = getattr(cs, "boundary_front", None)
+    front = None if bf is None else np.ascontiguousarray(bf, np.int16)
+    out = []
+    for k in range(bo.shape[0] - 1):
+        a, b = int(bo[k]), int(bo[k + 1])
+        h = hashlib.blake2b(tri[a:b].tobytes(), digest_size=16)
+        h.update(back[a:b].tobytes())
+        if front is not None:
+            h.update(front[a:b].tobytes())
+        out.append(h.digest())
+    return out
+
+
 class ChangesEncoder:
     """Encoder side of one connection: ``encode(change_set) -> bytes`` with models and caches
-    continuing across messages (flag ``CONTINUE``). Every message must reach the client, in order."""
+    continuing across messages (flag ``CONTINUE``). Every message must reach the client, in order.
 
-    def __init__(self, *, max_level: int | None = None, tables: Tables | None = None, implied: bool = True):
+    ``skip_unchanged_patches`` (default): a boundary patch whose triangles and labels equal the
+    version this stream last sent is left out of the message — the client keeps that identical
+    version, so its model is the same (the refiner re-lists every patch of a face that a changed
+    leaf touches; most of them come out unchanged).
+    """
+
+    def __init__(self, *, max_level: int | None = None, tables: Tables | None = None, implied: bool = True,
+                 skip_unchanged_patches: bool = True):
         self.max_level = max_level
         self.tables = tables
         self.implied = implied
+        self.skip_unchanged_patches = skip_unchanged_patches
         self.state = StreamState()
+        self._sent: dict = {}  # patch id -> digest of the version the client holds
 
     def encode(self, change_set, *, return_stats: bool = False):
-        return encode_changes(change_set, max_level=self.max_level, tables=self.tables, implied=self.implied,
-                              state=self.state, return_stats=return_stats)
+        cs = change_set
+        pids = np.asarray(getattr(cs, "boundary_ids", np.zeros(0, np.int64)), np.int64)
+        digests = None
+        if self.skip_unchanged_patches and pids.size:
+            digests = _patch_digests(cs)
+            keep = np.array([self._sent.get(int(p)) != d for p, d in zip(pids.tolist(), digests)], bool)
+            if not keep.all():
+                cs = _Reduced(cs, keep)
+        out = encode_changes(cs, max_level=self.max_level, tables=self.tables, implied=self.implied,
+                             state=self.state, return_stats=return_stats)
+        if digests is not None:
+            for p, d in zip(pids.tolist(), digests):
+                self._sent[int(p)] = d
+        if return_stats:
+            out[1]["patches_skipped_unchanged"] = int(pids.size - np.asarray(cs.boundary_ids).size)
+        return out
 
     def reset(self) -> None:
         """Start a fresh stream (e.g. after a client resync): the next message does not continue."""
         self.state = StreamState()
+        self._sent = {}
