@@ -524,10 +524,11 @@ class LiveSet {
     // not read during the update, a cell's own entry is written at once)
     const pendM = this.pendM, pendC = this.pendC;
     pendM.fill(-1);
+    const fresh = this.used === 0; // an empty set: nothing is live yet (and a decoded cell set has no duplicates)
     for (let i = 0; i < lev.length; i++) {
       const L = lev[i];
       let M = mor[i];
-      if ((this.get(L, M) & 1) === (sign > 0 ? 1 : 0)) continue; // already live / not live: nothing changes
+      if (fresh ? sign < 0 : (this.get(L, M) & 1) === (sign > 0 ? 1 : 0)) continue; // already live / not live
       this.add(L, M, 3 * sign);
       for (let l = L - 1; l >= 0; l--) {
         M = Math.floor(M / 8);
