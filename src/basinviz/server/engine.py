@@ -44,7 +44,7 @@ class Engine(Protocol):
         """Binary frames sent once before the first change set (tables, catalog)."""
 
     def step(self, view_dir: np.ndarray | None) -> StepResult | None:
-        """Refine one progressive unit (§3.2); ``None`` when the model is complete."""
+        """Refine the next group of progressive units (§3.2); ``None`` when the model is complete."""
 
     def snapshot(self) -> Any:
         """The whole current model as one change set for a fresh client (resync)."""

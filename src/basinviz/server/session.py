@@ -4,8 +4,9 @@ Three coroutines per session:
 
 * the *receiver* validates control messages and applies them (an invalid one gets an
   ``error`` frame; the session goes on);
-* the *worker* asks the engine for one progressive unit at a time in a thread executor
-  (numba releases the GIL), always with the latest view direction (selective refinement);
+* the *worker* asks the engine for one step at a time in a thread executor (numba releases
+  the GIL), always with the latest view direction (selective refinement: a step is a group of
+  progressive units, nearest the viewer first; see ``RefinerEngine.step``);
 * the *sender* takes every change set produced since its last send, merges them into one
   (backpressure: a slow client gets fewer, larger updates instead of an unbounded queue),
   encodes and sends them. Geometry frames are one ``codec.ChangesEncoder`` stream per
@@ -14,7 +15,8 @@ Three coroutines per session:
   stream before the snapshot (the client makes a new ``Decoder`` on ``reset``/``started``).
 
 Closing the socket cancels the coroutines and sets the engine's cancel flag; at most the
-step in flight finishes (steps are one progressive unit, well under a second).
+step in flight finishes (a level-8 Game3D step takes at most ≈ 0.5 s; the engine also aborts
+at its next classification batch).
 """
 from __future__ import annotations
 
