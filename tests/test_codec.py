@@ -19,12 +19,18 @@ from basinviz.octree.refine import Refiner
 
 # ---------------------------------------------------------------- helpers
 
-def assert_same(cs, d, *, all_patches=True):
+def assert_same(cs, d, *, everything=True):
     """The decoded change set equals the source exactly (cells as a set, triangles in order).
-    ``all_patches=False``: the decoded patches are a subset (a stream leaves unchanged ones out)."""
-    assert sorted(cs.removed.tolist()) == sorted(d.removed.tolist())
+    ``everything=False``: decoded cells / removals / patches are subsets (a stream leaves out what
+    the client holds identically; such tests compare the models as well)."""
     src = {int(i): k for k, i in enumerate(cs.ids)}
-    assert sorted(src) == sorted(d.ids.tolist())
+    if everything:
+        assert sorted(cs.removed.tolist()) == sorted(d.removed.tolist())
+        assert sorted(src) == sorted(d.ids.tolist())
+    else:
+        skipped = set(src) - set(d.ids.tolist())
+        assert set(d.ids.tolist()) <= set(src)
+        assert set(d.removed.tolist()) == set(cs.removed.tolist()) - skipped  # left out: removed + re-added
     for k, cid in enumerate(d.ids.tolist()):
         j = src[cid]
         a, b = cs.offsets[j], cs.offsets[j + 1]
@@ -35,7 +41,7 @@ def assert_same(cs, d, *, all_patches=True):
         np.testing.assert_array_equal(cs.labels[j], d.labels[k])
         assert int(cs.kind[j]) == int(d.kind[k])
     bs = {int(i): k for k, i in enumerate(cs.boundary_ids)}
-    if all_patches:
+    if everything:
         assert sorted(bs) == sorted(d.boundary_ids.tolist())
     else:
         assert set(d.boundary_ids.tolist()) <= set(bs)
@@ -94,7 +100,7 @@ def test_real_session_round_trip_and_replay(sessions, name, stream):
     for cs in css:
         msg = enc.encode(cs) if stream else codec.encode_changes(cs)
         d = client.feed(msg)
-        assert_same(cs, d, all_patches=not stream)
+        assert_same(cs, d, everything=not stream)
         replay.apply(cs)
     # the client's model equals the octree's own replay, triangle for triangle
     t1, f1, b1, k1 = client.arrays()
@@ -439,7 +445,7 @@ def test_stream_encoder_is_lossless_smaller_and_needs_order():
     while not r.done:  # the server's schedule: several small steps per pass
         p = int(r.upass[~r.udone].min()) if r.initialized and (~r.udone).any() else 3
         css.append(r.step(None, units=max(1, 64 >> max(0, p - 4))))
-    enc = codec.ChangesEncoder(skip_unchanged_patches=False)
+    enc = codec.ChangesEncoder(skip_unchanged=False)
     stream = [enc.encode(cs) for cs in css]
     client = codec.ClientModel()
     client.feed(codec.encode_tables())
@@ -521,7 +527,7 @@ def test_transition_mismatch_falls_back_to_explicit(sessions):
     assert s["transition_fallbacks"] == len(bad) + 2, s
     assert s["implied_transition_cells"] == int((cs.kind == 3).sum()) - len(bad) - 2
     assert_same(cs2, codec.decode(msg))
-    enc = codec.ChangesEncoder(skip_unchanged_patches=False)  # and inside a stream (flag LIVE from message 2)
+    enc = codec.ChangesEncoder(skip_unchanged=False)  # and inside a stream (flag LIVE from message 2)
     client = codec.ClientModel()
     _, css = sessions["game3d_c20"]
     for c in css:
@@ -676,7 +682,7 @@ def test_topology_tables_are_safe_across_threads(sessions, monkeypatch):
 
     def work(order):
         try:
-            enc, client = codec.ChangesEncoder(skip_unchanged_patches=False), codec.ClientModel()
+            enc, client = codec.ChangesEncoder(skip_unchanged=False), codec.ClientModel()
             for cs in (css if order else css[::-1]):
                 if order:
                     assert_same(cs, client.feed(enc.encode(cs)))
@@ -708,7 +714,7 @@ def test_server_merge_keeps_optional_samples(sessions):
             last[cid] = cs.optional[k]
     for k, cid in enumerate(merged.ids.tolist()):
         np.testing.assert_array_equal(merged.optional[k], last[cid])
-    enc, client = codec.ChangesEncoder(skip_unchanged_patches=False), codec.ClientModel()
+    enc, client = codec.ChangesEncoder(skip_unchanged=False), codec.ClientModel()
     for cs in [css[0], css[1], merged]:
         d = client.feed(enc.encode(cs))
         assert_same(cs, d)
@@ -718,26 +724,42 @@ def test_server_merge_keeps_optional_samples(sessions):
     assert none.optional is None  # unknown for some cell: the encoder sends transition cells explicitly
 
 
-def test_stream_leaves_unchanged_patches_out(sessions):
-    """The refiner re-lists every patch of a touched box face; the stream sends only those whose
-    triangles changed since it last sent them: fewer bytes, the client's model is the same."""
+def test_stream_leaves_unchanged_cells_and_patches_out(sessions):
+    """The refiner re-meshes every neighbour of a refined cell and re-lists every patch of a
+    touched box face; the stream sends only what changed since it last sent it: fewer bytes, the
+    client's model is the same."""
     _, css = sessions["game3d_c20"]
-    full, skip = codec.ChangesEncoder(skip_unchanged_patches=False), codec.ChangesEncoder()
+    full, skip = codec.ChangesEncoder(skip_unchanged=False), codec.ChangesEncoder()
     c_full, c_skip, replay = codec.ClientModel(), codec.ClientModel(), Model()
-    n_full = n_skip = skipped = 0
+    n_full = n_skip = skipped = cskipped = 0
     for cs in css:
         m1 = full.encode(cs)
         m2, s = skip.encode(cs, return_stats=True)
         skipped += s["patches_skipped_unchanged"]
+        cskipped += s["cells_skipped_unchanged"]
         n_full += len(m1)
         n_skip += len(m2)
         c_full.feed(m1)
         c_skip.feed(m2)
         replay.apply(cs)
-    assert skipped > 0 and n_skip < n_full
+    assert skipped > 0 and cskipped > 0 and n_skip < 0.9 * n_full
     for a, b, c in zip(c_skip.arrays(), c_full.arrays(), replay.soup()):
         np.testing.assert_array_equal(a, b)
         np.testing.assert_array_equal(a, c)
     skip.reset()  # a fresh stream sends everything again
     m, s = skip.encode(css[-1], return_stats=True)
-    assert s["patches_skipped_unchanged"] == 0
+    assert s["patches_skipped_unchanged"] == 0 and s["cells_skipped_unchanged"] == 0
+    # a re-added cell that did change is sent (and replaces the client's version)
+    enc, client = codec.ChangesEncoder(), codec.ClientModel()
+    client.feed(enc.encode(css[0]))
+    cs = css[0]
+    k = int(np.flatnonzero(np.diff(cs.offsets) > 0)[0])
+    tris = cs.triangles.copy()
+    tris[cs.offsets[k], 0, 0] += 1
+    again = dataclasses.replace(cs, step=cs.step + 1, removed=cs.ids.copy(), triangles=tris)
+    d, s = None, None
+    m, s = enc.encode(again, return_stats=True)
+    d = client.feed(m)
+    assert s["cells_skipped_unchanged"] == len(cs.ids) - 1
+    assert d.ids.tolist() == [int(cs.ids[k])]
+    np.testing.assert_array_equal(client.cells[int(cs.ids[k])][2], tris[cs.offsets[k]:cs.offsets[k + 1]])

@@ -20,8 +20,8 @@ import numpy as np
 from ..lattice import FINE, LEVEL_SHIFT, MAX_LEVEL
 from .errors import CodecError
 from .framing import T_CHANGES, frame, get_varint, put_varint
-from .kernels import (ACCOUNT, ACCOUNT_DETAIL, CACHE_BITS, ERRORS, MISSING, decode_changes_kernel, encode_changes_kernel,
-                      transition_ranks_kernel, transition_verify_kernel)
+from .kernels import (ACCOUNT, ACCOUNT_DETAIL, CACHE_BITS, ERRORS, MISSING, cell_hash_kernel as _cell_hash_kernel,
+                      decode_changes_kernel, encode_changes_kernel, transition_ranks_kernel, transition_verify_kernel)
 from .models import MAX_PALETTE, MAX_TRANSITION_TRIS, N_PROBS
 from .tables_codec import Tables, default_tables
 from . import transitions as _tr
@@ -405,21 +405,42 @@ def _transition_prepass(cs, N, ids, kind, labels, offsets, tris, front, back, us
 
 
 class _Reduced:
-    """A change set with some boundary patches left out (duck-typed: the fields encode_changes reads)."""
+    """A change set with some cells / boundary patches left out (duck-typed: the fields
+    ``encode_changes`` reads). ``rem_keep``/``add_keep``/``patch_keep``: boolean masks."""
 
-    def __init__(self, cs, keep):
-        for k in ("step", "level", "max_level", "removed", "ids", "kind", "labels", "offsets", "triangles", "front",
-                  "back", "optional"):
+    def __init__(self, cs, rem_keep=None, add_keep=None, patch_keep=None):
+        for k in ("step", "level", "max_level"):
             setattr(self, k, getattr(cs, k, None))
-        bo = np.asarray(cs.boundary_offsets, np.int64)
-        n = np.diff(bo)
-        self.boundary_ids = np.asarray(cs.boundary_ids, np.int64)[keep]
-        self.boundary_offsets = np.concatenate([[0], np.cumsum(n[keep])]).astype(np.int64)
-        rows = np.repeat(keep, n)
-        self.boundary_triangles = np.asarray(cs.boundary_triangles).reshape(-1, 3, 3)[rows]
-        self.boundary_back = np.asarray(cs.boundary_back)[rows]
+        self.removed = np.asarray(cs.removed, np.int64)
+        if rem_keep is not None:
+            self.removed = self.removed[rem_keep]
+        self.ids, self.kind, self.labels = np.asarray(cs.ids, np.int64), np.asarray(cs.kind), np.asarray(cs.labels)
+        self.offsets, self.triangles = np.asarray(cs.offsets, np.int64), np.asarray(cs.triangles).reshape(-1, 3, 3)
+        self.front, self.back = np.asarray(cs.front), np.asarray(cs.back)
+        self.optional = getattr(cs, "optional", None)
+        if add_keep is not None:
+            n = np.diff(self.offsets)
+            rows = np.repeat(add_keep, n)
+            self.ids, self.kind, self.labels = self.ids[add_keep], self.kind[add_keep], self.labels[add_keep]
+            self.offsets = np.concatenate([[0], np.cumsum(n[add_keep])]).astype(np.int64)
+            self.triangles, self.front, self.back = self.triangles[rows], self.front[rows], self.back[rows]
+            if self.optional is not None:
+                self.optional = np.asarray(self.optional)[add_keep]
+        self.boundary_ids = np.asarray(getattr(cs, "boundary_ids", np.zeros(0, np.int64)), np.int64)
+        self.boundary_offsets = np.asarray(getattr(cs, "boundary_offsets", np.zeros(1, np.int64)), np.int64)
+        self.boundary_triangles = np.asarray(getattr(cs, "boundary_triangles", np.zeros((0, 3, 3), np.int32)))
+        self.boundary_back = np.asarray(getattr(cs, "boundary_back", np.zeros(0, np.int16)))
         bf = getattr(cs, "boundary_front", None)
-        self.boundary_front = None if bf is None else np.asarray(bf)[rows]
+        self.boundary_front = None if bf is None else np.asarray(bf)
+        if patch_keep is not None:
+            n = np.diff(self.boundary_offsets)
+            rows = np.repeat(patch_keep, n)
+            self.boundary_ids = self.boundary_ids[patch_keep]
+            self.boundary_offsets = np.concatenate([[0], np.cumsum(n[patch_keep])]).astype(np.int64)
+            self.boundary_triangles = self.boundary_triangles.reshape(-1, 3, 3)[rows]
+            self.boundary_back = self.boundary_back[rows]
+            if self.boundary_front is not None:
+                self.boundary_front = self.boundary_front[rows]
 
 
 def _patch_digests(cs) -> list:
@@ -443,40 +464,82 @@ class ChangesEncoder:
     """Encoder side of one connection: ``encode(change_set) -> bytes`` with models and caches
     continuing across messages (flag ``CONTINUE``). Every message must reach the client, in order.
 
-    ``skip_unchanged_patches`` (default): a boundary patch whose triangles and labels equal the
-    version this stream last sent is left out of the message — the client keeps that identical
-    version, so its model is the same (the refiner re-lists every patch of a face that a changed
-    leaf touches; most of them come out unchanged).
+    ``skip_unchanged`` (default): what the client already holds identically is not sent again —
+    a cell that the change set removes and re-adds with the same kind, corner labels and
+    triangles (the refiner re-meshes every neighbour of a refined cell; more than half of them
+    come out unchanged) is left out of both lists, and a boundary patch equal to the version the
+    stream last sent is left out. The client's model is the same as with every change sent
+    (128-bit content digests of what was sent; no format change).
     """
 
     def __init__(self, *, max_level: int | None = None, tables: Tables | None = None, implied: bool = True,
-                 skip_unchanged_patches: bool = True):
+                 skip_unchanged: bool = True):
         self.max_level = max_level
         self.tables = tables
         self.implied = implied
-        self.skip_unchanged_patches = skip_unchanged_patches
+        self.skip_unchanged = skip_unchanged
         self.state = StreamState()
         self._sent: dict = {}  # patch id -> digest of the version the client holds
+        self._cells: dict = {}  # cell id -> 128-bit digest of the version the client holds
 
     def encode(self, change_set, *, return_stats: bool = False):
         cs = change_set
         pids = np.asarray(getattr(cs, "boundary_ids", np.zeros(0, np.int64)), np.int64)
-        digests = None
-        if self.skip_unchanged_patches and pids.size:
-            digests = _patch_digests(cs)
-            keep = np.array([self._sent.get(int(p)) != d for p, d in zip(pids.tolist(), digests)], bool)
-            if not keep.all():
-                cs = _Reduced(cs, keep)
+        p_dig = c_dig = None
+        rem_keep = add_keep = patch_keep = None
+        n_cells_skipped = 0
+        if self.skip_unchanged:
+            if pids.size:
+                p_dig = _patch_digests(cs)
+                patch_keep = np.array([self._sent.get(int(p)) != d for p, d in zip(pids.tolist(), p_dig)], bool)
+            ids = np.asarray(cs.ids, np.int64)
+            rem = np.asarray(cs.removed, np.int64)
+            c_dig = _cell_digests(cs)
+            if ids.size and rem.size:
+                again = np.isin(ids, rem)
+                if again.any():
+                    held = self._cells
+                    same = np.zeros(ids.size, bool)
+                    for k in np.flatnonzero(again).tolist():
+                        same[k] = held.get(int(ids[k])) == c_dig[k]
+                    if same.any():
+                        n_cells_skipped = int(same.sum())
+                        add_keep = ~same
+                        rem_keep = ~np.isin(rem, ids[same])
+        if rem_keep is not None or (patch_keep is not None and not patch_keep.all()):
+            cs = _Reduced(cs, rem_keep, add_keep, patch_keep)
         out = encode_changes(cs, max_level=self.max_level, tables=self.tables, implied=self.implied,
                              state=self.state, return_stats=return_stats)
-        if digests is not None:
-            for p, d in zip(pids.tolist(), digests):
+        if p_dig is not None:
+            for p, d in zip(pids.tolist(), p_dig):
                 self._sent[int(p)] = d
+        if c_dig is not None:
+            held = self._cells
+            for cid in np.asarray(cs.removed, np.int64).tolist():
+                held.pop(cid, None)
+            kept = c_dig if add_keep is None else [d for d, k in zip(c_dig, add_keep.tolist()) if k]
+            for cid, d in zip(np.asarray(cs.ids, np.int64).tolist(), kept):
+                held[cid] = d
         if return_stats:
             out[1]["patches_skipped_unchanged"] = int(pids.size - np.asarray(cs.boundary_ids).size)
+            out[1]["cells_skipped_unchanged"] = n_cells_skipped
         return out
 
     def reset(self) -> None:
         """Start a fresh stream (e.g. after a client resync): the next message does not continue."""
         self.state = StreamState()
         self._sent = {}
+        self._cells = {}
+
+
+def _cell_digests(cs) -> list:
+    """128-bit content digest (two independent 64-bit hashes) per added cell: kind, labels, triangles."""
+    ids = np.asarray(cs.ids, np.int64)
+    if ids.size == 0:
+        return []
+    h = np.zeros((ids.size, 2), np.uint64)
+    _cell_hash_kernel(np.ascontiguousarray(cs.kind, np.uint8), np.ascontiguousarray(cs.labels, np.int16).reshape(-1, 8),
+                      np.ascontiguousarray(cs.offsets, np.int64),
+                      np.ascontiguousarray(cs.triangles, np.int32).reshape(-1, 9),
+                      np.ascontiguousarray(cs.front, np.int16), np.ascontiguousarray(cs.back, np.int16), h)
+    return [(int(a) << 64) | int(b) for a, b in h.tolist()]
