@@ -627,7 +627,7 @@ class CellCtx {
     this.pred = 0; this.pred2 = 0; this.has2 = false; // parent prediction (predict())
     this.plabs = new Int32Array(8); this.pcnts = new Int32Array(8); this.podd = new Int32Array(3);
     this.aMor = EMPTY_F64; this.aLev = EMPTY_I32; this.added = null; this.lat = Math.pow(2, N); // nAdded()
-    this.pkeys = new Float64Array(32); this.pmasks = new Int32Array(32); this.np = 0;
+    this.nbMask = new Int32Array(27);
     this.present = new Uint8Array(26); this.slab = new Int32Array(26); this.dl = new Int32Array(26);
     this.pat = new Uint8Array(26); this.vp = new Int32Array(3 * 60); this.cp = new Int32Array(3 * 64);
   }
@@ -907,27 +907,42 @@ function predictAgreed(pt, cx, px, py, pz, h) {
   return 2 * n - 1; // 1 + 2(n - 1) + u with u = 0
 }
 
-/** How many of the 8 level-l1 cells (lattice edge hs) with lattice point p as a corner are added cells of this
- *  message (cx.added: ChildMasks of the added cells, built on first use). Those inside the current cell (origin
- *  o, edge 2·hs) are skipped: an added cell holds no other added cell. The others have at most 3 parents (the
- *  current cell's neighbours): one lookup each. */
-function nAdded(cx, px, py, pz, l1, hs, olx, oly, olz) {
+// nAdded: the level-(l+1) cells with optional point i of a level-l cell (origin K in level-l cell units) as a
+// corner are, in level-(l+1) units, C = 2K + g_i - offset(c); their parent is the level-l neighbour K + n,
+// n_a = floor(d_a / 2) for d = g_i - offset(c), and they are its child d mod 2. NB_LIST[8i + k] = neighbour
+// index (n + 1 in base 3) * 8 + child, for the candidates outside the cell (n != 0; an added cell holds no other).
+const NB_LIST = new Int32Array(26 * 8), NB_COUNT = new Int32Array(26);
+const NB_X = new Int32Array(27), NB_Y = new Int32Array(27), NB_Z = new Int32Array(27);
+for (let nb = 0; nb < 27; nb++) { NB_X[nb] = (nb % 3) - 1; NB_Y[nb] = (((nb / 3) | 0) % 3) - 1; NB_Z[nb] = ((nb / 9) | 0) - 1; }
+for (let i = 8; i < 26; i++) {
+  const g = [SAMPLE_X[i], SAMPLE_Y[i], SAMPLE_Z[i]];
+  for (let c = 0; c < 8; c++) {
+    const d = [0, 1, 2].map((a) => g[a] - ((c >> a) & 1));
+    const n = d.map((v) => Math.floor(v / 2)), ch = d.map((v, a) => v - 2 * n[a]);
+    const nb = (n[0] + 1) + 3 * (n[1] + 1) + 9 * (n[2] + 1);
+    if (nb === 13) continue;
+    NB_LIST[8 * i + NB_COUNT[i]++] = nb * 8 + (ch[0] | (ch[1] << 1) | (ch[2] << 2));
+  }
+}
+
+/** How many of the 8 level-(L+1) cells with optional point i of the current level-L cell (coordinates K in
+ *  level-L cell units) as a corner are added cells of this message (cx.added: ChildMasks of the added cells,
+ *  built on first use; cx.nbMask: the neighbours' child masks, per cell, -1 until looked up). */
+function nAdded(cx, i, L, kx, ky, kz) {
   let set = cx.added;
   if (set === null) set = cx.added = new ChildMasks(cx.st, cx.aLev, cx.aMor);
-  const top = cx.lat - hs, sz = 2 * hs, pk = cx.pkeys, pm = cx.pmasks, hsh = 31 - Math.clz32(hs);
-  let n = 0, np = cx.np; // parents looked up for this cell so far (decodeTransition resets cx.np)
-  for (let c = 0; c < 8; c++) {
-    const qx = px - (c & 1) * hs, qy = py - ((c >> 1) & 1) * hs, qz = pz - ((c >> 2) & 1) * hs;
-    if (qx < 0 || qy < 0 || qz < 0 || qx > top || qy > top || qz > top) continue;
-    if (qx >= olx && qx < olx + sz && qy >= oly && qy < oly + sz && qz >= olz && qz < olz + sz) continue;
-    const cx_ = qx >> hsh, cy_ = qy >> hsh, cz_ = qz >> hsh; // level-l1 cell coordinates
-    const par = morton3(cx_ >> 1, cy_ >> 1, cz_ >> 1), bit = 1 << ((cx_ & 1) | ((cy_ & 1) << 1) | ((cz_ & 1) << 2));
-    let k = 0;
-    while (k < np && pk[k] !== par) k++;
-    if (k === np) { pk[np] = par; pm[np] = set.get(l1 - 1, par); np++; }
-    if (pm[k] & bit) n++;
+  const nbm = cx.nbMask, lim = 1 << L, b = 8 * i, cnt = NB_COUNT[i];
+  let n = 0;
+  for (let k = 0; k < cnt; k++) {
+    const e = NB_LIST[b + k], nb = e >> 3;
+    let m = nbm[nb];
+    if (m < 0) {
+      const x = kx + NB_X[nb], y = ky + NB_Y[nb], z = kz + NB_Z[nb];
+      m = x < 0 || y < 0 || z < 0 || x >= lim || y >= lim || z >= lim ? 0 : set.get(L, morton3(x, y, z));
+      nbm[nb] = m;
+    }
+    if ((m >> (e & 7)) & 1) n++;
   }
-  cx.np = np;
   return n;
 }
 const SPREAD8 = new Int32Array(256);
@@ -947,7 +962,8 @@ function decodeTransition(cx, rc, labels, s, L, olx, oly, olz, sz, ox, oy, oz, S
   if (sz < 2) throw new CodecError(BAD_PATTERN);
   const pt = cx.pt, present = cx.present, slab = cx.slab, palette = cx.palette, NP = cx.NP, pbits = cx.pbits;
   const hs = sz >> 1;
-  cx.np = 0; // nAdded's memo of neighbour child masks (at most 6 face + 12 edge neighbours per cell)
+  cx.nbMask.fill(-1); // nAdded's neighbour child masks for this cell
+  const kx = olx / sz, ky = oly / sz, kz = olz / sz;
   for (let i = 0; i < 8; i++) { present[i] = 1; slab[i] = labels[8 * s + i]; }
   let npm = 0, npc = 0;
   for (let idx = 0; idx < 18; idx++) {
@@ -958,9 +974,9 @@ function decodeTransition(cx, rc, labels, s, L, olx, oly, olz, sz, ox, oy, oz, S
     let held = hk === key ? 1 : 0, v = held ? pt[slot + 1] : 0;
     if (!held) {
       let ctx;
-      if (FACE_MIDS[4 * i] >= 0) ctx = Math.min(nAdded(cx, px, py, pz, L + 1, hs, olx, oly, olz), 2) + 3 * Math.min(npc, 1);
+      if (FACE_MIDS[4 * i] >= 0) ctx = Math.min(nAdded(cx, i, L, kx, ky, kz), 2) + 3 * Math.min(npc, 1);
       else if (present[MID_FACES[2 * i]] || present[MID_FACES[2 * i + 1]]) ctx = -1;
-      else ctx = 6 + 2 * Math.min(nAdded(cx, px, py, pz, L + 1, hs, olx, oly, olz), 2) + Math.min(npm, 1);
+      else ctx = 6 + 2 * Math.min(nAdded(cx, i, L, kx, ky, kz), 2) + Math.min(npm, 1);
       if (ctx < 0 || rc.bit(O.OPRES + ctx)) {
         held = 1;
         const cls = predict(cx, px, py, pz, hs);
