@@ -790,10 +790,23 @@ function ptFind(pt, px, py, pz) {
   return pt[slot] === ((px >> 6) * 1025 + (py >> 6)) * 1025 + (pz >> 6) ? slot : -1;
 }
 
+// Corner-cache slot (2·fold6) and key of the cell's 3×3×3 half-grid points, from per-axis parts (fold6 and the
+// key are sums / XORs of per-axis terms): HG_F[a·3 + x] and HG_K[a·3 + x] for coordinate x ∈ {0,1,2} on axis a.
+const HG_F = new Int32Array(9), HG_K = new Int32Array(9);
+function halfGrid(olx, oly, olz, hs) {
+  for (let x = 0; x < 3; x++) {
+    const px = olx + x * hs, py = oly + x * hs, pz = olz + x * hs;
+    HG_F[x] = fold1(px); HG_F[3 + x] = fold1(py) << 1; HG_F[6 + x] = fold1(pz) << 2;
+    HG_K[x] = (px >> 6) * 1050625; HG_K[3 + x] = (py >> 6) * 1025; HG_K[6 + x] = pz >> 6;
+  }
+}
+
 /** 1 if the corner cache holds one of the 18 optional points of the cell (lattice origin, half size hs). */
 function hasOptional(pt, olx, oly, olz, hs) {
+  halfGrid(olx, oly, olz, hs);
   for (let i = 8; i < 26; i++) {
-    if (ptFind(pt, olx + SAMPLE_X[i] * hs, oly + SAMPLE_Y[i] * hs, olz + SAMPLE_Z[i] * hs) >= 0) return 1;
+    const x = SAMPLE_X[i], y = 3 + SAMPLE_Y[i], z = 6 + SAMPLE_Z[i];
+    if (pt[2 * (HG_F[x] ^ HG_F[y] ^ HG_F[z])] === HG_K[x] + HG_K[y] + HG_K[z]) return 1;
   }
   return 0;
 }
@@ -963,13 +976,15 @@ function decodeTransition(cx, rc, labels, s, L, olx, oly, olz, sz, ox, oy, oz, S
   const pt = cx.pt, present = cx.present, slab = cx.slab, palette = cx.palette, NP = cx.NP, pbits = cx.pbits;
   const hs = sz >> 1;
   cx.nbMask.fill(-1); // nAdded's neighbour child masks for this cell
+  halfGrid(olx, oly, olz, hs);
   const kx = olx / sz, ky = oly / sz, kz = olz / sz;
   for (let i = 0; i < 8; i++) { present[i] = 1; slab[i] = labels[8 * s + i]; }
   let npm = 0, npc = 0;
   for (let idx = 0; idx < 18; idx++) {
     const i = OPT_ORDER[idx];
     const px = olx + SAMPLE_X[i] * hs, py = oly + SAMPLE_Y[i] * hs, pz = olz + SAMPLE_Z[i] * hs;
-    const slot = 2 * fold6(px, py, pz), key = ((px >> 6) * 1025 + (py >> 6)) * 1025 + (pz >> 6);
+    const gx = SAMPLE_X[i], gy = 3 + SAMPLE_Y[i], gz = 6 + SAMPLE_Z[i];
+    const slot = 2 * (HG_F[gx] ^ HG_F[gy] ^ HG_F[gz]), key = HG_K[gx] + HG_K[gy] + HG_K[gz];
     const hk = pt[slot];
     let held = hk === key ? 1 : 0, v = held ? pt[slot + 1] : 0;
     if (!held) {
