@@ -218,6 +218,40 @@ def _curvature(slots, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick):
     return out
 
 
+@njit(cache=True)
+def _curved(slots, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, threshold):
+    """``_curvature(...) >= threshold`` without finishing a leaf once one neighbour's angle reaches
+    the threshold (the angle is monotone in the cosine, so the answer is the same)."""
+    out = np.zeros(slots.shape[0], np.bool_)
+    nb = np.empty(26, np.int64)
+    nb2 = np.empty(26, np.int64)
+    for k in range(slots.shape[0]):
+        i = slots[k]
+        m = _rep_normal(i, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, nb)
+        n0 = rep[i, 0]
+        n1 = rep[i, 1]
+        n2 = rep[i, 2]
+        if n0 == 0 and n1 == 0 and n2 == 0:
+            out[k] = True  # inf
+            continue
+        seen = False
+        hit = False
+        for q in range(m):
+            j = nb[q]
+            if stamp[j] != tick:
+                _rep_normal(j, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, nb2)
+            if rep[j, 0] == 0 and rep[j, 1] == 0 and rep[j, 2] == 0:
+                continue
+            seen = True
+            d = np.float64(n0) * rep[j, 0] + np.float64(n1) * rep[j, 1] + np.float64(n2) * rep[j, 2]
+            d = min(1.0, max(-1.0, d))
+            if np.degrees(np.arccos(d)) >= threshold:
+                hit = True
+                break
+        out[k] = hit or not seen  # no neighbour normal: inf
+    return out
+
+
 @dataclass(frozen=True)
 class RefinerSettings:
     max_level: int
@@ -641,14 +675,27 @@ class Refiner:
         N = self.max_level
         slots = np.ascontiguousarray(slots, np.int64)
         self._sync()
+        self._scratch()
+        return _curvature(slots, f.org, f.lev, f.kind, f.lab, self.normal, N, f.nodes.keys_arr, f.nodes.vals_arr,
+                          self._rep, self._stamp, self._tick)
+
+    def _curved(self, slots) -> np.ndarray:
+        """``curvature_of(slots) >= curvature`` (§3.1.1), stopping at the first neighbour over it."""
+        f = self.forest
+        slots = np.ascontiguousarray(slots, np.int64)
+        self._sync()
+        self._scratch()
+        return _curved(slots, f.org, f.lev, f.kind, f.lab, self.normal, self.max_level, f.nodes.keys_arr,
+                       f.nodes.vals_arr, self._rep, self._stamp, self._tick, self.settings.curvature)
+
+    def _scratch(self) -> None:
+        """Curvature scratch at least as long as the slot arrays, with a fresh stamp value."""
         n = self.normal.shape[0]
         if self._rep.shape[0] < n or self._tick >= np.iinfo(np.int32).max:
             self._rep = np.zeros((n, 3), np.float32)
             self._stamp = np.zeros(n, np.int32)
             self._tick = 0
         self._tick += 1
-        return _curvature(slots, f.org, f.lev, f.kind, f.lab, self.normal, N, f.nodes.keys_arr, f.nodes.vals_arr,
-                          self._rep, self._stamp, self._tick)
 
     def _probe(self, slots) -> np.ndarray:
         """Probe simple leaves (missed-parts guard); returns probe points (lattice) that disagree."""
@@ -704,8 +751,7 @@ class Refiner:
         binary = slots[binm]
         if self.settings.curvature > 0 and binary.size:
             self._sync()
-            curv = self.curvature_of(binary)
-            binary = binary[curv >= self.settings.curvature]
+            binary = binary[self._curved(binary)]
         focus = self._probe(slots[cand & (kind == 0)])
         targets = np.concatenate([gen, binary])
         if targets.size == 0 and len(focus) == 0:
