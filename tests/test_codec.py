@@ -763,3 +763,22 @@ def test_stream_leaves_unchanged_cells_and_patches_out(sessions):
     assert s["cells_skipped_unchanged"] == len(cs.ids) - 1
     assert d.ids.tolist() == [int(cs.ids[k])]
     np.testing.assert_array_equal(client.cells[int(cs.ids[k])][2], tris[cs.offsets[k]:cs.offsets[k + 1]])
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.integers(0, 2**32 - 1))
+def test_random_change_sets_with_random_samples_round_trip(seed):
+    """Garbage optional samples (any labels, any presence) never break the encoder: a transition
+    cell whose samples do not rebuild its triangles goes explicit; the round trip stays exact."""
+    cs = random_change_set(seed)
+    rng = np.random.default_rng(seed)
+    C = len(cs.ids)
+    opt = rng.choice(np.array([-32768, -32768, -3, 0, 1, 2, 77], np.int16), (C, 18))
+    cs = dataclasses.replace(cs, optional=opt)
+    msg, s = codec.encode_changes(cs, return_stats=True)
+    assert s["transition_candidates"] == int((cs.kind == 3).sum())
+    assert_same(cs, codec.decode(msg))
+    enc = codec.ChangesEncoder(skip_unchanged=False)
+    st_ = codec.StreamState()
+    for c in (cs, dataclasses.replace(cs, step=cs.step + 1, removed=cs.ids.copy())):
+        assert_same(c, codec.decode(enc.encode(c), state=st_))

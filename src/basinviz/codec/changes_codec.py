@@ -196,7 +196,12 @@ def encode_changes(change_set, *, max_level: int | None = None, tables: Tables |
     p_perm = np.argsort(b_ids, kind="stable")
     if P > 1 and (np.diff(b_ids[p_perm]) == 0).any():
         raise CodecError("change set: duplicate boundary patch id")
-    palette = np.unique(np.concatenate([labels.ravel(), front, back, b_back, b_front]).astype(np.int16))
+    opt = getattr(cs, "optional", None)
+    opt_labels = np.zeros(0, np.int16)
+    if opt is not None and C:
+        o = np.asarray(opt, np.int16).reshape(C, 18)[kind == 3]
+        opt_labels = o[o != MISSING]  # optional samples of transition cells may be sent (implied cells)
+    palette = np.unique(np.concatenate([labels.ravel(), front, back, b_back, b_front, opt_labels]).astype(np.int16))
     if palette.shape[0] > MAX_PALETTE:
         raise CodecError(f"more than {MAX_PALETTE} distinct labels in one change set")
     tb = tables if tables is not None else (default_tables() if implied else None)
