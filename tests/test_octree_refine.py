@@ -236,3 +236,21 @@ def test_full_changeset_after_batch_run_and_mid_session():
     tri, fr, bk, _ = m.soup()
     assert closed_per_label(tri, fr, bk)
     assert all(np.array_equal(x, y) for x, y in zip(m.soup(), r.current_model().soup()))
+
+
+def test_refinement_test_equals_the_full_curvature_estimate():
+    """The early-exit test the refiner uses (``_curved``) decides exactly as the full §3.1.1
+    estimate compared with the threshold, at several thresholds and in chunks (the normal memo
+    is kept across calls)."""
+    import dataclasses
+
+    r = Refiner(system("torus"), max_level=5, curvature=20.0).run()
+    f = r.forest
+    live = f.live()
+    b = live[f.kind[live] == 1]
+    full = np.concatenate([r.curvature_of(c) for c in np.array_split(b, 3)])
+    assert np.isfinite(full).any() and (full < 20).any() and (full >= 20).any()
+    for thr in (2.0, 20.0, 45.0):
+        r.settings = dataclasses.replace(r.settings, curvature=thr)
+        got = np.concatenate([r._curved(c) for c in np.array_split(b, 4)])
+        assert np.array_equal(got, full >= thr), thr
