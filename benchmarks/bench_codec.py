@@ -144,11 +144,15 @@ def main(argv=None):
         css = []
         if schedule == "pass":  # one change set per pass level (all units at once)
             r.run(on_change=css.append)
-        else:  # the server's schedule (server/refiner_engine.py step): ceil(open units / 2^(p-5)) per step
+        else:  # the server's schedule (server/refiner_engine.py RefinerEngine.step, its constants)
+            from basinviz.server import refiner_engine as E
+
             while not r.done:
                 open_ = ~r.udone
-                p = int(r.upass[open_].min()) if r.initialized and open_.any() else 3
-                css.append(r.step(None, units=max(1, -(-int(open_.sum()) // (1 << max(0, p - 5))))))
+                n = int(open_.sum()) if r.initialized else int(r.upass.shape[0])
+                p = int(r.upass[open_].max()) if r.initialized and n else E.ROOT_PASS
+                units = max(1, -(-n // (E.STEPS_PER_PASS if p >= E.SPLIT_FROM else 1)))
+                css.append(r.step(None, units=units, order=E.ORDER))
         return r, css, time.perf_counter() - t0
 
     r1, css1, _ = run("pass")
