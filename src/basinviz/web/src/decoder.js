@@ -1,6 +1,10 @@
-// basinviz wire-format decoder (docs/FORMAT.md, format version 1). ES module, no dependencies;
+// basinviz wire-format decoder (docs/FORMAT.md, format version 2). ES module; its only import is
+// ./transition.js (the port of octree.transition.pattern_topology, which rebuilds implied transition cells);
 // runs in browsers and under node >= 20. Bit-exact port of the Python reference decoder
 // (src/basinviz/codec/kernels.py: decode_changes_kernel; tables_codec.py: _dec_kernel).
+// Speed notes (benchmarks/js/decode_bench.mjs, docs/PERFORMANCE.md "JS decoder"): the hottest loops
+// (decodeCells, decodeCellSet) inline the range coder with its state in locals; keep per-symbol work free of
+// closures, allocations and Math.pow; the caches are memory-bound (8-byte slots, one cache line per lookup).
 //
 // API
 // ---
@@ -16,6 +20,7 @@
 //       removed:  Float64Array(R)   cell ids to delete first (ids are exact integers < 2^53)
 //       cells: { count, ids: Float64Array(C), level: Uint8Array(C), origin: Int32Array(3C) (lattice units),
 //                kind: Uint8Array(C) (1 binary, 2 general, 3 transition), labels: Int16Array(8C) corner labels,
+//                (front labels may be -4, the not-defined region of transition / general cells)
 //                triStart: Uint32Array(C+1) (cell k owns triangles triStart[k]..triStart[k+1]) },
 //       triangles: { count, positions: Float32Array(9T), fine: Int32Array(9T) | null (option fine), front: Int16Array(T), back: Int16Array(T) },
 //       patches: { count, ids: Float64Array(P) ((root cell id << 3) | face), triStart: Uint32Array(P+1),
@@ -31,7 +36,8 @@
 //
 // Streams: a changes message with flag CONTINUE (server: codec.ChangesEncoder) continues the adaptive models
 // and caches of the previous changes message decoded by the same Decoder — feed every message of a connection,
-// in order, to one Decoder (after a resync, use a new Decoder). Stateless messages decode anywhere.
+// in order, to one Decoder (after a resync, use a new Decoder). Stateless messages decode anywhere. The
+// Decoder also keeps the stream's live cells (flag LIVE: removed cells are coded against them).
 //
 // Errors: every malformed input (bad magic, wrong version, truncated, CRC mismatch, impossible counts,
 // out-of-range symbols) throws CodecError with a message naming the problem. Every read is bounds-checked and
