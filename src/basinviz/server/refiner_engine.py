@@ -205,53 +205,87 @@ class RefinerEngine:
         return dataclasses.replace(cs, removed=np.zeros(0, np.int64))
 
     def merge(self, changes: list):
-        """Coalesce consecutive change sets: apply order removed → added → patches, per set."""
+        """Coalesce consecutive change sets: apply order removed → added → patches, per set.
+
+        Vectorised over all sets: every removal and addition is an event (set order, removals
+        before additions within a set); per cell id the last event decides whether it is added
+        (its last addition's data), and a removal counts once, at the first removal not directly
+        preceded by an addition of the same cell (a cell added and then removed within the
+        merged span never reaches the client)."""
         from ..octree.changes import ChangeSet
 
         if len(changes) == 1:
             return changes[0]
-        removed: list[int] = []
-        removed_set: set[int] = set()
-        added: dict[int, tuple] = {}
-        patches: dict[int, tuple] = {}
+        cat = np.concatenate
+        # ---- events: removed (is_add 0) then ids (is_add 1) of each set, in order
+        ev_id, ev_add, row_base, tri_base = [], [], [], []
+        nrow = ntri = 0
         for cs in changes:
-            for cid in cs.removed.tolist():
-                if cid in added:
-                    del added[cid]
-                elif cid not in removed_set:
-                    removed_set.add(cid)
-                    removed.append(cid)
-            o = cs.offsets
-            opt = getattr(cs, "optional", None)
-            for k, cid in enumerate(cs.ids.tolist()):
-                added[cid] = (cs.kind[k], cs.labels[k], cs.triangles[o[k]:o[k + 1]], cs.front[o[k]:o[k + 1]],
-                              cs.back[o[k]:o[k + 1]], None if opt is None else opt[k])
-            bo = cs.boundary_offsets
-            for k, pid in enumerate(cs.boundary_ids.tolist()):
-                patches[pid] = (cs.boundary_triangles[bo[k]:bo[k + 1]], cs.boundary_back[bo[k]:bo[k + 1]])
-        ids = np.array(sorted(added), np.int64)
-        vals = [added[i] for i in ids.tolist()]
-        offs = np.zeros(len(ids) + 1, np.int64)
-        offs[1:] = np.cumsum([len(v[2]) for v in vals]) if vals else []
-        pids = np.array(sorted(patches), np.int64)
-        pv = [patches[i] for i in pids.tolist()]
-        boffs = np.zeros(len(pids) + 1, np.int64)
-        boffs[1:] = np.cumsum([len(v[0]) for v in pv]) if pv else []
-        last = changes[-1]
-
-        def cat(arrs, shape, dtype):
-            return np.ascontiguousarray(np.concatenate(arrs), dtype) if arrs else np.zeros(shape, dtype)
-
+            ev_id.append(np.asarray(cs.removed, np.int64).ravel()); ev_add.append(np.zeros(cs.removed.size, bool))
+            ev_id.append(np.asarray(cs.ids, np.int64)); ev_add.append(np.ones(cs.ids.size, bool))
+            row_base.append(nrow); tri_base.append(ntri)
+            nrow += cs.ids.size; ntri += cs.triangles.shape[0]
+        ev_id, ev_add = cat(ev_id), cat(ev_add)
+        # row of each addition event in the concatenated per-cell arrays (-1 for removals)
+        ev_row = np.full(ev_id.size, -1, np.int64)
+        ev_row[ev_add] = np.arange(nrow)
+        order = np.argsort(ev_id, kind="stable")  # by cell id, then event order
+        sid, sadd, srow = ev_id[order], ev_add[order], ev_row[order]
+        same_prev = np.zeros(sid.size, bool)
+        same_prev[1:] = sid[1:] == sid[:-1]
+        prev_add = np.zeros(sid.size, bool)
+        prev_add[1:] = same_prev[1:] & sadd[:-1]
+        qual = ~sadd & ~prev_add  # removals that reach the client
+        qpos = order[qual]
+        qid = sid[qual]
+        first_q = np.ones(qid.size, bool)
+        first_q[1:] = qid[1:] != qid[:-1]  # first qualifying removal per cell
+        removed = ev_id[np.sort(qpos[first_q])]
+        last = np.ones(sid.size, bool)
+        last[:-1] = sid[:-1] != sid[1:]
+        keep = last & sadd
+        ids = sid[keep]
+        rows = srow[keep]  # rows of the final additions, ascending id
+        # ---- per-cell arrays gathered by row
+        kind = cat([np.asarray(cs.kind, np.uint8) for cs in changes])[rows]
+        labels = np.ascontiguousarray(cat([np.asarray(cs.labels, np.int16).reshape(-1, 8) for cs in changes])[rows])
+        starts = cat([np.asarray(cs.offsets[:-1], np.int64) + b for cs, b in zip(changes, tri_base)])[rows]
+        lens = cat([np.diff(np.asarray(cs.offsets, np.int64)) for cs in changes])[rows]
+        offs = np.zeros(ids.size + 1, np.int64)
+        np.cumsum(lens, out=offs[1:])
+        tidx = np.repeat(starts - offs[:-1], lens) + np.arange(offs[-1])
+        triangles = np.ascontiguousarray(cat([np.asarray(cs.triangles, np.int32).reshape(-1, 3, 3) for cs in changes])[tidx])
+        front = cat([np.asarray(cs.front, np.int16) for cs in changes])[tidx]
+        back = cat([np.asarray(cs.back, np.int16) for cs in changes])[tidx]
+        has_opt = cat([np.full(cs.ids.size, getattr(cs, "optional", None) is not None) for cs in changes])
+        if not has_opt[rows].all():
+            optional = None  # optional samples only if known for every cell
+        else:
+            optional = np.ascontiguousarray(cat(
+                [np.asarray(cs.optional, np.int16) if getattr(cs, "optional", None) is not None
+                 else np.zeros((cs.ids.size, 18), np.int16) for cs in changes])[rows])
+        # ---- boundary patches: last wins, ascending id
+        pid = cat([np.asarray(cs.boundary_ids, np.int64) for cs in changes])
+        porder = np.argsort(pid, kind="stable")
+        sp = pid[porder]
+        plast = np.ones(sp.size, bool)
+        plast[:-1] = sp[:-1] != sp[1:]
+        pids, prow = sp[plast], porder[plast]
+        bbase = np.cumsum([0] + [cs.boundary_triangles.shape[0] for cs in changes[:-1]])
+        bstarts = cat([np.asarray(cs.boundary_offsets[:-1], np.int64) + b for cs, b in zip(changes, bbase)])[prow]
+        blens = cat([np.diff(np.asarray(cs.boundary_offsets, np.int64)) for cs in changes])[prow]
+        boffs = np.zeros(pids.size + 1, np.int64)
+        np.cumsum(blens, out=boffs[1:])
+        bidx = np.repeat(bstarts - boffs[:-1], blens) + np.arange(boffs[-1])
+        btris = np.ascontiguousarray(cat([np.asarray(cs.boundary_triangles, np.int32).reshape(-1, 3, 3)
+                                          for cs in changes])[bidx])
+        bback = cat([np.asarray(cs.boundary_back, np.int16) for cs in changes])[bidx]
+        lastcs = changes[-1]
         return ChangeSet(
-            step=last.step, level=last.level, unit=last.unit, max_level=last.max_level,
-            removed=np.array(removed, np.int64), ids=ids,
-            kind=np.array([v[0] for v in vals], np.uint8), labels=cat([v[1][None] for v in vals], (0, 8), np.int16),
-            offsets=offs, triangles=cat([v[2] for v in vals], (0, 3, 3), np.int32),
-            front=cat([v[3] for v in vals], (0,), np.int16), back=cat([v[4] for v in vals], (0,), np.int16),
-            boundary_ids=pids, boundary_offsets=boffs, boundary_triangles=cat([v[0] for v in pv], (0, 3, 3), np.int32),
-            boundary_back=cat([v[1] for v in pv], (0,), np.int16),
-            optional=(None if any(v[5] is None for v in vals)  # optional samples only if known for every cell
-                      else cat([v[5][None] for v in vals], (0, 18), np.int16)))
+            step=lastcs.step, level=lastcs.level, unit=lastcs.unit, max_level=lastcs.max_level,
+            removed=removed, ids=ids, kind=kind, labels=labels, offsets=offs, triangles=triangles,
+            front=front, back=back, boundary_ids=pids, boundary_offsets=boffs, boundary_triangles=btris,
+            boundary_back=bback, optional=optional)
 
     def encode(self, cs) -> list[bytes]:
         """Frames for one change set on this engine's stream (``codec.ChangesEncoder``): the
