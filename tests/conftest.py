@@ -6,12 +6,15 @@ import signal
 import socket
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
+# the transition-topology disk memo (octree.pattern_cache): a private one per test run, never the user's
+os.environ.setdefault("BASINVIZ_PATTERN_CACHE", tempfile.mkdtemp(prefix="basinviz-test-patterns-"))
 BUNDLE = ROOT / "src" / "basinviz" / "web" / "static" / "bundle.js"
 CHROMIUM = os.environ.get("BASINVIZ_CHROMIUM", "/usr/bin/chromium")
 

@@ -32,7 +32,8 @@ the sub-edge (its midpoint unless smoothed / edge-searched), which is the finer 
 own cell edge, so both cells place the vertex alike.
 
 :func:`pattern_topology` maps a normalised pattern (rank of each sample's label, 255 where
-absent) to a :class:`Topology`; it is memoised (transition patterns repeat a lot).
+absent) to a :class:`Topology`; it is memoised (transition patterns repeat a lot), per process
+and across processes on disk (:mod:`basinviz.octree.pattern_cache`).
 """
 from __future__ import annotations
 
@@ -42,6 +43,7 @@ import numpy as np
 
 from ..mesh import tables as T
 from ..mesh.construct import chain_loops, edge_vertex, polygon_segments
+from .pattern_cache import CACHE as _DISK
 
 ABSENT = 255  # rank of a grid point that is not sampled
 
@@ -271,7 +273,11 @@ def pattern_topology(pattern: bytes) -> Topology:
     """Topology of a leaf whose 26 samples (``SAMPLE_G`` order) have label ranks ``pattern``."""
     topo = _MEMO.get(pattern)
     if topo is None:
-        topo = _build(np.frombuffer(pattern, np.uint8))
+        pattern = bytes(pattern)
+        topo = _DISK.get(pattern)
+        if topo is None:
+            topo = _build(np.frombuffer(pattern, np.uint8))
+            _DISK.add(pattern, topo)
         _MEMO[pattern] = topo
     return topo
 

@@ -1,0 +1,351 @@
+"""Persistent memo of transition-cell topologies (§3.1.2, Fig. 4) across processes.
+
+:func:`basinviz.octree.transition.pattern_topology` builds a transition cell's topology in
+Python (0.2–0.5 ms per pattern; a level-8 Game3D session meets ~9 000 distinct patterns). This
+module keeps every topology built so far in one ``.npz`` file next to the kernel cache
+(``BASINVIZ_CACHE``, default ``~/.cache/basinviz/kernels``; ``BASINVIZ_PATTERN_CACHE`` overrides
+the directory, ``off`` disables the disk cache), named after — and checked against — the sha256
+of the sources that define the topologies (``octree/transition.py``, ``mesh/construct.py``,
+``mesh/tables.py``): a code change starts a new file.
+
+The file is loaded lazily once per process; a topology is rebuilt from its flat rows only when
+asked for. New topologies are saved every :data:`SAVE_EVERY` new patterns and at exit, merged
+with whatever another process saved meanwhile (under an ``flock`` where available), written
+to a temporary file and moved in place with ``os.replace``: readers never see a partial
+file. A file that is unreadable, truncated, of another format or source, or whose content
+digest or table shapes disagree is ignored with a warning (the topologies are then rebuilt).
+"""
+from __future__ import annotations
+
+import atexit
+import contextlib
+import hashlib
+import os
+import tempfile
+import threading
+import warnings
+from pathlib import Path
+
+import numpy as np
+
+FORMAT = 1
+SAVE_EVERY = 2048  #: save after this many new patterns (and at exit)
+MAX_PATTERNS = 2_000_000  #: stop growing the file beyond this
+_SOURCES = ("octree/transition.py", "mesh/construct.py", "mesh/tables.py")
+_PKG = Path(__file__).resolve().parent.parent
+#: payload arrays (name, dtype, trailing shape) in file order
+_FIELDS = (("pats", np.uint8, (26,)), ("ntri", np.int32, ()), ("tris", np.int16, (3,)), ("back", np.int16, ()),
+           ("front", np.int16, ()), ("kind", np.uint8, ()), ("nse", np.int32, ()), ("se", np.uint8, ()),
+           ("ncent", np.int32, ()), ("nmem", np.int32, ()), ("mem", np.int16, ()))
+
+
+class PatternCacheError(ValueError):
+    """A pattern cache file that must not be used (the message names why)."""
+
+
+def source_key() -> str:
+    """sha256 (hex) of the sources that define the topologies, and of this file's format."""
+    h = hashlib.sha256(f"basinviz-patterns-{FORMAT}".encode())
+    for rel in _SOURCES:
+        h.update(rel.encode())
+        h.update((_PKG / rel).read_bytes())
+    return h.hexdigest()
+
+
+def cache_file() -> Path | None:
+    """The cache file for the current sources, or None when the disk cache is off."""
+    env = os.environ.get("BASINVIZ_PATTERN_CACHE")
+    if env is not None and env.strip().lower() in ("", "0", "off", "no", "false"):
+        return None
+    if env:
+        d = Path(env).expanduser()
+        d.mkdir(parents=True, exist_ok=True)
+    else:
+        from ..systems.codegen import cache_dir  # the kernel cache's location and override
+
+        d = cache_dir()
+    return d / f"patterns-{source_key()[:20]}.npz"
+
+
+def _empty() -> dict:
+    return {name: np.zeros((0, *tail), dt) for name, dt, tail in _FIELDS}
+
+
+def _digest(arrs: dict, key: str) -> np.ndarray:
+    h = hashlib.sha256(key.encode())
+    for name, _, _ in _FIELDS:
+        a = np.ascontiguousarray(arrs[name])
+        h.update(name.encode())
+        h.update(np.array(a.shape, np.int64).tobytes())
+        h.update(a.tobytes())
+    return np.frombuffer(h.digest(), np.uint8).copy()
+
+
+def flatten(items) -> dict:
+    """Flat arrays of ``[(pattern bytes, Topology), …]`` (counts per pattern, rows in order)."""
+    items = list(items)
+    if not items:
+        return _empty()
+    topos = [t for _, t in items]
+    cents = [c for t in topos for c in t.centroid_of]
+    cat = np.concatenate
+    return dict(
+        pats=np.frombuffer(b"".join(p for p, _ in items), np.uint8).reshape(-1, 26).copy(),
+        ntri=np.array([t.tris.shape[0] for t in topos], np.int32),
+        tris=cat([t.tris.reshape(-1, 3) for t in topos]).astype(np.int16),
+        back=cat([t.back for t in topos]).astype(np.int16),
+        front=cat([t.front for t in topos]).astype(np.int16),
+        kind=cat([t.kind for t in topos]).astype(np.uint8),
+        nse=np.array([t.subedges.size for t in topos], np.int32),
+        se=cat([t.subedges for t in topos]).astype(np.uint8),
+        ncent=np.array([len(t.centroid_of) for t in topos], np.int32),
+        nmem=np.array([c.size for c in cents], np.int32),
+        mem=(cat(cents) if cents else np.zeros(0)).astype(np.int16),
+    )
+
+
+def validate(arrs: dict) -> None:
+    """Shapes, counts and value ranges of flat arrays (PatternCacheError naming the problem)."""
+    from . import transition as tr
+
+    for name, dt, tail in _FIELDS:
+        a = arrs[name]
+        if a.dtype != dt or a.shape[1:] != tail:
+            raise PatternCacheError(f"array {name!r} has dtype {a.dtype} shape {a.shape}")
+    n = arrs["pats"].shape[0]
+    for cnt, flat in (("ntri", "tris"), ("nse", "se"), ("ncent", "nmem"), ("nmem", "mem")):
+        c = arrs[cnt]
+        if (cnt != "nmem" and c.shape != (n,)) or (c < 0).any():
+            raise PatternCacheError(f"array {cnt!r} does not count {n} patterns")
+        if int(c.sum(dtype=np.int64)) != arrs[flat].shape[0]:
+            raise PatternCacheError(f"array {cnt!r} disagrees with the length of {flat!r}")
+    if arrs["kind"].shape[0] != arrs["tris"].shape[0] or arrs["back"].shape[0] != arrs["tris"].shape[0] \
+            or arrs["front"].shape[0] != arrs["tris"].shape[0]:
+        raise PatternCacheError("triangle arrays disagree in length")
+    tri_cent = np.repeat(arrs["ncent"], arrs["ntri"]).astype(np.int64)
+    t = arrs["tris"].astype(np.int64)
+    if (t < 0).any() or (t >= tr.CENT_V + tri_cent[:, None]).any():
+        raise PatternCacheError("triangle vertex ids out of range")
+    if (arrs["se"] >= tr.N_SUB).any() or (arrs["mem"] < 0).any() or (arrs["mem"] >= tr.CENT_V).any() \
+            or (arrs["kind"] > 1).any():
+        raise PatternCacheError("sub-edge, centroid member or kind values out of range")
+    if len(set(arrs["pats"].tobytes()[i:i + 26] for i in range(0, 26 * n, 26))) != n:
+        raise PatternCacheError("duplicate patterns")
+
+
+def read(path: Path, key: str) -> dict:
+    """Validated flat arrays of a cache file (PatternCacheError when it must be ignored)."""
+    try:
+        with np.load(path, allow_pickle=False) as z:
+            files = set(z.files)
+            need = {"format", "key", "digest"} | {n for n, _, _ in _FIELDS}
+            if not need <= files:
+                raise PatternCacheError(f"missing arrays {sorted(need - files)}")
+            fmt, fkey, dig = z["format"], z["key"], z["digest"]
+            if fmt.shape != () or int(fmt) != FORMAT:
+                raise PatternCacheError(f"format {fmt} is not {FORMAT}")
+            if fkey.dtype != np.uint8 or fkey.tobytes().decode("ascii", "replace") != key:
+                raise PatternCacheError("written by other sources")
+            arrs = {n: z[n] for n, _, _ in _FIELDS}
+    except PatternCacheError:
+        raise
+    except Exception as e:  # noqa: BLE001 — truncated zip, bad header, CRC error, …
+        raise PatternCacheError(f"unreadable ({type(e).__name__}: {e})") from None
+    if dig.dtype != np.uint8 or not np.array_equal(dig, _digest(arrs, key)):
+        raise PatternCacheError("content digest mismatch")
+    validate(arrs)
+    return arrs
+
+
+def write(path: Path, arrs: dict, key: str) -> None:
+    """Write flat arrays atomically (temporary file in the same directory, then ``os.replace``)."""
+    path = Path(path)
+    fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            np.savez(fh, format=np.array(FORMAT, np.int64), key=np.frombuffer(key.encode(), np.uint8),
+                     digest=_digest(arrs, key), **arrs)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        raise
+
+
+@contextlib.contextmanager
+def _file_lock(path: Path):
+    """Exclusive lock on ``path.lock`` (no-op where ``fcntl`` is missing): one merger at a time."""
+    try:
+        import fcntl
+    except ImportError:  # pragma: no cover — not POSIX
+        yield
+        return
+    with open(str(path) + ".lock", "a+b") as fh:
+        fcntl.flock(fh.fileno(), fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(fh.fileno(), fcntl.LOCK_UN)
+
+
+class PatternCache:
+    """The disk side of the topology memo: lazily loaded flat rows + topologies built here."""
+
+    def __init__(self, path=None, *, save_every: int = SAVE_EVERY):
+        self._path_arg = path
+        self.save_every = save_every
+        self._lock = threading.RLock()
+        self._loaded = False
+        self.path: Path | None = None
+        self.key = ""
+        self.index: dict = {}  # pattern -> row in self.arrs
+        self.arrs = _empty()
+        self._offs = None
+        self.new: dict = {}  # pattern -> Topology built in this process, not yet saved
+        self.load_seconds = 0.0
+        self._atexit = False
+
+    # ------------------------------------------------------------------ load
+    def load(self) -> "PatternCache":
+        """Load the file now (else on first use); returns self."""
+        self._ensure()
+        return self
+
+    def _ensure(self):
+        if self._loaded:
+            return
+        with self._lock:
+            if self._loaded:
+                return
+            import time
+
+            t0 = time.perf_counter()
+            try:
+                self.path = Path(self._path_arg) if self._path_arg is not None else cache_file()
+                self.key = source_key()
+            except OSError as e:
+                warnings.warn(f"pattern cache disabled: {e}", RuntimeWarning, stacklevel=3)
+                self.path = None
+            if self.path is not None and self.path.exists():
+                try:
+                    self._set(read(self.path, self.key))
+                except PatternCacheError as e:
+                    warnings.warn(f"ignoring pattern cache {self.path}: {e}", RuntimeWarning, stacklevel=3)
+            self.load_seconds = time.perf_counter() - t0
+            self._loaded = True
+
+    def _set(self, arrs: dict):
+        p = arrs["pats"].tobytes()
+        self.index = {p[i:i + 26]: k for k, i in enumerate(range(0, len(p), 26))}
+        self.arrs = arrs
+        offs = {}
+        for cnt in ("ntri", "nse", "ncent", "nmem"):
+            o = np.zeros(arrs[cnt].shape[0] + 1, np.int64)
+            np.cumsum(arrs[cnt], out=o[1:])
+            offs[cnt] = o
+        self._offs = offs
+
+    def get(self, pattern: bytes):
+        """The cached Topology of ``pattern`` (rebuilt from its rows), or None."""
+        self._ensure()
+        topo = self.new.get(pattern)
+        if topo is not None:
+            return topo
+        k = self.index.get(pattern)
+        if k is None:
+            return None
+        from .transition import Topology
+
+        a, o = self.arrs, self._offs
+        t0, t1 = o["ntri"][k], o["ntri"][k + 1]
+        s0, s1 = o["nse"][k], o["nse"][k + 1]
+        c0, c1 = o["ncent"][k], o["ncent"][k + 1]
+        mo, nm = o["nmem"], a["nmem"]
+        return Topology(
+            tris=a["tris"][t0:t1].astype(np.int64), back=a["back"][t0:t1].astype(np.int64),
+            front=a["front"][t0:t1].astype(np.int64), kind=a["kind"][t0:t1].copy(),
+            centroid_of=tuple(a["mem"][mo[j]:mo[j] + nm[j]].astype(np.int64) for j in range(c0, c1)),
+            subedges=a["se"][s0:s1].astype(np.int64))
+
+    # ------------------------------------------------------------------ save
+    def add(self, pattern: bytes, topo) -> None:
+        """Record a topology built in this process (saved every ``save_every`` and at exit)."""
+        self._ensure()
+        if self.path is None or len(pattern) != 26 or len(self.index) + len(self.new) >= MAX_PATTERNS:
+            return
+        with self._lock:
+            self.new[pattern] = topo
+            if not self._atexit:
+                atexit.register(self._save_at_exit)
+                self._atexit = True
+            due = len(self.new) >= self.save_every
+        if due:
+            self.save()
+
+    def _save_at_exit(self):
+        try:
+            self.save()
+        except Exception as e:  # noqa: BLE001 — never fail an exit over a cache
+            warnings.warn(f"could not save pattern cache: {e}", RuntimeWarning)
+
+    def save(self) -> int:
+        """Merge the new topologies into the file (with any another process added); returns the
+        number of patterns in the file afterwards (0 when the cache is off or nothing is new)."""
+        self._ensure()
+        with self._lock:
+            if self.path is None or not self.new:
+                return 0
+            new = flatten(self.new.items())
+            with _file_lock(self.path):
+                disk = None
+                if self.path.exists():
+                    try:
+                        disk = read(self.path, self.key)
+                    except PatternCacheError as e:
+                        warnings.warn(f"replacing pattern cache {self.path}: {e}", RuntimeWarning)
+                merged = _union(_union(disk if disk is not None else _empty(), self.arrs), new)
+                write(self.path, merged, self.key)
+            self._set(merged)
+            self.new = {}
+            return merged["pats"].shape[0]
+
+
+def _rows(arrs: dict, keep: np.ndarray) -> dict:
+    """The patterns ``keep`` (bool mask) of flat arrays, still flat."""
+    out = {"pats": arrs["pats"][keep]}
+    per = {"ntri": ("tris", "back", "front", "kind"), "nse": ("se",)}
+    for cnt, flats in per.items():
+        out[cnt] = arrs[cnt][keep]
+        m = np.repeat(keep, arrs[cnt])
+        for f in flats:
+            out[f] = arrs[f][m]
+    out["ncent"] = arrs["ncent"][keep]
+    cm = np.repeat(keep, arrs["ncent"])
+    out["nmem"] = arrs["nmem"][cm]
+    out["mem"] = arrs["mem"][np.repeat(cm, arrs["nmem"])]
+    return out
+
+
+def _union(a: dict, b: dict) -> dict:
+    """``a`` followed by the patterns of ``b`` that ``a`` lacks."""
+    if b["pats"].shape[0] == 0:
+        return a
+    pa = a["pats"].tobytes()
+    have = {pa[i:i + 26] for i in range(0, len(pa), 26)}
+    pb = b["pats"].tobytes()
+    keep = np.array([pb[i:i + 26] not in have for i in range(0, len(pb), 26)], bool)
+    if not keep.any():
+        return a
+    b = _rows(b, keep)
+    return {name: np.concatenate([a[name], b[name]]) for name, _, _ in _FIELDS}
+
+
+#: the process-wide cache under ``transition.pattern_topology``
+CACHE = PatternCache()
+
+
+def save_pattern_cache() -> int:
+    """Save the topologies built so far in this process (e.g. after a session); see :class:`PatternCache`."""
+    return CACHE.save()
