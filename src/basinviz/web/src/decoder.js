@@ -1111,220 +1111,207 @@ function decodeTransition(cx, rc, labels, s, L, olx, oly, olz, sz, ox, oy, oz, S
   cx.nT = nT + nt;
 }
 
-/** The added cells' payloads, in set order (§4.4): corner labels, kind, mode, then an implied cell's table
- *  triangles (this loop) or an explicit cell's coded triangles (decodeExplicit). The range decoder's state lives
- *  in locals here; every `BIT(ctx) -> b` block is the inlined RangeDecoder.bit, and the state is synced back
- *  into `rc` around the rarer symbols decoded by its methods. */
-function decodeCells(cx, rc, C, aLev, aOrg, kind, labels, triStart) {
-  const N = cx.N, useTables = cx.useTables, lexact = cx.lexact, pexact = cx.pexact;
-  const pt = cx.pt, seg = cx.seg, ptLog = cx.ptLog, segLog = cx.segLog;
-  const run = cx.run, lst = cx.lst, palette = cx.palette, NP = cx.NP, pbits = cx.pbits;
+/** Corner labels of added cell s (§4.4): point cache (fold6 is an XOR of per-axis parts), then run / palette
+ *  coding; fills cx.run (first-use order) and cx.lst (sorted, then -4, -3) and returns the label count. The range
+ *  decoder's state lives in locals here (every `BIT(ctx) -> b` block is the inlined RangeDecoder.bit) and is synced
+ *  back into `rc` on return. Kept apart from decodeCells: smaller functions tier up sooner and compile faster
+ *  (a cold page decodes its first messages while TurboFan compiles them).*/
+function cellCorners(cx, rc, s, olx, oly, olz, sz, labels) {
+  const lexact = cx.lexact, pt = cx.pt, ptLog = cx.ptLog, run = cx.run, lst = cx.lst, palette = cx.palette;
+  const NP = cx.NP, pbits = cx.pbits;
+  const buf = rc.buf, end = rc.end, pr = rc.pr;
+  let range = rc.range, code = rc.code, pos = rc.pos, ptN = cx.ptN, p = 0, bound = 0, b = 0;
+  // ---- corner labels: point cache (fold6 is an XOR of per-axis parts), then run / palette coding
+  const fx0 = fold1(olx), fx1 = fold1(olx + sz), fy0 = fold1(oly) << 1, fy1 = fold1(oly + sz) << 1;
+  const fz0 = fold1(olz) << 2, fz1 = fold1(olz + sz) << 2;
+  const kx0 = (olx >> 6) * 1050625, kx1 = ((olx + sz) >> 6) * 1050625, ky0 = (oly >> 6) * 1025, ky1 = ((oly + sz) >> 6) * 1025;
+  const kz0 = olz >> 6, kz1 = (olz + sz) >> 6;
+  let kk = 0;
+  for (let c = 0; c < 8; c++) {
+    const bx = c & 1, by = (c >> 1) & 1, bz = c >> 2;
+    const key = (bx ? kx1 : kx0) + (by ? ky1 : ky0) + (bz ? kz1 : kz0);
+    const slot = 2 * ((bx ? fx1 : fx0) ^ (by ? fy1 : fy0) ^ (bz ? fz1 : fz0));
+    const hk = pt[slot];
+    let v = 0, known = 0;
+    if (hk === key) {
+      if (lexact) known = 1;
+      else {
+        const i = O_CKNOWN + (kk < 2 ? kk : 2);
+        // BIT(i) -> b
+        p = pr[i]; bound = Math.imul(range >>> 11, p) >>> 0;
+        if (code < bound) { range = bound; pr[i] = p + ((2048 - p) >> 5); b = 0; } else { code = (code - bound) >>> 0; range = (range - bound) >>> 0; pr[i] = p - (p >> 5); b = 1; }
+        while (range < 16777216) { range = (range << 8) >>> 0; code = ((code << 8) | (pos < end ? buf[pos] : 0)) >>> 0; pos++; }
+        known = b;
+      }
+    }
+    let got = known;
+    if (known) v = pt[slot + 1];
+    else { // parent prediction (type 0): only when all parents are held and agree (odd class)
+      const cls = predictAgreed(pt, cx, olx + bx * sz, oly + by * sz, olz + bz * sz, sz);
+      if (cls > 0) {
+        const i = O_CPRED + cls;
+        // BIT(i) -> b
+        p = pr[i]; bound = Math.imul(range >>> 11, p) >>> 0;
+        if (code < bound) { range = bound; pr[i] = p + ((2048 - p) >> 5); b = 0; } else { code = (code - bound) >>> 0; range = (range - bound) >>> 0; pr[i] = p - (p >> 5); b = 1; }
+        while (range < 16777216) { range = (range << 8) >>> 0; code = ((code << 8) | (pos < end ? buf[pos] : 0)) >>> 0; pos++; }
+        if (b) { v = cx.pred; got = 1; } else if (cx.has2) {
+          const i2 = O_CPRED2 + cls;
+          // BIT(i2) -> b
+          p = pr[i2]; bound = Math.imul(range >>> 11, p) >>> 0;
+          if (code < bound) { range = bound; pr[i2] = p + ((2048 - p) >> 5); b = 0; } else { code = (code - bound) >>> 0; range = (range - bound) >>> 0; pr[i2] = p - (p >> 5); b = 1; }
+          while (range < 16777216) { range = (range << 8) >>> 0; code = ((code << 8) | (pos < end ? buf[pos] : 0)) >>> 0; pos++; }
+          if (b) { v = cx.pred2; got = 1; }
+        }
+      }
+    }
+    if (!got) {
+      b = 0;
+      if (kk > 0) {
+        const i = O_CINLIST + (kk < 4 ? kk : 4) - 1;
+        // BIT(i) -> b
+        p = pr[i]; bound = Math.imul(range >>> 11, p) >>> 0;
+        if (code < bound) { range = bound; pr[i] = p + ((2048 - p) >> 5); b = 0; } else { code = (code - bound) >>> 0; range = (range - bound) >>> 0; pr[i] = p - (p >> 5); b = 1; }
+        while (range < 16777216) { range = (range << 8) >>> 0; code = ((code << 8) | (pos < end ? buf[pos] : 0)) >>> 0; pos++; }
+      }
+      // tree(base, nb): q = index into run (b = 1) or into the palette
+      const base = b ? O_CLIDX + (kk - 1) * 8 : O_CPAL + (kk > 0 ? MAX_PALETTE : 0);
+      const nb = b ? 3 : pbits;
+      let m = 1;
+      for (let k = 0; k < nb; k++) {
+        const i = base + m;
+        // BIT(i) -> m
+        p = pr[i]; bound = Math.imul(range >>> 11, p) >>> 0;
+        if (code < bound) { range = bound; pr[i] = p + ((2048 - p) >> 5); m = m << 1; } else { code = (code - bound) >>> 0; range = (range - bound) >>> 0; pr[i] = p - (p >> 5); m = (m << 1) | 1; }
+        while (range < 16777216) { range = (range << 8) >>> 0; code = ((code << 8) | (pos < end ? buf[pos] : 0)) >>> 0; pos++; }
+      }
+      const q = m - (1 << nb);
+      if (b) {
+        if (q >= kk) throw new CodecError('corrupt changes message: corner label index out of range');
+        v = run[q];
+      } else {
+        if (q >= NP) throw new CodecError('corrupt changes message: palette index out of range');
+        v = palette[q];
+      }
+    }
+    let u = 0;
+    while (u < kk && run[u] !== v) u++;
+    if (u === kk) run[kk++] = v;
+    if (hk === -1) ptLog[ptN++] = slot;
+    pt[slot] = key; pt[slot + 1] = v;
+    labels[8 * s + c] = v;
+  }
+  for (let q = 0; q < kk; q++) { // lst = run sorted ascending, then -4, -3
+    const v = run[q];
+    let u = q;
+    while (u > 0 && lst[u - 1] > v) { lst[u] = lst[u - 1]; u--; }
+    lst[u] = v;
+  }
+  lst[kk] = -4; lst[kk + 1] = -3;
+  rc.range = range; rc.code = code; rc.pos = pos; cx.ptN = ptN;
+  return kk;
+}
+
+/** Implied (table) cell s (§4.4): the table entry of the case (corners labelled A = lst[0]), front B, back A;
+ *  the edges' vertices from the segment cache or coded offsets (range decoder state in locals, as cellCorners). */
+function impliedCell(cx, rc, s, sh, ox, oy, oz, S, h, labels) {
+  const pexact = cx.pexact, seg = cx.seg, segLog = cx.segLog, lst = cx.lst;
   const tIndex = cx.tIndex, tOff = cx.tOff, tEdges = cx.tEdges, T = cx.T;
   const positions = cx.positions, fine = cx.fine, front = cx.front, back = cx.back, ev = cx.ev, evf = cx.evf;
   const buf = rc.buf, end = rc.end, pr = rc.pr;
-  let range = rc.range, code = rc.code, pos = rc.pos;
-  let ptN = cx.ptN, segN = cx.segN, nT = cx.nT;
-  let prevKind = 0, p = 0, bound = 0, b = 0;
-  for (let s = 0; s < C; s++) {
-    if (pos - end > 8) throw new CodecError(OVERRUN);
-    const sh = N - aLev[s];
-    const olx = aOrg[3 * s], oly = aOrg[3 * s + 1], olz = aOrg[3 * s + 2], sz = 1 << sh;
-    // ---- corner labels: point cache (fold6 is an XOR of per-axis parts), then run / palette coding
-    const fx0 = fold1(olx), fx1 = fold1(olx + sz), fy0 = fold1(oly) << 1, fy1 = fold1(oly + sz) << 1;
-    const fz0 = fold1(olz) << 2, fz1 = fold1(olz + sz) << 2;
-    const kx0 = (olx >> 6) * 1050625, kx1 = ((olx + sz) >> 6) * 1050625, ky0 = (oly >> 6) * 1025, ky1 = ((oly + sz) >> 6) * 1025;
-    const kz0 = olz >> 6, kz1 = (olz + sz) >> 6;
-    let kk = 0;
-    for (let c = 0; c < 8; c++) {
-      const bx = c & 1, by = (c >> 1) & 1, bz = c >> 2;
-      const key = (bx ? kx1 : kx0) + (by ? ky1 : ky0) + (bz ? kz1 : kz0);
-      const slot = 2 * ((bx ? fx1 : fx0) ^ (by ? fy1 : fy0) ^ (bz ? fz1 : fz0));
-      const hk = pt[slot];
-      let v = 0, known = 0;
-      if (hk === key) {
-        if (lexact) known = 1;
-        else {
-          const i = O_CKNOWN + (kk < 2 ? kk : 2);
-          // BIT(i) -> b
-          p = pr[i]; bound = Math.imul(range >>> 11, p) >>> 0;
-          if (code < bound) { range = bound; pr[i] = p + ((2048 - p) >> 5); b = 0; } else { code = (code - bound) >>> 0; range = (range - bound) >>> 0; pr[i] = p - (p >> 5); b = 1; }
-          while (range < 16777216) { range = (range << 8) >>> 0; code = ((code << 8) | (pos < end ? buf[pos] : 0)) >>> 0; pos++; }
-          known = b;
-        }
-      }
-      let got = known;
-      if (known) v = pt[slot + 1];
-      else { // parent prediction (type 0): only when all parents are held and agree (odd class)
-        const cls = predictAgreed(pt, cx, olx + bx * sz, oly + by * sz, olz + bz * sz, sz);
-        if (cls > 0) {
-          const i = O_CPRED + cls;
-          // BIT(i) -> b
-          p = pr[i]; bound = Math.imul(range >>> 11, p) >>> 0;
-          if (code < bound) { range = bound; pr[i] = p + ((2048 - p) >> 5); b = 0; } else { code = (code - bound) >>> 0; range = (range - bound) >>> 0; pr[i] = p - (p >> 5); b = 1; }
-          while (range < 16777216) { range = (range << 8) >>> 0; code = ((code << 8) | (pos < end ? buf[pos] : 0)) >>> 0; pos++; }
-          if (b) { v = cx.pred; got = 1; } else if (cx.has2) {
-            const i2 = O_CPRED2 + cls;
-            // BIT(i2) -> b
-            p = pr[i2]; bound = Math.imul(range >>> 11, p) >>> 0;
-            if (code < bound) { range = bound; pr[i2] = p + ((2048 - p) >> 5); b = 0; } else { code = (code - bound) >>> 0; range = (range - bound) >>> 0; pr[i2] = p - (p >> 5); b = 1; }
-            while (range < 16777216) { range = (range << 8) >>> 0; code = ((code << 8) | (pos < end ? buf[pos] : 0)) >>> 0; pos++; }
-            if (b) { v = cx.pred2; got = 1; }
-          }
-        }
-      }
-      if (!got) {
-        b = 0;
-        if (kk > 0) {
-          const i = O_CINLIST + (kk < 4 ? kk : 4) - 1;
-          // BIT(i) -> b
-          p = pr[i]; bound = Math.imul(range >>> 11, p) >>> 0;
-          if (code < bound) { range = bound; pr[i] = p + ((2048 - p) >> 5); b = 0; } else { code = (code - bound) >>> 0; range = (range - bound) >>> 0; pr[i] = p - (p >> 5); b = 1; }
-          while (range < 16777216) { range = (range << 8) >>> 0; code = ((code << 8) | (pos < end ? buf[pos] : 0)) >>> 0; pos++; }
-        }
-        // tree(base, nb): q = index into run (b = 1) or into the palette
-        const base = b ? O_CLIDX + (kk - 1) * 8 : O_CPAL + (kk > 0 ? MAX_PALETTE : 0);
-        const nb = b ? 3 : pbits;
-        let m = 1;
-        for (let k = 0; k < nb; k++) {
-          const i = base + m;
-          // BIT(i) -> m
-          p = pr[i]; bound = Math.imul(range >>> 11, p) >>> 0;
-          if (code < bound) { range = bound; pr[i] = p + ((2048 - p) >> 5); m = m << 1; } else { code = (code - bound) >>> 0; range = (range - bound) >>> 0; pr[i] = p - (p >> 5); m = (m << 1) | 1; }
-          while (range < 16777216) { range = (range << 8) >>> 0; code = ((code << 8) | (pos < end ? buf[pos] : 0)) >>> 0; pos++; }
-        }
-        const q = m - (1 << nb);
-        if (b) {
-          if (q >= kk) throw new CodecError('corrupt changes message: corner label index out of range');
-          v = run[q];
-        } else {
-          if (q >= NP) throw new CodecError('corrupt changes message: palette index out of range');
-          v = palette[q];
-        }
-      }
-      let u = 0;
-      while (u < kk && run[u] !== v) u++;
-      if (u === kk) run[kk++] = v;
-      if (hk === -1) ptLog[ptN++] = slot;
-      pt[slot] = key; pt[slot + 1] = v;
-      labels[8 * s + c] = v;
-    }
-    for (let q = 0; q < kk; q++) { // lst = run sorted ascending, then -4, -3
-      const v = run[q];
-      let u = q;
-      while (u > 0 && lst[u - 1] > v) { lst[u] = lst[u - 1]; u--; }
-      lst[u] = v;
-    }
-    lst[kk] = -4; lst[kk + 1] = -3;
-    const nl = kk;
-    // ---- kind: tree(KIND + ..., 2), context hopt (an optional point of the cell is in the corner cache)
-    const hopt = sz >= 2 ? hasOptional(pt, olx, oly, olz, sz >> 1) : 0;
-    let m = 1;
-    const kbase = O_KIND + ((hopt * 3 + (nl < 3 ? nl : 3) - 1) * 4 + prevKind) * 4;
-    for (let k = 0; k < 2; k++) {
-      const i = kbase + m;
-      // BIT(i) -> m
-      p = pr[i]; bound = Math.imul(range >>> 11, p) >>> 0;
-      if (code < bound) { range = bound; pr[i] = p + ((2048 - p) >> 5); m = m << 1; } else { code = (code - bound) >>> 0; range = (range - bound) >>> 0; pr[i] = p - (p >> 5); m = (m << 1) | 1; }
-      while (range < 16777216) { range = (range << 8) >>> 0; code = ((code << 8) | (pos < end ? buf[pos] : 0)) >>> 0; pos++; }
-    }
-    const kd = m - 4;
-    kind[s] = kd;
-    prevKind = kd;
-    // ---- mode: 0 explicit, 1 implied (table) cell, 2 implied transition cell
-    b = 0;
-    let mode = 0;
-    if (useTables && (kd === 3 || nl === 2)) {
-      const i = O_MODE + kd;
-      // BIT(i) -> b
-      p = pr[i]; bound = Math.imul(range >>> 11, p) >>> 0;
-      if (code < bound) { range = bound; pr[i] = p + ((2048 - p) >> 5); b = 0; } else { code = (code - bound) >>> 0; range = (range - bound) >>> 0; pr[i] = p - (p >> 5); b = 1; }
-      while (range < 16777216) { range = (range << 8) >>> 0; code = ((code << 8) | (pos < end ? buf[pos] : 0)) >>> 0; pos++; }
-      mode = b === 0 ? 0 : (kd === 3 ? 2 : 1);
-    }
-    const ox = olx * 32, oy = oly * 32, oz = olz * 32, S = 32 << sh, h = 16 << sh;
-    if (mode === 2) { // implied transition cell
-      rc.range = range; rc.code = code; rc.pos = pos; cx.ptN = ptN; cx.segN = segN; cx.nT = nT;
-      decodeTransition(cx, rc, labels, s, aLev[s], olx, oly, olz, sz, ox, oy, oz, S);
-      range = rc.range; code = rc.code; pos = rc.pos; ptN = cx.ptN; segN = cx.segN; nT = cx.nT;
-      triStart[s + 1] = nT;
-      continue;
-    }
-    if (mode === 0) { // explicit cell
-      rc.range = range; rc.code = code; rc.pos = pos; cx.ptN = ptN; cx.segN = segN; cx.nT = nT;
-      decodeExplicit(cx, rc, s, kd, nl, ox, oy, oz, S);
-      range = rc.range; code = rc.code; pos = rc.pos; segN = cx.segN; nT = cx.nT;
-      triStart[s + 1] = nT;
-      continue;
-    }
-    // ---- implied cell: the table entry of the case (corners labelled A = lst[0]), front B, back A
-    const A = lst[0], B = lst[1];
-    let cs = 0;
-    for (let c = 0; c < 8; c++) if (labels[8 * s + c] === A) cs |= 1 << c;
-    const u = tIndex[cs * 64 + 63];
-    const e0 = 3 * tOff[u], nt = tOff[u + 1] - tOff[u];
-    if (nT + nt > T) throw new CodecError('corrupt changes message: more triangles than the header declares');
-    const g = 1 + sh; // VDELTA group of a whole edge (segment length S = 32 << sh)
-    let seen = 0;
-    for (let j = 0; j < nt; j++) {
-      let o = 9 * (nT + j);
-      for (let vv = 0; vv < 3; vv++) {
-        const e = tEdges[e0 + 3 * j + vv], e3 = 3 * e;
-        if (((seen >> e) & 1) === 0) { // first use of edge e: vertex(line = e, m = 0, implied = 1)
-          seen |= 1 << e;
-          const a = EDGE_AXIS[e];
-          const sx = ox + EDGE_START[e3] * S, sy = oy + EDGE_START[e3 + 1] * S, szz = oz + EDGE_START[e3 + 2] * S;
-          const kx = a === 0 ? sx + h : sx, ky = a === 1 ? sy + h : sy, kz = a === 2 ? szz + h : szz;
-          const sa = a === 0 ? sx : (a === 1 ? sy : szz);
-          const X = ((kx >> 10) << 1) | ((kx >> 3) & 1);
-          const k0 = ((X & 63) << 26) | ((((ky >> 10) << 1) | ((ky >> 3) & 1)) << 13) | (((kz >> 10) << 1) | ((kz >> 3) & 1));
-          const k1 = (X >> 6) | (a << 7);
-          const s18 = fold6(kx >> 4, ky >> 4, kz >> 4) ^ (a << 16);
-          const sl = 2 * (((s18 & 0xFFFF) << 2) | (s18 >> 16));
-          const hv = seg[sl + 1];
-          let t = -1;
-          if ((hv & 511) === k1 && seg[sl] === k0 && hv !== -1) {
-            b = 1;
-            if (!pexact) {
-              const i = O_VSAME + 2;
-              // BIT(i) -> b
-              p = pr[i]; bound = Math.imul(range >>> 11, p) >>> 0;
-              if (code < bound) { range = bound; pr[i] = p + ((2048 - p) >> 5); b = 0; } else { code = (code - bound) >>> 0; range = (range - bound) >>> 0; pr[i] = p - (p >> 5); b = 1; }
-              while (range < 16777216) { range = (range << 8) >>> 0; code = ((code << 8) | (pos < end ? buf[pos] : 0)) >>> 0; pos++; }
-            }
-            if (b) t = (hv >> 9) - sa;
-          }
-          if (t < 0) { // t = S/2 + sint(VDELTA + g)
-            const i = O_VDELTA + g * UG;
+  let range = rc.range, code = rc.code, pos = rc.pos, segN = cx.segN, nT = cx.nT, p = 0, bound = 0, b = 0;
+  const A = lst[0], B = lst[1];
+  let cs = 0;
+  for (let c = 0; c < 8; c++) if (labels[8 * s + c] === A) cs |= 1 << c;
+  const u = tIndex[cs * 64 + 63];
+  const e0 = 3 * tOff[u], nt = tOff[u + 1] - tOff[u];
+  if (nT + nt > T) throw new CodecError('corrupt changes message: more triangles than the header declares');
+  const g = 1 + sh; // VDELTA group of a whole edge (segment length S = 32 << sh)
+  let seen = 0;
+  for (let j = 0; j < nt; j++) {
+    let o = 9 * (nT + j);
+    for (let vv = 0; vv < 3; vv++) {
+      const e = tEdges[e0 + 3 * j + vv], e3 = 3 * e;
+      if (((seen >> e) & 1) === 0) { // first use of edge e: vertex(line = e, m = 0, implied = 1)
+        seen |= 1 << e;
+        const a = EDGE_AXIS[e];
+        const sx = ox + EDGE_START[e3] * S, sy = oy + EDGE_START[e3 + 1] * S, szz = oz + EDGE_START[e3 + 2] * S;
+        const kx = a === 0 ? sx + h : sx, ky = a === 1 ? sy + h : sy, kz = a === 2 ? szz + h : szz;
+        const sa = a === 0 ? sx : (a === 1 ? sy : szz);
+        const X = ((kx >> 10) << 1) | ((kx >> 3) & 1);
+        const k0 = ((X & 63) << 26) | ((((ky >> 10) << 1) | ((ky >> 3) & 1)) << 13) | (((kz >> 10) << 1) | ((kz >> 3) & 1));
+        const k1 = (X >> 6) | (a << 7);
+        const s18 = fold6(kx >> 4, ky >> 4, kz >> 4) ^ (a << 16);
+        const sl = 2 * (((s18 & 0xFFFF) << 2) | (s18 >> 16));
+        const hv = seg[sl + 1];
+        let t = -1;
+        if ((hv & 511) === k1 && seg[sl] === k0 && hv !== -1) {
+          b = 1;
+          if (!pexact) {
+            const i = O_VSAME + 2;
             // BIT(i) -> b
             p = pr[i]; bound = Math.imul(range >>> 11, p) >>> 0;
             if (code < bound) { range = bound; pr[i] = p + ((2048 - p) >> 5); b = 0; } else { code = (code - bound) >>> 0; range = (range - bound) >>> 0; pr[i] = p - (p >> 5); b = 1; }
             while (range < 16777216) { range = (range << 8) >>> 0; code = ((code << 8) | (pos < end ? buf[pos] : 0)) >>> 0; pos++; }
-            t = h;
-            if (b) {
-              rc.range = range; rc.code = code; rc.pos = pos;
-              const z = rc.uintRest(i);
-              range = rc.range; code = rc.code; pos = rc.pos;
-              t += (z & 1) === 1 ? -(z + 1) / 2 : z / 2;
-            }
           }
-          if (t < 0 || t > S) throw new CodecError(BAD_OFFSET);
-          if (hv === -1) segLog[segN++] = sl + 1;
-          seg[sl] = k0; seg[sl + 1] = k1 | ((sa + t) << 9);
-          const px = a === 0 ? sx + t : sx, py = a === 1 ? sy + t : sy, pz = a === 2 ? szz + t : szz;
-          ev[e3] = px; ev[e3 + 1] = py; ev[e3 + 2] = pz;
-          evf[e3] = px * 0.03125; evf[e3 + 1] = py * 0.03125; evf[e3 + 2] = pz * 0.03125;
+          if (b) t = (hv >> 9) - sa;
         }
-        positions[o] = evf[e3]; positions[o + 1] = evf[e3 + 1]; positions[o + 2] = evf[e3 + 2];
-        if (fine !== null) { fine[o] = ev[e3]; fine[o + 1] = ev[e3 + 1]; fine[o + 2] = ev[e3 + 2]; }
-        o += 3;
+        if (t < 0) { // t = S/2 + sint(VDELTA + g)
+          const i = O_VDELTA + g * UG;
+          // BIT(i) -> b
+          p = pr[i]; bound = Math.imul(range >>> 11, p) >>> 0;
+          if (code < bound) { range = bound; pr[i] = p + ((2048 - p) >> 5); b = 0; } else { code = (code - bound) >>> 0; range = (range - bound) >>> 0; pr[i] = p - (p >> 5); b = 1; }
+          while (range < 16777216) { range = (range << 8) >>> 0; code = ((code << 8) | (pos < end ? buf[pos] : 0)) >>> 0; pos++; }
+          t = h;
+          if (b) {
+            rc.range = range; rc.code = code; rc.pos = pos;
+            const z = rc.uintRest(i);
+            range = rc.range; code = rc.code; pos = rc.pos;
+            t += (z & 1) === 1 ? -(z + 1) / 2 : z / 2;
+          }
+        }
+        if (t < 0 || t > S) throw new CodecError(BAD_OFFSET);
+        if (hv === -1) segLog[segN++] = sl + 1;
+        seg[sl] = k0; seg[sl + 1] = k1 | ((sa + t) << 9);
+        const px = a === 0 ? sx + t : sx, py = a === 1 ? sy + t : sy, pz = a === 2 ? szz + t : szz;
+        ev[e3] = px; ev[e3 + 1] = py; ev[e3 + 2] = pz;
+        evf[e3] = px * 0.03125; evf[e3 + 1] = py * 0.03125; evf[e3 + 2] = pz * 0.03125;
       }
-      front[nT + j] = B; back[nT + j] = A;
+      positions[o] = evf[e3]; positions[o + 1] = evf[e3 + 1]; positions[o + 2] = evf[e3 + 2];
+      if (fine !== null) { fine[o] = ev[e3]; fine[o + 1] = ev[e3 + 1]; fine[o + 2] = ev[e3 + 2]; }
+      o += 3;
     }
-    nT += nt;
-    triStart[s + 1] = nT;
+    front[nT + j] = B; back[nT + j] = A;
   }
-  rc.range = range; rc.code = code; rc.pos = pos; cx.ptN = ptN; cx.segN = segN; cx.nT = nT;
-  if (nT !== T) throw new CodecError('corrupt changes message: triangle count does not match the header');
+  nT += nt;
+  rc.range = range; rc.code = code; rc.pos = pos; cx.segN = segN; cx.nT = nT;
+}
+
+/** The added cells' payloads, in set order (§4.4): corner labels (cellCorners), kind, mode, then an implied
+ *  cell's table triangles (impliedCell), an implied transition cell (decodeTransition) or an explicit cell's
+ *  coded triangles (decodeExplicit). */
+function decodeCells(cx, rc, C, aLev, aOrg, kind, labels, triStart) {
+  const N = cx.N, useTables = cx.useTables, pt = cx.pt;
+  let prevKind = 0;
+  for (let s = 0; s < C; s++) {
+    if (rc.pos - rc.end > 8) throw new CodecError(OVERRUN);
+    const sh = N - aLev[s];
+    const olx = aOrg[3 * s], oly = aOrg[3 * s + 1], olz = aOrg[3 * s + 2], sz = 1 << sh;
+    const nl = cellCorners(cx, rc, s, olx, oly, olz, sz, labels);
+    // ---- kind: tree(KIND + ..., 2), context hopt (an optional point of the cell is in the corner cache)
+    const hopt = sz >= 2 ? hasOptional(pt, olx, oly, olz, sz >> 1) : 0;
+    const kd = rc.tree(O_KIND + ((hopt * 3 + (nl < 3 ? nl : 3) - 1) * 4 + prevKind) * 4, 2);
+    kind[s] = kd;
+    prevKind = kd;
+    // ---- mode: 0 explicit, 1 implied (table) cell, 2 implied transition cell
+    let mode = 0;
+    if (useTables && (kd === 3 || nl === 2) && rc.bit(O_MODE + kd) === 1) mode = kd === 3 ? 2 : 1;
+    const ox = olx * 32, oy = oly * 32, oz = olz * 32, S = 32 << sh, h = 16 << sh;
+    if (mode === 2) decodeTransition(cx, rc, labels, s, aLev[s], olx, oly, olz, sz, ox, oy, oz, S);
+    else if (mode === 0) decodeExplicit(cx, rc, s, kd, nl, ox, oy, oz, S);
+    else impliedCell(cx, rc, s, sh, ox, oy, oz, S, h, labels);
+    triStart[s + 1] = cx.nT;
+  }
+  if (cx.nT !== cx.T) throw new CodecError('corrupt changes message: triangle count does not match the header');
 }
 
 /** Domain-boundary patches: ids, then triangles (§4.5). */
