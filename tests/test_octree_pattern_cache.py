@@ -6,6 +6,7 @@ import os
 import subprocess
 import sys
 import textwrap
+import time
 import zipfile
 from pathlib import Path
 
@@ -61,7 +62,7 @@ def assert_same_topology(a: tr.Topology, b: tr.Topology):
 
 
 def filled(path: Path, patterns) -> pc.PatternCache:
-    c = pc.PatternCache(path, save_every=10**9)
+    c = pc.PatternCache(path, save_every=10**9, idle_seconds=None)
     for p in patterns:
         assert c.get(p) is None
         c.add(p, tr._build(np.frombuffer(p, np.uint8)))
@@ -87,7 +88,7 @@ def test_pattern_topology_is_served_from_disk(tmp_path, monkeypatch):
     path = tmp_path / "p.npz"
     filled(path, PATS[:30])
     fresh = {p: tr._build(np.frombuffer(p, np.uint8)) for p in PATS[:31]}
-    monkeypatch.setattr(tr, "_DISK", pc.PatternCache(path, save_every=10**9))
+    monkeypatch.setattr(tr, "_DISK", pc.PatternCache(path, save_every=10**9, idle_seconds=None))
     monkeypatch.setattr(tr, "_MEMO", {})
     built = []
     real_build = tr._build
@@ -228,3 +229,27 @@ def test_concurrent_writers_merge_without_corruption(tmp_path):
     for p in sorted(want)[:60]:
         assert_same_topology(c.get(p), tr._build(np.frombuffer(p, np.uint8)))
     assert not list(tmp_path.glob("*.tmp"))
+
+
+def test_idle_saver_writes_after_a_burst(tmp_path):
+    """A server ends by a signal (no atexit): the daemon saver writes once additions pause."""
+    path = tmp_path / "idle.npz"
+    c = pc.PatternCache(path, save_every=10**9, idle_seconds=0.2)
+    for p in PATS[:15]:
+        c.add(p, tr._build(np.frombuffer(p, np.uint8)))
+    for _ in range(100):
+        if c._saver is None and path.exists():
+            break
+        time.sleep(0.05)
+    assert len(pc.PatternCache(path).load().index) == 15 and not c.new
+
+
+def test_unwritable_cache_dir_warns_and_goes_on(tmp_path):
+    d = tmp_path / "ro"
+    d.mkdir()
+    c = pc.PatternCache(d / "sub" / "p.npz", save_every=10**9, idle_seconds=None)  # parent missing: save fails
+    c.add(PATS[0], tr._build(np.frombuffer(PATS[0], np.uint8)))
+    with pytest.warns(RuntimeWarning, match="could not save"):
+        assert c._save_at_exit() is False
+    assert c.get(PATS[0]) is not None  # the memo itself still serves
+    c.new.clear()  # (nothing left for the atexit save to warn about)

@@ -9,7 +9,9 @@ of the sources that define the topologies (``octree/transition.py``, ``mesh/cons
 ``mesh/tables.py``): a code change starts a new file.
 
 The file is loaded lazily once per process; a topology is rebuilt from its flat rows only when
-asked for. New topologies are saved every :data:`SAVE_EVERY` new patterns and at exit, merged
+asked for. New topologies are saved every :data:`SAVE_EVERY` new patterns, by a daemon thread
+once none has appeared for :data:`IDLE_SECONDS` (servers end by a signal, which skips
+``atexit``), and at exit, merged
 with whatever another process saved meanwhile (under an ``flock`` where available), written
 to a temporary file and moved in place with ``os.replace``: readers never see a partial
 file. A file that is unreadable, truncated, of another format or source, or whose content
@@ -23,6 +25,7 @@ import hashlib
 import os
 import tempfile
 import threading
+import time
 import warnings
 from pathlib import Path
 
@@ -30,6 +33,7 @@ import numpy as np
 
 FORMAT = 1
 SAVE_EVERY = 2048  #: save after this many new patterns (and at exit)
+IDLE_SECONDS = 2.0  #: save once no new pattern has appeared for this long (a session ended)
 MAX_PATTERNS = 2_000_000  #: stop growing the file beyond this
 _SOURCES = ("octree/transition.py", "mesh/construct.py", "mesh/tables.py")
 _PKG = Path(__file__).resolve().parent.parent
@@ -193,9 +197,12 @@ def _file_lock(path: Path):
 class PatternCache:
     """The disk side of the topology memo: lazily loaded flat rows + topologies built here."""
 
-    def __init__(self, path=None, *, save_every: int = SAVE_EVERY):
+    def __init__(self, path=None, *, save_every: int = SAVE_EVERY, idle_seconds: float | None = IDLE_SECONDS):
         self._path_arg = path
         self.save_every = save_every
+        self.idle_seconds = idle_seconds
+        self._last_add = 0.0
+        self._saver = None
         self._lock = threading.RLock()
         self._loaded = False
         self.path: Path | None = None
@@ -219,8 +226,6 @@ class PatternCache:
         with self._lock:
             if self._loaded:
                 return
-            import time
-
             t0 = time.perf_counter()
             try:
                 self.path = Path(self._path_arg) if self._path_arg is not None else cache_file()
@@ -277,18 +282,37 @@ class PatternCache:
             return
         with self._lock:
             self.new[pattern] = topo
+            self._last_add = time.monotonic()
             if not self._atexit:
                 atexit.register(self._save_at_exit)
                 self._atexit = True
+            if self.idle_seconds is not None and self._saver is None:
+                self._saver = threading.Thread(target=self._save_when_idle, name="pattern-cache-saver", daemon=True)
+                self._saver.start()
             due = len(self.new) >= self.save_every
         if due:
             self.save()
 
-    def _save_at_exit(self):
+    def _save_when_idle(self):
+        while True:
+            time.sleep(self.idle_seconds)
+            with self._lock:
+                if not self.new:
+                    self._saver = None
+                    return
+                idle = time.monotonic() - self._last_add >= self.idle_seconds
+            if idle and not self._save_at_exit():
+                with self._lock:
+                    self.path, self._saver = None, None  # e.g. a read-only cache dir: stop trying
+                return
+
+    def _save_at_exit(self) -> bool:
         try:
             self.save()
-        except Exception as e:  # noqa: BLE001 — never fail an exit over a cache
+            return True
+        except Exception as e:  # noqa: BLE001 — never fail an exit (or a session) over a cache
             warnings.warn(f"could not save pattern cache: {e}", RuntimeWarning)
+            return False
 
     def save(self) -> int:
         """Merge the new topologies into the file (with any another process added); returns the
