@@ -975,10 +975,9 @@ function morton3(x, y, z) {
 
 const BAD_PATTERN = 'corrupt changes message: invalid transition pattern (implied transition cell)';
 
-/** Implied transition cell (FORMAT.md §4.4 steps 1–5): samples, pattern → transition.js topology, sub-edge
- *  vertices, centroids, triangles. */
-function decodeTransition(cx, rc, labels, s, L, olx, oly, olz, sz, ox, oy, oz, S) {
-  if (sz < 2) throw new CodecError(BAD_PATTERN);
+/** Implied transition cell, step 1: its 26 samples (8 corners, 18 optional points from the corner cache or
+ *  coded: presence, parent prediction, palette) into cx.present / cx.slab. */
+function transitionSamples(cx, rc, labels, s, L, olx, oly, olz, sz) {
   const pt = cx.pt, present = cx.present, slab = cx.slab, palette = cx.palette, NP = cx.NP, pbits = cx.pbits;
   const hs = sz >> 1;
   cx.nbMask.fill(-1); // nAdded's neighbour child masks for this cell
@@ -1018,7 +1017,12 @@ function decodeTransition(cx, rc, labels, s, L, olx, oly, olz, sz, ox, oy, oz, S
     slab[i] = held ? v : 0;
     if (held) { if (SAMPLE_ONES[i] === 1) npm++; else npc++; }
   }
-  rc.check();
+}
+
+/** Implied transition cell, step 2: the pattern (cx.pat: ranks of the present samples' labels among their
+ *  sorted distinct labels cx.dl, 255 absent). */
+function transitionPattern(cx) {
+  const present = cx.present, slab = cx.slab;
   // pattern: ranks of the present samples' labels among their sorted distinct labels (dl), 255 absent
   let anyOpt = 0;
   for (let i = 8; i < 26; i++) {
@@ -1045,11 +1049,25 @@ function decodeTransition(cx, rc, labels, s, L, olx, oly, olz, sz, ox, oy, oz, S
     while (dl[k] !== slab[j]) k++;
     pat[j] = k;
   }
-  let topo;
-  try { topo = patternTopology(pat); } catch (e) {
+}
+
+/** patternTopology with its TransitionError as a CodecError (the try/catch kept out of the cell loop). */
+function topologyOf(pat) {
+  try { return patternTopology(pat); } catch (e) {
     if (e instanceof TransitionError) throw new CodecError(`${BAD_PATTERN}: ${e.message}`);
     throw e;
   }
+}
+
+/** Implied transition cell (FORMAT.md §4.4 steps 1–5): samples, pattern → transition.js topology, sub-edge
+ *  vertices, centroids, triangles. */
+function decodeTransition(cx, rc, labels, s, L, olx, oly, olz, sz, ox, oy, oz, S) {
+  if (sz < 2) throw new CodecError(BAD_PATTERN);
+  transitionSamples(cx, rc, labels, s, L, olx, oly, olz, sz);
+  rc.check();
+  transitionPattern(cx);
+  const dl = cx.dl, pat = cx.pat;
+  const topo = topologyOf(pat);
   const nt = topo.nTris;
   if (nt > MAX_TRANSITION_TRIS) throw new CodecError(BAD_PATTERN);
   const nT = cx.nT;
