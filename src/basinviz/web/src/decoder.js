@@ -172,7 +172,9 @@ const LINE_START = new Int32Array(72); // half-edge units
 class RangeDecoder {
   constructor(buf, start, end, pr) {
     this.buf = buf; this.pos = start; this.end = end;
-    this.range = 0xFFFFFFFF; this.code = 0; this.pr = pr;
+    // code starts as a non-Smi number: it holds uint32 values, and a Smi field turning double deprecates the
+    // object's map (V8), which later deoptimises every function compiled against it
+    this.range = 0xFFFFFFFF; this.code = 0xFFFFFFFF; this.pr = pr;
     const first = this.next();
     let code = 0;
     for (let k = 0; k < 4; k++) code = ((code << 8) | this.next()) >>> 0;
@@ -590,14 +592,18 @@ function decodeRemovedLive(rc, N, n, outLev, outMor, live) {
 
 function newState(N) {
   const NC = 1 << CACHE_BITS;
-  return {
+  const st = {
     N, pr: new Uint16Array(N_PROBS).fill(1024),
     seg: new Int32Array(2 * NC).fill(-1), pt: new Int32Array(2 * NC).fill(-1),
     segLog: new Int32Array(NC), segN: 0, ptLog: new Int32Array(NC), ptN: 0, // slots filled since the reset
     tvi: new Int32Array(768), // per-cell scratch (3 per triangle), grown on demand
     live: new LiveSet(),
-    cmDirect: null, cmLog: null, cmN: 0, // ChildMasks' direct arrays (nAdded)
+    cmDirect: new Array(DIRECT_LEVELS).fill(null), cmLog: EMPTY_I32, cmN: 0, // ChildMasks' direct arrays (nAdded)
   };
+  // the fields replaced later are stored twice here: V8 then tracks them as mutable from the start (a field
+  // that turns from constant to mutable later deoptimises the code compiled against it, mid-session)
+  st.cmLog = new Int32Array(1024); st.tvi = new Int32Array(768); st.live = new LiveSet();
+  return st;
 }
 
 function resetState(st, N) {
@@ -859,7 +865,6 @@ function predict(cx, px, py, pz, h) {
 const DIRECT_LEVELS = 8;
 class ChildMasks {
   constructor(st, lev, mor) {
-    if (!st.cmDirect) { st.cmDirect = new Array(DIRECT_LEVELS).fill(null); st.cmLog = new Int32Array(1024); }
     const direct = this.direct = st.cmDirect;
     let nDeep = 0;
     for (let i = 0; i < lev.length; i++) if (lev[i] > DIRECT_LEVELS) nDeep++;
