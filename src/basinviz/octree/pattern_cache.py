@@ -207,9 +207,9 @@ class PatternCache:
         self._loaded = False
         self.path: Path | None = None
         self.key = ""
-        self.index: dict = {}  # pattern -> row in self.arrs
-        self.arrs = _empty()
-        self._offs = None
+        #: (index pattern -> row, flat arrays, offsets): one tuple, replaced whole, so a reader in
+        #: another thread never pairs a row number with another version's arrays
+        self._snap = ({}, _empty(), None)
         self.new: dict = {}  # pattern -> Topology built in this process, not yet saved
         self.load_seconds = 0.0
         self._atexit = False
@@ -243,14 +243,16 @@ class PatternCache:
 
     def _set(self, arrs: dict):
         p = arrs["pats"].tobytes()
-        self.index = {p[i:i + 26]: k for k, i in enumerate(range(0, len(p), 26))}
-        self.arrs = arrs
+        index = {p[i:i + 26]: k for k, i in enumerate(range(0, len(p), 26))}
         offs = {}
         for cnt in ("ntri", "nse", "ncent", "nmem"):
             o = np.zeros(arrs[cnt].shape[0] + 1, np.int64)
             np.cumsum(arrs[cnt], out=o[1:])
             offs[cnt] = o
-        self._offs = offs
+        self._snap = (index, arrs, offs)
+
+    index = property(lambda self: self._snap[0])
+    arrs = property(lambda self: self._snap[1])
 
     def get(self, pattern: bytes):
         """The cached Topology of ``pattern`` (rebuilt from its rows), or None."""
@@ -258,12 +260,12 @@ class PatternCache:
         topo = self.new.get(pattern)
         if topo is not None:
             return topo
-        k = self.index.get(pattern)
+        index, a, o = self._snap
+        k = index.get(pattern)
         if k is None:
             return None
         from .transition import Topology
 
-        a, o = self.arrs, self._offs
         t0, t1 = o["ntri"][k], o["ntri"][k + 1]
         s0, s1 = o["nse"][k], o["nse"][k + 1]
         c0, c1 = o["ncent"][k], o["ncent"][k + 1]
