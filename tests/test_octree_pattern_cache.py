@@ -207,7 +207,7 @@ WRITER = textwrap.dedent("""
     from basinviz.octree import pattern_cache as pc, transition as tr
     sys.path.insert(0, sys.argv[1])
     from test_octree_pattern_cache import random_patterns
-    c = pc.PatternCache(sys.argv[2], save_every=7)
+    c = pc.PatternCache(sys.argv[2], save_every=7, idle_seconds=None)  # a save every 7 new patterns
     for p in random_patterns(int(sys.argv[3]), 60) + random_patterns(99, 20):
         if c.get(p) is None:
             c.add(p, tr._build(np.frombuffer(p, np.uint8)))

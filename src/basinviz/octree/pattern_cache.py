@@ -9,9 +9,9 @@ of the sources that define the topologies (``octree/transition.py``, ``mesh/cons
 ``mesh/tables.py``): a code change starts a new file.
 
 The file is loaded lazily once per process; a topology is rebuilt from its flat rows only when
-asked for. New topologies are saved every :data:`SAVE_EVERY` new patterns, by a daemon thread
-once none has appeared for :data:`IDLE_SECONDS` (servers end by a signal, which skips
-``atexit``), and at exit, merged
+asked for. New topologies are saved by a daemon thread once none has appeared for
+:data:`IDLE_SECONDS` (servers end by a signal, which skips ``atexit``) or :data:`SAVE_EVERY`
+have accumulated, and at exit, merged
 with whatever another process saved meanwhile (under an ``flock`` where available), written
 to a temporary file and moved in place with ``os.replace``: readers never see a partial
 file. A file that is unreadable, truncated, of another format or source, or whose content
@@ -291,7 +291,8 @@ class PatternCache:
             if self.idle_seconds is not None and self._saver is None:
                 self._saver = threading.Thread(target=self._save_when_idle, name="pattern-cache-saver", daemon=True)
                 self._saver.start()
-            due = len(self.new) >= self.save_every
+            # with a saver thread the big saves happen there too, not in the (refining) caller
+            due = self._saver is None and len(self.new) >= self.save_every
         if due:
             self.save()
 
@@ -302,7 +303,7 @@ class PatternCache:
                 if not self.new:
                     self._saver = None
                     return
-                idle = time.monotonic() - self._last_add >= self.idle_seconds
+                idle = time.monotonic() - self._last_add >= self.idle_seconds or len(self.new) >= self.save_every
             if idle and not self._save_at_exit():
                 with self._lock:
                     self.path, self._saver = None, None  # e.g. a read-only cache dir: stop trying
