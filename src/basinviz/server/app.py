@@ -18,6 +18,7 @@ from fastapi.responses import FileResponse, JSONResponse, Response
 from fastapi.staticfiles import StaticFiles
 
 from .. import __version__
+from ..octree.pattern_cache import save_pattern_cache
 from ..store import Store
 from .limits import Limits
 from .security import COOKIE, token_ok
@@ -81,6 +82,10 @@ def create_app(*, data_dir: str | os.PathLike | None = None, token: str | None =
         pool.shutdown(wait=False, cancel_futures=True)
         if executor is not None and executor._ex is not None:
             executor._ex.close()
+        try:  # keep the transition topologies this server built (octree/pattern_cache.py)
+            save_pattern_cache()
+        except Exception as e:  # noqa: BLE001 — a cache is never worth failing a shutdown
+            print(f"basinviz: could not save the pattern cache: {e}")
 
     app = FastAPI(title="basinviz", version=__version__, lifespan=lifespan)
     pool = ThreadPoolExecutor(max_workers=workers or max(2, (os.cpu_count() or 2)), thread_name_prefix="basinviz")
