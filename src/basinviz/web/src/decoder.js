@@ -639,7 +639,7 @@ class CellCtx {
     this.pred = 0; this.pred2 = 0; this.has2 = false; // parent prediction (predict())
     this.plabs = new Int32Array(8); this.pcnts = new Int32Array(8); this.podd = new Int32Array(3);
     this.aMor = EMPTY_F64; this.aLev = EMPTY_I32; this.added = null; this.lat = Math.pow(2, N); // nAdded()
-    this.nbMask = new Int32Array(27);
+    this.nbMask = new Int32Array(27); this.nl = 0; // cellCorners' label count
     this.present = new Uint8Array(26); this.slab = new Int32Array(26); this.dl = new Int32Array(26);
     this.pat = new Uint8Array(26); this.vp = new Int32Array(3 * 60); this.cp = new Int32Array(3 * 64);
   }
@@ -1135,11 +1135,12 @@ function decodeTransition(cx, rc, labels, s, L, olx, oly, olz, sz, ox, oy, oz, S
 }
 
 /** Corner labels of added cell s (§4.4): point cache (fold6 is an XOR of per-axis parts), then run / palette
- *  coding; fills cx.run (first-use order) and cx.lst (sorted, then -4, -3) and returns the label count. The range
+ *  coding (fills cx.run in first-use order, cx.lst sorted then -4, -3, cx.nl the label count), then the kind and
+ *  mode symbols: returns mode * 4 + kind. The range
  *  decoder's state lives in locals here (every `BIT(ctx) -> b` block is the inlined RangeDecoder.bit) and is synced
  *  back into `rc` on return. Kept apart from decodeCells: smaller functions tier up sooner and compile faster
  *  (a cold page decodes its first messages while TurboFan compiles them).*/
-function cellCorners(cx, rc, s, olx, oly, olz, sz, labels) {
+function cellCorners(cx, rc, s, olx, oly, olz, sz, labels, prevKind) {
   const lexact = cx.lexact, pt = cx.pt, ptLog = cx.ptLog, run = cx.run, lst = cx.lst, palette = cx.palette;
   const NP = cx.NP, pbits = cx.pbits;
   const buf = rc.buf, end = rc.end, pr = rc.pr;
@@ -1230,8 +1231,33 @@ function cellCorners(cx, rc, s, olx, oly, olz, sz, labels) {
     lst[u] = v;
   }
   lst[kk] = -4; lst[kk + 1] = -3;
+  const nl = kk;
+  cx.nl = nl;
+  // ---- kind: tree(KIND + ..., 2), context hopt (an optional point of the cell is in the corner cache)
+  const hopt = sz >= 2 ? hasOptional(pt, olx, oly, olz, sz >> 1) : 0;
+  let m = 1;
+  const kbase = O_KIND + ((hopt * 3 + (nl < 3 ? nl : 3) - 1) * 4 + prevKind) * 4;
+  for (let k = 0; k < 2; k++) {
+    const i = kbase + m;
+    // BIT(i) -> m
+    p = pr[i]; bound = Math.imul(range >>> 11, p) >>> 0;
+    if (code < bound) { range = bound; pr[i] = p + ((2048 - p) >> 5); m = m << 1; } else { code = (code - bound) >>> 0; range = (range - bound) >>> 0; pr[i] = p - (p >> 5); m = (m << 1) | 1; }
+    while (range < 16777216) { range = (range << 8) >>> 0; code = ((code << 8) | (pos < end ? buf[pos] : 0)) >>> 0; pos++; }
+  }
+  const kd = m - 4;
+  // ---- mode: 0 explicit, 1 implied (table) cell, 2 implied transition cell
+  b = 0;
+  let mode = 0;
+  if (cx.useTables && (kd === 3 || nl === 2)) {
+    const i = O_MODE + kd;
+    // BIT(i) -> b
+    p = pr[i]; bound = Math.imul(range >>> 11, p) >>> 0;
+    if (code < bound) { range = bound; pr[i] = p + ((2048 - p) >> 5); b = 0; } else { code = (code - bound) >>> 0; range = (range - bound) >>> 0; pr[i] = p - (p >> 5); b = 1; }
+    while (range < 16777216) { range = (range << 8) >>> 0; code = ((code << 8) | (pos < end ? buf[pos] : 0)) >>> 0; pos++; }
+    mode = b === 0 ? 0 : (kd === 3 ? 2 : 1);
+  }
   rc.range = range; rc.code = code; rc.pos = pos; cx.ptN = ptN;
-  return kk;
+  return mode * 4 + kd;
 }
 
 /** Implied (table) cell s (§4.4): the table entry of the case (corners labelled A = lst[0]), front B, back A;
@@ -1313,21 +1339,16 @@ function impliedCell(cx, rc, s, sh, ox, oy, oz, S, h, labels) {
  *  cell's table triangles (impliedCell), an implied transition cell (decodeTransition) or an explicit cell's
  *  coded triangles (decodeExplicit). */
 function decodeCells(cx, rc, C, aLev, aOrg, kind, labels, triStart) {
-  const N = cx.N, useTables = cx.useTables, pt = cx.pt;
+  const N = cx.N;
   let prevKind = 0;
   for (let s = 0; s < C; s++) {
     if (rc.pos - rc.end > 8) throw new CodecError(OVERRUN);
     const sh = N - aLev[s];
     const olx = aOrg[3 * s], oly = aOrg[3 * s + 1], olz = aOrg[3 * s + 2], sz = 1 << sh;
-    const nl = cellCorners(cx, rc, s, olx, oly, olz, sz, labels);
-    // ---- kind: tree(KIND + ..., 2), context hopt (an optional point of the cell is in the corner cache)
-    const hopt = sz >= 2 ? hasOptional(pt, olx, oly, olz, sz >> 1) : 0;
-    const kd = rc.tree(O_KIND + ((hopt * 3 + (nl < 3 ? nl : 3) - 1) * 4 + prevKind) * 4, 2);
+    const km = cellCorners(cx, rc, s, olx, oly, olz, sz, labels, prevKind); // corner labels, kind, mode
+    const kd = km & 3, mode = km >> 2, nl = cx.nl;
     kind[s] = kd;
     prevKind = kd;
-    // ---- mode: 0 explicit, 1 implied (table) cell, 2 implied transition cell
-    let mode = 0;
-    if (useTables && (kd === 3 || nl === 2) && rc.bit(O_MODE + kd) === 1) mode = kd === 3 ? 2 : 1;
     const ox = olx * 32, oy = oly * 32, oz = olz * 32, S = 32 << sh, h = 16 << sh;
     if (mode === 2) decodeTransition(cx, rc, labels, s, aLev[s], olx, oly, olz, sz, ox, oy, oz, S);
     else if (mode === 0) decodeExplicit(cx, rc, s, kd, nl, ox, oy, oz, S);
