@@ -3,8 +3,10 @@
 // runs in browsers and under node >= 20. Bit-exact port of the Python reference decoder
 // (src/basinviz/codec/kernels.py: decode_changes_kernel; tables_codec.py: _dec_kernel).
 // Speed notes (benchmarks/js/decode_bench.mjs, docs/PERFORMANCE.md "JS decoder"): the hottest loops
-// (decodeCells, decodeCellSet) inline the range coder with its state in locals; keep per-symbol work free of
-// closures, allocations and Math.pow; the caches are memory-bound (8-byte slots, one cache line per lookup).
+// (cellCorners, impliedCell, decodeCellSet) inline the range coder with its state in locals; keep per-symbol
+// work free of closures, allocations and Math.pow; the caches are memory-bound (8-byte slots, one cache line per
+// lookup). A page's first messages run before TurboFan is done: keep functions small (compile time) and object
+// fields' representations stable (a Smi field later holding a uint32 deprecates the map: mass deopt).
 //
 // API
 // ---
