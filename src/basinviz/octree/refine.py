@@ -186,6 +186,33 @@ def _rep_normal(i, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, nb):
 
 
 @njit(cache=True)
+def _best_cos(i, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, nb, nb2, threshold):
+    """Smallest cosine between leaf ``i``'s representative normal and those of its touching
+    binary leaves with the same label pair (2.0: no normal or no such neighbour); stops at the
+    first neighbour whose angle reaches ``threshold`` degrees (``inf``: never stops)."""
+    m = _rep_normal(i, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, nb)
+    n0 = rep[i, 0]
+    n1 = rep[i, 1]
+    n2 = rep[i, 2]
+    if n0 == 0 and n1 == 0 and n2 == 0:
+        return 2.0
+    best = 2.0
+    for q in range(m):
+        j = nb[q]
+        if stamp[j] != tick:
+            _rep_normal(j, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, nb2)
+        if rep[j, 0] == 0 and rep[j, 1] == 0 and rep[j, 2] == 0:
+            continue
+        d = np.float64(n0) * rep[j, 0] + np.float64(n1) * rep[j, 1] + np.float64(n2) * rep[j, 2]
+        d = min(1.0, max(-1.0, d))
+        if d < best:
+            best = d
+            if np.degrees(np.arccos(d)) >= threshold:
+                break
+    return best
+
+
+@njit(cache=True)
 def _curvature(slots, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick):
     """Largest angle (degrees) between a binary leaf's representative normal and those of its
     touching binary leaves with the same label pair; ``inf`` without a normal (not meshed yet) or
@@ -195,25 +222,7 @@ def _curvature(slots, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick):
     nb = np.empty(26, np.int64)
     nb2 = np.empty(26, np.int64)
     for k in range(slots.shape[0]):
-        i = slots[k]
-        m = _rep_normal(i, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, nb)
-        n0 = rep[i, 0]
-        n1 = rep[i, 1]
-        n2 = rep[i, 2]
-        if n0 == 0 and n1 == 0 and n2 == 0:
-            out[k] = np.inf
-            continue
-        best = 2.0  # smallest cosine = largest angle
-        for q in range(m):
-            j = nb[q]
-            if stamp[j] != tick:
-                _rep_normal(j, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, nb2)
-            if rep[j, 0] == 0 and rep[j, 1] == 0 and rep[j, 2] == 0:
-                continue
-            d = np.float64(n0) * rep[j, 0] + np.float64(n1) * rep[j, 1] + np.float64(n2) * rep[j, 2]
-            d = min(1.0, max(-1.0, d))
-            if d < best:
-                best = d
+        best = _best_cos(slots[k], org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, nb, nb2, np.inf)
         out[k] = np.degrees(np.arccos(best)) if best <= 1.0 else np.inf
     return out
 
@@ -226,29 +235,8 @@ def _curved(slots, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, thres
     nb = np.empty(26, np.int64)
     nb2 = np.empty(26, np.int64)
     for k in range(slots.shape[0]):
-        i = slots[k]
-        m = _rep_normal(i, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, nb)
-        n0 = rep[i, 0]
-        n1 = rep[i, 1]
-        n2 = rep[i, 2]
-        if n0 == 0 and n1 == 0 and n2 == 0:
-            out[k] = True  # inf
-            continue
-        seen = False
-        hit = False
-        for q in range(m):
-            j = nb[q]
-            if stamp[j] != tick:
-                _rep_normal(j, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, nb2)
-            if rep[j, 0] == 0 and rep[j, 1] == 0 and rep[j, 2] == 0:
-                continue
-            seen = True
-            d = np.float64(n0) * rep[j, 0] + np.float64(n1) * rep[j, 1] + np.float64(n2) * rep[j, 2]
-            d = min(1.0, max(-1.0, d))
-            if np.degrees(np.arccos(d)) >= threshold:
-                hit = True
-                break
-        out[k] = hit or not seen  # no neighbour normal: inf
+        best = _best_cos(slots[k], org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, nb, nb2, threshold)
+        out[k] = best > 1.0 or np.degrees(np.arccos(best)) >= threshold  # no neighbour normal: inf
     return out
 
 
