@@ -179,95 +179,121 @@ const FACE_POINTS = (() => {
 })();
 
 // ------------------------------------------------------------------ the constructive builder
-/** transition._face_polygons: polygons (grid-point lists ccw from outside) of all 6 faces. */
-function facePolygons(present) {
-  const out = [];
-  for (const { cs, mids, centre } of FACE_POINTS) {
-    if (present[centre]) {
-      for (const m of mids) {
-        if (!present[m]) throw new TransitionError(`transition pattern: face centre ${centre} is sampled but its edge midpoint ${m} is not`);
-      }
-      for (let k = 0; k < 4; k++) out.push([cs[k], mids[k], centre, mids[(k + 3) % 4]]);
-    } else {
-      const poly = [];
+// The build runs on preallocated typed scratch (module-level, overwritten per call): flat vertex
+// stores with start/length per item instead of arrays of arrays, so every function sees one shape.
+const FP_CS = new Int8Array(24), FP_MID = new Int8Array(24), FP_C = new Int8Array(6);
+for (let f = 0; f < 6; f++) {
+  const { cs, mids, centre } = FACE_POINTS[f];
+  for (let k = 0; k < 4; k++) { FP_CS[4 * f + k] = cs[k]; FP_MID[4 * f + k] = mids[k]; }
+  FP_C[f] = centre;
+}
+
+const RANK = new Int16Array(27), PRESENT = new Uint8Array(27);
+// face polygons: grid points PG / their label ranks PL, polygon p is [PS[p], PS[p+1])
+const PG = new Int16Array(256), PL = new Int16Array(256), PS = new Int32Array(33);
+let nPoly = 0;
+
+function fail(msg) { throw new TransitionError(msg); }
+
+/** transition._face_polygons: polygons (grid-point lists ccw from outside) of all 6 faces -> PG/PL/PS. */
+function facePolygons() {
+  let p = 0, o = 0;
+  for (let f = 0; f < 6; f++) {
+    const centre = FP_C[f], b = 4 * f;
+    if (PRESENT[centre]) {
       for (let k = 0; k < 4; k++) {
-        poly.push(cs[k]);
-        if (present[mids[k]]) poly.push(mids[k]);
+        const m = FP_MID[b + k];
+        if (!PRESENT[m]) fail(`transition pattern: face centre ${centre} is sampled but its edge midpoint ${m} is not`);
       }
-      out.push(poly);
+      for (let k = 0; k < 4; k++) {
+        PS[p++] = o;
+        PG[o++] = FP_CS[b + k]; PG[o++] = FP_MID[b + k]; PG[o++] = centre; PG[o++] = FP_MID[b + ((k + 3) & 3)];
+      }
+    } else {
+      PS[p++] = o;
+      for (let k = 0; k < 4; k++) {
+        PG[o++] = FP_CS[b + k];
+        const m = FP_MID[b + k];
+        if (PRESENT[m]) PG[o++] = m;
+      }
     }
   }
-  return out;
+  PS[p] = o;
+  nPoly = p;
+  for (let i = 0; i < o; i++) PL[i] = RANK[PG[i]];
 }
 
 /** transition.polygon_connected: `label` with several cyclic runs is connected across the polygon iff
  *  it is the smallest label that forms several runs (the face-ambiguity rule on a quad). */
 const RUNS = new Int32Array(256); // scratch: runs per label (reset after use)
-function polygonConnected(labs, label) {
-  const n = labs.length;
+function polygonConnected(s, n, label) {
   let nRuns = 0;
-  for (let k = 0; k < n; k++) if (labs[k] !== labs[(k + n - 1) % n]) { RUNS[labs[k]]++; nRuns++; }
+  for (let k = 0; k < n; k++) if (PL[s + k] !== PL[s + ((k + n - 1) % n)]) { RUNS[PL[s + k]]++; nRuns++; }
   if (nRuns === 0) return false; // homogeneous: one run
   let min = 256;
-  for (let k = 0; k < n; k++) if (RUNS[labs[k]] >= 2 && labs[k] < min) min = labs[k];
+  for (let k = 0; k < n; k++) { const x = PL[s + k]; if (RUNS[x] >= 2 && x < min) min = x; }
   const res = min !== 256 && label === min && RUNS[label] >= 2;
-  for (let k = 0; k < n; k++) RUNS[labs[k]] = 0;
+  for (let k = 0; k < n; k++) RUNS[PL[s + k]] = 0;
   return res;
 }
 
-/** construct.polygon_segments: directed segments [from, to] (pair codes), inside on the left. */
-// `inside` of corner k is labs[k] === L (the dissection of label L).
+/** construct.polygon_segments: directed segments [from, to] (pair codes) of polygon p, inside on the
+ *  left, appended to SEG; returns the new segment word count. Inside of corner k is its label === L. */
 const CK = new Int32Array(16), LEAVING = new Uint8Array(16);
-function polygonSegments(corners, labs, L, segs) {
-  const n = corners.length;
+const SEG = new Int16Array(1024);
+function polygonSegments(p, L, nSeg) {
+  const s = PS[p], n = PS[p + 1] - s;
   let nIn = 0;
-  for (let k = 0; k < n; k++) if (labs[k] === L) nIn++;
-  if (nIn === 0 || nIn === n) return;
+  for (let k = 0; k < n; k++) if (PL[s + k] === L) nIn++;
+  if (nIn === 0 || nIn === n) return nSeg;
   let m = 0;
   for (let k = 0; k < n; k++) {
-    const a = labs[k] === L;
-    if (a !== (labs[(k + 1) % n] === L)) { CK[m] = k; LEAVING[m++] = a ? 1 : 0; }
+    const a = PL[s + k] === L;
+    if (a !== (PL[s + ((k + 1) % n)] === L)) { CK[m] = k; LEAVING[m++] = a ? 1 : 0; }
   }
-  const ck = CK, leaving = LEAVING, connected = m > 2 && polygonConnected(labs, L);
-  const vert = (k) => pairCode(corners[k], corners[(k + 1) % n]);
+  const connected = m > 2 && polygonConnected(s, n, L);
   const step = m === 2 || connected ? 1 : m - 1;
   for (let i = 0; i < m; i++) {
-    if (!leaving[i]) continue;
+    if (!LEAVING[i]) continue;
     const j = (i + step) % m;
-    if (leaving[j]) throw new TransitionError('polygon_segments: crossings do not alternate');
-    segs.push(vert(ck[i]), vert(ck[j]));
+    if (LEAVING[j]) fail('polygon_segments: crossings do not alternate');
+    const ki = CK[i], kj = CK[j];
+    SEG[nSeg++] = pairCode(PG[s + ki], PG[s + ((ki + 1) % n)]);
+    SEG[nSeg++] = pairCode(PG[s + kj], PG[s + ((kj + 1) % n)]);
   }
+  return nSeg;
 }
 
-/** construct.chain_loops: closed loops (pair codes), each from its smallest vertex, by start vertex. */
+/** construct.chain_loops over SEG[0, nSeg): closed loops (pair codes), each from its smallest vertex,
+ *  by start vertex, into CLV with loop c in [CLS[c], CLS[c+1]); returns the loop count. */
 const NXT = new Int16Array(729).fill(-1), INC = new Int16Array(729).fill(-1), SEEN = new Uint8Array(729);
-function chainLoops(segs) {
+const STARTS = new Int16Array(512), CLV = new Int16Array(512), CLS = new Int32Array(513);
+function chainLoops(nSeg) {
   try {
-    const starts = [];
-    for (let i = 0; i < segs.length; i += 2) {
-      const a = segs[i], b = segs[i + 1];
-      if (NXT[a] >= 0 || INC[b] >= 0) {
-        throw new TransitionError(`surface vertex ${NXT[a] >= 0 ? a : b} used twice in one direction`);
-      }
+    let ns = 0;
+    for (let i = 0; i < nSeg; i += 2) {
+      const a = SEG[i], b = SEG[i + 1];
+      if (NXT[a] >= 0 || INC[b] >= 0) fail(`surface vertex ${NXT[a] >= 0 ? a : b} used twice in one direction`);
       NXT[a] = b; INC[b] = a;
-      starts.push(a);
+      STARTS[ns++] = a;
     }
     // as many starts as ends and none twice: the sets agree iff every start is also an end
-    for (const a of starts) {
-      if (INC[a] < 0) throw new TransitionError('open surface boundary: segments do not form closed loops');
+    for (let i = 0; i < ns; i++) {
+      if (INC[STARTS[i]] < 0) fail('open surface boundary: segments do not form closed loops');
     }
-    starts.sort((p, q) => p - q);
-    const loops = [];
-    for (const s of starts) {
+    STARTS.subarray(0, ns).sort();
+    let nl = 0, o = 0;
+    for (let i = 0; i < ns; i++) {
+      const s = STARTS[i];
       if (SEEN[s]) continue;
-      const loop = [s];
-      SEEN[s] = 1;
-      for (let v = NXT[s]; v !== s; v = NXT[v]) { loop.push(v); SEEN[v] = 1; }
-      loops.push(loop);
+      CLS[nl++] = o;
+      CLV[o++] = s; SEEN[s] = 1;
+      for (let v = NXT[s]; v !== s; v = NXT[v]) { CLV[o++] = v; SEEN[v] = 1; }
     }
-    return loops;
+    CLS[nl] = o;
+    return nl;
   } finally {
-    for (let i = 0; i < segs.length; i++) { NXT[segs[i]] = -1; INC[segs[i]] = -1; SEEN[segs[i]] = 0; }
+    for (let i = 0; i < nSeg; i++) { const v = SEG[i]; NXT[v] = -1; INC[v] = -1; SEEN[v] = 0; }
   }
 }
 
@@ -283,225 +309,290 @@ function degenerateThrough(v, w) {
   return g;
 }
 
-/** transition._loops_for: loops of dissection L as local vertex ids. */
-function loopsFor(polys, polyLabs, L) {
-  const segs = [];
-  for (let i = 0; i < polys.length; i++) polygonSegments(polys[i], polyLabs[i], L, segs);
-  const out = [];
-  for (const lp of chainLoops(segs)) {
-    if (lp.length < 3) continue;
-    const ids = [];
-    for (let k = 0; k < lp.length; k++) {
-      const sub = SUB_OF_PAIR[lp[k]];
-      if (sub < 0) throw new TransitionError(`surface vertex ${lp[k]} is not on a sub-edge`);
-      ids.push(sub);
-      const g = degenerateThrough(lp[k], lp[(k + 1) % lp.length]);
-      if (g >= 0) ids.push(GRID_V + g);
+// An item store (loops, then triangles): vertices V, item i is V[S[i] .. S[i]+N[i]), label B[i].
+const MAXV = 16384, MAXI = 4096;
+function store() {
+  return { V: new Int16Array(MAXV), S: new Int32Array(MAXI), N: new Int32Array(MAXI), B: new Int16Array(MAXI),
+    KH: new Int32Array(MAXI), RH: new Int32Array(MAXI), KF: new Int32Array(MAXI), RF: new Int32Array(MAXI),
+    used: new Uint8Array(MAXI), n: 0, nv: 0 };
+}
+const LOOPS = store(), TRIS = store();
+
+/** transition._loops_for: loops of dissection L as local vertex ids, appended to LOOPS. */
+function loopsFor(L) {
+  let nSeg = 0;
+  for (let p = 0; p < nPoly; p++) nSeg = polygonSegments(p, L, nSeg);
+  const nl = chainLoops(nSeg);
+  const st = LOOPS, V = st.V;
+  for (let c = 0; c < nl; c++) {
+    const s = CLS[c], n = CLS[c + 1] - s;
+    if (n < 3) continue;
+    if (st.n >= MAXI || st.nv + 2 * n > MAXV) throw new Error('transition.js: loop store overflow');
+    const i = st.n++, o0 = st.nv;
+    let o = o0;
+    for (let k = 0; k < n; k++) {
+      const pc = CLV[s + k];
+      const sub = SUB_OF_PAIR[pc];
+      if (sub < 0) fail(`surface vertex ${pc} is not on a sub-edge`);
+      V[o++] = sub;
+      const g = degenerateThrough(pc, CLV[s + ((k + 1) % n)]);
+      if (g >= 0) V[o++] = GRID_V + g;
     }
-    out.push(ids);
+    st.S[i] = o0; st.N[i] = o - o0; st.B[i] = L; st.nv = o;
   }
-  return out;
 }
 
-/** transition._canon_loop: [key, key of the reversed loop] (rotation starting at the first minimum). */
-function canonKeys(lp) {
-  if (lp.length === 3) { // a triangle: the rotations packed into numbers (vertex ids < 256)
-    const [a, b, c] = lp; // rotation from the first minimum, of (a, b, c) and of (c, b, a)
-    const key = a <= b && a <= c ? (a << 16) | (b << 8) | c : b <= c ? (b << 16) | (c << 8) | a : (c << 16) | (a << 8) | b;
-    const rkey = c <= b && c <= a ? (c << 16) | (b << 8) | a : b <= a ? (b << 16) | (a << 8) | c : (a << 16) | (c << 8) | b;
-    return [key, rkey];
+/** transition._canon_loop for every item of a store: KF / RF the start of the rotation from the first
+ *  minimum of the item / of the reversed item (an index into the reversed item), KH / RH their hashes. */
+function canonAll(st) {
+  const V = st.V;
+  for (let i = 0; i < st.n; i++) {
+    const s = st.S[i], n = st.N[i];
+    let f = 0, l = 0;
+    for (let k = 1; k < n; k++) { const x = V[s + k]; if (x < V[s + f]) f = k; if (x <= V[s + l]) l = k; }
+    const r = n - 1 - l; // first minimum of the reversed item
+    let hk = n, hr = n;
+    for (let k = 0; k < n; k++) {
+      hk = Math.imul(hk ^ V[s + ((f + k) % n)], 0x9e3779b1) ^ (hk >>> 15);
+      hr = Math.imul(hr ^ V[s + n - 1 - ((r + k) % n)], 0x9e3779b1) ^ (hr >>> 15);
+    }
+    st.KF[i] = f; st.RF[i] = r; st.KH[i] = hk; st.RH[i] = hr; st.used[i] = 0;
   }
-  const canon = (x) => {
-    let i = 0;
-    for (let k = 1; k < x.length; k++) if (x[k] < x[i]) i = k;
-    let key = '';
-    for (let k = i; k < x.length; k++) key += String.fromCharCode(x[k]);
-    for (let k = 0; k < i; k++) key += String.fromCharCode(x[k]);
-    return key;
-  };
-  return [canon(lp), canon(lp.slice().reverse())];
 }
 
-/** transition._pair: [item, back, front, kind] per item, an item of L equal to the reversed item of M
- *  merged (front = M), unmatched items of a >= 3-label cell with front = UNDEFINED, kind 1. */
-function pair(perLabel, labelsHere, dissect) {
-  if (labelsHere.length === 2) return perLabel.get(dissect[0]).map((it) => [it, labelsHere[0], labelsHere[1], 0]);
-  const avail = new Map();
-  for (const L of dissect) {
-    for (const it of perLabel.get(L)) {
-      const key = canonKeys(it)[0];
-      let a = avail.get(key);
-      if (!a) avail.set(key, (a = []));
-      a.push(L);
-    }
+/** key(i) === key(j) (rev false) or reversed key(i) === key(j) (rev true). */
+function keyEq(st, i, j, rev) {
+  const n = st.N[i];
+  if (st.N[j] !== n || (rev ? st.RH[i] : st.KH[i]) !== st.KH[j]) return false;
+  const V = st.V, si = st.S[i], sj = st.S[j], fj = st.KF[j];
+  if (rev) {
+    const r = st.RF[i];
+    for (let k = 0; k < n; k++) if (V[si + n - 1 - ((r + k) % n)] !== V[sj + ((fj + k) % n)]) return false;
+  } else {
+    const f = st.KF[i];
+    for (let k = 0; k < n; k++) if (V[si + ((f + k) % n)] !== V[sj + ((fj + k) % n)]) return false;
   }
-  const out = [];
-  for (const L of dissect) {
-    for (const it of perLabel.get(L)) {
-      const [key, rkey] = canonKeys(it);
-      const a = avail.get(key);
-      const at = a ? a.indexOf(L) : -1;
-      if (at < 0) continue; // consumed as the partner of an earlier label
-      a.splice(at, 1);
-      const partners = avail.get(rkey);
-      if (partners && partners.length) out.push([it, L, partners.shift(), 0]);
-      else out.push([it, L, UNDEFINED, 1]);
-    }
+  return true;
+}
+
+/** transition._pair over a store whose items are grouped by label in dissection order: per item (in
+ *  order) an item of L equal to the reversed item of M merged (front = M), unmatched items with front
+ *  = UNDEFINED, kind 1. Writes PAIR_ITEM/PAIR_BACK/PAIR_FRONT/PAIR_KIND from `at`; returns the end. */
+const PAIR_ITEM = new Int32Array(MAXI), PAIR_BACK = new Int16Array(MAXI), PAIR_FRONT = new Int16Array(MAXI);
+const PAIR_KIND = new Uint8Array(MAXI);
+function pairStore(st, at) {
+  canonAll(st);
+  const n = st.n, used = st.used, B = st.B;
+  for (let i = 0; i < n; i++) {
+    // avail[key].indexOf(L): the first unconsumed item with this key and label
+    let j = -1;
+    for (let q = 0; q < n; q++) if (!used[q] && B[q] === B[i] && keyEq(st, q, i, false)) { j = q; break; }
+    if (j < 0) continue; // consumed as the partner of an earlier label
+    used[j] = 1;
+    let m = -1; // avail[rkey].shift(): the first unconsumed item equal to the reversed item
+    for (let q = 0; q < n; q++) if (!used[q] && keyEq(st, i, q, true)) { m = q; break; }
+    PAIR_ITEM[at] = i; PAIR_BACK[at] = B[i];
+    if (m >= 0) { used[m] = 1; PAIR_FRONT[at] = B[m]; PAIR_KIND[at] = 0; } else { PAIR_FRONT[at] = UNDEFINED; PAIR_KIND[at] = 1; }
+    at++;
   }
-  return out;
+  return at;
 }
 
 /** transition._fan_root: index of the smallest loop vertex sharing no cube-face plane with any
- *  non-adjacent loop vertex, or -1. */
-function fanRoot(loop) {
-  const k = loop.length;
+ *  non-adjacent loop vertex, or -1 (the loop is REV[s .. s+k)). */
+const REV = new Int16Array(MAXV), REV_S = new Int32Array(MAXI), ROOT = new Int32Array(MAXI);
+function fanRoot(s, k) {
   if (k === 3) return 0;
   // candidates in ascending (vertex id, index) order, as Python's stable sort by vertex id
   let prevV = -1, prevI = -1;
   for (let n = 0; n < k; n++) {
     let r = -1;
     for (let i = 0; i < k; i++) {
-      const v = loop[i];
-      if ((v > prevV || (v === prevV && i > prevI)) && (r < 0 || v < loop[r])) r = i;
+      const v = REV[s + i];
+      if ((v > prevV || (v === prevV && i > prevI)) && (r < 0 || v < REV[s + r])) r = i;
     }
-    prevV = loop[r]; prevI = r;
-    const pv = PLANES[loop[r]];
+    prevV = REV[s + r]; prevI = r;
+    const pv = PLANES[REV[s + r]];
     let ok = true;
-    for (let d = 2; d < k - 1; d++) if (pv & PLANES[loop[(r + d) % k]]) { ok = false; break; }
+    for (let d = 2; d < k - 1; d++) if (pv & PLANES[REV[s + ((r + d) % k)]]) { ok = false; break; }
     if (ok) return r;
   }
   return -1;
 }
 
 const LABEL_SEEN = new Uint8Array(256); // scratch (all 0 between calls)
+const LABELS = new Int16Array(256);
+// output triangles (OT, 3 per triangle) with their back/front/kind; T2 the §2.2 triangles with labels
+const MAXT = 16384;
+const OT = new Int16Array(3 * MAXT), OB = new Int16Array(MAXT), OF = new Int16Array(MAXT), OK = new Uint8Array(MAXT);
+const T2 = new Int16Array(3 * MAXT), T2B = new Int16Array(MAXT);
+const CENT = new Int32Array(MAXI); // loop item (in LOOPS) per centroid, in numbering order
+let nCent = 0, useRoots = true;
+
+/** fan(j): triangles of paired loop j (normal out of its inside label) written to out[3t ..) as
+ *  vertex triples: root fan, else centroid fan (centroid ids numbered in call order); returns t. */
+function fan(j, out, t) {
+  const it = PAIR_ITEM[j], k = LOOPS.N[it], s = REV_S[j];
+  if (t + k > MAXT) throw new Error('transition.js: triangle store overflow');
+  const r = useRoots || k === 3 ? ROOT[j] : -1;
+  let o = 3 * t;
+  if (r >= 0) {
+    const r0 = REV[s + r];
+    for (let i = 1; i < k - 1; i++) { out[o++] = r0; out[o++] = REV[s + ((r + i) % k)]; out[o++] = REV[s + ((r + i + 1) % k)]; }
+    return t + k - 2;
+  }
+  const c = CENT_V + nCent;
+  CENT[nCent++] = it;
+  for (let i = 0; i < k; i++) { out[o++] = c; out[o++] = REV[s + i]; out[o++] = REV[s + ((i + 1) % k)]; }
+  return t + k;
+}
 
 // shared by every topology without centroid fans (most): empty, read-only in spirit
 const NO_CENTROIDS = Object.freeze([]), NO_CENTROID_START = new Int32Array(1), NO_VERTS = new Int16Array(0);
+const USED_SUB = new Uint8Array(N_SUB);
+
+function makeTopology(nt, nc, cStart, cVerts, cOf, tris, back, front, kind, subedges) {
+  return Object.freeze({ nTris: nt, tris, back, front, kind, subedges,
+    nCentroids: nc, centroidOf: cOf, centroidStart: cStart, centroidVerts: cVerts });
+}
 
 /** transition._build: the topology of one pattern (no memo). */
 export function buildTopology(bytes, offset = 0) {
   if (!bytes || bytes.length < offset + N_PATTERN) {
     throw new TransitionError(`transition pattern needs ${N_PATTERN} bytes at offset ${offset}`);
   }
-  const rankOfG = new Int16Array(27).fill(-1);
-  const present = new Uint8Array(27);
+  RANK.fill(-1); PRESENT.fill(0);
   const seenLab = LABEL_SEEN;
   let maxLab = 0;
   let optional = false;
   for (let i = 0; i < N_PATTERN; i++) {
     const r = bytes[offset + i];
     if (!(r >= 0 && r <= 255 && r === (r | 0))) {
-      LABEL_SEEN.fill(0);
+      seenLab.fill(0);
       throw new TransitionError(`transition pattern: byte ${i} is ${r}, not 0..255`);
     }
     if (r === ABSENT) {
       if (i < 8) {
-        LABEL_SEEN.fill(0);
+        seenLab.fill(0);
         throw new TransitionError(`transition pattern: corner ${i} is absent (every corner is sampled)`);
       }
       continue;
     }
     const g = SAMPLE_G[i];
-    rankOfG[g] = r; present[g] = 1; seenLab[r] = 1;
+    RANK[g] = r; PRESENT[g] = 1; seenLab[r] = 1;
     if (r > maxLab) maxLab = r;
     if (i >= 8) optional = true;
   }
-  const labelsHere = [];
-  for (let r = 0; r <= maxLab; r++) if (seenLab[r]) { labelsHere.push(r); seenLab[r] = 0; }
+  let nLab = 0;
+  for (let r = 0; r <= maxLab; r++) if (seenLab[r]) { LABELS[nLab++] = r; seenLab[r] = 0; }
   if (!optional) {
     throw new TransitionError('plain cells (only corner samples) use the Marching Cubes tables, not transition topology');
   }
-  const dissect = labelsHere.length === 2 ? labelsHere.slice(0, 1) : labelsHere;
-  const polys = facePolygons(present);
-  const polyLabs = polys.map((poly) => poly.map((g) => rankOfG[g]));
-  const perLabel = new Map();
-  for (const L of dissect) perLabel.set(L, loopsFor(polys, polyLabs, L));
-  const loops = pair(perLabel, labelsHere, dissect);
-  const revs = loops.map(([lp]) => lp.slice().reverse());
-  const roots = revs.map(fanRoot);
-  const useRoots = roots.every((r) => r >= 0);
-
-  // fan(j, out): triangles of loop j (normal out of its inside label) appended to `out` as vertex
-  // triples: root fan, else centroid fan (centroid ids numbered in call order)
-  const cents = [];
-  const fan = (j, out) => {
-    const lp = loops[j][0], rev = revs[j], k = lp.length;
-    const r = useRoots || k === 3 ? roots[j] : -1;
-    if (r >= 0) {
-      const r0 = rev[r];
-      for (let i = 1; i < k - 1; i++) out.push(r0, rev[(r + i) % k], rev[(r + i + 1) % k]);
-      return;
-    }
-    const c = CENT_V + cents.length;
-    cents.push(lp);
-    for (let i = 0; i < k; i++) out.push(c, rev[i], rev[(i + 1) % k]);
-  };
-  const tris = [], back = [], front = [], kind = [];
+  const nDis = nLab === 2 ? 1 : nLab; // the dissected labels: LABELS[0, nDis)
+  facePolygons();
+  LOOPS.n = 0; LOOPS.nv = 0;
+  for (let d = 0; d < nDis; d++) loopsFor(LABELS[d]);
+  let nPair;
+  if (nLab === 2) {
+    nPair = LOOPS.n;
+    for (let i = 0; i < nPair; i++) { PAIR_ITEM[i] = i; PAIR_BACK[i] = LABELS[0]; PAIR_FRONT[i] = LABELS[1]; PAIR_KIND[i] = 0; }
+  } else {
+    nPair = pairStore(LOOPS, 0);
+  }
+  // reversed loops and their fan roots
+  useRoots = true;
+  let anyUndef = false;
+  for (let j = 0, o = 0; j < nPair; j++) {
+    const it = PAIR_ITEM[j], s = LOOPS.S[it], k = LOOPS.N[it];
+    REV_S[j] = o;
+    for (let i = 0; i < k; i++) REV[o + i] = LOOPS.V[s + k - 1 - i];
+    const r = fanRoot(o, k);
+    ROOT[j] = r;
+    if (r < 0) useRoots = false;
+    if (PAIR_FRONT[j] === UNDEFINED) anyUndef = true;
+    o += k;
+  }
+  nCent = 0;
+  let nt = 0;
   // identical loops of two labels: one triangulation, emitted once
-  for (let j = 0; j < loops.length; j++) {
-    const [, b, fr, kd] = loops[j];
+  for (let j = 0; j < nPair; j++) {
+    const fr = PAIR_FRONT[j];
     if (fr === UNDEFINED) continue;
-    const t0 = tris.length;
-    fan(j, tris);
-    for (let t = t0; t < tris.length; t += 3) { back.push(b); front.push(fr); kind.push(kd); }
+    const t0 = nt;
+    nt = fan(j, OT, nt);
+    const b = PAIR_BACK[j], kd = PAIR_KIND[j];
+    for (let t = t0; t < nt; t++) { OB[t] = b; OF[t] = fr; OK[t] = kd; }
   }
   // the other loops of a >= 3-label cell: triangulate, then pair equal triangles (§2.2)
-  if (loops.length && loops.some((x) => x[2] === UNDEFINED)) {
-    const rest = new Map(dissect.map((L) => [L, []]));
-    const flat = [];
-    for (let j = 0; j < loops.length; j++) {
-      const [, b, fr] = loops[j];
-      if (fr !== UNDEFINED) continue;
-      flat.length = 0;
-      fan(j, flat);
-      const items = rest.get(b);
-      for (let t = 0; t < flat.length; t += 3) items.push([flat[t], flat[t + 1], flat[t + 2]]);
+  if (anyUndef) {
+    let n2 = 0;
+    for (let j = 0; j < nPair; j++) {
+      if (PAIR_FRONT[j] !== UNDEFINED) continue;
+      const t0 = n2;
+      n2 = fan(j, T2, n2);
+      const b = PAIR_BACK[j];
+      for (let t = t0; t < n2; t++) T2B[t] = b;
     }
-    for (const [t, b, fr, kd] of pair(rest, labelsHere, dissect)) {
-      tris.push(t[0], t[1], t[2]); back.push(b); front.push(fr); kind.push(kd);
+    // the triangles as items grouped by label in dissection order (stable)
+    const st = TRIS, V = st.V;
+    if (n2 > MAXI) throw new Error('transition.js: triangle item overflow');
+    st.n = 0; st.nv = 0;
+    for (let d = 0; d < nDis; d++) {
+      const L = LABELS[d];
+      for (let t = 0; t < n2; t++) {
+        if (T2B[t] !== L) continue;
+        const i = st.n++, o = st.nv;
+        V[o] = T2[3 * t]; V[o + 1] = T2[3 * t + 1]; V[o + 2] = T2[3 * t + 2];
+        st.S[i] = o; st.N[i] = 3; st.B[i] = L; st.nv = o + 3;
+      }
+    }
+    const np = pairStore(st, 0);
+    if (nt + np > MAXT) throw new Error('transition.js: triangle store overflow');
+    for (let q = 0; q < np; q++) {
+      const o = st.S[PAIR_ITEM[q]], t = nt++;
+      OT[3 * t] = V[o]; OT[3 * t + 1] = V[o + 1]; OT[3 * t + 2] = V[o + 2];
+      OB[t] = PAIR_BACK[q]; OF[t] = PAIR_FRONT[q]; OK[t] = PAIR_KIND[q];
     }
   }
 
-  const used = new Uint8Array(N_SUB);
-  for (const v of tris) if (v < N_SUB) used[v] = 1;
+  const used = USED_SUB;
+  used.fill(0);
+  for (let i = 0; i < 3 * nt; i++) { const v = OT[i]; if (v < N_SUB) used[v] = 1; }
   let nCv = 0;
-  for (const c of cents) { nCv += c.length; for (const v of c) if (v < N_SUB) used[v] = 1; }
+  const nc = nCent;
+  for (let j = 0; j < nc; j++) {
+    const it = CENT[j], s = LOOPS.S[it], k = LOOPS.N[it];
+    nCv += k;
+    for (let i = 0; i < k; i++) { const v = LOOPS.V[s + i]; if (v < N_SUB) used[v] = 1; }
+  }
   let nse = 0;
   for (let v = 0; v < N_SUB; v++) nse += used[v];
   // all arrays of one topology share one buffer
-  const nt = back.length, nc = cents.length;
   const i16 = 3 * nt + 2 * nt + nse + nCv;
   const nStart = nc ? nc + 1 : 0;
   const buf = new ArrayBuffer(4 * nStart + 2 * i16 + nt);
   const centroidStart = new Int32Array(buf, 0, nStart);
   let o = 4 * nStart;
-  const view16 = (n) => { const a = new Int16Array(buf, o, n); o += 2 * n; return a; };
-  const triArr = view16(3 * nt), backArr = view16(nt), frontArr = view16(nt);
-  const subedges = view16(nse), centroidVerts = view16(nCv);
+  const triArr = new Int16Array(buf, o, 3 * nt); o += 6 * nt;
+  const backArr = new Int16Array(buf, o, nt); o += 2 * nt;
+  const frontArr = new Int16Array(buf, o, nt); o += 2 * nt;
+  const subedges = new Int16Array(buf, o, nse); o += 2 * nse;
+  const centroidVerts = new Int16Array(buf, o, nCv); o += 2 * nCv;
   const kindArr = new Uint8Array(buf, o, nt);
-  triArr.set(tris); backArr.set(back); frontArr.set(front); kindArr.set(kind);
+  triArr.set(OT.subarray(0, 3 * nt)); backArr.set(OB.subarray(0, nt)); frontArr.set(OF.subarray(0, nt));
+  kindArr.set(OK.subarray(0, nt));
   for (let v = 0, j = 0; v < N_SUB; v++) if (used[v]) subedges[j++] = v;
-  for (let j = 0; j < nc; j++) {
-    centroidVerts.set(cents[j], centroidStart[j]);
-    centroidStart[j + 1] = centroidStart[j] + cents[j].length;
-  }
   if (nc === 0) {
-    return Object.freeze({ nTris: nt, tris: triArr, back: backArr, front: frontArr, kind: kindArr, subedges,
-      nCentroids: 0, centroidOf: NO_CENTROIDS, centroidStart: NO_CENTROID_START, centroidVerts: NO_VERTS });
+    return makeTopology(nt, 0, NO_CENTROID_START, NO_VERTS, NO_CENTROIDS, triArr, backArr, frontArr, kindArr, subedges);
   }
-  const centroidOf = Object.freeze(cents.map((_, j) => centroidVerts.subarray(centroidStart[j], centroidStart[j + 1])));
-  return Object.freeze({
-    nTris: nt,
-    tris: triArr,
-    back: backArr,
-    front: frontArr,
-    kind: kindArr,
-    subedges,
-    nCentroids: nc,
-    centroidOf,
-    centroidStart,
-    centroidVerts,
-  });
+  for (let j = 0; j < nc; j++) {
+    const it = CENT[j], s = LOOPS.S[it], k = LOOPS.N[it];
+    centroidVerts.set(LOOPS.V.subarray(s, s + k), centroidStart[j]);
+    centroidStart[j + 1] = centroidStart[j] + k;
+  }
+  const cOf = [];
+  for (let j = 0; j < nc; j++) cOf.push(centroidVerts.subarray(centroidStart[j], centroidStart[j + 1]));
+  return makeTopology(nt, nc, centroidStart, centroidVerts, Object.freeze(cOf), triArr, backArr, frontArr, kindArr, subedges);
 }
 
 // ------------------------------------------------------------------ memo
