@@ -448,8 +448,23 @@ function fan(j, out, t) {
 }
 
 // shared by every topology without centroid fans (most): empty, read-only in spirit
-const NO_CENTROIDS = Object.freeze([]), NO_CENTROID_START = new Int32Array(1), NO_VERTS = new Int16Array(0);
+const NO_CENTROID_START = new Int32Array(1), NO_VERTS = new Int16Array(0);
+// empty, but with the elements kind (and so, frozen, the map) of the arrays of views built below
+const NO_CENTROIDS = (() => { const a = [NO_VERTS]; a.pop(); return Object.freeze(a); })();
 const USED_SUB = new Uint8Array(N_SUB);
+
+// The arrays of a topology are views into a shared slab (one ArrayBuffer per SLAB bytes of topologies,
+// not one per topology: fewer objects and external allocations to retain and collect).
+const SLAB = 1 << 16;
+let slab = new ArrayBuffer(SLAB), slabPos = 0;
+const SLAB_AT = [null, 0]; // scratch return of slabAlloc: [buffer, byte offset]
+function slabAlloc(nBytes) {
+  if (nBytes > SLAB >> 3) { SLAB_AT[0] = new ArrayBuffer(nBytes); SLAB_AT[1] = 0; return SLAB_AT; }
+  if (slabPos + nBytes > SLAB) { slab = new ArrayBuffer(SLAB); slabPos = 0; }
+  SLAB_AT[0] = slab; SLAB_AT[1] = slabPos;
+  slabPos = (slabPos + nBytes + 3) & ~3; // the next topology's Int32Array starts 4-aligned
+  return SLAB_AT;
+}
 
 function makeTopology(nt, nc, cStart, cVerts, cOf, tris, back, front, kind, subedges) {
   return Object.freeze({ nTris: nt, tris, back, front, kind, subedges,
@@ -567,12 +582,13 @@ export function buildTopology(bytes, offset = 0) {
   }
   let nse = 0;
   for (let v = 0; v < N_SUB; v++) nse += used[v];
-  // all arrays of one topology share one buffer
+  // all arrays of one topology are views of one slab range
   const i16 = 3 * nt + 2 * nt + nse + nCv;
   const nStart = nc ? nc + 1 : 0;
-  const buf = new ArrayBuffer(4 * nStart + 2 * i16 + nt);
-  const centroidStart = new Int32Array(buf, 0, nStart);
-  let o = 4 * nStart;
+  slabAlloc(4 * nStart + 2 * i16 + nt);
+  const buf = SLAB_AT[0], o0 = SLAB_AT[1];
+  const centroidStart = new Int32Array(buf, o0, nStart);
+  let o = o0 + 4 * nStart;
   const triArr = new Int16Array(buf, o, 3 * nt); o += 6 * nt;
   const backArr = new Int16Array(buf, o, nt); o += 2 * nt;
   const frontArr = new Int16Array(buf, o, nt); o += 2 * nt;
