@@ -456,7 +456,7 @@ const USED_SUB = new Uint8Array(N_SUB);
 // The arrays of a topology are views into a shared slab (one ArrayBuffer per SLAB bytes of topologies,
 // not one per topology: fewer objects and external allocations to retain and collect).
 const SLAB = 1 << 16;
-let slab = new ArrayBuffer(SLAB), slabPos = 0;
+let slab = new ArrayBuffer(SLAB), slabPos = SLAB; // full: the first allocation takes the refill path
 const SLAB_AT = [null, 0]; // scratch return of slabAlloc: [buffer, byte offset]
 function slabAlloc(nBytes) {
   if (nBytes > SLAB >> 3) { SLAB_AT[0] = new ArrayBuffer(nBytes); SLAB_AT[1] = 0; return SLAB_AT; }
@@ -682,6 +682,25 @@ export function patternTopology(bytes, offset = 0) {
   mSlots[s] = e + 1;
   if (2 * mCount >= mCap) memoGrow();
   return topo;
+}
+
+const WARM_ROUNDS = 3;
+// Feedback warm-up at load: a few patterns that take the rare paths (>= 3 labels with merged and
+// UNDEFINED fronts, centroid fans, degenerate grid vertices, a new slab), built once in the
+// interpreter so the first optimised build has type feedback everywhere (fewer soft deopts and
+// TurboFan recompiles on a fresh page), through a tiny memo that has to grow. Results are
+// discarded: the memo is cleared afterwards.
+// (Rounds: V8 allocates a function's feedback vector only after its first few calls.)
+{
+  const hexes = ['0101010102020100ffffffffffffffffffffffffff0201010102', '00010101010001000201ff000102ff00ff00ffff01ff00ff01ff',
+    '04010300000004000003ffffff01ff00ffff01ffff02ffff03ff', '0001000100010001ff01ffffffffffffffffffffffffffffffff'];
+  const p = new Uint8Array(N_PATTERN * hexes.length);
+  for (let i = 0; i < p.length; i++) p[i] = parseInt(hexes[(i / N_PATTERN) | 0].slice(2 * (i % N_PATTERN), 2 * (i % N_PATTERN) + 2), 16);
+  for (let round = 0; round < WARM_ROUNDS; round++) {
+    memoInit(4);
+    for (let j = 0; j < hexes.length; j++) patternTopology(p, N_PATTERN * j);
+  }
+  memoInit(1 << 12);
 }
 
 export function memoSize() { return mCount; }
