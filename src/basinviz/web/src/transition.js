@@ -583,24 +583,32 @@ export function buildTopology(bytes, offset = 0) {
   let nse = 0;
   for (let v = 0; v < N_SUB; v++) nse += used[v];
   // all arrays of one topology are views of one slab range
-  const i16 = 3 * nt + 2 * nt + nse + nCv;
+  // back / front / kind that hold one value (all of them in a 2-label cell) are shared constant views
+  const bU = uniform16(OB, nt), fU = uniform16(OF, nt), kU = uniform8(OK, nt);
+  const i16 = 3 * nt + (bU ? 0 : nt) + (fU ? 0 : nt) + nse + nCv;
   const nStart = nc ? nc + 1 : 0;
-  slabAlloc(4 * nStart + 2 * i16 + nt);
-  const buf = SLAB_AT[0], o0 = SLAB_AT[1];
-  const centroidStart = new Int32Array(buf, o0, nStart);
-  let o = o0 + 4 * nStart;
+  slabAlloc(4 * nStart + 2 * i16 + (kU ? 0 : nt) + (nc ? 3 : 0));
+  const buf = SLAB_AT[0];
+  let o = SLAB_AT[1];
   const triArr = new Int16Array(buf, o, 3 * nt); o += 6 * nt;
-  const backArr = new Int16Array(buf, o, nt); o += 2 * nt;
-  const frontArr = new Int16Array(buf, o, nt); o += 2 * nt;
   const subedges = new Int16Array(buf, o, nse); o += 2 * nse;
-  const centroidVerts = new Int16Array(buf, o, nCv); o += 2 * nCv;
-  const kindArr = new Uint8Array(buf, o, nt);
-  triArr.set(OT.subarray(0, 3 * nt)); backArr.set(OB.subarray(0, nt)); frontArr.set(OF.subarray(0, nt));
-  kindArr.set(OK.subarray(0, nt));
+  let backArr = NO_VERTS, frontArr = NO_VERTS;
+  if (bU) backArr = const16(OB[0], nt);
+  else { backArr = new Int16Array(buf, o, nt); o += 2 * nt; backArr.set(OB.subarray(0, nt)); }
+  if (fU) frontArr = const16(OF[0], nt);
+  else { frontArr = new Int16Array(buf, o, nt); o += 2 * nt; frontArr.set(OF.subarray(0, nt)); }
+  triArr.set(OT.subarray(0, 3 * nt));
   for (let v = 0, j = 0; v < N_SUB; v++) if (used[v]) subedges[j++] = v;
   if (nc === 0) {
+    const kindArr = kU ? const8(OK[0], nt) : new Uint8Array(buf, o, nt);
+    if (!kU) kindArr.set(OK.subarray(0, nt));
     return makeTopology(nt, 0, NO_CENTROID_START, NO_VERTS, NO_CENTROIDS, triArr, backArr, frontArr, kindArr, subedges);
   }
+  const centroidVerts = new Int16Array(buf, o, nCv); o += 2 * nCv;
+  const kindArr = kU ? const8(OK[0], nt) : new Uint8Array(buf, o, nt);
+  if (!kU) { kindArr.set(OK.subarray(0, nt)); o += nt; }
+  o = (o + 3) & ~3;
+  const centroidStart = new Int32Array(buf, o, nStart); // slabAlloc reserved 3 bytes of alignment
   for (let j = 0; j < nc; j++) {
     const it = CENT[j], s = LOOPS.S[it], k = LOOPS.N[it];
     centroidVerts.set(LOOPS.V.subarray(s, s + k), centroidStart[j]);
@@ -609,6 +617,23 @@ export function buildTopology(bytes, offset = 0) {
   const cOf = [];
   for (let j = 0; j < nc; j++) cOf.push(centroidVerts.subarray(centroidStart[j], centroidStart[j + 1]));
   return makeTopology(nt, nc, centroidStart, centroidVerts, Object.freeze(cOf), triArr, backArr, frontArr, kindArr, subedges);
+}
+
+function uniform16(a, n) { for (let i = 1; i < n; i++) if (a[i] !== a[0]) return false; return n > 0; }
+function uniform8(a, n) { for (let i = 1; i < n; i++) if (a[i] !== a[0]) return false; return n > 0; }
+// constant views by (value, length), created once: shared read-only arrays like the empty ones
+const CONST16 = new Map(), CONST8 = new Map();
+function const16(v, n) {
+  const key = (v + 8) * 65536 + n;
+  let a = CONST16.get(key);
+  if (a === undefined) { a = new Int16Array(n).fill(v); CONST16.set(key, a); }
+  return a;
+}
+function const8(v, n) {
+  const key = v * 65536 + n;
+  let a = CONST8.get(key);
+  if (a === undefined) { a = new Uint8Array(n).fill(v); CONST8.set(key, a); }
+  return a;
 }
 
 // ------------------------------------------------------------------ memo
@@ -686,14 +711,15 @@ export function patternTopology(bytes, offset = 0) {
 
 const WARM_ROUNDS = 3;
 // Feedback warm-up at load: a few patterns that take the rare paths (>= 3 labels with merged and
-// UNDEFINED fronts, centroid fans, degenerate grid vertices, a new slab), built once in the
+// UNDEFINED fronts, with and without centroid fans, degenerate grid vertices, a new slab), built once in the
 // interpreter so the first optimised build has type feedback everywhere (fewer soft deopts and
 // TurboFan recompiles on a fresh page), through a tiny memo that has to grow. Results are
 // discarded: the memo is cleared afterwards.
 // (Rounds: V8 allocates a function's feedback vector only after its first few calls.)
 {
   const hexes = ['0101010102020100ffffffffffffffffffffffffff0201010102', '00010101010001000201ff000102ff00ff00ffff01ff00ff01ff',
-    '04010300000004000003ffffff01ff00ffff01ffff02ffff03ff', '0001000100010001ff01ffffffffffffffffffffffffffffffff'];
+    '04010300000004000003ffffff01ff00ffff01ffff02ffff03ff', '0001000100010001ff01ffffffffffffffffffffffffffffffff',
+    '0101010202010102ffffff0200ffff00ffff02ff02ffffffffff'];
   const p = new Uint8Array(N_PATTERN * hexes.length);
   for (let i = 0; i < p.length; i++) p[i] = parseInt(hexes[(i / N_PATTERN) | 0].slice(2 * (i % N_PATTERN), 2 * (i % N_PATTERN) + 2), 16);
   for (let round = 0; round < WARM_ROUNDS; round++) {
