@@ -16,8 +16,10 @@
 //   import { patternTopology, buildTopology, ... } from './transition.js';
 //   const topo = patternTopology(bytes, offset = 0);   // memoised (~50-100 ns per hit); the pattern is
 //                                 // bytes[offset .. offset+26), bytes a Uint8Array (or any array of 0..255)
-//   topo = {                      // frozen and shared (between calls and, for empty centroid arrays,
-//                                 // between topologies): never modify the arrays
+//   topo = {                      // frozen and shared (between calls and, for empty centroid arrays and
+//                                 // back/front/kind holding one value, between topologies): never
+//                                 // modify the arrays; they are views into shared slabs (.buffer is
+//                                 // not the topology's own)
 //     nTris,                      // t
 //     tris:   Int16Array(3t)      // local vertex ids, 3 per triangle (Python Topology.tris, row-major)
 //     back:   Int16Array(t)       // label rank of the back side
