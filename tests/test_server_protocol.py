@@ -280,21 +280,26 @@ def test_two_concurrent_sessions_both_progress(server):
         a.start(level=6)
         b.start(level=6, params={"lam": 0.45})
         seen = {"a": 0, "b": 0}
+        done = {"a": False, "b": False}
 
         def watch(c, k):
+            # a session makes progress: 3 progress messages with triangles, or it finishes (the
+            # schedule takes few, large steps, so a level-6 session may finish after 2)
             t0 = time.time()
-            while time.time() - t0 < 20 and seen[k] < 3:
+            while time.time() - t0 < 30 and seen[k] < 3 and not done[k]:
                 try:
                     m = c.recv(timeout=5)
                 except TimeoutError:
                     continue
                 if m["type"] == "progress" and m["triangles"] > 0:
                     seen[k] += 1
+                    done[k] = bool(m["done"])
 
         ts = [threading.Thread(target=watch, args=(a, "a")), threading.Thread(target=watch, args=(b, "b"))]
         [t.start() for t in ts]
         [t.join() for t in ts]
-        assert seen["a"] >= 3 and seen["b"] >= 3
+        for k in "ab":
+            assert seen[k] >= 1 and (seen[k] >= 3 or done[k]), (k, seen, done)
     finally:
         a.close()
         b.close()

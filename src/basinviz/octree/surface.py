@@ -26,6 +26,7 @@ neighbour two levels finer) raises ``ValueError`` instead of cracking.
 """
 from __future__ import annotations
 
+import threading
 from dataclasses import dataclass
 
 import numpy as np
@@ -367,10 +368,16 @@ def _expand(counts: np.ndarray):
 
 class _PatternTables:
     """All memoised transition topologies, flattened for vectorised gathers; grows as new
-    patterns appear (process-wide, so a call only pays for patterns it sees first)."""
+    patterns appear (process-wide, so a call only pays for patterns it sees first).
+
+    Thread-safe (concurrent sessions mesh in different threads): :meth:`ids` grows the tables
+    under a lock, and a pattern's id is published only after every array holds its rows. The
+    arrays only ever grow by appending, so an id returned by :meth:`ids` stays valid in whatever
+    mix of old and new arrays a reader sees."""
 
     def __init__(self):
         self.index: dict = {}
+        self._lock = threading.Lock()
         z = lambda *shape, dt=np.int64: np.zeros(shape, dt)
         self.ntri, self.tri_off, self.nse, self.se_off, self.ncent, self.cent_off = (z(0) for _ in range(6))
         self.tri_flat = z(0, 3)
@@ -383,14 +390,15 @@ class _PatternTables:
         """Global ids of the given pattern byte strings (adding the new ones)."""
         new = [p for p in dict.fromkeys(patterns) if p not in self.index]
         if new:
-            self._extend(new)
+            with self._lock:
+                new = [p for p in new if p not in self.index]  # another thread may have added them
+                if new:
+                    self._extend(new)
         return np.array([self.index[p] for p in patterns], np.int64)
 
     def _extend(self, patterns):
         topos = [tr.pattern_topology(p) for p in patterns]
         base = len(self.index)
-        for i, p in enumerate(patterns):
-            self.index[p] = base + i
         cat = np.concatenate
 
         def offs(old_n, old_off, n):
@@ -423,6 +431,8 @@ class _PatternTables:
         self.mem_off = cat([self.mem_off, offs(self.nmem, self.mem_off, nmem)])
         self.nmem = cat([self.nmem, nmem])
         self.mem_flat = cat([self.mem_flat] + mem)
+        for i, p in enumerate(patterns):  # publish last: every array already holds these rows
+            self.index[p] = base + i
 
 
 _TABLES = _PatternTables()
