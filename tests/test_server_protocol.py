@@ -281,6 +281,7 @@ def test_two_concurrent_sessions_both_progress(server):
         b.start(level=6, params={"lam": 0.45})
         seen = {"a": 0, "b": 0}
         done = {"a": False, "b": False}
+        errors = []
 
         def watch(c, k):
             # a session makes progress: 3 progress messages with triangles, or it finishes (the
@@ -291,6 +292,8 @@ def test_two_concurrent_sessions_both_progress(server):
                     m = c.recv(timeout=5)
                 except TimeoutError:
                     continue
+                if m["type"] == "error":
+                    errors.append((k, m["message"]))
                 if m["type"] == "progress" and m["triangles"] > 0:
                     seen[k] += 1
                     done[k] = bool(m["done"])
@@ -298,6 +301,7 @@ def test_two_concurrent_sessions_both_progress(server):
         ts = [threading.Thread(target=watch, args=(a, "a")), threading.Thread(target=watch, args=(b, "b"))]
         [t.start() for t in ts]
         [t.join() for t in ts]
+        assert not errors, errors
         for k in "ab":
             assert seen[k] >= 1 and (seen[k] >= 3 or done[k]), (k, seen, done)
     finally:
