@@ -10,10 +10,11 @@ import numpy as np
 from numba import njit
 
 from ..lattice import _compact3, _spread3
+from ..octree.cache import hash_get
 from . import models as M
 from .transitions import (CENT_V as TR_CENT_V, FACE_MIDS as TR_FACE_MIDS, GRID as TR_GRID, MID_FACES as TR_MID_FACES,
                           GRID_V as TR_GRID_V, OPT_ORDER as TR_OPT_ORDER, SAMPLE_G as TR_SAMPLE_G,
-                          SUB_LINE as TR_SUB_LINE, SUB_M as TR_SUB_M, live_get, pattern_find)
+                          SUB_LINE as TR_SUB_LINE, SUB_M as TR_SUB_M, pattern_find)
 from .rc import (UINT_GROUP as UG, dec_bit, dec_init, dec_sint, dec_tree, dec_uint, enc_bit, enc_flush,
                  enc_sint, enc_tree, enc_uint)
 
@@ -375,7 +376,7 @@ def _enc_removed_live(st, buf, pr, N, lev, fkey, n, lk, lv):
         Mc = sm[sp]
         i0 = s0[sp]
         i1 = s1[sp]
-        v = live_get(lk, lv, (L << 48) | Mc)
+        v = hash_get(lk, lv, (L << 48) | Mc, 0)
         if v & 1:
             if i1 - i0 == 1 and lev[i0] == L and v == 3:
                 continue
@@ -393,7 +394,7 @@ def _enc_removed_live(st, buf, pr, N, lev, fkey, n, lk, lv):
             cr0[c] = j
             cr1[c] = j1
             j = j1
-            cl[c] = live_get(lk, lv, ((L + 1) << 48) | (Mc * 8 + c))
+            cl[c] = hash_get(lk, lv, ((L + 1) << 48) | (Mc * 8 + c), 0)
             if cl[c] >= 2:
                 last = c
             elif j1 > cr0[c]:
@@ -434,7 +435,7 @@ def _dec_removed_live(ds, buf, pr, N, out_lev, out_mor, n, lk, lv):
         sp -= 1
         L = sl[sp]
         Mc = sm[sp]
-        v = live_get(lk, lv, (L << 48) | Mc)
+        v = hash_get(lk, lv, (L << 48) | Mc, 0)
         if v & 1:
             if got >= n:
                 return -1
@@ -446,7 +447,7 @@ def _dec_removed_live(ds, buf, pr, N, out_lev, out_mor, n, lk, lv):
             return 2
         last = -1
         for c in range(8):
-            cl[c] = live_get(lk, lv, ((L + 1) << 48) | (Mc * 8 + c))
+            cl[c] = hash_get(lk, lv, ((L + 1) << 48) | (Mc * 8 + c), 0)
             if cl[c] >= 2:
                 last = c
         count = 0

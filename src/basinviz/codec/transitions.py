@@ -13,6 +13,7 @@ import numpy as np
 from numba import njit
 
 from ..octree import transition as tr
+from ..octree.cache import hash_get, hash_put
 from .errors import CodecError
 from .models import MAX_TRANSITION_TRIS
 
@@ -200,33 +201,9 @@ def topology_id(pattern: bytes) -> int:
 # ------------------------------------------------------------------ live cells of a stream (FORMAT.md 4.8)
 
 @njit(cache=True)
-def _lslot(key, mask):
-    h = key * np.int64(-7046029254386353131)
-    return (h ^ (h >> 31)) & mask
-
-
-@njit(cache=True)
-def live_get(lk, lv, key):
-    """2·(live cells equal to or inside node ``key``) + (node is itself live); 0 if unknown."""
-    mask = lk.shape[0] - 1
-    s = _lslot(key, mask)
-    while lk[s] != -1:
-        if lk[s] == key:
-            return lv[s]
-        s = (s + 1) & mask
-    return 0
-
-
-@njit(cache=True)
 def _live_add(lk, lv, key, d):
-    mask = lk.shape[0] - 1
-    s = _lslot(key, mask)
-    while lk[s] != -1 and lk[s] != key:
-        s = (s + 1) & mask
-    new = lk[s] == -1
-    lk[s] = key
-    lv[s] += d
-    return 1 if new else 0
+    """Add ``d`` to node ``key``'s entry; 1 if the entry is new."""
+    return hash_put(lk, lv, key, hash_get(lk, lv, key, 0) + d)
 
 
 @njit(cache=True)
@@ -237,7 +214,7 @@ def _live_update(lk, lv, ids, sign, N):
         cid = ids[i]
         L = cid >> 48
         M = cid & ((np.int64(1) << 48) - 1)
-        v = live_get(lk, lv, cid)
+        v = hash_get(lk, lv, cid, 0)
         if (v & 1) == (1 if sign > 0 else 0):
             continue  # already live / not live: nothing changes
         used += _live_add(lk, lv, cid, 3 * sign)
@@ -249,7 +226,9 @@ def _live_update(lk, lv, ids, sign, N):
 
 class LiveSet:
     """The cells a stream has added and not removed, with per-node counts (an exact map: its
-    layout is not part of the format, only ``live_get``'s answers)."""
+    layout is not part of the format, only its answers). ``hash_get(keys, vals, node, 0)``
+    (:mod:`basinviz.octree.cache`) = 2·(live cells equal to or inside the node) + (node is itself
+    live); 0 if unknown."""
 
     def __init__(self):
         self.keys = np.full(1 << 12, -1, np.int64)
