@@ -51,7 +51,7 @@ from ..lattice import ROOT_LEVEL, _spread3
 from .cache import MISSING, HashTable, LabelCache, hash_get
 from .changes import ChangeSet, Model
 from .consistency import check
-from .forest import Forest, locate_adjacent, locate_near, locate_one
+from .forest import Forest, locate_adjacent, locate_one
 
 _ALPHA = np.array([0.8191725133961645, 0.6710436067037893, 0.5497004779019703])  # R3 sequence (Roberts)
 
