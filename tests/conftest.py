@@ -1,7 +1,9 @@
 """Shared fixtures for the web tests: a real ``basinviz serve`` subprocess on a free port."""
 from __future__ import annotations
 
+import atexit
 import os
+import shutil
 import signal
 import socket
 import subprocess
@@ -13,8 +15,11 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
-# the transition-topology disk memo (octree.pattern_cache): a private one per test run, never the user's
-os.environ.setdefault("BASINVIZ_PATTERN_CACHE", tempfile.mkdtemp(prefix="basinviz-test-patterns-"))
+# the transition-topology disk memo (octree.pattern_cache): a private one per test run, never the user's,
+# removed when the run ends
+if "BASINVIZ_PATTERN_CACHE" not in os.environ:
+    os.environ["BASINVIZ_PATTERN_CACHE"] = tempfile.mkdtemp(prefix="basinviz-test-patterns-")
+    atexit.register(shutil.rmtree, os.environ["BASINVIZ_PATTERN_CACHE"], ignore_errors=True)
 BUNDLE = ROOT / "src" / "basinviz" / "web" / "static" / "bundle.js"
 CHROMIUM = os.environ.get("BASINVIZ_CHROMIUM", "/usr/bin/chromium")
 
