@@ -48,6 +48,8 @@ def js_decode_bench(node, messages, snapshot_msg, *, rounds=7, warmup=3):
             "js_snapshot_Mtri_s": d["snapshot_Mtri_s"], "js_snapshot_Mtri_s_cpu": d["snapshot_Mtri_s_cpu"],
             "js_first_session_Mtri_s": d["first_session_Mtri_s"],  # first decode in a fresh process (cold JIT)
             "js_reference_loop_Mtri_s": j["reference_Mtri_s"],
+            # MC table expansion of the snapshot's binary cells with no decoding at all (decode_bench.mjs)
+            "js_floor_no_decoding_Mtri_s": j.get("floor_Mtri_s"),
             "js_snapshot_vs_reference": d["snapshot_Mtri_s"] / j["reference_Mtri_s"]}
 
 
@@ -90,7 +92,18 @@ def indexed(tris_fine):
     return uniq, inv.reshape(-1, 3).astype(np.uint32)
 
 
-def others(tris, front, back, n_cells, max_level):
+def _median_time(f, n=7):
+    ts = []
+    for _ in range(n):
+        t0 = time.perf_counter()
+        f()
+        ts.append(time.perf_counter() - t0)
+    return statistics.median(ts)
+
+
+def others(tris, front, back, n_cells, max_level, *, decode_speed=None):
+    """Bytes of the final model in other representations; with ``decode_speed`` (a dict) also the
+    native (C++) decode throughput of Draco and meshoptimizer, M triangles/s, median of 7."""
     import zstandard
 
     out = {}
@@ -108,8 +121,10 @@ def others(tris, front, back, n_cells, max_level):
         import DracoPy
 
         for q in (11, 14):
-            out[f"Draco {q} bits (lossy, no labels)"] = len(DracoPy.encode(vf, faces, quantization_bits=q,
-                                                                        compression_level=10))
+            blob = DracoPy.encode(vf, faces, quantization_bits=q, compression_level=10)
+            out[f"Draco {q} bits (lossy, no labels)"] = len(blob)
+            if decode_speed is not None:
+                decode_speed[f"Draco {q} bits, native decoder"] = T / _median_time(lambda: DracoPy.decode(blob)) / 1e6
     except Exception as e:  # noqa: BLE001
         out["Draco"] = f"unavailable: {e}"
     try:
@@ -123,6 +138,10 @@ def others(tris, front, back, n_cells, max_level):
         nv = mo.optimize_vertex_fetch(dst, idx, vq, len(idx), len(verts), 8)
         enc = mo.encode_vertex_buffer(dst[:nv], nv, 8) + mo.encode_index_buffer(idx, len(idx), nv)
         out["meshoptimizer + zstd (lossless, labels)"] = len(z.compress(enc)) + len(z.compress(lab.tobytes()))
+        if decode_speed is not None:
+            ev, ei = mo.encode_vertex_buffer(dst[:nv], nv, 8), mo.encode_index_buffer(idx, len(idx), nv)
+            decode_speed["meshoptimizer, native decoder (before zstd)"] = T / _median_time(
+                lambda: (mo.decode_vertex_buffer(nv, 8, ev), mo.decode_index_buffer(len(idx), 4, ei))) / 1e6
     except Exception as e:  # noqa: BLE001
         out["meshoptimizer"] = f"unavailable: {e}"
     out["seed: 35 bits/triangle + 51 bits/cell"] = int((35 * T + 51 * n_cells) / 8)
@@ -224,6 +243,7 @@ def main(argv=None):
     snap, snap_st = codec.encode_changes(snap_cs, return_stats=True)
     d = codec.decode(snap)
     assert d.n_triangles == n_final
+    t_snap_dec = _median_time(lambda: codec.decode(snap), n=max(3, a.repeat))
     stream_total = sum(len(m) for m in stream_msgs) + len(tables_msg) + len(catalog_msg)
     res = {
         "one_change_set_per_pass_B_per_final_tri": pass_bytes / n1,
@@ -234,6 +254,7 @@ def main(argv=None):
         "session_bytes": total, "session_B_per_final_tri": total / n_final,
         "session_B_per_final_tri_without_tables": changes_bytes / n_final,
         "snapshot_bytes": len(snap), "snapshot_B_per_tri": len(snap) / n_final,
+        "snapshot_py_decode_Mtri_s": n_final / t_snap_dec / 1e6,
         "py_encode_Mtri_s": sent_tris / sum(enc_t) / 1e6, "py_decode_Mtri_s": sent_tris / sum(dec_t) / 1e6,
         **{f"stream_{k}": v for k, v in stream_counts.items()},
         "snapshot_transition_fallbacks": snap_st["transition_fallbacks"],
@@ -269,9 +290,11 @@ def main(argv=None):
     for k, v in res.items():
         print(f"  {k:<42} {v:.4g}" if isinstance(v, float) else f"  {k:<42} {v}")
     tris = np.asarray(snap_cs.triangles)
+    native = {}
     cmp = others(np.concatenate([tris, snap_cs.boundary_triangles]),
                  np.concatenate([snap_cs.front, np.full(len(snap_cs.boundary_back), -3, np.int16)]),
-                 np.concatenate([snap_cs.back, snap_cs.boundary_back]), len(snap_cs.ids), a.level)
+                 np.concatenate([snap_cs.back, snap_cs.boundary_back]), len(snap_cs.ids), a.level,
+                 decode_speed=native)
     cmp = {"basinviz codec snapshot (lossless, labels)": len(snap),
            "basinviz codec whole session, stream (server)": stream_total,
            "basinviz codec whole session, stateless messages": total,
@@ -283,6 +306,19 @@ def main(argv=None):
         else:
             print(f"  {k:<48} {v}")
     res["compare"] = cmp
+    # decode speed of the final model, same run (issue 5 target: JS >= 20 M triangles/s)
+    speed = {"basinviz JS decoder, snapshot (node)": res.get("js_snapshot_Mtri_s"),
+             "basinviz JS decoder, whole session (node)": res.get("js_session_Mtri_s"),
+             "basinviz Python decoder, snapshot": res.get("snapshot_py_decode_Mtri_s"),
+             **native,
+             "JS floor: MC table expansion, no decoding": res.get("js_floor_no_decoding_Mtri_s"),
+             "JS reference loop: write the output only": res.get("js_reference_loop_Mtri_s")}
+    base = speed["basinviz JS decoder, snapshot (node)"]
+    print("\ndecode throughput (M triangles/s, ratio to the JS decoder on the snapshot):")
+    for k, v in speed.items():
+        if isinstance(v, float):
+            print(f"  {k:<48} {v:>8.2f} {v / base if base else float('nan'):>8.2f}x")
+    res["decode_speed_Mtri_s"] = speed
     if a.json:
         a.json.write_text(json.dumps(res, indent=1))
     return res
