@@ -84,10 +84,13 @@ export class BasinScene {
     this.controls.update();
   }
 
-  /** Rebuild the surfaces from the model arrays (positions in lattice units). */
-  setModel(arrays) {
-    const groups = buildLabelGroups(arrays);
-    this.triangles = arrays.front.length;
+  /** Replace the surfaces (positions in lattice units) by prebuilt label groups — `{groups: [{label, boundary,
+   *  positions}], triangleCount}` as the decode worker posts them — or build them from model arrays
+   *  (`{positions, front, back, boundary}`, geometry.buildLabelGroups). Meshes are kept per label key; the
+   *  old geometry is disposed. The positions arrays are used as they are (not copied). */
+  setModel(model) {
+    const groups = model.groups ? model.groups : buildLabelGroups(model);
+    this.triangles = model.groups ? model.triangleCount : model.front.length;
     const seen = new Set();
     for (const g of groups) {
       const key = `${g.label}:${g.boundary ? 1 : 0}`;
