@@ -147,3 +147,23 @@ def test_selective_refinement_follows_the_view():
         means[name] = zc(g5).mean()
     # looking along -z the viewer sits at high z: those units come first once the view turned
     assert means["steady"] < 0.5 < means["turned"], means
+
+
+def test_work_fraction_grows_to_one(tmp_path):
+    # the progress bar's estimate: in [0, 1], never decreasing, strictly inside while refining, 1 when done
+    eng = RefinerEngine(system("game3d"), settings=dict(SETTINGS, max_level=6), store=Store(tmp_path))
+    works, levels = [], []
+    while (r := eng.step(None)) is not None:
+        s = eng.stats()
+        works.append(s.work)
+        levels.append(s.level)
+        if s.done:
+            break
+    assert works[-1] == 1.0 and eng.stats().done
+    assert all(0.0 <= w <= 1.0 for w in works)
+    assert all(b >= a for a, b in zip(works, works[1:]))
+    mid = [w for w, lv in zip(works, levels) if lv < 6]
+    assert mid and all(w < 1.0 for w in mid)
+    # weighted by level: after the first pass of every unit only a small share is done
+    assert works[0] < 0.2
+    assert len(set(works)) >= 3

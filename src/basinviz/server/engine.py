@@ -32,6 +32,7 @@ class EngineStats:
     triangles: int = 0
     done: bool = False
     fractions: dict = field(default_factory=dict)  # label -> volume fraction
+    work: float = 0.0  # estimated share of the refinement done, in [0, 1], never decreasing (progress bar)
 
 
 class Engine(Protocol):

@@ -307,6 +307,7 @@ class RefinerEngine:
         s = EngineStats(reused=self._stats.reused)
         s.done = bool(r.done)
         s.level = self.max_level if r.done else (int(r.upass[~r.udone].min()) if r.initialized else 0)
+        s.work = 1.0 if r.done else max(self._stats.work, self.work_done())
         s.classified = int(self.known.count)
         s.new_classified = self.new_classified
         s.triangles = int(self.triangles)
@@ -318,6 +319,20 @@ class RefinerEngine:
         else:
             s.fractions = self._stats.fractions
         self._stats = s  # replaced atomically
+
+    def work_done(self) -> float:
+        """Estimated share of the refinement done (§3.2 progressive units): pass ``p`` of a unit costs
+        about 4× pass ``p - 1`` (a surface has 4× the cells one level finer), so a unit at pass ``p``
+        (levels below ``p`` complete) has done ``(4^(p - s) - 1) / (4^(N - s) - 1)`` of its work, ``s``
+        the start level; averaged over the units. Units reopened by surface tracking count again."""
+        r = self.refiner
+        if not r.initialized:
+            return 0.0
+        st, N = r.settings.start_level, self.max_level
+        if N <= st:
+            return 1.0 if r.done else 0.0
+        p = np.where(r.udone, N, np.clip(r.upass, st, N)).astype(np.float64)
+        return float(np.mean((4.0 ** (p - st) - 1.0) / (4.0 ** (N - st) - 1.0)))
 
     def fractions(self) -> dict:
         """Volume fraction per label: each leaf's corners share its volume (§6 legend)."""

@@ -115,7 +115,7 @@ class Session:
             "type": "progress", "generation": self.generation, "level": s.level, "max_level": eng.max_level,
             "classified": s.classified, "new_classified": s.new_classified, "reused": s.reused,
             "triangles": s.triangles, "bytes": self.bytes_sent, "rate": s.new_classified / dt,
-            "steps": self.steps, "coalesced": self.coalesced, "done": bool(s.done and not self.pending), "paused": self.paused,
+            "work": s.work, "steps": self.steps, "coalesced": self.coalesced, "done": bool(s.done and not self.pending), "paused": self.paused,
             "fractions": {str(k): v for k, v in s.fractions.items()},
             "seconds": dt,
         }
