@@ -12,10 +12,9 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from ..classify.slices import plane_grid
 from .cache import hash_get
 from .forest import locate_one
-
-AXES = ("x", "y", "z")
 
 
 @njit(cache=True)
@@ -55,31 +54,11 @@ def _preview(P, N, org, lev, nk, nv, ck, cv, out):
 
 def preview_slice(forest, domain, *, axis, at, res, res_v=None, extent=None):
     """Preview labels ``int16[res_v, res]`` of the plane ``axis = at`` (domain coordinates)."""
-    a = AXES.index(axis) if axis in AXES else (int(axis) if isinstance(axis, (int, np.integer)) else -1)
-    if a not in (0, 1, 2):
-        raise ValueError(f"axis must be one of x, y, z, got {axis!r}")
-    res = int(res)
-    res_v = res if res_v is None else int(res_v)
-    if res < 2 or res_v < 2:
-        raise ValueError("slice resolution must be at least 2 in each direction")
     lo, hi = (np.asarray(x, np.float64) for x in domain)
-    ua, va = [k for k in range(3) if k != a]
-    if extent is None:
-        extent = (lo[ua], hi[ua], lo[va], hi[va])
-    extent = tuple(float(e) for e in extent)
-    if len(extent) != 4 or not all(np.isfinite(extent)) or extent[0] >= extent[1] or extent[2] >= extent[3]:
-        raise ValueError(f"extent must be finite U0 < U1, V0 < V1, got {extent}")
-    at = float(at)
-    if not (lo[a] <= at <= hi[a]):
-        raise ValueError(f"slice position {axis}={at} is outside the domain [{lo[a]}, {hi[a]}]")
-    u = np.linspace(extent[0], extent[1], res)
-    v = np.linspace(extent[2], extent[3], res_v)
-    X = np.empty((res_v, res, 3))
-    X[..., a] = at
-    X[..., ua] = u[None, :]
-    X[..., va] = v[:, None]
+    _, _, u, v, X = plane_grid(axis=axis, at=at, res=res, res_v=res_v, extent=extent, lo=lo, hi=hi, inside=True)
+    res, res_v = len(u), len(v)
     N = forest.max_level
-    P = ((X.reshape(-1, 3) - lo) / (hi - lo)) * float(1 << N)
+    P = ((X - lo) / (hi - lo)) * float(1 << N)
     out = np.empty(P.shape[0], np.int16)
     _preview(np.ascontiguousarray(P), N, forest.org, forest.lev, forest.nodes.keys_arr, forest.nodes.vals_arr,
              forest.cache.keys_arr, forest.cache.vals_arr, out)
