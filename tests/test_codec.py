@@ -587,7 +587,7 @@ def test_topology_tables_match_pattern_topology():
             continue
         nt, t0, nse, s0, nc, c0 = T.TABLES.hdr[u]
         if topo.tris.shape[0] > 64:
-            assert nt == -1
+            assert nt == topo.tris.shape[0]  # the shared table keeps it (mesher); the kernels never imply it
             continue
         np.testing.assert_array_equal(T.TABLES.tri[t0:t0 + nt, :3], topo.tris)
         np.testing.assert_array_equal(T.TABLES.tri[t0:t0 + nt, 3], topo.back)

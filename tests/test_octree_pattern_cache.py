@@ -253,3 +253,40 @@ def test_unwritable_cache_dir_warns_and_goes_on(tmp_path):
         assert c._save_at_exit() is False
     assert c.get(PATS[0]) is not None  # the memo itself still serves
     c.new.clear()  # (nothing left for the atexit save to warn about)
+
+
+def test_attached_table_holds_the_rows_and_serves_pattern_topology(tmp_path, monkeypatch):
+    """With the process table attached, the file seeds the table, ``get`` (under ``pattern_topology``)
+    is served from the table's rows and the cache keeps no copy of them."""
+    from basinviz.octree import topology_table as tt
+
+    path = tmp_path / "p.npz"
+    filled(path, PATS[:30])
+    c = pc.PatternCache(path, save_every=10**9, idle_seconds=None)
+    tab = tt.TopologyTable(cache=c)
+    assert c.table is tab
+    monkeypatch.setattr(tr, "_DISK", c)
+    monkeypatch.setattr(tr, "_MEMO", {})
+    built = []
+    real_build = tr._build
+    monkeypatch.setattr(tr, "_build", lambda r: built.append(1) or real_build(r))
+    for p in PATS[:31]:
+        assert_same_topology(tr.pattern_topology(p), real_build(np.frombuffer(p, np.uint8)))
+    assert len(built) == 1 and len(tab.index) == 30 and not c.index  # rows live in the table only
+    tab.ids(PATS[31:40])  # built by the table
+    assert c.save() == 40  # the table's 39 rows + the one pattern_topology built
+    assert set(pc.PatternCache(path).load().index) == set(PATS[:40])
+
+
+def test_table_rows_are_saved_by_the_idle_saver(tmp_path):
+    from basinviz.octree import topology_table as tt
+
+    path = tmp_path / "idle.npz"
+    c = pc.PatternCache(path, save_every=10**9, idle_seconds=0.2)
+    tab = tt.TopologyTable(cache=c)
+    tab.ids(PATS[:25])
+    for _ in range(100):
+        if c._saver is None and path.exists():
+            break
+        time.sleep(0.05)
+    assert len(pc.PatternCache(path).load().index) == 25 and tab.dirty == 0

@@ -7,7 +7,7 @@ Python rejects it). ``tests/js/transition.test.mjs`` checks the JS port reproduc
 Sources (deduplicated in this order, each vector tagged with the first source that produced it):
 
 * ``game3d-L7-c20``, ``game3d-L7-c0``: every pattern a real Game3D level-7 session produces
-  (``octree.surface._TABLES.index`` after ``Refiner(game3d, max_level=7, curvature=...).run()``;
+  (``octree.topology_table.TABLE.index`` after ``Refiner(game3d, max_level=7, curvature=...).run()``;
   curvature 0 refines uniformly, so it has no transition cells); plus ``game3d-L8-c20`` (the
   patterns new at level 8), ``voronoi-L6-c20``, ``spheres-L6-c20``, ``torus-L7-c20`` (other
   geometry; real sessions only produce 2-label transition cells, so ≥ 3 labels come from the
@@ -130,16 +130,16 @@ RANDOM_SOURCES = {"random-iid": random_iid, "random-voronoi": random_voronoi, "r
 def session_patterns(name: str, level: int, curvature: float) -> list[bytes]:
     """Every transition pattern a real session produces (the octree's pattern table keys)."""
     from basinviz import systems
-    from basinviz.octree import surface
+    from basinviz.octree import topology_table as tt
     from basinviz.octree.refine import Refiner
 
     # the pattern table is process-wide: give this run a fresh one so it lists all its patterns
-    saved, surface._TABLES = surface._TABLES, surface._PatternTables()
+    saved, tt.TABLE = tt.TABLE, tt.TopologyTable()
     try:
         Refiner(systems.system(name), max_level=level, curvature=curvature).run()
-        return list(surface._TABLES.index)
+        return list(tt.TABLE.index)
     finally:
-        surface._TABLES = saved
+        tt.TABLE = saved
 
 
 def encode_record(source: int, pattern: bytes) -> bytes:

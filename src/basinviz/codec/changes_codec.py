@@ -222,7 +222,7 @@ def encode_changes(change_set, *, max_level: int | None = None, tables: Tables |
             buf, N, r_lev[r_perm], r_key, a_lev[a_perm], a_key, a_mor[a_perm], a_perm, kind, labels, offsets,
             tris, front, back, palette, use_tables, tc, te,
             z, z, z, pl[p_perm], pm[p_perm], face[p_perm], p_perm, b_off, b_tris, b_front, b_back, flags,
-            *tr_arrays, tarr[0], tarr[2], live.keys, live.vals, *arrs)
+            *tr_arrays, tarr.hdr, tarr.se, live.keys, live.vals, *arrs)
         if err == 101:
             cap *= 4
         elif err == 106:
@@ -332,11 +332,11 @@ def _decode_changes_body(body, tables, state):
     arrs = state.start(N, cont) if state is not None else StreamState.fresh()
     live = state.live_for(N, cont) if state is not None else _tr.LiveSet()
     while True:
-        tarr = _tr.TABLES.arrays  # one consistent snapshot (hdr, tri, se, cent, mem, pats, hs)
+        ta = _tr.TABLES.arrays  # one consistent snapshot of the topology table
         err = decode_changes_kernel(arr, pos, N, R, C, T, 0, P, BT, NP, flags, tc, te,
                                     r_lev, r_mor, a_lev, a_mor, kind, labels, offsets, tris, front, back,
                                     z, z, z, pa_lev, pa_mor, pa_face, p_off, p_tris, p_front, p_back, palette,
-                                    optional, *tarr, rs, need,
+                                    optional, ta.hdr, ta.tri, ta.se, ta.cent, ta.mem, ta.pats, ta.hs, rs, need,
                                     live.keys, live.vals, *arrs)
         if err != -7:
             break
@@ -386,12 +386,13 @@ def _transition_prepass(cs, N, ids, kind, labels, offsets, tris, front, back, us
     rows = ranks.view(np.dtype((np.void, 26))).ravel()
     uniq, inv = np.unique(rows, return_inverse=True)
     uid = _tr.TABLES.ids([u.tobytes() for u in uniq])
-    tarr = _tr.TABLES.arrays  # a snapshot holding every id above (the tables only grow)
+    tarr = _tr.TABLES.arrays  # a snapshot holding every id above (the table only grows)
     tid = np.where(pok == 1, uid[inv.ravel()], -1)
-    hdr = tarr[0]
-    good = tid >= 0
-    nse = np.where(good, hdr[np.maximum(tid, 0), 2], 0)
-    ncent = np.where(good, hdr[np.maximum(tid, 0), 4], 0)
+    hdr = tarr.hdr
+    h = hdr[np.maximum(tid, 0)]
+    good = (tid >= 0) & (h[:, 0] >= 0) & (h[:, 0] <= MAX_TRANSITION_TRIS)  # topologies an implied cell can use
+    nse = np.where(good, h[:, 2], 0)
+    ncent = np.where(good, h[:, 4], 0)
     cnt_t = np.zeros(C, np.int64)
     cnt_c = np.zeros(C, np.int64)
     cnt_t[cells] = nse
@@ -402,8 +403,8 @@ def _transition_prepass(cs, N, ids, kind, labels, offsets, tris, front, back, us
     c_out = np.zeros((int(c_off[-1]), 3), np.int64)
     lev, mor = _split_ids(ids, N)
     vok = np.zeros(Ct, np.int8)
-    transition_verify_kernel(N, cells, tid, dls, lev, mor, offsets, tris, front, back, hdr, tarr[1],
-                             tarr[2], tarr[3], tarr[4], t_off, t_out, c_off, c_out, vok)
+    transition_verify_kernel(N, cells, tid, dls, lev, mor, offsets, tris, front, back, hdr, tarr.tri,
+                             tarr.se, tarr.cent, tarr.mem, t_off, t_out, c_off, c_out, vok)
     ok_c[cells] = vok
     tid_c[cells] = tid
     return (ok_c, tid_c, optional, t_off, t_out, c_off, c_out), int(Ct), tarr

@@ -820,7 +820,7 @@ def transition_verify_kernel(N, cells, tid, dls, lev, mor, offsets, tris, front,
         ci = cells[r]
         u = tid[r]
         ok[r] = 0
-        if u < 0 or hdr[u, 0] < 0:
+        if u < 0 or hdr[u, 0] < 0 or hdr[u, 0] > M.MAX_TRANSITION_TRIS:
             continue
         nt = hdr[u, 0]
         t0 = offsets[ci]
@@ -1794,7 +1794,7 @@ def decode_changes_kernel(buf, start, N, n_rem, n_add, n_tri, n_prem, n_padd, n_
                     rs[4 + i] = ds[i]
                 return -7
             nt = tp_hdr[u, 0]
-            if nt < 0:
+            if nt < 0 or nt > M.MAX_TRANSITION_TRIS:
                 return 25
             if T + nt > n_tri:
                 return 8

@@ -2,18 +2,19 @@
 
 A transition cell (§3.1.2, Fig. 4) is sent as its samples; both ends re-run the octree's own
 triangulation :func:`basinviz.octree.transition.pattern_topology` (the normative definition;
-``web/src/transition.js`` is its port). :class:`TopologyTables` keeps every topology seen so far,
-flattened into arrays the numba kernels read, with an open-addressing pattern → id table.
+``web/src/transition.js`` is its port). The kernels read its topologies from the octree's
+process-wide table (:mod:`basinviz.octree.topology_table`, one snapshot ``TABLES.arrays``: ``hdr``,
+``tri``, ``se``, ``cent``, ``mem``, ``pats``, ``hs``); a topology with more than
+``MAX_TRANSITION_TRIS`` triangles is never implied.
 """
 from __future__ import annotations
-
-import threading
 
 import numpy as np
 from numba import njit
 
 from ..octree import transition as tr
 from ..octree.cache import hash_get, hash_put
+from ..octree.topology_table import TABLE as TABLES, TopologyTable as TopologyTables, pattern_find  # noqa: F401
 from .errors import CodecError
 from .models import MAX_TRANSITION_TRIS
 
@@ -71,129 +72,11 @@ def _sublines():
 SUB_LINE, SUB_M = _sublines()  #: (line, segment) of every sub-edge (FORMAT.md "SUBLINE")
 
 
-@njit(cache=True)
-def pattern_hash(pat, mask):
-    h = np.uint64(0xCBF29CE484222325)
-    for j in range(26):
-        h = (h ^ np.uint64(pat[j])) * np.uint64(0x100000001B3)
-    return np.int64(h >> np.uint64(11)) & mask
-
-
-@njit(cache=True)
-def pattern_find(hs, pats, pat):
-    """Id of pattern ``pat`` (uint8[26]) in the table, or -1."""
-    mask = hs.shape[0] - 1
-    s = pattern_hash(pat, mask)
-    while hs[s] != -1:
-        u = hs[s]
-        same = True
-        for j in range(26):
-            if pats[u, j] != pat[j]:
-                same = False
-                break
-        if same:
-            return u
-        s = (s + 1) & mask
-    return -1
-
-
-@njit(cache=True)
-def _insert(hs, pats, u0, u1):
-    mask = hs.shape[0] - 1
-    for u in range(u0, u1):
-        s = pattern_hash(pats[u], mask)
-        while hs[s] != -1:
-            s = (s + 1) & mask
-        hs[s] = u
-
-
-class TopologyTables:
-    """Every transition topology seen so far, flattened (process-wide, grows as patterns appear).
-
-    ``hdr int64[n,6]``: ntri, tri_off, nse, se_off, ncent, cent_off; ``tri int64[K,5]``: v0 v1 v2
-    back front (local vertex ids, ranks, front -4 = undefined); ``se``: sub-edge ids (ascending per
-    topology); ``cent int64[J,2]``: nmem, mem_off; ``mem``: member vertex ids; ``pats uint8[n,26]``,
-    ``hs``: pattern hash table (-1 empty). A topology that cannot be built (``pattern_topology``
-    raised) or has more than 64 triangles has ``ntri = -1``.
-    """
-
-    def __init__(self):
-        self.index: dict = {}
-        self._lock = threading.Lock()  # sessions encode in several threads
-        #: one tuple, replaced whole on growth: (hdr, tri, se, cent, mem, pats, hs); a reader takes it
-        #: once and gets a consistent snapshot (old ids keep their rows: the tables only grow)
-        self.arrays = (np.zeros((0, 6), np.int64), np.zeros((0, 5), np.int64), np.zeros(0, np.int64),
-                       np.zeros((0, 2), np.int64), np.zeros(0, np.int64), np.zeros((0, 26), np.uint8),
-                       np.full(64, -1, np.int64))
-
-    hdr = property(lambda self: self.arrays[0])
-    tri = property(lambda self: self.arrays[1])
-    se = property(lambda self: self.arrays[2])
-    cent = property(lambda self: self.arrays[3])
-    mem = property(lambda self: self.arrays[4])
-    pats = property(lambda self: self.arrays[5])
-    hs = property(lambda self: self.arrays[6])
-
-    def ids(self, patterns) -> np.ndarray:
-        with self._lock:
-            new = [p for p in dict.fromkeys(patterns) if p not in self.index]
-            if new:
-                self._extend(new)
-            return np.array([self.index[p] for p in patterns], np.int64)
-
-    def _extend(self, patterns):
-        hdr, tri, se, cent, mem = [], [], [], [], []
-        n0 = len(self.index)
-        o_hdr, o_tri, o_se, o_cent, o_mem, o_pats, o_hs = self.arrays
-        t_off, s_off, c_off, m_off = o_tri.shape[0], o_se.shape[0], o_cent.shape[0], o_mem.shape[0]
-        for p in patterns:
-            try:
-                topo = tr.pattern_topology(p)
-            except Exception:  # noqa: BLE001 — not a valid pattern (corrupt input): marked unusable
-                topo = None
-            if topo is None or topo.tris.shape[0] > MAX_TRANSITION_TRIS:
-                hdr.append((-1, t_off, 0, s_off, 0, c_off))
-                continue
-            nt = topo.tris.shape[0]
-            hdr.append((nt, t_off, topo.subedges.size, s_off, len(topo.centroid_of), c_off))
-            tri.append(np.column_stack([topo.tris.reshape(-1, 3), topo.back, topo.front]).astype(np.int64))
-            se.append(topo.subedges.astype(np.int64))
-            for c in topo.centroid_of:
-                cent.append((c.size, m_off))
-                mem.append(np.asarray(c, np.int64))
-                m_off += c.size
-            t_off += nt
-            s_off += topo.subedges.size
-            c_off += len(topo.centroid_of)
-        cat = np.concatenate
-        n_hdr = cat([o_hdr, np.array(hdr, np.int64).reshape(-1, 6)])
-        n_tri = cat([o_tri] + [t.reshape(-1, 5) for t in tri])
-        n_se = cat([o_se] + se)
-        n_cent = cat([o_cent, np.array(cent, np.int64).reshape(-1, 2)])
-        n_mem = cat([o_mem] + mem)
-        n_pats = cat([o_pats, np.frombuffer(b"".join(patterns), np.uint8).reshape(-1, 26)])
-        n = n0 + len(patterns)
-        if 2 * n > o_hs.shape[0]:
-            size = o_hs.shape[0]
-            while 2 * n > size:
-                size *= 4
-            n_hs = np.full(size, -1, np.int64)
-            _insert(n_hs, n_pats, 0, n)
-        else:
-            n_hs = o_hs.copy()  # never mutate a table a reader may hold
-            _insert(n_hs, n_pats, n0, n)
-        self.arrays = (n_hdr, n_tri, n_se, n_cent, n_mem, n_pats, n_hs)
-        for i, p in enumerate(patterns):
-            self.index[p] = n0 + i
-
-
-TABLES = TopologyTables()
-
-
 def topology_id(pattern: bytes) -> int:
-    """Id of ``pattern`` in :data:`TABLES` (built on first use); CodecError if it is unusable."""
+    """Id of ``pattern`` in :data:`TABLES` (built on first use); CodecError if no implied cell can
+    use it (no topology, or more than ``MAX_TRANSITION_TRIS`` triangles)."""
     u = int(TABLES.ids([bytes(pattern)])[0])
-    if TABLES.hdr[u, 0] < 0:
+    if not 0 <= TABLES.arrays.hdr[u, 0] <= MAX_TRANSITION_TRIS:
         raise CodecError("corrupt changes message: invalid transition pattern")
     return u
 

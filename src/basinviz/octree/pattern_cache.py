@@ -8,14 +8,16 @@ the directory, ``off`` disables the disk cache), named after — and checked aga
 of the sources that define the topologies (``octree/transition.py``, ``mesh/construct.py``,
 ``mesh/tables.py``): a code change starts a new file.
 
-The file is loaded lazily once per process; a topology is rebuilt from its flat rows only when
-asked for. New topologies are saved by a daemon thread once none has appeared for
-:data:`IDLE_SECONDS` (servers end by a signal, which skips ``atexit``) or :data:`SAVE_EVERY`
-have accumulated, and at exit, merged
-with whatever another process saved meanwhile (under an ``flock`` where available), written
-to a temporary file and moved in place with ``os.replace``: readers never see a partial
-file. A file that is unreadable, truncated, of another format or source, or whose content
-digest or table shapes disagree is ignored with a warning (the topologies are then rebuilt).
+The file is read lazily once per process, straight into the process-wide topology table
+(:mod:`basinviz.octree.topology_table`, whose columns are derived from these rows with numpy: no
+per-pattern work), and the table's rows are what is saved. New topologies are saved by a daemon
+thread once none has appeared for :data:`IDLE_SECONDS` (servers end by a signal, which skips
+``atexit``) or :data:`SAVE_EVERY` have accumulated, and at exit, merged with whatever another
+process saved meanwhile (under an ``flock`` where available), written to a temporary file and
+moved in place with ``os.replace``: readers never see a partial file. A file that is unreadable,
+truncated, of another format or source, or whose content digest or table shapes disagree is
+ignored with a warning; its topologies are rebuilt as needed and the next save replaces it with
+everything this process holds.
 """
 from __future__ import annotations
 
@@ -83,29 +85,6 @@ def _digest(arrs: dict, key: str) -> np.ndarray:
         h.update(np.array(a.shape, np.int64).tobytes())
         h.update(a.tobytes())
     return np.frombuffer(h.digest(), np.uint8).copy()
-
-
-def flatten(items) -> dict:
-    """Flat arrays of ``[(pattern bytes, Topology), …]`` (counts per pattern, rows in order)."""
-    items = list(items)
-    if not items:
-        return _empty()
-    topos = [t for _, t in items]
-    cents = [c for t in topos for c in t.centroid_of]
-    cat = np.concatenate
-    return dict(
-        pats=np.frombuffer(b"".join(p for p, _ in items), np.uint8).reshape(-1, 26).copy(),
-        ntri=np.array([t.tris.shape[0] for t in topos], np.int32),
-        tris=cat([t.tris.reshape(-1, 3) for t in topos]).astype(np.int16),
-        back=cat([t.back for t in topos]).astype(np.int16),
-        front=cat([t.front for t in topos]).astype(np.int16),
-        kind=cat([t.kind for t in topos]).astype(np.uint8),
-        nse=np.array([t.subedges.size for t in topos], np.int32),
-        se=cat([t.subedges for t in topos]).astype(np.uint8),
-        ncent=np.array([len(t.centroid_of) for t in topos], np.int32),
-        nmem=np.array([c.size for c in cents], np.int32),
-        mem=(cat(cents) if cents else np.zeros(0)).astype(np.int16),
-    )
 
 
 def validate(arrs: dict) -> None:
@@ -195,7 +174,9 @@ def _file_lock(path: Path):
 
 
 class PatternCache:
-    """The disk side of the topology memo: lazily loaded flat rows + topologies built here."""
+    """The disk side of the topology memo. With a table attached (:meth:`attach`, the process-wide
+    :data:`~basinviz.octree.topology_table.TABLE`) the file seeds that table and the table's rows are
+    saved; the cache itself then keeps no rows. Standalone, it serves :meth:`get` from the file."""
 
     def __init__(self, path=None, *, save_every: int = SAVE_EVERY, idle_seconds: float | None = IDLE_SECONDS):
         self._path_arg = path
@@ -204,17 +185,51 @@ class PatternCache:
         self._last_add = 0.0
         self._saver = None
         self._lock = threading.RLock()
+        self._resolved = False
         self._loaded = False
         self.path: Path | None = None
         self.key = ""
+        self.table = None  #: the TopologyTable seeded from and saved to this file (or None)
         #: (index pattern -> row, flat arrays, offsets): one tuple, replaced whole, so a reader in
-        #: another thread never pairs a row number with another version's arrays
+        #: another thread never pairs a row number with another version's arrays (standalone only)
         self._snap = ({}, _empty(), None)
-        self.new: dict = {}  # pattern -> Topology built in this process, not yet saved
+        self.new: dict = {}  # pattern -> Topology built outside the table, not yet saved
         self.load_seconds = 0.0
         self._atexit = False
 
+    def attach(self, table) -> None:
+        """Seed ``table`` from the file (``table.ids`` calls :meth:`load_rows`) and save its rows."""
+        self.table = table
+
     # ------------------------------------------------------------------ load
+    def _resolve(self):
+        if self._resolved:
+            return
+        with self._lock:
+            if self._resolved:
+                return
+            try:
+                self.path = Path(self._path_arg) if self._path_arg is not None else cache_file()
+                self.key = source_key()
+            except OSError as e:
+                warnings.warn(f"pattern cache disabled: {e}", RuntimeWarning, stacklevel=4)
+                self.path = None
+            self._resolved = True
+
+    def load_rows(self) -> dict | None:
+        """Validated flat rows of the file, or None (no file, cache off, or unusable: warned)."""
+        t0 = time.perf_counter()
+        self._resolve()
+        arrs = None
+        if self.path is not None and self.path.exists():
+            try:
+                arrs = read(self.path, self.key)
+            except PatternCacheError as e:
+                warnings.warn(f"ignoring pattern cache {self.path}: {e} (its topologies are rebuilt and the file "
+                              "replaced at the next save)", RuntimeWarning, stacklevel=3)
+        self.load_seconds = time.perf_counter() - t0
+        return arrs
+
     def load(self) -> "PatternCache":
         """Load the file now (else on first use); returns self."""
         self._ensure()
@@ -226,19 +241,9 @@ class PatternCache:
         with self._lock:
             if self._loaded:
                 return
-            t0 = time.perf_counter()
-            try:
-                self.path = Path(self._path_arg) if self._path_arg is not None else cache_file()
-                self.key = source_key()
-            except OSError as e:
-                warnings.warn(f"pattern cache disabled: {e}", RuntimeWarning, stacklevel=3)
-                self.path = None
-            if self.path is not None and self.path.exists():
-                try:
-                    self._set(read(self.path, self.key))
-                except PatternCacheError as e:
-                    warnings.warn(f"ignoring pattern cache {self.path}: {e}", RuntimeWarning, stacklevel=3)
-            self.load_seconds = time.perf_counter() - t0
+            arrs = self.load_rows() if self.table is None else None
+            if arrs is not None:
+                self._set(arrs)
             self._loaded = True
 
     def _set(self, arrs: dict):
@@ -256,10 +261,12 @@ class PatternCache:
 
     def get(self, pattern: bytes):
         """The cached Topology of ``pattern`` (rebuilt from its rows), or None."""
-        self._ensure()
         topo = self.new.get(pattern)
         if topo is not None:
             return topo
+        if self.table is not None:
+            return self.table.topology(pattern)
+        self._ensure()
         index, a, o = self._snap
         k = index.get(pattern)
         if k is None:
@@ -278,12 +285,25 @@ class PatternCache:
 
     # ------------------------------------------------------------------ save
     def add(self, pattern: bytes, topo) -> None:
-        """Record a topology built in this process (saved every ``save_every`` and at exit)."""
-        self._ensure()
-        if self.path is None or len(pattern) != 26 or len(self.index) + len(self.new) >= MAX_PATTERNS:
+        """Record a topology built outside the table (saved every ``save_every`` and at exit)."""
+        self._resolve()
+        if self.path is None or len(pattern) != 26:
             return
         with self._lock:
-            self.new[pattern] = topo
+            if len(self.new) < MAX_PATTERNS:
+                self.new[pattern] = topo
+        self.touch()
+
+    def _unsaved(self) -> int:
+        return len(self.new) + (self.table.dirty if self.table is not None else 0)
+
+    def touch(self) -> None:
+        """New topologies exist (here or in the table): schedule a save (idle saver, every
+        ``save_every``, at exit)."""
+        self._resolve()
+        if self.path is None:
+            return
+        with self._lock:
             self._last_add = time.monotonic()
             if not self._atexit:
                 atexit.register(self._save_at_exit)
@@ -292,7 +312,7 @@ class PatternCache:
                 self._saver = threading.Thread(target=self._save_when_idle, name="pattern-cache-saver", daemon=True)
                 self._saver.start()
             # with a saver thread the big saves happen there too, not in the (refining) caller
-            due = self._saver is None and len(self.new) >= self.save_every
+            due = self._saver is None and self._unsaved() >= self.save_every
         if due:
             self.save()
 
@@ -300,10 +320,10 @@ class PatternCache:
         while True:
             time.sleep(self.idle_seconds)
             with self._lock:
-                if not self.new:
+                if not self._unsaved():
                     self._saver = None
                     return
-                idle = time.monotonic() - self._last_add >= self.idle_seconds or len(self.new) >= self.save_every
+                idle = time.monotonic() - self._last_add >= self.idle_seconds or self._unsaved() >= self.save_every
             if idle and not self._save_at_exit():
                 with self._lock:
                     self.path, self._saver = None, None  # e.g. a read-only cache dir: stop trying
@@ -318,13 +338,20 @@ class PatternCache:
             return False
 
     def save(self) -> int:
-        """Merge the new topologies into the file (with any another process added); returns the
-        number of patterns in the file afterwards (0 when the cache is off or nothing is new)."""
-        self._ensure()
+        """Merge the new topologies (and the attached table's rows) into the file, with whatever
+        another process added; returns the number of patterns in the file afterwards (0 when the
+        cache is off or nothing is new)."""
+        self._resolve()
+        if self.path is None:
+            return 0
+        # the table's rows first, outside this lock (the table takes this lock while seeding)
+        rows, dirty = self.table.rows() if self.table is not None else (None, 0)
         with self._lock:
-            if self.path is None or not self.new:
+            if self.path is None or not (self.new or dirty):
                 return 0
-            new = flatten(self.new.items())
+            from .topology_table import flatten
+
+            ours = _union(_cast(rows) if rows is not None else self.arrs, _cast(flatten(self.new.items())))
             with _file_lock(self.path):
                 disk = None
                 if self.path.exists():
@@ -332,11 +359,21 @@ class PatternCache:
                         disk = read(self.path, self.key)
                     except PatternCacheError as e:
                         warnings.warn(f"replacing pattern cache {self.path}: {e}", RuntimeWarning)
-                merged = _union(_union(disk if disk is not None else _empty(), self.arrs), new)
+                merged = _union(disk if disk is not None else _empty(), ours)
+                if merged["pats"].shape[0] > MAX_PATTERNS:  # stop growing the file
+                    merged = _rows(merged, np.arange(merged["pats"].shape[0]) < MAX_PATTERNS)
                 write(self.path, merged, self.key)
-            self._set(merged)
+            if self.table is None and self._loaded:
+                self._set(merged)
             self.new = {}
-            return merged["pats"].shape[0]
+        if self.table is not None:
+            self.table.saved(dirty)
+        return merged["pats"].shape[0]
+
+
+def _cast(arrs: dict) -> dict:
+    """Flat rows in the file's dtypes."""
+    return {name: np.ascontiguousarray(arrs[name], dt).reshape(-1, *tail) for name, dt, tail in _FIELDS}
 
 
 def _rows(arrs: dict, keep: np.ndarray) -> dict:

@@ -20,19 +20,20 @@ side uses, and place each vertex once per global sub-edge
 free of cracks and T-junctions.
 
 Speed: transition leaves are grouped by their normalised sample pattern (label ranks, 26
-bytes); the topology of each pattern is built once per process and kept in flattened tables,
-positions are gathered with numpy. A crossing sub-edge with a cached point inside (a
+bytes); the topology of each pattern is built once per process (or read from the disk cache)
+into the process-wide :data:`basinviz.octree.topology_table.TABLE` the codec shares, positions
+are gathered with numpy. A crossing sub-edge with a cached point inside (a
 neighbour two levels finer) raises ``ValueError`` instead of cracking.
 """
 from __future__ import annotations
 
-import threading
 from dataclasses import dataclass
 
 import numpy as np
 from numba import njit
 
 from .. import lattice
+from . import topology_table as _tt
 from . import transition as tr
 from ..mesh import cells as _cells
 from ..mesh import tables as T
@@ -174,11 +175,11 @@ def mesh_leaves(leaves, *, cache, max_level: int, smoothing: float = 0.0, edge_s
     if trans.size:
         ranks, labmap, nlab = _ranks(samples[trans], cache.MISSING)
         first_i, inv = _unique_rows(ranks)
-        tab = _TABLES
-        inv = tab.ids([ranks[i].tobytes() for i in first_i])[inv]  # global pattern id per leaf
+        inv = _tt.TABLE.ids([ranks[i].tobytes() for i in first_i], strict=True)[inv]  # pattern id per leaf
+        tab = _tt.TABLE.arrays  # read after ids(): holds every id above
         o_l, s_l = origin[trans], size[trans]
-        own, k = _expand(tab.nse[inv])
-        se = tab.se_flat[tab.se_off[inv[own]] + k]
+        own, k = _expand(tab.hdr[inv, _tt.NSE])
+        se = tab.se[tab.hdr[inv[own], _tt.SE_OFF] + k]
         parts_p.append(o_l[own] + (tr.GRID[tr.SUB_START[se]] * s_l[own][:, None]) // 2)
         parts_ax.append(tr.SUB_AXIS[se])
         parts_ln.append((tr.SUB_LEN[se] * s_l[own]) // 2)
@@ -284,8 +285,11 @@ def _separate_centroids(cand, toff, ntri, ncent, cent_base, P, V, cpos, o_l, s_l
 
 
 def _assemble(tab, inv, labmap, o_l, s_l, pos_entry):
-    """Triangles of transition leaves from their pattern topologies (vectorised gathers)."""
-    entry_base = np.cumsum(tab.nse[inv]) - tab.nse[inv]
+    """Triangles of transition leaves from their pattern topologies (vectorised gathers on a
+    :class:`~basinviz.octree.topology_table.Tables` snapshot)."""
+    h = tab.hdr[inv]
+    nse, ntri, ncent = h[:, _tt.NSE], h[:, _tt.NTRI], h[:, _tt.NCENT]
+    entry_base = np.cumsum(nse) - nse
 
     def vpos(leaf, vid):
         """Fine positions of local vertices ``vid < CENT_V`` of leaves ``leaf``."""
@@ -301,16 +305,17 @@ def _assemble(tab, inv, labmap, o_l, s_l, pos_entry):
         return out
 
     # loop centroids
-    c_own, c_j = _expand(tab.ncent[inv])
-    cid = tab.cent_off[inv[c_own]] + c_j  # global centroid template id
-    cent_base = np.cumsum(tab.ncent[inv]) - tab.ncent[inv]
+    c_own, c_j = _expand(ncent)
+    cid = h[c_own, _tt.CENT_OFF] + c_j  # global centroid template id
+    cent_base = np.cumsum(ncent) - ncent
     if cid.size:
-        m_own, m_k = _expand(tab.nmem[cid])
-        mv = tab.mem_flat[tab.mem_off[cid[m_own]] + m_k]
+        nmem = tab.cent[cid, 0]
+        m_own, m_k = _expand(nmem)
+        mv = tab.mem[tab.cent[cid[m_own], 1] + m_k]
         mp = vpos(c_own[m_own], mv)
-        starts = np.cumsum(tab.nmem[cid]) - tab.nmem[cid]
+        starts = np.cumsum(nmem) - nmem
         csum = np.add.reduceat(mp, starts, axis=0)
-        n = tab.nmem[cid][:, None]
+        n = nmem[:, None]
         cpos = (2 * csum + n) // (2 * n)  # round half up, exact integers (docs/FORMAT.md fan centre)
         lo = o_l[c_own] * FINE + 1
         hi = (o_l[c_own] + s_l[c_own][:, None]) * FINE - 1
@@ -318,10 +323,9 @@ def _assemble(tab, inv, labmap, o_l, s_l, pos_entry):
     else:
         cpos = np.zeros((0, 3), np.int64)
     # triangles
-    ntri = tab.ntri[inv]
     t_own, t_j = _expand(ntri)
-    row = tab.tri_off[inv[t_own]] + t_j
-    v = tab.tri_flat[row].ravel()
+    rows = tab.tri[h[t_own, _tt.TRI_OFF] + t_j]  # v0 v1 v2 back front kind
+    v = rows[:, :3].ravel()
     lf3 = np.repeat(t_own, 3)
     pos = np.empty((v.shape[0], 3), np.int64)
     isc = v >= tr.CENT_V
@@ -331,16 +335,15 @@ def _assemble(tab, inv, labmap, o_l, s_l, pos_entry):
     cand = np.flatnonzero(tab.check[inv])
     if cand.size:
         toff = np.cumsum(ntri) - ntri
-        _separate_centroids(cand, toff, ntri, tab.ncent[inv], cent_base, pos.reshape(-1, 3, 3),
-                            tab.tri_flat[row], cpos, o_l, s_l)
+        _separate_centroids(cand, toff, ntri, ncent, cent_base, pos.reshape(-1, 3, 3), rows[:, :3], cpos, o_l, s_l)
     lm = labmap[t_own]
     rr = np.arange(t_own.size)
-    back = lm[rr, tab.back_flat[row]]
-    fr = tab.front_flat[row]
+    back = lm[rr, rows[:, 3]]
+    fr = rows[:, 4]
     front = np.where(fr < 0, fr, lm[rr, np.maximum(fr, 0)]).astype(np.int16)
     offsets = np.zeros(inv.size + 1, np.int64)
     np.cumsum(ntri, out=offsets[1:])
-    return offsets, pos.reshape(-1, 3, 3), front, back.astype(np.int16), tab.kind_flat[row]
+    return offsets, pos.reshape(-1, 3, 3), front, back.astype(np.int16), rows[:, 5].astype(np.uint8)
 
 
 def _unique_rows(ranks: np.ndarray):
@@ -364,78 +367,6 @@ def _expand(counts: np.ndarray):
     own = np.repeat(np.arange(counts.size), counts)
     start = np.cumsum(counts) - counts
     return own, np.arange(own.size) - start[own]
-
-
-class _PatternTables:
-    """All memoised transition topologies, flattened for vectorised gathers; grows as new
-    patterns appear (process-wide, so a call only pays for patterns it sees first).
-
-    Thread-safe (concurrent sessions mesh in different threads): :meth:`ids` grows the tables
-    under a lock, and a pattern's id is published only after every array holds its rows. The
-    arrays only ever grow by appending, so an id returned by :meth:`ids` stays valid in whatever
-    mix of old and new arrays a reader sees."""
-
-    def __init__(self):
-        self.index: dict = {}
-        self._lock = threading.Lock()
-        z = lambda *shape, dt=np.int64: np.zeros(shape, dt)
-        self.ntri, self.tri_off, self.nse, self.se_off, self.ncent, self.cent_off = (z(0) for _ in range(6))
-        self.tri_flat = z(0, 3)
-        self.back_flat, self.front_flat, self.se_flat, self.nmem, self.mem_off, self.mem_flat = (z(0) for _ in range(6))
-        self.kind_flat = z(0, dt=np.uint8)
-        self.se_local = z(0, tr.N_SUB)
-        self.check = z(0, dt=bool)  # patterns whose centroids must be kept off other edges
-
-    def ids(self, patterns) -> np.ndarray:
-        """Global ids of the given pattern byte strings (adding the new ones)."""
-        new = [p for p in dict.fromkeys(patterns) if p not in self.index]
-        if new:
-            with self._lock:
-                new = [p for p in new if p not in self.index]  # another thread may have added them
-                if new:
-                    self._extend(new)
-        return np.array([self.index[p] for p in patterns], np.int64)
-
-    def _extend(self, patterns):
-        topos = [tr.pattern_topology(p) for p in patterns]
-        base = len(self.index)
-        cat = np.concatenate
-
-        def offs(old_n, old_off, n):
-            start = (old_off[-1] + old_n[-1]) if old_n.size else 0
-            return start + np.cumsum(n) - n
-
-        ntri = np.array([t.tris.shape[0] for t in topos], np.int64)
-        self.tri_off = cat([self.tri_off, offs(self.ntri, self.tri_off, ntri)])
-        self.ntri = cat([self.ntri, ntri])
-        self.tri_flat = cat([self.tri_flat] + [t.tris.reshape(-1, 3) for t in topos])
-        self.back_flat = cat([self.back_flat] + [t.back for t in topos])
-        self.front_flat = cat([self.front_flat] + [t.front for t in topos])
-        self.kind_flat = cat([self.kind_flat] + [t.kind for t in topos])
-        nse = np.array([t.subedges.size for t in topos], np.int64)
-        self.se_off = cat([self.se_off, offs(self.nse, self.se_off, nse)])
-        self.nse = cat([self.nse, nse])
-        self.se_flat = cat([self.se_flat] + [t.subedges for t in topos])
-        loc = np.zeros((len(topos), tr.N_SUB), np.int64)  # sub-edge id -> index in its list
-        for u, t in enumerate(topos):
-            loc[u, t.subedges] = np.arange(t.subedges.size)
-        self.se_local = cat([self.se_local, loc])
-        ncent = np.array([len(t.centroid_of) for t in topos], np.int64)
-        chk = np.array([len(t.centroid_of) >= 2 or (len(t.centroid_of) == 1 and bool((t.tris < tr.CENT_V).all(axis=1).any()))
-                        for t in topos], bool)
-        self.check = cat([self.check, chk])
-        self.cent_off = cat([self.cent_off, offs(self.ncent, self.cent_off, ncent)])
-        self.ncent = cat([self.ncent, ncent])
-        mem = [c for t in topos for c in t.centroid_of]
-        nmem = np.array([c.size for c in mem], np.int64)
-        self.mem_off = cat([self.mem_off, offs(self.nmem, self.mem_off, nmem)])
-        self.nmem = cat([self.nmem, nmem])
-        self.mem_flat = cat([self.mem_flat] + mem)
-        for i, p in enumerate(patterns):  # publish last: every array already holds these rows
-            self.index[p] = base + i
-
-
-_TABLES = _PatternTables()
 
 
 def _empty(M, cell_kind, samples=None):
