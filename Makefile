@@ -8,6 +8,7 @@ PY_STAMP := $(VENV)/.installed-$(shell cksum pyproject.toml | cut -d' ' -f1)
 NODE_STAMP := node_modules/.installed-$(shell cksum package.json | cut -d' ' -f1)
 WEB_SRC := $(wildcard src/basinviz/web/src/*.js)
 BUNDLE := src/basinviz/web/static/bundle.js
+WORKER := src/basinviz/web/static/decode_worker.js
 CHROMIUM ?= /usr/bin/chromium
 
 .PHONY: setup run test test-py test-js bench chromium clean
@@ -26,7 +27,10 @@ $(BUNDLE): $(NODE_STAMP) $(WEB_SRC)
 	mkdir -p $(dir $(BUNDLE))
 	npx esbuild src/basinviz/web/src/main.js --bundle --format=esm --minify --sourcemap --outfile=$(BUNDLE)
 
-setup: $(PY_STAMP) $(BUNDLE)
+$(WORKER): $(NODE_STAMP) $(WEB_SRC)
+	npx esbuild src/basinviz/web/src/decode_worker.js --bundle --format=esm --minify --sourcemap --outfile=$(WORKER)
+
+setup: $(PY_STAMP) $(BUNDLE) $(WORKER)
 
 chromium:
 	@test -x $(CHROMIUM) || (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null)
@@ -43,4 +47,4 @@ bench: setup
 	for b in benchmarks/bench_*.py; do $(PY) $$b || exit 1; done
 
 clean:
-	rm -rf $(VENV) node_modules $(BUNDLE) .basinviz-cache
+	rm -rf $(VENV) node_modules $(BUNDLE) $(WORKER) .basinviz-cache

@@ -1,6 +1,7 @@
 // basinviz client entry: connects one WebSocket session, streams the progressive model (§3.2, §5)
 // into the 3D view, and drives legend, refinement controls, cutting plane and system editor.
-import { Decoder, MeshModel } from './decoder.js';
+// Decoding and model building run in a module worker (decode_worker.js): this thread hands it every binary
+// frame (transferred) and uploads the per-label Float32Arrays it sends back.
 import { BasinScene } from './scene.js';
 import { Legend } from './legend.js';
 import { SlicePanel } from './slice.js';
@@ -14,8 +15,8 @@ const legend = new Legend($('#legend tbody'), () => { scene.applyStyle(); refres
 scene.style = (label) => legend.style(label);
 const slice = new SlicePanel($('#slice2d'), legend);
 
-let ws = null, sid = null, decoder = new Decoder(), model = new MeshModel();
-let dirty = false, lastBuild = 0, bytesReceived = 0, generation = 0, started = false;
+let ws = null, sid = null;
+let lastBuild = 0, bytesReceived = 0, generation = 0, started = false;
 let progress = { level: 0, classified: 0, triangles: 0, done: false };
 let paused = false, limits = null, domainKey = '';
 let rateWindow = [];
@@ -52,26 +53,89 @@ function send(obj) {
 }
 
 // Geometry frames are one codec stream per generation (server: codec.ChangesEncoder): each frame
-// continues the decoder state of the previous one, so every binary frame goes, in order, to the one
-// `decoder` — none may be skipped except while resyncing. A fresh stream starts with a new Decoder on
-// 'started' (new generation) and on 'reset' (the server resets its encoder before the snapshot).
+// continues the decoder state of the previous one, so every binary frame goes, in order, to the worker's one
+// Decoder — none may be skipped except while resyncing. A fresh stream (new Decoder and model in the worker)
+// starts on 'started' (new generation) and on 'reset' (the server resets its encoder before the snapshot).
+// Every worker message names its stream: results of an older stream are dropped here.
+const worker = new Worker(new URL('./decode_worker.js', import.meta.url), { type: 'module' });
+const wk = {
+  stream: 0,          // current stream id (one per 'started' / 'reset')
+  posted: 0,          // seq of the last frame posted (frames are numbered across streams)
+  processed: 0,       // seq of the last frame the worker has processed (any stream)
+  changesSeq: 0,      // seq of the last frame of this stream that changed the model
+  builtSeq: 0,        // seq of the last frame included in the latest model received for this stream
+  drawnSeq: 0,        // ... and drawn
+  needBuild: false,   // build even without new changes (the model was replaced by a reset)
+  inFlight: false,    // a build request is out (at most one)
+  pending: null,      // a model received from the worker, drawn in the next animation frame
+  triangles: 0,       // the worker's decoded model (ahead of what is drawn)
+  stale: 0,           // messages of older streams dropped
+  builds: 0, errors: 0,
+};
 let resyncing = false;
+
+function newStream() {
+  wk.stream++;
+  worker.postMessage({ type: 'stream', stream: wk.stream, generation });
+  wk.changesSeq = wk.builtSeq = wk.drawnSeq = wk.posted;
+  wk.inFlight = false; wk.pending = null; wk.triangles = 0;
+}
+newStream();  // frames before the first 'started' (none are expected) decode as they did with the initial Decoder
+
 function onBinary(buf) {
   bytesReceived += buf.byteLength;
-  if (resyncing) return;  // frames before the server's reset refer to the model we dropped
-  try {
-    const msg = decoder.decode(buf);
-    if (msg.type === 'changes') {
-      if (timing.firstFrame === null) timing.firstFrame = performance.now();
-      model.apply(msg); dirty = true;
-    }
-  } catch (e) {
-    // a frame we cannot decode or apply: ask for the whole model again instead of drawing garbage
-    // (the rest of this stream is useless to the decoder: drop frames until the server's 'reset')
-    console.warn(`lost sync with the server model (${e.message}); resynchronising`);
-    resyncing = true;
-    send({ type: 'resync' });
+  if (resyncing || !wk.stream) return;  // frames before the server's reset refer to the model we dropped
+  worker.postMessage({ type: 'frame', stream: wk.stream, seq: ++wk.posted, buf }, [buf]);
+}
+
+function lostSync(why, { internal = false } = {}) {
+  // a frame the worker cannot decode or apply: ask for the whole model again instead of drawing garbage
+  // (the rest of this stream is useless to the decoder: frames are dropped until the server's 'reset')
+  wk.errors++;
+  const text = `lost sync with the server model (${why}); resynchronising`;
+  if (internal) { console.error(`decode worker: ${why}`); toast(`decode worker error: ${why}; resynchronising`); }
+  else { console.warn(text); toast(text, 'info'); }
+  wk.inFlight = false;
+  if (!resyncing) { resyncing = true; send({ type: 'resync' }); }
+}
+
+worker.onmessage = (ev) => {
+  const m = ev.data;
+  if (m.seq !== undefined && m.type !== 'model') wk.processed = Math.max(wk.processed, m.seq);
+  if (m.stream !== wk.stream) { wk.stale++; return; }
+  switch (m.type) {
+    case 'applied':
+      wk.triangles = m.triangleCount;
+      if (m.changes) {
+        wk.changesSeq = m.seq;
+        if (timing.firstFrame === null) timing.firstFrame = performance.now();
+      }
+      break;
+    case 'error':
+      if (m.stack) console.debug(m.stack);
+      lostSync(m.message, { internal: !m.codec });
+      break;
+    case 'model':
+      wk.inFlight = false;
+      if (!m.skipped && !resyncing) { wk.pending = m; wk.builtSeq = m.seq; wk.builds++; }
+      break;
+    default:
+      break;
   }
+};
+worker.onerror = (ev) => {
+  // an uncaught error in the worker, or the worker script failed to load (then ev is a plain Event)
+  const why = ev.message ? `${ev.message} (${ev.filename || 'decode_worker.js'}:${ev.lineno || '?'})`
+    : 'the decode worker failed to load (static/decode_worker.js; run make)';
+  ev.preventDefault();
+  lostSync(why, { internal: true });
+};
+worker.onmessageerror = () => lostSync('a worker message could not be deserialised', { internal: true });
+
+/** The worker has everything this page posted, and the drawn model includes every change of the stream. */
+function modelSettled() {
+  return !resyncing && wk.stream > 0 && wk.processed >= wk.posted && !wk.needBuild && !wk.inFlight && wk.pending === null
+    && wk.drawnSeq >= wk.changesSeq;
 }
 
 function onJson(m) {
@@ -86,7 +150,8 @@ function onJson(m) {
     case 'started': {
       generation = m.generation; started = true;
       if (timing.started === null) timing.started = performance.now();
-      decoder = new Decoder(); model = new MeshModel(); dirty = true; bytesReceived = 0; resyncing = false;
+      bytesReceived = 0; resyncing = false;
+      newStream(); wk.needBuild = true;
       scene.clearModel();
       const key = JSON.stringify([m.system, m.domain]);
       const first = domainKey === '';
@@ -107,7 +172,7 @@ function onJson(m) {
     case 'reset':
       if (m.generation !== generation) break;
       resyncing = false;
-      decoder = new Decoder(); model = new MeshModel(); dirty = true;
+      newStream(); wk.needBuild = true;
       break;
     case 'catalog':
       legend.setCatalog(m.attractors);
@@ -158,11 +223,11 @@ function updateProgress() {
   const rate = now > t0 ? ((progress.new_classified || 0) - c0) / ((now - t0) / 1000) : 0;
   $('#sLevel').textContent = `${progress.level} / ${progress.max_level ?? '–'}`;
   $('#sClass').textContent = `${fmtInt(progress.classified)}${progress.reused ? ` (${fmtInt(progress.reused)} from store)` : ''}`;
-  $('#sTri').textContent = fmtInt(model.triangleCount);
-  $('#sBytes').textContent = `${fmtBytes(bytesReceived)}${model.triangleCount ? ` · ${(bytesReceived / model.triangleCount).toFixed(2)} B/tri` : ''}`;
+  $('#sTri').textContent = fmtInt(wk.triangles);
+  $('#sBytes').textContent = `${fmtBytes(bytesReceived)}${wk.triangles ? ` · ${(bytesReceived / wk.triangles).toFixed(2)} B/tri` : ''}`;
   $('#sRate').textContent = progress.done ? '–' : `${fmtInt(Math.max(0, rate))} points/s`;
   $('#sStatus').textContent = progress.done ? 'done' : (paused ? 'paused'
-    : (model.triangleCount ? 'refining' : 'preparing (compiling, seeding attractors)…'));
+    : (wk.triangles ? 'refining' : 'preparing (compiling, seeding attractors)…'));
   const ml = progress.max_level || 8;
   $('#progBar').style.width = `${progress.done ? 100 : Math.max(0, Math.min(100, ((progress.level - 3) / Math.max(1, ml - 3)) * 100))}%`;
 }
@@ -279,9 +344,17 @@ if (state.legend) legend.restore(state.legend);
 
 // ----------------------------------------------------------------- render loop
 function frame(now) {
-  if (dirty && now - lastBuild > Math.min(600, 60 + model.triangleCount / 4000)) {
-    dirty = false; lastBuild = now;
-    scene.setModel(model.arrays());
+  // ask the worker for the model's label groups (at most one build in flight, throttled as the model grows)
+  const dirty = wk.needBuild || wk.changesSeq > wk.builtSeq;
+  if (dirty && !wk.inFlight && !resyncing && now - lastBuild > Math.min(600, 60 + wk.triangles / 4000)) {
+    lastBuild = now; wk.inFlight = true; wk.needBuild = false;
+    worker.postMessage({ type: 'build', stream: wk.stream });
+  }
+  const m = wk.pending;
+  if (m) {
+    wk.pending = null;
+    scene.setModel(m);
+    wk.drawnSeq = m.seq;
     if (timing.firstSurface === null && scene.triangles > 0) timing.firstSurface = performance.now();
     updateProgress();
   }
@@ -292,8 +365,11 @@ requestAnimationFrame(frame);
 
 // ----------------------------------------------------------------- automation hook
 window.basinviz = {
-  stats: () => ({ triangles: model.triangleCount, bytesReceived, level: progress.level || 0,
-    classified: progress.classified || 0, done: !!progress.done && !dirty, generation, drawn: scene.triangles }),
+  stats: () => ({ triangles: wk.triangles, bytesReceived, level: progress.level || 0,
+    classified: progress.classified || 0, done: !!progress.done && modelSettled(), generation, drawn: scene.triangles,
+    decoder: 'worker' }),
+  /** The decode worker's bookkeeping (stream, frame seqs, builds, stale messages dropped, errors). */
+  worker: () => ({ ...wk, pending: wk.pending !== null }),
   session: () => sid,
   timing: () => ({ ...timing, firstSurfaceMs: timing.firstSurface && timing.connected ? timing.firstSurface - timing.connected : null }),
   scene,
