@@ -41,19 +41,64 @@ def advance(x, y, z, p, dt, nsub):
 
 _ADVANCE_FLOW = '''
 @njit(cache=True, inline='always', error_model='numpy')
+def _rk4(x, y, z, p, dt, h2, h6):
+    """One classical RK4 step of size ``dt`` (``h2 = dt/2``, ``h6 = dt/6``)."""
+    k1x, k1y, k1z = rhs(x, y, z, p)
+    k2x, k2y, k2z = rhs(x + h2 * k1x, y + h2 * k1y, z + h2 * k1z, p)
+    k3x, k3y, k3z = rhs(x + h2 * k2x, y + h2 * k2y, z + h2 * k2z, p)
+    k4x, k4y, k4z = rhs(x + dt * k3x, y + dt * k3y, z + dt * k3z, p)
+    return (x + h6 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x),
+            y + h6 * (k1y + 2.0 * k2y + 2.0 * k3y + k4y),
+            z + h6 * (k1z + 2.0 * k2z + 2.0 * k3z + k4z))
+
+
+@njit(cache=True, inline='always', error_model='numpy')
 def advance(x, y, z, p, dt, nsub):
     """One sample of the flow: ``nsub`` classical RK4 steps of size ``dt``."""
     h2 = 0.5 * dt
     h6 = dt / 6.0
     for _ in range(nsub):
-        k1x, k1y, k1z = rhs(x, y, z, p)
-        k2x, k2y, k2z = rhs(x + h2 * k1x, y + h2 * k1y, z + h2 * k1z, p)
-        k3x, k3y, k3z = rhs(x + h2 * k2x, y + h2 * k2y, z + h2 * k2z, p)
-        k4x, k4y, k4z = rhs(x + dt * k3x, y + dt * k3y, z + dt * k3z, p)
-        x = x + h6 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x)
-        y = y + h6 * (k1y + 2.0 * k2y + 2.0 * k3y + k4y)
-        z = z + h6 * (k1z + 2.0 * k2z + 2.0 * k3z + k4z)
+        x, y, z = _rk4(x, y, z, p, dt, h2, h6)
     return x, y, z
+'''
+
+# lockstep section of ``_run_chunk``: maps iterate lane by lane (the lane loop is innermost and
+# vectorises); flows put the RK4 step loop *outside* the lane loop so that the innermost loop is
+# again over independent lanes (one RK4 step of 32 lanes: LLVM vectorises it). With the step loop
+# inside each lane (``advance``) the code was a scalar dependency chain per lane: 6.8x slower on
+# Lorenz84 / Lorenz, same results bit for bit (same operations in the same order per lane).
+_LOCKSTEP_MAP = '''
+        if 4 * na > BLOCK:
+            for s in range(check):
+                for l in range(BLOCK):
+                    x, y, z = advance(bx[l], by[l], bz[l], pt, dt, nsub)
+                    bx[l] = x
+                    by[l] = y
+                    bz[l] = z
+        else:
+            for s in range(check):
+                for l in range(na):
+                    x, y, z = advance(bx[l], by[l], bz[l], pt, dt, nsub)
+                    bx[l] = x
+                    by[l] = y
+                    bz[l] = z
+'''
+
+_LOCKSTEP_FLOW = '''
+        if 4 * na > BLOCK:
+            for s in range(check * nsub):
+                for l in range(BLOCK):
+                    x, y, z = _rk4(bx[l], by[l], bz[l], pt, dt, h2, h6)
+                    bx[l] = x
+                    by[l] = y
+                    bz[l] = z
+        else:
+            for s in range(check * nsub):
+                for l in range(na):
+                    x, y, z = _rk4(bx[l], by[l], bz[l], pt, dt, h2, h6)
+                    bx[l] = x
+                    by[l] = y
+                    bz[l] = z
 '''
 
 _TEMPLATE = '''
@@ -149,6 +194,8 @@ def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, epe
     dt = fset[0]
     div2 = fset[1]
     delta = fset[14]
+    h2 = 0.5 * dt
+    h6 = dt / 6.0
     pt = _ptuple(p)  # parameters as SSA values: no reloads in the lockstep loop
     gb = (fset[8], fset[9], fset[10], fset[11], fset[12], fset[13])  # grid box, hoisted
     gb0 = fset[8]
@@ -195,20 +242,7 @@ def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, epe
         # lockstep: all active lanes advance ``check`` samples. A constant trip count lets LLVM
         # unroll and vectorise completely, so while at least a quarter of the block is active the
         # whole block is advanced (lanes >= na hold copies of active lanes: harmless finite work)
-        if 4 * na > BLOCK:
-            for s in range(check):
-                for l in range(BLOCK):
-                    x, y, z = advance(bx[l], by[l], bz[l], pt, dt, nsub)
-                    bx[l] = x
-                    by[l] = y
-                    bz[l] = z
-        else:
-            for s in range(check):
-                for l in range(na):
-                    x, y, z = advance(bx[l], by[l], bz[l], pt, dt, nsub)
-                    bx[l] = x
-                    by[l] = y
-                    bz[l] = z
+#LOCKSTEP#
         l = 0
         while l < na:
             bit[l] += check
@@ -376,9 +410,10 @@ def module_source(spec) -> str:
     """Full kernel module source for ``spec`` (rhs + advance + blocked kernel)."""
     from .. import systems
 
-    adv = _ADVANCE_FLOW if spec.kind == "flow" else _ADVANCE_MAP
-    return (_HEADER + "\n" + systems.rhs_source(spec) + "\n" + _ptuple_source(len(spec.param_names)) + adv
-            + _TEMPLATE)
+    flow = spec.kind == "flow"
+    adv = _ADVANCE_FLOW if flow else _ADVANCE_MAP
+    body = _TEMPLATE.replace("#LOCKSTEP#\n", _LOCKSTEP_FLOW if flow else _LOCKSTEP_MAP)
+    return _HEADER + "\n" + systems.rhs_source(spec) + "\n" + _ptuple_source(len(spec.param_names)) + adv + body
 
 
 _modules: dict[str, object] = {}
