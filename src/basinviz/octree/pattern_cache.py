@@ -342,7 +342,7 @@ class PatternCache:
         another process added; returns the number of patterns in the file afterwards (0 when the
         cache is off or nothing is new)."""
         self._resolve()
-        if self.path is None:
+        if self.path is None or not self._unsaved():
             return 0
         # the table's rows first, outside this lock (the table takes this lock while seeding)
         rows, dirty = self.table.rows() if self.table is not None else (None, 0)
