@@ -1,5 +1,9 @@
 // The basin legend: one row per label (attractors and special regions), colour, volume fraction,
 // visibility and opacity. Smaller basins are opaque and larger ones transparent by default (§6).
+// The user's choices go into the URL state at once, so a link or a reload keeps them.
+import { patchState } from './urlstate.js';
+import { throttle } from './util.js';
+
 const SPECIAL = {
   '-1': { name: 'diverged', color: '#8f9bb3' },
   '-2': { name: 'unresolved', color: '#f2f2f2' },
@@ -16,7 +20,10 @@ export class Legend {
     this.fractions = {};
     this.user = {};  // label -> {visible, opacity} set by the user
     this.rows = new Map();
+    this.saveSoon = throttle(() => patchState({ legend: this.urlState() }), 250);
   }
+
+  userChanged() { this.onChange(); this.saveSoon(); }
 
   reset() { this.attractors = []; this.fractions = {}; this.render(); }
 
@@ -77,11 +84,11 @@ export class Legend {
         const u = (this.user[label] ||= {});
         u.visible = !(u.visible ?? true);
         this.updateRow(label);
-        this.onChange();
+        this.userChanged();
       });
       op.addEventListener('input', () => {
         (this.user[label] ||= {}).opacity = +op.value;
-        this.onChange();
+        this.userChanged();
       });
       this.tbody.appendChild(tr);
       this.rows.set(label, tr);

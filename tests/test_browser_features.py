@@ -1,0 +1,649 @@
+"""One browser test per user-visible feature not covered by tests/test_browser.py.
+
+Each test drives the page as a user does (clicks, drags, selects) against a real server and checks the
+*effect*: canvas pixels, downloaded files, messages the server answered, the model it streamed; not the
+DOM state the test itself has just set. Levels stay at 4-5 so the file runs in a few minutes.
+"""
+from __future__ import annotations
+
+import io
+import json
+import re
+import time
+
+import numpy as np
+import pytest
+from PIL import Image
+
+import conftest
+from test_browser import page, stats, view_url, wait_for  # noqa: F401  (page is a fixture)
+
+pytestmark = pytest.mark.browser
+
+L4 = {"max_level": 4, "curvature": 20, "smoothing": 0, "edge_search": 0}
+BG = np.array([14, 17, 22])  # the renderer's clear colour
+
+
+# ----------------------------------------------------------------------------- helpers
+def gl_image(pg) -> np.ndarray:
+    """The 3D view as an int RGB array (after two animation frames, so the last change is drawn)."""
+    pg.evaluate("new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
+    return np.asarray(Image.open(io.BytesIO(pg.locator("#gl").screenshot())).convert("RGB")).astype(int)
+
+
+def lit(img) -> np.ndarray:
+    """Pixels that are not background."""
+    return np.abs(img - BG).sum(axis=2) > 30
+
+
+def _hsv(img):
+    x = np.asarray(img, float) / 255
+    mx, mn = x.max(axis=2), x.min(axis=2)
+    d = mx - mn + 1e-9
+    r, g, b = x[..., 0], x[..., 1], x[..., 2]
+    h = np.where(mx == r, ((g - b) / d) % 6, np.where(mx == g, (b - r) / d + 2, (r - g) / d + 4)) * 60
+    return h, (mx - mn) / (mx + 1e-9), mx
+
+
+def _hue(hexcol: str) -> float:
+    return float(_hsv(np.array([[[int(hexcol[i:i + 2], 16) for i in (1, 3, 5)]]]))[0][0, 0])
+
+
+def hue_pixels(img, hexcol: str, tol: float = 18) -> int:
+    """Pixels whose hue is that of a legend colour (shading changes brightness, not hue)."""
+    h, s, v = _hsv(img)
+    return int(((np.abs((h - _hue(hexcol) + 180) % 360 - 180) < tol) & (s > 0.2) & (v > 0.15)).sum())
+
+
+def legend_colours(pg) -> dict[int, str]:
+    """label -> '#rrggbb' of the legend swatches."""
+    rows = pg.evaluate("""[...document.querySelectorAll('#legend tbody tr')].map(tr =>
+        [+tr.dataset.label, getComputedStyle(tr.querySelector('.swatch')).backgroundColor])""")
+    out = {}
+    for label, rgb in rows:
+        r, g, b = (int(v) for v in re.findall(r"\d+", rgb)[:3])
+        out[label] = f"#{r:02x}{g:02x}{b:02x}"
+    return out
+
+
+def distinct_basin(pg, img, colours: dict[int, str]) -> int:
+    """An opaque attractor basin whose hue is far from the background's and the diverged region's,
+    the one covering most pixels."""
+    opaque = [k for k in colours if k >= 0 and
+              pg.locator(f'#legend tbody tr[data-label="{k}"] input[type=range]').input_value() == "1"]
+    far = [k for k in opaque if min(abs((_hue(colours[k]) - h + 180) % 360 - 180) for h in (_hue("#0e1116"), 220.0)) > 40]
+    assert far, colours
+    return max(far, key=lambda k: hue_pixels(img, colours[k]))
+
+
+def settle(pg, timeout=10.0):
+    """Wait until the drawn model stops changing (no new triangles for 0.6 s)."""
+    last, t_last, t0 = None, time.time(), time.time()
+    while time.time() - t0 < timeout:
+        s = stats(pg)
+        key = (s["triangles"], s["drawn"], s["bytesReceived"])
+        if key != last:
+            last, t_last = key, time.time()
+        elif time.time() - t_last > 0.6:
+            return s
+        time.sleep(0.1)
+    return stats(pg)
+
+
+def open_done(pg, server, *, timeout=90, **state):
+    state.setdefault("settings", L4)
+    pg.goto(view_url(server, **state))
+    s = wait_for(pg, lambda s: s["done"] and s["drawn"] > 0, timeout=timeout, what="a finished model")
+    pg.wait_for_function("document.querySelectorAll('#legend tbody tr').length > 0", timeout=10000)
+    return s
+
+
+def ws_log(pg):
+    """Capture the JSON messages of the page's WebSocket: {'sent': [...], 'recv': [...]} (call before goto)."""
+    log = {"sent": [], "recv": []}
+
+    def on_ws(ws):
+        def keep(kind):
+            def f(payload):
+                if isinstance(payload, str):
+                    try:
+                        log[kind].append(json.loads(payload))
+                    except ValueError:
+                        pass
+            return f
+        ws.on("framesent", keep("sent"))
+        ws.on("framereceived", keep("recv"))
+    pg.on("websocket", on_ws)
+    return log
+
+
+def camera_still(pg, timeout=10.0):
+    """Wait until the orbit controls' damping has stopped moving the camera."""
+    t0, last, n = time.time(), None, 0
+    while time.time() - t0 < timeout:
+        c = pg.evaluate("window.basinviz.scene.camera.position.toArray()")
+        n = n + 1 if last is not None and np.allclose(c, last, atol=1e-5) else 0
+        if n >= 3:
+            return c
+        last = c
+        time.sleep(0.1)
+    raise AssertionError("the camera kept moving")
+
+
+def url_state(pg) -> dict:
+    return pg.evaluate("""(() => { const s = new URLSearchParams(location.hash.slice(1)).get('s');
+        return s ? JSON.parse(decodeURIComponent(atob(s))) : {}; })()""")
+
+
+def slice_pixels(pg):
+    """The 2D slice canvas as an RGB array."""
+    data = pg.evaluate("""() => { const c = document.querySelector('#slice2d');
+        return [c.width, c.height, Array.from(c.getContext('2d').getImageData(0, 0, c.width, c.height).data)]; }""")
+    w, h, px = data
+    return np.array(px, np.uint8).reshape(h, w, 4)[..., :3].astype(int)
+
+
+# ----------------------------------------------------------------------------- legend
+def test_hiding_a_basin_or_zero_opacity_removes_its_colour_and_the_url_keeps_it(page, server):
+    open_done(page, server)
+    page.uncheck("#showGlyphs")  # the glyphs carry the basin colours too
+    colours = legend_colours(page)
+    assert len([k for k in colours if k >= 0]) == 4
+    base = gl_image(page)
+    label = distinct_basin(page, base, colours)
+    col = colours[label]
+    n0 = hue_pixels(base, col)
+    others = {k: c for k, c in colours.items() if k >= 0 and k != label and abs((_hue(c) - _hue(col) + 180) % 360 - 180) > 40
+              and hue_pixels(base, c) > 1000}
+    o0 = {k: hue_pixels(base, c) for k, c in others.items()}
+    assert n0 > 2000, f"basin {label} ({col}) covers only {n0} pixels"
+    row = page.locator(f'#legend tbody tr[data-label="{label}"]')
+    # hide: its colour leaves the canvas, the other basins stay
+    row.locator(".swatch").click()
+    hidden = gl_image(page)
+    assert hue_pixels(hidden, col) < 0.05 * n0
+    for k, c in others.items():
+        assert hue_pixels(hidden, c) >= 0.8 * o0[k], f"basin {k} vanished with {label}"
+    # the slice preview dims it too, and the URL remembers it
+    page.wait_for_function(f"(() => {{ const s = new URLSearchParams(location.hash.slice(1)).get('s');"
+                           f" const st = JSON.parse(decodeURIComponent(atob(s)));"
+                           f" return st.legend && st.legend['{label}'] && st.legend['{label}'].visible === false; }})()",
+                           timeout=5000)
+    # show again
+    row.locator(".swatch").click()
+    assert hue_pixels(gl_image(page), col) > 0.8 * n0
+    # opacity 0 has the same effect as hiding
+    row.locator("input[type=range]").fill("0")
+    assert hue_pixels(gl_image(page), col) < 0.05 * n0
+    page.wait_for_function(f"(() => {{ const s = new URLSearchParams(location.hash.slice(1)).get('s');"
+                           f" const st = JSON.parse(decodeURIComponent(atob(s)));"
+                           f" return st.legend && st.legend['{label}'] && st.legend['{label}'].opacity === 0; }})()",
+                           timeout=5000)
+    # a reload of that URL keeps the basin invisible
+    url = page.url
+    p2 = page.context.new_page()
+    p2.goto(url)
+    wait_for(p2, lambda s: s["done"] and s["drawn"] > 0, what="the reloaded model")
+    p2.uncheck("#showGlyphs")
+    assert hue_pixels(gl_image(p2), col) < 0.05 * n0
+    assert p2.locator(f'#legend tbody tr[data-label="{label}"] input[type=range]').input_value() == "0"
+    p2.close()
+    assert page.errors == []
+
+
+def test_legend_volume_fractions_sum_to_one_and_follow_refinement(page, server):
+    open_done(page, server)
+    vols = page.locator("#legend td.vol").all_inner_texts()
+    fr = [float(v.replace("%", "").strip()) for v in vols]
+    assert len(fr) == 5 and all(0 < f < 100 for f in fr), vols
+    assert abs(sum(fr) - 100) < 0.6, vols
+    # the three symmetric fixed points of Game3D have equal basins (§6: q1, q2, q3 permutations)
+    names = page.locator("#legend td.name").all_inner_texts()
+    sym = [f for n, f in zip(names, fr) if "0.5461" in n]
+    assert len(sym) == 3 and max(sym) - min(sym) < 0.15, (names, fr)
+    assert page.errors == []
+
+
+# ----------------------------------------------------------------------------- right panel: view options
+def test_domain_boundary_off_removes_and_transparent_dims_the_caps(page, server):
+    open_done(page, server)
+    page.uncheck("#showGlyphs")
+    # make the diverged region (the only one on the box faces) opaque, so the modes differ from its default
+    page.locator('#legend tbody tr[data-label="-1"] input[type=range]').fill("1")
+    on = gl_image(page)
+    page.select_option("#boundaryMode", "transparent")
+    tr = gl_image(page)
+    page.select_option("#boundaryMode", "off")
+    off = gl_image(page)
+    lit_on, lit_tr, lit_off = lit(on).mean(), lit(tr).mean(), lit(off).mean()
+    bright = [float(np.abs(im - BG).sum(axis=2).mean()) for im in (on, tr, off)]
+    # off: the caps' pixels go (the box covers a large part of the view)
+    assert lit_off < 0.75 * lit_on, (lit_on, lit_tr, lit_off)
+    # transparent: the same pixels are covered, but dimmer (the interior shows through)
+    assert lit_tr > 0.9 * lit_on
+    assert np.abs(tr - on).sum(axis=2).astype(bool).mean() > 0.1
+    assert bright[2] < bright[0] and bright[1] != bright[0], bright
+    page.select_option("#boundaryMode", "on")
+    assert np.abs(gl_image(page) - on).max() < 40
+    assert page.errors == []
+
+
+def test_attractor_glyphs_toggle(page, server):
+    open_done(page, server)
+    page.check("#showGlyphs")
+    pts = page.evaluate("""() => { const sc = window.basinviz.scene, r = sc.canvas.getBoundingClientRect();
+        return sc.glyphs.children.filter(c => c.type === 'Mesh').map(g => { const v = g.position.clone().project(sc.camera);
+        return [(v.x + 1) / 2 * r.width, (1 - v.y) / 2 * r.height]; }); }""")
+    assert len(pts) == 4  # four fixed points
+    on = gl_image(page)
+    page.uncheck("#showGlyphs")
+    off = gl_image(page)
+    page.check("#showGlyphs")
+    again = gl_image(page)
+
+    def white(img, x, y):  # the glyphs' white rims around each attractor
+        w = img[int(y) - 8:int(y) + 9, int(x) - 8:int(x) + 9]
+        return int((w.min(axis=2) > 200).sum())
+    for x, y in pts:
+        assert white(on, x, y) > 20 and white(again, x, y) > 20, (x, y)
+        assert white(off, x, y) == 0, (x, y)
+    assert page.errors == []
+
+
+# ----------------------------------------------------------------------------- cutting plane
+def test_clip_removes_the_part_above_the_plane_and_follows_the_position(page, server):
+    open_done(page, server, boundary="off")  # without the box faces the model's top edge is clear
+    page.uncheck("#showGlyphs")
+    full = lit(gl_image(page))
+    page.check("#clipOn")
+    fracs, tops = {}, {}
+    for at in ("0.8", "0.5", "0.2"):
+        page.locator("#inSlice").fill(at)
+        img = lit(gl_image(page))
+        fracs[at] = img.mean()
+        rows = np.nonzero(img[3:-3, 40:-40].mean(axis=1) > 0.15)[0]  # rows crossed by the model, not the box lines
+        tops[at] = rows.min() if len(rows) else img.shape[0]
+    assert full.mean() > fracs["0.8"] > fracs["0.5"] > fracs["0.2"], (full.mean(), fracs)
+    # z is up: a lower plane keeps less from the top of the view
+    assert tops["0.8"] < tops["0.5"] < tops["0.2"], tops
+    # clip off restores the model
+    page.uncheck("#clipOn")
+    assert abs(lit(gl_image(page)).mean() - full.mean()) < 0.01
+    assert page.errors == []
+
+
+def test_slice_axis_position_resolution_and_png_download(page, server, tmp_path):
+    open_done(page, server)
+    page.check("#sliceOn")
+    page.wait_for_function("document.querySelector('#sliceInfo').textContent.includes('preview')", timeout=10000)
+    z = slice_pixels(page)
+    # a new axis: a different cut (Game3D's basins are not symmetric under z -> x with y fixed at 0.5)
+    page.select_option("#sliceAxis", "0")
+    wait_slice_change(page, z)
+    x = slice_pixels(page)
+    assert len(np.unique(x.reshape(-1, 3), axis=0)) >= 3
+    # the position readout is the domain coordinate (Game3D: [-0.5, 1.8] on every axis)
+    page.locator("#inSlice").fill("0.3")
+    assert abs(float(page.locator("#oSlice").inner_text()) - (-0.5 + 0.3 * 2.3)) < 1e-3
+    wait_slice_change(page, x)
+    # full slice at 128²
+    page.select_option("#sliceRes", "128")
+    page.click("#btnFullSlice")
+    page.wait_for_function("document.querySelector('#sliceInfo').textContent.includes('full slice 128')", timeout=60000)
+    assert page.evaluate("document.querySelector('#slice2d').width") == 128
+    with page.expect_download(timeout=30000) as dl:
+        page.click("#btnSlicePng")
+    path = tmp_path / "slice.png"
+    dl.value.save_as(path)
+    assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    im = np.asarray(Image.open(path).convert("RGB"))
+    assert im.shape[:2] == (128, 128)
+    cols = {tuple(c) for c in im.reshape(-1, 3)}
+    assert len(cols) >= 3
+    # the colours are the legend's basin colours
+    legend = {tuple(int(h[i:i + 2], 16) for i in (1, 3, 5)) for h in legend_colours(page).values()}
+    assert len(cols & legend) >= 2, (cols, legend)
+    assert page.errors == []
+
+
+def wait_slice_change(pg, before, timeout=10.0):
+    t0 = time.time()
+    while time.time() - t0 < timeout:
+        now = slice_pixels(pg)
+        if now.shape != before.shape or np.abs(now - before).sum(axis=2).astype(bool).mean() > 0.02:
+            return now
+        time.sleep(0.1)
+    raise AssertionError("the slice image did not change")
+
+
+# ----------------------------------------------------------------------------- top bar
+def test_pause_stops_geometry_and_resume_finishes(page, server):
+    # λ = 0.44 is not in the store: level 6 takes several seconds to refine
+    page.goto(view_url(server, params={"lam": 0.44}, settings={**L4, "max_level": 6}))
+    wait_for(page, lambda s: s["triangles"] > 0, what="a first surface")
+    page.click("#btnPause")
+    page.wait_for_function("document.querySelector('#btnPause').textContent === 'Resume'", timeout=5000)
+    # the step in flight may still finish and be sent: wait until nothing new has been classified for 1.5 s
+    t0, last, t_last = time.time(), None, time.time()
+    while time.time() - t0 < 15:
+        s = stats(page)
+        if (s["classified"], s["bytesReceived"]) != last:
+            last, t_last = (s["classified"], s["bytesReceived"]), time.time()
+        elif time.time() - t_last > 1.5:
+            break
+        time.sleep(0.1)
+    a = stats(page)
+    assert not a["done"] and a["level"] < 6
+    assert page.locator("#sStatus").inner_text() == "paused"
+    time.sleep(2.5)  # the property under test is "nothing for ≥ 2 s"
+    b = stats(page)
+    assert b["bytesReceived"] == a["bytesReceived"] and b["classified"] == a["classified"], (a, b)
+    page.click("#btnPause")
+    page.wait_for_function("document.querySelector('#btnPause').textContent === 'Pause'", timeout=5000)
+    done = wait_for(page, lambda s: s["done"], timeout=120, what="refinement to finish after resume")
+    assert done["level"] == 6 and done["classified"] > a["classified"] and done["bytesReceived"] > a["bytesReceived"]
+    assert page.locator("#sStatus").inner_text() == "done"
+    assert page.errors == []
+
+
+def test_ply_export_downloads_the_model(page, server, tmp_path):
+    import trimesh
+
+    s = open_done(page, server)
+    with page.expect_download(timeout=60000) as dl:
+        page.click("#btnPly")
+    path = tmp_path / "m.ply"
+    dl.value.save_as(path)
+    assert path.read_bytes()[:3] == b"ply"
+    mesh = trimesh.load(path, process=False)
+    assert len(mesh.faces) > 0.5 * s["triangles"]
+    lo, hi = np.array([-0.5] * 3), np.array([1.8] * 3)  # Game3D's domain
+    assert (mesh.vertices >= lo - 1e-4).all() and (mesh.vertices <= hi + 1e-4).all()
+    assert page.errors == []
+
+
+def test_copy_link_reproduces_the_view(page, server):
+    page.context.grant_permissions(["clipboard-read", "clipboard-write"], origin=server.url)
+    open_done(page, server)
+    page.select_option("#sliceAxis", "1")
+    page.select_option("#boundaryMode", "off")
+    box = page.locator("#gl").bounding_box()
+    cx, cy = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    page.mouse.move(cx, cy)
+    page.mouse.down()
+    page.mouse.move(cx + 150, cy + 40, steps=8)
+    page.mouse.up()
+    camera_still(page)
+    page.click("#btnLink")
+    page.wait_for_function("document.querySelector('#toast').textContent === 'link copied'", timeout=5000)
+    link = page.evaluate("navigator.clipboard.readText()")
+    assert link.startswith(server.url) and "#s=" in link
+    cam = page.evaluate("window.basinviz.scene.camera.position.toArray()")
+    p2 = page.context.new_page()
+    p2.goto(link)
+    wait_for(p2, lambda s: s["drawn"] > 0, what="the linked view")
+    assert p2.locator("#sliceAxis").input_value() == "1"
+    assert p2.locator("#boundaryMode").input_value() == "off"
+    assert np.allclose(p2.evaluate("window.basinviz.scene.camera.position.toArray()"), cam, atol=0.02)
+    p2.close()
+    assert page.errors == []
+
+
+# ----------------------------------------------------------------------------- left panel: systems
+def test_custom_system_with_two_attractors_computes_a_surface_and_legend(page, server):
+    open_done(page, server)
+    g0 = stats(page)["generation"]
+    page.click("#tabCustom")
+    assert page.locator("#customPane").is_visible() and not page.locator("#builtinPane").is_visible()
+    # two stable fixed points (-0.9, 0, 0), (1.1, 0, 0); their basins meet at the plane x = 0.1
+    page.fill("#customEq", "# two fixed points\nx' = x + h*((x - s) - (x - s)**3)\ny' = c*y\nz' = c*z")
+    page.fill("#customParams", "h = 0.3, c = 0.5, s = 0.1")
+    page.click("#btnStart")
+    wait_for(page, lambda s: s["generation"] == g0 + 1 and s["done"] and s["drawn"] > 0, what="the custom model")
+    assert page.locator("#sysTitle").inner_text().startswith("custom")
+    page.wait_for_function("document.querySelectorAll('#legend tbody tr').length === 2", timeout=10000)
+    names = page.locator("#legend td.name").all_inner_texts()
+    assert all("fixed point" in n for n in names), names
+    xs = sorted(float(re.search(r"\(([-0-9.e]+),", n).group(1)) for n in names)
+    assert np.allclose(xs, [-0.9, 1.1], atol=1e-3), names
+    # volume fractions of the box [-1.5, 1.5]^3 cut at x = 0.1: 1.6/3 for the left attractor, 1.4/3 for the
+    # right one, up to one finest cell (1/16 of the box at level 4)
+    fr = dict(zip((float(re.search(r"\(([-0-9.e]+),", n).group(1)) for n in names),
+                  (float(v.replace("%", "")) for v in page.locator("#legend td.vol").all_inner_texts())))
+    left, right = fr[min(fr)], fr[max(fr)]
+    assert left > right and abs(left - 100 * 1.6 / 3) < 100 / 16 and abs(left + right - 100) < 0.2, fr
+    # the separating plane x = 0 is drawn in both attractors' colours
+    page.uncheck("#showGlyphs")
+    img = gl_image(page)
+    for c in legend_colours(page).values():
+        assert hue_pixels(img, c) > 1000, c
+    # the model lies in the custom domain (default [-1.5, 1.5]^3)
+    assert page.evaluate("window.basinviz.scene.domain") == [[-1.5] * 3, [1.5] * 3]
+    assert page.errors == []
+
+
+def test_switching_builtin_system_computes_it(page, server):
+    open_done(page, server)
+    g0 = stats(page)["generation"]
+    page.select_option("#sysSelect", "torus")
+    wait_for(page, lambda s: s["generation"] == g0 + 1 and s["done"] and s["drawn"] > 0, timeout=90, what="torus")
+    assert page.locator("#sysTitle").inner_text().startswith("torus")
+    assert "R=0.6" in page.locator("#sysTitle").inner_text()
+    # its own parameters replace Game3D's
+    names = page.locator("#paramBox input").evaluate_all("els => els.map(e => e.dataset.name)")
+    assert names == ["R", "r"]
+    # and its domain: the started message's box reaches the scene and the domain editor
+    dom = page.evaluate("window.basinviz.scene.domain")
+    inputs = page.locator("#domainInputs input").evaluate_all("els => els.map(e => +e.value)")
+    assert sorted(inputs) == sorted([v for side in dom for v in side])
+    assert dom != [[-0.5] * 3, [1.8] * 3]
+    assert page.errors == []
+
+
+def test_individual_parameters_and_alias(page, server):
+    open_done(page, server)
+    g0 = stats(page)["generation"]
+    page.click("#paramBox details summary")
+    mu2 = page.locator('#paramBox input[data-name="mu2"]')
+    assert mu2.is_visible()
+    mu2.fill("2.05")
+    mu2.blur()  # 'change'
+    wait_for(page, lambda s: s["generation"] == g0 + 1 and s["done"], what="the restart with mu2")
+    title = page.locator("#sysTitle").inner_text()
+    assert "mu1=1.95" in title and "mu2=2.05" in title and "mu3=1.95" in title, title
+    # the asymmetric firm breaks the three-fold symmetry of the basins
+    page.wait_for_function("document.querySelectorAll('#legend td.vol')[0].textContent !== '–'", timeout=10000)
+    # the alias sets all three
+    mu = page.locator('#paramBox input[data-name="mu"]')
+    mu.fill("2")
+    mu.blur()
+    wait_for(page, lambda s: s["generation"] == g0 + 2 and s["done"], what="the restart with mu")
+    title = page.locator("#sysTitle").inner_text()
+    assert "mu1=2 " in title and "mu2=2 " in title and "mu3=2 " in title, title
+    for n in ("mu1", "mu2", "mu3"):
+        assert page.locator(f'#paramBox input[data-name="{n}"]').input_value() == "2"
+    assert page.errors == []
+
+
+def test_domain_editor_restarts_with_the_new_box_and_refuses_a_bad_one(page, server):
+    open_done(page, server)
+    g0 = stats(page)["generation"]
+    page.click("#domainBox summary")
+    hi_z = page.locator('#domainInputs input[data-axis="2"][data-side="1"]')
+    hi_z.fill("1.0")
+    page.click("#btnStart")
+    s = wait_for(page, lambda s: s["generation"] == g0 + 1 and s["done"] and s["drawn"] > 0, what="the new box")
+    assert page.evaluate("window.basinviz.scene.domain") == [[-0.5] * 3, [1.8, 1.8, 1.0]]
+    # the surfaces are inside the new box, and reach its top face
+    zmax = page.evaluate("""() => { let z = -1e9; for (const m of window.basinviz.scene.meshes.values()) {
+        m.geometry.computeBoundingBox(); const b = m.geometry.boundingBox.clone().applyMatrix4(m.matrixWorld);
+        z = Math.max(z, b.max.z); } return z; }""")
+    assert 0.9 < zmax <= 1.0 + 1e-6, zmax
+    assert url_state(page)["domain"] == [[-0.5] * 3, [1.8, 1.8, 1.0]]
+    # lo >= hi is refused in the page with the reason; nothing restarts
+    lo_z = page.locator('#domainInputs input[data-axis="2"][data-side="0"]')
+    lo_z.fill("1.2")
+    assert "lo < hi needed on axis z" in page.locator("#startErr").inner_text()
+    assert page.locator("#btnStart").is_disabled()
+    assert "bad" in lo_z.get_attribute("class")
+    time.sleep(0.5)
+    assert stats(page)["generation"] == g0 + 1 and stats(page)["triangles"] == s["triangles"]
+    lo_z.fill("-0.5")
+    assert page.locator("#btnStart").is_enabled() and page.locator("#startErr").is_hidden()
+    assert page.errors == []
+
+
+# ----------------------------------------------------------------------------- refinement sliders, progress
+def test_max_level_slider_restarts_and_ends_at_that_level(page, server):
+    log = ws_log(page)
+    s4 = open_done(page, server)
+    assert page.locator("#sLevel").inner_text() == "4 / 4"
+    g0 = s4["generation"]
+    page.locator("#inLevel").fill("5")  # 'input' and 'change', as a drag ends
+    assert page.locator("#oLevel").inner_text() == "5"
+    s5 = wait_for(page, lambda s: s["generation"] == g0 + 1 and s["done"], timeout=90, what="level 5")
+    assert s5["level"] == 5 and s5["triangles"] > 1.5 * s4["triangles"]
+    started = [m for m in log["recv"] if m.get("type") == "started"]
+    assert started[-1]["settings"]["max_level"] == 5
+    # the progress panel tells the same story
+    assert page.locator("#sLevel").inner_text() == "5 / 5"
+    assert page.locator("#sStatus").inner_text() == "done"
+    assert page.locator("#sTri").inner_text() == f"{s5['triangles']:,}"
+    assert "B/tri" in page.locator("#sBytes").inner_text()
+    assert page.evaluate("document.querySelector('#progBar').style.width") == "100%"
+    assert url_state(page)["settings"]["max_level"] == 5
+    assert page.errors == []
+
+
+def test_curvature_smoothing_and_edge_search_sliders_restart_with_their_values(page, server):
+    log = ws_log(page)
+    s0 = open_done(page, server)
+    page.uncheck("#showGlyphs")
+    img0 = gl_image(page)
+    g = s0["generation"]
+    results = {}
+    for sel, value, key in (("#inSmooth", "0.5", "smoothing"), ("#inEdge", "2", "edge_search"), ("#inCurv", "90", "curvature")):
+        page.locator(sel).fill(value)
+        g += 1
+        results[key] = wait_for(page, lambda s: s["generation"] == g and s["done"] and s["drawn"] > 0, timeout=90, what=key)
+        started = [m for m in log["recv"] if m.get("type") == "started"][-1]
+        assert started["generation"] == g and started["settings"][key] == float(value), started["settings"]
+        if key == "smoothing":  # smoothed vertices: the picture changes
+            settle(page)
+            diff = np.abs(gl_image(page) - img0).sum(axis=2) > 30
+            assert diff.mean() > 0.01, diff.mean()
+    assert page.locator("#oSmooth").inner_text() == "0.50" and page.locator("#oCurv").inner_text() == "90°"
+    # a higher curvature threshold refines less (§3.1.1): fewer triangles than at 20°
+    assert results["curvature"]["triangles"] < 0.9 * results["edge_search"]["triangles"], results
+    assert page.errors == []
+
+
+# ----------------------------------------------------------------------------- canvas
+def test_rotate_pan_zoom_and_the_view_direction_sent(page, server):
+    log = ws_log(page)
+    open_done(page, server)
+    page.uncheck("#showGlyphs")
+    d0 = np.array(page.evaluate("window.basinviz.scene.viewDir()"))
+    img0 = gl_image(page)
+    box = page.locator("#gl").bounding_box()
+    cx, cy = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    # rotate (left drag)
+    page.mouse.move(cx, cy)
+    page.mouse.down()
+    page.mouse.move(cx + 200, cy, steps=10)
+    page.mouse.up()
+    page.wait_for_timeout(600)  # damping and the throttled 'view' message
+    d1 = np.array(page.evaluate("window.basinviz.scene.viewDir()"))
+    assert np.degrees(np.arccos(np.clip(d0 @ d1, -1, 1))) > 20
+    views = [np.array(m["dir"]) for m in log["sent"] if m.get("type") == "view"]
+    assert views and np.allclose(views[-1], d1, atol=0.02), (views[-1:], d1)
+    img1 = gl_image(page)
+    assert (np.abs(img1 - img0).sum(axis=2) > 30).mean() > 0.05
+    assert np.allclose(url_state(page)["cam"][:3], page.evaluate("window.basinviz.scene.camera.position.toArray()"), atol=0.05)
+    # zoom in (wheel): the model covers more of the view
+    page.mouse.move(cx, cy)
+    for _ in range(3):
+        page.mouse.wheel(0, -300)
+    page.wait_for_timeout(600)
+    assert lit(gl_image(page)).mean() > lit(img1).mean() * 1.1
+    # pan (right drag): the target moves, the direction does not
+    t0 = np.array(page.evaluate("window.basinviz.scene.controls.target.toArray()"))
+    d2 = np.array(page.evaluate("window.basinviz.scene.viewDir()"))
+    page.mouse.move(cx, cy)
+    page.mouse.down(button="right")
+    page.mouse.move(cx + 120, cy + 60, steps=8)
+    page.mouse.up(button="right")
+    page.wait_for_timeout(600)
+    t1 = np.array(page.evaluate("window.basinviz.scene.controls.target.toArray()"))
+    assert np.linalg.norm(t1 - t0) > 0.05
+    assert np.allclose(page.evaluate("window.basinviz.scene.viewDir()"), d2, atol=0.02)
+    assert page.errors == []
+
+
+def test_click_on_a_surface_shows_its_orbit(page, server):
+    log = ws_log(page)
+    open_done(page, server)
+    page.uncheck("#showGlyphs")
+    # click the middle of the model (rendered pixels near the canvas centre)
+    img = lit(gl_image(page))
+    box = page.locator("#gl").bounding_box()
+    ys, xs = np.nonzero(img)
+    cy, cx = int(np.median(ys)), int(np.median(xs))
+    page.mouse.click(box["x"] + cx, box["y"] + cy)
+    page.wait_for_function("window.basinviz.scene.orbitGroup.children.length > 0", timeout=15000)
+    pick = [m for m in log["sent"] if m.get("type") == "pick"][-1]
+    orbit = [m for m in log["recv"] if m.get("type") == "orbit"][-1]
+    assert np.allclose(orbit["start"], pick["point"], atol=1e-5)
+    assert orbit["points"][0] == pytest.approx(pick["point"], abs=1e-5)
+    toast = page.locator("#toast").inner_text()
+    assert toast.startswith("orbit of (") and "points →" in toast
+    # the picked point is on a drawn surface: inside the domain
+    assert all(-0.5 - 1e-6 <= v <= 1.8 + 1e-6 for v in pick["point"])
+    assert page.errors == []
+
+
+# ----------------------------------------------------------------------------- connection
+def test_connection_pill_goes_offline_and_the_page_recovers(browser, bundle, tmp_path, monkeypatch):
+    d = tmp_path / "data"
+    d.mkdir()
+    srv = conftest.ServerProcess(d, max_level=5)
+    ctx = browser.new_context(viewport={"width": 1000, "height": 700})
+    pg = ctx.new_page()
+    errors = []
+    pg.on("pageerror", lambda e: errors.append(str(e)))
+    try:
+        pg.goto(view_url(srv, settings={**L4, "max_level": 3}))
+        wait_for(pg, lambda s: s["done"] and s["drawn"] > 0, timeout=120, what="the first model")
+        assert pg.locator("#conn").inner_text() == "connected"
+        sid = pg.evaluate("window.basinviz.session()")
+        srv.stop()
+        pg.wait_for_function("document.querySelector('#conn').textContent === 'offline'", timeout=15000)
+        assert "off" in pg.locator("#conn").get_attribute("class")
+        # the same address comes back (a restarted server)
+        port = srv.port
+        monkeypatch.setattr(conftest, "free_port", lambda: port)
+        srv = conftest.ServerProcess(d, max_level=5)
+        pg.wait_for_function("document.querySelector('#conn').textContent === 'connected'", timeout=30000)
+        assert "on" in pg.locator("#conn").get_attribute("class")
+        # a new session computes the model again
+        pg.wait_for_function(f"window.basinviz.session() && window.basinviz.session() !== {json.dumps(sid)}", timeout=10000)
+        s = wait_for(pg, lambda s: s["done"] and s["drawn"] > 0, timeout=120, what="the model after reconnecting")
+        assert s["level"] == 3
+        assert errors == []
+    finally:
+        ctx.close()
+        srv.stop()
+
+
+def test_a_link_opened_in_the_same_tab_applies_its_view(page, server):
+    """Only the fragment differs from the open page: the browser does not reload by itself."""
+    open_done(page, server)
+    sid = page.evaluate("window.basinviz.session()")
+    page.goto(view_url(server, settings={**L4, "max_level": 3}, boundary="off", slice={"axis": 1, "at": 0.5, "on": 0, "clip": 0}))
+    page.wait_for_function(f"window.basinviz && window.basinviz.session() && window.basinviz.session() !== {json.dumps(sid)}",
+                           timeout=20000)
+    s = wait_for(page, lambda s: s["done"] and s["drawn"] > 0, what="the linked model")
+    assert s["level"] == 3
+    assert page.locator("#boundaryMode").input_value() == "off"
+    assert page.locator("#sliceAxis").input_value() == "1"
+    assert page.errors == []
