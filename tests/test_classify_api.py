@@ -72,7 +72,7 @@ def test_module_call_forwards_keyword_options():
     assert np.array_equal(r.labels, classify(systems.system("game3d"), pts).labels)
 
 
-def _run_kernel(prep, cat, pts, excl):
+def _run_kernel(prep, cat, pts, excl, trap2=None):
     from basinviz.classify.kernels import I_NATTR, thread_count
 
     n = len(pts)
@@ -82,7 +82,7 @@ def _run_kernel(prep, cat, pts, excl):
     out = (np.empty(n, np.int16), np.empty((n, 3)), np.empty(n, np.int64), np.empty(n, np.int64))
     with thread_count(1):
         prep.mod.run_points(pts, pts, np.zeros(n, np.int64), prep.p, iset, prep.settings.fset(), grid, epts, eper,
-                            erad2, ecoff, ecells, excl, *out)
+                            erad2, ecoff, ecells, excl, cat.trap_radii2() if trap2 is None else trap2, *out)
     return out[0], out[2]
 
 

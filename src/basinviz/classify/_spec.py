@@ -88,6 +88,7 @@ class Settings:
     max_tries: int
     delta: float
     chunk: int = 256
+    sub_every: int = 0  #: samples between early-trap checks (divides check_every; 0: check_every)
 
     def iset(self, max_iter=None) -> np.ndarray:
         v = np.zeros(K.N_ISET, np.int64)
@@ -97,6 +98,7 @@ class Settings:
         v[K.I_NSUB] = self.sample_steps
         v[K.I_TRIES] = self.max_tries
         v[K.I_CHUNK] = self.chunk
+        v[K.I_SUB] = self.sub_every or self.check_every
         return v
 
     def fset(self) -> np.ndarray:
@@ -109,6 +111,20 @@ class Settings:
         v[K.F_GINV:K.F_GINV + 3] = np.asarray(self.grid_res, np.float64) / (self.grid_hi - self.grid_lo)
         v[K.F_DELTA] = self.delta
         return v
+
+
+#: flows: RK4 steps at least worth one early-trap check (the check costs about one lockstep step)
+TRAP_STEPS = 32
+
+
+def sub_every(kind: str, check_every: int, sample_steps: int) -> int:
+    """Samples between the kernel's early-trap checks: for flows the largest divisor of
+    ``check_every`` with at most ``max(1, TRAP_STEPS // sample_steps)`` samples (Lorenz84: 1 sample
+    = 0.2 time units, Lorenz / Thomas: 2); maps check only every ``check_every`` (unchanged)."""
+    if kind != "flow":
+        return check_every
+    cap = max(1, TRAP_STEPS // max(1, sample_steps))
+    return max(d for d in range(1, check_every + 1) if check_every % d == 0 and d <= cap)
 
 
 def settings(spec) -> Settings:
@@ -127,15 +143,17 @@ def settings(spec) -> Settings:
     res = _get(s, "grid_res", default=128)
     kind = spec.kind
     max_period = int(_get(s, "max_period", default=16))
+    check_every = int(_get(s, "check_every", default=16))
+    sample_steps = int(_get(s, "sample_steps", default=1)) if kind == "flow" else 1
     return Settings(
         kind=kind,
         max_iter=int(_get(s, "max_iter", default=2000)),
-        check_every=int(_get(s, "check_every", default=16)),
+        check_every=check_every,
         confirm=int(_get(s, "confirm", default=3)),
         diverge_norm=float(_get(s, "diverge_norm", default=1e6)),
         box_lo=box[0], box_hi=box[1],
         dt=float(_get(s, "dt", default=0.01)),
-        sample_steps=int(_get(s, "sample_steps", default=1)) if kind == "flow" else 1,
+        sample_steps=sample_steps,
         tol=float(_get(s, "tol", default=1e-8)),
         max_period=max_period if kind == "map" else 1,
         grid_lo=gbox[0], grid_hi=gbox[1],
@@ -144,6 +162,7 @@ def settings(spec) -> Settings:
         record=int(_get(s, "record", default=4096)),
         max_tries=int(_get(s, "max_tries", default=3)),
         delta=float(_get(s, "perturbation", default=1e-6)) * ext,
+        sub_every=sub_every(kind, check_every, sample_steps),
     )
 
 

@@ -52,6 +52,7 @@ class Attractor:
     color: str
     cells: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))  # visited fine cells (sets)
     radius: float = 0.0  # validated trapping radius (fixed points / cycles)
+    trap: float = 0.0  # validated early-trap radius (fixed points of flows; 0: none), see detect.fast_trap_radius
 
     def sort_key(self):
         lead = np.round(self.points.min(axis=0) if self.kind == "chaotic/other" else
@@ -69,13 +70,14 @@ class Attractor:
     def to_dict(self) -> dict:
         return {"id": self.id, "kind": self.kind, "period": self.period,
                 "points": self.points.tolist(), "color": self.color,
-                "cells": self.cells.tolist(), "radius": self.radius}
+                "cells": self.cells.tolist(), "radius": self.radius, "trap": self.trap}
 
     @classmethod
     def from_dict(cls, d) -> "Attractor":
         return cls(id=int(d["id"]), kind=str(d["kind"]), period=int(d["period"]),
                    points=np.asarray(d["points"], np.float64).reshape(-1, 3), color=str(d["color"]),
-                   cells=np.asarray(d.get("cells", []), np.int64), radius=float(d.get("radius", 0.0)))
+                   cells=np.asarray(d.get("cells", []), np.int64), radius=float(d.get("radius", 0.0)),
+                   trap=float(d.get("trap", 0.0)))
 
 
 class AttractorCatalog:
@@ -177,6 +179,11 @@ class AttractorCatalog:
         self._grid = g
         self._arrays = (g, epts, eper, erad2, len(self.attractors), ecoff, ecells.astype(np.int64))
         self._excl = self._exclusive(ents, g)
+        # early trap only where "within the radius" already decides the grid test (exclusive entries)
+        self._trap2 = np.zeros(E)
+        for e, a in enumerate(self.attractors):
+            if a.kind == "fixed point" and a.trap > 0.0 and self._excl[e]:
+                self._trap2[e] = min(a.trap, a.radius) ** 2
 
     def _exclusive(self, ents, grid) -> np.ndarray:
         """``excl[e] = 1`` when the kernel may skip the grid for point entry ``e``: every point
@@ -229,6 +236,14 @@ class AttractorCatalog:
             self._build()
         return self._excl
 
+    def trap_radii2(self) -> np.ndarray:
+        """Per catalog entry: squared early-trap radius (0: none). Non-zero only for exclusive
+        fixed points with a validated ``trap`` (``detect.fast_trap_radius``): an orbit within it
+        at any check is labelled at once (it would be confirmed there at its next full checks)."""
+        if self._grid is None:
+            self._build()
+        return self._trap2
+
     def set_overlap(self, fine_cells: np.ndarray) -> tuple[int | None, float]:
         """The cell-set attractor whose dilated cells hold the largest fraction of ``fine_cells``."""
         best, frac = None, 0.0
@@ -269,7 +284,8 @@ class AttractorCatalog:
         self._arrays = None
         self.version += 1
 
-    def add(self, kind: str, period: int, points: np.ndarray, cells=None, radius: float = 0.0) -> Attractor:
+    def add(self, kind: str, period: int, points: np.ndarray, cells=None, radius: float = 0.0,
+            trap: float = 0.0) -> Attractor:
         """Append a new attractor (next id, next palette colour)."""
         if kind not in KINDS:
             raise ValueError(f"unknown attractor kind {kind!r}")
@@ -277,7 +293,7 @@ class AttractorCatalog:
         pts = np.asarray(points, np.float64).reshape(-1, 3)
         a = Attractor(id=i, kind=kind, period=int(period), points=pts, color=PALETTE[i % len(PALETTE)],
                       cells=np.zeros(0, np.int64) if cells is None else np.unique(np.asarray(cells, np.int64)),
-                      radius=float(radius))
+                      radius=float(radius), trap=float(trap))
         self.attractors.append(a)
         self._changed()
         return a

@@ -104,12 +104,59 @@ def trapping_radius(mod, cyc: np.ndarray, p, st, r0: float) -> float:
     return 0.0
 
 
+def _sphere_dirs(n: int) -> np.ndarray:
+    """``n`` quasi-uniform unit vectors (Fibonacci sphere), deterministic."""
+    i = np.arange(n) + 0.5
+    z = 1.0 - 2.0 * i / n
+    phi = np.pi * (1.0 + 5.0 ** 0.5) * i
+    rr = np.sqrt(1.0 - z * z)
+    return np.stack([rr * np.cos(phi), rr * np.sin(phi), z], 1)
+
+
+_TRAP_DIRS = np.concatenate([_DIRS, _sphere_dirs(74)])  # 100 directions
+
+
+def fast_trap_radius(mod, fp: np.ndarray, p, st, radius: float) -> float:
+    """Early-trap radius of a stable fixed point of a flow with validated trapping radius
+    ``radius``: the largest ``rho = radius / 2^j`` (j >= 1) such that orbits started at distance
+    ``rho`` and ``rho/2`` in 100 directions stay within ``0.75·radius`` at *every* sample of the
+    next ``2·confirm·check_every`` samples and end within ``rho/2``.
+
+    Such an orbit is within the trapping radius at every later check (the end point is back
+    inside the validated ball, so the argument repeats), so the kernel's confirmation rule
+    (``confirm`` consecutive checks within ``radius``) would label it this fixed point anyway:
+    the kernel labels an orbit at once when a check finds it within ``rho`` (same label,
+    fewer samples). 0 when no such radius is found."""
+    m = 2 * st.confirm * st.check_every
+    buf = np.empty((m, 3))
+    rho = 0.5 * radius
+    for _ in range(12):
+        ok = True
+        for shell in (rho, 0.5 * rho):
+            for d in _TRAP_DIRS:
+                q = fp + shell * d
+                n = mod.trajectory(q[0], q[1], q[2], p, st.dt, st.sample_steps, buf)
+                if n < m:
+                    ok = False
+                    break
+                dist = np.sqrt(((buf - fp) ** 2).sum(1))
+                if not (dist.max() <= 0.75 * radius and dist[-1] <= 0.5 * rho):
+                    ok = False
+                    break
+            if not ok:
+                break
+        if ok:
+            return rho
+        rho *= 0.5
+    return 0.0
+
+
 def analyse(mod, state: np.ndarray, p: np.ndarray, st, catalog: AttractorCatalog):
     """Classify the long-time behaviour of one orbit from ``state``.
 
     Returns ``(verdict, info)``: ``('diverged', None)``, ``('unresolved', None)``,
     ``('known', (id, fine cells or None))``, ``('saddle', (points, radius))`` or
-    ``('new', (kind, period, points, cells, radius))``.
+    ``('new', (kind, period, points, cells, radius[, trap]))``.
     """
     R = st.record
     traj = np.empty((R, 3))
@@ -139,7 +186,8 @@ def analyse(mod, state: np.ndarray, p: np.ndarray, st, catalog: AttractorCatalog
             rad = trapping_radius(mod, cyc, p, st, r0)
             if rad <= 0.0:
                 return "unresolved", None
-            return "new", ("fixed point" if k == 1 else "cycle", k, cyc, None, rad)
+            trap = fast_trap_radius(mod, cyc[0], p, st, rad) if st.kind == "flow" and k == 1 else 0.0
+            return "new", ("fixed point" if k == 1 else "cycle", k, cyc, None, rad, trap)
     # recurrence on the coarse cell grid (Datseris & Wagemakers 2022): the orbit has reached an
     # attractor once it visits RECUR consecutive already-visited cells; the attractor's cells
     # are then recorded along a further SET_RECORD samples

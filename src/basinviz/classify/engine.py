@@ -73,7 +73,7 @@ class Prepared:
             iset = st.iset(max_iter)
             iset[I_NATTR] = n_attr
             args = (pts, starts, tries, self.p, iset, st.fset(), grid, epts, eper, erad2, ecoff, ecells,
-                    catalog.exclusive_entries(), labels, state, iters, tries_out)
+                    catalog.exclusive_entries(), catalog.trap_radii2(), labels, state, iters, tries_out)
             # small requests on one thread: waking the pool costs more than they do
             with thread_count(1 if n <= SERIAL_BELOW else threads):
                 self.mod.run_points(*args)

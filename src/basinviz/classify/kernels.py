@@ -22,9 +22,9 @@ EMPTY = -1  # no catalog entry near this cell
 MULTI = -6  # several point entries near this cell: scan them
 
 # integer / float settings vectors passed to the kernel
-I_MAX_ITER, I_CHECK, I_CONFIRM, I_NSUB, I_TRIES, I_CHUNK, I_NATTR = range(7)
+I_MAX_ITER, I_CHECK, I_CONFIRM, I_NSUB, I_TRIES, I_CHUNK, I_NATTR, I_SUB = range(8)
 F_DT, F_DIV2, F_BLO, F_BHI, F_GLO, F_GINV, F_DELTA = 0, 1, 2, 5, 8, 11, 14
-N_ISET, N_FSET = 7, 15
+N_ISET, N_FSET = 8, 15
 
 _HEADER = '''\
 import math
@@ -69,14 +69,14 @@ def advance(x, y, z, p, dt, nsub):
 # Lorenz84 / Lorenz, same results bit for bit (same operations in the same order per lane).
 _LOCKSTEP_MAP = '''
         if 4 * na > BLOCK:
-            for s in range(check):
+            for s in range(sub):
                 for l in range(BLOCK):
                     x, y, z = advance(bx[l], by[l], bz[l], pt, dt, nsub)
                     bx[l] = x
                     by[l] = y
                     bz[l] = z
         else:
-            for s in range(check):
+            for s in range(sub):
                 for l in range(na):
                     x, y, z = advance(bx[l], by[l], bz[l], pt, dt, nsub)
                     bx[l] = x
@@ -86,14 +86,14 @@ _LOCKSTEP_MAP = '''
 
 _LOCKSTEP_FLOW = '''
         if 4 * na > BLOCK:
-            for s in range(check * nsub):
+            for s in range(sub * nsub):
                 for l in range(BLOCK):
                     x, y, z = _rk4(bx[l], by[l], bz[l], pt, dt, h2, h6)
                     bx[l] = x
                     by[l] = y
                     bz[l] = z
         else:
-            for s in range(check * nsub):
+            for s in range(sub * nsub):
                 for l in range(na):
                     x, y, z = _rk4(bx[l], by[l], bz[l], pt, dt, h2, h6)
                     bx[l] = x
@@ -184,13 +184,14 @@ def _near(x, y, z, g, grid, gb, epts, eper, erad2, ecoff, ecells):
 
 @njit(cache=True, nogil=True, error_model='numpy')
 def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, eper, erad2, ecoff, ecells, eexcl,
-               labels, state, iters, tries_out):
+               etrap2, labels, state, iters, tries_out):
     max_iter = iset[0]
     check = iset[1]
     confirm = iset[2]
     nsub = iset[3]
     max_tries = iset[4]
     n_attr = iset[6]
+    sub = iset[7]
     dt = fset[0]
     div2 = fset[1]
     delta = fset[14]
@@ -222,6 +223,7 @@ def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, epe
     bit = np.empty(BLOCK, np.int64)
     bwork = np.empty(BLOCK, np.int64)
     bcnt = np.empty(BLOCK, np.int64)
+    bhold = np.zeros(BLOCK, np.int64)
     blab = np.empty(BLOCK, np.int64)
     btry = np.empty(BLOCK, np.int64)
     nxt = start
@@ -234,86 +236,128 @@ def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, epe
         bit[na] = 0
         bwork[na] = 0
         bcnt[na] = 0
+        bhold[na] = 0
         blab[na] = EMPTY
         btry[na] = tries_in[nxt]
         na += 1
         nxt += 1
     while na > 0:
-        # lockstep: all active lanes advance ``check`` samples. A constant trip count lets LLVM
+        # lockstep: all active lanes advance ``sub`` samples (``sub`` divides ``check``; a lane's
+        # full check comes when its own sample count is a multiple of ``check``, the checks in
+        # between only test the early trap). A constant trip count lets LLVM
         # unroll and vectorise completely, so while at least a quarter of the block is active the
         # whole block is advanced (lanes >= na hold copies of active lanes: harmless finite work)
 #LOCKSTEP#
         l = 0
         while l < na:
-            bit[l] += check
-            bwork[l] += check
+            bit[l] += sub
+            bwork[l] += sub
             x = bx[l]
             y = by[l]
             z = bz[l]
             lab = -3
-            r2 = x * x + y * y + z * z
-            if not (r2 <= div2) or (use_box and not (x >= blo0 and x <= bhi0 and y >= blo1 and y <= bhi1
-                                                      and z >= blo2 and z <= bhi2)):
-                lab = -1
+            if sub != check and bit[l] % check != 0:  # (maps: sub == check, no division)
+                # between full checks only the early trap (docs/CLASSIFY.md): within the validated
+                # fast-trap radius of an attractor fixed point the lane would be confirmed there
+                # at its next full checks anyway; nothing else changes (no counts, no divergence)
+                fx = (x - gb0) * gi0
+                fy = (y - gb1) * gi1
+                fz = (z - gb2) * gi2
+                if fx >= 0.0 and fx < gs0 and fy >= 0.0 and fy < gs1 and fz >= 0.0 and fz < gs2:
+                    g = np.int64(grid[int(fx), int(fy), int(fz)])
+                    if g >= 0 and g < n_attr and etrap2[g] > 0.0:
+                        dx = x - epts[g, 0, 0]
+                        dy = y - epts[g, 0, 1]
+                        dz = z - epts[g, 0, 2]
+                        if dx * dx + dy * dy + dz * dz <= etrap2[g]:
+                            lab = g
             else:
-                # the entry this lane was near at its previous check first: when that entry is
-                # exclusive (catalog.exclusive_entries) being within its radius decides the
-                # grid test's answer, so the lookup is skipped (same labels, fewer loads).
-                # Written out inline: a helper taking arrays costs an atomic incref/decref pair
-                # per call and spills the lane registers.
-                g = blab[l]
-                hit = False
-                if g >= 0 and eexcl[g] != 0:
-                    d = np.inf
-                    for k in range(eper[g]):
-                        dx = x - epts[g, k, 0]
-                        dy = y - epts[g, k, 1]
-                        dz = z - epts[g, k, 2]
-                        d = min(d, dx * dx + dy * dy + dz * dz)
-                    hit = d <= erad2[g]
-                if not hit:
-                    fx = (x - gb0) * gi0
-                    fy = (y - gb1) * gi1
-                    fz = (z - gb2) * gi2
-                    g = EMPTY
-                    if fx >= 0.0 and fx < gs0 and fy >= 0.0 and fy < gs1 and fz >= 0.0 and fz < gs2:
-                        g = np.int64(grid[int(fx), int(fy), int(fz)])
-                    if g >= 0 and eper[g] > 0:
+                r2 = x * x + y * y + z * z
+                if not (r2 <= div2) or (use_box and not (x >= blo0 and x <= bhi0 and y >= blo1 and y <= bhi1
+                                                          and z >= blo2 and z <= bhi2)):
+                    lab = -1
+                else:
+                    # the entry this lane was near at its previous check first: when that entry is
+                    # exclusive (catalog.exclusive_entries) being within its radius decides the
+                    # grid test's answer, so the lookup is skipped (same labels, fewer loads).
+                    # Written out inline: a helper taking arrays costs an atomic incref/decref pair
+                    # per call and spills the lane registers.
+                    g = blab[l]
+                    hit = False
+                    hold = False
+                    if g >= 0 and eexcl[g] != 0:
                         d = np.inf
                         for k in range(eper[g]):
                             dx = x - epts[g, k, 0]
                             dy = y - epts[g, k, 1]
                             dz = z - epts[g, k, 2]
                             d = min(d, dx * dx + dy * dy + dz * dz)
-                        if not (d <= erad2[g]):
-                            g = EMPTY
-                    elif g != EMPTY:  # a cell set or a MULTI cell (rare): the general test
-                        g = _near(x, y, z, g, grid, gb, epts, eper, erad2, ecoff, ecells)
-                if g == EMPTY:
-                    bcnt[l] = 0
-                    blab[l] = EMPTY
-                else:
-                    if g == blab[l]:
-                        bcnt[l] += 1
+                        hit = d <= erad2[g]
+                    if not hit:
+                        fx = (x - gb0) * gi0
+                        fy = (y - gb1) * gi1
+                        fz = (z - gb2) * gi2
+                        g = EMPTY
+                        if fx >= 0.0 and fx < gs0 and fy >= 0.0 and fy < gs1 and fz >= 0.0 and fz < gs2:
+                            g = np.int64(grid[int(fx), int(fy), int(fz)])
+                        if g >= 0 and eper[g] > 0:
+                            d = np.inf
+                            for k in range(eper[g]):
+                                dx = x - epts[g, k, 0]
+                                dy = y - epts[g, k, 1]
+                                dz = z - epts[g, k, 2]
+                                d = min(d, dx * dx + dy * dy + dz * dz)
+                            if not (d <= erad2[g]):
+                                g = EMPTY
+                        elif g != EMPTY:  # a cell set or a MULTI cell (rare): the general test
+                            gm = g
+                            g = _near(x, y, z, g, grid, gb, epts, eper, erad2, ecoff, ecells)
+                            hb = blab[l]
+                            # overlap hold: in a cell of several cell sets the scan answers the
+                            # first; a lane counting a later set that contains the point too keeps
+                            # its count (no increment, no reset), at most 2*confirm checks in a row.
+                            # (Lorenz84: 21 % of attractor 2's samples lie in attractor 1's cells;
+                            # 6 consecutive checks outside them took 33 checks on average.)
+                            if (gm == MULTI and g >= 0 and hb >= 0 and g != hb and eper[g] == 0 and eper[hb] == 0
+                                    and bhold[l] < 2 * confirm and _in_set(x, y, z, hb, grid, gb, ecoff, ecells)):
+                                hold = True
+                    if hold:
+                        bhold[l] += 1
+                    elif g == EMPTY:
+                        bhold[l] = 0
+                        bcnt[l] = 0
+                        blab[l] = EMPTY
                     else:
-                        blab[l] = g
-                        bcnt[l] = 1
-                    # cell sets (chaotic/other) need twice the consecutive checks
-                    if bcnt[l] >= (confirm if eper[g] > 0 else 2 * confirm):
-                        if g < n_attr:
+                        bhold[l] = 0
+                        if g == blab[l]:
+                            bcnt[l] += 1
+                        else:
+                            blab[l] = g
+                            bcnt[l] = 1
+                        # cell sets (chaotic/other) need twice the consecutive checks
+                        if bcnt[l] >= (confirm if eper[g] > 0 else 2 * confirm):
+                            if g < n_attr:
+                                lab = g
+                            elif btry[l] < max_tries:
+                                # settled on a saddle (§ "unstable attractors" in docs/CLASSIFY.md):
+                                # restart from the start point moved by a tiny deterministic offset
+                                btry[l] += 1
+                                i = bi[l]
+                                bx[l], by[l], bz[l] = _perturb(starts[i, 0], starts[i, 1], starts[i, 2],
+                                                               btry[l], delta)
+                                bit[l] = 0
+                                bcnt[l] = 0
+                                bhold[l] = 0
+                                blab[l] = EMPTY
+                    if lab == -3 and g >= 0 and g < n_attr and etrap2[g] > 0.0:
+                        # the early trap at a full check too (near g, not yet confirmed)
+                        dx = x - epts[g, 0, 0]
+                        dy = y - epts[g, 0, 1]
+                        dz = z - epts[g, 0, 2]
+                        if dx * dx + dy * dy + dz * dz <= etrap2[g]:
                             lab = g
-                        elif btry[l] < max_tries:
-                            # settled on a saddle (§ "unstable attractors" in docs/CLASSIFY.md):
-                            # restart from the start point moved by a tiny deterministic offset
-                            btry[l] += 1
-                            i = bi[l]
-                            bx[l], by[l], bz[l] = _perturb(starts[i, 0], starts[i, 1], starts[i, 2],
-                                                           btry[l], delta)
-                            bit[l] = 0
-                            bcnt[l] = 0
-                            blab[l] = EMPTY
-                if lab == -3 and bit[l] >= max_iter:
-                    lab = -2
+                    if lab == -3 and bit[l] >= max_iter:
+                        lab = -2
             if lab != -3:
                 i = bi[l]
                 labels[i] = lab
@@ -331,6 +375,7 @@ def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, epe
                     bit[l] = 0
                     bwork[l] = 0
                     bcnt[l] = 0
+                    bhold[l] = 0
                     blab[l] = EMPTY
                     btry[l] = tries_in[nxt]
                     nxt += 1
@@ -348,6 +393,7 @@ def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, epe
                     bit[l] = bit[na]
                     bwork[l] = bwork[na]
                     bcnt[l] = bcnt[na]
+                    bhold[l] = bhold[na]
                     blab[l] = blab[na]
                     btry[l] = btry[na]
             else:
@@ -355,8 +401,8 @@ def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, epe
 
 
 @njit(cache=True, parallel=True, nogil=True, error_model='numpy')
-def run_points(pts, starts, tries_in, p, iset, fset, grid, epts, eper, erad2, ecoff, ecells, eexcl, labels, state,
-               iters, tries_out):
+def run_points(pts, starts, tries_in, p, iset, fset, grid, epts, eper, erad2, ecoff, ecells, eexcl, etrap2, labels,
+               state, iters, tries_out):
     """Classify ``pts`` (current states; ``starts`` are the original start points used for
     saddle restarts). Catalog entries ``0..n_attr-1`` are attractors, the rest saddles
     (``epts`` points, ``eper`` period or 0 for cell sets, ``erad2`` squared radius).
@@ -369,7 +415,7 @@ def run_points(pts, starts, tries_in, p, iset, fset, grid, epts, eper, erad2, ec
         s = c * chunk
         e = min(n, s + chunk)
         _run_chunk(s, e, pts, starts, tries_in, p, iset, fset, grid, epts, eper, erad2, ecoff, ecells, eexcl,
-                   labels, state, iters, tries_out)
+                   etrap2, labels, state, iters, tries_out)
 
 
 @njit(cache=True, nogil=True, error_model='numpy')
