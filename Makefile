@@ -10,6 +10,8 @@ WEB_SRC := $(wildcard src/basinviz/web/src/*.js)
 BUNDLE := src/basinviz/web/static/bundle.js
 WORKER := src/basinviz/web/static/decode_worker.js
 CHROMIUM ?= /usr/bin/chromium
+PY_SRC := $(shell find src/basinviz -name '*.py')
+WARM_STAMP := $(VENV)/.warm
 
 .PHONY: setup run test test-py test-js bench chromium clean
 
@@ -35,7 +37,13 @@ setup: $(PY_STAMP) $(BUNDLE) $(WORKER)
 chromium:
 	@test -x $(CHROMIUM) || (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null)
 
-run: setup
+# numba compiles each kernel on first use and caches it in __pycache__: compile them all once here
+# (progress shown), not while the first browser session waits; again after any Python change
+$(WARM_STAMP): $(PY_STAMP) $(PY_SRC)
+	$(VENV)/bin/basinviz warmup
+	touch $@
+
+run: setup $(WARM_STAMP)
 	$(VENV)/bin/basinviz serve --host 127.0.0.1 --port 8000
 
 test: setup chromium

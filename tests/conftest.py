@@ -41,7 +41,7 @@ class ServerProcess:
         self.log = open(self.data_dir.parent / f"server-{self.port}.log", "w")
         self.proc = subprocess.Popen(
             [sys.executable, "-m", "basinviz.server", "--host", "127.0.0.1", "--port", str(self.port),
-             "--data-dir", str(self.data_dir), "--max-level", str(max_level), *extra],
+             "--data-dir", str(self.data_dir), "--max-level", str(max_level), "--no-warmup", *extra],
             stdout=self.log, stderr=subprocess.STDOUT, env=env, start_new_session=True)
         self.wait_ready()
 

@@ -338,6 +338,37 @@ def _cmd_slice_preview(args) -> int:
     return 0
 
 
+def _cmd_warmup(args) -> int:
+    """Compile/load every kernel a web session uses (``basinviz.warmup``; run by ``make run``)."""
+    import time
+
+    from rich.console import Console
+    from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+
+    from .warmup import STAGES, warm
+
+    console = Console(stderr=True)
+    t0 = time.perf_counter()
+    prog = Progress(TextColumn("[bold]compiling kernels[/] {task.description}"), BarColumn(), TimeElapsedColumn(),
+                    console=console, transient=True, disable=args.json or not console.is_terminal)
+    with prog:
+        task = prog.add_task(STAGES[0], total=len(STAGES))
+
+        def tell(stage, done, total):
+            prog.update(task, description=stage, completed=done)
+            if not console.is_terminal and not args.json and stage != "done":
+                print(f"basinviz warmup: {stage} …", file=sys.stderr, flush=True)
+
+        times = warm(max_level=args.level, progress=tell)
+    total = time.perf_counter() - t0
+    if args.json:
+        print(json.dumps({"seconds": round(total, 3), "stages": {k: round(v, 3) for k, v in times}}))
+    else:
+        print(f"basinviz warmup: kernels ready in {total:.1f} s ("
+              + ", ".join(f"{k} {v:.1f} s" for k, v in times) + ")", file=sys.stderr)
+    return 0
+
+
 def _cmd_serve(args) -> int:
     from .server.serve import run_from_args
 
@@ -420,6 +451,11 @@ def build_parser(argv=None) -> argparse.ArgumentParser:
 
         add_serve_arguments(p)
     p.set_defaults(func=_cmd_serve)
+
+    p = sub.add_parser("warmup", help="compile every kernel a web session uses (first run on a machine)")
+    p.add_argument("--level", type=int, default=5, help="octree level of the warm-up session (default 5)")
+    p.add_argument("--json", action="store_true", help="print the stage times as JSON")
+    p.set_defaults(func=_cmd_warmup)
 
     p = sub.add_parser("systems", help="list built-in systems with parameters and ranges")
     p.add_argument("--json", action="store_true", help="as JSON")

@@ -17,11 +17,32 @@ def add_serve_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--token", default=None, help="access token (generated when binding to a non-loopback address)")
     p.add_argument("--max-level", type=int, default=Limits.max_level, help="deepest level a session may request")
     p.add_argument("--max-sessions", type=int, default=Limits.max_sessions)
+    p.add_argument("--no-warmup", dest="warmup", action="store_false",
+                   help="do not compile/load the session kernels in the background at start (basinviz.warmup)")
+
+
+def _background_warmup() -> None:
+    """Compile or load the session kernels while nobody waits (a fresh process pays ~1 s, a fresh
+    machine minutes, otherwise at the first session); errors only cost the head start."""
+    import time
+
+    from ..warmup import warm
+
+    t0 = time.perf_counter()
+    try:
+        warm()
+    except Exception as e:  # noqa: BLE001 — the first session compiles what is missing
+        print(f"basinviz: background warm-up failed ({type(e).__name__}: {e}); sessions compile on demand",
+              file=sys.stderr, flush=True)
+        return
+    print(f"basinviz: session kernels ready ({time.perf_counter() - t0:.1f} s)", file=sys.stderr, flush=True)
 
 
 def serve(*, host: str = "127.0.0.1", port: int = 8000, data_dir=None, scheduler=None, token=None,
-          max_level: int = Limits.max_level, max_sessions: int = Limits.max_sessions, log_level="info") -> None:
-    """Start uvicorn; prints the URL (with the token when one is required)."""
+          max_level: int = Limits.max_level, max_sessions: int = Limits.max_sessions, log_level="info",
+          warmup: bool = True) -> None:
+    """Start uvicorn; prints the URL (with the token when one is required). With ``warmup`` the
+    session kernels are compiled/loaded in a background thread meanwhile (``basinviz.warmup``)."""
     import uvicorn
 
     from .app import create_app
@@ -34,12 +55,16 @@ def serve(*, host: str = "127.0.0.1", port: int = 8000, data_dir=None, scheduler
     shown = "127.0.0.1" if host in ("0.0.0.0", "::") else host
     url = f"http://{shown}:{port}/" + (f"?token={tok}" if tok else "")
     print(f"basinviz serving at {url}", file=sys.stderr, flush=True)
+    if warmup:
+        import threading
+
+        threading.Thread(target=_background_warmup, name="basinviz-warmup", daemon=True).start()
     uvicorn.run(app, host=host, port=port, log_level=log_level, ws_max_size=Limits().max_message_bytes * 4)
 
 
 def run_from_args(args: argparse.Namespace) -> int:
     serve(host=args.host, port=args.port, data_dir=args.data_dir, scheduler=args.scheduler, token=args.token,
-          max_level=args.max_level, max_sessions=args.max_sessions)
+          max_level=args.max_level, max_sessions=args.max_sessions, warmup=getattr(args, "warmup", True))
     return 0
 
 
