@@ -99,6 +99,7 @@ class Settings:
         v[K.I_TRIES] = self.max_tries
         v[K.I_CHUNK] = self.chunk
         v[K.I_SUB] = self.sub_every or self.check_every
+        v[K.I_HOLD] = 1
         return v
 
     def fset(self) -> np.ndarray:

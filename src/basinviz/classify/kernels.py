@@ -22,9 +22,9 @@ EMPTY = -1  # no catalog entry near this cell
 MULTI = -6  # several point entries near this cell: scan them
 
 # integer / float settings vectors passed to the kernel
-I_MAX_ITER, I_CHECK, I_CONFIRM, I_NSUB, I_TRIES, I_CHUNK, I_NATTR, I_SUB = range(8)
+I_MAX_ITER, I_CHECK, I_CONFIRM, I_NSUB, I_TRIES, I_CHUNK, I_NATTR, I_SUB, I_HOLD = range(9)
 F_DT, F_DIV2, F_BLO, F_BHI, F_GLO, F_GINV, F_DELTA = 0, 1, 2, 5, 8, 11, 14
-N_ISET, N_FSET = 8, 15
+N_ISET, N_FSET = 9, 15
 
 _HEADER = '''\
 import math
@@ -192,6 +192,7 @@ def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, epe
     max_tries = iset[4]
     n_attr = iset[6]
     sub = iset[7]
+    hold_cap = 2 * confirm if iset[8] != 0 else 0  # overlap hold (0: off, for tests)
     dt = fset[0]
     div2 = fset[1]
     delta = fset[14]
@@ -319,7 +320,7 @@ def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, epe
                             # (Lorenz84: 21 % of attractor 2's samples lie in attractor 1's cells;
                             # 6 consecutive checks outside them took 33 checks on average.)
                             if (gm == MULTI and g >= 0 and hb >= 0 and g != hb and eper[g] == 0 and eper[hb] == 0
-                                    and bhold[l] < 2 * confirm and _in_set(x, y, z, hb, grid, gb, ecoff, ecells)):
+                                    and bhold[l] < hold_cap and _in_set(x, y, z, hb, grid, gb, ecoff, ecells)):
                                 hold = True
                     if hold:
                         bhold[l] += 1
