@@ -36,6 +36,14 @@ window.__probe = { binary: [], json: [], worker: [], setModel: [], frames: 0, by
   };
   wrap(WebSocket.prototype, (ev) => (typeof ev.data === 'string' ? P.json : P.binary));
   wrap(Worker.prototype, () => P.worker);
+  // every worker message of an older stream than the page's current one: the page state before and after it
+  const d = Object.getOwnPropertyDescriptor(Worker.prototype, 'onmessage');
+  P.stale = [];
+  Object.defineProperty(Worker.prototype, 'onmessage', { configurable: true, get() { return d.get.call(this); },
+    set(fn) { d.set.call(this, (ev) => { const b = window.basinviz;
+      if (!b || !b.worker || ev.data.stream === b.worker().stream) return fn.call(this, ev);
+      const snap = () => { const s = b.stats(), w = b.worker(); return [s.triangles, s.drawn, w.changesSeq, w.builtSeq, w.pending, w.inFlight]; };
+      const before = snap(); try { return fn.call(this, ev); } finally { P.stale.push([ev.data.type, before, snap()]); } }); } });
   const hook = setInterval(() => {
     const s = window.basinviz && window.basinviz.scene;
     if (!s) return;
@@ -203,32 +211,36 @@ def test_corrupt_frame_resyncs_and_recovers_the_full_model(page, server):
 
 def test_restart_drops_the_old_streams_worker_results(page, server):
     relay = Relay(page)
-    page.goto(view_url(server, settings={"max_level": 7, **SETTINGS}))
+    # λ = 0.46 is new to the store: every level is refined live, so the stream lasts a few seconds
+    page.goto(view_url(server, mode="builtin", system="game3d", params={"lam": 0.46},
+                       settings={"max_level": 6, **SETTINGS}))
     s0 = wait_for(page, lambda s: s["triangles"] > 0, what="a first surface")
     assert not s0["done"]
     g0 = s0["generation"]
-    # stall the worker; once a frame of this generation is queued behind it, restart: the old stream's
-    # frames (and any build request) are answered only after the page has switched to the new generation
-    stall = 6.0
+    # stall the worker; once a frame of this generation is queued behind it, restart (max level 5: a new
+    # generation): the old stream's frames and build answers come back only after the page has switched
+    stall = 8.0
     posted0 = page.evaluate("window.basinviz.worker().posted")
     worker_of(page).evaluate(f"() => {{ setTimeout(() => {{ const t = performance.now(); while (performance.now() - t < {stall * 1000}); }}, 0); }}")
     t0 = time.time()
     page.wait_for_function(f"window.basinviz.worker().posted > {posted0}", timeout=stall * 1000 / 2, polling=50)
-    mu = page.locator('#paramBox input[data-name="mu"]')
-    mu.fill("2.1")
-    mu.dispatch_event("change")
-    page.wait_for_function(f"window.basinviz.stats().generation === {g0 + 1}", timeout=30000, polling=50)
+    page.locator("#inLevel").fill("5")  # input + change: the page sends the new settings
+    page.wait_for_function(f"window.basinviz.stats().generation > {g0}", timeout=30000, polling=50)
     switched = time.time() - t0
-    s = wait_for(page, lambda s: s["generation"] == g0 + 1 and s["done"], timeout=120, what="the new generation's model")
+    s = wait_for(page, lambda s: s["generation"] > g0 and s["done"], timeout=120, what="the new generation's model")
+    g1 = s["generation"]
+    assert [m["type"] for m in relay.client_json].count("settings") == g1 - g0 == 1
     w = page.evaluate("window.basinviz.worker()")
     assert switched < stall, f"the restart took {switched:.1f} s, longer than the worker stall"
     assert w["stale"] >= 1  # messages of the old stream came back after the restart ...
-    # ... and none of them reached the scene: every model drawn after the restart belongs to the new generation
+    # ... and none of them changed the page (counts shown, what is drawn or due to be built) ...
+    stale = probe(page)["stale"]
+    assert len(stale) == w["stale"] and all(before == after for _, before, after in stale), stale
+    # ... or reached the scene: every model drawn after the restart belongs to the new generation
     calls = probe(page)["setModel"]
-    after = [c for c in calls if c[2] == g0 + 1]
-    assert after and all(gen == g0 + 1 for _, gen, _, _ in after), after
-    prog = relay.last_progress(g0 + 1)
-    assert prog and prog["done"]
+    after = [c for c in calls if c[2] == g1]
+    assert after and all(gen == g1 for _, gen, _, _ in after), after
+    prog = relay.last_progress(g1)
+    assert prog and prog["done"] and prog["level"] == 5
     assert s["triangles"] == s["drawn"] == prog["triangles"] > 0
-    assert "mu1=2.1" in page.locator("#sysTitle").inner_text()
     assert page.errors == []

@@ -71,6 +71,7 @@ const wk = {
   triangles: 0,       // the worker's decoded model (ahead of what is drawn)
   stale: 0,           // messages of older streams dropped
   builds: 0, errors: 0,
+  decodeMs: 0, decodeMaxMs: 0, buildMs: 0, buildMaxMs: 0,   // worker time (this page), for the record
 };
 let resyncing = false;
 
@@ -106,6 +107,8 @@ worker.onmessage = (ev) => {
   switch (m.type) {
     case 'applied':
       wk.triangles = m.triangleCount;
+      wk.decodeMs += m.ms; wk.decodeMaxMs = Math.max(wk.decodeMaxMs, m.ms);
+      if (m.building) wk.inFlight = true;  // the worker builds the first surface unasked: a model follows
       if (m.changes) {
         wk.changesSeq = m.seq;
         if (timing.firstFrame === null) timing.firstFrame = performance.now();
@@ -117,7 +120,10 @@ worker.onmessage = (ev) => {
       break;
     case 'model':
       wk.inFlight = false;
-      if (!m.skipped && !resyncing) { wk.pending = m; wk.builtSeq = m.seq; wk.builds++; }
+      if (!m.skipped && !resyncing && (wk.pending === null || m.seq >= wk.pending.seq)) {
+        wk.pending = m; wk.builtSeq = Math.max(wk.builtSeq, m.seq); wk.builds++;
+        wk.buildMs += m.ms; wk.buildMaxMs = Math.max(wk.buildMaxMs, m.ms);
+      }
       break;
     default:
       break;
@@ -178,6 +184,7 @@ function onJson(m) {
       legend.setCatalog(m.attractors);
       scene.setGlyphs(m.attractors, (id) => legend.color(id));
       scene.glyphs.visible = $('#showGlyphs').checked;
+      scene.invalidate();
       break;
     case 'progress':
       if (m.generation !== undefined && m.generation !== generation) break;
@@ -292,7 +299,7 @@ setInterval(() => { if (slice.visible && started && !progress.done && !paused &&
 $('#boundaryMode').value = state.boundary || 'on';
 scene.setBoundaryMode($('#boundaryMode').value);
 $('#boundaryMode').addEventListener('change', () => { scene.setBoundaryMode($('#boundaryMode').value); saveState(); });
-$('#showGlyphs').addEventListener('change', () => { scene.glyphs.visible = $('#showGlyphs').checked; });
+$('#showGlyphs').addEventListener('change', () => { scene.glyphs.visible = $('#showGlyphs').checked; scene.invalidate(); });
 $('#btnPause').addEventListener('click', () => setPaused(!paused));
 $('#btnShot').addEventListener('click', () => { scene.render(); download(scene.canvas.toDataURL('image/png'), 'basinviz.png'); });
 $('#btnGlb').addEventListener('click', () => sid && download(`/api/session/${sid}/model.glb`, 'basinviz.glb'));
@@ -358,7 +365,7 @@ function frame(now) {
     if (timing.firstSurface === null && scene.triangles > 0) timing.firstSurface = performance.now();
     updateProgress();
   }
-  scene.render();
+  scene.frame(now);
   requestAnimationFrame(frame);
 }
 requestAnimationFrame(frame);

@@ -42,6 +42,12 @@ export class BasinScene {
     this.domain = [[-1, -1, -1], [1, 1, 1]];
     this.maxLevel = 8;
     this.triangles = 0;
+    // render on demand: the scene's own setters and camera moves invalidate; code that changes scene objects
+    // directly calls invalidate(). A frame is drawn at least every `idleRenderMs` anyway.
+    this.needsRender = true;
+    this.lastRender = -Infinity;
+    this.idleRenderMs = 500;
+    this.controls.addEventListener('change', () => { this.needsRender = true; });
     this.onResize();
     window.addEventListener('resize', () => this.onResize());
     new ResizeObserver(() => this.onResize()).observe(canvas.parentElement);
@@ -53,7 +59,11 @@ export class BasinScene {
     this.renderer.setSize(w, h, false);
     this.camera.aspect = w / h;
     this.camera.updateProjectionMatrix();
+    this.needsRender = true;
   }
+
+  /** The next frame() redraws (for changes made to scene objects outside this class's setters). */
+  invalidate() { this.needsRender = true; }
 
   /** Set the domain box and lattice depth; fits the camera on first use. */
   setDomain(domain, maxLevel, { fit = false } = {}) {
@@ -65,6 +75,7 @@ export class BasinScene {
     this.world.matrix.makeScale((hi[0] - lo[0]) * s, (hi[1] - lo[1]) * s, (hi[2] - lo[2]) * s);
     this.world.matrix.setPosition(lo[0], lo[1], lo[2]);
     this.world.matrixWorldNeedsUpdate = true;
+    this.needsRender = true;
     if (this.box) this.scene.remove(this.box);
     const g = new THREE.BoxGeometry(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
     this.box = new THREE.LineSegments(new THREE.EdgesGeometry(g), new THREE.LineBasicMaterial({ color: 0x56607a }));
@@ -119,11 +130,13 @@ export class BasinScene {
     for (const m of this.meshes.values()) { this.surfaces.remove(m); m.geometry.dispose(); m.material.dispose(); }
     this.meshes.clear();
     this.triangles = 0;
+    this.needsRender = true;
     this.setOrbit(null);
   }
 
   /** Colours, opacity and visibility from the legend (`style(label)`), boundary mode and clipping. */
   applyStyle() {
+    this.needsRender = true;
     for (const m of this.meshes.values()) {
       const { label, boundary } = m.userData;
       const st = this.style(label);
@@ -150,6 +163,7 @@ export class BasinScene {
 
   /** Attractors as glyphs: spheres for fixed points, rings of spheres joined by lines for cycles. */
   setGlyphs(attractors, colorOf) {
+    this.needsRender = true;
     this.glyphs.clear();
     const r = (this.diag || 1) * 0.011;
     const sphere = new THREE.SphereGeometry(r, 18, 12);
@@ -179,6 +193,7 @@ export class BasinScene {
   }
 
   setOrbit(points, color = '#ffffff') {
+    this.needsRender = true;
     this.orbitGroup.clear();
     if (!points || points.length === 0) return;
     const v = points.map(p => new THREE.Vector3(p[0], p[1], p[2]));
@@ -254,5 +269,18 @@ export class BasinScene {
   render() {
     this.controls.update();
     this.renderer.render(this.scene, this.camera);
+    this.needsRender = false;
+    this.lastRender = performance.now();
+  }
+
+  /** One animation frame: render if something changed (or the camera still moves under damping), or if the
+   *  last render is older than `idleRenderMs`. Returns whether it rendered. An idle view costs no GPU work. */
+  frame(now = performance.now()) {
+    if (this.controls.update()) this.needsRender = true;
+    if (!this.needsRender && now - this.lastRender < this.idleRenderMs) return false;
+    this.renderer.render(this.scene, this.camera);
+    this.needsRender = false;
+    this.lastRender = now;
+    return true;
   }
 }
