@@ -128,8 +128,9 @@ def main(argv=None) -> int:
     ap.add_argument("--level", type=int, default=7)
     ap.add_argument("--repeat", type=int, default=5)
     ap.add_argument("--compare", default=None, help="another source tree (its src/ dir) to run in the same run")
+    ap.add_argument("--src", default=str(ROOT / "src"), help="the source tree measured as 'this' (default: this checkout)")
     a = ap.parse_args(argv)
-    trees = {"this": str(ROOT / "src")}
+    trees = {"this": a.src}
     if a.compare:
         trees = {"other": a.compare, **trees}
     res: dict = {(t, m): [] for t in trees for m in ("cold", "warm")}

@@ -112,7 +112,7 @@ def validate(arrs: dict) -> None:
     if (arrs["se"] >= tr.N_SUB).any() or (arrs["mem"] < 0).any() or (arrs["mem"] >= tr.CENT_V).any() \
             or (arrs["kind"] > 1).any():
         raise PatternCacheError("sub-edge, centroid member or kind values out of range")
-    if len(set(arrs["pats"].tobytes()[i:i + 26] for i in range(0, 26 * n, 26))) != n:
+    if np.unique(arrs["pats"].view(np.dtype((np.void, 26))).ravel()).shape[0] != n:
         raise PatternCacheError("duplicate patterns")
 
 

@@ -19,9 +19,10 @@ centroids overall):
 * ``check bool[n]``: centroids that must be kept off other triangles' edges (surface.py);
 * ``pats uint8[n,26]``, ``hs int64``: open-addressing pattern → id hash (``-1`` empty, for numba).
 
-Thread safety: :meth:`TopologyTable.ids` grows the table under one lock; a new snapshot is
-published whole (old rows unchanged), and only then the new patterns' ids, so an id from
-``ids()`` is valid in the snapshot read after it.
+Thread safety: :meth:`TopologyTable.ids` grows the table under one lock, writing new rows past
+the end of every published array (capacity grows 1.5×; old rows never change), then publishes a
+new snapshot whole, and only then the new patterns' ids: an id from ``ids()`` is valid in the
+snapshot read after it.
 """
 from __future__ import annotations
 
@@ -148,6 +149,7 @@ class TopologyTable:
         if cache is not None:
             cache.attach(self)
         self.dirty = 0  #: rows built here since the last save
+        self._bufs: dict = {}  # field -> buffer the snapshot's arrays are leading views of
 
     def __getattr__(self, name):  # snapshot fields as attributes (hdr, tri, …); one field per read
         if name in Tables._fields:
@@ -204,33 +206,43 @@ class TopologyTable:
         """Append flat rows ``f`` (``bad``: rows without a topology) and publish them."""
         o = self.arrays
         n0, m = o.hdr.shape[0], f["pats"].shape[0]
-        cat = np.concatenate
         hdr = np.column_stack([np.where(bad, -1, f["ntri"]), _starts(f["ntri"], o.tri.shape[0]), f["nse"],
                                _starts(f["nse"], o.se.shape[0]), f["ncent"], _starts(f["ncent"], o.cent.shape[0])])
-        tri = np.column_stack([f["tris"], f["back"], f["front"], f["kind"]]).astype(np.int64)
-        cent = np.column_stack([f["nmem"], _starts(f["nmem"], o.mem.shape[0])]).astype(np.int64)
+        tri = np.column_stack([f["tris"], f["back"], f["front"], f["kind"]])
+        cent = np.column_stack([f["nmem"], _starts(f["nmem"], o.mem.shape[0])])
         loc = np.zeros((m, tr.N_SUB), np.uint8)  # sub-edge id -> index in its pattern's list
         own = _owner(f["nse"])
         loc[own, f["se"]] = np.arange(own.size) - _starts(f["nse"], 0)[own]
         no_cent = np.bincount(_owner(f["ntri"]), (f["tris"] < tr.CENT_V).all(axis=1), minlength=m) > 0
         check = (f["ncent"] >= 2) | ((f["ncent"] == 1) & no_cent)
-        pats = cat([o.pats, f["pats"]])
+        new = dict(hdr=hdr, tri=tri, se=f["se"], cent=cent, mem=f["mem"], pats=f["pats"], se_local=loc, check=check)
+        views = {k: self._grow(k, getattr(o, k), v) for k, v in new.items()}
         n = n0 + m
         if 2 * n > o.hs.shape[0]:
             size = o.hs.shape[0]
             while 2 * n > size:
                 size *= 4
             hs = np.full(size, -1, np.int64)
-            _insert(hs, pats, 0, n)
+            _insert(hs, views["pats"], 0, n)
         else:
             hs = o.hs.copy()  # never mutate a table a reader may hold
-            _insert(hs, pats, n0, n)
-        self.arrays = Tables(cat([o.hdr, hdr.astype(np.int64)]), cat([o.tri, tri]), cat([o.se, f["se"].astype(np.int64)]),
-                             cat([o.cent, cent]), cat([o.mem, f["mem"].astype(np.int64)]), pats, hs,
-                             cat([o.se_local, loc]), cat([o.check, check]))
+            _insert(hs, views["pats"], n0, n)
+        self.arrays = Tables(hs=hs, **views)
         pb = f["pats"].tobytes()
         for i in range(m):  # publish last: the snapshot already holds these rows
             self.index[pb[26 * i:26 * i + 26]] = n0 + i
+
+    def _grow(self, name: str, old: np.ndarray, rows: np.ndarray) -> np.ndarray:
+        """``old`` + ``rows`` as a view of a buffer with spare capacity (1.5× when full): the
+        rows are written past every published view, so no reader sees them change."""
+        buf = self._bufs.get(name)
+        n, k = old.shape[0], rows.shape[0]
+        if buf is None or n + k > buf.shape[0]:
+            grown = np.empty((max(n + n // 2, n + k, 256), *old.shape[1:]), old.dtype)
+            grown[:n] = old
+            self._bufs[name] = buf = grown
+        buf[n:n + k] = rows
+        return buf[:n + k]
 
     def rows(self) -> tuple[dict, int]:
         """(flat rows of every pattern that has a topology, in the file layout; rows built since the
