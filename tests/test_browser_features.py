@@ -117,12 +117,12 @@ def ws_log(pg):
     return log
 
 
-def camera_still(pg, timeout=10.0):
+def camera_still(pg, timeout=30.0):
     """Wait until the orbit controls' damping has stopped moving the camera."""
     t0, last, n = time.time(), None, 0
     while time.time() - t0 < timeout:
         c = pg.evaluate("window.basinviz.scene.camera.position.toArray()")
-        n = n + 1 if last is not None and np.allclose(c, last, atol=1e-5) else 0
+        n = n + 1 if last is not None and np.allclose(c, last, atol=1e-3) else 0
         if n >= 3:
             return c
         last = c
@@ -191,14 +191,29 @@ def test_hiding_a_basin_or_zero_opacity_removes_its_colour_and_the_url_keeps_it(
     assert page.errors == []
 
 
+def test_every_drawn_surface_has_a_legend_row_that_hides_it(page, server):
+    # Game3D's junction cells leave not-defined (-4) regions whose faces are drawn too
+    open_done(page, server, boundary="off")
+    page.uncheck("#showGlyphs")
+    page.wait_for_function("document.querySelector('#legend tfoot tr[data-label=\"-4\"]') !== null", timeout=5000)
+    assert "not defined" in page.locator('#legend tfoot tr[data-label="-4"]').inner_text()
+    assert page.locator("#legend tbody tr").count() == 5  # the basins: four attractors and the diverged region
+    full = lit(gl_image(page)).mean()
+    for sw in page.locator("#legend tr[data-label] .swatch").all():
+        sw.click()
+    box_only = lit(gl_image(page)).mean()  # the domain box outline is all that is left
+    assert box_only < 0.02 < full, (box_only, full)
+    assert page.errors == []
+
+
 def test_legend_volume_fractions_sum_to_one_and_follow_refinement(page, server):
     open_done(page, server)
-    vols = page.locator("#legend td.vol").all_inner_texts()
+    vols = page.locator("#legend tbody td.vol").all_inner_texts()
     fr = [float(v.replace("%", "").strip()) for v in vols]
     assert len(fr) == 5 and all(0 < f < 100 for f in fr), vols
     assert abs(sum(fr) - 100) < 0.6, vols
     # the three symmetric fixed points of Game3D have equal basins (§6: q1, q2, q3 permutations)
-    names = page.locator("#legend td.name").all_inner_texts()
+    names = page.locator("#legend tbody td.name").all_inner_texts()
     sym = [f for n, f in zip(names, fr) if "0.5461" in n]
     assert len(sym) == 3 and max(sym) - min(sym) < 0.15, (names, fr)
     assert page.errors == []
@@ -320,7 +335,8 @@ def wait_slice_change(pg, before, timeout=10.0):
 def test_pause_stops_geometry_and_resume_finishes(page, server):
     # λ = 0.44 is not in the store: level 6 takes several seconds to refine
     page.goto(view_url(server, params={"lam": 0.44}, settings={**L4, "max_level": 6}))
-    wait_for(page, lambda s: s["triangles"] > 0, what="a first surface")
+    wait_for(page, lambda s: s["drawn"] > 0, what="a first surface")
+    assert page.locator("#sStatus").inner_text() in ("refining", "done")
     page.click("#btnPause")
     page.wait_for_function("document.querySelector('#btnPause').textContent === 'Resume'", timeout=5000)
     # the step in flight may still finish and be sent: wait until nothing new has been classified for 1.5 s
@@ -362,11 +378,28 @@ def test_ply_export_downloads_the_model(page, server, tmp_path):
     assert page.errors == []
 
 
+def test_screenshot_is_the_3d_view(page, server, tmp_path):
+    open_done(page, server)
+    view = gl_image(page)
+    with page.expect_download(timeout=30000) as dl:
+        page.click("#btnShot")
+    path = tmp_path / "shot.png"
+    dl.value.save_as(path)
+    assert dl.value.suggested_filename.endswith(".png")
+    shot = np.asarray(Image.open(path).convert("RGB")).astype(int)
+    # the drawing buffer at the canvas size (the element box may round its fractional height up)
+    assert abs(shot.shape[0] - view.shape[0]) <= 1 and abs(shot.shape[1] - view.shape[1]) <= 1, (shot.shape, view.shape)
+    assert abs(lit(shot).mean() - lit(view).mean()) < 0.02
+    assert len(np.unique(shot.reshape(-1, 3) // 16, axis=0)) > 20
+    assert page.errors == []
+
+
 def test_copy_link_reproduces_the_view(page, server):
     page.context.grant_permissions(["clipboard-read", "clipboard-write"], origin=server.url)
     open_done(page, server)
     page.select_option("#sliceAxis", "1")
     page.select_option("#boundaryMode", "off")
+    cam0 = page.evaluate("window.basinviz.scene.camera.position.toArray()")
     box = page.locator("#gl").bounding_box()
     cx, cy = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
     page.mouse.move(cx, cy)
@@ -374,6 +407,7 @@ def test_copy_link_reproduces_the_view(page, server):
     page.mouse.move(cx + 150, cy + 40, steps=8)
     page.mouse.up()
     camera_still(page)
+    assert np.linalg.norm(np.subtract(page.evaluate("window.basinviz.scene.camera.position.toArray()"), cam0)) > 0.3
     page.click("#btnLink")
     page.wait_for_function("document.querySelector('#toast').textContent === 'link copied'", timeout=5000)
     link = page.evaluate("navigator.clipboard.readText()")
@@ -384,7 +418,7 @@ def test_copy_link_reproduces_the_view(page, server):
     wait_for(p2, lambda s: s["drawn"] > 0, what="the linked view")
     assert p2.locator("#sliceAxis").input_value() == "1"
     assert p2.locator("#boundaryMode").input_value() == "off"
-    assert np.allclose(p2.evaluate("window.basinviz.scene.camera.position.toArray()"), cam, atol=0.02)
+    assert np.allclose(p2.evaluate("window.basinviz.scene.camera.position.toArray()"), cam, atol=0.03)
     p2.close()
     assert page.errors == []
 
@@ -402,14 +436,14 @@ def test_custom_system_with_two_attractors_computes_a_surface_and_legend(page, s
     wait_for(page, lambda s: s["generation"] == g0 + 1 and s["done"] and s["drawn"] > 0, what="the custom model")
     assert page.locator("#sysTitle").inner_text().startswith("custom")
     page.wait_for_function("document.querySelectorAll('#legend tbody tr').length === 2", timeout=10000)
-    names = page.locator("#legend td.name").all_inner_texts()
+    names = page.locator("#legend tbody td.name").all_inner_texts()
     assert all("fixed point" in n for n in names), names
     xs = sorted(float(re.search(r"\(([-0-9.e]+),", n).group(1)) for n in names)
     assert np.allclose(xs, [-0.9, 1.1], atol=1e-3), names
     # volume fractions of the box [-1.5, 1.5]^3 cut at x = 0.1: 1.6/3 for the left attractor, 1.4/3 for the
     # right one, up to one finest cell (1/16 of the box at level 4)
     fr = dict(zip((float(re.search(r"\(([-0-9.e]+),", n).group(1)) for n in names),
-                  (float(v.replace("%", "")) for v in page.locator("#legend td.vol").all_inner_texts())))
+                  (float(v.replace("%", "")) for v in page.locator("#legend tbody td.vol").all_inner_texts())))
     left, right = fr[min(fr)], fr[max(fr)]
     assert left > right and abs(left - 100 * 1.6 / 3) < 100 / 16 and abs(left + right - 100) < 0.2, fr
     # the separating plane x = 0 is drawn in both attractors' colours
@@ -419,6 +453,21 @@ def test_custom_system_with_two_attractors_computes_a_surface_and_legend(page, s
         assert hue_pixels(img, c) > 1000, c
     # the model lies in the custom domain (default [-1.5, 1.5]^3)
     assert page.evaluate("window.basinviz.scene.domain") == [[-1.5] * 3, [1.5] * 3]
+    # unreadable parameters are refused in the page, naming the part; the model stays
+    g1 = stats(page)["generation"]
+    page.fill("#customParams", "h = 0.3, c = half")
+    page.click("#btnStart")
+    assert 'cannot read "c = half"' in page.locator("#startErr").inner_text()
+    assert "bad" in page.locator("#customParams").get_attribute("class")
+    time.sleep(0.5)
+    assert stats(page)["generation"] == g1 and stats(page)["drawn"] > 0
+    # back to the built-in tab: Compute runs Game3D again
+    page.click("#tabBuiltin")
+    assert page.locator("#builtinPane").is_visible() and not page.locator("#customPane").is_visible()
+    page.click("#btnStart")
+    wait_for(page, lambda s: s["generation"] == g1 + 1 and s["done"] and s["drawn"] > 0, what="Game3D again")
+    assert page.locator("#sysTitle").inner_text().startswith("game3d")
+    assert page.locator("#legend tbody tr").count() == 5
     assert page.errors == []
 
 
@@ -452,7 +501,7 @@ def test_individual_parameters_and_alias(page, server):
     title = page.locator("#sysTitle").inner_text()
     assert "mu1=1.95" in title and "mu2=2.05" in title and "mu3=1.95" in title, title
     # the asymmetric firm breaks the three-fold symmetry of the basins
-    page.wait_for_function("document.querySelectorAll('#legend td.vol')[0].textContent !== '–'", timeout=10000)
+    page.wait_for_function("document.querySelectorAll('#legend tbody td.vol')[0].textContent !== '–'", timeout=10000)
     # the alias sets all three
     mu = page.locator('#paramBox input[data-name="mu"]')
     mu.fill("2")

@@ -15,17 +15,23 @@ const LARGE_OPACITY = 0.28;
 export class Legend {
   constructor(tbody, onChange) {
     this.tbody = tbody;
+    // rows of drawn regions that are not basins (no volume fraction) go below the basins, in the tfoot
+    this.tfoot = tbody.parentElement && tbody.parentElement.createTFoot ? tbody.parentElement.createTFoot() : tbody;
     this.onChange = onChange;
     this.attractors = [];
     this.fractions = {};
     this.user = {};  // label -> {visible, opacity} set by the user
     this.rows = new Map();
+    // labels drawn but neither in the catalog nor in the volume fractions (-4, the not-defined region of
+    // junction cells, §2.2): they get a row too, so every surface on the screen can be found and hidden
+    this.extra = new Set();
+    this.renderSoon = false;
     this.saveSoon = throttle(() => patchState({ legend: this.urlState() }), 250);
   }
 
   userChanged() { this.onChange(); this.saveSoon(); }
 
-  reset() { this.attractors = []; this.fractions = {}; this.render(); }
+  reset() { this.attractors = []; this.fractions = {}; this.extra.clear(); this.render(); }
 
   setCatalog(atts) { this.attractors = atts; this.render(); this.onChange(); }
 
@@ -40,6 +46,7 @@ export class Legend {
   labels() {
     const s = new Set(this.attractors.map(a => a.id));
     for (const k of Object.keys(this.fractions)) if (+k !== -3) s.add(+k);
+    for (const k of this.extra) s.add(k);
     return [...s].sort((a, b) => (a < 0) - (b < 0) || a - b);
   }
 
@@ -57,7 +64,20 @@ export class Legend {
 
   defaultOpacity(label) { return (this.fractions[String(label)] || 0) > LARGE ? LARGE_OPACITY : 1; }
 
+  isBasin(label) { return this.attractors.some(a => a.id === label) || String(label) in this.fractions; }
+
+  /** Someone draws `label`: give it a row (on the next tick) if it has none. */
+  note(label) {
+    if (label === -3 || this.rows.has(label) || this.extra.has(label) || this.isBasin(label)) return;
+    this.extra.add(label);
+    if (!this.renderSoon) {
+      this.renderSoon = true;
+      setTimeout(() => { this.renderSoon = false; this.render(); }, 0);
+    }
+  }
+
   style(label) {
+    this.note(label);
     const u = this.user[label] || {};
     return {
       color: this.color(label),
@@ -68,6 +88,7 @@ export class Legend {
 
   render() {
     this.tbody.innerHTML = '';
+    if (this.tfoot !== this.tbody) this.tfoot.innerHTML = '';
     this.rows.clear();
     for (const label of this.labels()) {
       const tr = document.createElement('tr');
@@ -90,7 +111,7 @@ export class Legend {
         (this.user[label] ||= {}).opacity = +op.value;
         this.userChanged();
       });
-      this.tbody.appendChild(tr);
+      (this.isBasin(label) ? this.tbody : this.tfoot).appendChild(tr);
       this.rows.set(label, tr);
       this.updateRow(label);
     }
