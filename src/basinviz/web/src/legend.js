@@ -145,7 +145,10 @@ export class Legend {
 }
 
 function describe(a) {
-  const p = (a.points && a.points[0]) ? a.points[0].map(v => (+v).toPrecision(4)).join(', ') : '';
+  // coordinates that are zero up to round-off (an orbit converging to 0 stops at 1e-266 or so) print as 0
+  const pt = (a.points && a.points[0]) || null;
+  const scale = pt ? Math.max(1, ...pt.map(v => Math.abs(+v))) : 1;
+  const p = pt ? pt.map(v => (Math.abs(+v) < 1e-9 * scale ? '0' : (+v).toPrecision(4))).join(', ') : '';
   if (a.kind === 'fixed point') return `fixed point (${p})`;
   if (a.kind === 'cycle') return `${a.period}-cycle through (${p})`;
   return `${a.kind} near (${p})`;
