@@ -6,6 +6,7 @@ DOM state the test itself has just set. Levels stay at 4-5 so the file runs in a
 """
 from __future__ import annotations
 
+import base64
 import io
 import json
 import re
@@ -16,12 +17,25 @@ import pytest
 from PIL import Image
 
 import conftest
-from test_browser import page, stats, view_url, wait_for  # noqa: F401  (page is a fixture)
+from test_browser import stats, view_url, wait_for
 
 pytestmark = pytest.mark.browser
 
 L4 = {"max_level": 4, "curvature": 20, "smoothing": 0, "edge_search": 0}
 BG = np.array([14, 17, 22])  # the renderer's clear colour
+
+
+@pytest.fixture
+def page(browser, server, bundle):
+    """As tests/test_browser.py's, in a smaller window: software WebGL renders every frame on the CPU
+    the server needs."""
+    ctx = browser.new_context(viewport={"width": 1040, "height": 680}, accept_downloads=True)
+    pg = ctx.new_page()
+    pg.errors = []
+    pg.on("console", lambda m: pg.errors.append(m.text) if m.type == "error" else None)
+    pg.on("pageerror", lambda e: pg.errors.append(str(e)))
+    yield pg
+    ctx.close()
 
 
 # ----------------------------------------------------------------------------- helpers
@@ -137,10 +151,15 @@ def url_state(pg) -> dict:
 
 def slice_pixels(pg):
     """The 2D slice canvas as an RGB array."""
-    data = pg.evaluate("""() => { const c = document.querySelector('#slice2d');
-        return [c.width, c.height, Array.from(c.getContext('2d').getImageData(0, 0, c.width, c.height).data)]; }""")
-    w, h, px = data
-    return np.array(px, np.uint8).reshape(h, w, 4)[..., :3].astype(int)
+    url = pg.evaluate("document.querySelector('#slice2d').toDataURL('image/png')")
+    return np.asarray(Image.open(io.BytesIO(base64.b64decode(url.split(",", 1)[1]))).convert("RGB")).astype(int)
+
+
+def solid(mask, k=5) -> int:
+    """Pixels whose k×k neighbourhood is all set: filled surfaces count, thin lines (the box) do not."""
+    from scipy.ndimage import binary_erosion
+
+    return int(binary_erosion(mask, structure=np.ones((k, k), bool)).sum())
 
 
 # ----------------------------------------------------------------------------- legend
@@ -198,11 +217,11 @@ def test_every_drawn_surface_has_a_legend_row_that_hides_it(page, server):
     page.wait_for_function("document.querySelector('#legend tfoot tr[data-label=\"-4\"]') !== null", timeout=5000)
     assert "not defined" in page.locator('#legend tfoot tr[data-label="-4"]').inner_text()
     assert page.locator("#legend tbody tr").count() == 5  # the basins: four attractors and the diverged region
-    full = lit(gl_image(page)).mean()
+    full = solid(lit(gl_image(page)))
     for sw in page.locator("#legend tr[data-label] .swatch").all():
         sw.click()
-    box_only = lit(gl_image(page)).mean()  # the domain box outline is all that is left
-    assert box_only < 0.02 < full, (box_only, full)
+    box_only = solid(lit(gl_image(page)))  # the domain box's lines are all that is left
+    assert box_only < 50 and full > 5000, (box_only, full)
     assert page.errors == []
 
 
