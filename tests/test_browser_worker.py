@@ -244,3 +244,13 @@ def test_restart_drops_the_old_streams_worker_results(page, server):
     assert prog and prog["done"] and prog["level"] == 5
     assert s["triangles"] == s["drawn"] == prog["triangles"] > 0
     assert page.errors == []
+
+
+def test_a_worker_that_cannot_load_is_reported(page, server):
+    """No worker script (e.g. the bundle was not built): the page says so (console error and toast)."""
+    page.route("**/static/decode_worker.js", lambda r: r.fulfill(status=404, body="not found"))
+    page.goto(view_url(server, settings={"max_level": 4, **SETTINGS}))
+    page.wait_for_function("document.querySelector('#toast') && !document.querySelector('#toast').hidden", timeout=20000)
+    assert "decode worker" in page.locator("#toast").text_content()
+    assert any("decode worker" in e for e in page.errors), page.errors
+    assert not page.evaluate("window.basinviz.stats().done")

@@ -70,7 +70,7 @@ const wk = {
   pending: null,      // a model received from the worker, drawn in the next animation frame
   triangles: 0,       // the worker's decoded model (ahead of what is drawn)
   stale: 0,           // messages of older streams dropped
-  builds: 0, errors: 0,
+  builds: 0, errors: 0, dead: false,
   decodeMs: 0, decodeMaxMs: 0, buildMs: 0, buildMaxMs: 0,   // worker time (this page), for the record
 };
 let resyncing = false;
@@ -130,17 +130,22 @@ worker.onmessage = (ev) => {
   }
 };
 worker.onerror = (ev) => {
-  // an uncaught error in the worker, or the worker script failed to load (then ev is a plain Event)
-  const why = ev.message ? `${ev.message} (${ev.filename || 'decode_worker.js'}:${ev.lineno || '?'})`
-    : 'the decode worker failed to load (static/decode_worker.js; run make)';
   ev.preventDefault();
-  lostSync(why, { internal: true });
+  if (ev.message) {  // an uncaught error inside the worker: its state is unknown, start the stream again
+    lostSync(`${ev.message} (${ev.filename || 'decode_worker.js'}:${ev.lineno || '?'})`, { internal: true });
+    return;
+  }
+  // the worker script did not load (a plain Event): nothing can be decoded, a resync would not help
+  wk.dead = true;
+  const why = 'decode worker failed to load (static/decode_worker.js missing or invalid: run make); no surfaces can be shown';
+  console.error(why);
+  toast(why);
 };
 worker.onmessageerror = () => lostSync('a worker message could not be deserialised', { internal: true });
 
 /** The worker has everything this page posted, and the drawn model includes every change of the stream. */
 function modelSettled() {
-  return !resyncing && wk.stream > 0 && wk.processed >= wk.posted && !wk.needBuild && !wk.inFlight && wk.pending === null
+  return !resyncing && !wk.dead && wk.stream > 0 && wk.processed >= wk.posted && !wk.needBuild && !wk.inFlight && wk.pending === null
     && wk.drawnSeq >= wk.changesSeq;
 }
 
