@@ -236,15 +236,13 @@ class PatternCache:
         return self
 
     def _ensure(self):
-        if self._loaded:
-            return
+        """The file's rows as this cache's own snapshot (standalone only: else the table holds them)."""
         with self._lock:
-            if self._loaded:
-                return
-            arrs = self.load_rows() if self.table is None else None
-            if arrs is not None:
-                self._set(arrs)
-            self._loaded = True
+            if not self._loaded:
+                arrs = self.load_rows() if self.table is None else None
+                if arrs is not None:
+                    self._set(arrs)
+                self._loaded = True
 
     def _set(self, arrs: dict):
         p = arrs["pats"].tobytes()
