@@ -308,9 +308,15 @@ def test_clip_removes_the_part_above_the_plane_and_follows_the_position(page, se
 
 def test_slice_axis_position_resolution_and_png_download(page, server, tmp_path):
     open_done(page, server)
+    page.uncheck("#showGlyphs")
+    without = gl_image(page)
     page.check("#sliceOn")
     page.wait_for_function("document.querySelector('#sliceInfo').textContent.includes('preview')", timeout=10000)
     z = slice_pixels(page)
+    # 'show': the plane is drawn in the 3D view, in the slice's colours
+    shown = gl_image(page)
+    changed = np.abs(shown - without).sum(axis=2) > 30
+    assert changed.mean() > 0.05, changed.mean()
     # a new axis: a different cut (Game3D's basins are not symmetric under z -> x with y fixed at 0.5)
     page.select_option("#sliceAxis", "0")
     wait_slice_change(page, z)
