@@ -376,6 +376,9 @@ def test_pause_stops_geometry_and_resume_finishes(page, server):
     a = stats(page)
     assert not a["done"] and a["level"] < 6
     assert page.locator("#sStatus").inner_text() == "paused"
+    # the progress bar stands part-way
+    bar = float(page.evaluate("document.querySelector('#progBar').style.width").rstrip("%"))
+    assert 0 <= bar < 100, bar
     time.sleep(2.5)  # the property under test is "nothing for ≥ 2 s"
     b = stats(page)
     assert b["bytesReceived"] == a["bytesReceived"] and b["classified"] == a["classified"], (a, b)
@@ -384,6 +387,7 @@ def test_pause_stops_geometry_and_resume_finishes(page, server):
     done = wait_for(page, lambda s: s["done"], timeout=120, what="refinement to finish after resume")
     assert done["level"] == 6 and done["classified"] > a["classified"] and done["bytesReceived"] > a["bytesReceived"]
     assert page.locator("#sStatus").inner_text() == "done"
+    assert page.evaluate("document.querySelector('#progBar').style.width") == "100%"
     assert page.errors == []
 
 
