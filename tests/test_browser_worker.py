@@ -164,26 +164,29 @@ def test_frames_are_decoded_in_the_worker_not_on_the_main_thread(page, server):
 
 def test_main_thread_stays_free_while_a_model_streams(page, server):
     """Main-thread time in the page's binary-frame and worker-message handlers and in scene.setModel, over a
-    level-7 session (cold page: the JS decoder is not compiled yet). The old client decoded in the
-    WebSocket handler and split the whole model in setModel: its longest handler took 60–800 ms and
-    their sum was ≥ 0.5× of the decode work. Wall-clock task lengths on this shared 2-core machine are
-    dominated by software WebGL and CPU contention, so the bounds are on these handlers: each must stay
-    under 40 ms (the old client exceeds it on every frame of ≥ 10 000 triangles), and together they must cost
-    under 0.15× of what the worker spent decoding and building, measured in the same page."""
+    level-7 session (cold page: the JS decoder is not compiled yet), against the decode and build work the
+    worker did for the same page. Wall-clock task lengths on this shared 2-core machine are dominated by
+    software WebGL and by CPU contention (a handler preempted for 50 ms under load 16), so the bounds are
+    relative: the longest handler must stay under 0.25x of the worker's longest decode/build step, and
+    all handlers together under 0.15x of the worker's total. The old client (decode in the WebSocket
+    handler, label groups split in setModel) had its longest handler at 200-620 ms here and a handler sum
+    of about 1.2x the worker's decode+build time (1.7 s at level 7): it fails both; this one measured
+    0.02-0.05x and 0.02x (docs/PERFORMANCE.md, "Client main thread")."""
     page.goto(view_url(server, settings={"max_level": 7, **SETTINGS}))
     s = wait_for(page, lambda s: s["done"], timeout=120, what="a level-7 model")
     p = probe(page)
+    w = page.evaluate("window.basinviz.worker()")
     c = worker_of(page).evaluate("self.basinvizWorker.counters")
     binary, worker, setm = p["binary"], p["worker"], [d for d, *_ in p["setModel"]]
     assert len(binary) == p["frames"] > 3 and setm
     longest = max(binary + worker + setm)
     total = sum(binary) + sum(worker) + sum(setm)
-    work = c["decodeMs"] + c["buildMs"]
+    work, step = c["decodeMs"] + c["buildMs"], max(w["decodeMaxMs"], w["buildMaxMs"])
     print(f"\nlevel 7: {s['triangles']} triangles, {p['frames']} frames; main thread: longest handler {longest:.1f} ms, "
           f"total {total:.1f} ms (binary {sum(binary):.1f}, worker msgs {sum(worker):.1f}, setModel {sum(setm):.1f}); "
-          f"worker: decode {c['decodeMs']:.0f} ms, build {c['buildMs']:.0f} ms ({c['builds']} builds)")
+          f"worker: decode {c['decodeMs']:.0f} ms, build {c['buildMs']:.0f} ms ({c['builds']} builds), longest step {step:.0f} ms")
     assert s["triangles"] > 30000
-    assert longest < 40, f"a main-thread handler took {longest:.1f} ms"
+    assert longest < 0.25 * step, f"a main-thread handler took {longest:.1f} ms, the worker's longest step {step:.1f} ms"
     assert total < 0.15 * work, f"main thread {total:.1f} ms vs {work:.1f} ms of decode/build work in the worker"
     assert page.errors == []
 
