@@ -649,12 +649,17 @@ def _copy_state(st):
     return c
 
 
+@pytest.fixture(scope="module")
+def stream_fuzz_base():
+    return _stream_fuzz_base()  # built once, outside the examples' deadline
+
+
 @pytest.mark.timeout(120)
 @settings(max_examples=120, deadline=2000, suppress_health_check=[HealthCheck.too_slow])
 @given(st.data())
-def test_fuzz_stream_and_transition_messages(data):
+def test_fuzz_stream_and_transition_messages(stream_fuzz_base, data):
     """Mutated v2 messages (implied transition cells, LIVE-coded removed cells) only raise CodecError."""
-    state, live_msg, tr_msg = _stream_fuzz_base()
+    state, live_msg, tr_msg = stream_fuzz_base
     which = data.draw(st.booleans())
     m = bytearray(live_msg if which else tr_msg)
     for _ in range(data.draw(st.integers(1, 3))):
