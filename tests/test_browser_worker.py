@@ -208,7 +208,7 @@ def test_corrupt_frame_resyncs_and_recovers_the_full_model(page, server):
     assert prog and prog["done"]
     assert s["triangles"] == s["drawn"] == prog["triangles"] > 0
     c = worker_of(page).evaluate("self.basinvizWorker.counters")
-    assert c["errors"] == 1 and c["dropped"] >= 0
+    assert c["errors"] == 1
     assert page.errors == []
 
 
