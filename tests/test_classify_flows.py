@@ -14,7 +14,7 @@ from basinviz.classify._spec import sub_every
 from basinviz.classify.catalog import AttractorCatalog
 from basinviz.classify.engine import Prepared, seeded_catalog
 from basinviz.classify.kernels import I_HOLD, I_NATTR, thread_count
-from basinviz.labels import DIVERGED, UNRESOLVED  # noqa: F401
+from basinviz.labels import DIVERGED, UNRESOLVED
 
 
 def _pts(spec, n, seed):

@@ -12,6 +12,7 @@ chunk, or compacted away when the chunk is exhausted.
 """
 from __future__ import annotations
 
+import re
 import threading
 from contextlib import contextmanager
 
@@ -192,12 +193,12 @@ def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, epe
     max_tries = iset[4]
     n_attr = iset[6]
     sub = iset[7]
-    hold_cap = 2 * confirm if iset[8] != 0 else 0  # overlap hold (0: off, for tests)
+    hold_cap = 2 * confirm if iset[8] != 0 else 0  # flow
     dt = fset[0]
     div2 = fset[1]
     delta = fset[14]
-    h2 = 0.5 * dt
-    h6 = dt / 6.0
+    h2 = 0.5 * dt  # flow
+    h6 = dt / 6.0  # flow
     pt = _ptuple(p)  # parameters as SSA values: no reloads in the lockstep loop
     gb = (fset[8], fset[9], fset[10], fset[11], fset[12], fset[13])  # grid box, hoisted
     gb0 = fset[8]
@@ -224,7 +225,7 @@ def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, epe
     bit = np.empty(BLOCK, np.int64)
     bwork = np.empty(BLOCK, np.int64)
     bcnt = np.empty(BLOCK, np.int64)
-    bhold = np.zeros(BLOCK, np.int64)
+    bhold = np.zeros(BLOCK, np.int64)  # flow
     blab = np.empty(BLOCK, np.int64)
     btry = np.empty(BLOCK, np.int64)
     nxt = start
@@ -237,7 +238,7 @@ def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, epe
         bit[na] = 0
         bwork[na] = 0
         bcnt[na] = 0
-        bhold[na] = 0
+        bhold[na] = 0  # flow
         blab[na] = EMPTY
         btry[na] = tries_in[nxt]
         na += 1
@@ -257,7 +258,7 @@ def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, epe
             y = by[l]
             z = bz[l]
             lab = -3
-            if sub != check and bit[l] % check != 0:  # (maps: sub == check, no division)
+            if #SUBCHECK#:  # flows: a lane between two full checks (maps: False, pruned)
                 # between full checks only the early trap (docs/CLASSIFY.md): within the validated
                 # fast-trap radius of an attractor fixed point the lane would be confirmed there
                 # at its next full checks anyway; nothing else changes (no counts, no divergence)
@@ -285,7 +286,7 @@ def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, epe
                     # per call and spills the lane registers.
                     g = blab[l]
                     hit = False
-                    hold = False
+                    hold = False  # flow
                     if g >= 0 and eexcl[g] != 0:
                         d = np.inf
                         for k in range(eper[g]):
@@ -311,8 +312,9 @@ def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, epe
                             if not (d <= erad2[g]):
                                 g = EMPTY
                         elif g != EMPTY:  # a cell set or a MULTI cell (rare): the general test
-                            gm = g
+                            gm = g  # flow
                             g = _near(x, y, z, g, grid, gb, epts, eper, erad2, ecoff, ecells)
+                            #[flow
                             hb = blab[l]
                             # overlap hold: in a cell of several cell sets the scan answers the
                             # first; a lane counting a later set that contains the point too keeps
@@ -322,14 +324,16 @@ def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, epe
                             if (gm == MULTI and g >= 0 and hb >= 0 and g != hb and eper[g] == 0 and eper[hb] == 0
                                     and bhold[l] < hold_cap and _in_set(x, y, z, hb, grid, gb, ecoff, ecells)):
                                 hold = True
-                    if hold:
-                        bhold[l] += 1
-                    elif g == EMPTY:
-                        bhold[l] = 0
+                            #flow]
+                    if hold:  # flow
+                        bhold[l] += 1  # flow
+                    elif g == EMPTY:  # flow
+                    if g == EMPTY:  # map
+                        bhold[l] = 0  # flow
                         bcnt[l] = 0
                         blab[l] = EMPTY
                     else:
-                        bhold[l] = 0
+                        bhold[l] = 0  # flow
                         if g == blab[l]:
                             bcnt[l] += 1
                         else:
@@ -348,8 +352,9 @@ def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, epe
                                                                btry[l], delta)
                                 bit[l] = 0
                                 bcnt[l] = 0
-                                bhold[l] = 0
+                                bhold[l] = 0  # flow
                                 blab[l] = EMPTY
+                    #[flow
                     if lab == -3 and g >= 0 and g < n_attr and etrap2[g] > 0.0:
                         # the early trap at a full check too (near g, not yet confirmed)
                         dx = x - epts[g, 0, 0]
@@ -357,6 +362,7 @@ def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, epe
                         dz = z - epts[g, 0, 2]
                         if dx * dx + dy * dy + dz * dz <= etrap2[g]:
                             lab = g
+                    #flow]
                     if lab == -3 and bit[l] >= max_iter:
                         lab = -2
             if lab != -3:
@@ -376,7 +382,7 @@ def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, epe
                     bit[l] = 0
                     bwork[l] = 0
                     bcnt[l] = 0
-                    bhold[l] = 0
+                    bhold[l] = 0  # flow
                     blab[l] = EMPTY
                     btry[l] = tries_in[nxt]
                     nxt += 1
@@ -394,7 +400,7 @@ def _run_chunk(start, end, pts, starts, tries_in, p, iset, fset, grid, epts, epe
                     bit[l] = bit[na]
                     bwork[l] = bwork[na]
                     bcnt[l] = bcnt[na]
-                    bhold[l] = bhold[na]
+                    bhold[l] = bhold[na]  # flow
                     blab[l] = blab[na]
                     btry[l] = btry[na]
             else:
@@ -460,6 +466,16 @@ def module_source(spec) -> str:
     flow = spec.kind == "flow"
     adv = _ADVANCE_FLOW if flow else _ADVANCE_MAP
     body = _TEMPLATE.replace("#LOCKSTEP#\n", _LOCKSTEP_FLOW if flow else _LOCKSTEP_MAP)
+    # the early trap and the overlap hold are rules for flows; map kernels keep the plain
+    # confirmation rule without their code: lines tagged ``# flow`` / ``# map`` and ``#[flow ... #flow]``
+    # blocks are kept for their kind only
+    body = body.replace("#SUBCHECK#", "sub != check and bit[l] % check != 0" if flow else "False")
+    drop = "map" if flow else "flow"
+    if not flow:
+        body = re.sub(r"\n *#\[flow\n.*?#flow\]\n", "\n", body, flags=re.S)
+    body = re.sub(rf"^.*  # {drop}\n", "", body, flags=re.M)
+    body = re.sub(r"^ *#\[flow\n|^ *#flow\]\n", "", body, flags=re.M)
+    body = re.sub(r"  # (flow|map)$", "", body, flags=re.M)
     return _HEADER + "\n" + systems.rhs_source(spec) + "\n" + _ptuple_source(len(spec.param_names)) + adv + body
 
 
