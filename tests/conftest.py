@@ -107,11 +107,12 @@ def server(tmp_path_factory):
 
 @pytest.fixture(scope="session")
 def bundle():
-    """The esbuild bundle (built here when missing, as the Makefile does)."""
-    if not BUNDLE.exists() or any(p.stat().st_mtime > BUNDLE.stat().st_mtime
-                                  for p in BUNDLE.parent.parent.joinpath("src").glob("*.js")):
-        subprocess.run(["npx", "esbuild", "src/basinviz/web/src/main.js", "--bundle", "--format=esm", "--minify",
-                        "--sourcemap", f"--outfile={BUNDLE.relative_to(ROOT)}"], cwd=ROOT, check=True)
+    """The esbuild bundles, main and decode worker (built here when missing or stale, as the Makefile does)."""
+    src = BUNDLE.parent.parent / "src"
+    for entry, out in (("main.js", BUNDLE), ("decode_worker.js", BUNDLE.with_name("decode_worker.js"))):
+        if not out.exists() or any(p.stat().st_mtime > out.stat().st_mtime for p in src.glob("*.js")):
+            subprocess.run(["npx", "esbuild", f"src/basinviz/web/src/{entry}", "--bundle", "--format=esm", "--minify",
+                            "--sourcemap", f"--outfile={out.relative_to(ROOT)}"], cwd=ROOT, check=True)
     return BUNDLE
 
 
