@@ -725,3 +725,69 @@ def test_a_link_opened_in_the_same_tab_applies_its_view(page, server):
     assert page.locator("#boundaryMode").input_value() == "off"
     assert page.locator("#sliceAxis").input_value() == "1"
     assert page.errors == []
+
+
+# ----------------------------------------------------------------------------- fixes found by these tests
+def test_clip_from_the_url_is_at_the_stored_position(page, server):
+    # a link with clipping on and the plane not shown clips at its position, not at the domain's bottom
+    open_done(page, server, boundary="off", slice={"axis": 2, "at": 0.7, "on": 0, "clip": 1})
+    page.uncheck("#showGlyphs")
+    dom = page.evaluate("window.basinviz.scene.domain")
+    c = page.evaluate("window.basinviz.scene.clipPlane.constant")
+    assert abs(c - (dom[0][2] + 0.7 * (dom[1][2] - dom[0][2]))) < 1e-6, (dom, c)
+    a = lit(gl_image(page)).mean()
+    page.locator("#inSlice").fill("0.702")
+    page.locator("#inSlice").fill("0.7")
+    b = lit(gl_image(page)).mean()
+    assert a > 0.02 and abs(a - b) < 0.01, (a, b)  # touching the slider changes nothing
+
+
+def test_clip_plane_follows_a_new_domain(page, server):
+    open_done(page, server, boundary="off")
+    page.check("#clipOn")
+    page.locator("#inSlice").fill("0.5")
+    g0 = stats(page)["generation"]
+    page.select_option("#sysSelect", "torus")
+    wait_for(page, lambda s: s["generation"] == g0 + 1 and s["done"] and s["drawn"] > 0, timeout=90, what="torus")
+    dom = page.evaluate("window.basinviz.scene.domain")
+    c = page.evaluate("window.basinviz.scene.clipPlane.constant")
+    assert abs(c - (dom[0][2] + 0.5 * (dom[1][2] - dom[0][2]))) < 1e-6, (dom, c)
+
+
+def test_transparent_boundary_dims_at_the_default_opacities(page, server):
+    open_done(page, server)
+    page.uncheck("#showGlyphs")
+    on = gl_image(page)
+    page.select_option("#boundaryMode", "transparent")
+    tr = gl_image(page)
+    changed = (np.abs(tr - on).sum(axis=2) > 30).mean()
+    assert changed > 0.05, changed
+    assert np.abs(tr - BG).sum(axis=2).mean() < np.abs(on - BG).sum(axis=2).mean()  # dimmer, not brighter
+
+
+def test_first_start_asks_for_the_linked_camera_view(page, server):
+    log = ws_log(page)
+    cam = [-2.5, 0.65, 0.65, 0.65, 0.65, 0.65]  # looking along +x
+    open_done(page, server, cam=cam)
+    start = next(m for m in log["sent"] if m.get("type") == "start")
+    assert np.allclose(start["view"], [1, 0, 0], atol=1e-3), start["view"]
+
+
+def test_progress_bar_follows_the_work_done(page, server):
+    # λ = 0.43 is not in the store; the bar moves with the server's estimate while the level lags
+    log = ws_log(page)
+    page.goto(view_url(server, params={"lam": 0.43}, settings={**L4, "max_level": 6}))
+    widths = []
+    t0 = time.time()
+    while time.time() - t0 < 120:
+        s = stats(page)
+        widths.append(float(page.evaluate("document.querySelector('#progBar').style.width || '0%'").rstrip("%")))
+        if s["done"]:
+            break
+        time.sleep(0.1)
+    assert stats(page)["done"] and widths[-1] == 100.0
+    works = [m["work"] for m in log["recv"] if m.get("type") == "progress" and "work" in m]
+    assert works and all(b >= a for a, b in zip(works, works[1:])) and works[-1] == 1.0
+    mid = [w for w in widths[:-1] if 0 < w < 100]
+    assert len(set(mid)) >= 2, widths  # the bar stands part-way at several places before the end
+    assert all(b >= a for a, b in zip(widths, widths[1:]))

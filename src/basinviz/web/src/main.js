@@ -169,6 +169,9 @@ function onJson(m) {
       scene.setDomain(m.domain, m.max_level, { fit: first ? !state.cam : key !== domainKey });
       if (first && state.cam) applyCamera(state.cam);
       domainKey = key;
+      // the cutting / clip plane is a fraction of the domain: place it in this run's box (a URL may
+      // clip with the plane not shown, and a new system has another domain)
+      scene.setSlice({ axis: +$('#sliceAxis').value, at: +$('#inSlice').value, canvas: slice.canvas, visible: slice.visible });
       legend.reset(m.special);
       systems.started(m);
       $('#sysTitle').textContent = `${m.system} · ${Object.entries(m.params || {}).slice(0, 6).map(([k, v]) => `${k}=${+v.toFixed(4)}`).join(' ')}`;
@@ -223,7 +226,13 @@ function onJson(m) {
 
 function startSystem(msg) {
   if (timing.startSent === null) timing.startSent = performance.now();
-  send({ ...msg, settings: settingsFromUi(), view: scene.viewDir() });
+  send({ ...msg, settings: settingsFromUi(), view: started || !state.cam ? scene.viewDir() : camDir(state.cam) });
+}
+
+/** View direction of a URL camera [px, py, pz, tx, ty, tz] (before the domain, and so the camera, is set). */
+function camDir(c) {
+  const d = [c[3] - c[0], c[4] - c[1], c[5] - c[2]], n = Math.hypot(...d);
+  return n > 0 ? d.map((v) => v / n) : scene.viewDir();
 }
 
 // ----------------------------------------------------------------- progress panel
@@ -241,7 +250,9 @@ function updateProgress() {
   $('#sStatus').textContent = progress.done ? 'done' : (paused ? 'paused'
     : (wk.triangles ? 'refining' : 'preparing (compiling, seeding attractors)…'));
   const ml = progress.max_level || 8;
-  $('#progBar').style.width = `${progress.done ? 100 : Math.max(0, Math.min(100, ((progress.level - 3) / Math.max(1, ml - 3)) * 100))}%`;
+  const work = typeof progress.work === 'number' ? progress.work : (progress.level - 3) / Math.max(1, ml - 3);
+  $('#progBar').style.width = `${progress.done ? 100 : Math.max(0, Math.min(100, work * 100))}%`;
+  $('#progBar').title = progress.done ? 'done' : `about ${Math.round(100 * Math.max(0, Math.min(1, work)))} % of the refinement done`;
 }
 
 function setPaused(p, tell = true) {

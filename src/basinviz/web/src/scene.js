@@ -144,7 +144,7 @@ export class BasinScene {
       let visible = st.visible && opacity > 0.001;
       if (boundary) {
         if (this.boundaryMode === 'off') visible = false;
-        else if (this.boundaryMode === 'transparent') opacity = Math.min(opacity, 0.3);
+        else if (this.boundaryMode === 'transparent') opacity *= 0.3;  // dims whatever the basin's opacity
       }
       const mat = m.material;
       mat.color.set(st.color);
