@@ -57,10 +57,14 @@ def test_loads_without_errors_first_surface_fast_and_grows(page, server):
     s1 = stats(page)
     s2 = wait_for(page, lambda s: s["triangles"] > s1["triangles"] * 1.5 or s["done"], what="triangles to grow")
     assert not s1["done"]
-    assert s2["triangles"] > s1["triangles"] and s2["bytesReceived"] > s1["bytesReceived"]
+    assert s2["triangles"] > s1["triangles"]
     assert s2["level"] >= s1["level"]
     done = wait_for(page, lambda s: s["done"], timeout=120, what="refinement to finish")
     assert done["level"] == 6 and done["classified"] > 0
+    # progressive: the first surface was drawn before the rest of the model arrived (the drawn count and
+    # the received bytes are sampled apart — the worker decodes and builds behind the socket — so
+    # compare against the end, not against the next sample)
+    assert done["bytesReceived"] > s1["bytesReceived"] and done["triangles"] > s1["triangles"]
     # the canvas shows a surface: many distinct colours, not just the background
     img = np.asarray(Image.open(io.BytesIO(page.locator("#gl").screenshot())).convert("RGB"))
     bg = np.array([14, 17, 22])

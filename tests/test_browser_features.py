@@ -630,10 +630,15 @@ def test_rotate_pan_zoom_and_the_view_direction_sent(page, server):
     page.mouse.down()
     page.mouse.move(cx + 200, cy, steps=10)
     page.mouse.up()
-    page.wait_for_timeout(600)  # damping and the throttled 'view' message
+    camera_still(page)  # damping
     d1 = np.array(page.evaluate("window.basinviz.scene.viewDir()"))
     assert np.degrees(np.arccos(np.clip(d0 @ d1, -1, 1))) > 20
-    views = [np.array(m["dir"]) for m in log["sent"] if m.get("type") == "view"]
+    t0 = time.time()  # the 'view' message is throttled (250 ms): the last one sent is the camera's at rest
+    while True:
+        views = [np.array(m["dir"]) for m in log["sent"] if m.get("type") == "view"]
+        if (views and np.allclose(views[-1], d1, atol=0.02)) or time.time() - t0 > 5:
+            break
+        page.wait_for_timeout(100)
     assert views and np.allclose(views[-1], d1, atol=0.02), (views[-1:], d1)
     img1 = gl_image(page)
     assert (np.abs(img1 - img0).sum(axis=2) > 30).mean() > 0.05
