@@ -114,3 +114,12 @@ def test_exclusive_entries_conservative():
     cat.add("fixed point", 1, [[0.05, 0.5, 0.5]], radius=0.1)     # ball reaches the grid border
     cat.add("fixed point", 1, [[0.8, 0.8, 0.2]], radius=0.3)      # ball beyond its 3x3x3 cells
     assert cat.exclusive_entries().tolist() == [1, 1, 0, 0, 0]
+
+
+def test_attractor_description_prints_round_off_zeros_as_zero():
+    from basinviz.classify.catalog import Attractor
+
+    a = Attractor(id=0, kind="fixed point", period=1, points=np.array([[-0.9, -8.975e-266, -0.0]]), color="#123456")
+    assert a.describe() == "fixed point (-0.9, 0, 0)"
+    b = Attractor(id=1, kind="cycle", period=2, points=np.array([[1e-12, 2e-3, 3.14159]]), color="#123456")
+    assert b.describe() == "2-cycle through (0, 0.002, 3.142)"  # small but real values stay

@@ -60,7 +60,9 @@ class Attractor:
         return (KINDS.index(self.kind), self.period, tuple(float(v) for v in lead))
 
     def describe(self) -> str:
-        pt = ", ".join(f"{v:.4g}" for v in self.points[0])
+        p = self.points[0]
+        tiny = 1e-9 * max(1.0, float(np.abs(p).max()))  # round-off zeros (-8.9e-266, -0) print as 0
+        pt = ", ".join(f"{(0.0 if abs(v) < tiny else float(v)) + 0.0:.4g}" for v in p)
         if self.kind == "fixed point":
             return f"fixed point ({pt})"
         if self.kind == "cycle":
