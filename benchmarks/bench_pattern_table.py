@@ -59,7 +59,7 @@ def timed(owner, name, key, outer=True):
                 acc[key] += time.perf_counter() - t
     setattr(owner, name, w)
 
-timed(tr, "_build", "build", outer=False)
+timed(tr, "build_topology" if hasattr(tr, "build_topology") else "_build", "build", outer=False)  # older trees: _build
 for owner, name in ((getattr(surface, "_PatternTables", None), "_extend"),
                     (getattr(ctr, "TopologyTables", None), "_extend"),
                     (getattr(tt, "TopologyTable", None) if tt else None, "_extend"),

@@ -680,8 +680,9 @@ def test_topology_tables_are_safe_across_threads(sessions, monkeypatch):
     import threading
 
     from basinviz.codec import transitions as T
+    from basinviz.octree.topology_table import TopologyTable
 
-    monkeypatch.setattr(T, "TABLES", T.TopologyTables())  # start cold: every thread adds patterns
+    monkeypatch.setattr(T, "TABLES", TopologyTable())  # start cold: every thread adds patterns
     _, css = sessions["game3d_c20"]
     errors = []
 

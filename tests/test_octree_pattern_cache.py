@@ -65,7 +65,7 @@ def filled(path: Path, patterns) -> pc.PatternCache:
     c = pc.PatternCache(path, save_every=10**9, idle_seconds=None)
     for p in patterns:
         assert c.get(p) is None
-        c.add(p, tr._build(np.frombuffer(p, np.uint8)))
+        c.add(p, tr.build_topology(np.frombuffer(p, np.uint8)))
     assert c.save() == len(set(patterns))
     return c
 
@@ -80,19 +80,19 @@ def test_round_trip_equals_fresh_builds(tmp_path):
     assert c.get(PATS[0]) is not None and len(c.index) == len(PATS)
     assert any(len(c.get(p).centroid_of) for p in PATS)  # the centroid fans are exercised
     for p in PATS:
-        assert_same_topology(c.get(p), tr._build(np.frombuffer(p, np.uint8)))
+        assert_same_topology(c.get(p), tr.build_topology(np.frombuffer(p, np.uint8)))
     assert c.get(b"\x00" * 26) is None
 
 
 def test_pattern_topology_is_served_from_disk(tmp_path, monkeypatch):
     path = tmp_path / "p.npz"
     filled(path, PATS[:30])
-    fresh = {p: tr._build(np.frombuffer(p, np.uint8)) for p in PATS[:31]}
+    fresh = {p: tr.build_topology(np.frombuffer(p, np.uint8)) for p in PATS[:31]}
     monkeypatch.setattr(tr, "_DISK", pc.PatternCache(path, save_every=10**9, idle_seconds=None))
     monkeypatch.setattr(tr, "_MEMO", {})
     built = []
-    real_build = tr._build
-    monkeypatch.setattr(tr, "_build", lambda r: built.append(1) or real_build(r))
+    real_build = tr.build_topology
+    monkeypatch.setattr(tr, "build_topology", lambda r: built.append(1) or real_build(r))
     for p in PATS[:31]:
         assert_same_topology(tr.pattern_topology(p), fresh[p])
     assert len(built) == 1  # only the pattern not in the file was built
@@ -108,7 +108,7 @@ def test_cache_location_follows_the_env_overrides(tmp_path, monkeypatch):
     monkeypatch.setenv("BASINVIZ_PATTERN_CACHE", "off")
     assert pc.cache_file() is None
     c = pc.PatternCache()
-    c.add(PATS[0], tr._build(np.frombuffer(PATS[0], np.uint8)))
+    c.add(PATS[0], tr.build_topology(np.frombuffer(PATS[0], np.uint8)))
     assert c.save() == 0 and not list(tmp_path.rglob("patterns-*"))
 
 
@@ -150,11 +150,11 @@ def test_corrupt_or_truncated_files_are_ignored(tmp_path):
             hit = c.get(PATS[0])
             assert hit is not None, name
             for p in PATS[:40]:
-                assert_same_topology(c.get(p), tr._build(np.frombuffer(p, np.uint8)))
+                assert_same_topology(c.get(p), tr.build_topology(np.frombuffer(p, np.uint8)))
             continue
         assert hit is None and not c.index, name
         # the next save replaces the bad file with a good one
-        c.add(PATS[0], tr._build(np.frombuffer(PATS[0], np.uint8)))
+        c.add(PATS[0], tr.build_topology(np.frombuffer(PATS[0], np.uint8)))
         with pytest.warns(RuntimeWarning, match="replacing pattern cache"):
             assert c.save() == 1
         assert len(pc.PatternCache(path).load().index) == 1
@@ -210,7 +210,7 @@ WRITER = textwrap.dedent("""
     c = pc.PatternCache(sys.argv[2], save_every=7, idle_seconds=None)  # a save every 7 new patterns
     for p in random_patterns(int(sys.argv[3]), 60) + random_patterns(99, 20):
         if c.get(p) is None:
-            c.add(p, tr._build(np.frombuffer(p, np.uint8)))
+            c.add(p, tr.build_topology(np.frombuffer(p, np.uint8)))
     c.save()
 """)
 
@@ -227,7 +227,7 @@ def test_concurrent_writers_merge_without_corruption(tmp_path):
     want = set(random_patterns(1, 60) + random_patterns(2, 60) + random_patterns(3, 60) + random_patterns(99, 20))
     assert set(c.index) == want  # nobody's patterns lost
     for p in sorted(want)[:60]:
-        assert_same_topology(c.get(p), tr._build(np.frombuffer(p, np.uint8)))
+        assert_same_topology(c.get(p), tr.build_topology(np.frombuffer(p, np.uint8)))
     assert not list(tmp_path.glob("*.tmp"))
 
 
@@ -236,7 +236,7 @@ def test_idle_saver_writes_after_a_burst(tmp_path):
     path = tmp_path / "idle.npz"
     c = pc.PatternCache(path, save_every=10**9, idle_seconds=0.2)
     for p in PATS[:15]:
-        c.add(p, tr._build(np.frombuffer(p, np.uint8)))
+        c.add(p, tr.build_topology(np.frombuffer(p, np.uint8)))
     for _ in range(100):
         if c._saver is None and path.exists():
             break
@@ -248,7 +248,7 @@ def test_unwritable_cache_dir_warns_and_goes_on(tmp_path):
     d = tmp_path / "ro"
     d.mkdir()
     c = pc.PatternCache(d / "sub" / "p.npz", save_every=10**9, idle_seconds=None)  # parent missing: save fails
-    c.add(PATS[0], tr._build(np.frombuffer(PATS[0], np.uint8)))
+    c.add(PATS[0], tr.build_topology(np.frombuffer(PATS[0], np.uint8)))
     with pytest.warns(RuntimeWarning, match="could not save"):
         assert c._save_at_exit() is False
     assert c.get(PATS[0]) is not None  # the memo itself still serves
@@ -268,8 +268,8 @@ def test_attached_table_holds_the_rows_and_serves_pattern_topology(tmp_path, mon
     monkeypatch.setattr(tr, "_DISK", c)
     monkeypatch.setattr(tr, "_MEMO", {})
     built = []
-    real_build = tr._build
-    monkeypatch.setattr(tr, "_build", lambda r: built.append(1) or real_build(r))
+    real_build = tr.build_topology
+    monkeypatch.setattr(tr, "build_topology", lambda r: built.append(1) or real_build(r))
     for p in PATS[:31]:
         assert_same_topology(tr.pattern_topology(p), real_build(np.frombuffer(p, np.uint8)))
     assert len(built) == 1 and len(tab.index) == 30 and not c.index  # rows live in the table only

@@ -46,7 +46,7 @@ def test_rows_are_the_constructive_topologies():
     a = tab.arrays
     assert sorted(ids.tolist()) == list(range(len(PATS) + 2)) and a.hdr.shape == (len(PATS) + 2, 6)
     for p, u in zip(PATS, ids.tolist()):
-        t = tr._build(np.frombuffer(p, np.uint8))
+        t = tr.build_topology(np.frombuffer(p, np.uint8))
         assert_same_topology(tab.topology(p), t)
         nt, t0, nse, s0, nc, c0 = a.hdr[u]
         assert nt == t.tris.shape[0] and nse == t.subedges.size and nc == len(t.centroid_of)
@@ -70,8 +70,8 @@ def test_seeded_table_equals_the_table_that_built_the_rows(tmp_path, monkeypatch
     assert built.dirty == 100
     assert built._disk.save() == 100 and built.dirty == 0
     calls = []
-    real = tr._build
-    monkeypatch.setattr(tr, "_build", lambda r: calls.append(1) or real(r))
+    real = tr.build_topology
+    monkeypatch.setattr(tr, "build_topology", lambda r: calls.append(1) or real(r))
     seeded = tt.TopologyTable(cache=_cache(path))
     np.testing.assert_array_equal(seeded.ids(PATS[:100]), built.ids(PATS[:100]))
     assert not calls  # every row came from the file, none was rebuilt
@@ -106,7 +106,7 @@ def test_bad_file_is_ignored_rebuilt_and_replaced(tmp_path, kind):
     with pytest.warns(RuntimeWarning, match="ignoring pattern cache"):
         ids = tab.ids(PATS[:20], strict=True)
     for p in PATS[:20]:
-        assert_same_topology(tab.topology(p), tr._build(np.frombuffer(p, np.uint8)))
+        assert_same_topology(tab.topology(p), tr.build_topology(np.frombuffer(p, np.uint8)))
     with pytest.warns(RuntimeWarning, match="replacing pattern cache"):
         assert tab._disk.save() == 20
     again = tt.TopologyTable(cache=_cache(path))
@@ -206,5 +206,5 @@ def test_codec_and_mesher_grow_one_table_concurrently(monkeypatch):
     a = fresh.arrays
     for p in list(fresh.index)[::25]:
         u = fresh.index[p]
-        assert_same_topology(fresh.topology(p), tr._build(np.frombuffer(p, np.uint8)))
+        assert_same_topology(fresh.topology(p), tr.build_topology(np.frombuffer(p, np.uint8)))
         assert tt.pattern_find(a.hs, a.pats, np.frombuffer(p, np.uint8)) == u

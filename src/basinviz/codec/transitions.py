@@ -14,7 +14,7 @@ from numba import njit
 
 from ..octree import transition as tr
 from ..octree.cache import hash_get, hash_put
-from ..octree.topology_table import TABLE as TABLES, TopologyTable as TopologyTables, pattern_find  # noqa: F401
+from ..octree.topology_table import TABLE as TABLES, pattern_find  # noqa: F401
 from .errors import CodecError
 from .models import MAX_TRANSITION_TRIS
 

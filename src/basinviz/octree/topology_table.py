@@ -173,7 +173,7 @@ class TopologyTable:
             bad = np.flatnonzero(self.arrays.hdr[out, NTRI] < 0)
             if bad.size:
                 p = patterns[int(bad[0])]
-                tr._build(np.frombuffer(p, np.uint8))  # raises the build's own error
+                tr.build_topology(np.frombuffer(p, np.uint8))  # raises the build's own error
                 raise ValueError(f"transition pattern {bytes(p).hex()} has no topology")
         return out
 
@@ -193,7 +193,7 @@ class TopologyTable:
             topo = pending.get(p)
             if topo is None:
                 try:
-                    topo = tr._build(np.frombuffer(p, np.uint8))
+                    topo = tr.build_topology(np.frombuffer(p, np.uint8))
                 except Exception:  # noqa: BLE001 — not a valid pattern (corrupt codec input)
                     topo = None
             items.append((p, topo))

@@ -276,13 +276,14 @@ def pattern_topology(pattern: bytes) -> Topology:
         pattern = bytes(pattern)
         topo = _DISK.get(pattern)
         if topo is None:
-            topo = _build(np.frombuffer(pattern, np.uint8))
+            topo = build_topology(np.frombuffer(pattern, np.uint8))
             _DISK.add(pattern, topo)
         _MEMO[pattern] = topo
     return topo
 
 
-def _build(ranks: np.ndarray) -> Topology:
+def build_topology(ranks: np.ndarray) -> Topology:
+    """The topology of ``ranks`` (26 label ranks, ``SAMPLE_G`` order) built afresh, no memo (§3.1.2)."""
     rank_of_g = {int(g): int(r) for g, r in zip(SAMPLE_G, ranks) if r != ABSENT}
     present = np.zeros(27, bool)
     present[list(rank_of_g)] = True

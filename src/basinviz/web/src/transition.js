@@ -473,7 +473,7 @@ function makeTopology(nt, nc, cStart, cVerts, cOf, tris, back, front, kind, sube
     nCentroids: nc, centroidOf: cOf, centroidStart: cStart, centroidVerts: cVerts });
 }
 
-/** transition._build: the topology of one pattern (no memo). */
+/** transition.build_topology: the topology of one pattern (no memo). */
 export function buildTopology(bytes, offset = 0) {
   if (!bytes || bytes.length < offset + N_PATTERN) {
     throw new TransitionError(`transition pattern needs ${N_PATTERN} bytes at offset ${offset}`);
