@@ -619,22 +619,6 @@ class Refiner:
             self._order, self._order_key = allu[np.lexsort((allu, c @ d))], key
         return self._order.copy()
 
-    def next_pass(self, view_dir=None, order: str = "selective") -> tuple[int, int]:
-        """(pass level, number of open units at it) of the units the next :meth:`step` takes from:
-        the lowest pass (smooth or leveled order) or the pass of the open unit nearest the viewer
-        (selective)."""
-        if not self.initialized:
-            return self.settings.start_level, int(self.upass.shape[0])
-        open_ = np.flatnonzero(~self.udone)
-        if open_.size == 0:
-            return self.max_level, 0
-        if view_dir is None or order == "leveled":
-            p = int(self.upass[open_].min())
-        else:
-            uo = self.unit_order(view_dir)
-            p = int(self.upass[uo[~self.udone[uo]][0]])
-        return p, int((self.upass[open_] == p).sum())
-
     def _pick(self, view_dir, k: int, order: str = "selective") -> np.ndarray:
         open_ = np.flatnonzero(~self.udone)
         if order == "leveled":  # lowest pass first, then nearest the viewer (or index order)
@@ -738,7 +722,6 @@ class Refiner:
         binm = cand & (kind == 1)
         binary = slots[binm]
         if self.settings.curvature > 0 and binary.size:
-            self._sync()
             binary = binary[self._curved(binary)]
         focus = self._probe(slots[cand & (kind == 0)])
         targets = np.concatenate([gen, binary])
