@@ -18,6 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..lattice import FINE, LEVEL_SHIFT, MAX_LEVEL
+from ..octree.changes import gather_segments
 from .errors import CodecError
 from .framing import T_CHANGES, frame, get_varint, put_varint
 from .kernels import (ACCOUNT, ACCOUNT_DETAIL, CACHE_BITS, ERRORS, MISSING, cell_hash_kernel as _cell_hash_kernel,
@@ -425,10 +426,8 @@ class _Reduced:
         self.front, self.back = np.asarray(cs.front), np.asarray(cs.back)
         self.optional = getattr(cs, "optional", None)
         if add_keep is not None:
-            n = np.diff(self.offsets)
-            rows = np.repeat(add_keep, n)
+            self.offsets, rows = _kept_segments(self.offsets, add_keep)
             self.ids, self.kind, self.labels = self.ids[add_keep], self.kind[add_keep], self.labels[add_keep]
-            self.offsets = np.concatenate([[0], np.cumsum(n[add_keep])]).astype(np.int64)
             self.triangles, self.front, self.back = self.triangles[rows], self.front[rows], self.back[rows]
             if self.optional is not None:
                 self.optional = np.asarray(self.optional)[add_keep]
@@ -439,14 +438,17 @@ class _Reduced:
         bf = getattr(cs, "boundary_front", None)
         self.boundary_front = None if bf is None else np.asarray(bf)
         if patch_keep is not None:
-            n = np.diff(self.boundary_offsets)
-            rows = np.repeat(patch_keep, n)
+            self.boundary_offsets, rows = _kept_segments(self.boundary_offsets, patch_keep)
             self.boundary_ids = self.boundary_ids[patch_keep]
-            self.boundary_offsets = np.concatenate([[0], np.cumsum(n[patch_keep])]).astype(np.int64)
             self.boundary_triangles = self.boundary_triangles.reshape(-1, 3, 3)[rows]
             self.boundary_back = self.boundary_back[rows]
             if self.boundary_front is not None:
                 self.boundary_front = self.boundary_front[rows]
+
+
+def _kept_segments(offsets: np.ndarray, keep: np.ndarray):
+    """(offsets, rows) of the segments (cells' or patches' triangles) that ``keep`` selects."""
+    return gather_segments(offsets[:-1][keep], np.diff(offsets)[keep])
 
 
 def _patch_digests(cs) -> list:

@@ -40,6 +40,17 @@ def _i64(a):
     return np.ascontiguousarray(a, np.int64)
 
 
+def gather_segments(starts, lens) -> tuple[np.ndarray, np.ndarray]:
+    """``(offsets, rows)`` of the segments ``[starts[k], starts[k] + lens[k])`` laid end to end:
+    ``rows`` indexes the source rows in that order (e.g. the triangles of some cells), ``offsets``
+    (``len(lens) + 1``) bounds each segment in the result."""
+    lens = np.asarray(lens, np.int64)
+    offsets = np.zeros(lens.size + 1, np.int64)
+    np.cumsum(lens, out=offsets[1:])
+    rows = np.repeat(np.asarray(starts, np.int64) - offsets[:-1], lens) + np.arange(offsets[-1])
+    return offsets, rows
+
+
 @dataclass(frozen=True)
 class ChangeSet:
     step: int

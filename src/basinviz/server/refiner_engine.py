@@ -212,7 +212,7 @@ class RefinerEngine:
         (its last addition's data), and a removal counts once, at the first removal not directly
         preceded by an addition of the same cell (a cell added and then removed within the
         merged span never reaches the client)."""
-        from ..octree.changes import ChangeSet
+        from ..octree.changes import ChangeSet, gather_segments
 
         if len(changes) == 1:
             return changes[0]
@@ -251,9 +251,7 @@ class RefinerEngine:
         labels = np.ascontiguousarray(cat([np.asarray(cs.labels, np.int16).reshape(-1, 8) for cs in changes])[rows])
         starts = cat([np.asarray(cs.offsets[:-1], np.int64) + b for cs, b in zip(changes, tri_base)])[rows]
         lens = cat([np.diff(np.asarray(cs.offsets, np.int64)) for cs in changes])[rows]
-        offs = np.zeros(ids.size + 1, np.int64)
-        np.cumsum(lens, out=offs[1:])
-        tidx = np.repeat(starts - offs[:-1], lens) + np.arange(offs[-1])
+        offs, tidx = gather_segments(starts, lens)
         triangles = np.ascontiguousarray(cat([np.asarray(cs.triangles, np.int32).reshape(-1, 3, 3) for cs in changes])[tidx])
         front = cat([np.asarray(cs.front, np.int16) for cs in changes])[tidx]
         back = cat([np.asarray(cs.back, np.int16) for cs in changes])[tidx]
@@ -274,9 +272,7 @@ class RefinerEngine:
         bbase = np.cumsum([0] + [cs.boundary_triangles.shape[0] for cs in changes[:-1]])
         bstarts = cat([np.asarray(cs.boundary_offsets[:-1], np.int64) + b for cs, b in zip(changes, bbase)])[prow]
         blens = cat([np.diff(np.asarray(cs.boundary_offsets, np.int64)) for cs in changes])[prow]
-        boffs = np.zeros(pids.size + 1, np.int64)
-        np.cumsum(blens, out=boffs[1:])
-        bidx = np.repeat(bstarts - boffs[:-1], blens) + np.arange(boffs[-1])
+        boffs, bidx = gather_segments(bstarts, blens)
         btris = np.ascontiguousarray(cat([np.asarray(cs.boundary_triangles, np.int32).reshape(-1, 3, 3)
                                           for cs in changes])[bidx])
         bback = cat([np.asarray(cs.boundary_back, np.int16) for cs in changes])[bidx]
