@@ -35,22 +35,21 @@ def warm(*, max_level: int = 5, system: str = "game3d",
         eng = RefinerEngine(get_system(system), store=Store(tmp),
                             settings=dict(max_level=max_level, curvature=20.0, smoothing=0.0, edge_search=0))
         try:
+            view = (0.3, -0.4, 0.87)
             t = stage(0)
-            frames = eng.prologue()
-            first = eng.step((0.3, -0.4, 0.87))
+            eng.prologue()
+            changes = [eng.step(view).changes]
             times.append((STAGES[0], time.perf_counter() - t))
             t = stage(1)
-            results = [first]
-            while (r := eng.step((0.3, -0.4, 0.87))) is not None:
-                results.append(r)
+            while (r := eng.step(view)) is not None:
+                changes.append(r.changes)
                 if r.done:
                     break
             times.append((STAGES[1], time.perf_counter() - t))
             t = stage(2)
-            for r in results:
-                if r is not None:
-                    frames += eng.encode(r.changes)
-            frames += eng.encode(eng.merge([r.changes for r in results if r is not None]))
+            for cs in changes:
+                eng.encode(cs)
+            eng.encode(eng.merge(changes))
             times.append((STAGES[2], time.perf_counter() - t))
             t = stage(3)
             eng.preview_slice(2, 0.5, 64)
