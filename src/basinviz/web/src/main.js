@@ -169,9 +169,7 @@ function onJson(m) {
       scene.setDomain(m.domain, m.max_level, { fit: first ? !state.cam : key !== domainKey });
       if (first && state.cam) applyCamera(state.cam);
       domainKey = key;
-      // the cutting / clip plane is a fraction of the domain: place it in this run's box (a URL may
-      // clip with the plane not shown, and a new system has another domain)
-      scene.setSlice({ axis: +$('#sliceAxis').value, at: +$('#inSlice').value, canvas: slice.canvas, visible: slice.visible });
+      placeSlice();  // the plane is a fraction of the domain: into this run's box (also when only clipping)
       legend.reset(m.special);
       systems.started(m);
       $('#sysTitle').textContent = `${m.system} · ${Object.entries(m.params || {}).slice(0, 6).map(([k, v]) => `${k}=${+v.toFixed(4)}`).join(' ')}`;
@@ -191,8 +189,7 @@ function onJson(m) {
     case 'catalog':
       legend.setCatalog(m.attractors);
       scene.setGlyphs(m.attractors, (id) => legend.color(id));
-      scene.glyphs.visible = $('#showGlyphs').checked;
-      scene.invalidate();
+      scene.setGlyphsVisible($('#showGlyphs').checked);
       break;
     case 'progress':
       if (m.generation !== undefined && m.generation !== generation) break;
@@ -250,9 +247,10 @@ function updateProgress() {
   $('#sStatus').textContent = progress.done ? 'done' : (paused ? 'paused'
     : (wk.triangles ? 'refining' : 'preparing (compiling, seeding attractors)…'));
   const ml = progress.max_level || 8;
-  const work = typeof progress.work === 'number' ? progress.work : (progress.level - 3) / Math.max(1, ml - 3);
-  $('#progBar').style.width = `${progress.done ? 100 : Math.max(0, Math.min(100, work * 100))}%`;
-  $('#progBar').title = progress.done ? 'done' : `about ${Math.round(100 * Math.max(0, Math.min(1, work)))} % of the refinement done`;
+  const est = typeof progress.work === 'number' ? progress.work : (progress.level - 3) / Math.max(1, ml - 3);
+  const pct = progress.done ? 100 : 100 * Math.max(0, Math.min(1, est));
+  $('#progBar').style.width = `${pct}%`;
+  $('#progBar').title = progress.done ? 'done' : `about ${Math.round(pct)} % of the refinement done`;
 }
 
 function setPaused(p, tell = true) {
@@ -283,9 +281,13 @@ const requestPreview = throttle(() => {
   send({ type: 'slice_preview', axis: +$('#sliceAxis').value, at: +$('#inSlice').value, res: 256 });
 }, 80);
 function refreshSliceImage() { slice.redraw(); if (slice.last) scene.setSlice({ axis: slice.last.axis, at: slice.last.at, canvas: slice.canvas, visible: slice.visible }); }
-function sliceChanged() {
+/** The cutting / clip plane and its readout (a domain coordinate) from the controls. */
+function placeSlice() {
   $('#oSlice').textContent = sliceCoord().toFixed(4);
   scene.setSlice({ axis: +$('#sliceAxis').value, at: +$('#inSlice').value, canvas: slice.canvas, visible: slice.visible });
+}
+function sliceChanged() {
+  placeSlice();
   requestPreview();
   saveState();
 }
@@ -315,7 +317,7 @@ setInterval(() => { if (slice.visible && started && !progress.done && !paused &&
 $('#boundaryMode').value = state.boundary || 'on';
 scene.setBoundaryMode($('#boundaryMode').value);
 $('#boundaryMode').addEventListener('change', () => { scene.setBoundaryMode($('#boundaryMode').value); saveState(); });
-$('#showGlyphs').addEventListener('change', () => { scene.glyphs.visible = $('#showGlyphs').checked; scene.invalidate(); });
+$('#showGlyphs').addEventListener('change', () => scene.setGlyphsVisible($('#showGlyphs').checked));
 $('#btnPause').addEventListener('click', () => setPaused(!paused));
 $('#btnShot').addEventListener('click', () => { scene.render(); download(scene.canvas.toDataURL('image/png'), 'basinviz.png'); });
 $('#btnGlb').addEventListener('click', () => sid && download(`/api/session/${sid}/model.glb`, 'basinviz.glb'));

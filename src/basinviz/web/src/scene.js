@@ -192,6 +192,11 @@ export class BasinScene {
     }
   }
 
+  setGlyphsVisible(visible) {
+    this.glyphs.visible = visible;
+    this.needsRender = true;
+  }
+
   setOrbit(points, color = '#ffffff') {
     this.needsRender = true;
     this.orbitGroup.clear();
@@ -268,9 +273,13 @@ export class BasinScene {
 
   render() {
     this.controls.update();
+    this.draw(performance.now());
+  }
+
+  draw(now) {
     this.renderer.render(this.scene, this.camera);
     this.needsRender = false;
-    this.lastRender = performance.now();
+    this.lastRender = now;
   }
 
   /** One animation frame: render if something changed (or the camera still moves under damping), or if the
@@ -278,9 +287,7 @@ export class BasinScene {
   frame(now = performance.now()) {
     if (this.controls.update()) this.needsRender = true;
     if (!this.needsRender && now - this.lastRender < this.idleRenderMs) return false;
-    this.renderer.render(this.scene, this.camera);
-    this.needsRender = false;
-    this.lastRender = now;
+    this.draw(now);  // not render(): a second controls.update() would double the damping step
     return true;
   }
 }
