@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import atexit
+import contextlib
 import os
 import shutil
 import signal
@@ -114,6 +115,23 @@ def bundle():
             subprocess.run(["npx", "esbuild", f"src/basinviz/web/src/{entry}", "--bundle", "--format=esm", "--minify",
                             "--sourcemap", f"--outfile={out.relative_to(ROOT)}"], cwd=ROOT, check=True)
     return BUNDLE
+
+
+@contextlib.contextmanager
+def browser_page(browser, *, width: int, height: int, init_script: str | None = None, **context):
+    """A page in a fresh browser context; console errors and page errors land in ``pg.errors``,
+    console warnings in ``pg.warnings``."""
+    ctx = browser.new_context(viewport={"width": width, "height": height}, **context)
+    pg = ctx.new_page()
+    pg.errors, pg.warnings = [], []
+    pg.on("console", lambda m: (pg.errors if m.type == "error" else pg.warnings if m.type == "warning" else []).append(m.text))
+    pg.on("pageerror", lambda e: pg.errors.append(str(e)))
+    if init_script:
+        pg.add_init_script(init_script)
+    try:
+        yield pg
+    finally:
+        ctx.close()
 
 
 @pytest.fixture(scope="session")

@@ -11,6 +11,8 @@ import numpy as np
 import pytest
 from PIL import Image
 
+from conftest import browser_page
+
 pytestmark = pytest.mark.browser
 
 
@@ -24,13 +26,8 @@ def view_url(server, **state):
 
 @pytest.fixture
 def page(browser, server, bundle):
-    ctx = browser.new_context(viewport={"width": 1280, "height": 800}, accept_downloads=True)
-    pg = ctx.new_page()
-    pg.errors = []
-    pg.on("console", lambda m: pg.errors.append(m.text) if m.type == "error" else None)
-    pg.on("pageerror", lambda e: pg.errors.append(str(e)))
-    yield pg
-    ctx.close()
+    with browser_page(browser, width=1280, height=800, accept_downloads=True) as pg:
+        yield pg
 
 
 def stats(pg):
@@ -38,12 +35,14 @@ def stats(pg):
 
 
 def wait_for(pg, cond, timeout=60.0, what="condition"):
-    t0 = time.time()
+    """Poll stats() until ``cond`` holds, with the page's event loop running (Playwright handlers of
+    routed WebSockets and of captured frames need it)."""
+    t0, s = time.time(), None
     while time.time() - t0 < timeout:
         s = pg.evaluate("window.basinviz ? window.basinviz.stats() : null")
         if s and cond(s):
             return s
-        time.sleep(0.1)
+        pg.wait_for_timeout(100)
     raise AssertionError(f"timed out waiting for {what}; last stats {s}")
 
 

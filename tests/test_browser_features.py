@@ -29,13 +29,8 @@ BG = np.array([14, 17, 22])  # the renderer's clear colour
 def page(browser, server, bundle):
     """As tests/test_browser.py's, in a smaller window: software WebGL renders every frame on the CPU
     the server needs."""
-    ctx = browser.new_context(viewport={"width": 1040, "height": 680}, accept_downloads=True)
-    pg = ctx.new_page()
-    pg.errors = []
-    pg.on("console", lambda m: pg.errors.append(m.text) if m.type == "error" else None)
-    pg.on("pageerror", lambda e: pg.errors.append(str(e)))
-    yield pg
-    ctx.close()
+    with conftest.browser_page(browser, width=1040, height=680, accept_downloads=True) as pg:
+        yield pg
 
 
 # ----------------------------------------------------------------------------- helpers

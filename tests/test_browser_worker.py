@@ -3,19 +3,16 @@
 resynchronises, and a restart drops the old stream's results."""
 from __future__ import annotations
 
-import base64
 import json
-import subprocess
 import time
-import urllib.parse
 
 import pytest
 
-from conftest import BUNDLE, ROOT
+from conftest import browser_page
+from test_browser import view_url, wait_for as _wait_for
 
 pytestmark = pytest.mark.browser
 
-WORKER = BUNDLE.parent / "decode_worker.js"
 SETTINGS = {"curvature": 20, "smoothing": 0, "edge_search": 0}
 
 # Main-thread cost of the page's own handlers, measured from outside main.js: the time spent in every
@@ -56,42 +53,14 @@ window.__probe = { binary: [], json: [], worker: [], setModel: [], frames: 0, by
 """
 
 
-def view_url(server, **state):
-    s = base64.b64encode(urllib.parse.quote(json.dumps(state)).encode()).decode()
-    return f"{server.url}/#s={s}"
-
-
-@pytest.fixture(scope="module")
-def worker_bundle(bundle):
-    """The worker bundle next to bundle.js (built here when missing or older than a source, as make does)."""
-    if not WORKER.exists() or any(p.stat().st_mtime > WORKER.stat().st_mtime
-                                  for p in (ROOT / "src" / "basinviz" / "web" / "src").glob("*.js")):
-        subprocess.run(["npx", "esbuild", "src/basinviz/web/src/decode_worker.js", "--bundle", "--format=esm",
-                        "--minify", "--sourcemap", f"--outfile={WORKER.relative_to(ROOT)}"], cwd=ROOT, check=True)
-    return WORKER
-
-
 @pytest.fixture
-def page(browser, server, bundle, worker_bundle):
-    ctx = browser.new_context(viewport={"width": 800, "height": 500})
-    pg = ctx.new_page()
-    pg.errors, pg.warnings = [], []
-    pg.on("console", lambda m: (pg.errors if m.type == "error" else pg.warnings if m.type == "warning" else []).append(m.text))
-    pg.on("pageerror", lambda e: pg.errors.append(str(e)))
-    pg.add_init_script(PROBE)
-    yield pg
-    ctx.close()
+def page(browser, server, bundle):  # bundle: main and worker (conftest)
+    with browser_page(browser, width=800, height=500, init_script=PROBE) as pg:
+        yield pg
 
 
 def wait_for(pg, cond, timeout=90.0, what="condition"):
-    """Poll stats() with the page's event loop running (routed WebSocket handlers need it)."""
-    t0, s = time.time(), None
-    while time.time() - t0 < timeout:
-        s = pg.evaluate("window.basinviz ? window.basinviz.stats() : null")
-        if s and cond(s):
-            return s
-        pg.wait_for_timeout(100)
-    raise AssertionError(f"timed out waiting for {what}; last stats {s}")
+    return _wait_for(pg, cond, timeout=timeout, what=what)
 
 
 class Relay:
