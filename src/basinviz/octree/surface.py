@@ -178,7 +178,7 @@ def mesh_leaves(leaves, *, cache, max_level: int, smoothing: float = 0.0, edge_s
         inv = _tt.TABLE.ids([ranks[i].tobytes() for i in first_i], strict=True)[inv]  # pattern id per leaf
         tab = _tt.TABLE.arrays  # read after ids(): holds every id above
         o_l, s_l = origin[trans], size[trans]
-        own, k = _expand(tab.hdr[inv, _tt.NSE])
+        own, k = _tt.expand(tab.hdr[inv, _tt.NSE])
         se = tab.se[tab.hdr[inv[own], _tt.SE_OFF] + k]
         parts_p.append(o_l[own] + (tr.GRID[tr.SUB_START[se]] * s_l[own][:, None]) // 2)
         parts_ax.append(tr.SUB_AXIS[se])
@@ -220,7 +220,7 @@ def mesh_leaves(leaves, *, cache, max_level: int, smoothing: float = 0.0, edge_s
     back = np.empty(Tn, np.int16)
     kind = np.empty(Tn, np.uint8)
     for leaves_i, off, tt, fr, bk, kd in pieces:
-        o2, j = _expand(np.diff(off))
+        o2, j = _tt.expand(np.diff(off))
         dest = offsets[leaves_i[o2]] + j
         tris[dest] = tt
         front[dest] = fr
@@ -305,12 +305,12 @@ def _assemble(tab, inv, labmap, o_l, s_l, pos_entry):
         return out
 
     # loop centroids
-    c_own, c_j = _expand(ncent)
+    c_own, c_j = _tt.expand(ncent)
     cid = h[c_own, _tt.CENT_OFF] + c_j  # global centroid template id
     cent_base = np.cumsum(ncent) - ncent
     if cid.size:
         nmem = tab.cent[cid, 0]
-        m_own, m_k = _expand(nmem)
+        m_own, m_k = _tt.expand(nmem)
         mv = tab.mem[tab.cent[cid[m_own], 1] + m_k]
         mp = vpos(c_own[m_own], mv)
         starts = np.cumsum(nmem) - nmem
@@ -323,7 +323,7 @@ def _assemble(tab, inv, labmap, o_l, s_l, pos_entry):
     else:
         cpos = np.zeros((0, 3), np.int64)
     # triangles
-    t_own, t_j = _expand(ntri)
+    t_own, t_j = _tt.expand(ntri)
     rows = tab.tri[h[t_own, _tt.TRI_OFF] + t_j]  # v0 v1 v2 back front kind
     v = rows[:, :3].ravel()
     lf3 = np.repeat(t_own, 3)
@@ -359,14 +359,6 @@ def _unique_rows(ranks: np.ndarray):
         _, first_i, inv = np.unique(rows, return_index=True, return_inverse=True)
         inv = inv.ravel()
     return first_i, inv
-
-
-def _expand(counts: np.ndarray):
-    """(owner, local index) for a ragged layout with ``counts`` items per owner."""
-    counts = np.asarray(counts, np.int64)
-    own = np.repeat(np.arange(counts.size), counts)
-    start = np.cumsum(counts) - counts
-    return own, np.arange(own.size) - start[own]
 
 
 def _empty(M, cell_kind, samples=None):

@@ -94,8 +94,11 @@ def _starts(counts: np.ndarray, base: int) -> np.ndarray:
     return base + np.cumsum(counts) - counts
 
 
-def _owner(counts: np.ndarray) -> np.ndarray:
-    return np.repeat(np.arange(counts.size), counts)
+def expand(counts: np.ndarray):
+    """(owner, local index) of every item of a ragged layout with ``counts`` items per owner."""
+    counts = np.asarray(counts, np.int64)
+    own = np.repeat(np.arange(counts.size), counts)
+    return own, np.arange(own.size) - _starts(counts, 0)[own]
 
 
 @njit(cache=True)
@@ -211,9 +214,9 @@ class TopologyTable:
         tri = np.column_stack([f["tris"], f["back"], f["front"], f["kind"]])
         cent = np.column_stack([f["nmem"], _starts(f["nmem"], o.mem.shape[0])])
         loc = np.zeros((m, tr.N_SUB), np.uint8)  # sub-edge id -> index in its pattern's list
-        own = _owner(f["nse"])
-        loc[own, f["se"]] = np.arange(own.size) - _starts(f["nse"], 0)[own]
-        no_cent = np.bincount(_owner(f["ntri"]), (f["tris"] < tr.CENT_V).all(axis=1), minlength=m) > 0
+        own, k = expand(f["nse"])
+        loc[own, f["se"]] = k
+        no_cent = np.bincount(expand(f["ntri"])[0], (f["tris"] < tr.CENT_V).all(axis=1), minlength=m) > 0
         check = (f["ncent"] >= 2) | ((f["ncent"] == 1) & no_cent)
         new = dict(hdr=hdr, tri=tri, se=f["se"], cent=cent, mem=f["mem"], pats=f["pats"], se_local=loc, check=check)
         views = {k: self._grow(k, getattr(o, k), v) for k, v in new.items()}
