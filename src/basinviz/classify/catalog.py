@@ -23,18 +23,15 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .. import palette
 from .kernels import EMPTY, MULTI
 
 KINDS = ("fixed point", "cycle", "chaotic/other")
 
-#: attractor colours (Tableau-10 like, distinguishable); cycled for more attractors
-PALETTE = (
-    "#4e79a7", "#f28e2b", "#59a14f", "#e15759", "#b07aa1",
-    "#edc948", "#76b7b2", "#ff9da7", "#9c755f", "#86bcb6",
-    "#d37295", "#8cd17d", "#499894", "#f1ce63", "#a0cbe8",
-)
-DIVERGED_COLOR = "#3b3b3b"
-UNRESOLVED_COLOR = "#ffffff"
+#: attractor colours and those of diverged / unresolved: the one palette (basinviz/palette.py)
+PALETTE = palette.BASIN_COLORS
+DIVERGED_COLOR = palette.SPECIAL_COLORS[-1]
+UNRESOLVED_COLOR = palette.SPECIAL_COLORS[-2]
 SPECIAL_COLORS = {-1: DIVERGED_COLOR, -2: UNRESOLVED_COLOR}
 
 FINE = 4  # cell sets are recorded on a grid FINE× finer than the coarse lookup grid
@@ -336,18 +333,12 @@ class AttractorCatalog:
         return self.attractors[i]
 
     def color(self, label: int) -> str:
-        if label in SPECIAL_COLORS:
-            return SPECIAL_COLORS[label]
         if 0 <= label < len(self.attractors):
             return self.attractors[label].color
-        return PALETTE[label % len(PALETTE)]
+        return palette.color(label)
 
     def colors_rgb(self, labels) -> dict[int, tuple[int, int, int]]:
-        out = {}
-        for lab in labels:
-            h = self.color(int(lab)).lstrip("#")
-            out[int(lab)] = tuple(int(h[k:k + 2], 16) for k in (0, 2, 4))
-        return out
+        return {int(lab): palette.hex_rgb(self.color(int(lab))) for lab in labels}
 
     def describe(self, label: int) -> str:
         from ..labels import SPECIAL_NAMES

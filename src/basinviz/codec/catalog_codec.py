@@ -4,12 +4,10 @@ from __future__ import annotations
 import json
 import math
 
+from .. import palette
 from ..labels import SPECIAL_NAMES
 from .errors import CodecError
 from .framing import T_CATALOG, frame
-
-_SPECIAL_COLORS = {-1: "#3b3b3b", -2: "#ffffff", -3: "#000000", -4: "#9a9a9a"}
-
 
 def catalog_dict(catalog, *, extra: dict | None = None) -> dict:
     """Wire form of an ``AttractorCatalog`` (or an already wire-shaped dict)."""
@@ -25,7 +23,7 @@ def catalog_dict(catalog, *, extra: dict | None = None) -> dict:
             atts.append({"id": int(g("id")), "kind": str(g("kind")), "period": int(g("period")),
                          "points": pts, "color": str(g("color")),
                          **({"description": desc} if desc else {})})
-        colors = dict(_SPECIAL_COLORS)
+        colors = dict(palette.SPECIAL_COLORS)
         if hasattr(catalog, "color"):
             for lab in (-1, -2):
                 colors[lab] = catalog.color(lab)

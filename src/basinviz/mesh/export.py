@@ -6,17 +6,15 @@ from pathlib import Path
 
 import numpy as np
 
-from ..labels import OUTSIDE, UNDEFINED
+from .. import palette
+from ..labels import OUTSIDE
 
-DEFAULT_PALETTE = ((78, 121, 167), (242, 142, 43), (89, 161, 79), (225, 87, 89), (176, 122, 161),
-                   (237, 201, 72), (118, 183, 178), (255, 157, 167), (156, 117, 95), (134, 188, 182))
-SPECIAL_RGB = {-1: (59, 59, 59), -2: (255, 255, 255), UNDEFINED: (128, 128, 128)}
 FORMATS = (".ply", ".glb", ".obj")
 
 
 def label_colors(labels, catalog=None) -> dict[int, tuple[int, int, int]]:
     """RGB per label: ``catalog.colors_rgb`` (AttractorCatalog), a mapping label → RGB/'#hex',
-    or the default palette."""
+    or the shared palette (basinviz/palette.py)."""
     labels = [int(v) for v in labels]
     if catalog is not None and hasattr(catalog, "colors_rgb"):
         return {k: tuple(int(c) for c in v) for k, v in catalog.colors_rgb(labels).items()}
@@ -26,10 +24,9 @@ def label_colors(labels, catalog=None) -> dict[int, tuple[int, int, int]]:
         if catalog is not None and L in catalog:
             c = catalog[L]
             if isinstance(c, str):
-                h = c.lstrip("#")
-                c = tuple(int(h[k:k + 2], 16) for k in (0, 2, 4))
+                c = palette.hex_rgb(c)
         if c is None:
-            c = SPECIAL_RGB.get(L) or DEFAULT_PALETTE[L % len(DEFAULT_PALETTE)]
+            c = palette.rgb(L)
         out[L] = tuple(int(v) for v in c)
     return out
 

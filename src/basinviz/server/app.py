@@ -190,19 +190,19 @@ class _LazyDask:
         return self._ex
 
 
-SPECIAL_COLORS = {-1: (110, 110, 110), -2: (40, 40, 40), -3: (0, 0, 0), -4: (200, 200, 200)}
-
-
 def slice_png(labels: np.ndarray, catalog: list[dict]) -> bytes:
-    """Colour a label image with the catalog colours (row 0 at the bottom: v grows upward)."""
+    """Colour a label image with the catalog colours, others from the shared palette (row 0 at the bottom:
+    v grows upward)."""
     from PIL import Image
 
+    from .. import palette
+
+    present = np.unique(labels)
     lut = np.zeros((70000, 3), np.uint8)
-    for k, c in SPECIAL_COLORS.items():
-        lut[k] = c
+    for k in present:
+        lut[int(k)] = palette.rgb(int(k))
     for a in catalog:
-        h = a["color"].lstrip("#")
-        lut[a["id"]] = tuple(int(h[i:i + 2], 16) for i in (0, 2, 4))
+        lut[a["id"]] = palette.hex_rgb(a["color"])
     img = lut[labels.astype(np.int64)][::-1]
     buf = io.BytesIO()
     Image.fromarray(img, "RGB").save(buf, format="PNG")

@@ -30,6 +30,7 @@ from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 from starlette.websockets import WebSocket, WebSocketDisconnect
 
+from .. import palette
 from . import protocol as P
 from .engines import EngineError, make_engine, orbit, full_slice
 from .limits import LimitError, Limits
@@ -133,7 +134,7 @@ class Session:
         tasks = [asyncio.create_task(self._worker()), asyncio.create_task(self._sender())]
         try:
             await self.send_json({"type": "hello", "session": self.id, "limits": self.limits.__dict__,
-                                  "defaults": self.settings})
+                                  "defaults": self.settings, "palette": palette.palette_json()})
             await self._receiver()
         except (WebSocketDisconnect, RuntimeError):
             pass

@@ -4,10 +4,15 @@
 import { patchState } from './urlstate.js';
 import { throttle } from './util.js';
 
+// names and help texts of the special regions; their colours, like the basins', come from the server's one
+// palette (basinviz/palette.py, in the 'hello' message): the same in the PNG and GLB exports
 const SPECIAL = {
-  '-1': { name: 'diverged', color: '#8f9bb3' },
-  '-2': { name: 'unresolved', color: '#f2f2f2' },
-  '-4': { name: 'not defined (junction)', color: '#6d6d6d' },
+  '-1': { name: 'diverged', help: 'orbits that left the admissible box or grew without bound' },
+  '-2': { name: 'unresolved', help: 'orbits that reached no known attractor within the iteration budget (max_iter)' },
+  '-4': { name: 'not defined (junction)',
+    help: 'where three or more basins meet inside one lattice cell, the cell\'s corner labels do not decide which '
+      + 'basin owns the part around the junction (Wallisch 2000, §2.2 general cells); that part is drawn as this '
+      + 'region. It shrinks as the refinement gets finer; it is not a basin and has no volume fraction.' },
 };
 const LARGE = 0.15;         // volume fraction above which a basin is transparent by default
 const LARGE_OPACITY = 0.28;
@@ -19,6 +24,7 @@ export class Legend {
     this.tfoot = tbody.parentElement && tbody.parentElement.createTFoot ? tbody.parentElement.createTFoot() : tbody;
     this.onChange = onChange;
     this.attractors = [];
+    this.palette = { basins: ['#888888'], special: {} };
     this.fractions = {};
     this.user = {};  // label -> {visible, opacity} set by the user
     this.rows = new Map();
@@ -32,6 +38,9 @@ export class Legend {
   userChanged() { this.onChange(); this.saveSoon(); }
 
   reset() { this.attractors = []; this.fractions = {}; this.extra.clear(); this.render(); }
+
+  /** The server's palette `{basins: ['#rrggbb', …], special: {'-1': '#rrggbb', …}}`. */
+  setPalette(p) { if (p && p.basins && p.basins.length) { this.palette = p; this.render(); this.onChange(); } }
 
   setCatalog(atts) { this.attractors = atts; this.render(); this.onChange(); }
 
@@ -53,7 +62,10 @@ export class Legend {
   color(label) {
     const a = this.attractors.find(x => x.id === label);
     if (a) return a.color;
-    return (SPECIAL[String(label)] || { color: '#aaaaaa' }).color;
+    const sp = this.palette.special[String(label)];
+    if (sp) return sp;
+    const b = this.palette.basins;
+    return b[((label % b.length) + b.length) % b.length];
   }
 
   name(label) {
@@ -98,7 +110,10 @@ export class Legend {
         `<td><input type="range" min="0" max="1" step="0.05" title="opacity"></td>`;
       const sw = tr.querySelector('.swatch');
       sw.style.background = st.color;
-      tr.querySelector('.name').textContent = this.name(label);
+      const nm = tr.querySelector('.name');
+      nm.textContent = this.name(label);
+      const help = SPECIAL[String(label)] && SPECIAL[String(label)].help;
+      if (help) { nm.title = help; nm.classList.add('help'); }
       const op = tr.querySelector('input');
       op.value = String(st.opacity);
       sw.addEventListener('click', () => {

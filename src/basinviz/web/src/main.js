@@ -153,6 +153,7 @@ function onJson(m) {
   switch (m.type) {
     case 'hello':
       sid = m.session; limits = m.limits;
+      legend.setPalette(m.palette);
       $('#inLevel').max = String(limits.max_level);
       if (+$('#inLevel').value > limits.max_level) { $('#inLevel').value = String(limits.max_level); $('#oLevel').textContent = $('#inLevel').value; }
       timing.connected = performance.now();
