@@ -167,7 +167,7 @@ function onJson(m) {
       scene.clearModel();
       const key = JSON.stringify([m.system, m.domain]);
       const first = domainKey === '';
-      scene.setDomain(m.domain, m.max_level, { fit: first ? !state.cam : key !== domainKey });
+      scene.setDomain(m.domain, m.max_level, { fit: first ? !state.cam : key !== domainKey, names: m.variables });
       if (first && state.cam) applyCamera(state.cam);
       domainKey = key;
       placeSlice();  // the plane is a fraction of the domain: into this run's box (also when only clipping)
@@ -318,7 +318,11 @@ setInterval(() => { if (slice.visible && started && !progress.done && !paused &&
 $('#boundaryMode').value = state.boundary || 'on';
 scene.setBoundaryMode($('#boundaryMode').value);
 $('#boundaryMode').addEventListener('change', () => { scene.setBoundaryMode($('#boundaryMode').value); saveState(); });
-$('#showGlyphs').addEventListener('change', () => scene.setGlyphsVisible($('#showGlyphs').checked));
+if (state.glyphs !== undefined) $('#showGlyphs').checked = !!state.glyphs;
+if (state.axes !== undefined) $('#showAxes').checked = !!state.axes;
+scene.setAxesVisible($('#showAxes').checked);
+$('#showGlyphs').addEventListener('change', () => { scene.setGlyphsVisible($('#showGlyphs').checked); saveState(); });
+$('#showAxes').addEventListener('change', () => { scene.setAxesVisible($('#showAxes').checked); saveState(); });
 $('#btnPause').addEventListener('click', () => setPaused(!paused));
 $('#btnShot').addEventListener('click', () => { scene.render(); download(scene.canvas.toDataURL('image/png'), 'basinviz.png'); });
 $('#btnGlb').addEventListener('click', () => sid && download(`/api/session/${sid}/model.glb`, 'basinviz.glb'));
@@ -362,6 +366,8 @@ function saveState() {
     cam: [p.x, p.y, p.z, t.x, t.y, t.z].map(v => +v.toFixed(4)),
     slice: { axis: +$('#sliceAxis').value, at: +$('#inSlice').value, on: $('#sliceOn').checked ? 1 : 0, clip: $('#clipOn').checked ? 1 : 0 },
     boundary: $('#boundaryMode').value,
+    glyphs: $('#showGlyphs').checked ? 1 : 0,
+    axes: $('#showAxes').checked ? 1 : 0,
     legend: legend.urlState(),
   });
 }

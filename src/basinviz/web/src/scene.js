@@ -2,6 +2,7 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { buildLabelGroups } from './geometry.js';
+import { DomainAxes, Triad, scaleBar } from './axes.js';
 
 export class BasinScene {
   constructor(canvas) {
@@ -33,6 +34,16 @@ export class BasinScene {
     this.orbitGroup = new THREE.Group();
     this.scene.add(this.orbitGroup);
     this.box = null;
+    this.axes = new DomainAxes();          // ticks and variable names on the box edges facing the viewer
+    this.scene.add(this.axes.group);
+    this.triad = new Triad();
+    this.triad.set(['x', 'y', 'z']);
+    this.showAxes = true;
+    this.scaleEl = document.createElement('div');
+    this.scaleEl.id = 'scalebar';
+    this.scaleEl.title = 'length at the depth of the orbit target (the view centre)';
+    this.scaleEl.innerHTML = '<div class="bar"></div><span></span>';
+    canvas.parentElement.appendChild(this.scaleEl);
     this.meshes = new Map();              // key `${label}:${boundary}` -> THREE.Mesh
     this.style = () => ({ color: '#888', opacity: 1, visible: true });
     this.boundaryMode = 'on';
@@ -65,8 +76,11 @@ export class BasinScene {
   /** The next frame() redraws (for changes made to scene objects outside this class's setters). */
   invalidate() { this.needsRender = true; }
 
-  /** Set the domain box and lattice depth; fits the camera on first use. */
-  setDomain(domain, maxLevel, { fit = false } = {}) {
+  /** Set the domain box, lattice depth and variable names (axis labels); fits the camera on first use. */
+  setDomain(domain, maxLevel, { fit = false, names = ['x', 'y', 'z'] } = {}) {
+    this.names = names;
+    this.axes.set(domain, names);
+    this.triad.set(names);
     this.domain = domain;
     this.maxLevel = maxLevel;
     const [lo, hi] = domain;
@@ -88,8 +102,10 @@ export class BasinScene {
 
   fit() {
     const d = this.diag;
+    // the box's bounding sphere (radius d/2) and its axis labels fill about 80 % of the narrower side
+    const dist = (0.62 * d) / (Math.tan((this.camera.fov * Math.PI) / 360) * Math.min(1, this.camera.aspect));
     this.controls.target.copy(this.center);
-    this.camera.position.copy(this.center).add(new THREE.Vector3(0.95, -1.25, 0.75).normalize().multiplyScalar(d * 1.45));
+    this.camera.position.copy(this.center).add(new THREE.Vector3(0.95, -1.25, 0.75).normalize().multiplyScalar(dist));
     this.camera.near = d / 200; this.camera.far = d * 50;
     this.camera.updateProjectionMatrix();
     this.controls.update();
@@ -276,8 +292,27 @@ export class BasinScene {
     this.draw(performance.now());
   }
 
+  /** Show or hide the ticked axes, the triad and the scale bar. */
+  setAxesVisible(on) {
+    this.showAxes = on;
+    this.axes.group.visible = on;
+    this.scaleEl.style.display = on ? '' : 'none';
+    this.needsRender = true;
+  }
+
+  /** The scale bar for the current camera: {length (domain units), px (CSS pixels)}. */
+  scale() { return scaleBar(this.camera, this.controls.target, this.renderer.getSize(new THREE.Vector2()).y); }
+
   draw(now) {
+    this.axes.update(this.camera);
     this.renderer.render(this.scene, this.camera);
+    if (this.showAxes) {
+      const sz = this.renderer.getSize(new THREE.Vector2());
+      this.triad.render(this.renderer, this.camera, this.controls.target, Math.round(Math.min(120, 0.22 * Math.min(sz.x, sz.y))));
+      const { length, px } = this.scale();
+      this.scaleEl.firstChild.style.width = `${px.toFixed(1)}px`;
+      this.scaleEl.lastChild.textContent = String(+length.toPrecision(3));
+    }
     this.needsRender = false;
     this.lastRender = now;
   }

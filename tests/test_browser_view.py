@@ -1,0 +1,114 @@
+"""A readable 3D view (issue 15): palette colours for every label, ticked and named axes, the orientation
+triad and the scale bar, glyphs, cutting-plane caps, figure export, the slice panel's rough edges.
+
+Each test drives the page against a real server (tests/conftest.py) and checks pixels, downloads or the
+messages; levels stay at 4 so software WebGL keeps up.
+"""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from basinviz import palette
+from test_browser_features import BG, L4, gl_image, hue_pixels, legend_colours, lit, open_done, page, url_state, ws_log  # noqa: F401
+
+pytestmark = pytest.mark.browser
+
+
+def project(pg, expr):
+    """Canvas pixel positions [x, y] of the world points that the JS expression ``expr`` lists."""
+    return pg.evaluate(f"""() => {{ const sc = window.basinviz.scene, r = sc.canvas.getBoundingClientRect();
+        sc.camera.updateMatrixWorld();
+        return ({expr}).map(p => {{ const v = p.clone().project(sc.camera);
+            return [(v.x + 1) / 2 * r.width, (1 - v.y) / 2 * r.height]; }}); }}""")
+
+
+def window_lit(img, x, y, r=9) -> int:
+    h, w = img.shape[:2]
+    x, y = int(round(x)), int(round(y))
+    win = img[max(0, y - r):min(h, y + r + 1), max(0, x - r):min(w, x + r + 1)]
+    return int((np.abs(win - BG).sum(axis=2) > 60).sum())
+
+
+# ----------------------------------------------------------------------------- colours
+def test_analytic_field_basins_get_distinct_palette_colours_everywhere_on_the_page(page, server):
+    log = ws_log(page)
+    open_done(page, server, system="voronoi", boundary="off")
+    hello = next(m for m in log["recv"] if m.get("type") == "hello")
+    assert hello["palette"] == palette.palette_json()
+    cols = legend_colours(page)
+    assert {L: cols[L] for L in range(5)} == {L: palette.color(L) for L in range(5)}
+    assert len(set(cols.values())) == len(cols)
+    # the surfaces are drawn in those colours: each of the five cells shows its own hue (shading changes
+    # brightness, not hue); pale and dark ones (sky blue vs blue) differ in hue as well
+    img = gl_image(page)
+    seen = {L: hue_pixels(img, palette.color(L), tol=10) for L in range(5)}
+    assert sum(n > 200 for n in seen.values()) >= 4, seen
+    # and so is the slice panel: the preview's pixels are legend colours
+    page.check("#sliceOn")
+    page.wait_for_function("window.basinviz && document.querySelector('#sliceInfo').textContent.includes('preview')",
+                           timeout=20000)
+    from test_browser_features import slice_pixels
+
+    px = {tuple(int(v) for v in c) for c in slice_pixels(page).reshape(-1, 3)}
+    assert sum(palette.rgb(L) in px for L in range(5)) >= 4
+    assert page.errors == []
+
+
+def test_diverged_has_the_palette_colour_on_the_page(page, server):
+    open_done(page, server)
+    row = page.locator('#legend tr[data-label="-1"] .swatch')
+    rgb = page.evaluate("(el) => getComputedStyle(el).backgroundColor", row.element_handle())
+    assert rgb == "rgb({}, {}, {})".format(*palette.rgb(-1))
+    # the junction row says what it is
+    name = page.locator('#legend tr[data-label="-4"] td.name')
+    if name.count():
+        assert "§2.2" in name.get_attribute("title")
+
+
+# ----------------------------------------------------------------------------- axes, triad, scale
+def test_axes_have_ticks_and_the_systems_variable_names_with_a_triad_and_a_scale(page, server):
+    open_done(page, server, boundary="off")
+    page.uncheck("#showGlyphs")
+    labels = page.evaluate("window.basinviz.scene.axes.labels()")
+    names = [t["text"] for t in labels if t["name"]]
+    assert names == ["q1", "q2", "q3"]  # Game3D's variables, not x, y, z
+    ticks = [t["text"] for t in labels if not t["name"]]
+    for v in ("-0.5", "0", "0.5", "1", "1.5"):  # domain [-0.5, 1.8]
+        assert ticks.count(v) == 3, (v, ticks)
+    on = gl_image(page)
+    # every tick label and axis name is drawn where its sprite projects (on the canvas)
+    sprites = project(page, "sc.axes.group.children.flatMap(g => g.children.filter(c => c.isSprite)"
+                            ".map(c => c.getWorldPosition(c.position.clone())))")
+    h, w = on.shape[:2]
+    inside = [(x, y) for x, y in sprites if 10 < x < w - 10 and 10 < y < h - 10]
+    assert len(inside) >= 0.8 * len(sprites)
+    # z is up: the z axis' tick labels climb the screen as the values grow
+    zt = project(page, "sc.axes.axes[2].children.filter(c => c.isSprite && !c.userData.axisName)"
+                       ".map(c => c.getWorldPosition(c.position.clone()))")
+    assert all(a[1] > b[1] for a, b in zip(zt, zt[1:])), zt
+    page.uncheck("#showAxes")
+    off = gl_image(page)
+    drawn = [window_lit(on, x, y) > window_lit(off, x, y) + 3 for x, y in inside]
+    assert np.mean(drawn) > 0.85, drawn
+    # the triad sits in the lower-left corner and goes with the axes
+    corner_on, corner_off = lit(on[-100:, :100]).sum(), lit(off[-100:, :100]).sum()
+    assert corner_on > corner_off + 150, (corner_on, corner_off)
+    assert not page.locator("#scalebar").is_visible()
+    assert url_state(page)["axes"] == 0
+    page.check("#showAxes")
+    # the scale bar: a round length whose width matches the camera; zooming in makes the same length wider
+    sb = page.locator("#scalebar")
+    assert sb.is_visible()
+    before = page.evaluate("window.basinviz.scene.scale()")
+    text = sb.inner_text().strip()
+    assert float(text) == pytest.approx(before["length"])
+    assert 40 < sb.locator(".bar").bounding_box()["width"] < 200
+    page.mouse.move(500, 340)
+    for _ in range(3):
+        page.mouse.wheel(0, -300)
+        page.wait_for_timeout(150)
+    page.wait_for_timeout(1200)
+    after = page.evaluate("window.basinviz.scene.scale()")
+    assert after["px"] / after["length"] > 1.3 * before["px"] / before["length"], (before, after)
+    assert page.errors == []
