@@ -260,8 +260,12 @@ def test_domain_boundary_off_removes_and_transparent_dims_the_caps(page, server)
 def test_attractor_glyphs_toggle(page, server):
     open_done(page, server)
     page.check("#showGlyphs")
+    # glyphs are depth-tested (tests/test_browser_view.py): hide the opaque basins around the fixed points
+    for tr in page.locator("#legend tbody tr").all():
+        if tr.locator("input[type=range]").input_value() == "1":
+            tr.locator(".swatch").click()
     pts = page.evaluate("""() => { const sc = window.basinviz.scene, r = sc.canvas.getBoundingClientRect();
-        return sc.glyphs.children.filter(c => c.type === 'Mesh').map(g => { const v = g.position.clone().project(sc.camera);
+        return sc.glyphs.children.filter(c => c.type === 'Mesh' && !c.userData.ghost).map(g => { const v = g.position.clone().project(sc.camera);
         return [(v.x + 1) / 2 * r.width, (1 - v.y) / 2 * r.height]; }); }""")
     assert len(pts) == 4  # four fixed points
     on = gl_image(page)
@@ -274,7 +278,7 @@ def test_attractor_glyphs_toggle(page, server):
         w = img[int(y) - 8:int(y) + 9, int(x) - 8:int(x) + 9]
         return int((w.min(axis=2) > 200).sum())
     for x, y in pts:
-        assert white(on, x, y) > 20 and white(again, x, y) > 20, (x, y)
+        assert white(on, x, y) > 8 and white(again, x, y) > 8, (x, y)  # the fitted view leaves room for the axes
         assert white(off, x, y) == 0, (x, y)
     assert page.errors == []
 

@@ -112,3 +112,83 @@ def test_axes_have_ticks_and_the_systems_variable_names_with_a_triad_and_a_scale
     after = page.evaluate("window.basinviz.scene.scale()")
     assert after["px"] / after["length"] > 1.3 * before["px"] / before["length"], (before, after)
     assert page.errors == []
+
+
+# ----------------------------------------------------------------------------- glyphs
+def rims(img, x, y, r=8) -> int:
+    """White pixels of a glyph's rim around (x, y)."""
+    w = img[int(y) - r:int(y) + r + 1, int(x) - r:int(x) + r + 1]
+    return int((w.min(axis=2) > 200).sum())
+
+
+def glyph_points(pg):
+    """[(attractor id, x, y)] of the fixed-point glyphs on the canvas."""
+    ids = pg.evaluate("window.basinviz.scene.glyphs.children.filter(c => c.type === 'Mesh' && !c.userData.ghost)"
+                      ".map(c => c.userData.attractor)")
+    xy = project(pg, "sc.glyphs.children.filter(c => c.type === 'Mesh' && !c.userData.ghost).map(c => c.position)")
+    return [(i, x, y) for i, (x, y) in zip(ids, xy)]
+
+
+def test_glyphs_are_hidden_by_opaque_surfaces_shown_faintly_and_clipped(page, server):
+    open_done(page, server, boundary="off")
+    pts = glyph_points(page)
+    assert sorted(i for i, _, _ in pts) == [0, 1, 2, 3]
+    opaque = [i for i in range(4)
+              if page.locator(f'#legend tbody tr[data-label="{i}"] input[type=range]').input_value() == "1"]
+    assert opaque  # Game3D's three small basins are opaque by default
+    on = gl_image(page)
+    page.uncheck("#showGlyphs")
+    off = gl_image(page)
+    page.check("#showGlyphs")
+    def alone(i, x, y):  # no other glyph's rim within the window
+        return all(j == i or np.hypot(x - u, y - v) > 22 for j, u, v in pts)
+    checked = 0
+    for i, x, y in pts:
+        if i in opaque and alone(i, x, y):
+            checked += 1
+            # inside its opaque basin: no white rim drawn over the surface, only a faint ghost of the glyph
+            assert rims(on, x, y) == 0, (i, x, y)
+            win = (slice(int(y) - 4, int(y) + 5), slice(int(x) - 4, int(x) + 5))
+            assert 3 < np.abs(on[win] - off[win]).mean() < 60, i
+        elif i not in opaque:  # in a transparent basin (it may touch a neighbouring opaque one)
+            assert rims(on, x, y) > 8, (i, x, y)
+    assert checked >= 2
+    # with the basins hidden every glyph shows; the cutting plane clips them like the surfaces
+    for i in opaque:
+        page.locator(f'#legend tbody tr[data-label="{i}"] .swatch').click()
+    bare = gl_image(page)
+    for i, x, y in pts:
+        assert rims(bare, x, y) > 8, (i, x, y)
+    page.check("#clipOn")
+    page.locator("#inSlice").fill("0.3")      # z < 0.19 kept; the fixed points lie at z >= 0.546
+    clipped = gl_image(page)
+    for i, x, y in pts:
+        assert rims(clipped, x, y) == 0 and np.abs(clipped[int(y), int(x)] - bare[int(y), int(x)]).sum() > 30, i
+    page.locator("#inSlice").fill("0.95")     # z < 1.685 kept: all of them again
+    kept = gl_image(page)
+    for i, x, y in pts:
+        assert rims(kept, x, y) > 8, (i, x, y)
+    assert page.errors == []
+
+
+HENON = {"mode": "custom", "custom": {"eq": "x' = a - y**2 - b*z\ny' = x\nz' = y", "params": "a = 1.76, b = 0.1",
+                                      "kind": "map"}, "domain": [[-2, -2, -2], [2, 2, 2]]}
+
+
+def test_a_chaotic_set_is_a_light_cloud_of_small_points(page, server):
+    open_done(page, server, **HENON, boundary="off", timeout=150)
+    g = page.evaluate("""window.basinviz.scene.glyphs.children.map(c => ({type: c.type, kind: c.userData.kind,
+        ghost: c.userData.ghost, n: c.geometry.attributes.position.count, size: c.material.size,
+        opacity: c.material.opacity, depthTest: c.material.depthTest}))""")
+    chaotic = [c for c in g if c["kind"] == "chaotic/other"]
+    assert chaotic and all(c["type"] == "Points" for c in chaotic)  # no spheres, no rims
+    diag = page.evaluate("window.basinviz.scene.diag")
+    assert all(c["n"] > 10 and c["size"] < 0.01 * diag and c["depthTest"] for c in chaotic)
+    # the cloud covers little of the view: far fewer changed pixels than the sphere glyphs of Game3D's 4 points
+    page.locator('#legend tbody tr[data-label="0"] .swatch').click()   # hide the set's basin: the cloud is bare
+    on = gl_image(page)
+    page.uncheck("#showGlyphs")
+    off = gl_image(page)
+    changed = (np.abs(on - off).sum(axis=2) > 40).sum()
+    assert 0 < changed < 0.004 * on.shape[0] * on.shape[1], changed
+    assert page.errors == []

@@ -172,40 +172,73 @@ export class BasinScene {
       m.visible = visible;
       m.renderOrder = mat.transparent ? 2 : 0;
     }
+    for (const m of this.glyphMaterials || []) {
+      m.clippingPlanes = this.clipOn ? [this.clipPlane] : null;
+      m.needsUpdate = true;
+    }
     if (this.slicePlane) this.slicePlane.material.needsUpdate = true;
   }
 
   setBoundaryMode(mode) { this.boundaryMode = mode; this.applyStyle(); }
 
-  /** Attractors as glyphs: spheres for fixed points, rings of spheres joined by lines for cycles. */
+  /** Attractors as glyphs (§5): a sphere with a white rim per fixed point or cycle point, cycles joined by a
+   *  line loop, chaotic sets as a light cloud of small points. Glyphs are depth-tested and clipped like the
+   *  surfaces; where a surface hides one, a faint ghost of it shows through, so none is lost. */
   setGlyphs(attractors, colorOf) {
     this.needsRender = true;
+    for (const m of this.glyphMaterials || []) m.dispose();
+    this.glyphs.traverse((o) => { if (o.geometry) o.geometry.dispose(); });
     this.glyphs.clear();
+    this.glyphMaterials = [];
     const r = (this.diag || 1) * 0.011;
-    const sphere = new THREE.SphereGeometry(r, 18, 12);
+    const sphere = new THREE.SphereGeometry(r, 18, 12), rim = new THREE.SphereGeometry(r * 1.5, 18, 12);
+    // each glyph twice: as it is where nothing is in front of it, and as a ghost where a surface is
+    const passes = [{ depthFunc: THREE.LessEqualDepth, opacity: 1, order: 11 },
+      { depthFunc: THREE.GreaterDepth, opacity: 0.22, order: 12 }];
+    const mat = (Kind, opts, pass) => {
+      const m = new Kind({ ...opts, depthFunc: pass.depthFunc, depthWrite: false, transparent: true,
+        opacity: pass.opacity * (opts.opacity ?? 1) });
+      m.userData.baseOpacity = m.opacity;
+      this.glyphMaterials.push(m);
+      return m;
+    };
     for (const a of attractors) {
       const col = new THREE.Color(colorOf(a.id));
-      // glyphs stay visible through the (often opaque) basin that surrounds each attractor
-      const mat = new THREE.MeshBasicMaterial({ color: col, depthTest: false, transparent: true });
       const pts = a.points.slice(0, 64);
-      for (const p of pts) {
-        const s = new THREE.Mesh(sphere, mat);
-        s.position.set(p[0], p[1], p[2]);
-        s.renderOrder = 11;
-        const ring = new THREE.Mesh(new THREE.SphereGeometry(r * 1.5, 18, 12),
-          new THREE.MeshBasicMaterial({ color: 0xffffff, side: THREE.BackSide, depthTest: false, transparent: true }));
-        ring.renderOrder = 10;
-        s.add(ring);
-        this.glyphs.add(s);
+      if (a.kind !== 'fixed point' && a.kind !== 'cycle') {
+        // a chaotic set: many points, each small and light, so the surfaces around stay readable
+        const g = new THREE.BufferGeometry().setFromPoints(pts.map((p) => new THREE.Vector3(...p)));
+        for (const pass of passes) {
+          const cloud = new THREE.Points(g, mat(THREE.PointsMaterial, { color: col, size: r * 0.45, opacity: 0.85 }, pass));
+          cloud.renderOrder = pass.order;
+          cloud.userData = { attractor: a.id, kind: a.kind, ghost: pass.opacity < 1 };
+          this.glyphs.add(cloud);
+        }
+        continue;
       }
-      if (pts.length > 1) {
-        const g = new THREE.BufferGeometry().setFromPoints(pts.map(p => new THREE.Vector3(...p)));
-        const line = a.kind === 'cycle' ? new THREE.LineLoop(g, new THREE.LineBasicMaterial({ color: col, depthTest: false, transparent: true }))
-          : new THREE.Points(g, new THREE.PointsMaterial({ color: col, size: r, depthTest: false, transparent: true }));
-        line.renderOrder = 11;
-        this.glyphs.add(line);
+      for (const pass of passes) {
+        const smat = mat(THREE.MeshBasicMaterial, { color: col }, pass);
+        const rmat = mat(THREE.MeshBasicMaterial, { color: 0xffffff, side: THREE.BackSide }, pass);
+        for (const p of pts) {
+          const s = new THREE.Mesh(sphere, smat);
+          s.position.set(p[0], p[1], p[2]);
+          s.renderOrder = pass.order + 0.5;
+          s.userData = { attractor: a.id, kind: a.kind, ghost: pass.opacity < 1 };
+          const ring = new THREE.Mesh(rim, rmat);
+          ring.renderOrder = pass.order;
+          s.add(ring);
+          this.glyphs.add(s);
+        }
+        if (pts.length > 1) {
+          const g = new THREE.BufferGeometry().setFromPoints(pts.map((p) => new THREE.Vector3(...p)));
+          const loop = new THREE.LineLoop(g, mat(THREE.LineBasicMaterial, { color: col }, pass));
+          loop.renderOrder = pass.order;
+          loop.userData = { attractor: a.id, kind: a.kind, ghost: pass.opacity < 1 };
+          this.glyphs.add(loop);
+        }
       }
     }
+    this.applyStyle();
   }
 
   setGlyphsVisible(visible) {
