@@ -192,3 +192,56 @@ def test_a_chaotic_set_is_a_light_cloud_of_small_points(page, server):
     changed = (np.abs(on - off).sum(axis=2) > 40).sum()
     assert 0 < changed < 0.004 * on.shape[0] * on.shape[1], changed
     assert page.errors == []
+
+
+# ----------------------------------------------------------------------------- cutting-plane caps
+def _hue_of(rgb):
+    from test_browser_features import _hsv
+
+    h, s, v = _hsv(np.asarray(rgb, float).reshape(1, 1, 3))
+    return float(h[0, 0]), float(s[0, 0]), float(v[0, 0])
+
+
+def test_clip_caps_the_cut_basins_in_their_colours(page, server):
+    import base64
+
+    log = ws_log(page)
+    open_done(page, server, slice={"axis": 2, "at": 0.6, "on": 1, "clip": 1})
+    page.uncheck("#showGlyphs")
+    page.wait_for_function("document.querySelector('#sliceInfo').textContent.includes('preview')", timeout=20000)
+    m = [x for x in log["recv"] if x.get("type") == "slice"][-1]
+    n = m["res"]
+    labels = np.frombuffer(base64.b64decode(m["labels"]), np.int16).reshape(n, n)  # [v, u], row 0 at v = lo
+    page.uncheck("#sliceOn")          # no textured plane: what shows on the plane now are the caps
+    opaque = [k for k in (0, 1, 2, 3)
+              if page.locator(f'#legend tbody tr[data-label="{k}"] input[type=range]').input_value() == "1"]
+    assert page.evaluate("window.basinviz.scene.caps.labels()") == sorted({-1, *range(4)} & set(np.unique(labels).tolist()))
+    # look down onto the plane (z up), almost vertically
+    page.evaluate("""() => { const sc = window.basinviz.scene, c = sc.center;
+        sc.controls.target.copy(c);
+        sc.camera.position.copy(c).add(c.clone().set(0.02, -0.3, 1).normalize().multiplyScalar(sc.diag * 1.5));
+        sc.controls.update(); sc.invalidate(); }""")
+    page.wait_for_timeout(600)
+    img = gl_image(page)
+    (lo, hi), z = m["domain"], None
+    z = lo[2] + m["at"] * (hi[2] - lo[2])
+    samples = []
+    for j in range(8, n - 8, 12):
+        for i in range(8, n - 8, 12):
+            win = labels[j - 8:j + 9, i - 8:i + 9]
+            L = int(labels[j, i])
+            if L in opaque and (win == L).all():
+                samples.append((L, lo[0] + (i + 0.5) / n * (hi[0] - lo[0]), lo[1] + (j + 0.5) / n * (hi[1] - lo[1])))
+    assert len(samples) >= 8, len(samples)
+    xy = project(page, "[" + ",".join(f"sc.center.clone().set({u}, {v}, {z})" for _, u, v in samples) + "]")
+    good = 0
+    for (L, _, _), (x, y) in zip(samples, xy):
+        h, s, v = _hue_of(img[int(y), int(x)])
+        want = _hue_of(palette.rgb(L))[0]
+        good += abs((h - want + 180) % 360 - 180) < 20 and s > 0.25
+    assert good >= 0.85 * len(samples), (good, len(samples))
+    # clip off: no caps
+    page.uncheck("#clipOn")
+    page.wait_for_timeout(300)
+    assert page.evaluate("window.basinviz.scene.caps.labels()") == []
+    assert page.errors == []

@@ -3,11 +3,12 @@ import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { buildLabelGroups } from './geometry.js';
 import { DomainAxes, Triad, scaleBar } from './axes.js';
+import { ClipCaps, planeQuad } from './caps.js';
 
 export class BasinScene {
   constructor(canvas) {
     this.canvas = canvas;
-    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true, stencil: true });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
     this.renderer.setClearColor(0x0e1116, 1);
     this.renderer.localClippingEnabled = true;
@@ -49,6 +50,7 @@ export class BasinScene {
     this.boundaryMode = 'on';
     this.clipPlane = new THREE.Plane(new THREE.Vector3(0, 0, -1), 0);
     this.clipOn = false;
+    this.caps = new ClipCaps(this.world, this.scene, this.clipPlane);  // the clipped basins' cut faces
     this.slicePlane = null;
     this.domain = [[-1, -1, -1], [1, 1, 1]];
     this.maxLevel = 8;
@@ -177,6 +179,8 @@ export class BasinScene {
       m.needsUpdate = true;
     }
     if (this.slicePlane) this.slicePlane.material.needsUpdate = true;
+    this.caps.update({ meshes: this.meshes, style: this.style, on: this.clipOn, domain: this.domain,
+      axis: this.sliceAxis, pos: this.slicePos });
   }
 
   setBoundaryMode(mode) { this.boundaryMode = mode; this.applyStyle(); }
@@ -262,11 +266,11 @@ export class BasinScene {
   /** The cutting plane: a textured quad at `at` (fraction) along `axis`; `canvas` holds the image. */
   setSlice({ axis, at, canvas, visible }) {
     const [lo, hi] = this.domain;
-    const u = [0, 1, 2].filter(a => a !== axis);
     const pos = lo[axis] + at * (hi[axis] - lo[axis]);
     // clipping keeps the half-space on the viewer's side of the plane (normal toward -axis keeps < pos)
     const n = new THREE.Vector3(); n.setComponent(axis, -1);
     this.clipPlane.set(n, pos);
+    this.sliceAxis = axis; this.slicePos = pos;
     if (!this.slicePlane) {
       const tex = new THREE.CanvasTexture(canvas);
       tex.magFilter = THREE.NearestFilter; tex.minFilter = THREE.LinearFilter;
@@ -280,18 +284,8 @@ export class BasinScene {
     p.material.map.image = canvas;
     p.material.map.needsUpdate = true;
     p.visible = !!visible;
-    // build the quad directly in domain coordinates: texture u -> first in-plane axis, v -> second
-    const corners = [[0, 0], [1, 0], [0, 1], [1, 1]].map(([s, t]) => {
-      const q = [0, 0, 0];
-      q[axis] = pos;
-      q[u[0]] = lo[u[0]] + s * (hi[u[0]] - lo[u[0]]);
-      q[u[1]] = lo[u[1]] + t * (hi[u[1]] - lo[u[1]]);
-      return q;
-    });
-    const g = new THREE.BufferGeometry();
-    g.setAttribute('position', new THREE.BufferAttribute(new Float32Array(corners.flat()), 3));
-    g.setAttribute('uv', new THREE.BufferAttribute(new Float32Array([0, 0, 1, 0, 0, 1, 1, 1]), 2));
-    g.setIndex([0, 1, 2, 2, 1, 3]);
+    // the quad in domain coordinates: texture u -> first in-plane axis, v -> second
+    const g = planeQuad(this.domain, axis, pos);
     p.geometry.dispose();
     p.geometry = g;
     this.applyStyle();
