@@ -245,3 +245,50 @@ def test_clip_caps_the_cut_basins_in_their_colours(page, server):
     page.wait_for_timeout(300)
     assert page.evaluate("window.basinviz.scene.caps.labels()") == []
     assert page.errors == []
+
+
+# ----------------------------------------------------------------------------- exports for papers
+def test_figure_png_has_the_chosen_size_the_view_with_axes_and_the_legend(page, server, tmp_path):
+    from PIL import Image
+
+    open_done(page, server, system="voronoi")
+    page.select_option("#figSize", "1600x1200")
+    with page.expect_download(timeout=60000) as dl:
+        page.click("#btnFigure")
+    path = tmp_path / "fig.png"
+    dl.value.save_as(path)
+    fig = np.asarray(Image.open(path).convert("RGB")).astype(int)
+    assert fig.shape == (1200, 1600, 3)
+    # the legend column (right 27 %): one swatch of each shown basin's palette colour, exact
+    legend = fig[:, int(1600 * 0.74):]
+    for L in range(5):
+        rgb = np.array(palette.rgb(L))
+        assert (np.abs(legend - rgb).sum(axis=2) == 0).sum() > 150, L  # a filled square, not anti-aliasing
+    # the view part: surfaces in the basin colours' hues, and the axes (light grey text) drawn at this size
+    view = fig[60:, :int(1600 * 0.72)]
+    assert sum(hue_pixels(view, palette.color(L), tol=10) > 2000 for L in range(5)) >= 4
+    grey = (np.abs(view - np.array([201, 209, 220])).sum(axis=2) < 30).sum()
+    assert grey > 1500, grey  # tick labels and axis names (TEXT colour of axes.js)
+    # the page's own canvas is back at its size afterwards
+    size = page.evaluate("(() => { const c = window.basinviz.scene.canvas; return [c.width, c.height, c.clientWidth]; })()")
+    assert size[0] == round(size[2] * page.evaluate("Math.min(window.devicePixelRatio || 1, 2)"))
+    assert page.errors == []
+
+
+def test_glb_download_names_the_system_parameters_and_attractors(page, server, tmp_path):
+    from test_mesh_export import glb_json
+
+    open_done(page, server)
+    with page.expect_download(timeout=60000) as dl:
+        page.click("#btnGlb")
+    p = tmp_path / "m.glb"
+    dl.value.save_as(p)
+    doc = glb_json(p.read_bytes())
+    ex = doc["scenes"][0]["extras"]
+    assert ex["system"] == "game3d" and ex["parameters"]["mu1"] == pytest.approx(1.95)
+    assert ex["variables"] == ["q1", "q2", "q3"] and ex["domain"] == [[-0.5] * 3, [1.8] * 3]
+    names = [a["name"] for a in ex["attractors"]]
+    assert len(names) == 4 and all(n.startswith("fixed point (") for n in names)
+    assert [a["color"] for a in ex["attractors"]] == [palette.color(k) for k in range(4)]
+    assert {m["extras"]["name"] for m in doc["meshes"]} >= set(names) | {"diverged"}
+    assert page.errors == []

@@ -77,3 +77,41 @@ def test_preview_png_shows_label_colours(tmp_path):
     red = (img[..., 0] > 2 * img[..., 1].astype(int) + 20)
     assert 0.05 < red.mean() < 0.6  # the ball is drawn, the hidden box caps are not
     assert tuple(img[0, 0]) == (245, 245, 245)
+
+
+def glb_json(data: bytes) -> dict:
+    """The JSON chunk of a GLB (glTF 2.0 binary: 12-byte header, then chunk length, type 'JSON', data)."""
+    import json
+    import struct
+
+    magic, version, _ = struct.unpack_from("<4sII", data, 0)
+    assert magic == b"glTF" and version == 2
+    n, kind = struct.unpack_from("<I4s", data, 12)
+    assert kind == b"JSON"
+    return json.loads(data[20:20 + n])
+
+
+def test_glb_names_every_label_and_carries_the_metadata_in_extras(tmp_path):
+    from basinviz import palette, systems
+    from basinviz.classify import classify
+
+    spec = systems.system("game3d")
+    g = np.linspace(-0.5, 1.8, 9)
+    c = classify(spec, np.stack(np.meshgrid(g, g, g, indexing="ij"), -1).reshape(-1, 3))
+    vol = c.labels
+    m = extract(vol.reshape(9, 9, 9), lo=(-0.5,) * 3, hi=(1.8,) * 3)
+    meta = {"system": "game3d", "parameters": {"mu": 1.95}}
+    doc = glb_json(export_mesh(m, tmp_path / "g.glb", catalog=c.catalog, metadata=meta).read_bytes())
+    extras = doc["scenes"][0]["extras"]
+    assert extras["system"] == "game3d" and extras["parameters"] == {"mu": 1.95}
+    present = sorted(int(v) for v in np.unique(vol))
+    assert sorted(int(k) for k in extras["labels"]) == sorted(set(present) | {-4})  # -4: junction faces
+    assert extras["labels"]["-1"] == "diverged" and extras["labels"]["-4"] == "not defined"
+    assert extras["labels"]["0"] == c.catalog.describe(0) and "fixed point" in extras["labels"]["0"]
+    by_mesh = {mm["extras"]["label"]: mm["extras"]["name"] for mm in doc["meshes"]}
+    assert by_mesh == {int(k): v for k, v in extras["labels"].items()}
+    # wire-form attractors (the server's catalog) give the same names and the palette colours
+    wire = [{"id": a.id, "kind": a.kind, "description": a.describe(), "color": a.color} for a in c.catalog.attractors]
+    doc2 = glb_json(export_mesh(m, tmp_path / "w.glb", catalog=wire).read_bytes())
+    assert doc2["scenes"][0]["extras"]["labels"] == extras["labels"]
+    assert wire[0]["color"] == palette.color(0)

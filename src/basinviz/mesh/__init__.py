@@ -26,11 +26,11 @@ from .smoothing import PointCache, edge_search, smooth_shifts
 from .tables import tables_as_data
 
 
-def export_mesh(mesh, path, *, catalog=None):
+def export_mesh(mesh, path, *, catalog=None, metadata=None):
     """Write ``mesh`` to ``path`` (.ply, .glb or .obj) with trimesh; see :mod:`.export`."""
     from .export import export_mesh as _export
 
-    return _export(mesh, path, catalog=catalog)
+    return _export(mesh, path, catalog=catalog, metadata=metadata)
 
 
 __all__ = ["extract", "Mesh", "export_mesh", "triangulate_cells", "CellTriangles", "cell_triangle_edges",

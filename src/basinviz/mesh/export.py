@@ -1,5 +1,6 @@
 """Mesh export through trimesh: binary PLY (face properties ``front``/``back``/``kind``), GLB
-(one primitive per label side, coloured from the attractor catalog), OBJ."""
+(one primitive per label side, coloured from the attractor catalog, each named in its glTF ``extras``;
+the system, parameters and attractors in the scene's ``extras``), OBJ."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -7,7 +8,7 @@ from pathlib import Path
 import numpy as np
 
 from .. import palette
-from ..labels import OUTSIDE
+from ..labels import OUTSIDE, SPECIAL_NAMES
 
 FORMATS = (".ply", ".glb", ".obj")
 
@@ -31,6 +32,23 @@ def label_colors(labels, catalog=None) -> dict[int, tuple[int, int, int]]:
     return out
 
 
+def label_names(labels, catalog=None) -> dict[int, str]:
+    """Text per label: ``catalog.describe`` (AttractorCatalog), ``description`` of wire-form attractor dicts
+    (``[{"id", "description", …}]``), else the special names or ``label L``."""
+    out = {}
+    wire = {int(a["id"]): a for a in catalog} if isinstance(catalog, (list, tuple)) else {}
+    for L in (int(v) for v in labels):
+        if L < 0:
+            out[L] = SPECIAL_NAMES.get(L, f"label {L}")
+        elif hasattr(catalog, "describe"):
+            out[L] = catalog.describe(L)
+        elif L in wire:
+            out[L] = str(wire[L].get("description") or wire[L].get("kind") or f"label {L}")
+        else:
+            out[L] = f"label {L}"
+    return out
+
+
 def _trimesh(mesh):
     import trimesh
 
@@ -48,6 +66,8 @@ def side_meshes(mesh, catalog=None):
     import trimesh
 
     labels = [int(v) for v in mesh.labels() if int(v) not in (OUTSIDE,)]
+    if isinstance(catalog, (list, tuple)):  # wire-form attractors: their colours
+        catalog = {int(a["id"]): a["color"] for a in catalog}
     colors = label_colors(labels, catalog)
     out = {}
     for L in labels:
@@ -63,8 +83,11 @@ def side_meshes(mesh, catalog=None):
     return out
 
 
-def export_mesh(mesh, path, *, catalog=None) -> Path:
-    """Write ``mesh`` as .ply (binary, face properties front/back/kind), .glb or .obj."""
+def export_mesh(mesh, path, *, catalog=None, metadata: dict | None = None) -> Path:
+    """Write ``mesh`` as .ply (binary, face properties front/back/kind), .glb or .obj. ``catalog``: an
+    ``AttractorCatalog``, wire-form attractor dicts or a label → colour mapping. GLB: each label's mesh has
+    ``extras`` ``{"label", "name"}``, and ``metadata`` (JSON-able: system, parameters, …) goes into the
+    scene's ``extras`` with the attractors' names (glTF 2.0 §5.17 "extras")."""
     path = Path(path)
     ext = path.suffix.lower()
     if ext not in FORMATS:
@@ -76,8 +99,13 @@ def export_mesh(mesh, path, *, catalog=None) -> Path:
         path.write_bytes(data)
     elif ext == ".glb":
         scene = trimesh.Scene()
-        for L, tm in side_meshes(mesh, catalog).items():
+        parts = side_meshes(mesh, catalog)
+        names = label_names(parts, catalog)
+        for L, tm in parts.items():
+            tm.metadata = {"label": L, "name": names[L]}
             scene.add_geometry(tm, node_name=f"label_{L}", geom_name=f"label_{L}")
+        scene.metadata.update(metadata or {})
+        scene.metadata["labels"] = {str(L): names[L] for L in parts}
         path.write_bytes(scene.export(file_type="glb"))
     else:
         tm = _trimesh(mesh)

@@ -121,6 +121,8 @@ def create_app(*, data_dir: str | os.PathLike | None = None, token: str | None =
 
         def build():
             with s.engine_lock:
+                if fmt == "glb":  # with the system, parameters and attractor names in the glTF extras
+                    return glb_bytes(s.engine.mesh(), s.engine.catalog(), s.engine.describe())
                 return s.engine.export(fmt)
         data = await asyncio.get_running_loop().run_in_executor(pool, build)
         name = f"{s.engine.describe()['system']}.{fmt}"
@@ -188,6 +190,24 @@ class _LazyDask:
 
             self._ex = DaskExecutor(self.address)
         return self._ex
+
+
+def glb_bytes(mesh, catalog: list[dict], described: dict) -> bytes:
+    """A GLB of the session's model whose scene ``extras`` name the system, its parameters, domain, variables
+    and attractors (mesh.export)."""
+    import tempfile
+
+    from ..mesh import export_mesh
+
+    meta = {"generator": "basinviz", "system": described.get("system"), "kind": described.get("kind"),
+            "parameters": {k: float(v) for k, v in (described.get("params") or {}).items()},
+            "domain": described.get("domain"), "variables": described.get("variables"),
+            "max_level": described.get("max_level"),
+            "attractors": [{"label": int(a["id"]), "kind": a.get("kind"), "name": a.get("description") or a.get("kind"),
+                            "color": a.get("color")} for a in catalog]}
+    with tempfile.TemporaryDirectory() as d:
+        path = export_mesh(mesh, f"{d}/model.glb", catalog=catalog, metadata=meta)
+        return path.read_bytes()
 
 
 def slice_png(labels: np.ndarray, catalog: list[dict]) -> bytes:

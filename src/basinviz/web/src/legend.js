@@ -150,6 +150,14 @@ export class Legend {
     }
   }
 
+  /** The shown labels as figure legend rows: [{label, color, name, fraction}] (basins first). */
+  figureRows() {
+    const order = (L) => (L >= 0 ? L : 1000 - L);  // basins, then diverged, unresolved, not defined
+    return this.labels().filter((L) => this.style(L).visible).sort((a, b) => order(a) - order(b)).map((L) => ({
+      label: L, color: this.color(L), name: this.name(L), fraction: this.fractions[String(L)],
+    }));
+  }
+
   urlState() {
     const o = {};
     for (const [k, v] of Object.entries(this.user)) o[k] = v;

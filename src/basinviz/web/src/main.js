@@ -4,6 +4,7 @@
 // frame (transferred) and uploads the per-label Float32Arrays it sends back.
 import { BasinScene } from './scene.js';
 import { Legend } from './legend.js';
+import { composeFigure } from './figure.js';
 import { SlicePanel } from './slice.js';
 import { SystemPanel } from './systems.js';
 import { readState, writeState } from './urlstate.js';
@@ -325,6 +326,12 @@ $('#showGlyphs').addEventListener('change', () => { scene.setGlyphsVisible($('#s
 $('#showAxes').addEventListener('change', () => { scene.setAxesVisible($('#showAxes').checked); saveState(); });
 $('#btnPause').addEventListener('click', () => setPaused(!paused));
 $('#btnShot').addEventListener('click', () => { scene.render(); download(scene.canvas.toDataURL('image/png'), 'basinviz.png'); });
+$('#btnFigure').addEventListener('click', () => {
+  const [width, height] = $('#figSize').value.split('x').map(Number);
+  const fig = composeFigure({ width, height, title: $('#sysTitle').textContent, rows: legend.figureRows(),
+    renderView: (w, h) => scene.renderImage(w, h) });
+  download(fig.toDataURL('image/png'), 'basinviz-figure.png');
+});
 $('#btnGlb').addEventListener('click', () => sid && download(`/api/session/${sid}/model.glb`, 'basinviz.glb'));
 $('#btnPly').addEventListener('click', () => sid && download(`/api/session/${sid}/model.ply`, 'basinviz.ply'));
 $('#btnLink').addEventListener('click', async () => {

@@ -330,12 +330,33 @@ export class BasinScene {
   /** The scale bar for the current camera: {length (domain units), px (CSS pixels)}. */
   scale() { return scaleBar(this.camera, this.controls.target, this.renderer.getSize(new THREE.Vector2()).y); }
 
-  draw(now) {
+  /** The view rendered at `width` × `height` pixels into a new canvas (for figures; the page's canvas is
+   *  restored after), and the scale bar at that size. */
+  renderImage(width, height) {
+    const r = this.renderer, size = r.getSize(new THREE.Vector2()), ratio = r.getPixelRatio(), aspect = this.camera.aspect;
+    r.setPixelRatio(1);
+    r.setSize(width, height, false);
+    this.camera.aspect = width / height;
+    this.camera.updateProjectionMatrix();
+    this.draw(performance.now(), { triadPx: Math.round(0.2 * Math.min(width, height)) });
+    const canvas = document.createElement('canvas');
+    canvas.width = width; canvas.height = height;
+    canvas.getContext('2d').drawImage(this.canvas, 0, 0);
+    const scale = scaleBar(this.camera, this.controls.target, height);
+    r.setPixelRatio(ratio);
+    r.setSize(size.x, size.y, false);
+    this.camera.aspect = aspect;
+    this.camera.updateProjectionMatrix();
+    this.draw(performance.now());
+    return { canvas, scale };
+  }
+
+  draw(now, { triadPx = null } = {}) {
     this.axes.update(this.camera);
     this.renderer.render(this.scene, this.camera);
     if (this.showAxes) {
       const sz = this.renderer.getSize(new THREE.Vector2());
-      this.triad.render(this.renderer, this.camera, this.controls.target, Math.round(Math.min(120, 0.22 * Math.min(sz.x, sz.y))));
+      this.triad.render(this.renderer, this.camera, this.controls.target, triadPx ?? Math.round(Math.min(120, 0.22 * Math.min(sz.x, sz.y))));
       const { length, px } = this.scale();
       this.scaleEl.firstChild.style.width = `${px.toFixed(1)}px`;
       this.scaleEl.lastChild.textContent = String(+length.toPrecision(3));
