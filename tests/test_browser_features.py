@@ -212,6 +212,7 @@ def test_every_drawn_surface_has_a_legend_row_that_hides_it(page, server):
     page.wait_for_function("document.querySelector('#legend tfoot tr[data-label=\"-4\"]') !== null", timeout=5000)
     assert "not defined" in page.locator('#legend tfoot tr[data-label="-4"]').inner_text()
     assert page.locator("#legend tbody tr").count() == 5  # the basins: four attractors and the diverged region
+    page.uncheck("#showAxes")  # tick labels and axis names are no surfaces
     full = solid(lit(gl_image(page)))
     for sw in page.locator("#legend tr[data-label] .swatch").all():
         sw.click()
@@ -315,7 +316,7 @@ def test_slice_axis_position_resolution_and_png_download(page, server, tmp_path)
     # 'show': the plane is drawn in the 3D view, in the slice's colours
     shown = gl_image(page)
     changed = np.abs(shown - without).sum(axis=2) > 30
-    assert changed.mean() > 0.05, changed.mean()
+    assert changed.mean() > 0.025, changed.mean()  # the fitted view leaves room for the axis labels
     # a new axis: a different cut (Game3D's basins are not symmetric under z -> x with y fixed at 0.5)
     page.select_option("#sliceAxis", "0")
     wait_slice_change(page, z)

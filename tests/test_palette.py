@@ -41,6 +41,13 @@ def test_first_nine_basins_and_the_special_greys_stay_apart_for_colour_blind_vie
                for c in list(palette.BASIN_COLORS) + SPECIAL for v in (None, *CVD)) >= 20
 
 
+def test_the_first_four_basin_colours_differ_in_hue():
+    import colorsys
+
+    hues = [360 * colorsys.rgb_to_hsv(*(np.array(palette.hex_rgb(c)) / 255))[0] for c in palette.BASIN_COLORS[:4]]
+    assert min(abs((a - b + 180) % 360 - 180) for a, b in itertools.combinations(hues, 2)) >= 35
+
+
 def test_color_cycles_and_rejects_bad_hex():
     n = len(palette.BASIN_COLORS)
     assert palette.color(n + 2) == palette.BASIN_COLORS[2]
@@ -65,6 +72,18 @@ def test_catalog_wire_catalog_and_mesh_export_use_the_palette():
     expect = {L: palette.rgb(L) for L in labels}
     assert label_colors(labels) == expect          # no catalog: an analytic field's labels
     assert label_colors(labels, cat) == expect
+
+
+def test_a_stored_catalog_with_old_colours_loads_with_the_palette():
+    # seeded catalogs are cached on disk and kept in the SQLite store: an old colour must not come back
+    cat = AttractorCatalog(spec_hash="x", grid_lo=(0, 0, 0), grid_hi=(1, 1, 1), grid_res=4)
+    for k in range(4):
+        cat.add("fixed point", 1, [[0.1 * k, 0, 0]])
+    d = cat.to_dict()
+    for a in d["attractors"]:
+        a["color"] = "#4e79a7"
+    again = AttractorCatalog.from_json(d)
+    assert [a.color for a in again.attractors] == list(palette.BASIN_COLORS[:4])
 
 
 def test_glb_of_an_analytic_field_has_one_distinct_palette_colour_per_label(tmp_path):

@@ -13,15 +13,16 @@ from __future__ import annotations
 
 from .labels import DIVERGED, OUTSIDE, UNDEFINED, UNRESOLVED
 
-#: attractor colours, basin 0, 1, 2, … (cycled past the end)
+#: attractor colours, basin 0, 1, 2, … (cycled past the end); the first four also differ in hue by 35° or more
+#: (most systems have a few basins, and hue survives shading)
 BASIN_COLORS = (
     "#e69f00",  # orange            (Okabe-Ito)
     "#56b4e9",  # sky blue          (Okabe-Ito)
     "#009e73",  # bluish green      (Okabe-Ito)
+    "#cc79a7",  # reddish purple    (Okabe-Ito)
     "#f0e442",  # yellow            (Okabe-Ito)
     "#0072b2",  # blue              (Okabe-Ito)
     "#d55e00",  # vermillion        (Okabe-Ito)
-    "#cc79a7",  # reddish purple    (Okabe-Ito)
     "#99ddff",  # light blue        (Tol light)
     "#332288",  # indigo            (Tol muted)
     "#882255",  # wine              (Tol muted; apart from the others for normal vision only)

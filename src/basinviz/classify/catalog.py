@@ -73,8 +73,9 @@ class Attractor:
 
     @classmethod
     def from_dict(cls, d) -> "Attractor":
+        # the colour follows the id and today's palette, not the one a stored catalog was saved with
         return cls(id=int(d["id"]), kind=str(d["kind"]), period=int(d["period"]),
-                   points=np.asarray(d["points"], np.float64).reshape(-1, 3), color=str(d["color"]),
+                   points=np.asarray(d["points"], np.float64).reshape(-1, 3), color=palette.color(int(d["id"])),
                    cells=np.asarray(d.get("cells", []), np.int64), radius=float(d.get("radius", 0.0)),
                    trap=float(d.get("trap", 0.0)))
 
