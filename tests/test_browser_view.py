@@ -76,10 +76,11 @@ def test_diverged_has_the_palette_colour_on_the_page(page, server):
     row = page.locator('#legend tr[data-label="-1"] .swatch')
     rgb = page.evaluate("(el) => getComputedStyle(el).backgroundColor", row.element_handle())
     assert rgb == "rgb({}, {}, {})".format(*palette.rgb(-1))
-    # the junction row says what it is
-    name = page.locator('#legend tr[data-label="-4"] td.name')
-    if name.count():
-        assert "§2.2" in name.get_attribute("title")
+    # the junction row says what it is (Game3D's junction cells leave not-defined regions at level 4)
+    page.wait_for_function("document.querySelector('#legend tr[data-label=\"-4\"]') !== null", timeout=5000)
+    title = page.locator('#legend tr[data-label="-4"] td.name').get_attribute("title")
+    assert "§2.2" in title and "not a basin" in title
+    assert "admissible box" in page.locator('#legend tr[data-label="-1"] td.name').get_attribute("title")
 
 
 # ----------------------------------------------------------------------------- axes, triad, scale
@@ -308,3 +309,64 @@ def test_glb_download_names_the_system_parameters_and_attractors(page, server, t
     assert [a["color"] for a in ex["attractors"]] == [palette.color(k) for k in range(4)]
     assert {m["extras"]["name"] for m in doc["meshes"]} >= set(names) | {"diverged"}
     assert page.errors == []
+
+
+# ----------------------------------------------------------------------------- slice panel
+def test_slice_panel_placeholder_variable_names_number_box_and_full_slice_kept_when_clipping(page, server):
+    from test_browser_features import slice_pixels
+
+    log = ws_log(page)
+    open_done(page, server)
+    # before 'show': a panel-coloured placeholder with a hint, not a black square
+    px = slice_pixels(page)
+    assert np.abs(px - np.array([34, 40, 51])).sum(axis=2).__lt__(10).mean() > 0.8
+    assert (px.min(axis=2) > 100).sum() > 50  # the hint's text
+    # the axes are the system's variables, with their ranges
+    assert page.locator("#sliceU").inner_text().startswith("q1")
+    assert "q2" in page.locator("#sliceV").inner_text() and "1.8" in page.locator("#sliceV").inner_text()
+    assert [o.inner_text() for o in page.locator("#sliceAxis option").all()] == ["q1", "q2", "q3"]
+    page.select_option("#sliceAxis", "0")
+    assert page.locator("#sliceU").inner_text().startswith("q2") and "q3" in page.locator("#sliceV").inner_text()
+    assert page.locator("#sliceName").inner_text() == "q1"
+    # the number box sets an exact position; one outside the domain is refused with a message
+    page.check("#sliceOn")
+    page.locator("#numSlice").fill("1.2")
+    page.locator("#numSlice").press("Enter")
+    assert float(page.locator("#oSlice").inner_text()) == pytest.approx(1.2, abs=1e-4)
+    assert float(page.locator("#inSlice").input_value()) == pytest.approx((1.2 + 0.5) / 2.3, abs=1e-9)
+    page.wait_for_function("document.querySelector('#sliceInfo').textContent.includes('preview')", timeout=20000)
+    assert any(m.get("type") == "slice_preview" and m["axis"] == 0 and abs(m["at"] - 1.7 / 2.3) < 1e-9 for m in log["sent"])
+    page.locator("#numSlice").fill("5")
+    page.locator("#numSlice").press("Enter")
+    assert "bad" in page.locator("#numSlice").get_attribute("class")
+    assert "outside the domain" in page.locator("#toast").inner_text() and "q1 = 5" in page.locator("#toast").inner_text()
+    assert float(page.locator("#oSlice").inner_text()) == pytest.approx(1.2, abs=1e-4)
+    # a full slice is kept when 'clip' (or 'show') is ticked
+    page.select_option("#sliceRes", "128")
+    page.click("#btnFullSlice")
+    page.wait_for_function("document.querySelector('#sliceInfo').textContent.includes('full slice 128')", timeout=60000)
+    full = slice_pixels(page)
+    sent = sum(m.get("type") == "slice_preview" for m in log["sent"])
+    page.check("#clipOn")
+    page.uncheck("#sliceOn")
+    page.check("#sliceOn")
+    page.wait_for_timeout(2500)
+    assert sum(m.get("type") == "slice_preview" for m in log["sent"]) == sent
+    assert "full slice 128" in page.locator("#sliceInfo").inner_text()
+    assert np.array_equal(slice_pixels(page), full)
+    assert page.errors == []
+
+
+def test_the_glyph_and_axes_toggles_are_kept_in_the_link(page, server):
+    open_done(page, server)
+    page.uncheck("#showGlyphs")
+    page.uncheck("#showAxes")
+    st = url_state(page)
+    assert st["glyphs"] == 0 and st["axes"] == 0
+    p2 = page.context.new_page()
+    p2.goto(page.url)
+    p2.wait_for_function("window.basinviz && window.basinviz.stats().done", timeout=60000)
+    p2.wait_for_timeout(500)
+    assert not p2.locator("#showGlyphs").is_checked() and not p2.locator("#showAxes").is_checked()
+    assert p2.evaluate("[window.basinviz.scene.glyphs.visible, window.basinviz.scene.axes.group.visible]") == [False, False]
+    p2.close()

@@ -286,13 +286,37 @@ function refreshSliceImage() { slice.redraw(); if (slice.last) scene.setSlice({ 
 /** The cutting / clip plane and its readout (a domain coordinate) from the controls. */
 function placeSlice() {
   $('#oSlice').textContent = sliceCoord().toFixed(4);
+  const axis = +$('#sliceAxis').value, names = scene.names || ['x', 'y', 'z'], [lo, hi] = scene.domain;
+  [...$('#sliceAxis').options].forEach((o, k) => { o.textContent = names[k]; });
+  $('#sliceName').textContent = names[axis];
+  $('#sliceRange').textContent = `in [${+lo[axis].toPrecision(4)}, ${+hi[axis].toPrecision(4)}]`;
+  if (document.activeElement !== $('#numSlice')) { $('#numSlice').value = String(+sliceCoord().toPrecision(6)); $('#numSlice').classList.remove('bad'); }
+  slice.setFrame({ names, domain: scene.domain, axis });
   scene.setSlice({ axis: +$('#sliceAxis').value, at: +$('#inSlice').value, canvas: slice.canvas, visible: slice.visible });
 }
 function sliceChanged() {
   placeSlice();
-  requestPreview();
+  // a full slice of this very plane stays (ticking 'show' or 'clip' does not replace it by a preview)
+  if (!slice.isFullAt(+$('#sliceAxis').value, +$('#inSlice').value)) {
+    if (slice.visible && !slice.last) slice.clear({ waiting: true });
+    requestPreview();
+  }
   saveState();
 }
+/** The number box: an exact position (domain coordinate); outside the domain it is refused and says so. */
+$('#numSlice').addEventListener('change', () => {
+  const box = $('#numSlice'), a = +$('#sliceAxis').value, [lo, hi] = scene.domain, v = Number(box.value);
+  const name = (scene.names || ['x', 'y', 'z'])[a];
+  if (box.value.trim() === '' || !Number.isFinite(v) || v < lo[a] || v > hi[a]) {
+    box.classList.add('bad');
+    toast(`${name} = ${box.value || '(empty)'} is outside the domain [${lo[a]}, ${hi[a]}]; the plane stays at ${+sliceCoord().toPrecision(6)}`);
+    return;
+  }
+  box.classList.remove('bad');
+  $('#inSlice').value = String((v - lo[a]) / (hi[a] - lo[a]));
+  sliceChanged();
+  box.blur();
+});
 function sliceCoord() {
   const a = +$('#sliceAxis').value, [lo, hi] = scene.domain;
   return lo[a] + (+$('#inSlice').value) * (hi[a] - lo[a]);

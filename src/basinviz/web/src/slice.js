@@ -24,10 +24,32 @@ export class SlicePanel {
     this.clear();
   }
 
-  clear() {
+  /** The shown image is a full slice (not a preview) of this plane. */
+  isFullAt(axis, at) { return !!this.last && !this.last.preview && this.last.axis === axis && this.last.at === at; }
+
+  /** No slice yet: a panel-coloured placeholder saying how to get one (not a black square). */
+  clear({ waiting = false } = {}) {
     this.last = null;
-    this.ctx.fillStyle = '#000';
-    this.ctx.fillRect(0, 0, this.canvas.width, this.canvas.height);
+    const { width: w, height: h } = this.canvas, c = this.ctx;
+    c.fillStyle = '#222833';
+    c.fillRect(0, 0, w, h);
+    c.fillStyle = '#8d98a8';
+    c.font = `${Math.round(w / 17)}px system-ui, sans-serif`;
+    c.textAlign = 'center'; c.textBaseline = 'middle';
+    const lines = waiting ? ['computing the preview…'] : ['tick “show” for the plane’s', 'preview from the octree,', 'or compute a full slice'];
+    lines.forEach((t, i) => c.fillText(t, w / 2, h / 2 + (i - (lines.length - 1) / 2) * w / 12));
+  }
+
+  /** Name the panel's axes after the system's variables (u: first in-plane axis, v: second) with their ranges. */
+  setFrame({ names, domain, axis }) {
+    const [lo, hi] = domain;
+    const [u, v] = [0, 1, 2].filter((a) => a !== axis);
+    const fmt = (x) => String(+x.toPrecision(4));
+    const el = (id) => document.getElementById(id);
+    el('sliceU').textContent = `${names[u]} →`;
+    el('sliceULo').textContent = fmt(lo[u]);
+    el('sliceUHi').textContent = fmt(hi[u]);
+    el('sliceV').textContent = `${fmt(lo[v])}   ${names[v]} →   ${fmt(hi[v])}`;
   }
 
   /** m: {axis, at, res, labels (base64 int16, rows = second in-plane axis, row 0 at the bottom), domain, preview} */
