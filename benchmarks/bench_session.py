@@ -1,10 +1,10 @@
 """Web session benchmark (§3.2, §5): a scripted client runs the default Game3D session over a real
 WebSocket against ``basinviz serve`` and reports time to first surface, time to each level, total
 seconds, wire bytes per final triangle and classifications; then revisits the same session to show
-the store's reuse. Targets: first surface ≤ 1 s (warm server), level 8 ≤ 15 s, ≤ 0.5 bytes/triangle,
+the store's reuse (a revisit with the same settings replays the kept model: ``RefinerEngine``). Targets: first surface ≤ 1 s (warm server), level 8 ≤ 15 s, ≤ 0.5 bytes/triangle,
 revisit ≤ 5 % new classifications.
 
-    .venv/bin/python benchmarks/bench_session.py [--level 8] [--view] [--repeat 3] [--warm-level 4]
+    .venv/bin/python benchmarks/bench_session.py [--level 8] [--system game3d] [--view] [--repeat 3] [--warm-level 4]
 
 ``--view`` sends a view direction with ``start`` as the web client does (selective order, §3.2);
 without it the session runs in smooth order. ``--warm-level`` is the level of the warm-up session
@@ -37,13 +37,17 @@ def free_port() -> int:
         return s.getsockname()[1]
 
 
-def session(url: str, *, level: int, params=None, view=None, timeout=900.0) -> dict:
+WARM_PARAMS = {"game3d": {"mu": 2.0}, "lorenz": {"rho": 21.0}, "lorenz84": {"F": 6.9}, "thomas": {"b": 0.52},
+               "newton3d": {"a": 2.1}}
+
+
+def session(url: str, *, level: int, system: str = "game3d", params=None, view=None, timeout=900.0) -> dict:
     """One session to ``done``: timings (from connection open), bytes and counters."""
     t0 = time.perf_counter()
     with connect(url, max_size=None) as ws:
         t_open = time.perf_counter()
         ws.recv(timeout=30)  # hello
-        msg = {"type": "start", "system": "game3d", "settings": {"max_level": level}}
+        msg = {"type": "start", "system": system, "settings": {"max_level": level}}
         if params:
             msg["params"] = params
         if view is not None:
@@ -78,6 +82,7 @@ def session(url: str, *, level: int, params=None, view=None, timeout=900.0) -> d
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--level", type=int, default=8)
+    ap.add_argument("--system", default="game3d", help="built-in system (default game3d)")
     ap.add_argument("--view", action="store_true", help="selective refinement with a fixed view direction")
     ap.add_argument("--repeat", type=int, default=1, help="cold/revisit pairs (fresh store each); medians")
     ap.add_argument("--warm-level", type=int, default=4, help="level of the warm-up session (other parameters)")
@@ -94,7 +99,8 @@ def main(argv=None) -> int:
     cold = dict(first=med("first"), total=med("total"), triangles=int(med("triangles")), bytes=int(med("bytes")),
                 frames=int(med("frames")), new=int(med("new")),
                 levels={L: med_level(L) for L in runs[0]["cold"]["levels"]})
-    again = dict(first=med("first", "again"), new=int(med("new", "again")),
+    again = dict(first=med("first", "again"), new=int(med("new", "again")), cpu=med("cpu", "again"),
+                 total=med("total", "again"), bytes=int(med("bytes", "again")),
                  levels={L: med_level(L, "again") for L in runs[0]["again"]["levels"]})
     cpu = statistics.median(r["cpu"] for r in runs)
     load = [r["load"] for r in runs]
@@ -120,12 +126,15 @@ def one_run(args) -> dict:
             url = base.replace("http", "ws") + "/ws"
             view = [-0.55, 0.7, -0.45] if args.view else None
             # warm the server (numba kernels, seeding) on *other* parameters: the store stays cold
-            session(url, level=args.warm_level, params={"mu": 2.0})
+            session(url, level=args.warm_level, system=args.system, params=WARM_PARAMS.get(args.system))
             load = os.getloadavg()[0]
             cpu0 = _cpu_seconds(proc.pid)
-            cold = session(url, level=args.level, view=view)
+            cold = session(url, level=args.level, system=args.system, view=view)
             cpu = _cpu_seconds(proc.pid) - cpu0
-            again = session(url, level=args.level, view=view)
+            time.sleep(3.0)  # the finished model is kept in the store in the background
+            cpu1 = _cpu_seconds(proc.pid)
+            again = session(url, level=args.level, system=args.system, view=view)
+            again["cpu"] = _cpu_seconds(proc.pid) - cpu1
         finally:
             proc.terminate()
             proc.wait(20)
@@ -158,9 +167,13 @@ def report(args, cold, again, cpu, load, n) -> None:
         ("classifications", f"{cold['new']:,}", f"vs (2^{L}+1)^3 = {full:,}", cold["new"] / full),
         ("revisit: new classifications", f"{again['new']:,}", "≤ 5 % of first", again["new"] / max(1, cold["new"]) / 0.05),
         ("revisit: time to first surface", f"{again['first']:.3f} s", "", None),
-        (f"revisit: time to level {L}", f"{again['levels'][L]:.2f} s", "", again["levels"][L] / cold["levels"][L]),
+        (f"revisit: time to level {L}", f"{again['levels'][L]:.2f} s", "≤ 0.3x of cold",
+         again["levels"][L] / cold["levels"][L]),
+        ("revisit: done", f"{again['total']:.2f} s", "", again["total"] / cold["total"]),
+        ("revisit: server CPU", f"{again['cpu']:.2f} s", "", again["cpu"] / max(1e-9, cpu)),
+        ("revisit: wire bytes", f"{again['bytes']:,}", "", again["bytes"] / max(1, cold["bytes"])),
     ]
-    print(f"## Web session: Game3D default, level {L}, {'selective (view)' if args.view else 'smooth'} order, "
+    print(f"## Web session: {args.system} default, level {L}, {'selective (view)' if args.view else 'smooth'} order, "
           f"warm-up level {args.warm_level}, median of {n} (load average {', '.join(f'{x:.1f}' for x in load)})")
     print(f"{'metric':<34} {'value':>14}  {'target':<22} ratio")
     for name, val, target, ratio in rows:

@@ -5,10 +5,19 @@ that one method per instance so lattice points already in the store are answered
 and only the misses reach :func:`basinviz.classify.classify`. Every new batch is committed
 to the store in one transaction together with the catalog it refers to. (Proposed to the
 octree engineer as a public hook ``Refiner(..., known_labels=(keys, labels))``.)
+
+Model reuse: when a session's refinement is done, the refiner's state (``.bvz``) and the
+change frames of its stream are kept in the store under the refinement settings
+(:meth:`RefinerEngine.model_key`). A later session with the same system and settings restores
+that refiner (done, nothing to refine) and replays the frames after the tables message: the
+client decodes the same stream the first session sent, and the server classifies, refines,
+meshes and encodes nothing (§3: reuse every classification — here every result).
 """
 from __future__ import annotations
 
 import contextlib
+import io
+import json
 import threading
 import time
 
@@ -102,24 +111,88 @@ class RefinerEngine:
                 except Exception:
                     catalog = None
                     self.known = KnownLabels(None, max_level=N)  # labels refer to a lost catalog
-        Refiner = _refiner_class()
-        self.refiner = Refiner(spec, max_level=N, curvature=float(settings.get("curvature") or 0.0),
-                               smoothing=float(settings.get("smoothing") or 0.0),
-                               edge_search=int(settings.get("edge_search") or 0), catalog=catalog,
-                               executor=executor)
+        self.dataset = ds
+        self._replay: list[bytes] | None = None  # frames of a kept model, sent once by prologue()
+        self._frames: list[bytes] = []  # this stream's change frames, in order (kept when done)
+        self._kept = -1  # number of frames of the last kept model (-1: none kept)
+        self._keep_lock = threading.Lock()
+        self.triangles = 0
+        restored = self._restore(executor) if ds is not None and catalog is not None else None
+        if restored is not None:
+            self.refiner = restored
+        else:
+            Refiner = _refiner_class()
+            self.refiner = Refiner(spec, max_level=N, curvature=float(settings.get("curvature") or 0.0),
+                                   smoothing=float(settings.get("smoothing") or 0.0),
+                                   edge_search=int(settings.get("edge_search") or 0), catalog=catalog,
+                                   executor=executor)
         self._orig_classify = self.refiner._classify_domain
         self.refiner._classify_domain = self._classify_domain
         self._catalog_json = ds.load_catalog() if ds is not None else None
         self.new_classified = 0
         self.ntri: dict[int, int] = {}
         self.npatch: dict[int, int] = {}
-        self.triangles = 0
         self._stats = EngineStats(reused=self.known.loaded)
         self._fractions_at = -1e9
         self._closed = False
         from ..codec import ChangesEncoder
 
         self.encoder = ChangesEncoder(max_level=N)  # one stream per session generation
+
+    # -------------------------------------------------------------- kept models
+    def model_key(self) -> str:
+        """The settings a kept model is stored under: refinement settings + wire and state formats."""
+        from ..codec.framing import VERSION as WIRE
+        from ..octree.bvz import VERSION as BVZ
+
+        st = self.settings
+        return json.dumps({"max_level": self.max_level, "curvature": float(st.get("curvature") or 0.0),
+                           "smoothing": float(st.get("smoothing") or 0.0),
+                           "edge_search": int(st.get("edge_search") or 0), "wire": WIRE, "bvz": BVZ},
+                          sort_keys=True)
+
+    def _restore(self, executor):
+        """The finished refiner kept for these settings (its frames go to ``_replay``), or None."""
+        from ..octree.bvz import BVZError, load
+
+        kept = self.dataset.load_model(self.model_key())
+        if kept is None:
+            return None
+        state, frames, meta = kept
+        try:
+            r = load(io.BytesIO(state), executor=executor)
+        except (BVZError, ValueError, KeyError, OSError):
+            return None  # a damaged row is ignored: the session refines anew and replaces it
+        if not r.done or r.spec.hash != self.spec.hash or r.max_level != self.max_level:
+            return None
+        self._replay = frames
+        self.triangles = int(meta.get("triangles", 0))
+        return r
+
+    def _keep_model(self) -> None:
+        """Store the finished model (state + this stream's frames), once per stream length, in a
+        background thread (a level-8 ``.bvz`` takes about a second to write)."""
+        ds = self.dataset
+        if ds is None or not self.refiner.done or len(self._frames) == self._kept:
+            return
+        self._kept = len(self._frames)
+        frames, triangles, key = list(self._frames), int(self.triangles), self.model_key()
+
+        def run():
+            from ..octree.bvz import save
+
+            with self._keep_lock:  # saves in order; a save overtaken by a longer stream is dropped
+                if len(frames) < self._kept:
+                    return
+                try:
+                    b = io.BytesIO()
+                    save(self.refiner, b)
+                    ds.save_model(key, state=b.getvalue(), frames=frames, meta={"triangles": triangles})
+                except Exception:  # noqa: BLE001 - keeping the model is an optimisation, never an error
+                    pass
+
+        self._keeper = threading.Thread(target=run, name="keep-model", daemon=True)
+        self._keeper.start()
 
     # -------------------------------------------------------------- classification
     def _classify_domain(self, X: np.ndarray) -> np.ndarray:
@@ -157,9 +230,17 @@ class RefinerEngine:
 
     # --------------------------------------------------------------------- steps
     def prologue(self) -> list[bytes]:
+        """The frames a new stream starts with: the tables message, then (once, for a restored
+        model) the kept model's change frames."""
         from ..codec import encode_tables
 
-        return [encode_tables()]
+        frames = [encode_tables()]
+        if self._replay is not None:
+            frames += self._replay
+            self._frames = list(self._replay)
+            self._kept = len(self._frames)
+            self._replay = None
+        return frames
 
     def step(self, view_dir=None):
         r = self.refiner
@@ -287,11 +368,16 @@ class RefinerEngine:
         """Frames for one change set on this engine's stream (``codec.ChangesEncoder``): the
         adaptive models and caches continue from the previous message (§3.3), so every frame
         returned here must reach the client, in order — encode only what is sent right away."""
-        return [self.encoder.encode(cs)]
+        frame = self.encoder.encode(cs)
+        self._frames.append(frame)
+        if self.refiner.done:
+            self._keep_model()
+        return [frame]
 
     def reset_stream(self) -> None:
         """Start a fresh stream (client resync: it makes a new ``Decoder``)."""
         self.encoder.reset()
+        self._frames = []
 
     # --------------------------------------------------------------------- state
     def stats(self) -> EngineStats:

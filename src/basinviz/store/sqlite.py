@@ -12,6 +12,10 @@ Layout (one file ``basinviz.sqlite`` in the data directory):
   batch per refinement step: int64 point keys and int16 labels as raw little-endian blobs
   (10 bytes a point). Keys are *normalised to the level-16 lattice* (``p << (16 - N)``), so a
   session at another maximum level reuses them too.
+* ``models(dataset, settings, created, state BLOB, frames BLOB, meta_json)`` — finished
+  models: the refiner's saved state (a ``.bvz``, docs/BVZ.md) and the wire frames its session
+  sent (each ``uint32`` little-endian length + bytes), keyed by the refinement settings, so a
+  revisit with the same settings replays the model instead of refining it again.
 
 Every write is one transaction; with ``synchronous=NORMAL`` in WAL mode a ``kill -9`` of
 the process loses at most the transaction in flight and the file opens cleanly afterwards
@@ -45,7 +49,38 @@ CREATE TABLE IF NOT EXISTS batches (
     labels BLOB NOT NULL
 );
 CREATE INDEX IF NOT EXISTS batches_dataset ON batches(dataset);
+CREATE TABLE IF NOT EXISTS models (
+    dataset TEXT NOT NULL REFERENCES datasets(hash),
+    settings TEXT NOT NULL,
+    created REAL NOT NULL,
+    state BLOB NOT NULL,
+    frames BLOB NOT NULL,
+    meta_json TEXT NOT NULL,
+    PRIMARY KEY (dataset, settings)
+);
 """
+
+
+def pack_frames(frames) -> bytes:
+    """Frames as one blob: each a little-endian ``uint32`` length, then its bytes."""
+    out = bytearray()
+    for f in frames:
+        out += len(f).to_bytes(4, "little") + bytes(f)
+    return bytes(out)
+
+
+def unpack_frames(blob: bytes) -> list[bytes]:
+    """The inverse of :func:`pack_frames`; ``ValueError`` on a truncated blob."""
+    out, i, n = [], 0, len(blob)
+    while i < n:
+        if i + 4 > n:
+            raise ValueError("truncated frame length")
+        k = int.from_bytes(blob[i:i + 4], "little")
+        if i + 4 + k > n:
+            raise ValueError("truncated frame")
+        out.append(bytes(blob[i + 4:i + 4 + k]))
+        i += 4 + k
+    return out
 
 
 def default_data_dir() -> Path:
@@ -174,6 +209,26 @@ class Dataset:
             con = self.store._con()
             with con:
                 con.execute("UPDATE datasets SET catalog_json = ? WHERE hash = ?", (catalog_json, self.key))
+
+    def save_model(self, settings: str, *, state: bytes, frames: list[bytes], meta: dict) -> None:
+        """Keep a finished model for ``settings`` (a canonical JSON string); replaces an older one."""
+        with self.store._lock:
+            con = self.store._con()
+            with con:
+                con.execute("INSERT OR REPLACE INTO models(dataset, settings, created, state, frames, meta_json) "
+                            "VALUES (?,?,?,?,?,?)", (self.key, settings, time.time(), state, pack_frames(frames),
+                                                     json.dumps(meta)))
+
+    def load_model(self, settings: str) -> tuple[bytes, list[bytes], dict] | None:
+        """(state, frames, meta) of the model kept for ``settings``, or None (also for a damaged row)."""
+        row = self.store._con().execute("SELECT state, frames, meta_json FROM models WHERE dataset = ? AND "
+                                        "settings = ?", (self.key, settings)).fetchone()
+        if row is None:
+            return None
+        try:
+            return bytes(row[0]), unpack_frames(row[1]), json.loads(row[2])
+        except ValueError:
+            return None
 
     def load_catalog(self) -> str | None:
         row = self.store._con().execute(

@@ -1,0 +1,87 @@
+"""A finished model is kept in the store and replayed by a later session with the same settings."""
+from __future__ import annotations
+
+import sqlite3
+
+import numpy as np
+
+from basinviz.codec import ClientModel
+from basinviz.server.refiner_engine import RefinerEngine
+from basinviz.store import Store
+from basinviz.systems import system
+
+SETTINGS = dict(max_level=5, curvature=20.0, smoothing=0.0, edge_search=0)
+
+
+def _session(store, spec, settings=SETTINGS, view=(1.0, 0.5, 0.2)):
+    """Run an engine as the session does (merge per 3 steps, encode); returns (engine, frames)."""
+    eng = RefinerEngine(spec, settings=settings, store=store)
+    frames = list(eng.prologue())
+    pending = []
+    while True:
+        r = eng.step(view)
+        if r is not None:
+            pending.append(r.changes)
+        if pending and (len(pending) == 3 or r is None or eng.stats().done):
+            frames += eng.encode(eng.merge(pending))
+            pending = []
+        if r is None or eng.stats().done:
+            break
+    if getattr(eng, "_keeper", None) is not None:
+        eng._keeper.join(30)
+    return eng, frames
+
+
+def _decoded(frames):
+    c = ClientModel()
+    for f in frames:
+        c.feed(f)
+    t, fr, bk, kd = c.arrays()
+    return c, np.concatenate([t.reshape(len(t), -1), fr[:, None], bk[:, None], kd[:, None]], axis=1)
+
+
+def test_revisit_replays_the_kept_model(tmp_path):
+    store = Store(tmp_path)
+    a, fa = _session(store, system("game3d"))
+    assert a.stats().done and a.new_classified > 500
+    b, fb = _session(store, system("game3d"), view=(-1.0, 0.0, 0.3))  # another view: same kept model
+    assert b.stats().done and b.new_classified == 0
+    assert fb == fa  # the same stream: tables + the first session's change frames
+    ca, ka = _decoded(fa)
+    cb, kb = _decoded(fb)
+    assert np.array_equal(ka, kb) and cb.n_triangles == a.stats().triangles == b.stats().triangles
+    # the restored refiner is the finished one: its model is what the frames decode to
+    m = b.refiner.current_model()
+    t, fr, bk, kd = m.soup()
+    key = np.concatenate([t.reshape(len(t), -1), fr[:, None], bk[:, None], kd[:, None]], axis=1)
+    order = lambda k: k[np.lexsort(k.T[::-1])]  # noqa: E731
+    assert np.array_equal(order(key), order(kb))
+    assert b.fractions() == a.fractions()
+    # a resync after the replay starts a fresh stream with the whole model
+    b.reset_stream()
+    snap = b.prologue() + b.encode(b.snapshot())
+    _, ks = _decoded(snap)
+    assert np.array_equal(order(ks), order(kb))
+
+
+def test_other_settings_or_parameters_refine_anew(tmp_path):
+    store = Store(tmp_path)
+    _session(store, system("game3d"))
+    c, _ = _session(store, system("game3d"), settings=dict(SETTINGS, curvature=10.0))
+    assert c.new_classified > 0 and c.refiner.steps > 1  # labels reused, model refined again
+    d = RefinerEngine(system("game3d", mu=2.0), settings=SETTINGS, store=store)
+    assert d.stats().reused == 0 and not d.refiner.initialized
+
+
+def test_damaged_kept_model_is_ignored(tmp_path):
+    store = Store(tmp_path)
+    a, fa = _session(store, system("game3d"))
+    con = sqlite3.connect(store.path)
+    with con:
+        n = con.execute("UPDATE models SET state = ?", (b"PK\x03\x04 not a zip",)).rowcount
+    con.close()
+    assert n == 1
+    b, fb = _session(store, system("game3d"))
+    assert b.stats().done and b.new_classified == 0  # labels from the store, model refined again
+    assert b.refiner.steps > 1
+    assert _decoded(fb)[0].n_triangles == a.stats().triangles
