@@ -38,12 +38,14 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 from .. import lattice
 from ..labels import OUTSIDE, UNDEFINED
 from ..mesh import tables as T
 from ..mesh.construct import edge_vertex, polygon_segments
 from . import transition as tr
+from .cache import hash_get
 from .surface import _ranks, leaf_samples
 from .surface_edges import crossing_positions
 
@@ -103,15 +105,12 @@ def boundary_patch(leaves, *, face: int, cache, max_level: int, smoothing: float
     homo = (lab_or == lab_or[:, :1]).all(axis=1)
     # --- homogeneous squares, quadtree-merged
     sq = _merge_squares(origin[homo], level[homo], fs[homo, 0].astype(np.int16), face, max_level, merge_level)
-    tris, backs, trect = [], [], []
     r_origin, r_level, r_label = sq
     r_size = np.left_shift(np.int64(1), max_level - r_level)
-    for i in range(r_origin.shape[0]):
-        poly = _square_perimeter(r_origin[i], int(r_size[i]), face, cache)
-        t = _fan_square(poly, r_origin[i], int(r_size[i]), face)
-        tris.extend(t)
-        backs.extend([int(r_label[i])] * len(t))
-        trect.extend([i] * len(t))
+    sq_tris, sq_rect = _square_caps(np.ascontiguousarray(r_origin, np.int64), np.ascontiguousarray(r_size, np.int64),
+                                    _FACE_CORNER_OFFSETS[face], cache.keys_arr, cache.vals_arr)
+    tris, backs, trect = [sq_tris], [r_label[sq_rect].astype(np.int16)], [sq_rect]
+    mixed_tris, mixed_backs, mixed_rect = [], [], []
     # --- mixed leaf faces
     mixed = np.flatnonzero(~homo)
     if mixed.size:
@@ -153,21 +152,22 @@ def boundary_patch(leaves, *, face: int, cache, max_level: int, smoothing: float
                 for region in regions:
                     pts = np.array([xyz(v) for v in region], np.int64)
                     t = _ear_clip(pts, face)
-                    tris.extend(t)
-                    backs.extend([int(labmap[j, L])] * len(t))
-                    trect.extend([-1] * len(t))
+                    mixed_tris.extend(t)
+                    mixed_backs.extend([int(labmap[j, L])] * len(t))
             for hole in _holes(chords):  # ≥ 3 labels: the not-defined region gets a -4 cap
                 t = _ear_clip(np.array([xyz(v) for v in hole], np.int64), face)
-                tris.extend(t)
-                backs.extend([UNDEFINED] * len(t))
-                trect.extend([-1] * len(t))
-    Tn = len(tris)
+                mixed_tris.extend(t)
+                mixed_backs.extend([UNDEFINED] * len(t))
+    tris.append(np.array(mixed_tris, np.int64).reshape(-1, 3, 3))
+    backs.append(np.array(mixed_backs, np.int16))
+    trect.append(np.full(len(mixed_tris), -1, np.int64))
+    tri = np.concatenate(tris).astype(np.int32)
+    Tn = tri.shape[0]
     return BoundaryPatch(
         face=np.full(r_origin.shape[0], face, np.uint8),
         rect_origin=r_origin, rect_size=r_size, rect_label=r_label,
-        triangles=np.array(tris, np.int64).reshape(-1, 3, 3).astype(np.int32),
-        back=np.array(backs, np.int16), front=np.full(Tn, OUTSIDE, np.int16),
-        tri_rect=np.array(trect, np.int64), tri_face=np.full(Tn, face, np.uint8),
+        triangles=tri, back=np.concatenate(backs), front=np.full(Tn, OUTSIDE, np.int16),
+        tri_rect=np.concatenate(trect), tri_face=np.full(Tn, face, np.uint8),
     )
 
 
@@ -229,42 +229,128 @@ def _merge_squares(origin, level, label, face, max_level, merge_level):
     return origin[o], level[o], label[o]
 
 
-def _square_corners(o, s, face):
-    """Fine-unit corners of the square of a cell (origin o, size s) on its face ``face``, ccw outside."""
-    return [(o + T.CORNER_OFFSETS[int(c)] * s) * FINE for c in T.FACE_CORNERS[face]]
+# [face, k] -> corner offset (lattice units of the square's size) of the k-th corner, ccw from outside
+_FACE_CORNER_OFFSETS = np.ascontiguousarray(T.CORNER_OFFSETS[T.FACE_CORNERS])
 
 
-def _square_perimeter(o, s, face, cache):
-    """All cached lattice points on the square's perimeter in ccw order (fine units)."""
-    cs = [(o + T.CORNER_OFFSETS[int(c)] * s) for c in T.FACE_CORNERS[face]]
-    out = []
-    for k in range(4):
-        a, b = np.asarray(cs[k], np.int64), np.asarray(cs[(k + 1) % 4], np.int64)
-        out.append(a * FINE)
-        out.extend(p * FINE for p in _cached_between(a, b, cache))
-    return out
+@njit(cache=True, inline="always")
+def _pkey(x, y, z):
+    return (x << 34) | (y << 17) | z
 
 
-def _cached_between(a, b, cache):
-    """Cached points strictly between lattice points a and b (aligned segment), ordered a → b.
-
-    A cached point strictly inside an aligned segment implies its midpoint is cached (it is the
-    corner of a subdivided ancestor), so midpoint recursion finds them all."""
-    d = b - a
-    if np.abs(d).max() < 2:
-        return []
-    m = a + d // 2
-    if cache.get(lattice.point_keys(m[None]))[0] == cache.MISSING:
-        return []
-    return _cached_between(a, m, cache) + [m] + _cached_between(m, b, cache)
-
-
-def _fan_square(poly, o, s, face):
-    if len(poly) == 4:
-        return [(poly[0], poly[1], poly[2]), (poly[0], poly[2], poly[3])]
-    centre = (sum(np.asarray(p, np.int64) for p in _square_corners(o, s, face)) // 4)
-    n = len(poly)
-    return [(centre, poly[i], poly[(i + 1) % n]) for i in range(n)]
+@njit(cache=True)
+def _square_caps(origin, size, corner_off, ck, cv):
+    """Triangles (fine units, int64[T,3,3]) and their square index of homogeneous squares: each
+    square's perimeter — its corners and, between them, every cached lattice point (in order; a
+    cached point strictly inside an aligned side implies its midpoint is cached, so midpoint
+    recursion finds them all) — fanned from the centre when it has more than 4 points, else two
+    triangles (the reference in tests/test_octree_boundary_caps.py)."""
+    n = origin.shape[0]
+    cap = 16
+    tri = np.empty((cap, 3, 3), np.int64)
+    rect = np.empty(cap, np.int64)
+    nt = 0
+    poly = np.empty((64, 3), np.int64)
+    st_a = np.empty((64, 3), np.int64)  # DFS stack of segments (a, b), right half pushed first
+    st_b = np.empty((64, 3), np.int64)
+    for i in range(n):
+        s = size[i]
+        npoly = 0
+        for k in range(4):
+            ax = origin[i, 0] + corner_off[k, 0] * s
+            ay = origin[i, 1] + corner_off[k, 1] * s
+            az = origin[i, 2] + corner_off[k, 2] * s
+            k2 = (k + 1) % 4
+            bx = origin[i, 0] + corner_off[k2, 0] * s
+            by = origin[i, 1] + corner_off[k2, 1] * s
+            bz = origin[i, 2] + corner_off[k2, 2] * s
+            if npoly + 2 > poly.shape[0]:
+                p2 = np.empty((2 * poly.shape[0], 3), np.int64)
+                p2[:npoly] = poly[:npoly]
+                poly = p2
+            poly[npoly, 0] = ax
+            poly[npoly, 1] = ay
+            poly[npoly, 2] = az
+            npoly += 1
+            # in-order walk of the midpoint tree of segment a -> b
+            sp = 0
+            st_a[0, 0] = ax
+            st_a[0, 1] = ay
+            st_a[0, 2] = az
+            st_b[0, 0] = bx
+            st_b[0, 1] = by
+            st_b[0, 2] = bz
+            sp = 1
+            while sp > 0:
+                sp -= 1
+                a0, a1, a2 = st_a[sp, 0], st_a[sp, 1], st_a[sp, 2]
+                b0, b1, b2 = st_b[sp, 0], st_b[sp, 1], st_b[sp, 2]
+                if b0 == -1:  # an emit marker: a is the point to output
+                    if npoly + 2 > poly.shape[0]:
+                        p2 = np.empty((2 * poly.shape[0], 3), np.int64)
+                        p2[:npoly] = poly[:npoly]
+                        poly = p2
+                    poly[npoly, 0] = a0
+                    poly[npoly, 1] = a1
+                    poly[npoly, 2] = a2
+                    npoly += 1
+                    continue
+                d0, d1, d2 = b0 - a0, b1 - a1, b2 - a2
+                if max(abs(d0), abs(d1), abs(d2)) < 2:
+                    continue
+                m0, m1, m2 = a0 + d0 // 2, a1 + d1 // 2, a2 + d2 // 2
+                if hash_get(ck, cv, _pkey(m0, m1, m2), np.int16(-32768)) == -32768:
+                    continue
+                if sp + 3 > st_a.shape[0]:
+                    s2a = np.empty((2 * st_a.shape[0], 3), np.int64)
+                    s2b = np.empty((2 * st_a.shape[0], 3), np.int64)
+                    s2a[:sp] = st_a[:sp]
+                    s2b[:sp] = st_b[:sp]
+                    st_a, st_b = s2a, s2b
+                # pushed in reverse of the output order: (m, b) last, marker m, then (a, m) on top
+                st_a[sp, 0], st_a[sp, 1], st_a[sp, 2] = m0, m1, m2
+                st_b[sp, 0], st_b[sp, 1], st_b[sp, 2] = b0, b1, b2
+                st_a[sp + 1, 0], st_a[sp + 1, 1], st_a[sp + 1, 2] = m0, m1, m2
+                st_b[sp + 1, 0], st_b[sp + 1, 1], st_b[sp + 1, 2] = -1, -1, -1
+                st_a[sp + 2, 0], st_a[sp + 2, 1], st_a[sp + 2, 2] = a0, a1, a2
+                st_b[sp + 2, 0], st_b[sp + 2, 1], st_b[sp + 2, 2] = m0, m1, m2
+                sp += 3
+        need = 2 if npoly == 4 else npoly
+        if nt + need > cap:
+            while nt + need > cap:
+                cap *= 2
+            t2 = np.empty((cap, 3, 3), np.int64)
+            t2[:nt] = tri[:nt]
+            tri = t2
+            r2 = np.empty(cap, np.int64)
+            r2[:nt] = rect[:nt]
+            rect = r2
+        if npoly == 4:
+            for q in range(2):
+                for c in range(3):
+                    tri[nt, 0, c] = poly[0, c] * FINE
+                    tri[nt, 1, c] = poly[1 + q, c] * FINE
+                    tri[nt, 2, c] = poly[2 + q, c] * FINE
+                rect[nt] = i
+                nt += 1
+        else:
+            cx = cy = cz = np.int64(0)
+            for k in range(4):
+                cx += (origin[i, 0] + corner_off[k, 0] * s) * FINE
+                cy += (origin[i, 1] + corner_off[k, 1] * s) * FINE
+                cz += (origin[i, 2] + corner_off[k, 2] * s) * FINE
+            cx //= 4
+            cy //= 4
+            cz //= 4
+            for q in range(npoly):
+                q2 = (q + 1) % npoly
+                tri[nt, 0, 0], tri[nt, 0, 1], tri[nt, 0, 2] = cx, cy, cz
+                for c in range(3):
+                    tri[nt, 1, c] = poly[q, c] * FINE
+                    tri[nt, 2, c] = poly[q2, c] * FINE
+                rect[nt] = i
+                nt += 1
+    return tri[:nt], rect[:nt]
 
 
 def _regions(poly, rank_of_g, L):
