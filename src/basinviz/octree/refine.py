@@ -481,23 +481,37 @@ class Refiner:
             out.append((rid[m] << 3) | f)
         return np.unique(np.concatenate(out))
 
-    def _patches_of_slots(self, slots) -> np.ndarray:
-        """Patch ids of the box faces the given leaves lie on (a cap depends only on the leaves of
-        its root on that face and the samples on it; a leaf off the face adds no sample to it)."""
+    def _patches_of_targets(self, slots) -> np.ndarray:
+        """Patch ids whose caps a subdivision of the given leaves changes. A cap depends only on
+        the leaves of its root on that box face and the samples on it; new samples lie in the
+        subdivided leaves, so only a leaf on the face adds any, and they reach the patches of the
+        roots its face square touches (closed: a sample on a root's edge is on its perimeter)."""
         f = self.forest
         slots = np.asarray(slots, np.int64)
         if slots.size == 0:
             return np.zeros(0, np.int64)
-        top = 1 << self.max_level
+        N = self.max_level
+        top = 1 << N
         o = f.org[slots].astype(np.int64)
         s = f.size_of(slots)
-        rid = (np.int64(ROOT_LEVEL) << lattice.LEVEL_SHIFT) | self._root_codes(slots)
         out = []
         for face in range(6):
             a, side = face // 2, face % 2
             m = (o[:, a] == 0) if side == 0 else (o[:, a] + s == top)
-            out.append((rid[m] << 3) | face)
-        return np.unique(np.concatenate(out))
+            if not m.any():
+                continue
+            om, sm = o[m], s[m]
+            b, c = [x for x in range(3) if x != a]
+            for db in (-1, 0, 1):  # before, at and after the square along each in-face axis: an
+                for dc in (-1, 0, 1):  # aligned square no larger than a root touches ≤ 3 roots per axis
+                    p = om.copy()
+                    p[:, b] = np.clip(om[:, b] + (db * sm if db > 0 else db), 0, top - 1)
+                    p[:, c] = np.clip(om[:, c] + (dc * sm if dc > 0 else dc), 0, top - 1)
+                    p[:, a] = 0 if side == 0 else top - 1
+                    r = p >> (N - ROOT_LEVEL)
+                    code = lattice.morton_encode(r[:, 0], r[:, 1], r[:, 2])
+                    out.append((((np.int64(ROOT_LEVEL) << lattice.LEVEL_SHIFT) | code) << 3) | face)
+        return np.unique(np.concatenate(out)) if out else np.zeros(0, np.int64)
 
     def _build_patches(self, pids):
         N = self.max_level
@@ -781,7 +795,7 @@ class Refiner:
             removed.append(f.cid[targets[self.emitted[targets]]])
             self.emitted[targets] = False
             remesh.append(nb)
-            roots.append(self._patches_of_slots(np.concatenate([targets, nb])))
+            roots.append(self._patches_of_targets(targets))
             children = f.subdivide(targets, self._classify_lattice)
             self._sync()
             self.emitted[children] = False
