@@ -288,6 +288,7 @@ def test_attractor_glyphs_toggle(page, server):
 def test_clip_removes_the_part_above_the_plane_and_follows_the_position(page, server):
     open_done(page, server, boundary="off")  # without the box faces the model's top edge is clear
     page.uncheck("#showGlyphs")
+    page.uncheck("#capsOn")  # the cut faces' caps (tests/test_browser_view.py) would fill what clipping removes
     full = lit(gl_image(page))
     page.check("#clipOn")
     fracs, tops = {}, {}

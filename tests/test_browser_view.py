@@ -257,6 +257,16 @@ def test_clip_caps_the_cut_basins_in_their_colours(page, server):
         want = _hue_of(palette.rgb(L))[0]
         good += abs((h - want + 180) % 360 - 180) < 20 and s > 0.25
     assert good >= 0.85 * len(samples), (good, len(samples))
+    # caps off: the cut basins are open again (their colour leaves the plane), and the link keeps it
+    page.uncheck("#capsOn")
+    page.wait_for_timeout(300)
+    assert page.evaluate("window.basinviz.scene.caps.labels()") == []
+    img2 = gl_image(page)
+    open_ = sum(abs((_hue_of(img2[int(y), int(x)])[0] - _hue_of(palette.rgb(L))[0] + 180) % 360 - 180) < 20
+                and _hue_of(img2[int(y), int(x)])[1] > 0.25 for (L, _, _), (x, y) in zip(samples, xy))
+    assert open_ < 0.5 * good, (open_, good)
+    assert url_state(page)["slice"]["caps"] == 0
+    page.check("#capsOn")
     # clip off: no caps
     page.uncheck("#clipOn")
     page.wait_for_timeout(300)

@@ -24,7 +24,9 @@ export function composeFigure({ width, height, title, rows, renderView }) {
   ctx.drawImage(canvas, 0, 0, canvas.width, canvas.height, L.view.x, L.view.y, L.view.w, L.view.h);
   const fs = Math.max(12, Math.round(L.title * 0.5));
   const font = (px, w = 400) => `${w} ${px}px "Inter", "Segoe UI", system-ui, sans-serif`;
-  ctx.fillStyle = FG; ctx.font = font(fs, 600); ctx.textBaseline = 'middle';
+  ctx.fillStyle = FG; ctx.textBaseline = 'middle';
+  let tf = fs;  // a long parameter list gets a smaller font (down to 60 %) before it is squeezed
+  do { ctx.font = font(tf, 600); tf -= 1; } while (tf > 0.6 * fs && ctx.measureText(title).width > width - 2 * fs);
   ctx.fillText(title, Math.round(fs * 0.8), Math.round(L.title / 2), width - 2 * fs);
   // scale bar, bottom right of the view
   if (scale) {

@@ -19,7 +19,7 @@ const slice = new SlicePanel($('#slice2d'), legend);
 let ws = null, sid = null;
 let lastBuild = 0, bytesReceived = 0, generation = 0, started = false;
 let progress = { level: 0, classified: 0, triangles: 0, done: false };
-let paused = false, limits = null, domainKey = '';
+let paused = false, limits = null, domainKey = '', figureTitle = '';
 let rateWindow = [];
 const timing = { connected: null, startSent: null, started: null, firstFrame: null, firstSurface: null };
 
@@ -175,6 +175,7 @@ function onJson(m) {
       legend.reset(m.special);
       systems.started(m);
       $('#sysTitle').textContent = `${m.system} · ${Object.entries(m.params || {}).slice(0, 6).map(([k, v]) => `${k}=${+v.toFixed(4)}`).join(' ')}`;
+      figureTitle = `${m.system} · ${Object.entries(m.params || {}).map(([k, v]) => `${k}=${+v.toFixed(4)}`).join(' ')}`;
       progress = { level: 0, classified: 0, triangles: 0, done: false };
       rateWindow = [];
       slice.clear();
@@ -324,13 +325,16 @@ function sliceCoord() {
 if (state.slice) {
   $('#sliceAxis').value = String(state.slice.axis); $('#inSlice').value = String(state.slice.at);
   $('#sliceOn').checked = !!state.slice.on; $('#clipOn').checked = !!state.slice.clip;
+  if (state.slice.caps !== undefined) $('#capsOn').checked = !!state.slice.caps;
 }
 slice.visible = $('#sliceOn').checked;
 scene.setClip($('#clipOn').checked);
+scene.setCaps($('#capsOn').checked);
 $('#inSlice').addEventListener('input', sliceChanged);
 $('#sliceAxis').addEventListener('change', sliceChanged);
 $('#sliceOn').addEventListener('change', () => { slice.visible = $('#sliceOn').checked; sliceChanged(); });
 $('#clipOn').addEventListener('change', () => { scene.setClip($('#clipOn').checked); sliceChanged(); });
+$('#capsOn').addEventListener('change', () => { scene.setCaps($('#capsOn').checked); saveState(); });
 $('#btnFullSlice').addEventListener('click', () => {
   send({ type: 'slice_full', axis: +$('#sliceAxis').value, at: +$('#inSlice').value, res: +$('#sliceRes').value });
   $('#sliceInfo').textContent = 'computing full slice…';
@@ -352,7 +356,7 @@ $('#btnPause').addEventListener('click', () => setPaused(!paused));
 $('#btnShot').addEventListener('click', () => { scene.render(); download(scene.canvas.toDataURL('image/png'), 'basinviz.png'); });
 $('#btnFigure').addEventListener('click', () => {
   const [width, height] = $('#figSize').value.split('x').map(Number);
-  const fig = composeFigure({ width, height, title: $('#sysTitle').textContent, rows: legend.figureRows(),
+  const fig = composeFigure({ width, height, title: figureTitle || $('#sysTitle').textContent, rows: legend.figureRows(),
     renderView: (w, h) => scene.renderImage(w, h) });
   download(fig.toDataURL('image/png'), 'basinviz-figure.png');
 });
@@ -395,7 +399,8 @@ function saveState() {
     ...systems.urlState(),
     settings: settingsFromUi(),
     cam: [p.x, p.y, p.z, t.x, t.y, t.z].map(v => +v.toFixed(4)),
-    slice: { axis: +$('#sliceAxis').value, at: +$('#inSlice').value, on: $('#sliceOn').checked ? 1 : 0, clip: $('#clipOn').checked ? 1 : 0 },
+    slice: { axis: +$('#sliceAxis').value, at: +$('#inSlice').value, on: $('#sliceOn').checked ? 1 : 0, clip: $('#clipOn').checked ? 1 : 0,
+      caps: $('#capsOn').checked ? 1 : 0 },
     boundary: $('#boundaryMode').value,
     glyphs: $('#showGlyphs').checked ? 1 : 0,
     axes: $('#showAxes').checked ? 1 : 0,

@@ -51,6 +51,7 @@ export class BasinScene {
     this.clipPlane = new THREE.Plane(new THREE.Vector3(0, 0, -1), 0);
     this.clipOn = false;
     this.caps = new ClipCaps(this.world, this.scene, this.clipPlane);  // the clipped basins' cut faces
+    this.capsOn = true;
     this.slicePlane = null;
     this.domain = [[-1, -1, -1], [1, 1, 1]];
     this.maxLevel = 8;
@@ -179,7 +180,7 @@ export class BasinScene {
       m.needsUpdate = true;
     }
     if (this.slicePlane) this.slicePlane.material.needsUpdate = true;
-    this.caps.update({ meshes: this.meshes, style: this.style, on: this.clipOn, domain: this.domain,
+    this.caps.update({ meshes: this.meshes, style: this.style, on: this.clipOn && this.capsOn, domain: this.domain,
       axis: this.sliceAxis, pos: this.slicePos });
   }
 
@@ -292,6 +293,9 @@ export class BasinScene {
   }
 
   setClip(on) { this.clipOn = on; this.applyStyle(); }
+
+  /** Caps of the clipped basins on or off (they show only while clipping). */
+  setCaps(on) { this.capsOn = on; this.applyStyle(); }
 
   /** Domain point under a canvas pixel on a visible surface, or null. */
   pick(clientX, clientY) {
