@@ -47,6 +47,7 @@ WRAP = [
     ("basinviz.octree.refine", "check", "consistency"),
     ("basinviz.octree.forest", "Forest.touching", "consistency"),
     ("basinviz.octree.refine", "Refiner._mesh", "mesh"),
+    ("basinviz.octree.refine", "Refiner.soup", "mesh"),
     ("basinviz.octree.refine", "Refiner._build_patches", "caps"),
     ("basinviz.octree.refine", "Refiner._changeset", "changes"),
     ("basinviz.server.refiner_engine", "RefinerEngine.merge", "merge"),

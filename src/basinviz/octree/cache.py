@@ -95,7 +95,8 @@ class HashTable:
             return
         while need > _MAX_LOAD * cap:
             cap *= 2
-        k, v = self.items()
+        m = self.keys_arr != FREE  # rehash in slot order (no sort: the order does not matter)
+        k, v = self.keys_arr[m], self.vals_arr[m]
         self.keys_arr = np.full(cap, FREE, np.int64)
         self.vals_arr = np.zeros(cap, self.dtype)
         self.count = int(hash_put_many(self.keys_arr, self.vals_arr, k, v))
