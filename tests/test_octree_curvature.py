@@ -8,7 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from basinviz.octree import Refiner
-from basinviz.octree.refine import _vector_areas
+from basinviz.octree.curvature import vector_areas as _vector_areas
 from basinviz.systems import system, system_from_expressions
 
 BOX = ((-1.0, -1.0, -1.0), (1.0, 1.0, 1.0))

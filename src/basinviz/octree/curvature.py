@@ -1,0 +1,163 @@
+"""Heuristic curvature estimate of binary leaves (§3.1.1), from per-leaf vector areas.
+
+Representative normal of a binary leaf: the normalised sum of the area-weighted normals of the
+discrete surface over the leaf and its touching binary leaves of the same label pair (what summing
+the vertex normals of the leaf's vertices gathers, since those normals take their triangles from
+every incident cell). Per leaf only the *vector area* ``Σ ½ (b−a)×(c−a)`` of its piece is stored
+(:func:`vector_areas`); it depends only on the piece's boundary loops, not on the triangulation.
+The estimate is the **maximum** angle between a leaf's representative normal and those of its
+touching surface leaves (the paper says "minimum"; see :mod:`.refine` for why the maximum is what
+a threshold means). A leaf without a normal or without such neighbours counts as infinitely curved.
+
+Cost: the 26 neighbour probes of a leaf (node hash, :func:`.forest.locate_adjacent`) dominate;
+representative normals are memoised within a call (``rep``/``stamp`` are scratch kept by the
+caller across calls, valid where ``stamp == tick``), so a call costs only its own leaves and their
+neighbours. (Keeping each leaf's neighbour list as well, so a candidate already met as a
+neighbour skips its 26 probes, measured 5 % slower on Game3D L7: the probes of the neighbours'
+normals, recomputed in every call, are the cost.)
+"""
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from .forest import locate_adjacent
+
+
+@njit(cache=True)
+def vector_areas(tris, offsets, front, back, out):
+    """Vector area of each cell's surface piece, ``Σ ½ (b−a)×(c−a)``, oriented towards the higher
+    label of each triangle. It depends only on the piece's boundary loops (Stokes), so the
+    triangulation of a cell — MC table or transition fan — does not change it."""
+    for c in range(offsets.shape[0] - 1):
+        sx = 0.0
+        sy = 0.0
+        sz = 0.0
+        for t in range(offsets[c], offsets[c + 1]):
+            ax = np.float64(tris[t, 1, 0] - tris[t, 0, 0])
+            ay = np.float64(tris[t, 1, 1] - tris[t, 0, 1])
+            az = np.float64(tris[t, 1, 2] - tris[t, 0, 2])
+            bx = np.float64(tris[t, 2, 0] - tris[t, 0, 0])
+            by = np.float64(tris[t, 2, 1] - tris[t, 0, 1])
+            bz = np.float64(tris[t, 2, 2] - tris[t, 0, 2])
+            sg = 0.5 if front[t] > back[t] else -0.5
+            sx += sg * (ay * bz - az * by)
+            sy += sg * (az * bx - ax * bz)
+            sz += sg * (ax * by - ay * bx)
+        out[c, 0] = sx
+        out[c, 1] = sy
+        out[c, 2] = sz
+
+
+@njit(cache=True)
+def _near(i, ax, ay, az, org, lev, N, nk, nv):
+    """The leaf just outside face/edge/corner ``(ax, ay, az) ∈ {0,1,2}³`` of leaf ``i`` (at most one
+    level finer; ``-1`` if none or finer)."""
+    s = np.int64(1) << (N - lev[i])
+    x = org[i, 0] + (-1, 0, s)[ax] + (ax == 1) * (s // 2)
+    y = org[i, 1] + (-1, 0, s)[ay] + (ay == 1) * (s // 2)
+    z = org[i, 2] + (-1, 0, s)[az] + (az == 1) * (s // 2)
+    j = locate_adjacent(x, y, z, np.int64(lev[i]), N, nk, nv)
+    return j if j != i else -1
+
+
+@njit(cache=True)
+def _rep_normal(i, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, nb):
+    """Representative normal of binary leaf ``i`` (§3.1.1), memoised in ``rep`` (valid where
+    ``stamp == tick``): the normalised sum of the area-weighted normals of the discrete surface
+    over the leaf and its touching binary leaves of the same label pair (the vertex normals of the
+    leaf's vertices gather their triangles from all incident cells); zero when the leaf has no
+    surface yet. Writes those neighbours to ``nb`` and returns their number."""
+    m = 0
+    l0 = lab[i, 0]
+    l1 = lab[i, 1]
+    for ax in range(3):
+        for ay in range(3):
+            for az in range(3):
+                if ax == 1 and ay == 1 and az == 1:
+                    continue
+                j = _near(i, ax, ay, az, org, lev, N, nk, nv)
+                if j < 0 or kind[j] != 1 or lab[j, 0] != l0 or lab[j, 1] != l1:
+                    continue
+                nb[m] = j
+                m += 1
+    if stamp[i] == tick:
+        return m
+    stamp[i] = tick
+    a = area[i]
+    rep[i, 0] = 0.0
+    rep[i, 1] = 0.0
+    rep[i, 2] = 0.0
+    if a[0] == 0 and a[1] == 0 and a[2] == 0:
+        return m
+    sx = np.float64(a[0])
+    sy = np.float64(a[1])
+    sz = np.float64(a[2])
+    for q in range(m):
+        j = nb[q]
+        sx += area[j, 0]
+        sy += area[j, 1]
+        sz += area[j, 2]
+    ln = np.sqrt(sx * sx + sy * sy + sz * sz)
+    if ln > 0:
+        rep[i, 0] = sx / ln
+        rep[i, 1] = sy / ln
+        rep[i, 2] = sz / ln
+    return m
+
+
+@njit(cache=True)
+def _best_cos(i, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, nb, nb2, threshold):
+    """Smallest cosine between leaf ``i``'s representative normal and those of its touching
+    binary leaves with the same label pair (2.0: no normal or no such neighbour); stops at the
+    first neighbour whose angle reaches ``threshold`` degrees (``inf``: never stops)."""
+    m = _rep_normal(i, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, nb)
+    n0 = rep[i, 0]
+    n1 = rep[i, 1]
+    n2 = rep[i, 2]
+    if n0 == 0 and n1 == 0 and n2 == 0:
+        return 2.0
+    best = 2.0
+    for q in range(m):
+        j = nb[q]
+        if stamp[j] != tick:
+            _rep_normal(j, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, nb2)
+        if rep[j, 0] == 0 and rep[j, 1] == 0 and rep[j, 2] == 0:
+            continue
+        d = np.float64(n0) * rep[j, 0] + np.float64(n1) * rep[j, 1] + np.float64(n2) * rep[j, 2]
+        d = min(1.0, max(-1.0, d))
+        if d < best:
+            best = d
+            if np.degrees(np.arccos(d)) >= threshold:
+                break
+    return best
+
+
+@njit(cache=True)
+def curvature(slots, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick):
+    """Largest angle (degrees) between a binary leaf's representative normal and those of its
+    touching binary leaves with the same label pair; ``inf`` without a normal (not meshed yet) or
+    without such neighbours (a closed piece inside the cell). ``rep``/``stamp`` are scratch kept
+    by the caller across calls (a new ``tick`` per call), so a call costs only its own leaves."""
+    out = np.zeros(slots.shape[0])
+    nb = np.empty(26, np.int64)
+    nb2 = np.empty(26, np.int64)
+    for k in range(slots.shape[0]):
+        best = _best_cos(slots[k], org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, nb, nb2, np.inf)
+        out[k] = np.degrees(np.arccos(best)) if best <= 1.0 else np.inf
+    return out
+
+
+@njit(cache=True)
+def curved(slots, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, threshold):
+    """``curvature(...) >= threshold`` without finishing a leaf once one neighbour's angle reaches
+    the threshold (the angle is monotone in the cosine, so the answer is the same)."""
+    out = np.zeros(slots.shape[0], np.bool_)
+    nb = np.empty(26, np.int64)
+    nb2 = np.empty(26, np.int64)
+    for k in range(slots.shape[0]):
+        best = _best_cos(slots[k], org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, nb, nb2, threshold)
+        out[k] = best > 1.0 or np.degrees(np.arccos(best)) >= threshold  # no neighbour normal: inf
+    return out
+
+
