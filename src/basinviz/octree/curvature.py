@@ -11,10 +11,12 @@ a threshold means). A leaf without a normal or without such neighbours counts as
 
 Cost: the 26 neighbour probes of a leaf (node hash, :func:`.forest.locate_adjacent`) dominate;
 representative normals are memoised within a call (``rep``/``stamp`` are scratch kept by the
-caller across calls, valid where ``stamp == tick``), so a call costs only its own leaves and their
-neighbours. (Keeping each leaf's neighbour list as well, so a candidate already met as a
-neighbour skips its 26 probes, measured 5 % slower on Game3D L7: the probes of the neighbours'
-normals, recomputed in every call, are the cost.)
+caller, valid where ``stamp == tick``) and across calls while nothing near a leaf changed: the
+caller :func:`mark`\ s every leaf it subdivides or re-meshes on a coarse grid of modification
+stamps, and a normal computed at a stamp older than every grid cell around its leaf is reused
+(:func:`_kept`); so a neighbour's normal is not recomputed by every call. (Keeping each leaf's
+neighbour list as well, so a candidate already met as a neighbour skips its 26 probes, measured
+5 % slower on Game3D L7.)
 """
 from __future__ import annotations
 
@@ -62,12 +64,64 @@ def _near(i, ax, ay, az, org, lev, N, nk, nv):
 
 
 @njit(cache=True)
-def _rep_normal(i, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, nb):
-    """Representative normal of binary leaf ``i`` (§3.1.1), memoised in ``rep`` (valid where
-    ``stamp == tick``): the normalised sum of the area-weighted normals of the discrete surface
-    over the leaf and its touching binary leaves of the same label pair (the vertex normals of the
-    leaf's vertices gather their triangles from all incident cells); zero when the leaf has no
-    surface yet. Writes those neighbours to ``nb`` and returns their number."""
+def mark(slots, org, lev, N, gmod, gsh, E):
+    """Record that leaves ``slots`` (their closed boxes) change now: grid cells of edge ``2^gsh``
+    overlapping them get modification stamp ``E``."""
+    G = np.int64(1) << (N - gsh)
+    for k in range(slots.shape[0]):
+        i = slots[k]
+        s = np.int64(1) << (N - lev[i])
+        x0, y0, z0 = org[i, 0] >> gsh, org[i, 1] >> gsh, org[i, 2] >> gsh
+        x1 = min((org[i, 0] + s) >> gsh, G - 1)
+        y1 = min((org[i, 1] + s) >> gsh, G - 1)
+        z1 = min((org[i, 2] + s) >> gsh, G - 1)
+        for cx in range(x0, x1 + 1):
+            for cy in range(y0, y1 + 1):
+                for cz in range(z0, z1 + 1):
+                    gmod[(cx * G + cy) * G + cz] = E
+
+
+@njit(cache=True)
+def _kept(i, org, lev, N, epoch, gmod, gsh):
+    """Leaf ``i``'s normal, computed at stamp ``epoch[i]``, is still exact: no leaf touching it (nor
+    itself) changed since — no grid cell overlapping its box grown by one lattice unit has a newer
+    modification stamp (a changed leaf touching it shares a point with that grown box)."""
+    e = epoch[i]
+    if e == 0:
+        return False
+    G = np.int64(1) << (N - gsh)
+    top = np.int64(1) << N
+    s = np.int64(1) << (N - lev[i])
+    x0 = max(org[i, 0] - 1, 0) >> gsh
+    y0 = max(org[i, 1] - 1, 0) >> gsh
+    z0 = max(org[i, 2] - 1, 0) >> gsh
+    x1 = min(min(org[i, 0] + s + 1, top) >> gsh, G - 1)
+    y1 = min(min(org[i, 1] + s + 1, top) >> gsh, G - 1)
+    z1 = min(min(org[i, 2] + s + 1, top) >> gsh, G - 1)
+    for cx in range(x0, x1 + 1):
+        for cy in range(y0, y1 + 1):
+            for cz in range(z0, z1 + 1):
+                if gmod[(cx * G + cy) * G + cz] >= e:
+                    return False
+    return True
+
+
+@njit(cache=True)
+def _rep_normal(i, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, memo, nb, need):
+    """Representative normal of binary leaf ``i`` (§3.1.1), memoised in ``rep``: valid where
+    ``stamp == tick`` (this call) or, across calls, while :func:`_kept` holds (``memo`` = (epoch
+    per leaf, modification grid, its shift, current stamp)). The normalised sum of the
+    area-weighted normals of the discrete surface over the leaf and its touching binary leaves of
+    the same label pair (the vertex normals of the leaf's vertices gather their triangles from all
+    incident cells); zero when the leaf has no surface yet. With ``need`` (or when the normal is
+    computed) writes those neighbours to ``nb`` and returns their number, else returns -1."""
+    epoch, gmod, gsh, E = memo
+    known = stamp[i] == tick
+    if not known and _kept(i, org, lev, N, epoch, gmod, gsh):
+        stamp[i] = tick
+        known = True
+    if known and not need:
+        return -1
     m = 0
     l0 = lab[i, 0]
     l1 = lab[i, 1]
@@ -81,9 +135,10 @@ def _rep_normal(i, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, nb):
                     continue
                 nb[m] = j
                 m += 1
-    if stamp[i] == tick:
+    if known:
         return m
     stamp[i] = tick
+    epoch[i] = E
     a = area[i]
     rep[i, 0] = 0.0
     rep[i, 1] = 0.0
@@ -107,11 +162,11 @@ def _rep_normal(i, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, nb):
 
 
 @njit(cache=True)
-def _best_cos(i, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, nb, nb2, threshold):
+def _best_cos(i, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, memo, nb, nb2, threshold):
     """Smallest cosine between leaf ``i``'s representative normal and those of its touching
     binary leaves with the same label pair (2.0: no normal or no such neighbour); stops at the
     first neighbour whose angle reaches ``threshold`` degrees (``inf``: never stops)."""
-    m = _rep_normal(i, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, nb)
+    m = _rep_normal(i, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, memo, nb, True)
     n0 = rep[i, 0]
     n1 = rep[i, 1]
     n2 = rep[i, 2]
@@ -121,7 +176,7 @@ def _best_cos(i, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, nb, nb2
     for q in range(m):
         j = nb[q]
         if stamp[j] != tick:
-            _rep_normal(j, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, nb2)
+            _rep_normal(j, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, memo, nb2, False)
         if rep[j, 0] == 0 and rep[j, 1] == 0 and rep[j, 2] == 0:
             continue
         d = np.float64(n0) * rep[j, 0] + np.float64(n1) * rep[j, 1] + np.float64(n2) * rep[j, 2]
@@ -134,7 +189,7 @@ def _best_cos(i, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, nb, nb2
 
 
 @njit(cache=True)
-def curvature(slots, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick):
+def curvature(slots, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, memo):
     """Largest angle (degrees) between a binary leaf's representative normal and those of its
     touching binary leaves with the same label pair; ``inf`` without a normal (not meshed yet) or
     without such neighbours (a closed piece inside the cell). ``rep``/``stamp`` are scratch kept
@@ -143,20 +198,20 @@ def curvature(slots, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick):
     nb = np.empty(26, np.int64)
     nb2 = np.empty(26, np.int64)
     for k in range(slots.shape[0]):
-        best = _best_cos(slots[k], org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, nb, nb2, np.inf)
+        best = _best_cos(slots[k], org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, memo, nb, nb2, np.inf)
         out[k] = np.degrees(np.arccos(best)) if best <= 1.0 else np.inf
     return out
 
 
 @njit(cache=True)
-def curved(slots, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, threshold):
+def curved(slots, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, memo, threshold):
     """``curvature(...) >= threshold`` without finishing a leaf once one neighbour's angle reaches
     the threshold (the angle is monotone in the cosine, so the answer is the same)."""
     out = np.zeros(slots.shape[0], np.bool_)
     nb = np.empty(26, np.int64)
     nb2 = np.empty(26, np.int64)
     for k in range(slots.shape[0]):
-        best = _best_cos(slots[k], org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, nb, nb2, threshold)
+        best = _best_cos(slots[k], org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, memo, nb, nb2, threshold)
         out[k] = best > 1.0 or np.degrees(np.arccos(best)) >= threshold  # no neighbour normal: inf
     return out
 

@@ -51,7 +51,7 @@ from ..lattice import ROOT_LEVEL, _spread3
 from .cache import MISSING, HashTable, LabelCache, hash_get
 from .changes import ChangeSet, Model
 from .consistency import check
-from .curvature import curvature, curved, vector_areas
+from .curvature import curvature, curved, mark, vector_areas
 from .forest import Forest, locate_one
 
 _ALPHA = np.array([0.8191725133961645, 0.6710436067037893, 0.5497004779019703])  # R3 sequence (Roberts)
@@ -194,6 +194,10 @@ class Refiner:
         self.normal = np.zeros((0, 3), np.float32)
         self._rep = np.zeros((0, 3), np.float32)  # curvature scratch, see curvature_of
         self._stamp = np.zeros(0, np.int32)
+        self._epoch = np.zeros(0, np.int32)  # modification stamp at which each leaf's normal was computed
+        self._gsh = N - min(N, 7)  # modification grid (≤ 128³ cells) for the normals kept across calls
+        self._gmod = np.zeros(1 << (3 * (N - self._gsh)), np.int32)
+        self._E = 1
         self._tick = 0
         self.emitted = np.zeros(0, bool)
         self.ntri = np.zeros(0, np.int32)
@@ -314,6 +318,7 @@ class Refiner:
         if self.settings.curvature > 0:
             va = np.zeros((len(slots), 3))
             vector_areas(tris, off, np.asarray(res.front, np.int16), np.asarray(res.back, np.int16), va)
+            self._changed(slots)
             self.normal[slots] = va
         if normals_only:
             return None
@@ -527,7 +532,7 @@ class Refiner:
         self._sync()
         self._scratch()
         return curvature(slots, f.org, f.lev, f.kind, f.lab, self.normal, N, f.nodes.keys_arr, f.nodes.vals_arr,
-                         self._rep, self._stamp, self._tick)
+                         self._rep, self._stamp, self._tick, self._memo())
 
     def _curved(self, slots) -> np.ndarray:
         """``curvature_of(slots) >= curvature`` (§3.1.1), stopping at the first neighbour over it."""
@@ -536,16 +541,39 @@ class Refiner:
         self._sync()
         self._scratch()
         return curved(slots, f.org, f.lev, f.kind, f.lab, self.normal, self.max_level, f.nodes.keys_arr,
-                      f.nodes.vals_arr, self._rep, self._stamp, self._tick, self.settings.curvature)
+                      f.nodes.vals_arr, self._rep, self._stamp, self._tick, self._memo(), self.settings.curvature)
 
     def _scratch(self) -> None:
-        """Curvature scratch at least as long as the slot arrays, with a fresh stamp value."""
+        """Curvature scratch at least as long as the slot arrays (kept normals carried over), with a
+        fresh stamp value."""
         n = self.normal.shape[0]
-        if self._rep.shape[0] < n or self._tick >= np.iinfo(np.int32).max:
-            self._rep = np.zeros((n, 3), np.float32)
-            self._stamp = np.zeros(n, np.int32)
+        if self._tick >= np.iinfo(np.int32).max:
+            self._stamp[:] = 0
             self._tick = 0
+        if self._rep.shape[0] < n:
+            k = self._rep.shape[0]
+            for name, shape, dt in (("_rep", (n, 3), np.float32), ("_stamp", (n,), np.int32),
+                                    ("_epoch", (n,), np.int32)):
+                new = np.zeros(shape, dt)
+                new[:k] = getattr(self, name)[:k]
+                setattr(self, name, new)
         self._tick += 1
+
+    def _memo(self):
+        """The curvature kernels' memo across calls (see :mod:`.curvature`)."""
+        return (self._epoch, self._gmod, np.int64(self._gsh), np.int32(self._E))
+
+    def _changed(self, slots) -> None:
+        """Leaves ``slots`` are subdivided or re-meshed now: normals computed near them are stale."""
+        if self.settings.curvature > 0 and len(slots):
+            f = self.forest
+            if self._E >= np.iinfo(np.int32).max - 1:  # stamps exhausted: forget every kept normal
+                self._gmod[:] = 0
+                self._epoch[:] = 0
+                self._E = 1
+            mark(np.ascontiguousarray(slots, np.int64), f.org, f.lev, self.max_level, self._gmod,
+                 np.int64(self._gsh), np.int32(self._E))
+            self._E += 1
 
     def _probe(self, slots) -> np.ndarray:
         """Probe simple leaves (missed-parts guard); returns probe points (lattice) that disagree."""
@@ -660,6 +688,7 @@ class Refiner:
             self.emitted[targets] = False
             remesh.append(nb)
             roots.append(self._patches_of_targets(targets))
+            self._changed(targets)
             children = f.subdivide(targets, self._classify_lattice)
             self._sync()
             self.emitted[children] = False
