@@ -16,7 +16,8 @@ caller :func:`mark`\ s every leaf it subdivides or re-meshes on a coarse grid of
 stamps, and a normal computed at a stamp older than every grid cell around its leaf is reused
 (:func:`_kept`); so a neighbour's normal is not recomputed by every call. (Keeping each leaf's
 neighbour list as well, so a candidate already met as a neighbour skips its 26 probes, measured
-5 % slower on Game3D L7.)
+5 % slower on Game3D L7; keeping a leaf's "flat" answer while nothing changed within reach of its
+neighbours' normals gave no measurable gain at L8: those answers rarely outlive a pass.)
 """
 from __future__ import annotations
 
