@@ -29,6 +29,12 @@ def test_cli_mesh_edge_search_and_glb(tmp_path, capsys):
     text = capsys.readouterr().out
     assert "triangles" in text and "extra classifications" in text
     assert len(trimesh.load(out).geometry) >= 2
+    # the GLB names the system, its parameters and attractors in the scene's glTF extras
+    from test_mesh_export import glb_json
+
+    ex = glb_json(out.read_bytes())["scenes"][0]["extras"]
+    assert ex["system"] == "game3d" and ex["parameters"]["mu1"] == 2.0 and ex["variables"] == ["q1", "q2", "q3"]
+    assert ex["attractors"] and all(a["name"] for a in ex["attractors"])
 
 
 def test_cli_mesh_errors(tmp_path, capsys):

@@ -181,6 +181,7 @@ def _cmd_mesh(args) -> int:
 
     from .classify import classify
     from .mesh import export_mesh, extract
+    from .mesh.export import spec_metadata
 
     _out_kind(args.out, ("ply", "glb", "obj"))
     if not 1 <= args.res <= 1024:
@@ -204,7 +205,7 @@ def _cmd_mesh(args) -> int:
     m = extract(c.labels.reshape(n + 1, n + 1, n + 1), lo=lo, hi=hi, smoothing=args.smoothing,
                 edge_search=args.edge_search, classify_points=classify_points, threads=args.threads)
     t2 = time.perf_counter()
-    export_mesh(m, args.out, catalog=c.catalog)
+    export_mesh(m, args.out, catalog=c.catalog, metadata=spec_metadata(spec, c.catalog))
     t3 = time.perf_counter()
     kinds = np.bincount(m.kind, minlength=3)
     info = {"system": spec.name, "params": dict(spec.values), "res": n, "out": args.out, "triangles": m.n_faces,
@@ -295,13 +296,14 @@ def _cmd_compute(args) -> int:
 def _cmd_export(args) -> int:
     """Write the current model of a .bvz as PLY/GLB/OBJ (octree-core engineer)."""
     from .mesh import export_mesh
+    from .mesh.export import spec_metadata
     from .octree import bvz
     from .octree.export import model_mesh
 
     _out_kind(args.out, ("ply", "glb", "obj"))
     r = bvz.load(args.file)
     m = model_mesh(r)
-    export_mesh(m, args.out, catalog=r.catalog)
+    export_mesh(m, args.out, catalog=r.catalog, metadata=spec_metadata(r.spec, r.catalog))
     print(f"wrote {args.out}: {m.n_faces:,} triangles, {m.n_vertices:,} vertices (level {r.max_level})",
           file=sys.stderr)
     return 0

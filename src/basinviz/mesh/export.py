@@ -49,6 +49,16 @@ def label_names(labels, catalog=None) -> dict[int, str]:
     return out
 
 
+def spec_metadata(spec, catalog=None) -> dict:
+    """GLB scene ``extras`` of a system spec (duck-typed: name, kind, param_values, domain, variables) and
+    the attractors of an ``AttractorCatalog``."""
+    atts = getattr(catalog, "attractors", None) or []
+    return {"generator": "basinviz", "system": spec.name, "kind": spec.kind,
+            "parameters": {k: float(v) for k, v in spec.param_values.items()},
+            "domain": [[float(v) for v in b] for b in spec.domain], "variables": list(spec.variables),
+            "attractors": [{"label": int(a.id), "kind": a.kind, "name": a.describe(), "color": a.color} for a in atts]}
+
+
 def _trimesh(mesh):
     import trimesh
 
