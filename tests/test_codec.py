@@ -731,9 +731,9 @@ def test_server_merge_keeps_optional_samples(sessions):
 
 
 def test_stream_leaves_unchanged_cells_and_patches_out(sessions):
-    """The refiner re-meshes every neighbour of a refined cell and re-lists every patch of a
-    touched box face; the stream sends only what changed since it last sent it: fewer bytes, the
-    client's model is the same."""
+    """The refiner re-meshes every neighbour of a refined cell (and re-lists the caps of every root
+    a refined leaf's face square touches); the stream sends only what changed since it last sent
+    it: fewer bytes, the client's model is the same."""
     _, css = sessions["game3d_c20"]
     full, skip = codec.ChangesEncoder(skip_unchanged=False), codec.ChangesEncoder()
     c_full, c_skip, replay = codec.ClientModel(), codec.ClientModel(), Model()
@@ -748,7 +748,8 @@ def test_stream_leaves_unchanged_cells_and_patches_out(sessions):
         c_full.feed(m1)
         c_skip.feed(m2)
         replay.apply(cs)
-    assert skipped > 0 and cskipped > 0 and n_skip < 0.9 * n_full
+    # 0.91 of the bytes since the refiner stopped re-listing caps a step cannot change (0.79 before)
+    assert skipped > 0 and cskipped > 0 and n_skip < 0.94 * n_full
     for a, b, c in zip(c_skip.arrays(), c_full.arrays(), replay.soup()):
         np.testing.assert_array_equal(a, b)
         np.testing.assert_array_equal(a, c)

@@ -12,7 +12,7 @@ a threshold means). A leaf without a normal or without such neighbours counts as
 Cost: the 26 neighbour probes of a leaf (node hash, :func:`.forest.locate_adjacent`) dominate;
 representative normals are memoised within a call (``rep``/``stamp`` are scratch kept by the
 caller, valid where ``stamp == tick``) and across calls while nothing near a leaf changed: the
-caller :func:`mark`\ s every leaf it subdivides or re-meshes on a coarse grid of modification
+caller marks (:func:`mark`) every leaf it subdivides or re-meshes on a coarse grid of modification
 stamps, and a normal computed at a stamp older than every grid cell around its leaf is reused
 (:func:`_kept`); so a neighbour's normal is not recomputed by every call. (Keeping each leaf's
 neighbour list as well, so a candidate already met as a neighbour skips its 26 probes, measured
