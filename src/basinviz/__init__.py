@@ -1,27 +1,39 @@
 """basinviz — see the basins of attraction of 3D dynamical systems.
 
-Public API (curated): ``system``, ``system_from_expressions``, ``list_systems``,
-``classify``, ``slice``. Heavier stages (mesh, octree, codec, server) are imported
-from their subpackages.
+Public API (curated, lazy: importing basinviz compiles nothing)::
+
+    system(name, **params), system_from_expressions(text, ...), list_systems()
+    classify(spec, points)              -> Classification(labels, catalog, status)
+    slice(spec, axis=, at=, res=)       -> SliceResult (a full cutting plane, §4)
+    compute(spec, level=, curvature=)   -> ComputeResult (.fractions, .catalog, .mesh(), .save(path))
+
+Each result has a ``status`` (unresolved share, label −2); more than 1 % unresolved warns with
+:class:`UnresolvedWarning` naming the likely cause and the setting to change. Heavier stages
+(mesh, octree, codec, server) are imported from their subpackages.
 """
 from __future__ import annotations
 
 __version__ = "0.1.0"
 
-__all__ = ["system", "system_from_expressions", "list_systems", "classify", "slice"]
+__all__ = ["system", "system_from_expressions", "list_systems", "classify", "slice", "compute", "ComputeResult",
+           "SystemSpec", "ClassifierSettings", "UnresolvedWarning"]
+
+_FROM = {
+    "system": "systems", "system_from_expressions": "systems", "list_systems": "systems",
+    "SystemSpec": "systems", "ClassifierSettings": "systems",
+    "classify": "api", "slice": "api", "compute": "api", "ComputeResult": "api",
+    "UnresolvedWarning": "classify.status",
+}
 
 
 def __getattr__(name):  # lazy: importing basinviz stays cheap (no numba compile)
-    if name in ("system", "system_from_expressions", "list_systems"):
-        from . import systems
+    mod = _FROM.get(name)
+    if mod is None:
+        raise AttributeError(f"module 'basinviz' has no attribute {name!r}")
+    import importlib
 
-        return getattr(systems, name)
-    if name == "classify":
-        from .classify import classify
+    return getattr(importlib.import_module(f".{mod}", __name__), name)
 
-        return classify
-    if name == "slice":
-        from .classify.slices import slice as _slice
 
-        return _slice
-    raise AttributeError(name)
+def __dir__():
+    return sorted(set(__all__) | {"__version__"})

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 
 
@@ -30,10 +31,49 @@ def _parse_params(items) -> dict[str, float]:
     return out
 
 
+def _parse_settings(items) -> dict:
+    """``--set NAME=VALUE`` classifier settings (``systems.ClassifierSettings`` validates them)."""
+    out = {}
+    for item in items or ():
+        name, sep, value = item.partition("=")
+        if not sep or not name.strip():
+            raise CliError(f"--set expects NAME=VALUE (e.g. max_iter=20000), got {item!r}")
+        try:
+            v = int(value)
+        except ValueError:
+            try:
+                v = float(value)
+            except ValueError:
+                raise CliError(f"--set {name.strip()}: {value!r} is not a number") from None
+        out[name.strip()] = v
+    return out
+
+
 def _spec_from_args(args):
     from . import systems
 
-    return systems.system(args.system, **_parse_params(args.param))
+    if args.system.lower().endswith(".bvz"):
+        from .octree import bvz
+
+        if not os.path.exists(args.system):
+            raise CliError(f"{args.system!r}: no such file")
+        spec = bvz.load(args.system).spec
+        if args.param:
+            spec = spec.with_params(**_parse_params(args.param))
+    else:
+        spec = systems.system(args.system, **_parse_params(args.param))
+    settings = _parse_settings(getattr(args, "set", None))
+    if settings:
+        if "max_iter" in settings and isinstance(settings.get("max_iter"), float):
+            raise CliError("--set max_iter: must be a positive integer")
+        spec = spec.with_settings(**settings)
+    return spec
+
+
+def _status_out(command: str, status) -> None:
+    """The honest status (classify.status): a warning line on stderr above 1 % unresolved."""
+    if status is not None and status.warn:
+        print(f"basinviz {command}: warning: {status.message}", file=sys.stderr)
 
 
 def _executor(args):
@@ -81,9 +121,23 @@ def _summary(spec, labels, catalog) -> dict:
         "params": dict(spec.values),
         "shape": list(labels.shape),
         "fractions": {str(int(v)): float(c) / labels.size for v, c in zip(vals, cnt)},
-        "attractors": [{"id": a.id, "kind": a.kind, "period": a.period, "points": a.points.tolist(),
-                        "color": a.color} for a in catalog.attractors],
+        "attractors": _attractors(catalog),
     }
+
+
+def _attractors(catalog) -> list[dict]:
+    if catalog is None:
+        return []
+    return [{"id": a.id, "kind": a.kind, "period": a.period, "points": a.points[:64].tolist(), "color": a.color,
+             "description": a.describe()} for a in catalog.attractors]
+
+
+def _cli_status(spec, labels, catalog):
+    from .classify.status import unresolved_status
+
+    if spec.kind == "field":
+        return None
+    return unresolved_status(spec, labels, n_attractors=len(catalog) if catalog is not None else None, how="cli")
 
 
 def _out_kind(path: str, allowed) -> str:
@@ -109,7 +163,12 @@ def _cmd_slice(args) -> int:
 
     kind = _out_kind(args.out, ("npy", "png"))
     spec = _spec_from_args(args)
-    with _Progress(f"{spec.name} slice {args.axis}={args.at:g}") as prog:
+    a = "xyz".index(args.axis)
+    lo, hi = spec.domain
+    if not lo[a] <= args.at <= hi[a]:
+        raise CliError(f"--at {args.at:g}: outside the domain of {spec.name} on {args.axis} "
+                       f"({spec.variables[a]}): [{lo[a]:g}, {hi[a]:g}]")
+    with _Progress(f"{spec.name} slice {spec.variables[a]}={args.at:g}") as prog:
         res = classify_slice(spec, axis=args.axis, at=args.at, extent=args.extent, res=args.res,
                              res_v=args.res_v, threads=args.threads, executor=_executor(args), progress=prog)
     if kind == "npy":
@@ -118,10 +177,14 @@ def _cmd_slice(args) -> int:
         from .render import save_slice_png
 
         save_slice_png(res, args.out, title=f"{spec.name}  {res.name_axis} = {args.at:g}")
+    status = _cli_status(spec, res.labels, res.catalog)
+    _status_out("slice", status)
     if args.json:
         d = _summary(spec, res.labels, res.catalog)
         d.update(axis=res.axis, at=res.at, u=[float(res.u[0]), float(res.u[-1])], v=[float(res.v[0]), float(res.v[-1])],
                  out=args.out)
+        if status is not None:
+            d["unresolved"] = status.to_dict()
         print(json.dumps(d, indent=2))
     else:
         print(f"wrote {args.out} ({res.labels.shape[1]}x{res.labels.shape[0]}, {len(res.catalog)} attractors)",
@@ -147,8 +210,13 @@ def _cmd_classify(args) -> int:
     with _Progress(f"{spec.name} classify") as prog:
         c = classify(spec, pts.astype(np.float64), threads=args.threads, executor=_executor(args), progress=prog)
     np.save(args.out, c.labels)
+    status = _cli_status(spec, c.labels, c.catalog)
+    _status_out("classify", status)
     if args.json:
-        print(json.dumps(_summary(spec, c.labels, c.catalog), indent=2))
+        d = _summary(spec, c.labels, c.catalog)
+        if status is not None:
+            d["unresolved"] = status.to_dict()
+        print(json.dumps(d, indent=2))
     return 0
 
 
@@ -166,7 +234,9 @@ def _cmd_systems(args) -> int:
         print(json.dumps(out, indent=2))
         return 0
     for s in out:
+        dom = " x ".join(f"{v} [{lo:g}, {hi:g}]" for v, lo, hi in zip(s["variables"], *s["domain"]))
         print(f"{s['name']}  ({s['kind']}; variables {', '.join(s['variables'])})")
+        print(f"    domain   {dom}")
         for p in s["params"]:
             print(f"    {p['name']:<8} = {p['value']:<10g} range [{p['lo']:g}, {p['hi']:g}]")
         if s["aliases"]:
@@ -212,6 +282,10 @@ def _cmd_mesh(args) -> int:
             "labels": [int(v) for v in np.unique(c.labels)],
             "extra_classifications": int(m.stats.get("extra_classifications", 0)),
             "seconds": {"classify": round(t1 - t0, 3), "mesh": round(t2 - t1, 3), "export": round(t3 - t2, 3)}}
+    status = _cli_status(spec, c.labels, c.catalog)
+    _status_out("mesh", status)
+    if status is not None:
+        info["unresolved"] = status.to_dict()
     if args.json:
         print(json.dumps(info, indent=2))
     else:
@@ -224,7 +298,6 @@ def _cmd_mesh(args) -> int:
 
 def _cmd_compute(args) -> int:
     """Adaptive octree refinement (§3) to --level; optional .bvz output (octree-core engineer)."""
-    import os
     import resource
     import time
 
@@ -281,7 +354,13 @@ def _cmd_compute(args) -> int:
             "seconds": round(secs, 3), "peak_memory_bytes": int(peak),
             "octree_state_bytes": int(s["memory_bytes"]),
             "probe_hits": s["probe_hits"], "out": os.path.abspath(args.out) if args.out else None,
-            "interrupted": interrupted}
+            "interrupted": interrupted,
+            "fractions": {str(k): float(v) for k, v in sorted(r.forest.label_volumes().items())},
+            "attractors": _attractors(r.catalog)}
+    status = _cli_status(spec, r.forest.cache.items()[1], r.catalog)
+    _status_out("compute", status)
+    if status is not None:
+        info["unresolved"] = status.to_dict()
     if args.json:
         print(json.dumps(info))
     else:
@@ -315,7 +394,17 @@ def _cmd_slice_preview(args) -> int:
     from .octree import bvz
 
     kind = _out_kind(args.out, ("npy", "png"))
+    if not args.system.lower().endswith(".bvz"):
+        raise CliError(f"--preview reads a saved computation: {args.system!r} is not a FILE.bvz "
+                       "(without --preview, slice classifies the plane of a built-in system)")
+    if not os.path.exists(args.system):
+        raise CliError(f"{args.system!r}: no such file")
     r = bvz.load(args.system)
+    a = "xyz".index(args.axis)
+    lo, hi = r.spec.domain
+    if not lo[a] <= args.at <= hi[a]:
+        raise CliError(f"--at {args.at:g}: outside the domain of {r.spec.name} on {args.axis} "
+                       f"({r.spec.variables[a]}): [{lo[a]:g}, {hi[a]:g}]")
     lab = r.preview_slice(args.axis, args.at, args.res, args.extent, res_v=args.res_v)
     if kind == "npy":
         np.save(args.out, lab)
@@ -329,7 +418,7 @@ def _cmd_slice_preview(args) -> int:
         res = SliceResult(labels=lab, u=np.linspace(ext[0], ext[1], lab.shape[1]),
                           v=np.linspace(ext[2], ext[3], lab.shape[0]), axis=args.axis, at=args.at, catalog=r.catalog,
                           variables=tuple(r.spec.variables))
-        save_slice_png(res, args.out, title=f"{r.spec.name} preview {args.axis} = {args.at:g}")
+        save_slice_png(res, args.out, title=f"{r.spec.name} preview {res.name_axis} = {args.at:g}")
     if args.json:
         print(json.dumps({"out": args.out, "shape": list(lab.shape), "classifications": 0,
                           "labels": [int(v) for v in np.unique(lab)]}))
@@ -377,8 +466,11 @@ def _cmd_serve(args) -> int:
 
 # --------------------------------------------------------------------------- parser
 def _add_common(p, *, scheduler=True):
-    p.add_argument("system", help="built-in system name (see `basinviz systems`)")
+    p.add_argument("system", help="built-in system name (see `basinviz systems`) or a saved FILE.bvz")
     p.add_argument("--param", action="append", metavar="NAME=VALUE", help="set a parameter (repeatable)")
+    p.add_argument("--set", action="append", metavar="NAME=VALUE",
+                   help="set a classifier setting, e.g. max_iter=20000, check_every=64, tol=1e-8, dt=0.005 "
+                        "(repeatable; docs/CLASSIFY.md)")
     p.add_argument("--threads", type=int, default=None, help="numba threads (default: all cores)")
     if scheduler:
         p.add_argument("--scheduler", metavar="tcp://HOST:PORT", help="run batches on a Dask scheduler")

@@ -16,16 +16,19 @@ from .catalog import Attractor, AttractorCatalog
 from .engine import Classification, classify
 from .executors import DaskExecutor, LocalExecutor
 from .slices import SliceResult, slice
+from .status import UnresolvedWarning, Unresolved, unresolved_status, warn_unresolved
 
 __all__ = ["classify", "slice", "Classification", "SliceResult", "Attractor", "AttractorCatalog",
-           "LocalExecutor", "DaskExecutor"]
+           "LocalExecutor", "DaskExecutor", "UnresolvedWarning", "Unresolved", "unresolved_status", "warn_unresolved"]
 
 
 class _CallableModule(types.ModuleType):
     """``basinviz.classify`` module that can be called like :func:`classify`."""
 
     def __call__(self, spec, points, **options):
-        return classify(spec, points, **options)
+        c = classify(spec, points, **options)
+        warn_unresolved(c.status)  # the public entry point says so (docs/CLASSIFY.md, "Honest status")
+        return c
 
 
 sys.modules[__name__].__class__ = _CallableModule

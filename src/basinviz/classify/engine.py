@@ -18,6 +18,7 @@ from . import _spec
 from .catalog import AttractorCatalog
 from .detect import analyse, halton
 from .kernels import I_NATTR, kernel_module, module_source, thread_count
+from .status import Unresolved, unresolved_status
 
 DEFAULT_BATCH = 1 << 18
 SERIAL_BELOW = 512  # requests this small run with one thread
@@ -30,6 +31,12 @@ class Classification:
     labels: np.ndarray
     catalog: AttractorCatalog
     iterations: int = 0  # samples computed by the kernels (for benchmarks)
+    status: Unresolved | None = None  #: unresolved share (label -2) with a warning text above 1 % (status.py)
+
+    @property
+    def unresolved(self) -> float:
+        """Share of the points left unresolved (label -2)."""
+        return float(np.mean(self.labels == -2)) if self.labels.size else 0.0
 
 
 _prepared: dict[str, "Prepared"] = {}
@@ -268,4 +275,5 @@ def classify(spec, points, *, catalog=None, threads=None, executor=None, batch_s
         done += e - s
         if progress:
             progress(done, n)
-    return Classification(labels=labels, catalog=catalog, iterations=work)
+    return Classification(labels=labels, catalog=catalog, iterations=work,
+                          status=unresolved_status(spec, labels, n_attractors=len(catalog)))

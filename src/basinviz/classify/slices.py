@@ -23,6 +23,7 @@ class SliceResult:
     at: float
     catalog: AttractorCatalog
     variables: tuple = AXES  # the system's names of x, y, z (for axis titles)
+    status: object = None  #: ``status.Unresolved`` of the plane's labels (None for previews)
 
     @property
     def axes_uv(self) -> tuple[str, str]:
@@ -99,7 +100,7 @@ def slice(spec, *, axis, at, extent=None, res, res_v=None, catalog=None, threads
     _, at, u, v, pts = plane_grid(axis=axis, at=at, res=res, res_v=res_v, extent=extent, lo=lo, hi=hi)
     c = classify(spec, pts, catalog=catalog, threads=threads, executor=executor, progress=progress)
     return SliceResult(labels=c.labels.reshape(len(v), len(u)), u=u, v=v, axis=axis, at=at, catalog=c.catalog,
-                       variables=tuple(getattr(spec, "variables", AXES)))
+                       variables=tuple(getattr(spec, "variables", AXES)), status=c.status)
 
 
 __all__ = ["slice", "SliceResult", "plane_points", "plane_grid"]
