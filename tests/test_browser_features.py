@@ -556,7 +556,7 @@ def test_domain_editor_restarts_with_the_new_box_and_refuses_a_bad_one(page, ser
     # lo >= hi is refused in the page with the reason; nothing restarts
     lo_z = page.locator('#domainInputs input[data-axis="2"][data-side="0"]')
     lo_z.fill("1.2")
-    assert "lo < hi needed on axis z" in page.locator("#startErr").inner_text()
+    assert "lo < hi needed on q3" in page.locator("#startErr").inner_text()  # the system's variable
     assert page.locator("#btnStart").is_disabled()
     assert "bad" in lo_z.get_attribute("class")
     time.sleep(0.5)

@@ -27,6 +27,9 @@ class Settings(_Msg):
     smoothing: float | None = Field(None, ge=0.0, le=1.0, description="§2.3 factor, 0 = off")
     edge_search: int | None = Field(None, ge=0, le=5, description="bisection steps per edge")
     max_iter: int | None = Field(None, ge=1, description="iteration budget per point")
+    check_every: int | None = Field(None, ge=1, le=4096, description="iterations between attractor checks")
+    tol: float | None = Field(None, gt=0.0, le=1.0, description="fixed point / cycle tolerance")
+    dt: float | None = Field(None, gt=0.0, le=10.0, description="flows: integration step")
 
 
 class Custom(_Msg):

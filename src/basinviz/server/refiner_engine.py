@@ -36,8 +36,10 @@ def build_spec(m):
             spec = system(m.system or "game3d", **m.params)
         if m.domain is not None:
             spec = spec.with_domain(*m.domain)
-        if m.settings.max_iter is not None:
-            spec = spec.with_settings(max_iter=int(m.settings.max_iter))
+        classifier = {k: getattr(m.settings, k) for k in ("max_iter", "check_every", "tol", "dt")
+                      if getattr(m.settings, k) is not None}
+        if classifier:  # the custom tab's classifier settings (docs/CLASSIFY.md)
+            spec = spec.with_settings(**classifier)
     except ExpressionError as e:
         raise EngineError(str(e), field="custom.equations", line=e.line, col=e.col, name=e.name,
                           detail=e.message) from None

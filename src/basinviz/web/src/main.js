@@ -6,6 +6,7 @@ import { BasinScene } from './scene.js';
 import { Legend } from './legend.js';
 import { SlicePanel } from './slice.js';
 import { SystemPanel } from './systems.js';
+import { unresolvedNotice } from './status.js';
 import { readState, writeState } from './urlstate.js';
 import { $, fmtBytes, fmtInt, throttle, toast } from './util.js';
 
@@ -20,6 +21,8 @@ let lastBuild = 0, bytesReceived = 0, generation = 0, started = false;
 let progress = { level: 0, classified: 0, triangles: 0, done: false };
 let paused = false, limits = null, domainKey = '';
 let rateWindow = [];
+let runKind = null, nAttractors = null, notice = null;
+let dropped = null;  // what was running when the connection dropped ({ level }), until the next 'started'
 const timing = { connected: null, startSent: null, started: null, firstFrame: null, firstSurface: null };
 
 const systems = new SystemPanel({
@@ -40,6 +43,12 @@ function connect() {
   ws.onopen = () => { $('#conn').textContent = 'connected'; $('#conn').className = 'pill on'; };
   ws.onclose = () => {
     $('#conn').textContent = 'offline'; $('#conn').className = 'pill off';
+    if (started && !dropped) {
+      // the server keeps no session across connections: say so instead of silently starting again
+      dropped = { level: progress.level || 0, done: !!progress.done };
+      toast(`connection to the server lost${dropped.done ? '' : ` at level ${dropped.level}`}; reconnecting…`);
+      $('#sStatus').textContent = 'connection lost, reconnecting…';
+    }
     setTimeout(connect, 1500);
   };
   ws.onmessage = (ev) => {
@@ -172,6 +181,12 @@ function onJson(m) {
       placeSlice();  // the plane is a fraction of the domain: into this run's box (also when only clipping)
       legend.reset(m.special);
       systems.started(m);
+      runKind = m.kind || null; nAttractors = null;
+      if (dropped) {
+        toast(`reconnected: the server computes this view again${dropped.done ? '' : ` (it was at level ${dropped.level})`}; `
+          + 'points classified before are reused from its store', 'info');
+        dropped = null;
+      }
       $('#sysTitle').textContent = `${m.system} · ${Object.entries(m.params || {}).slice(0, 6).map(([k, v]) => `${k}=${+v.toFixed(4)}`).join(' ')}`;
       progress = { level: 0, classified: 0, triangles: 0, done: false };
       rateWindow = [];
@@ -187,6 +202,7 @@ function onJson(m) {
       newStream(); wk.needBuild = true;
       break;
     case 'catalog':
+      nAttractors = m.attractors.length;
       legend.setCatalog(m.attractors);
       scene.setGlyphs(m.attractors, (id) => legend.color(id));
       scene.setGlyphsVisible($('#showGlyphs').checked);
@@ -223,7 +239,8 @@ function onJson(m) {
 
 function startSystem(msg) {
   if (timing.startSent === null) timing.startSent = performance.now();
-  send({ ...msg, settings: settingsFromUi(), view: started || !state.cam ? scene.viewDir() : camDir(state.cam) });
+  send({ ...msg, settings: { ...(msg.settings || {}), ...settingsFromUi() },
+    view: started || !state.cam ? scene.viewDir() : camDir(state.cam) });
 }
 
 /** View direction of a URL camera [px, py, pz, tx, ty, tz] (before the domain, and so the camera, is set). */
@@ -244,8 +261,17 @@ function updateProgress() {
   $('#sTri').textContent = fmtInt(wk.triangles);
   $('#sBytes').textContent = `${fmtBytes(bytesReceived)}${wk.triangles ? ` · ${(bytesReceived / wk.triangles).toFixed(2)} B/tri` : ''}`;
   $('#sRate').textContent = progress.done ? '–' : `${fmtInt(Math.max(0, rate))} points/s`;
-  $('#sStatus').textContent = progress.done ? 'done' : (paused ? 'paused'
+  // honest status: more than 1 % unresolved is said beside the state, "done" never alone then
+  notice = started ? unresolvedNotice({ fractions: progress.fractions, kind: runKind, attractors: nAttractors,
+    classifier: systems.classifierSettings() }) : null;
+  const what = progress.done ? 'done' : (paused ? 'paused'
     : (wk.triangles ? 'refining' : 'preparing (compiling, seeding attractors)…'));
+  $('#sStatus').textContent = notice ? `${what} · ${notice.short}` : what;
+  $('#sStatus').classList.toggle('warn', !!notice);
+  $('#statusWarn').hidden = !notice;  // the banner over the view: the state and the share, then why and what to change
+  $('#statusWarnHead').textContent = notice ? `${what} · ${notice.short}:` : '';
+  $('#statusWarnText').textContent = notice ? notice.text : '';
+  $('#btnPause').disabled = !!progress.done;  // nothing to pause in a finished run
   const ml = progress.max_level || 8;
   const est = typeof progress.work === 'number' ? progress.work : (progress.level - 3) / Math.max(1, ml - 3);
   const pct = progress.done ? 100 : 100 * Math.max(0, Math.min(1, est));
@@ -254,6 +280,7 @@ function updateProgress() {
 }
 
 function setPaused(p, tell = true) {
+  if (p && progress.done) p = false;  // a finished run stays "done"; Pause does not flip to Resume
   paused = p;
   $('#btnPause').textContent = p ? 'Resume' : 'Pause';
   if (tell) send({ type: p ? 'pause' : 'resume' });
@@ -298,7 +325,9 @@ function sliceCoord() {
 if (state.slice) {
   $('#sliceAxis').value = String(state.slice.axis); $('#inSlice').value = String(state.slice.at);
   $('#sliceOn').checked = !!state.slice.on; $('#clipOn').checked = !!state.slice.clip;
+  if (state.slice.res) $('#sliceRes').value = String(state.slice.res);
 }
+if (state.glyphs !== undefined) $('#showGlyphs').checked = !!state.glyphs;
 slice.visible = $('#sliceOn').checked;
 scene.setClip($('#clipOn').checked);
 $('#inSlice').addEventListener('input', sliceChanged);
@@ -317,7 +346,8 @@ setInterval(() => { if (slice.visible && started && !progress.done && !paused &&
 $('#boundaryMode').value = state.boundary || 'on';
 scene.setBoundaryMode($('#boundaryMode').value);
 $('#boundaryMode').addEventListener('change', () => { scene.setBoundaryMode($('#boundaryMode').value); saveState(); });
-$('#showGlyphs').addEventListener('change', () => scene.setGlyphsVisible($('#showGlyphs').checked));
+$('#showGlyphs').addEventListener('change', () => { scene.setGlyphsVisible($('#showGlyphs').checked); saveState(); });
+$('#sliceRes').addEventListener('change', saveState);
 $('#btnPause').addEventListener('click', () => setPaused(!paused));
 $('#btnShot').addEventListener('click', () => { scene.render(); download(scene.canvas.toDataURL('image/png'), 'basinviz.png'); });
 $('#btnGlb').addEventListener('click', () => sid && download(`/api/session/${sid}/model.glb`, 'basinviz.glb'));
@@ -359,8 +389,10 @@ function saveState() {
     ...systems.urlState(),
     settings: settingsFromUi(),
     cam: [p.x, p.y, p.z, t.x, t.y, t.z].map(v => +v.toFixed(4)),
-    slice: { axis: +$('#sliceAxis').value, at: +$('#inSlice').value, on: $('#sliceOn').checked ? 1 : 0, clip: $('#clipOn').checked ? 1 : 0 },
+    slice: { axis: +$('#sliceAxis').value, at: +$('#inSlice').value, on: $('#sliceOn').checked ? 1 : 0, clip: $('#clipOn').checked ? 1 : 0,
+      res: +$('#sliceRes').value },
     boundary: $('#boundaryMode').value,
+    glyphs: $('#showGlyphs').checked ? 1 : 0,
     legend: legend.urlState(),
   });
 }
@@ -396,6 +428,10 @@ window.basinviz = {
   /** The decode worker's bookkeeping (stream, frame seqs, builds, stale messages dropped, errors). */
   worker: () => ({ ...wk, pending: wk.pending !== null }),
   session: () => sid,
+  /** The live WebSocket (tests drop it to check that the page tells the user). */
+  socket: () => ws,
+  /** The unresolved-share notice shown beside the status, or null. */
+  notice: () => notice,
   timing: () => ({ ...timing, firstSurfaceMs: timing.firstSurface && timing.connected ? timing.firstSurface - timing.connected : null }),
   scene,
   send,

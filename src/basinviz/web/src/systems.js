@@ -7,6 +7,10 @@ x' = x + h*(x - x**3 - a*y)
 y' = y + h*(y - y**3 - a*z)
 z' = z + h*(z - z**3 - a*x)`;
 const SAMPLE_PARAMS = 'h = 0.3, a = 0.2';
+/** Classifier settings of the form (docs/CLASSIFY.md): input id, name, integer?; empty = the system's default. */
+export const CLASSIFIER = [['#inMaxIter', 'max_iter', true], ['#inCheckEvery', 'check_every', true],
+  ['#inTol', 'tol', false], ['#inDt', 'dt', false]];
+const DEFAULT_CUSTOM_DOMAIN = [[-1.5, -1.5, -1.5], [1.5, 1.5, 1.5]];
 
 export class SystemPanel {
   constructor({ state, onStart }) {
@@ -19,6 +23,12 @@ export class SystemPanel {
     $('#customEq').value = state.custom?.eq ?? SAMPLE;
     $('#customParams').value = state.custom?.params ?? SAMPLE_PARAMS;
     $('#customKind').value = state.custom?.kind ?? 'map';
+    this.customDomain = state.customDomain || null;
+    for (const [id, name] of CLASSIFIER) {
+      const inp = $(id);
+      if (state.classifier?.[name] !== undefined) inp.value = String(state.classifier[name]);
+      inp.addEventListener('input', () => this.validate());
+    }
     $('#tabBuiltin').addEventListener('click', () => this.setMode('builtin'));
     $('#tabCustom').addEventListener('click', () => this.setMode('custom'));
     $('#btnStart').addEventListener('click', () => this.start());
@@ -48,7 +58,7 @@ export class SystemPanel {
     $('#tabCustom').classList.toggle('active', mode === 'custom');
     $('#builtinPane').hidden = mode !== 'builtin';
     $('#customPane').hidden = mode !== 'custom';
-    if (mode === 'custom' && !this.domain) this.renderDomain([[-1.5, -1.5, -1.5], [1.5, 1.5, 1.5]]);
+    if (mode === 'custom') this.renderDomain(this.customDomain || DEFAULT_CUSTOM_DOMAIN);
     else if (mode === 'builtin' && this.spec) this.renderDomain(this.domain || this.spec.domain);
   }
 
@@ -90,13 +100,18 @@ export class SystemPanel {
       box.appendChild(indiv);
     }
     for (const p of spec.params) mk(p.name, p, aliasOf[p.name] ? indiv : box);
-    this.renderDomain(this.domain || spec.domain);
+    if (this.mode === 'builtin') this.renderDomain(this.domain || spec.domain);
+  }
+
+  /** Names of the state variables of the system being edited (q1, q2, q3 for Game3D; x, y, z for custom). */
+  variableNames() {
+    return (this.mode === 'builtin' && this.spec?.variables) || ['x', 'y', 'z'];
   }
 
   renderDomain(domain) {
     const g = $('#domainInputs');
     g.innerHTML = '<span></span><span>lo</span><span>hi</span>';
-    const names = (this.mode === 'builtin' && this.spec?.variables) || ['x', 'y', 'z'];
+    const names = this.variableNames();
     for (let a = 0; a < 3; a++) {
       const lab = document.createElement('span'); lab.textContent = names[a]; g.appendChild(lab);
       for (let s = 0; s < 2; s++) {
@@ -134,11 +149,24 @@ export class SystemPanel {
       if (!lo || !hi) continue;
       const bad = !(Number.isFinite(+lo.value) && Number.isFinite(+hi.value) && lo.value !== '' && hi.value !== '' && +lo.value < +hi.value);
       lo.classList.toggle('bad', bad); hi.classList.toggle('bad', bad);
-      if (bad) { ok = false; msgs.push(`domain: lo < hi needed on axis ${'xyz'[a]}`); }
+      if (bad) { ok = false; msgs.push(`domain: lo < hi needed on ${this.variableNames()[a]}`); }
+    }
+    for (const [id, name, integer] of CLASSIFIER) {
+      const inp = $(id), t = inp.value.trim(), v = +t;
+      const bad = t !== '' && !(Number.isFinite(v) && v > 0 && (!integer || Number.isInteger(v)));
+      inp.classList.toggle('bad', bad);
+      if (bad) { ok = false; msgs.push(`classifier setting ${name} must be a positive ${integer ? 'integer' : 'number'}`); }
     }
     this.showStartError(msgs.join('\n'));
     $('#btnStart').disabled = !ok;
     return ok;
+  }
+
+  /** The classifier settings typed in (only those set; the server applies them to the system's spec). */
+  classifierSettings() {
+    const out = {};
+    for (const [id, name] of CLASSIFIER) { const t = $(id).value.trim(); if (t !== '') out[name] = +t; }
+    return out;
   }
 
   parseCustomParams() {
@@ -165,6 +193,7 @@ export class SystemPanel {
         $('#customParams').classList.add('bad'); this.showStartError(e.message); return;
       }
       msg = { type: 'start', custom: { kind: $('#customKind').value, equations: $('#customEq').value, params, domain } };
+      this.customDomain = domain;
     } else {
       const spec = this.spec;
       const params = {};
@@ -177,6 +206,7 @@ export class SystemPanel {
       msg = { type: 'start', system: spec.name, params, ...(sd !== dd ? { domain } : {}) };
       this.domain = sd !== dd ? domain : null;
     }
+    msg.settings = this.classifierSettings();
     this.pendingStart = true;
     $('#customErr').hidden = true;
     this.onStart(msg);
@@ -232,6 +262,8 @@ export class SystemPanel {
     return {
       mode: this.mode, system: $('#sysSelect').value, params: this.values, domain: this.domain,
       custom: this.mode === 'custom' ? { eq: $('#customEq').value, params: $('#customParams').value, kind: $('#customKind').value } : undefined,
+      customDomain: this.mode === 'custom' ? this.readDomain() : undefined,
+      classifier: this.classifierSettings(),
     };
   }
 }
