@@ -175,3 +175,24 @@ def test_cli_set_changes_classifier_settings(tmp_path, capsys):
     assert "unknown classifier setting(s) ['bogus']" in capsys.readouterr().err
     assert main(["classify", "game3d", "--points", str(pts), "--out", str(out), "--set", "max_iter"]) == 2
     assert "--set expects NAME=VALUE" in capsys.readouterr().err
+
+
+# ------------------------------------------------------------------ the rule itself
+def test_status_threshold_and_wording_per_front_end():
+    from basinviz.classify.status import WARN_FRACTION, unresolved_status
+
+    spec = systems.system("lorenz")
+    lab = np.zeros(1000, np.int16)
+    lab[:10] = -2  # exactly 1 %: no warning
+    st = unresolved_status(spec, lab, n_attractors=2)
+    assert WARN_FRACTION == 0.01 and st.fraction == 0.01 and not st.warn and st.message == ""
+    lab[:11] = -2
+    st = unresolved_status(spec, lab, n_attractors=2, how="cli")
+    assert st.warn and st.count == 11 and st.total == 1000
+    assert st.message.startswith("1.1 % of the 1,000 classified points are unresolved")
+    assert f"max_iter = {spec.settings.max_iter} samples" in st.message
+    assert "Likely cause: slowly converging orbits" in st.message
+    assert f"--set dt=… (now {spec.settings.dt}" in st.message  # a flow: the step too
+    api = unresolved_status(spec, lab, n_attractors=2).message
+    assert "spec.with_settings(check_every=…)" in api
+    assert st.to_dict() == {"fraction": 0.011, "count": 11, "total": 1000, "warning": st.message}
