@@ -114,3 +114,26 @@ def test_settle_samples_grow_with_weak_contraction():
     assert detect.settle_samples(st, 0.5, 1) == 96  # strong contraction: the confirmation span
     assert detect.settle_samples(st, 0.9925, 1) == int(np.ceil(np.log(8) / -np.log(0.9925)))
     assert detect.settle_samples(st, 0.99999, 1) == 2000  # capped at the budget
+
+
+def test_henon_map_chaotic_set_is_found_on_a_fine_grid():
+    """Issue 15's 3-D Hénon map on ±1.5 (the domain a broken link reopened it on): its chaotic set
+    covers so many cells of the finer recurrence grid that one 4096-sample record rarely showed 100
+    revisits in a row, and 99.6 % of the domain read unresolved. Reference: plain numpy iteration,
+    bounded after 3000 iterations (the one attractor) or diverged."""
+    spec = systems.system_from_expressions("x' = a - y**2 - b*z\ny' = x\nz' = y", kind="map",
+                                           params={"a": (1.76, 0.0, 3.0), "b": (0.1, 0.0, 1.0)},
+                                           domain=((-1.5,) * 3, (1.5,) * 3))
+    pts = _points(spec)
+    x, y, z = pts.T.copy()
+    with np.errstate(all="ignore"):
+        for _ in range(3000):
+            x, y, z = 1.76 - y ** 2 - 0.1 * z, x, y
+            x, y, z = (np.where(np.abs(v) > 1e6, np.inf, v) for v in (x, y, z))
+    ref = np.where(np.isfinite(x), 0, -1)
+    assert 0.9 < np.mean(ref == 0) < 1.0
+    c = classify(spec, pts)
+    assert np.mean(c.labels == -2) == 0.0
+    assert [a.kind for a in c.catalog.attractors] == ["chaotic/other"]
+    agree, mapping = _agreement(c.labels, ref)
+    assert agree >= 0.99, (agree, mapping)

@@ -30,6 +30,7 @@ SLOW = 1e-2  #: relative per-period motion below which a creeping orbit's cycle 
 NEWTON_STEPS = 40  #: Newton iterations of :func:`polish_cycle`
 SHRINK = 8.0  #: trapping tests wait until the linearisation shrinks distances this much (weak damping)
 RECUR = 100  #: consecutive revisits of visited coarse cells that mark an attractor
+EXTEND = 7  #: further records an orbit may take to show RECUR revisits (a large chaotic set on a fine grid)
 SET_RECORD = 16384  #: samples recorded to map the cells of a chaotic / other attractor
 
 
@@ -256,12 +257,19 @@ def _new_cycle(mod, cyc, p, st, catalog, k, rho, r0):
     return "new", ("fixed point" if k == 1 else "cycle", k, cyc, None, rad, trap)
 
 
-def analyse(mod, state: np.ndarray, p: np.ndarray, st, catalog: AttractorCatalog):
+def analyse(mod, state: np.ndarray, p: np.ndarray, st, catalog: AttractorCatalog, *, extend: int = EXTEND,
+            earlier: np.ndarray | None = None):
     """Classify the long-time behaviour of one orbit from ``state``.
 
     Returns ``(verdict, info)``: ``('diverged', None)``, ``('unresolved', None)``,
     ``('known', (id, fine cells or None))``, ``('saddle', (points, radius))`` or
     ``('new', (kind, period, points, cells, radius[, trap]))``.
+
+    An orbit that shows neither a cycle nor ``RECUR`` consecutive revisits within its record is
+    followed for up to ``extend`` further records (each tested for a cycle again; the revisits are
+    counted over all of them, ``earlier`` holding the previous samples), as Attractors.jl's
+    recurrence search runs until it finds its revisits: the Hénon-like map of issue 15 on ±1.5 has a
+    chaotic set over so many grid cells that 4096 samples rarely showed 100 revisits in a row.
     """
     R = st.record
     traj = np.empty((R, 3))
@@ -311,11 +319,15 @@ def analyse(mod, state: np.ndarray, p: np.ndarray, st, catalog: AttractorCatalog
     # recurrence on the coarse cell grid (Datseris & Wagemakers 2022): the orbit has reached an
     # attractor once it visits RECUR consecutive already-visited cells; the attractor's cells
     # are then recorded along a further SET_RECORD samples
+    if earlier is not None:
+        traj = np.concatenate([earlier, traj])
     cells = catalog.cell_of(traj)
     if np.any(cells < 0):
         return "unresolved", None
     found = _first_recurrent_run(cells, RECUR)
     if found < 0:
+        if extend > 0:
+            return analyse(mod, traj[-1], p, st, catalog, extend=extend - 1, earlier=traj)
         return "unresolved", None
     more = np.empty((SET_RECORD, 3))
     n = mod.trajectory(traj[-1, 0], traj[-1, 1], traj[-1, 2], p, st.dt, st.sample_steps, more)
