@@ -196,3 +196,18 @@ def test_status_threshold_and_wording_per_front_end():
     api = unresolved_status(spec, lab, n_attractors=2).message
     assert "spec.with_settings(check_every=…)" in api
     assert st.to_dict() == {"fraction": 0.011, "count": 11, "total": 1000, "warning": st.message}
+
+
+def test_cli_compute_classify_and_mesh_warn_too(tmp_path, capsys):
+    with pytest.warns(UnresolvedWarning):
+        path = basinviz.compute(drift(), level=3).save(tmp_path / "d.bvz")
+    capsys.readouterr()
+    pts = tmp_path / "p.npy"
+    np.save(pts, _pts(drift(), 40))
+    for argv in (["compute", path, "--level", "3", "--json"],
+                 ["classify", path, "--points", str(pts), "--out", str(tmp_path / "l.npy"), "--json"],
+                 ["mesh", path, "--res", "4", "--out", str(tmp_path / "m.ply"), "--json"]):
+        assert main(argv) == 0, argv
+        cap = capsys.readouterr()
+        assert f"basinviz {argv[0]}: warning: 100.0 % of the" in cap.err and "--set check_every=…" in cap.err, argv
+        assert json.loads(cap.out)["unresolved"]["fraction"] == 1.0, argv
