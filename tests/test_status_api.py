@@ -211,3 +211,9 @@ def test_cli_compute_classify_and_mesh_warn_too(tmp_path, capsys):
         cap = capsys.readouterr()
         assert f"basinviz {argv[0]}: warning: 100.0 % of the" in cap.err and "--set check_every=…" in cap.err, argv
         assert json.loads(cap.out)["unresolved"]["fraction"] == 1.0, argv
+    # the preview of the saved run reports its classified points
+    assert main(["slice", path, "--preview", "--axis", "x", "--at", "0", "--res", "8",
+                 "--out", str(tmp_path / "p.npy"), "--json"]) == 0
+    cap = capsys.readouterr()
+    assert "basinviz slice: warning: 100.0 % of the 729 classified points" in cap.err
+    assert json.loads(cap.out)["unresolved"]["total"] == 729

@@ -419,9 +419,12 @@ def _cmd_slice_preview(args) -> int:
                           v=np.linspace(ext[2], ext[3], lab.shape[0]), axis=args.axis, at=args.at, catalog=r.catalog,
                           variables=tuple(r.spec.variables))
         save_slice_png(res, args.out, title=f"{r.spec.name} preview {res.name_axis} = {args.at:g}")
+    status = _cli_status(r.spec, r.forest.cache.items()[1], r.catalog)  # the saved run's classified points
+    _status_out("slice", status)
     if args.json:
         print(json.dumps({"out": args.out, "shape": list(lab.shape), "classifications": 0,
-                          "labels": [int(v) for v in np.unique(lab)]}))
+                          "labels": [int(v) for v in np.unique(lab)],
+                          "unresolved": status.to_dict() if status is not None else None}))
     else:
         print(f"wrote {args.out} ({lab.shape[1]}x{lab.shape[0]} preview, 0 new classifications)", file=sys.stderr)
     return 0
