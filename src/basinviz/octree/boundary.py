@@ -35,6 +35,7 @@ sampling (the leaves you re-mesh beside a refined region): replace the whole pat
 """
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -74,10 +75,6 @@ def _on_face(origin, size, face, max_level):
     return origin[:, a] + size == (1 << max_level)
 
 
-def _face_grid_polygon(face: int, present: np.ndarray) -> list:
-    return tr._face_polygons(present)[face][0]
-
-
 def boundary_patch(leaves, *, face: int, cache, max_level: int, smoothing: float = 0.0,
                    edge_search: int = 0, sampler=None, merge_level: int = lattice.ROOT_LEVEL) -> BoundaryPatch:
     """Caps on box face ``face`` of the given leaves (those not on that face are ignored).
@@ -115,49 +112,30 @@ def boundary_patch(leaves, *, face: int, cache, max_level: int, smoothing: float
     mixed = np.flatnonzero(~homo)
     if mixed.size:
         ranks, labmap, _ = _ranks(fs[mixed], cache.MISSING)
-        # all crossings of these faces, once per global sub-edge
-        need = []
-        polys = []
+        pbits = present[mixed].astype(np.int64) @ (1 << np.arange(8, dtype=np.int64))
+        tmpl = [_mixed_template(face, int(pbits[j]), ranks[j].tobytes()) for j in range(mixed.size)]
+        exact_mid = not smoothing and not edge_search  # every crossing at its sub-edge's midpoint
+        if not exact_mid:  # the smoothed / searched crossings of these faces, once per global sub-edge
+            need = [(m, se) for t, m in zip(tmpl, mixed) for se in t[2]]
+            need_leaf = np.array([n[0] for n in need], np.int64)
+            need_se = np.array([n[1] for n in need], np.int64)
+            p = origin[need_leaf] + (tr.GRID[tr.SUB_START[need_se]] * size[need_leaf][:, None]) // 2
+            ax = tr.SUB_AXIS[need_se]
+            ln = (tr.SUB_LEN[need_se] * size[need_leaf]) // 2
+            pos, _ = crossing_positions(p, ax, ln, cache=cache, max_level=max_level, smoothing=smoothing,
+                                        edge_search=edge_search, sampler=sampler)
+            cpos = {(int(m), int(se)): pos[i] for i, (m, se) in enumerate(need)}
         for j, m in enumerate(mixed):
-            pres27 = np.zeros(27, bool)
-            pres27[np.array(fg)[present[m]]] = True
-            poly = _face_grid_polygon(face, pres27)
-            rank_of_g = {g: int(r) for g, r in zip(fg, ranks[j]) if r != tr.ABSENT}
-            polys.append((poly, rank_of_g))
-            for k in range(len(poly)):
-                a, b = poly[k], poly[(k + 1) % len(poly)]
-                if rank_of_g[a] != rank_of_g[b]:
-                    need.append((m, tr._SUB_OF_PAIR[edge_vertex(a, b)]))
-        need_leaf = np.array([n[0] for n in need], np.int64)
-        need_se = np.array([n[1] for n in need], np.int64)
-        p = origin[need_leaf] + (tr.GRID[tr.SUB_START[need_se]] * size[need_leaf][:, None]) // 2
-        ax = tr.SUB_AXIS[need_se]
-        ln = (tr.SUB_LEN[need_se] * size[need_leaf]) // 2
-        pos, _ = crossing_positions(p, ax, ln, cache=cache, max_level=max_level, smoothing=smoothing,
-                                 edge_search=edge_search, sampler=sampler)
-        cpos = {(int(m), int(se)): pos[i] for i, (m, se) in enumerate(need)}
-        for j, m in enumerate(mixed):
-            poly, rank_of_g = polys[j]
+            coords, rank, subs, vsub = tmpl[j]
+            if not len(rank):
+                continue
             o, s = origin[m], int(size[m])
-
-            def xyz(v, o=o, s=s, m=m):
-                if isinstance(v, tuple):
-                    return cpos[(int(m), tr._SUB_OF_PAIR[v])]
-                return o * FINE + tr.GRID[v] * (s * FINE // 2)
-
-            chords = []
-            for L in sorted(set(rank_of_g.values())):
-                regions, ch = _regions(poly, rank_of_g, L)
-                chords += ch
-                for region in regions:
-                    pts = np.array([xyz(v) for v in region], np.int64)
-                    t = _ear_clip(pts, face)
-                    mixed_tris.extend(t)
-                    mixed_backs.extend([int(labmap[j, L])] * len(t))
-            for hole in _holes(chords):  # ≥ 3 labels: the not-defined region gets a -4 cap
-                t = _ear_clip(np.array([xyz(v) for v in hole], np.int64), face)
-                mixed_tris.extend(t)
-                mixed_backs.extend([UNDEFINED] * len(t))
+            t = o * FINE + coords * s  # template units: 1/32 of the leaf's edge (= FINE at edge 1)
+            if not exact_mid:  # move each crossing vertex to its smoothed / searched position
+                for (ti, vi), se in vsub.items():
+                    t[ti, vi] = cpos[(int(m), se)]
+            mixed_tris.extend(t)
+            mixed_backs.extend(np.where(rank >= 0, labmap[j, np.maximum(rank, 0)], UNDEFINED).tolist())
     tris.append(np.array(mixed_tris, np.int64).reshape(-1, 3, 3))
     backs.append(np.array(mixed_backs, np.int16))
     trect.append(np.full(len(mixed_tris), -1, np.int64))
@@ -169,6 +147,63 @@ def boundary_patch(leaves, *, face: int, cache, max_level: int, smoothing: float
         triangles=tri, back=np.concatenate(backs), front=np.full(Tn, OUTSIDE, np.int16),
         tri_rect=np.concatenate(trect), tri_face=np.full(Tn, face, np.uint8),
     )
+
+
+@functools.lru_cache(maxsize=None)
+def _mixed_template(face: int, present_bits: int, ranks: bytes):
+    """Caps of one mixed leaf face in template units (a leaf of edge 1 at the origin, ``FINE``
+    per lattice unit; scale by the edge, add the origin), from the face's 8 sample ranks
+    (``ABSENT`` where not sampled; corners, then edge midpoints, as ``boundary_patch`` orders them):
+    (triangles int64[T,3,3], rank per triangle (-1: the not-defined region), the global sub-edges
+    crossed, {(triangle, vertex): sub-edge} of each crossing vertex). Crossings sit at sub-edge
+    midpoints here; smoothing / edge search move them afterwards. Each label's region is the same
+    polygon-rule region as the interior surface's (§2.2), ear-clipped (ear clipping commutes with
+    scaling and translation, so the template gives the same triangles as the leaf itself)."""
+    fc = [int(tr.CORNER_G[c]) for c in T.FACE_CORNERS[face]]
+    fg = fc + [tr._g((tr.GRID[fc[k]] + tr.GRID[fc[(k + 1) % 4]]) // 2) for k in range(4)]
+    rk = np.frombuffer(ranks, np.uint8)
+    poly = []
+    for k in range(4):
+        poly.append(fc[k])
+        if present_bits >> (4 + k) & 1:
+            poly.append(fg[4 + k])
+    rank_of_g = {g: int(r) for g, r in zip(fg, rk) if r != tr.ABSENT}
+    subs = []
+    for k in range(len(poly)):
+        a, b = poly[k], poly[(k + 1) % len(poly)]
+        if rank_of_g[a] != rank_of_g[b]:
+            subs.append(tr._SUB_OF_PAIR[edge_vertex(a, b)])
+    half = FINE // 2
+
+    def xyz(v):
+        if isinstance(v, tuple):
+            se = tr._SUB_OF_PAIR[v]
+            q = tr.GRID[tr.SUB_START[se]] * half
+            q[tr.SUB_AXIS[se]] += tr.SUB_LEN[se] * (half // 2)
+            return q
+        return tr.GRID[v] * half
+
+    tris, rank, vsub = [], [], {}
+
+    def add(region, r):
+        pts = np.array([xyz(v) for v in region], np.int64)
+        for tri in _ear_clip(pts, face):
+            for vi, q in enumerate(tri):
+                hit = [v for v, p in zip(region, pts) if isinstance(v, tuple) and (p == q).all()]
+                if hit:
+                    vsub[(len(tris), vi)] = tr._SUB_OF_PAIR[hit[0]]
+            tris.append(tri)
+            rank.append(r)
+
+    chords = []
+    for L in sorted(set(rank_of_g.values())):
+        regions, ch = _regions(poly, rank_of_g, L)
+        chords += ch
+        for region in regions:
+            add(region, L)
+    for hole in _holes(chords):  # ≥ 3 labels: the not-defined region gets a -4 cap
+        add(hole, -1)
+    return (np.array(tris, np.int64).reshape(-1, 3, 3), np.array(rank, np.int64), tuple(subs), vsub)
 
 
 def boundary_faces(leaves, *, cache, max_level: int, smoothing: float = 0.0, edge_search: int = 0,
