@@ -130,6 +130,36 @@ def _newton3d() -> SystemSpec:
     )
 
 
+def _sierpinski() -> SystemSpec:
+    return SystemSpec(
+        name="sierpinski",
+        kind="map",
+        equations=(
+            "where(out or esc, 0, mod(2 * fx, 1))",
+            "where(out or esc, 0, mod(2 * fy, 1))",
+            "where(out, where(z > 0, 0.8, -0.8), where(esc, where(fx < 0.75, 0.8, -0.8), z / 2))",
+        ),
+        definitions=(
+            ("fx", "mod(x, 1)"),
+            ("fy", "mod(y, 1)"),
+            ("esc", "(fx >= 0.5) and (fy >= 0.5)"),
+            ("out", "abs(z) > 0.6"),
+        ),
+        domain=((0.00314159, 0.00314159, -0.5), (1.00314159, 1.00314159, 0.5)),
+        settings=ClassifierSettings(max_iter=400, check_every=4, diverge_norm=1e6, tol=1e-9,
+                                    max_period=4, grid_res=16, confirm=1),
+        description=("Test map with a provably fractal basin boundary: the doubling map on the unit "
+                     "square (mod 1) until (x, y) enters the quadrant [1/2, 1)^2, which sends it to the "
+                     "fixed point (0, 0, 0.8) (x < 3/4) or (0, 0, -0.8). The boundary is the binary "
+                     "Sierpinski set {no binary digit position where x and y are both 1} times the z "
+                     "interval: box-counting dimension 1 + log2(3) = 2.585."),
+        source=("self-similar set of 3 maps of ratio 1/2 with the open-set condition: dimension "
+                "log 3 / log 2 (J. E. Hutchinson, 'Fractals and self-similarity', Indiana Univ. Math. J. "
+                "30 (1981) 713-747); uncertainty exponent after C. Grebogi, S. W. McDonald, E. Ott, "
+                "J. A. Yorke, Phys. Lett. A 99 (1983) 415-418."),
+    )
+
+
 _FIELD_SETTINGS = ClassifierSettings(max_iter=1, check_every=1, confirm=1)
 
 
@@ -210,6 +240,7 @@ BUILTINS: dict[str, Callable[[], SystemSpec]] = {
     "thomas": _thomas,
     "lorenz84": _lorenz84,
     "newton3d": _newton3d,
+    "sierpinski": _sierpinski,
     "spheres": _spheres,
     "torus": _torus,
     "voronoi": _voronoi,

@@ -1,0 +1,134 @@
+"""Basin-boundary dimension, two independent estimators.
+
+* **Box counting over octree levels**: the number N(ℓ) of level-ℓ boxes holding a boundary leaf
+  (a leaf whose corners carry both labels of the pair) for every level ℓ of the model; D is the
+  slope of log₂ N against ℓ (box edge 2^-ℓ of the domain), fitted with a first-order
+  finite-size term, log₂ N = D ℓ + c + b 2^-ℓ (a smooth surface has N = A ε^-2 (1 + O(ε))). Needs a model refined at every
+  boundary cell (``curvature=0``), so boundary leaves sit at the finest level.
+* **Uncertainty exponent** (Grebogi, McDonald, Ott & Yorke, Phys. Lett. A 99 (1983) 415): the
+  fraction f(ε) of random point pairs at distance ε with different labels scales as ε^α;
+  D = 3 − α. Points are classified by the classifier, not read from the octree.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .fit import LineFit, fit_line
+from .leafset import LeafSet
+
+
+@dataclass(frozen=True)
+class Dimension:
+    """One estimate: ``value`` with interval ``[lo, hi]``; ``scales`` (levels, or ε relative
+    to the domain edge) and ``counts`` (boxes, or uncertain fractions) the data fitted."""
+
+    method: str
+    pair: tuple | None
+    value: float
+    lo: float
+    hi: float
+    scales: tuple
+    counts: tuple
+    fit: LineFit
+
+    def agrees(self, other: "Dimension") -> bool:
+        """The two intervals overlap."""
+        return self.lo <= other.hi and other.lo <= self.hi
+
+    def to_dict(self) -> dict:
+        return {"method": self.method, "pair": list(self.pair) if self.pair else None, "value": self.value,
+                "interval": [self.lo, self.hi], "scales": list(self.scales), "counts": list(self.counts),
+                "residuals": list(self.fit.residuals)}
+
+
+def boundary_mask(leaves: LeafSet, pair=None) -> np.ndarray:
+    """bool[M]: leaves on the boundary between the two labels of ``pair`` (any two labels if None)."""
+    if pair is None:
+        return leaves.kind > 0
+    a, b = pair
+    return leaves.has(a) & leaves.has(b)
+
+
+def box_counts(leaves: LeafSet, pair=None, *, min_level: int = 3) -> tuple[np.ndarray, np.ndarray]:
+    """Levels ℓ (``min_level`` … the coarsest level of any boundary leaf) and N(ℓ), the number
+    of distinct level-ℓ boxes that contain a boundary leaf."""
+    m = boundary_mask(leaves, pair)
+    if not m.any():
+        return np.zeros(0, np.int64), np.zeros(0, np.int64)
+    org = leaves.origin[m]
+    top = int(leaves.level[m].min())  # boxes finer than a boundary leaf would need its interior
+    N = leaves.max_level
+    levels, counts = [], []
+    for lev in range(int(min_level), top + 1):
+        c = org >> (N - lev)
+        code = (c[:, 0] << 40) | (c[:, 1] << 20) | c[:, 2]
+        levels.append(lev)
+        counts.append(int(np.unique(code).size))
+    return np.asarray(levels, np.int64), np.asarray(counts, np.int64)
+
+
+def box_counting_dimension(leaves: LeafSet, pair=None, *, min_level: int = 3,
+                           confidence: float = 0.95) -> Dimension:
+    """Slope of log₂ N(ℓ) over ℓ ∈ [``min_level``, finest] with the finite-size term (module
+    docstring); needs at least 4 levels."""
+    lo = int(min_level)
+    levels, counts = box_counts(leaves, pair, min_level=lo)
+    if levels.size < 4:
+        raise ValueError(f"box counting needs boundary leaves over at least 4 levels from {lo}; got "
+                         f"{levels.size} (refine with curvature 0 to a deeper max_level)")
+    lv = levels.astype(np.float64)
+    f = fit_line(lv, np.log2(counts.astype(np.float64)), extra=np.exp2(-lv), confidence=confidence)
+    return Dimension(method="box counting", pair=tuple(pair) if pair else None, value=f.slope, lo=f.lo, hi=f.hi,
+                     scales=tuple(int(v) for v in levels), counts=tuple(int(v) for v in counts), fit=f)
+
+
+def uncertain_fraction(spec, eps_rel, *, pairs: int, seed: int = 0, catalog=None, pair=None, executor=None):
+    """Fraction of ``pairs`` random point pairs at distance ``eps_rel`` × (domain edge, per axis)
+    whose labels differ, for every ε; returns (fractions, hits, catalog). The second point is the
+    first moved by ε along a random unit direction (axes scaled to the domain box); both lie in
+    the domain. With ``pair = (a, b)`` a pair counts only when its labels are exactly a and b."""
+    from ..classify import classify
+
+    lo, hi = (np.asarray(v, np.float64) for v in spec.domain)
+    w = hi - lo
+    rng = np.random.default_rng(seed)
+    u = rng.uniform(0.0, 1.0, (int(pairs), 3))
+    d = rng.normal(size=(int(pairs), 3))
+    d /= np.linalg.norm(d, axis=1, keepdims=True)
+    fr, hits = [], []
+    for e in np.asarray(eps_rel, np.float64):
+        a = e + (1.0 - 2.0 * e) * u  # keep both points inside: |d_i| ≤ 1
+        b = a + e * d
+        r = classify(spec, lo + w * np.concatenate([a, b]), catalog=catalog, executor=executor)
+        catalog = r.catalog
+        la, lb = r.labels[: len(a)], r.labels[len(a):]
+        if pair is None:
+            h = int(np.count_nonzero(la != lb))
+        else:
+            x, y = pair
+            h = int(np.count_nonzero(((la == x) & (lb == y)) | ((la == y) & (lb == x))))
+        hits.append(h)
+        fr.append(h / len(a))
+    return np.asarray(fr), np.asarray(hits), catalog
+
+
+def uncertainty_dimension(spec, *, eps_rel=None, pairs: int = 20000, seed: int = 0, catalog=None, pair=None,
+                          confidence: float = 0.95, executor=None) -> Dimension:
+    """D = 3 − α from f(ε) = C ε^α (1 + b ε) (Grebogi et al. 1983; the finite-size term as for
+    box counting), α by least squares of ln f on ln ε and ε weighted by the binomial variance
+    of each f. Default ε: 2^-5 … 2^-12 of the domain edge."""
+    eps = np.exp2(-np.arange(5.0, 13.0)) if eps_rel is None else np.asarray(eps_rel, np.float64)
+    if eps.size < 4 or (eps <= 0).any() or (eps >= 0.5).any():
+        raise ValueError("eps_rel needs at least 4 values in (0, 0.5)")
+    f, hits, _ = uncertain_fraction(spec, eps, pairs=pairs, seed=seed, catalog=catalog, pair=pair, executor=executor)
+    ok = hits >= 5
+    if ok.sum() < 4:
+        raise ValueError(f"too few uncertain pairs ({hits.tolist()} of {pairs} per ε): raise pairs or ε")
+    e, fk, hk = eps[ok], f[ok], hits[ok]
+    var = (1.0 - fk) / np.maximum(hk, 1)  # var(ln f) of a binomial proportion
+    fit = fit_line(np.log(e), np.log(fk), extra=e, weights=1.0 / var, confidence=confidence)
+    return Dimension(method="uncertainty exponent", pair=tuple(pair) if pair else None, value=3.0 - fit.slope,
+                     lo=3.0 - fit.hi, hi=3.0 - fit.lo, scales=tuple(float(v) for v in e),
+                     counts=tuple(float(v) for v in fk), fit=fit)
