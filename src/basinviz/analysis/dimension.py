@@ -84,11 +84,11 @@ def box_counting_dimension(leaves: LeafSet, pair=None, *, min_level: int = 3,
                      scales=tuple(int(v) for v in levels), counts=tuple(int(v) for v in counts), fit=f)
 
 
-def uncertain_fraction(spec, eps_rel, *, pairs: int, seed: int = 0, catalog=None, pair=None, executor=None):
-    """Fraction of ``pairs`` random point pairs at distance ``eps_rel`` × (domain edge, per axis)
-    whose labels differ, for every ε; returns (fractions, hits, catalog). The second point is the
-    first moved by ε along a random unit direction (axes scaled to the domain box); both lie in
-    the domain. With ``pair = (a, b)`` a pair counts only when its labels are exactly a and b."""
+def uncertain_pairs(spec, eps_rel, *, pairs: int, seed: int = 0, catalog=None, executor=None):
+    """Labels of ``pairs`` random point pairs at distance ``eps_rel`` × (domain edge, per axis)
+    for every ε: a list of (labels of first points, labels of second points), and the catalog.
+    The second point is the first moved by ε along a random unit direction (axes scaled to the
+    domain box); both lie in the domain."""
     from ..classify import classify
 
     lo, hi = (np.asarray(v, np.float64) for v in spec.domain)
@@ -97,38 +97,56 @@ def uncertain_fraction(spec, eps_rel, *, pairs: int, seed: int = 0, catalog=None
     u = rng.uniform(0.0, 1.0, (int(pairs), 3))
     d = rng.normal(size=(int(pairs), 3))
     d /= np.linalg.norm(d, axis=1, keepdims=True)
-    fr, hits = [], []
+    out = []
     for e in np.asarray(eps_rel, np.float64):
         a = e + (1.0 - 2.0 * e) * u  # keep both points inside: |d_i| ≤ 1
         b = a + e * d
         r = classify(spec, lo + w * np.concatenate([a, b]), catalog=catalog, executor=executor)
         catalog = r.catalog
-        la, lb = r.labels[: len(a)], r.labels[len(a):]
+        out.append((r.labels[: len(a)], r.labels[len(a):]))
+    return out, catalog
+
+
+def uncertain_hits(labels, pair=None) -> np.ndarray:
+    """Per ε the number of pairs with different labels (exactly the labels of ``pair`` if given)."""
+    hits = []
+    for la, lb in labels:
         if pair is None:
-            h = int(np.count_nonzero(la != lb))
+            hits.append(int(np.count_nonzero(la != lb)))
         else:
             x, y = pair
-            h = int(np.count_nonzero(((la == x) & (lb == y)) | ((la == y) & (lb == x))))
-        hits.append(h)
-        fr.append(h / len(a))
-    return np.asarray(fr), np.asarray(hits), catalog
+            hits.append(int(np.count_nonzero(((la == x) & (lb == y)) | ((la == y) & (lb == x)))))
+    return np.asarray(hits, np.int64)
 
 
-def uncertainty_dimension(spec, *, eps_rel=None, pairs: int = 20000, seed: int = 0, catalog=None, pair=None,
-                          confidence: float = 0.95, executor=None) -> Dimension:
+def default_eps() -> np.ndarray:
+    """ε of the uncertainty exponent: 2^-5 … 2^-12 of the domain edge."""
+    return np.exp2(-np.arange(5.0, 13.0))
+
+
+def exponent_fit(eps_rel, hits, pairs: int, *, pair=None, confidence: float = 0.95) -> Dimension:
     """D = 3 − α from f(ε) = C ε^α (1 + b ε) (Grebogi et al. 1983; the finite-size term as for
-    box counting), α by least squares of ln f on ln ε and ε weighted by the binomial variance
-    of each f. Default ε: 2^-5 … 2^-12 of the domain edge."""
-    eps = np.exp2(-np.arange(5.0, 13.0)) if eps_rel is None else np.asarray(eps_rel, np.float64)
-    if eps.size < 4 or (eps <= 0).any() or (eps >= 0.5).any():
-        raise ValueError("eps_rel needs at least 4 values in (0, 0.5)")
-    f, hits, _ = uncertain_fraction(spec, eps, pairs=pairs, seed=seed, catalog=catalog, pair=pair, executor=executor)
+    box counting), α by least squares of ln f on ln ε and ε weighted by the binomial variance of
+    each f; ε with fewer than 5 uncertain pairs are left out."""
+    eps = np.asarray(eps_rel, np.float64)
+    hits = np.asarray(hits, np.int64)
     ok = hits >= 5
     if ok.sum() < 4:
         raise ValueError(f"too few uncertain pairs ({hits.tolist()} of {pairs} per ε): raise pairs or ε")
-    e, fk, hk = eps[ok], f[ok], hits[ok]
-    var = (1.0 - fk) / np.maximum(hk, 1)  # var(ln f) of a binomial proportion
+    e, hk = eps[ok], hits[ok]
+    fk = hk / float(pairs)
+    var = (1.0 - fk) / hk  # var(ln f) of a binomial proportion
     fit = fit_line(np.log(e), np.log(fk), extra=e, weights=1.0 / var, confidence=confidence)
     return Dimension(method="uncertainty exponent", pair=tuple(pair) if pair else None, value=3.0 - fit.slope,
                      lo=3.0 - fit.hi, hi=3.0 - fit.lo, scales=tuple(float(v) for v in e),
                      counts=tuple(float(v) for v in fk), fit=fit)
+
+
+def uncertainty_dimension(spec, *, eps_rel=None, pairs: int = 20000, seed: int = 0, catalog=None, pair=None,
+                          confidence: float = 0.95, executor=None) -> Dimension:
+    """Classify random pairs (:func:`uncertain_pairs`) and fit the exponent (:func:`exponent_fit`)."""
+    eps = default_eps() if eps_rel is None else np.asarray(eps_rel, np.float64)
+    if eps.size < 4 or (eps <= 0).any() or (eps >= 0.5).any():
+        raise ValueError("eps_rel needs at least 4 values in (0, 0.5)")
+    labels, _ = uncertain_pairs(spec, eps, pairs=pairs, seed=seed, catalog=catalog, executor=executor)
+    return exponent_fit(eps, uncertain_hits(labels, pair), pairs, pair=pair, confidence=confidence)
