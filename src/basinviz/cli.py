@@ -11,6 +11,8 @@ import argparse
 import json
 import sys
 
+from .cli_analysis import add_analyze_parser, add_sweep_parser
+
 
 class CliError(Exception):
     """A user error with a message fit for stderr."""
@@ -456,6 +458,9 @@ def build_parser(argv=None) -> argparse.ArgumentParser:
     p.add_argument("--level", type=int, default=5, help="octree level of the warm-up session (default 5)")
     p.add_argument("--json", action="store_true", help="print the stage times as JSON")
     p.set_defaults(func=_cmd_warmup)
+
+    add_analyze_parser(sub)
+    add_sweep_parser(sub)
 
     p = sub.add_parser("systems", help="list built-in systems with parameters and ranges")
     p.add_argument("--json", action="store_true", help="as JSON")

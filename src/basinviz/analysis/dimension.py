@@ -94,11 +94,11 @@ def uncertain_pairs(spec, eps_rel, *, pairs: int, seed: int = 0, catalog=None, e
     lo, hi = (np.asarray(v, np.float64) for v in spec.domain)
     w = hi - lo
     rng = np.random.default_rng(seed)
-    u = rng.uniform(0.0, 1.0, (int(pairs), 3))
-    d = rng.normal(size=(int(pairs), 3))
-    d /= np.linalg.norm(d, axis=1, keepdims=True)
     out = []
-    for e in np.asarray(eps_rel, np.float64):
+    for e in np.asarray(eps_rel, np.float64):  # independent pairs per ε: independent residuals
+        u = rng.uniform(0.0, 1.0, (int(pairs), 3))
+        d = rng.normal(size=(int(pairs), 3))
+        d /= np.linalg.norm(d, axis=1, keepdims=True)
         a = e + (1.0 - 2.0 * e) * u  # keep both points inside: |d_i| ≤ 1
         b = a + e * d
         r = classify(spec, lo + w * np.concatenate([a, b]), catalog=catalog, executor=executor)
@@ -120,14 +120,14 @@ def uncertain_hits(labels, pair=None) -> np.ndarray:
 
 
 def default_eps() -> np.ndarray:
-    """ε of the uncertainty exponent: 2^-5 … 2^-12 of the domain edge."""
-    return np.exp2(-np.arange(5.0, 13.0))
+    """ε of the uncertainty exponent: 2^-6 … 2^-13 of the domain edge."""
+    return np.exp2(-np.arange(6.0, 14.0))
 
 
 def exponent_fit(eps_rel, hits, pairs: int, *, pair=None, confidence: float = 0.95) -> Dimension:
-    """D = 3 − α from f(ε) = C ε^α (1 + b ε) (Grebogi et al. 1983; the finite-size term as for
-    box counting), α by least squares of ln f on ln ε and ε weighted by the binomial variance of
-    each f; ε with fewer than 5 uncertain pairs are left out."""
+    """D = 3 − α from f(ε) = C ε^α (Grebogi et al. 1983), α by least squares of ln f on ln ε
+    weighted by the binomial variance of each f; ε with fewer than 5 uncertain pairs are left
+    out. (No finite-size term here: with binomial noise it costs more than it corrects.)"""
     eps = np.asarray(eps_rel, np.float64)
     hits = np.asarray(hits, np.int64)
     ok = hits >= 5
@@ -136,7 +136,7 @@ def exponent_fit(eps_rel, hits, pairs: int, *, pair=None, confidence: float = 0.
     e, hk = eps[ok], hits[ok]
     fk = hk / float(pairs)
     var = (1.0 - fk) / hk  # var(ln f) of a binomial proportion
-    fit = fit_line(np.log(e), np.log(fk), extra=e, weights=1.0 / var, confidence=confidence)
+    fit = fit_line(np.log(e), np.log(fk), weights=1.0 / var, confidence=confidence)
     return Dimension(method="uncertainty exponent", pair=tuple(pair) if pair else None, value=3.0 - fit.slope,
                      lo=3.0 - fit.hi, hi=3.0 - fit.lo, scales=tuple(float(v) for v in e),
                      counts=tuple(float(v) for v in fk), fit=fit)

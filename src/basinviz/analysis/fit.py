@@ -28,8 +28,9 @@ class LineFit:
 
 def fit_line(x, y, *, extra=None, weights=None, confidence: float = 0.95) -> LineFit:
     """Least squares of ``y`` on ``x`` and a constant (plus the regressor ``extra``: a
-    finite-size correction term such as ε), weighted by ``weights`` = 1/variance if given, with
-    the slope's t interval on ``n − k`` degrees of freedom (k fitted coefficients)."""
+    finite-size correction term such as ε), with the slope's t interval on ``n − k`` degrees of
+    freedom (k fitted coefficients). ``weights`` are 1/variance of each y: the residual
+    variance is then never taken below the known one (scale factor ≥ 1)."""
     from scipy.stats import t as student_t
 
     x = np.asarray(x, np.float64)
@@ -44,11 +45,12 @@ def fit_line(x, y, *, extra=None, weights=None, confidence: float = 0.95) -> Lin
     if np.unique(x).size < 2:
         raise ValueError("a line fit needs at least two distinct x values")
     w = np.ones(n) if weights is None else np.asarray(weights, np.float64)
-    w = w / w.mean()
     sw = np.sqrt(w)
     coef, *_ = np.linalg.lstsq(X * sw[:, None], y * sw, rcond=None)
     res = y - X @ coef
     s2 = float(np.sum(w * res ** 2) / (n - k))
+    if weights is not None:
+        s2 = max(s2, 1.0)
     cov = s2 * np.linalg.pinv((X * w[:, None]).T @ X)
     se = float(np.sqrt(max(cov[0, 0], 0.0)))
     q = float(student_t.ppf(0.5 + confidence / 2, n - k))

@@ -8,6 +8,8 @@ Layout (one file ``basinviz.sqlite`` in the data directory):
 
 * ``datasets(hash PRIMARY KEY, spec_json, created, catalog_json)`` — one row per
   SystemSpec hash (system, parameters, domain and classifier settings).
+* ``results(key PRIMARY KEY, json, created)`` — derived results by key (e.g. one parameter value
+  of a sweep, ``basinviz.analysis.sweep``), so a resumed computation skips what is there.
 * ``batches(id, dataset, n, keys BLOB, labels BLOB)`` — classified points, appended one
   batch per refinement step: int64 point keys and int16 labels as raw little-endian blobs
   (10 bytes a point). Keys are *normalised to the level-16 lattice* (``p << (16 - N)``), so a
@@ -45,6 +47,11 @@ CREATE TABLE IF NOT EXISTS batches (
     labels BLOB NOT NULL
 );
 CREATE INDEX IF NOT EXISTS batches_dataset ON batches(dataset);
+CREATE TABLE IF NOT EXISTS results (
+    key TEXT PRIMARY KEY,
+    json TEXT NOT NULL,
+    created REAL NOT NULL
+);
 """
 
 
@@ -116,6 +123,20 @@ class Store:
                     (key, spec_json, time.time()),
                 )
         return Dataset(self, key)
+
+    def save_result(self, key: str, value: dict) -> None:
+        """Keep a JSON-serialisable result under ``key`` (replacing an older one)."""
+        text = json.dumps(value)
+        with self._lock:
+            con = self._con()
+            with con:
+                con.execute("INSERT OR REPLACE INTO results(key, json, created) VALUES (?,?,?)",
+                            (str(key), text, time.time()))
+
+    def load_result(self, key: str) -> dict | None:
+        """The result saved under ``key``, or None."""
+        row = self._con().execute("SELECT json FROM results WHERE key = ?", (str(key),)).fetchone()
+        return json.loads(row[0]) if row else None
 
     def datasets(self) -> list[dict]:
         rows = self._con().execute(
