@@ -252,7 +252,17 @@ def ref_newton3d(u, p):
     return list(u - np.linalg.solve(newton_J(u), newton_F(u, p[0])))
 
 
-REFS = {"game3d": ref_game3d, "lorenz": ref_lorenz, "thomas": ref_thomas, "lorenz84": ref_lorenz84,
+def ref_sierpinski(u, p):
+    x, y, z = u
+    fx, fy = x % 1.0, y % 1.0
+    if abs(z) > 0.6:
+        return [0.0, 0.0, 0.8 if z > 0 else -0.8]
+    if fx >= 0.5 and fy >= 0.5:
+        return [0.0, 0.0, 0.8 if fx < 0.75 else -0.8]
+    return [(2 * fx) % 1.0, (2 * fy) % 1.0, z / 2]
+
+
+REFS = {"sierpinski": ref_sierpinski, "game3d": ref_game3d, "lorenz": ref_lorenz, "thomas": ref_thomas, "lorenz84": ref_lorenz84,
         "newton3d": ref_newton3d}
 
 

@@ -1,0 +1,164 @@
+"""basinviz.analysis on systems with known answers: analytic fields (D = 2, closed-form
+fractions) and the sierpinski map (boundary dimension 1 + log2 3, fractions 1/2 by symmetry)."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import basinviz
+from basinviz.analysis import (LeafSet, analyze, basin_entropy, basin_fractions, box_counting_dimension,
+                               box_counts, uncertainty_dimension, wada_test)
+from basinviz.analysis.fit import fit_line
+from basinviz.analysis.fractions import fractions_from_labels
+from basinviz.octree import Refiner
+
+LOG2_3 = math.log(3) / math.log(2)
+
+
+@pytest.fixture(scope="module")
+def torus():
+    spec = basinviz.system("torus")
+    return spec, Refiner(spec, max_level=7, curvature=0).run(emit=False)
+
+
+@pytest.fixture(scope="module")
+def plane():
+    spec = basinviz.system_from_expressions("label = where(x + 0.3*y + 0.1*z < 0.05, 1, 0)", kind="field",
+                                            domain=((-1, -1, -1), (1, 1, 1)), name="plane")
+    return spec, Refiner(spec, max_level=7, curvature=0).run(emit=False)
+
+
+@pytest.fixture(scope="module")
+def sierpinski():
+    spec = basinviz.system("sierpinski")
+    return spec, Refiner(spec, max_level=7, curvature=0).run(emit=False)
+
+
+def test_fit_line_recovers_a_slope_and_its_interval():
+    rng = np.random.default_rng(3)
+    x = np.arange(10.0)
+    y = 2.5 * x + 1 + rng.normal(0, 0.1, 10)
+    f = fit_line(x, y)
+    assert f.lo < 2.5 < f.hi and f.hi - f.lo < 0.1
+    g = fit_line(x, 2.5 * x + 1 + 3 * np.exp2(-x), extra=np.exp2(-x))  # the finite-size term is fitted
+    assert g.slope == pytest.approx(2.5, abs=1e-9) and g.correction == pytest.approx(3.0, abs=1e-9)
+    with pytest.raises(ValueError, match="at least 3 points"):
+        fit_line([1.0, 2.0], [1.0, 2.0])
+
+
+def test_fractions_flag_an_octree_value_outside_the_interval():
+    labels = np.repeat([0, 1], [300, 700])
+    ok = fractions_from_labels({0: 0.3, 1: 0.7}, labels)
+    assert ok.flagged() == () and ok.get(0).lo < 0.3 < ok.get(0).hi
+    bad = fractions_from_labels({0: 0.4, 1: 0.6}, labels)
+    assert bad.flagged() == (0, 1)
+    with pytest.raises(ValueError, match="no Monte-Carlo samples"):
+        fractions_from_labels({0: 1.0}, np.zeros(0))
+
+
+@pytest.mark.parametrize("name, exact", [("torus", 2 * math.pi ** 2 * 0.6 * 0.25 ** 2 / 8), ("plane", 0.525)])
+def test_fractions_of_analytic_fields(name, exact, torus, plane):
+    spec, r = {"torus": torus, "plane": plane}[name]
+    fr = basin_fractions(spec, LeafSet.from_refiner(r).volumes, samples=40000, seed=5, catalog=r.catalog)
+    b = fr.get(1)
+    assert b.lo <= exact <= b.hi  # the closed form is inside the Monte-Carlo interval
+    assert b.inside and fr.flagged() == ()  # and so is the octree's lattice volume
+    assert abs(b.octree - exact) < 0.005
+
+
+@pytest.mark.parametrize("name", ["torus", "plane"])
+def test_smooth_boundaries_have_dimension_two(name, torus, plane):
+    spec, r = {"torus": torus, "plane": plane}[name]
+    leaves = LeafSet.from_refiner(r)
+    levels, counts = box_counts(leaves)
+    assert list(levels) == [3, 4, 5, 6, 7] and (np.diff(np.log2(counts)) > 1.8).all()
+    box = box_counting_dimension(leaves)
+    unc = uncertainty_dimension(spec, pairs=100000, seed=1)
+    assert box.lo <= 2.0 <= box.hi and box.hi - box.lo < 0.1
+    assert unc.lo <= 2.0 <= unc.hi and unc.hi - unc.lo < 0.2
+    assert box.agrees(unc)
+
+
+def test_sierpinski_dimension_both_estimators(sierpinski):
+    spec, r = sierpinski
+    want = 1 + LOG2_3
+    box = box_counting_dimension(LeafSet.from_refiner(r))
+    unc = uncertainty_dimension(spec, pairs=100000, seed=1, catalog=r.catalog)
+    assert abs(box.value - want) < 0.05 and abs(unc.value - want) < 0.05
+    assert box.agrees(unc)
+    smooth = box_counting_dimension(LeafSet.from_refiner(r), pair=(0, 1))
+    assert smooth.value == box.value  # two basins: the pair is the whole boundary
+
+
+def test_sierpinski_fractions_are_one_half_and_the_lattice_bias_is_flagged(sierpinski):
+    spec, r = sierpinski
+    fr = basin_fractions(spec, LeafSet.from_refiner(r).volumes, samples=40000, seed=2, catalog=r.catalog)
+    for b in fr.basins:
+        assert b.lo <= 0.5 <= b.hi
+    # corner samples of a fractal boundary on a lattice offset from its dyadic squares are biased:
+    # the check catches that the octree volume is off
+    assert fr.flagged() == (0, 1)
+
+
+def test_entropy_ln2_test(torus, sierpinski):
+    smooth = basin_entropy(LeafSet.from_refiner(torus[1]))
+    assert 0 < smooth.s_b < smooth.s_bb < math.log(2) and not smooth.fractal
+    assert smooth.boundary_boxes == box_counts(LeafSet.from_refiner(torus[1]))[1][1]  # level-4 boundary boxes
+    frac = basin_entropy(LeafSet.from_refiner(sierpinski[1]), box_level=4)
+    assert frac.s_bb > smooth.s_bb
+    with pytest.raises(ValueError, match="box_level"):
+        basin_entropy(LeafSet.from_refiner(torus[1]), box_level=9)
+
+
+def test_entropy_of_a_box_split_in_half_is_ln2():
+    # one level-3 box made of eight level-4 leaves: four of label 0, four of label 1
+    o = np.array([(i & 1, (i >> 1) & 1, (i >> 2) & 1) for i in range(8)], np.int64)
+    lab = np.repeat(np.where(o[:, 0] == 0, 0, 1).astype(np.int16)[:, None], 8, axis=1)
+    leaves = LeafSet(origin=o, level=np.full(8, 4), kind=np.zeros(8, np.uint8), labels=lab, max_level=4,
+                     domain=((0, 0, 0), (1, 1, 1)), volumes={0: 0.5, 1: 0.5})
+    # the leaves are simple, so no box is mixed at their own level; a mixed leaf makes it so
+    lab2 = lab.copy()
+    lab2[0, 1] = 1
+    kind = np.zeros(8, np.uint8)
+    kind[0] = 1
+    e = basin_entropy(LeafSet(origin=o, level=np.full(8, 4), kind=kind, labels=lab2, max_level=4,
+                              domain=leaves.domain, volumes=leaves.volumes), box_level=3)
+    p = np.array([31, 33]) / 64  # corner shares in the one level-3 box
+    assert e.boundary_boxes == 1 and e.s_bb == pytest.approx(-(p * np.log(p)).sum())
+
+
+def test_wada_voronoi_triple_lines_are_not_wada():
+    spec = basinviz.system("voronoi")
+    r = Refiner(spec, max_level=6, curvature=0).run(emit=False)
+    res = {w.triple: w for w in wada_test(LeafSet.from_refiner(r))}
+    assert len(res) == 10  # five cells, every triple
+    for w in res.values():
+        assert w.verdict != "wada"
+        assert w.shares[1] <= w.shares[2] <= w.shares[4] < 0.5
+    assert any(w.meeting_cells > 0 for w in res.values())  # triple lines exist
+
+
+def test_wada_on_an_interleaved_field_is_wada():
+    # three basins in thin slabs of period 3 cells: every boundary cell sees all three within 2 cells
+    spec = basinviz.system_from_expressions("label = mod(floor(x * 64 + 0.5), 3)", kind="field",
+                                            domain=((0, 0, 0), (1, 1, 1)), name="slabs")
+    r = Refiner(spec, max_level=6, curvature=0).run(emit=False)
+    (w,) = wada_test(LeafSet.from_refiner(r))
+    assert w.triple == (0, 1, 2) and w.shares[2] == 1.0 and w.verdict == "wada"
+
+
+def test_analyze_report_on_spheres():
+    spec = basinviz.system("spheres")
+    r = Refiner(spec, max_level=6, curvature=0).run(emit=False)
+    rep = analyze(r, samples=20000, pairs=40000)
+    d = rep.to_dict()
+    assert {b["label"] for b in d["fractions"]["basins"]} == {0, 1, 2, 3}
+    assert set(d["dimension"]) == {"box counting", "uncertainty exponent"}
+    for est in d["dimension"].values():
+        lo, hi = est["all"]["interval"]
+        assert lo < est["all"]["value"] < hi
+    assert "0,1" in d["dimension"]["box counting"]
+    assert d["wada"] and all(w["verdict"] != "wada" for w in d["wada"])
+    assert not d["entropy"]["fractal_by_ln2"]
