@@ -142,8 +142,9 @@ def cmd_sweep(args) -> int:
         sw.plot(args.plot)
     if args.json or not args.out:
         print(json.dumps(sw.to_dict()))
-    for v, born, gone in sw.changes():
+    for v, born, gone, back in sw.changes():
         print(f"{name} = {v:.6g}: " + ", ".join([f"attractor {b} appears" for b in born] +
+                                              [f"attractor {b} is back" for b in back] +
                                               [f"attractor {g} vanishes" for g in gone]), file=sys.stderr)
     return 0
 

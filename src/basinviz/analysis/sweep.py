@@ -17,8 +17,9 @@ from .leafset import LeafSet
 @dataclass(frozen=True)
 class SweepPoint:
     """One parameter value: fractions by global attractor id (``-1`` diverged, ``-2``
-    unresolved keep their labels), the attractors seen, ids that appear (``born``) or vanish
-    (``vanished``) here, and whether the value came from the store."""
+    unresolved keep their labels), the attractors seen, ids new here (``born``), ids of the
+    previous value missing here (``vanished``) and ids seen before that come back
+    (``returned``), and whether the value came from the store."""
 
     value: float
     fractions: dict
@@ -27,10 +28,12 @@ class SweepPoint:
     vanished: tuple
     seconds: float
     cached: bool
+    returned: tuple = ()
 
     def to_dict(self) -> dict:
         return {"value": self.value, "fractions": {str(k): v for k, v in self.fractions.items()},
                 "attractors": list(self.attractors), "born": list(self.born), "vanished": list(self.vanished),
+                "returned": list(self.returned),
                 "seconds": self.seconds, "cached": self.cached}
 
 
@@ -47,13 +50,15 @@ class Sweep:
         return sorted({k for p in self.points for k in p.fractions})
 
     def changes(self) -> list:
-        """(value, born ids, vanished ids) wherever the set of attractors changes."""
-        return [(p.value, p.born, p.vanished) for p in self.points[1:] if p.born or p.vanished]
+        """(value, born ids, vanished ids, returned ids) wherever the set of attractors changes."""
+        return [(p.value, p.born, p.vanished, p.returned) for p in self.points[1:]
+                if p.born or p.vanished or p.returned]
 
     def to_dict(self) -> dict:
         return {"system": self.system, "param": self.param, "level": self.level,
                 "points": [p.to_dict() for p in self.points],
-                "changes": [{"value": v, "born": list(b), "vanished": list(d)} for v, b, d in self.changes()]}
+                "changes": [{"value": v, "born": list(b), "vanished": list(d), "returned": list(r)}
+                            for v, b, d, r in self.changes()]}
 
     def write_json(self, path) -> None:
         with open(path, "w") as f:
@@ -79,9 +84,9 @@ class Sweep:
         for i in self.ids():
             ax.plot(x, [p.fractions.get(i, 0.0) for p in self.points], marker=".",
                     label={-1: "diverged", -2: "unresolved"}.get(i, f"attractor {i}"))
-        for v, born, gone in self.changes():
+        for v, born, gone, back in self.changes():
             ax.axvline(v, color="0.6", ls="--", lw=0.8)
-            ax.annotate(" ".join([f"+{b}" for b in born] + [f"−{g}" for g in gone]), (v, 1.0),
+            ax.annotate(" ".join([f"+{b}" for b in born + back] + [f"−{g}" for g in gone]), (v, 1.0),
                         xycoords=("data", "axes fraction"), ha="center", va="bottom", fontsize=8)
         ax.set_xlabel(self.param)
         ax.set_ylabel("basin volume fraction")
@@ -108,9 +113,10 @@ def parse_range(text: str) -> tuple[str, np.ndarray]:
 
 
 def attractor_distance(p: np.ndarray, q: np.ndarray) -> float:
-    """Hausdorff distance of two representative point sets (k×3, m×3)."""
-    d = np.linalg.norm(p[:, None, :] - q[None, :, :], axis=2)
-    return float(max(d.min(axis=1).max(), d.min(axis=0).max()))
+    """Distance of the centroids of two representative point sets (k×3, m×3): a fixed point
+    that the classifier records as a small cell set near a bifurcation (slow convergence)
+    still matches itself, which the Hausdorff distance of a spread-out set would not."""
+    return float(np.linalg.norm(p.mean(axis=0) - q.mean(axis=0)))
 
 
 def match(prev: dict, cur: dict, *, threshold: float) -> dict:
@@ -153,14 +159,17 @@ def sweep(spec, param: str, values, *, level: int, curvature: float = 0.0, store
     """Fractions of ``spec`` with ``param`` set to each of ``values`` (one octree per value).
     With ``store`` (a :class:`basinviz.store.Store`) each value's result is saved and a value
     already there is not recomputed; ``keep`` also keeps the classified points (the model) in
-    the store. ``threshold``: largest distance of a match (default 5 % of the domain diagonal)."""
+    the store. ``threshold``: largest distance of a match (default 5 % of the domain diagonal).
+    Attractors are matched against every attractor seen so far (its last position), those of
+    the previous value first, so one that the classifier misses at one value keeps its id."""
     values = [float(v) for v in values]
     if not values:
         raise ValueError("a sweep needs at least one parameter value")
     specs = [spec.with_params(**{param: v}) for v in values]  # validates name and range first
     lo, hi = (np.asarray(v, np.float64) for v in spec.domain)
     thr = 0.05 * float(np.linalg.norm(hi - lo)) if threshold is None else float(threshold)
-    prev: dict = {}
+    prev: dict = {}  # global id -> points at the previous value
+    seen: dict = {}  # global id -> points where last seen
     next_id = 0
     out = []
     for k, (v, s) in enumerate(zip(values, specs)):
@@ -174,11 +183,15 @@ def sweep(spec, param: str, values, *, level: int, curvature: float = 0.0, store
                 store.save_result(key, res)
         cur = {int(a["label"]): np.asarray(a["points"], np.float64).reshape(-1, 3) for a in res["attractors"]}
         m = match(prev, cur, threshold=thr)
+        rest = {l: q for l, q in cur.items() if l not in m}
+        older = {g: p for g, p in seen.items() if g not in prev}
+        m.update(match(older, rest, threshold=thr))
         for lab in sorted(cur):
             if lab not in m:
                 m[lab] = next_id
                 next_id += 1
-        born = tuple(sorted(m[l] for l in cur if m[l] not in prev)) if k else ()
+        born = tuple(sorted(m[l] for l in cur if m[l] not in seen)) if k else ()
+        returned = tuple(sorted(m[l] for l in cur if m[l] in seen and m[l] not in prev))
         vanished = tuple(sorted(set(prev) - set(m.values())))
         fr = {}
         for lab, f in res["fractions"].items():
@@ -187,8 +200,9 @@ def sweep(spec, param: str, values, *, level: int, curvature: float = 0.0, store
         atts = tuple({"id": m[a["label"]], "kind": a["kind"], "period": a["period"], "point": a["points"][0]}
                      for a in res["attractors"])
         out.append(SweepPoint(value=v, fractions=fr, attractors=atts, born=born, vanished=vanished,
-                              seconds=float(res["seconds"]), cached=cached))
+                              seconds=float(res["seconds"]), cached=cached, returned=returned))
         prev = {m[l]: q for l, q in cur.items()}
+        seen.update(prev)
         if progress is not None:
             progress(k + 1, len(values))
     return Sweep(system=spec.name, param=param, level=int(level), points=tuple(out))

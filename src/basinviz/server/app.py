@@ -20,6 +20,7 @@ from fastapi.staticfiles import StaticFiles
 from .. import __version__
 from ..octree.pattern_cache import save_pattern_cache
 from ..store import Store
+from .analysis_api import add_analysis_routes
 from .limits import Limits
 from .security import COOKIE, token_ok
 from .session import Session
@@ -96,6 +97,8 @@ def create_app(*, data_dir: str | os.PathLike | None = None, token: str | None =
     app.state.scheduler = scheduler
     app.state.pool = pool
     executor = _LazyDask(scheduler) if scheduler else None
+
+    add_analysis_routes(app, pool=pool, store=store)
 
     @app.get("/api/health")
     def health():
