@@ -3,6 +3,7 @@
 // Decoding and model building run in a module worker (decode_worker.js): this thread hands it every binary
 // frame (transferred) and uploads the per-label Float32Arrays it sends back.
 import { BasinScene } from './scene.js';
+import { AnalysisPanel } from './analysis.js';
 import { Legend } from './legend.js';
 import { SlicePanel } from './slice.js';
 import { SystemPanel } from './systems.js';
@@ -26,6 +27,32 @@ const systems = new SystemPanel({
   state,
   onStart: (msg) => startSystem(msg),
 });
+
+let lastStart = null;  // the last start message (what the Analysis panel analyses)
+const analysis = new AnalysisPanel({
+  scene,
+  currentStart: () => lastStart,
+  colorOf: (label) => legend.color(label),
+  nameOf: (label) => ({ '-1': 'diverged', '-2': 'unresolved' }[String(label)] || `basin ${label}`),
+  loadValue: (param, value) => {
+    const spec = systems.spec;
+    const alias = (spec.aliases || []).find(([a]) => a === param);
+    systems.values[param] = value;
+    if (alias) for (const t of alias[1]) systems.values[t] = value;
+    systems.renderParams();
+    systems.start();
+  },
+});
+
+function analysisParams() {
+  const spec = systems.spec;
+  if (!spec || systems.mode !== 'builtin') return;
+  const byName = Object.fromEntries(spec.params.map(p => [p.name, p]));
+  const ranges = {};
+  for (const [a, t] of spec.aliases || []) ranges[a] = { ...byName[t[0]], value: systems.values[a] ?? byName[t[0]].value };
+  for (const p of spec.params) ranges[p.name] = { ...p, value: systems.values[p.name] ?? p.value };
+  analysis.setParams(Object.keys(ranges), ranges);
+}
 
 // ----------------------------------------------------------------- connection
 function wsUrl() {
@@ -223,6 +250,8 @@ function onJson(m) {
 
 function startSystem(msg) {
   if (timing.startSent === null) timing.startSent = performance.now();
+  lastStart = { ...msg, settings: {} };
+  analysisParams();
   send({ ...msg, settings: settingsFromUi(), view: started || !state.cam ? scene.viewDir() : camDir(state.cam) });
 }
 
@@ -398,6 +427,7 @@ window.basinviz = {
   session: () => sid,
   timing: () => ({ ...timing, firstSurfaceMs: timing.firstSurface && timing.connected ? timing.firstSurface - timing.connected : null }),
   scene,
+  analysis,
   send,
 };
 

@@ -32,6 +32,8 @@ export class BasinScene {
     this.scene.add(this.glyphs);
     this.orbitGroup = new THREE.Group();
     this.scene.add(this.orbitGroup);
+    this.highlight = new THREE.Group();   // Analysis panel: cells where three or more basins meet
+    this.scene.add(this.highlight);
     this.box = null;
     this.meshes = new Map();              // key `${label}:${boundary}` -> THREE.Mesh
     this.style = () => ({ color: '#888', opacity: 1, visible: true });
@@ -190,6 +192,19 @@ export class BasinScene {
         this.glyphs.add(line);
       }
     }
+  }
+
+  /** Mark domain points (`[[x, y, z], …]`, e.g. general-cell centres) on top of the surfaces; null clears. */
+  setHighlight(points) {
+    this.needsRender = true;
+    this.highlight.clear();
+    if (!points || points.length === 0) return;
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.Float32BufferAttribute(points.flat(), 3));
+    const m = new THREE.PointsMaterial({ color: 0xff2bd6, size: (this.diag || 1) * 0.012, depthTest: false, transparent: true });
+    const pts = new THREE.Points(g, m);
+    pts.renderOrder = 12;
+    this.highlight.add(pts);
   }
 
   setGlyphsVisible(visible) {
