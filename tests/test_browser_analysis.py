@@ -69,6 +69,7 @@ def test_sweep_plot_click_loads_a_value_and_play_steps(page, server):
     page.wait_for_selector("#swPlot polyline.series", timeout=240_000)
     ids = page.evaluate("[...document.querySelectorAll('#swPlot polyline.series')].map(p => +p.dataset.id)")
     assert -1 in ids and len(ids) >= 4  # diverged + the Nash point + off-diagonal attractors
+    assert page.locator("#swKey li").count() == len(ids)  # a key line per series
     assert page.locator("#swPlot line.change").count() >= 1  # the set of attractors changes in the range
     assert "attractors change at" in page.inner_text("#anStatus")
     gen = stats(page)["generation"]

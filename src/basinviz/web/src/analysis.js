@@ -5,6 +5,9 @@
 import { $ } from './util.js';
 
 const SVGNS = 'http://www.w3.org/2000/svg';
+// sweep ids are global (matched across values), not the current model's labels: colours of their own
+const SWEEP_COLORS = ['#f0b429', '#3cb44b', '#4da3ff', '#e6194b', '#b57bff', '#46f0f0', '#f58231', '#bcf60c'];
+const sweepColor = (id) => (id === -1 ? '#8b949e' : id === -2 ? '#555555' : SWEEP_COLORS[id % SWEEP_COLORS.length]);
 
 function svgEl(tag, attrs, parent) {
   const e = document.createElementNS(SVGNS, tag);
@@ -121,7 +124,7 @@ export class AnalysisPanel {
   renderFractions(fr) {
     const svg = $('#anFractions');
     svg.innerHTML = '';
-    const rowH = 18, W = 256, x0 = 70, wbar = W - x0 - 8;
+    const rowH = 18, W = 256, x0 = 70, wbar = W - x0 - 50;
     const max = Math.max(...fr.basins.map(b => Math.max(b.octree, b.interval[1])), 1e-9);
     svg.setAttribute('height', String(fr.basins.length * rowH + 4));
     fr.basins.forEach((b, i) => {
@@ -182,7 +185,7 @@ export class AnalysisPanel {
     const ids = [...new Set(sw.points.flatMap(p => Object.keys(p.fractions)))].sort((a, b) => a - b);
     for (const id of ids) {
       const pts = sw.points.map(p => `${X(p.value)},${Y(p.fractions[id] || 0)}`).join(' ');
-      svgEl('polyline', { points: pts, fill: 'none', stroke: this.colorOf(+id), 'stroke-width': 1.5, 'data-id': id, class: 'series' }, svg);
+      svgEl('polyline', { points: pts, fill: 'none', stroke: sweepColor(+id), 'stroke-width': 1.5, 'data-id': id, class: 'series' }, svg);
     }
     sw.points.forEach((p, i) => {
       const w = (W - l - r) / Math.max(1, sw.points.length - 1);
@@ -190,6 +193,16 @@ export class AnalysisPanel {
         class: 'value', 'data-index': i, 'data-value': p.value }, svg);
       hit.addEventListener('click', () => this.select(i));
     });
+    const kinds = {};
+    for (const p of sw.points) for (const a of p.attractors) kinds[a.id] = `${a.kind} (${a.point.map(v => v.toFixed(3)).join(', ')})`;
+    const key = $('#swKey');
+    key.innerHTML = '';
+    for (const id of ids) {
+      const li = document.createElement('li');
+      li.style.color = sweepColor(+id);
+      li.textContent = `${id === '-1' ? 'diverged' : id === '-2' ? 'unresolved' : `attractor ${id}`}${kinds[id] ? ': ' + kinds[id] : ''}`;
+      key.appendChild(li);
+    }
     this.cursor = svgEl('line', { x1: -10, x2: -10, y1: t, y2: H - b, stroke: '#fff', class: 'cursor' }, svg);
     this.X = X;
   }
