@@ -162,3 +162,23 @@ def test_analyze_report_on_spheres():
     assert "0,1" in d["dimension"]["box counting"]
     assert d["wada"] and all(w["verdict"] != "wada" for w in d["wada"])
     assert not d["entropy"]["fractal_by_ln2"]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ["game3d", "newton3d"])
+def test_game3d_and_newton3d_every_measure_with_intervals_and_agreeing_dimensions(name):
+    r = Refiner(basinviz.system(name), max_level=6, curvature=0).run(emit=False)
+    rep = analyze(r, samples=20000, pairs=20000)
+    box, unc = rep.dimension("box counting"), rep.dimension("uncertainty exponent")
+    assert box.lo < box.value < box.hi and unc.lo < unc.value < unc.hi
+    assert box.agrees(unc)  # the two estimators agree within their intervals
+    assert 1.8 < unc.value < 2.9
+    for b in rep.fractions.basins:
+        assert b.lo <= b.mc <= b.hi
+    assert len(rep.fractions.basins) == {"game3d": 5, "newton3d": 8}[name]
+    assert rep.entropy.boundary_boxes > 0 and rep.entropy.s_bb_err > 0
+    assert rep.wada and all(w.verdict in ("wada", "partial", "not wada") for w in rep.wada)
+    if name == "newton3d":  # Newton basins: some triples see all three basins around every boundary cell
+        assert any(w.verdict == "wada" for w in rep.wada)
+    else:  # Game3D at the defaults: no triple is Wada
+        assert all(w.verdict != "wada" for w in rep.wada)
