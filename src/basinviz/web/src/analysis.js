@@ -35,7 +35,7 @@ export class AnalysisPanel {
     this.sweep = null;
     this.playTimer = null;
     $('#btnAnalyze').addEventListener('click', () => this.analyze());
-    $('#anHighlight').addEventListener('change', () => this.applyHighlight());
+    $('#anHighlight').addEventListener('change', () => this.applyHighlight(JSON.stringify(this.currentStart()) === this.reportStart));
     $('#btnSweep').addEventListener('click', () => this.runSweep());
     $('#btnPlay').addEventListener('click', () => this.togglePlay());
   }
@@ -77,6 +77,7 @@ export class AnalysisPanel {
     $('#btnAnalyze').disabled = true;
     try {
       this.report = await post('/api/analysis', { start, level: +$('#anLevel').value });
+      this.reportStart = JSON.stringify(start);
       this.render();
       this.status(`${this.report.system}, octree level ${this.report.max_level}` +
         (this.report.notes.length ? ` — ${this.report.notes.join('; ')}` : ''));
@@ -143,8 +144,13 @@ export class AnalysisPanel {
     });
   }
 
-  applyHighlight() {
-    const on = $('#anHighlight').checked && this.report;
+  /** A new start: the highlight shows the analysed model's general cells only while that model is shown. */
+  started(start) {
+    if (this.report) this.applyHighlight(JSON.stringify(start) === this.reportStart);
+  }
+
+  applyHighlight(current = true) {
+    const on = $('#anHighlight').checked && this.report && current;
     this.scene.setHighlight(on ? this.report.general_cells : null);
   }
 

@@ -252,6 +252,7 @@ function startSystem(msg) {
   if (timing.startSent === null) timing.startSent = performance.now();
   lastStart = { ...msg, settings: {} };
   analysisParams();
+  analysis.started(lastStart);
   send({ ...msg, settings: settingsFromUi(), view: started || !state.cam ? scene.viewDir() : camDir(state.cam) });
 }
 
