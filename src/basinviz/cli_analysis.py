@@ -116,7 +116,7 @@ def cmd_sweep(args) -> int:
     from .store import Store, default_data_dir
 
     name, values = parse_range(args.param)
-    spec = spec_of(args.source, parse_params(args.set))
+    spec = spec_of(args.source, parse_params(args.fix))
     for path in (args.out, args.plot):
         if path and not os.path.isdir(os.path.dirname(os.path.abspath(path))):
             raise ValueError(f"{path!r}: directory does not exist")
@@ -171,7 +171,7 @@ def add_sweep_parser(sub) -> None:
     p = sub.add_parser("sweep", help="basin fractions across a parameter range, attractors matched (continuation)")
     p.add_argument("source", help="a built-in system name or a system file (SystemSpec JSON)")
     p.add_argument("--param", required=True, metavar="NAME=START:STOP:COUNT", help="the parameter range")
-    p.add_argument("--set", action="append", metavar="NAME=VALUE", help="fix another parameter (repeatable)")
+    p.add_argument("--fix", action="append", metavar="NAME=VALUE", help="fix another parameter (repeatable)")
     p.add_argument("--level", type=int, required=True, help="octree level per value")
     p.add_argument("--curvature", type=float, default=0.0, metavar="DEG", help="refinement threshold (§3.1.1)")
     p.add_argument("--out", help="FILE.json or FILE.csv")
