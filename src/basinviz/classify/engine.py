@@ -84,10 +84,12 @@ class Prepared:
         return AttractorCatalog(spec_hash=self.hash, grid_lo=st.grid_lo, grid_hi=st.grid_hi, grid_res=st.grid_res)
 
 
-def resolve(prep: Prepared, catalog: AttractorCatalog, starts, labels, state, tries, *, threads=None) -> int:
+def resolve(prep: Prepared, catalog: AttractorCatalog, starts, labels, state, tries, *, threads=None,
+            check=None) -> int:
     """Settle the points of one batch left at -2: continue them with the current catalog,
     then analyse the rest one by one in index order (may append attractors). Returns the
-    number of extra kernel samples."""
+    number of extra kernel samples. ``check()``, if given, runs before each analysed point
+    (a budget or cancel check that raises)."""
     U = np.flatnonzero(labels == -2)
     if U.size == 0:
         return 0
@@ -102,6 +104,8 @@ def resolve(prep: Prepared, catalog: AttractorCatalog, starts, labels, state, tr
     st = prep.settings
     mod = prep.mod
     for i in U[l2 == -2]:
+        if check is not None:
+            check()
         sl = slice(i, i + 1)
         if catalog.version != ver:  # something new is known: try the kernel again first
             l, s, it, t = prep.run(catalog, state[sl], starts=starts[sl], tries=tries[sl], threads=1)
@@ -138,8 +142,29 @@ def resolve(prep: Prepared, catalog: AttractorCatalog, starts, labels, state, tr
     return work
 
 
-_seeded: dict[str, str] = {}
-_seed_lock = threading.Lock()
+_seeded: dict[str, str] = {}  # spec hash -> catalog JSON (seeded once per process)
+_seed_failed: dict[str, str] = {}  # spec hash -> why its catalog cannot be built (never retried)
+_seed_locks: dict[str, threading.Lock] = {}  # one per spec hash: single-flight seeding
+_locks_lock = threading.Lock()  # guards _seed_locks only, never held while seeding
+
+MAX_SEED_ENTRIES = 48  #: more attractors + saddles than this on the seeding sample: nothing to separate
+SEED_SECONDS = 300.0  #: default time budget of seeding one catalog
+
+
+class SeedingError(ValueError):
+    """The attractor catalog of a system cannot be built (degenerate system, budget exceeded)."""
+
+
+class SeedingCancelled(RuntimeError):
+    """Seeding was given up because its caller's cancel event was set."""
+
+
+def _seed_lock(h: str) -> threading.Lock:
+    with _locks_lock:
+        lock = _seed_locks.get(h)
+        if lock is None:
+            lock = _seed_locks[h] = threading.Lock()
+        return lock
 
 
 def _seed_cache_path(prep: Prepared):
@@ -168,13 +193,28 @@ def _seed_cache_path(prep: Prepared):
     return d / f"{h.hexdigest()[:32]}.json"
 
 
-def seeded_catalog(prep: Prepared, *, threads=None) -> AttractorCatalog:
+def seeded_catalog(prep: Prepared, *, threads=None, cancel=None, seconds: float | None = None) -> AttractorCatalog:
     """A fresh copy of the canonical catalog of ``prep.spec`` (seeded once per process,
-    and cached on disk next to the compiled kernels)."""
+    and cached on disk next to the compiled kernels).
+
+    Single flight per system: concurrent callers for the same spec wait for one seeding (others
+    are never blocked); ``cancel`` (a ``threading.Event``) stops waiting or seeding with
+    :class:`SeedingCancelled`; a system whose catalog cannot be built within ``seconds`` or
+    :data:`MAX_SEED_ENTRIES` raises :class:`SeedingError`, remembered for the process."""
     import os
 
-    with _seed_lock:
-        text = _seeded.get(prep.hash)
+    h = prep.hash
+    text = _seeded.get(h)
+    if text is not None:
+        return AttractorCatalog.from_json(text)
+    lock = _seed_lock(h)
+    while not lock.acquire(timeout=0.05):
+        if cancel is not None and cancel.is_set():
+            raise SeedingCancelled("seeding cancelled")
+    try:
+        if h in _seed_failed:
+            raise SeedingError(_seed_failed[h])
+        text = _seeded.get(h)
         if text is None:
             path = _seed_cache_path(prep)
             if path is not None and path.exists():
@@ -185,7 +225,11 @@ def seeded_catalog(prep: Prepared, *, threads=None) -> AttractorCatalog:
                     text = None
             if text is None:
                 cat = prep.empty_catalog()
-                seed_into(prep, cat, threads=threads)
+                try:
+                    seed_into(prep, cat, threads=threads, cancel=cancel, seconds=seconds)
+                except SeedingError as e:
+                    _seed_failed[h] = str(e)
+                    raise
                 text = cat.to_json()
                 if path is not None:
                     try:
@@ -194,23 +238,57 @@ def seeded_catalog(prep: Prepared, *, threads=None) -> AttractorCatalog:
                         os.replace(tmp, path)
                     except OSError:
                         pass
-            _seeded[prep.hash] = text
+            _seeded[h] = text
+    finally:
+        lock.release()
     return AttractorCatalog.from_json(text)
 
 
 SEED_BATCH = 64
 
 
-def seed_into(prep: Prepared, cat: AttractorCatalog, *, threads=None) -> None:
+def _seed_budget(prep: Prepared, cat: AttractorCatalog, n_seen, *, cancel, deadline):
+    """The ``check()`` of one seeding: cancel, time and attractor-count budgets."""
+    import time
+
+    analysed = [0]
+
+    def check(point: bool = True):
+        analysed[0] += point
+        if cancel is not None and cancel.is_set():
+            raise SeedingCancelled("seeding cancelled")
+        found = len(cat) + len(cat.saddles)  # saddles: fixed points / cycles that do not attract
+        if found > MAX_SEED_ENTRIES:
+            points = all(a.kind == "fixed point" for a in cat.attractors) and all(len(p) == 1 for p, _ in cat.saddles)
+            why = ("every point is a fixed point: no attractors to separate"
+                   if points and found >= 0.9 * analysed[0] else "too many attractors to separate")
+            raise SeedingError(f"{prep.spec.name}: more than {MAX_SEED_ENTRIES} attractors and saddles among "
+                               f"the first {analysed[0]} seeding points analysed — {why}")
+        if deadline is not None and time.monotonic() > deadline:
+            raise SeedingError(f"{prep.spec.name}: the attractor catalog could not be built within its time "
+                               f"budget ({len(cat)} attractors after {n_seen()} seeding points)")
+    return check
+
+
+def seed_into(prep: Prepared, cat: AttractorCatalog, *, threads=None, cancel=None, seconds: float | None = None) -> None:
     """Discover attractors on the fixed seeding sample (Halton points of the domain, in
     sub-batches of ``SEED_BATCH`` so later ones profit from earlier discoveries) and number
-    them canonically."""
+    them canonically. Budgets (:class:`SeedingError`): ``seconds`` (default
+    :data:`SEED_SECONDS`) and :data:`MAX_SEED_ENTRIES`; ``cancel`` → :class:`SeedingCancelled`."""
+    import time
+
     lo, hi = _spec.domain(prep.spec)
     pts = halton(prep.settings.seed_points, lo, hi)
+    seen = [0]
+    deadline = time.monotonic() + (SEED_SECONDS if seconds is None else seconds)
+    check = _seed_budget(prep, cat, lambda: seen[0], cancel=cancel, deadline=deadline)
     for s in range(0, len(pts), SEED_BATCH):
+        check(False)
         sub = pts[s:s + SEED_BATCH]
+        seen[0] = s + len(sub)
         labels, state, _, tries = prep.run(cat, sub, threads=threads)
-        resolve(prep, cat, sub, labels, state, tries, threads=threads)
+        resolve(prep, cat, sub, labels, state, tries, threads=threads, check=check)
+    check(False)
     cat.canonicalize()
 
 

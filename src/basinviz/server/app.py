@@ -21,24 +21,41 @@ from .. import __version__
 from ..octree.pattern_cache import save_pattern_cache
 from ..store import Store
 from .limits import Limits
-from .security import COOKIE, token_ok
+from .security import (COOKIE, content_disposition, header_text, host_ok, normalize_origin, origin_ok,
+                       token_ok)
 from .session import Session
 
 STATIC = Path(__file__).resolve().parent.parent / "web" / "static"
 
 
-class TokenGate:
-    """ASGI middleware: every HTTP and WebSocket request must carry the token (if one is set)."""
+class AccessGate:
+    """ASGI middleware in front of every HTTP and WebSocket request (docs/SECURITY.md):
+    the ``Host`` must name this server (DNS rebinding), a browser's ``Origin`` must be this
+    server or an allowed one (cross-site pages), and the token must be present (if one is set).
+    Headers are decoded as ISO-8859-1, so no byte sequence can make the gate fail."""
 
-    def __init__(self, app, token: str | None):
+    def __init__(self, app, token: str | None, *, hosts: frozenset[str] | None = None,
+                 origins: frozenset[str] = frozenset()):
         self.app = app
         self.token = token
+        self.hosts = hosts
+        self.origins = frozenset(normalize_origin(o) for o in origins)
 
     async def __call__(self, scope, receive, send):
-        if scope["type"] not in ("http", "websocket") or self.token is None:
+        if scope["type"] not in ("http", "websocket"):
             return await self.app(scope, receive, send)
-        headers = {k.decode().lower(): v.decode() for k, v in scope.get("headers", [])}
-        q = parse_qs(scope.get("query_string", b"").decode()).get("token", [None])[0]
+        headers = {header_text(k).lower(): header_text(v) for k, v in scope.get("headers", [])}
+        if not host_ok(headers.get("host"), self.hosts):
+            return await self._refuse(scope, send, 421, "host not allowed: this server answers to "
+                                      + ", ".join(sorted(self.hosts or ())))
+        if not origin_ok(headers.get("origin"), host=headers.get("host"), scheme=scope.get("scheme", "http"),
+                         allowed=self.origins):
+            return await self._refuse(scope, send, 403, f"origin {headers['origin']!r} not allowed "
+                                      "(same origin only; start the server with --allow-origin to add one)")
+        if self.token is None:
+            return await self.app(scope, receive, send)
+        qs = header_text(scope.get("query_string", b""))
+        q = parse_qs(qs).get("token", [None])[0]
         cookie = None
         if "cookie" in headers:
             c = SimpleCookie()
@@ -57,19 +74,26 @@ class TokenGate:
                     await send(msg)
                 return await self.app(scope, receive, send_with_cookie)
             return await self.app(scope, receive, send)
-        if scope["type"] == "websocket":
-            await send({"type": "websocket.close", "code": 1008, "reason": "access token required"})
+        await self._refuse(scope, send, 401, "access token required: open the URL printed by 'basinviz serve' "
+                                             "(…/?token=…) or send 'Authorization: Bearer <token>'")
+
+    @staticmethod
+    async def _refuse(scope, send, status: int, message: str) -> None:
+        if scope["type"] == "websocket":  # closed before the handshake: the browser sees a failed connection
+            await send({"type": "websocket.close", "code": 1008, "reason": message[:120]})
             return
-        body = json.dumps({"error": "access token required: open the URL printed by 'basinviz serve' "
-                                    "(…/?token=…) or send 'Authorization: Bearer <token>'"}).encode()
-        await send({"type": "http.response.start", "status": 401,
+        body = json.dumps({"error": message}).encode()
+        await send({"type": "http.response.start", "status": status,
                     "headers": [(b"content-type", b"application/json"), (b"content-length", str(len(body)).encode())]})
         await send({"type": "http.response.body", "body": body})
 
 
 def create_app(*, data_dir: str | os.PathLike | None = None, token: str | None = None,
-               limits: Limits | None = None, scheduler: str | None = None, workers: int | None = None) -> FastAPI:
-    """Build the app. ``token=None`` means no token (only sensible on loopback)."""
+               limits: Limits | None = None, scheduler: str | None = None, workers: int | None = None,
+               hosts: frozenset[str] | None = None, allow_origins=()) -> FastAPI:
+    """Build the app. ``token=None`` means no token (only sensible on loopback); ``hosts``: the
+    ``Host`` names accepted (``None``: any; ``serve`` passes the bound names); ``allow_origins``:
+    browser origins accepted besides the server's own."""
     limits = limits or Limits()
     store = Store(data_dir)
     sessions: dict[str, Session] = {}
@@ -77,8 +101,8 @@ def create_app(*, data_dir: str | os.PathLike | None = None, token: str | None =
     @asynccontextmanager
     async def lifespan(_app):
         yield
-        for s in list(sessions.values()):
-            s.cancel.set()
+        for s in list(sessions.values()) + list(_closing):
+            s.close()
         pool.shutdown(wait=False, cancel_futures=True)
         if executor is not None and executor._ex is not None:
             executor._ex.close()
@@ -89,7 +113,7 @@ def create_app(*, data_dir: str | os.PathLike | None = None, token: str | None =
 
     app = FastAPI(title="basinviz", version=__version__, lifespan=lifespan)
     pool = ThreadPoolExecutor(max_workers=workers or max(2, (os.cpu_count() or 2)), thread_name_prefix="basinviz")
-    _closing: set = set()  # closed sessions whose last step may still be running
+    _closing: set = set()  # sessions whose threads may still run (removed when they are idle)
     app.state.store = store
     app.state.sessions = sessions
     app.state.limits = limits
@@ -100,7 +124,7 @@ def create_app(*, data_dir: str | os.PathLike | None = None, token: str | None =
     @app.get("/api/health")
     def health():
         return {"status": "ok", "version": __version__, "sessions": len(sessions),
-                "busy": sum(1 for s in sessions.values() if s.busy) + sum(1 for s in list(_closing) if s.busy),
+                "busy": sum(1 for s in set(sessions.values()) | set(_closing) if s.busy),
                 "max_sessions": limits.max_sessions, "store": str(store.path)}
 
     @app.get("/api/systems")
@@ -125,7 +149,7 @@ def create_app(*, data_dir: str | os.PathLike | None = None, token: str | None =
         data = await asyncio.get_running_loop().run_in_executor(pool, build)
         name = f"{s.engine.describe()['system']}.{fmt}"
         mt = "model/gltf-binary" if fmt == "glb" else "application/octet-stream"
-        return Response(data, media_type=mt, headers={"content-disposition": f'attachment; filename="{name}"'})
+        return Response(data, media_type=mt, headers={"content-disposition": content_disposition(name)})
 
     @app.get("/api/session/{sid}/slice.{fmt}")
     def export_slice(sid: str, fmt: str):
@@ -143,24 +167,25 @@ def create_app(*, data_dir: str | os.PathLike | None = None, token: str | None =
             data, mt = slice_png(labels, s.engine.catalog()), "image/png"
         kind = "preview" if meta.get("preview") else "slice"
         name = f"{kind}-axis{meta['axis']}-{meta['at']:.3f}.{fmt}"
-        return Response(data, media_type=mt, headers={"content-disposition": f'attachment; filename="{name}"'})
+        return Response(data, media_type=mt, headers={"content-disposition": content_disposition(name)})
 
     @app.websocket("/ws")
     async def ws_endpoint(ws: WebSocket):
+        refuse = None
+        peer = ws.client.host if ws.client else None
         if len(sessions) >= limits.max_sessions:
+            refuse = f"too many sessions: the server limit is {limits.max_sessions}"
+        elif peer is not None and sum(1 for o in sessions.values() if o.peer == peer) >= limits.max_per_client:
+            refuse = f"too many sessions from {peer}: the per-client limit is {limits.max_per_client}"
+        if refuse:
             await ws.accept()
-            await ws.send_text(json.dumps({"type": "error", "fatal": True, "message":
-                                           f"too many sessions: the server limit is {limits.max_sessions}"}))
+            await ws.send_text(json.dumps({"type": "error", "fatal": True, "message": refuse}))
             await ws.close(code=1013)
             return
-        s = Session(ws, pool=pool, store=store, limits=limits, registry=sessions, executor=executor)
-        try:
-            await s.run()
-        finally:
-            if s.busy:
-                _closing.add(s)
-            for old in [o for o in _closing if not o.busy]:
-                _closing.discard(old)
+        s = Session(ws, store=store, limits=limits, registry=sessions, executor=executor, peer=peer,
+                    on_closed=_closing.discard)
+        _closing.add(s)  # until its threads are idle (Session.close → on_closed)
+        await s.run()
 
     @app.get("/")
     def index():
@@ -169,7 +194,7 @@ def create_app(*, data_dir: str | os.PathLike | None = None, token: str | None =
     if STATIC.is_dir():
         app.mount("/static", StaticFiles(directory=STATIC), name="static")
 
-    gated = TokenGate(app, token)
+    gated = AccessGate(app, token, hosts=hosts, origins=frozenset(allow_origins))
     gated.state = app.state  # convenient for tests
     gated.fastapi = app
     return gated

@@ -1,4 +1,4 @@
-"""Server-side limits (clear errors when a client asks for more)."""
+"""Server-side limits (clear errors when a client asks for more); docs/SECURITY.md says what each guards."""
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -10,6 +10,10 @@ class Limits:
     max_iter: int = 100_000  #: iteration budget per classified point
     max_message_bytes: int = 64 * 1024  #: largest client control message
     max_sessions: int = 8  #: concurrent WebSocket sessions
+    max_per_client: int = 4  #: concurrent WebSocket sessions from one client address
+    start_timeout: float = 60.0  #: seconds a session may stay without a 'start' before it is closed
+    seed_seconds: float = 120.0  #: time budget to build one system's attractor catalog
+    session_memory_mb: int = 1024  #: octree + unsent change sets of one session
     max_slice_res: int = 1024  #: full-slice resolution
     max_orbit_steps: int = 20_000
 

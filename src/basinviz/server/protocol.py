@@ -4,19 +4,65 @@ Client → server messages carry a ``type`` field; every other field is checked 
 models below (unknown fields are rejected so typos do not pass silently). Geometry travels
 server → client as binary frames in the codec's format (``docs/FORMAT.md``); everything else
 server → client is JSON with a ``type`` field (``hello``, ``started``, ``catalog``,
-``progress``, ``slice``, ``orbit``, ``error``, ``state``).
+``progress``, ``slice``, ``orbit``, ``orbit_part``, ``error``, ``state``).
+
+Validation is strict (``"9"`` is not 9, ``true`` is not 1.0) and every number must be finite;
+domains must have a usable extent on every axis, view directions must be non-zero (issue 14).
 """
 from __future__ import annotations
 
 from typing import Annotated, Literal, Union
 
-from pydantic import BaseModel, ConfigDict, Field, TypeAdapter, ValidationError
+import math
+
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field, TypeAdapter, ValidationError
 
 Vec3 = tuple[float, float, float]
 
+MAX_COORD = 1e12  #: largest |coordinate| of a domain corner or a picked point
+MIN_EXTENT = 1e-12  #: smallest domain extent on any axis (absolute) …
+REL_EXTENT = 1e-6  #: … and relative to the largest |coordinate| (the lattice needs 2^16 distinct steps)
+
+
+def _domain(box):
+    lo, hi = box
+    for a, (l, h) in enumerate(zip(lo, hi)):
+        if max(abs(l), abs(h)) > MAX_COORD:
+            raise ValueError(f"domain corner coordinates must be within ±{MAX_COORD:g}")
+        ext = h - l
+        need = max(MIN_EXTENT, REL_EXTENT * max(abs(l), abs(h)))
+        if not ext >= need:
+            raise ValueError(f"domain extent on axis {'xyz'[a]} is {ext:g}; it must be at least {need:g} "
+                             "(hi > lo with a usable extent)")
+    return box
+
+
+def _nonzero(v):
+    if v is not None and math.hypot(*v) == 0.0:
+        raise ValueError("must be a non-zero vector")
+    return v
+
+
+def _point(v):
+    if max(abs(c) for c in v) > MAX_COORD:
+        raise ValueError(f"coordinates must be within ±{MAX_COORD:g}")
+    return v
+
+
+def _name(v: str):
+    bad = next((c for c in v if ord(c) < 32 or ord(c) == 127), None)
+    if bad is not None:
+        raise ValueError(f"control character {bad!r} not allowed in a name")
+    return v
+
+
+Domain = Annotated[tuple[Vec3, Vec3], AfterValidator(_domain)]
+Direction = Annotated[Vec3, AfterValidator(_nonzero)]
+Point = Annotated[Vec3, AfterValidator(_point)]
+
 
 class _Msg(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", strict=True, allow_inf_nan=False)
 
 
 class Settings(_Msg):
@@ -35,8 +81,8 @@ class Custom(_Msg):
     kind: Literal["map", "flow"] = "map"
     equations: str = Field(..., max_length=20_000)
     params: dict[str, float] = Field(default_factory=dict)
-    domain: tuple[Vec3, Vec3] | None = None
-    name: str = "custom"
+    domain: Domain | None = None
+    name: Annotated[str, AfterValidator(_name)] = Field("custom", max_length=64)
 
 
 class Start(_Msg):
@@ -44,14 +90,14 @@ class Start(_Msg):
     system: str | None = Field(None, max_length=64)
     custom: Custom | None = None
     params: dict[str, float] = Field(default_factory=dict)
-    domain: tuple[Vec3, Vec3] | None = None
+    domain: Domain | None = None
     settings: Settings = Field(default_factory=Settings)
-    view: Vec3 | None = None
+    view: Direction | None = None
 
 
 class View(_Msg):
     type: Literal["view"]
-    dir: Vec3
+    dir: Direction
     position: Vec3 | None = None
 
 
@@ -83,7 +129,7 @@ class SliceFull(_Msg):
 
 class Pick(_Msg):
     type: Literal["pick"]
-    point: Vec3
+    point: Point
     steps: int = Field(500, ge=1, le=20_000)
 
 

@@ -17,11 +17,19 @@ Three coroutines per session:
 Closing the socket cancels the coroutines and sets the engine's cancel flag; at most the
 step in flight finishes (a level-8 Game3D step takes at most ≈ 0.5 s; the engine also aborts
 at its next classification batch).
+
+Hardening (issue 14, docs/SECURITY.md): the receiver only reads and validates; messages are
+handled by a separate task, and picks and full slices run as cancellable jobs, so a session
+whose client leaves releases its slot at once whatever it was doing. Each session has its own
+worker threads (no shared pool that a few sessions can fill); a start prepares its system —
+catalog seeding, single flight per system, with budgets — under the session's cancel event.
+A session that never starts is closed after ``Limits.start_timeout``; refinement pauses while
+the client does not read (a send blocked > ``BACKPRESSURE_SECONDS``) and stops with an error
+when the session's memory (octree + pending change sets) would exceed ``Limits.session_memory_mb``.
 """
 from __future__ import annotations
 
 import asyncio
-import json
 import secrets
 import threading
 import time
@@ -31,8 +39,11 @@ import numpy as np
 from starlette.websockets import WebSocket, WebSocketDisconnect
 
 from . import protocol as P
-from .engines import EngineError, make_engine, orbit, full_slice
+from .engines import EngineError, make_engine, full_slice
+from .jsonsafe import dumps
 from .limits import LimitError, Limits
+from .memory import changes_nbytes, trim
+from .picks import PickCancelled, orbit_chunks
 
 GEOM_AGE_FRACTION = 0.5  # geometry frame interval = this × session age …
 GEOM_MAX_INTERVAL = 5.0  # … capped (seconds); progress JSON still goes every 0.5 s
@@ -47,14 +58,39 @@ def geom_interval(age: float) -> float:
     return min(GEOM_MAX_INTERVAL, max(0.1, age * GEOM_AGE_FRACTION))
 
 
+BACKPRESSURE_SECONDS = 1.0  # a send blocked this long pauses refinement until the client reads again
+QUEUE_MAX = 64  # control messages waiting to be handled (more: rejected with an error)
+PART_INTERVAL = 0.25  # seconds between streamed orbit parts
+
+
+def _prepare_system(m: P.Start, *, cancel: threading.Event, seconds: float):
+    """Compile the system of ``m`` and seed its attractor catalog (single flight per system,
+    budgets, cancellable) before the engine is built; errors → :class:`EngineError`."""
+    from ..classify.engine import SeedingError, prepare, seeded_catalog
+    from .refiner_engine import build_spec
+
+    spec = build_spec(m)
+    if spec.kind == "field":
+        return spec
+    try:
+        seeded_catalog(prepare(spec), cancel=cancel, seconds=seconds)
+    except SeedingError as e:
+        raise EngineError(f"cannot start {spec.name}: {e}") from None
+    return spec
+
+
 DEFAULTS = dict(max_level=8, curvature=20.0, smoothing=0.0, edge_search=0, max_iter=None)
 
 
 class Session:
-    def __init__(self, ws: WebSocket, *, pool: ThreadPoolExecutor, store, limits: Limits, registry: dict,
-                 executor=None):
+    def __init__(self, ws: WebSocket, *, store, limits: Limits, registry: dict, executor=None,
+                 peer: str | None = None, on_closed=None):
         self.ws = ws
-        self.pool = pool
+        self.peer = peer  # client address (per-client session limit)
+        # own threads: one for engine work (steps, picks, slices: serialised by engine_lock anyway),
+        # one for encoding; a slow or stuck session never takes threads from the others
+        self.pool = ThreadPoolExecutor(max_workers=2, thread_name_prefix="basinviz-session")
+        self.on_closed = on_closed  # called (in a thread) once the session's threads are idle
         self.store = store
         self.limits = limits
         self.registry = registry
@@ -87,12 +123,24 @@ class Session:
         self._catalog_sent = None
         self.busy = False  # a step is running in a thread (observable by tests)
         self._seq = 0  # step sequence number (under engine_lock)
+        self._queue: asyncio.Queue = asyncio.Queue(QUEUE_MAX)
+        self._jobs: set[asyncio.Task] = set()  # running picks / full slices (cancelled by start, close)
+        self._job_cancel = threading.Event()  # set to stop the running pick
+        self._sending_since: float | None = None  # a send to the client is in progress since
+        self.start_requested = False
+        self._start_cancel = threading.Event()  # of the start being prepared
+        self.memory_error = False
         self._snap_seq = 0  # pending change sets up to this number are contained in the last snapshot
 
     # ------------------------------------------------------------------ sending
     async def send_json(self, obj: dict) -> None:
+        text = dumps(obj)  # always valid JSON: non-finite numbers become null
         async with self._out_lock:
-            await self.ws.send_text(json.dumps(obj, separators=(",", ":")))
+            self._sending_since = time.monotonic()
+            try:
+                await self.ws.send_text(text)
+            finally:
+                self._sending_since = None
 
     async def error(self, message: str, **extra) -> None:
         await self.send_json({"type": "error", "message": message, **extra})
@@ -100,9 +148,19 @@ class Session:
     async def _send_frames(self, frames: list[bytes]) -> None:
         async with self._out_lock:
             for f in frames:
-                await self.ws.send_bytes(f)
+                self._sending_since = time.monotonic()
+                try:
+                    await self.ws.send_bytes(f)
+                finally:
+                    self._sending_since = None
                 self.bytes_sent += len(f)
                 self.frames_sent += 1
+
+    @property
+    def client_stalled(self) -> bool:
+        """A send has been blocked for more than BACKPRESSURE_SECONDS (the client is not reading)."""
+        t = self._sending_since
+        return t is not None and time.monotonic() - t > BACKPRESSURE_SECONDS
 
     def progress(self) -> dict:
         eng = self.engine
@@ -130,7 +188,8 @@ class Session:
     async def run(self) -> None:
         await self.ws.accept()
         self.registry[self.id] = self
-        tasks = [asyncio.create_task(self._worker()), asyncio.create_task(self._sender())]
+        tasks = [asyncio.create_task(self._worker()), asyncio.create_task(self._sender()),
+                 asyncio.create_task(self._handler()), asyncio.create_task(self._watchdog())]
         try:
             await self.send_json({"type": "hello", "session": self.id, "limits": self.limits.__dict__,
                                   "defaults": self.settings})
@@ -138,23 +197,54 @@ class Session:
         except (WebSocketDisconnect, RuntimeError):
             pass
         finally:
-            self.closed = True
-            self.cancel.set()
+            self.close()
             for t in tasks:
                 t.cancel()
-            self.registry.pop(self.id, None)
-            eng = self.engine
-            if eng is not None:
-                eng.close()
+
+    def close(self) -> None:
+        """Release everything at once (slot, tasks, jobs) and cancel the engine's work; the
+        threads stop at their next cancel check, then memory is returned (``memory.trim``)."""
+        if self.closed:
+            return
+        self.closed = True
+        self.cancel.set()
+        self._start_cancel.set()
+        self._job_cancel.set()
+        for j in list(self._jobs):
+            j.cancel()
+        self.registry.pop(self.id, None)
+        eng = self.engine
+        if eng is not None:
+            eng.close()
+        pool, done = self.pool, self.on_closed
+
+        def release():
+            pool.shutdown(wait=True, cancel_futures=True)
+            self.engine = None
+            self.pending = []
+            self.last_slice = None
+            trim()
+            if done is not None:
+                done(self)
+        threading.Thread(target=release, name="basinviz-session-release", daemon=True).start()
+
+    async def _watchdog(self) -> None:
+        """Close a session that never sends a valid 'start' within ``Limits.start_timeout`` seconds."""
+        await asyncio.sleep(self.limits.start_timeout)
+        if not self.start_requested and not self.closed:
+            await self.send_json({"type": "error", "fatal": True, "message":
+                                  f"no 'start' message within {self.limits.start_timeout:g} s: closing the idle session"})
+            await self.ws.close(code=1008)
 
     async def _receiver(self) -> None:
+        """Read and validate; cheap messages are applied here, the rest queued for the handler
+        (so the receiver always sees a disconnect at once)."""
         while True:
             msg = await self.ws.receive()
             if msg["type"] == "websocket.disconnect":
                 raise WebSocketDisconnect(msg.get("code", 1000))
             text = msg.get("text")
             if text is None:
-                data = msg.get("bytes") or b""
                 await self.error("binary client messages are not supported; send JSON text")
                 continue
             if len(text.encode()) > self.limits.max_message_bytes:
@@ -163,23 +253,61 @@ class Session:
                 continue
             try:
                 m = P.parse_message(text)
+                if isinstance(m, (P.View, P.Pause, P.Resume, P.Ping)):
+                    await self.handle(m)
+                    continue
+                if isinstance(m, P.Start):
+                    self.start_requested = True
+                    self._start_cancel.set()  # a start still being prepared is superseded
+                    self._cancel_jobs()
+                self._queue.put_nowait(m)
+            except asyncio.QueueFull:
+                await self.error(f"too many messages waiting (more than {QUEUE_MAX}); this one was dropped")
+            except (P.ProtocolError, LimitError, EngineError) as e:
+                await self.error(str(e), **getattr(e, "extra", {}))
+
+    async def _handler(self) -> None:
+        """Handle queued messages in order (a start, settings, resync, slices, picks)."""
+        while True:
+            m = await self._queue.get()
+            try:
                 await self.handle(m)
             except (P.ProtocolError, LimitError, EngineError) as e:
                 await self.error(str(e), **getattr(e, "extra", {}))
             except (WebSocketDisconnect, asyncio.CancelledError):
                 raise
             except Exception as e:  # a bug must not end the session
+                if self.closed:
+                    return
                 await self.error(f"internal error handling the message: {type(e).__name__}: {e}")
+
+    def _cancel_jobs(self) -> None:
+        self._job_cancel.set()
+        for j in list(self._jobs):
+            j.cancel()
+
+    def _job(self, coro) -> None:
+        """Run a pick or full slice as its own task (the handler goes on; start/close cancel it)."""
+        async def guarded():
+            try:
+                await coro
+            except (P.ProtocolError, LimitError, EngineError) as e:
+                await self.error(str(e), **getattr(e, "extra", {}))
+            except (asyncio.CancelledError, WebSocketDisconnect, PickCancelled):
+                pass
+            except Exception as e:  # noqa: BLE001
+                if not self.closed:
+                    await self.error(f"internal error: {type(e).__name__}: {e}")
+        t = asyncio.create_task(guarded())
+        self._jobs.add(t)
+        t.add_done_callback(self._jobs.discard)
 
     async def handle(self, m) -> None:
         if isinstance(m, P.Start):
             await self.start(m)
         elif isinstance(m, P.View):
             d = np.asarray(m.dir, np.float64)
-            n = np.linalg.norm(d)
-            if not np.isfinite(n) or n == 0:
-                raise P.ProtocolError("view.dir must be a non-zero finite vector")
-            self.view_dir = d / n
+            self.view_dir = d / np.linalg.norm(d)
         elif isinstance(m, P.Pause):
             self.paused = True
             await self.send_json({"type": "state", "paused": True})
@@ -189,14 +317,33 @@ class Session:
             await self.send_json({"type": "state", "paused": False})
         elif isinstance(m, P.SetSettings):
             await self.change_settings(m)
-        elif isinstance(m, (P.SlicePreview, P.SliceFull)):
+        elif isinstance(m, P.SlicePreview):
             await self.slice(m)
+        elif isinstance(m, P.SliceFull):
+            self._check_ready(m.type)
+            if m.res > self.limits.max_slice_res:
+                raise LimitError(f"slice res {m.res} exceeds the server limit {self.limits.max_slice_res}")
+            self._job(self.slice(m))
         elif isinstance(m, P.Pick):
-            await self.pick(m)
+            self._check_ready("pick")
+            if m.steps > self.limits.max_orbit_steps:
+                raise LimitError(f"pick.steps {m.steps} exceeds the server limit {self.limits.max_orbit_steps}")
+            self._cancel_jobs_of("pick")
+            self._job_cancel = threading.Event()
+            self._job(self.pick(m, self._job_cancel))
         elif isinstance(m, P.Ping):
             await self.send_json({"type": "pong", "t": time.time()})
         elif isinstance(m, P.Resync):
             await self.resync()
+
+    def _check_ready(self, what: str) -> None:
+        if self.engine is None:
+            raise P.ProtocolError(f"{what}: no system started yet (send a 'start' message first)")
+
+    def _cancel_jobs_of(self, kind: str) -> None:
+        """A new pick replaces a running one."""
+        if kind == "pick":
+            self._job_cancel.set()
 
     async def resync(self) -> None:
         """Send the whole current model as one change set after a ``reset`` (client lost sync)."""
@@ -229,19 +376,32 @@ class Session:
         return s
 
     async def start(self, m: P.Start) -> None:
+        from ..classify.engine import SeedingCancelled
+
         settings = dict(self.settings)
         settings.update({k: v for k, v in m.settings.model_dump().items() if v is not None})
         self._check_settings(settings)
         loop = asyncio.get_running_loop()
-        # build the engine (spec compile, store load) off the loop
-        engine = await loop.run_in_executor(
-            self.pool, lambda: make_engine(m, settings=settings, store=self.store, cancel=self.cancel,
-                                           executor=self.executor.get() if self.executor else None))
+        cancel = self._start_cancel = threading.Event()  # set by a newer start or close
+        if self.closed:
+            return
+        # prepare the system (compile, seed its catalog: single flight, budgets) and build the
+        # engine (store load) off the loop, in this session's threads, cancellable
+        try:
+            await loop.run_in_executor(
+                self.pool, lambda: _prepare_system(m, cancel=cancel, seconds=self.limits.seed_seconds))
+            engine = await loop.run_in_executor(
+                self.pool, lambda: make_engine(m, settings=settings, store=self.store, cancel=cancel,
+                                               executor=self.executor.get() if self.executor else None))
+        except SeedingCancelled:
+            return
+        if cancel.is_set() or self.closed:
+            engine.close()
+            return
         async with self._geom_lock:  # no frame of the old generation goes after 'started'
             old = self.engine
             self.generation += 1
-            self.cancel = threading.Event()
-            engine.cancel = self.cancel
+            self.cancel = cancel
             self.engine = engine
             self.settings = settings
             self.start_msg = m
@@ -251,8 +411,9 @@ class Session:
             self.steps = 0
             self.started_at = time.monotonic()
             self._catalog_sent = None
+            self.memory_error = False
             if m.view is not None:
-                self.view_dir = np.asarray(m.view, np.float64)
+                self.view_dir = np.asarray(m.view, np.float64) / np.linalg.norm(m.view)
             if old is not None:
                 old.close()
             await self.send_json({"type": "started", "generation": self.generation, **engine.describe(),
@@ -261,6 +422,30 @@ class Session:
             if frames:
                 await self._send_frames(frames)
         self._wake.set()
+
+    def session_nbytes(self) -> int:
+        """Memory this session holds that grows with its work: the octree (``Refiner.nbytes``)
+        and the change sets not yet sent."""
+        eng = self.engine
+        ref = getattr(eng, "refiner", None)
+        n = int(getattr(ref, "nbytes", 0) or 0)
+        return n + sum(changes_nbytes(c) for _, c in list(self.pending))
+
+    async def _check_memory(self) -> bool:
+        """Stop refinement with a clear error when the session would exceed its memory budget."""
+        budget = self.limits.session_memory_mb * 2 ** 20
+        used = self.session_nbytes()
+        if used <= budget:
+            return True
+        self.paused = True
+        self.memory_error = True
+        lv = self.engine.stats().level if self.engine is not None else 0
+        await self.error(f"session memory budget reached: {used / 2 ** 20:.0f} MB of "
+                         f"{self.limits.session_memory_mb} MB (octree and unsent changes) at level {lv}; "
+                         "refinement stopped — lower max_level or raise the server's --session-memory",
+                         limit="session_memory_mb")
+        await self.send_json({"type": "state", "paused": True})
+        return False
 
     async def change_settings(self, m: P.SetSettings) -> None:
         new = {k: v for k, v in m.model_dump().items() if k != "type" and v is not None}
@@ -282,6 +467,12 @@ class Session:
                 self._wake.clear()
                 if eng is not None and eng.stats().done and gen == self.generation:
                     self._send_evt.set()
+                continue
+            if self.client_stalled:  # backpressure: the client is not reading; wait (frames would pile up)
+                await asyncio.sleep(0.1)
+                continue
+            if self.memory_error:
+                self.paused = True
                 continue
             view = self.view_dir
 
@@ -307,6 +498,7 @@ class Session:
             self.steps += 1
             if res is not None:
                 self.pending.append((seq, res.changes))
+            await self._check_memory()
             self._send_evt.set()
             await asyncio.sleep(0)
 
@@ -342,7 +534,7 @@ class Session:
                 await asyncio.sleep(min(wait, 0.5))
                 if gen != self.generation:
                     return
-                if eng.stats().done:  # the last step is in: send the final model now
+                if eng.stats().done or self.paused:  # the last step is in: send the model now
                     break
                 if wait > 0.5:  # keep the progress panel live while geometry is held back
                     await self.send_json(self.progress())
@@ -365,9 +557,8 @@ class Session:
 
     # ------------------------------------------------------------- slices, orbits
     async def slice(self, m) -> None:
-        if self.engine is None:
-            raise P.ProtocolError(f"{m.type}: no system started yet (send a 'start' message first)")
-        eng = self.engine
+        self._check_ready(m.type)
+        eng, gen = self.engine, self.generation
         loop = asyncio.get_running_loop()
         meta = {"type": "slice", "axis": m.axis, "at": m.at, "res": m.res, "preview": m.type == "slice_preview"}
         if m.type == "slice_preview":
@@ -377,8 +568,6 @@ class Session:
             labels = await loop.run_in_executor(self.pool, prev)
             await self._send_slice(meta, labels)
             return
-        if m.res > self.limits.max_slice_res:
-            raise LimitError(f"slice res {m.res} exceeds the server limit {self.limits.max_slice_res}")
         # full slice: streamed in strips of rows so the client sees it grow
         out = np.full((m.res, m.res), -2, np.int16)
         strips = 8
@@ -390,7 +579,7 @@ class Session:
                     return full_slice(eng, m.axis, m.at, m.res, r0, r1)
             part = await loop.run_in_executor(self.pool, strip)
             out[r0:r1] = part
-            if self.closed:
+            if self.closed or gen != self.generation:
                 return
             await self._send_slice({**meta, "rows": [int(r0), int(r1)], "complete": i == strips - 1}, out)
 
@@ -402,17 +591,31 @@ class Session:
         await self.send_json({**meta, "domain": [list(lo), list(hi)],
                               "labels": base64.b64encode(np.ascontiguousarray(labels, "<i2").tobytes()).decode()})
 
-    async def pick(self, m: P.Pick) -> None:
-        if self.engine is None:
-            raise P.ProtocolError("pick: no system started yet (send a 'start' message first)")
-        if m.steps > self.limits.max_orbit_steps:
-            raise LimitError(f"pick.steps {m.steps} exceeds the server limit {self.limits.max_orbit_steps}")
+    async def pick(self, m: P.Pick, cancel: threading.Event) -> None:
+        """The orbit of a picked point, streamed: ``orbit_part`` messages with the new points every
+        PART_INTERVAL seconds, then one ``orbit`` with all points and the label. Stops when a new
+        pick or start arrives or the client leaves (``cancel``)."""
+        from ..classify import classify
+
         loop = asyncio.get_running_loop()
         eng = self.engine
+        spec = eng.spec
+        chunks = orbit_chunks(spec, m.point, m.steps, cancel=cancel)
+        parts, shown, last = [], 0, time.monotonic()
+        while (part := await loop.run_in_executor(self.pool, next, chunks, None)) is not None:
+            parts.append(np.round(part, 6))
+            if time.monotonic() - last >= PART_INTERVAL:
+                new = np.concatenate(parts[shown:])
+                shown = len(parts)
+                last = time.monotonic()
+                await self.send_json({"type": "orbit_part", "start": list(m.point), "points": new.tolist()})
+        if cancel.is_set() or self.closed:
+            raise PickCancelled("pick cancelled")
 
-        def run():
-            with self.engine_lock:
-                return orbit(eng, np.asarray(m.point), m.steps)
-        pts, label = await loop.run_in_executor(self.pool, run)
-        await self.send_json({"type": "orbit", "start": list(m.point), "label": int(label),
-                              "points": np.round(pts, 6).tolist()})
+        def label():
+            with self.engine_lock:  # the catalog is shared with the refiner's classifications
+                cat = getattr(getattr(eng, "refiner", None), "catalog", None)
+                return int(classify(spec, np.asarray(m.point, np.float64)[None], catalog=cat).labels[0])
+        lab = await loop.run_in_executor(self.pool, label)
+        pts = np.concatenate(parts)
+        await self.send_json({"type": "orbit", "start": list(m.point), "label": lab, "points": pts.tolist()})

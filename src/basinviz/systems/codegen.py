@@ -24,7 +24,7 @@ import numpy as np
 
 from .expr import CONSTANTS, CheckedSystem, check_spec
 
-__all__ = ["rhs_source", "field_source", "module_source", "load_module", "compile_rhs", "compile_field",
+__all__ = ["rhs_source", "field_source", "module_source", "load_module", "compile_rhs", "compile_field", "orbit_kernel",
            "cache_dir", "JIT_OPTIONS", "evaluate_rhs", "evaluate_field"]
 
 #: options of every generated function (callers that inline rhs should use error_model='numpy' too)
@@ -167,6 +167,32 @@ def rhs_many(pts, _bv_p):
         out[i, 1] = b
         out[i, 2] = c
     return out
+
+
+@_bv_numba.njit(cache=True, error_model='numpy')
+def orbit(x0, _bv_p, n, flow, dt, sub, escape):
+    out = _bv_np.empty((n, 3), dtype=_bv_np.float64)
+    x, y, z = x0[0], x0[1], x0[2]
+    k = 0
+    for i in range(n):
+        if flow:
+            for s in range(sub):
+                a1, b1, c1 = rhs(x, y, z, _bv_p)
+                a2, b2, c2 = rhs(x + dt / 2 * a1, y + dt / 2 * b1, z + dt / 2 * c1, _bv_p)
+                a3, b3, c3 = rhs(x + dt / 2 * a2, y + dt / 2 * b2, z + dt / 2 * c2, _bv_p)
+                a4, b4, c4 = rhs(x + dt * a3, y + dt * b3, z + dt * c3, _bv_p)
+                x = x + dt / 6 * (a1 + 2 * a2 + 2 * a3 + a4)
+                y = y + dt / 6 * (b1 + 2 * b2 + 2 * b3 + b4)
+                z = z + dt / 6 * (c1 + 2 * c2 + 2 * c3 + c4)
+        else:
+            x, y, z = rhs(x, y, z, _bv_p)
+        if not (abs(x) <= escape and abs(y) <= escape and abs(z) <= escape):
+            break
+        out[k, 0] = x
+        out[k, 1] = y
+        out[k, 2] = z
+        k += 1
+    return out[:k]
 """
 
 _FIELD_MANY = f"""
@@ -248,6 +274,13 @@ def load_module(source: str, *, tag: str):
 def compile_rhs(spec):
     """The numba-jitted ``rhs(x, y, z, p) -> (fx, fy, fz)`` of a map or flow spec."""
     return load_module(module_source(spec), tag=f"rhs_{spec.name}").rhs
+
+
+def orbit_kernel(spec):
+    """The numba-jitted ``orbit(x0, p, n, flow, dt, sub, escape) -> float64[k, 3]`` of a map or flow:
+    up to ``n`` samples after ``x0`` (maps: iterates; flows: ``sub`` RK4 steps of ``dt`` per sample),
+    stopping before the first sample with a coordinate outside ±``escape`` or not finite."""
+    return load_module(module_source(spec), tag=f"rhs_{spec.name}").orbit
 
 
 def compile_field(spec):

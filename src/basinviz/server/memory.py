@@ -1,0 +1,45 @@
+"""Memory accounting of sessions: resident set size, change-set sizes, returning freed memory.
+
+glibc keeps freed heap pages of long-lived processes (and raises its mmap threshold after the
+first large frees), so a server's RSS stays at its peak after sessions end; ``trim()`` runs a
+garbage collection and ``malloc_trim(0)`` to give the pages back (a no-op elsewhere).
+"""
+from __future__ import annotations
+
+import ctypes
+import ctypes.util
+import dataclasses
+import gc
+import os
+
+import numpy as np
+
+_libc = None
+
+
+def rss_bytes(pid: int | None = None) -> int:
+    """Resident set size of a process (this one by default) from ``/proc``; 0 where unavailable."""
+    try:
+        with open(f"/proc/{pid or 'self'}/statm") as fh:
+            return int(fh.read().split()[1]) * os.sysconf("SC_PAGE_SIZE")
+    except (OSError, ValueError, IndexError):
+        return 0
+
+
+def trim() -> None:
+    """Collect garbage and return free heap memory to the system (glibc ``malloc_trim``)."""
+    global _libc
+    gc.collect()
+    try:
+        if _libc is None:
+            _libc = ctypes.CDLL(ctypes.util.find_library("c") or "libc.so.6")
+        _libc.malloc_trim(0)
+    except (OSError, AttributeError):
+        pass
+
+
+def changes_nbytes(cs) -> int:
+    """Bytes held by the numpy arrays of a change set (any dataclass of arrays)."""
+    if cs is None or not dataclasses.is_dataclass(cs):
+        return 0
+    return sum(v.nbytes for f in dataclasses.fields(cs) if isinstance(v := getattr(cs, f.name), np.ndarray))
