@@ -58,7 +58,7 @@ FUNCTIONS: dict[str, tuple[int, int]] = {
 CONSTANTS: dict[str, float] = {"pi": math.pi, "e": math.e}
 
 MAX_NODES = 2000  #: most AST nodes in one expression
-MAX_DEPTH = 100  #: deepest nesting of one expression
+MAX_DEPTH = 100  #: deepest nesting of one expression (a flat chain a + b - c + … or a * b / c counts once)
 MAX_CHARS = 20000  #: longest expression text
 MAX_ABS_LITERAL = 1e300
 MAX_INT_DIGITS = 30
@@ -66,6 +66,15 @@ MAX_INT_DIGITS = 30
 _IDENT = re.compile(r"[A-Za-z][A-Za-z0-9_]*\Z")
 
 _OPS = {ast.Add: "+", ast.Sub: "-", ast.Mult: "*", ast.Div: "/", ast.Pow: "**"}
+#: operators of one precedence level that associate to the left: a chain of them is flat, not nested
+CHAIN = {ast.Add: 0, ast.Sub: 0, ast.Mult: 1, ast.Div: 1}
+
+
+def chain_continues(node, child) -> bool:
+    """Whether ``child`` is the left operand of ``node`` in one flat left-associative chain
+    (``a + b - c``: the inner ``a + b``), which counts as no extra nesting."""
+    return (isinstance(node, ast.BinOp) and isinstance(child, ast.BinOp) and child is node.left
+            and CHAIN.get(type(node.op), -1) == CHAIN.get(type(child.op), -2))
 _BAD_OPS = {
     ast.FloorDiv: "//", ast.Mod: "%", ast.MatMult: "@", ast.LShift: "<<", ast.RShift: ">>",
     ast.BitAnd: "&", ast.BitOr: "|", ast.BitXor: "^",
@@ -223,7 +232,7 @@ def check_expression(text: str, *, names: Mapping[str, str], name: str | None = 
         for child in ast.iter_child_nodes(node):
             if isinstance(child, (ast.expr_context, ast.operator, ast.unaryop, ast.cmpop, ast.boolop)):
                 continue
-            stack.append((child, depth + 1))
+            stack.append((child, depth if chain_continues(node, child) else depth + 1))
 
     def visit(node, *, exponent: bool = False) -> None:
         kind = type(node).__name__
@@ -255,13 +264,18 @@ def check_expression(text: str, *, names: Mapping[str, str], name: str | None = 
             known = sorted(names) + sorted(CONSTANTS)
             raise fail(f"unknown name '{ident}' (known names: {', '.join(known)})", pos(node))
         if isinstance(node, ast.BinOp):
-            op = type(node.op)
-            if op not in _OPS:
-                sym = _BAD_OPS.get(op, op.__name__)
-                hint = " (use mod(a, b))" if op is ast.Mod else " (use floor(a / b))" if op is ast.FloorDiv else ""
-                raise fail(f"operator '{sym}' not allowed{hint}", pos(node.right) if pos(node.right) else pos(node))
-            visit(node.left)
-            visit(node.right, exponent=op is ast.Pow)
+            spine = [node]  # the left spine of a (long, flat) chain, walked without recursion
+            while isinstance(spine[-1].left, ast.BinOp):
+                spine.append(spine[-1].left)
+            for b in spine:
+                op = type(b.op)
+                if op not in _OPS:
+                    sym = _BAD_OPS.get(op, op.__name__)
+                    hint = " (use mod(a, b))" if op is ast.Mod else " (use floor(a / b))" if op is ast.FloorDiv else ""
+                    raise fail(f"operator '{sym}' not allowed{hint}", pos(b.right) if pos(b.right) else pos(b))
+            visit(spine[-1].left)
+            for b in reversed(spine):
+                visit(b.right, exponent=type(b.op) is ast.Pow)
             return
         if isinstance(node, ast.UnaryOp):
             op = type(node.op)
