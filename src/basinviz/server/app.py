@@ -21,6 +21,7 @@ from .. import __version__
 from ..octree.pattern_cache import save_pattern_cache
 from ..store import Store
 from .limits import Limits
+from .memory import rss_bytes
 from .security import (COOKIE, content_disposition, header_text, host_ok, normalize_origin, origin_ok,
                        token_ok)
 from .session import Session
@@ -125,6 +126,8 @@ def create_app(*, data_dir: str | os.PathLike | None = None, token: str | None =
     def health():
         return {"status": "ok", "version": __version__, "sessions": len(sessions),
                 "busy": sum(1 for s in set(sessions.values()) | set(_closing) if s.busy),
+                "stalled": sum(1 for s in list(sessions.values()) if s.client_stalled),
+                "rss_mb": round(rss_bytes() / 2 ** 20, 1),
                 "max_sessions": limits.max_sessions, "store": str(store.path)}
 
     @app.get("/api/systems")

@@ -13,6 +13,7 @@ class Limits:
     max_per_client: int = 4  #: concurrent WebSocket sessions from one client address
     start_timeout: float = 60.0  #: seconds a session may stay without a 'start' before it is closed
     seed_seconds: float = 120.0  #: time budget to build one system's attractor catalog
+    compile_seconds: float = 300.0  #: time budget to compile one system's kernels (in a child process)
     session_memory_mb: int = 1024  #: octree + unsent change sets of one session
     max_slice_res: int = 1024  #: full-slice resolution
     max_orbit_steps: int = 20_000

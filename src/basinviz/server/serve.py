@@ -88,6 +88,9 @@ def _exit_when_idle(grace: float) -> None:
     import threading
     import time
 
+    from ..classify.compile_worker import kill_children
+
+    kill_children()
     deadline = time.monotonic() + grace
     for t in threading.enumerate():
         if t is not threading.current_thread() and not t.daemon:

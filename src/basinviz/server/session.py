@@ -63,9 +63,11 @@ QUEUE_MAX = 64  # control messages waiting to be handled (more: rejected with an
 PART_INTERVAL = 0.25  # seconds between streamed orbit parts
 
 
-def _prepare_system(m: P.Start, *, cancel: threading.Event, seconds: float):
-    """Compile the system of ``m`` and seed its attractor catalog (single flight per system,
-    budgets, cancellable) before the engine is built; errors → :class:`EngineError`."""
+def _prepare_system(m: P.Start, *, cancel: threading.Event, limits: Limits):
+    """Compile the system of ``m`` (in a killable child process when it is not on disk yet:
+    ``classify.compile_worker``) and seed its attractor catalog (single flight per system,
+    budgets) before the engine is built; all cancellable; errors → :class:`EngineError`."""
+    from ..classify.compile_worker import CompileError, compile_isolated
     from ..classify.engine import SeedingError, prepare, seeded_catalog
     from .refiner_engine import build_spec
 
@@ -73,8 +75,9 @@ def _prepare_system(m: P.Start, *, cancel: threading.Event, seconds: float):
     if spec.kind == "field":
         return spec
     try:
-        seeded_catalog(prepare(spec), cancel=cancel, seconds=seconds)
-    except SeedingError as e:
+        compile_isolated(spec, cancel=cancel, seconds=limits.compile_seconds)
+        seeded_catalog(prepare(spec), cancel=cancel, seconds=limits.seed_seconds)
+    except (SeedingError, CompileError) as e:
         raise EngineError(f"cannot start {spec.name}: {e}") from None
     return spec
 
@@ -121,7 +124,8 @@ class Session:
         self.started_at = time.monotonic()
         self.last_slice: tuple[dict, np.ndarray] | None = None
         self._catalog_sent = None
-        self.busy = False  # a step is running in a thread (observable by tests)
+        self._active = 0  # thread jobs of this session running now (``busy``)
+        self._active_lock = threading.Lock()
         self._seq = 0  # step sequence number (under engine_lock)
         self._queue: asyncio.Queue = asyncio.Queue(QUEUE_MAX)
         self._jobs: set[asyncio.Task] = set()  # running picks / full slices (cancelled by start, close)
@@ -155,6 +159,23 @@ class Session:
                     self._sending_since = None
                 self.bytes_sent += len(f)
                 self.frames_sent += 1
+
+    @property
+    def busy(self) -> bool:
+        """Some work of this session runs in one of its threads (observable by tests, /api/health)."""
+        return self._active > 0
+
+    async def _in_thread(self, fn, *args):
+        """``fn(*args)`` in this session's threads; counted in ``busy`` while it runs."""
+        def job():
+            with self._active_lock:
+                self._active += 1
+            try:
+                return fn(*args)
+            finally:
+                with self._active_lock:
+                    self._active -= 1
+        return await asyncio.get_running_loop().run_in_executor(self.pool, job)
 
     @property
     def client_stalled(self) -> bool:
@@ -350,7 +371,6 @@ class Session:
         eng, gen = self.engine, self.generation
         if eng is None:
             raise P.ProtocolError("resync: no system started yet (send a 'start' message first)")
-        loop = asyncio.get_running_loop()
 
         def snap():
             with self.engine_lock:
@@ -358,9 +378,9 @@ class Session:
         async with self._geom_lock:
             if gen != self.generation:
                 return
-            seq, cs = await loop.run_in_executor(self.pool, snap)
+            seq, cs = await self._in_thread(snap)
             eng.reset_stream()  # the client makes a new Decoder on 'reset'
-            frames = await loop.run_in_executor(self.pool, eng.encode, cs)
+            frames = await self._in_thread(eng.encode, cs)
             self._snap_seq = seq
             self.pending = [(q, c) for q, c in self.pending if q > seq]
             await self.send_json({"type": "reset", "generation": gen})
@@ -376,24 +396,24 @@ class Session:
         return s
 
     async def start(self, m: P.Start) -> None:
+        from ..classify.compile_worker import CompileCancelled
         from ..classify.engine import SeedingCancelled
 
         settings = dict(self.settings)
         settings.update({k: v for k, v in m.settings.model_dump().items() if v is not None})
         self._check_settings(settings)
-        loop = asyncio.get_running_loop()
         cancel = self._start_cancel = threading.Event()  # set by a newer start or close
         if self.closed:
             return
         # prepare the system (compile, seed its catalog: single flight, budgets) and build the
         # engine (store load) off the loop, in this session's threads, cancellable
         try:
-            await loop.run_in_executor(
-                self.pool, lambda: _prepare_system(m, cancel=cancel, seconds=self.limits.seed_seconds))
-            engine = await loop.run_in_executor(
-                self.pool, lambda: make_engine(m, settings=settings, store=self.store, cancel=cancel,
+            await self._in_thread(
+                lambda: _prepare_system(m, cancel=cancel, limits=self.limits))
+            engine = await self._in_thread(
+                lambda: make_engine(m, settings=settings, store=self.store, cancel=cancel,
                                                executor=self.executor.get() if self.executor else None))
-        except SeedingCancelled:
+        except (SeedingCancelled, CompileCancelled):
             return
         if cancel.is_set() or self.closed:
             engine.close()
@@ -459,7 +479,6 @@ class Session:
 
     # ------------------------------------------------------------------ workers
     async def _worker(self) -> None:
-        loop = asyncio.get_running_loop()
         while True:
             await self._wake.wait()
             eng, gen = self.engine, self.generation
@@ -478,16 +497,12 @@ class Session:
 
             def step():
                 with self.engine_lock:
-                    self.busy = True
-                    try:
-                        r = eng.step(view)
-                        self._seq += 1
-                        return self._seq, r
-                    finally:
-                        self.busy = False
+                    r = eng.step(view)
+                    self._seq += 1
+                    return self._seq, r
 
             try:
-                seq, res = await loop.run_in_executor(self.pool, step)
+                seq, res = await self._in_thread(step)
             except Exception as e:  # engine failure: report, keep the session
                 if gen == self.generation:
                     self.paused = True
@@ -518,7 +533,6 @@ class Session:
 
     async def _send_once(self) -> None:
         """Wait for new change sets; merge all pending ones (coalescing), encode, send, report."""
-        loop = asyncio.get_running_loop()
         await self._send_evt.wait()
         self._send_evt.clear()
         eng, gen = self.engine, self.generation
@@ -545,8 +559,8 @@ class Session:
             # stream, so it is never dropped or re-merged (start/resync wait for this lock)
             batch, self.pending = [c for q, c in self.pending if q > self._snap_seq], []
             if batch:
-                merged = batch[0] if len(batch) == 1 else await loop.run_in_executor(self.pool, eng.merge, batch)
-                frames = await loop.run_in_executor(self.pool, eng.encode, merged)
+                merged = batch[0] if len(batch) == 1 else await self._in_thread(eng.merge, batch)
+                frames = await self._in_thread(eng.encode, merged)
                 self.coalesced += len(batch) - 1
                 self._last_geom = time.monotonic()
                 await self._send_catalog_if_changed()
@@ -559,13 +573,12 @@ class Session:
     async def slice(self, m) -> None:
         self._check_ready(m.type)
         eng, gen = self.engine, self.generation
-        loop = asyncio.get_running_loop()
         meta = {"type": "slice", "axis": m.axis, "at": m.at, "res": m.res, "preview": m.type == "slice_preview"}
         if m.type == "slice_preview":
             def prev():
                 with self.engine_lock:
                     return eng.preview_slice(m.axis, m.at, m.res)
-            labels = await loop.run_in_executor(self.pool, prev)
+            labels = await self._in_thread(prev)
             await self._send_slice(meta, labels)
             return
         # full slice: streamed in strips of rows so the client sees it grow
@@ -577,7 +590,7 @@ class Session:
             def strip(r0=r0, r1=r1):
                 with self.engine_lock:  # the catalog is shared with the refiner's classifications
                     return full_slice(eng, m.axis, m.at, m.res, r0, r1)
-            part = await loop.run_in_executor(self.pool, strip)
+            part = await self._in_thread(strip)
             out[r0:r1] = part
             if self.closed or gen != self.generation:
                 return
@@ -597,12 +610,11 @@ class Session:
         pick or start arrives or the client leaves (``cancel``)."""
         from ..classify import classify
 
-        loop = asyncio.get_running_loop()
         eng = self.engine
         spec = eng.spec
         chunks = orbit_chunks(spec, m.point, m.steps, cancel=cancel)
         parts, shown, last = [], 0, time.monotonic()
-        while (part := await loop.run_in_executor(self.pool, next, chunks, None)) is not None:
+        while (part := await self._in_thread(next, chunks, None)) is not None:
             parts.append(np.round(part, 6))
             if time.monotonic() - last >= PART_INTERVAL:
                 new = np.concatenate(parts[shown:])
@@ -616,6 +628,6 @@ class Session:
             with self.engine_lock:  # the catalog is shared with the refiner's classifications
                 cat = getattr(getattr(eng, "refiner", None), "catalog", None)
                 return int(classify(spec, np.asarray(m.point, np.float64)[None], catalog=cat).labels[0])
-        lab = await loop.run_in_executor(self.pool, label)
+        lab = await self._in_thread(label)
         pts = np.concatenate(parts)
         await self.send_json({"type": "orbit", "start": list(m.point), "label": lab, "points": pts.tolist()})

@@ -25,7 +25,7 @@ import numpy as np
 from .expr import CONSTANTS, CheckedSystem, chain_continues, check_spec
 
 __all__ = ["rhs_source", "field_source", "module_source", "load_module", "compile_rhs", "compile_field", "orbit_kernel",
-           "cache_dir", "JIT_OPTIONS", "evaluate_rhs", "evaluate_field"]
+           "cache_dir", "module_path", "JIT_OPTIONS", "evaluate_rhs", "evaluate_field"]
 
 #: options of every generated function (callers that inline rhs should use error_model='numpy' too)
 JIT_OPTIONS = "cache=True, inline='always', error_model='numpy'"
@@ -250,6 +250,11 @@ def cache_dir() -> Path:
     d = Path(tempfile.gettempdir()) / f"basinviz-kernels-{os.getuid() if hasattr(os, 'getuid') else 'user'}"
     d.mkdir(parents=True, exist_ok=True)
     return d
+
+
+def module_path(source: str) -> Path:
+    """Where :func:`load_module` keeps the module of ``source`` (numba's cache sits beside it)."""
+    return cache_dir() / f"bvk_{hashlib.sha256(source.encode('utf-8')).hexdigest()}.py"
 
 
 def load_module(source: str, *, tag: str):

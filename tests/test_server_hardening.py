@@ -1,0 +1,413 @@
+"""Issue 14 reproductions: no message stalls the server, every reply is valid, origins and hosts
+are checked, idle and greedy clients are bounded, memory is budgeted (real ``basinviz serve``
+subprocesses from tests/conftest.py, plus the in-process app where headers must be forged)."""
+from __future__ import annotations
+
+import contextlib
+import email.message
+import json
+import re
+import socket
+import threading
+import time
+
+import httpx
+import pytest
+from websockets.sync.client import connect
+
+from conftest import ServerProcess
+from test_server_protocol import Client
+
+IDENTITY = "x' = x\ny' = y\nz' = z"  # every point is a fixed point
+START_TIMEOUT = 6.0  # --start-timeout of the hardened server
+
+
+def strict_json(text: str):
+    """``json.loads`` as a browser's ``JSON.parse``: NaN / Infinity are not JSON."""
+    def bad(c):
+        raise ValueError(f"invalid JSON constant {c}")
+    return json.loads(text, parse_constant=bad)
+
+
+@pytest.fixture(scope="module")
+def hserver(tmp_path_factory):
+    d = tmp_path_factory.mktemp("bvhard") / "data"
+    d.mkdir()
+    s = ServerProcess(d, extra=["--start-timeout", str(START_TIMEOUT), "--max-per-client", "3"])
+    s.warm()
+    yield s
+    s.stop()
+
+
+def health(server) -> dict:
+    return httpx.get(server.url + "/api/health", timeout=10).json()
+
+
+def wait_idle(server, timeout: float) -> float:
+    """Seconds until the server has no session and no session thread at work (fails after ``timeout``):
+    the time the first request that found it idle was sent (the shared test machine answers slowly)."""
+    t0 = time.time()
+    while True:
+        sent = time.time()
+        h = health(server)
+        if h["sessions"] == 0 and h["busy"] == 0:
+            return sent - t0
+        assert time.time() - t0 < timeout, h
+        time.sleep(0.05)
+
+
+def first_surface(c: Client, timeout: float = 60.0) -> float:
+    """Seconds from now until ``c`` reports triangles (its first surface)."""
+    t0 = time.time()
+    c.next("progress", timeout=timeout, pred=lambda m: m["triangles"] > 0)
+    return time.time() - t0
+
+
+def surface_bound(server, lam: float) -> float:
+    """The first-surface time a poisoned server must meet: 2 s (the acceptance target on an idle
+    machine) plus twice what a lone level-4 session takes right now (the test machine is shared)."""
+    c = Client(server)
+    try:
+        c.start(level=4, params={"lam": lam})
+        return 2.0 + 2.0 * first_surface(c)
+    finally:
+        c.close()
+
+
+def errors_until(c: Client, needle: str, timeout: float) -> dict:
+    return c.next("error", timeout=timeout, pred=lambda m: needle in m["message"])
+
+
+# ---- 1. one message must not stall the server ------------------------------------------------
+
+def test_subnormal_domain_is_rejected_at_the_protocol(hserver):
+    c = Client(hserver)
+    try:
+        c.send('{"type":"start","system":"game3d","domain":[[0,0,0],[5e-324,5e-324,5e-324]]}')
+        e = c.next("error", timeout=10)
+        assert "start.domain" in e["message"] and "extent" in e["message"]
+        c.send({"type": "ping"})
+        c.next("pong", timeout=5)
+        assert health(hserver)["busy"] == 0
+    finally:
+        c.close()
+    wait_idle(hserver, 2.0)
+
+
+def test_every_point_fixed_is_a_clear_error_and_other_sessions_go_on(hserver):
+    bound = surface_bound(hserver, 0.455)
+    a, b = Client(hserver), Client(hserver)
+    try:
+        a.send({"type": "start", "custom": {"equations": IDENTITY, "name": "identity"}, "settings": {"max_level": 5}})
+        time.sleep(0.5)  # a is preparing its system now
+        b.start(level=4, params={"lam": 0.46})  # new parameters: b seeds its own catalog meanwhile
+        assert first_surface(b) < bound
+        e = errors_until(a, "every point is a fixed point", timeout=120)
+        assert "no attractors to separate" in e["message"]
+        t0 = time.time()  # asked again: the same answer at once, never a second seeding loop
+        a.send({"type": "start", "custom": {"equations": IDENTITY, "name": "identity"}})
+        errors_until(a, "every point is a fixed point", timeout=5)
+        assert time.time() - t0 < 2.0
+    finally:
+        a.close()
+        b.close()
+    wait_idle(hserver, 2.0)
+
+
+def test_a_client_leaving_during_a_poison_start_frees_its_slot_and_cpu_within_a_second(hserver):
+    c = Client(hserver)
+    # a system never compiled before (its kernels compile in a child process), then every point fixed
+    eq = f"x' = x + 0*{time.time_ns() % 10**9}*y\ny' = y\nz' = z"
+    c.send({"type": "start", "custom": {"equations": eq, "name": "fresh"}, "settings": {"max_level": 5}})
+    time.sleep(1.5)
+    assert health(hserver)["busy"] == 1  # it is at work
+    c.close()
+    assert wait_idle(hserver, 1.5) < 1.0
+
+
+def test_long_picks_are_cancellable_and_do_not_starve_other_sessions(hserver):
+    bound = surface_bound(hserver, 0.465)
+    a = Client(hserver)
+    a.start(level=3, system="lorenz84")
+    b = Client(hserver)
+    try:
+        for _ in range(2):
+            a.send({"type": "pick", "point": [0.1, 0.2, 0.3], "steps": 20000})
+        b.start(level=4, params={"lam": 0.47})
+        assert first_surface(b) < bound
+        o = a.next("orbit", timeout=30)
+        assert len(o["points"]) == 20001 and o["label"] >= -2
+        a.send({"type": "pick", "point": [0.1, 0.2, 0.3], "steps": 20000})
+    finally:
+        a.close()
+        b.close()
+    assert wait_idle(hserver, 1.5) < 1.0
+
+
+# ---- 4, 5. every reply valid JSON; start.view validated ------------------------------------
+
+def test_picks_at_non_finite_or_huge_points_get_valid_json(hserver):
+    c = Client(hserver)
+    try:
+        c.start(level=3)
+        texts = []
+        for raw in ('{"type":"pick","point":[NaN,NaN,NaN]}', '{"type":"pick","point":[1e308,1e308,1e308]}',
+                    '{"type":"pick","point":[1e11,1e11,1e11],"steps":5}'):
+            c.send(raw)
+            t0 = time.time()
+            while time.time() - t0 < 30:
+                m = c.ws.recv(timeout=30)
+                if isinstance(m, str):
+                    texts.append(m)
+                    if '"type":"orbit"' in m or '"type":"error"' in m:
+                        break
+        replies = [strict_json(t) for t in texts]  # raises on NaN / Infinity
+        kinds = [r["type"] for r in replies if r["type"] in ("orbit", "error")]
+        assert kinds == ["error", "error", "orbit"], kinds
+        errs = [r["message"] for r in replies if r["type"] == "error"]
+        assert "finite" in errs[0] and "within" in errs[1]
+    finally:
+        c.close()
+
+
+def test_start_view_is_validated(hserver):
+    c = Client(hserver)
+    try:
+        c.send('{"type":"start","system":"game3d","settings":{"max_level":3},"view":[NaN,NaN,NaN]}')
+        assert "start.view" in c.next("error", timeout=10)["message"]
+        c.send('{"type":"start","system":"game3d","settings":{"max_level":3},"view":[0,0,0]}')
+        assert "non-zero" in c.next("error", timeout=10)["message"]
+        c.send('{"type":"settings","max_level":"9"}')  # strict: a string is not a number
+        assert "settings.max_level" in c.next("error", timeout=10)["message"]
+        c.send('{"type":"pick","point":[true,0,0]}')
+        assert "pick.point" in c.next("error", timeout=10)["message"]
+        st = c.start(level=3, view=[0, 0, 1])
+        assert st["generation"] == 1
+        done = c.run_to_done(timeout=60)
+        assert done["triangles"] > 0
+    finally:
+        c.close()
+
+
+# ---- 6, 7. header decoding, Origin and Host --------------------------------------------------
+
+def test_token_gate_answers_non_utf8_headers_without_a_500(tmp_path):
+    from fastapi.testclient import TestClient
+
+    from basinviz.server import create_app
+
+    app = create_app(data_dir=tmp_path, token="sekrit")
+    with TestClient(app, raise_server_exceptions=False) as tc:
+        bad = {"x-junk": b"\xff\xfe\x80", "user-agent": "caf\xe9".encode("latin-1")}
+        assert tc.get("/api/health", headers=bad).status_code == 401
+        ok = tc.get("/api/health", headers={**bad, "authorization": "Bearer sekrit"})
+        assert ok.status_code == 200 and ok.json()["status"] == "ok"
+
+
+def test_cross_origin_websockets_and_foreign_hosts_are_refused(hserver):
+    from websockets.exceptions import InvalidStatus
+
+    ws_url = hserver.url.replace("http", "ws") + "/ws"
+    with pytest.raises(InvalidStatus) as e:
+        with connect(ws_url, origin="http://evil.example", open_timeout=10) as ws:
+            ws.recv(timeout=5)
+    assert e.value.response.status_code == 403
+    with connect(ws_url, origin=hserver.url, open_timeout=10) as ws:  # the page's own origin
+        assert json.loads(ws.recv(timeout=10))["type"] == "hello"
+    r = httpx.get(hserver.url + "/api/health", headers={"host": f"evil.example:{hserver.port}"})
+    assert r.status_code == 421 and "host not allowed" in r.json()["error"]
+    assert httpx.get(f"http://localhost:{hserver.port}/api/health").status_code == 200
+
+
+def test_allow_origin_adds_an_origin_and_the_token_is_still_required(tmp_path):
+    from fastapi.testclient import TestClient
+    from starlette.websockets import WebSocketDisconnect
+
+    from basinviz.server import create_app
+
+    app = create_app(data_dir=tmp_path, token="sekrit", allow_origins=["https://lab.example"],
+                     hosts=frozenset({"testserver"}))
+    with TestClient(app) as tc:
+        with tc.websocket_connect("/ws?token=sekrit", headers={"origin": "https://lab.example"}) as ws:
+            assert ws.receive_json()["type"] == "hello"
+        for origin, token in (("http://evil.example", "sekrit"), ("https://lab.example", "wrong")):
+            with pytest.raises(WebSocketDisconnect) as e:
+                with tc.websocket_connect(f"/ws?token={token}", headers={"origin": origin}) as ws:
+                    ws.receive_json()
+            assert e.value.code == 1008
+        assert tc.get("/api/health", headers={"host": "evil.example", "authorization": "Bearer sekrit"}).status_code == 421
+
+
+# ---- 8. Content-Disposition ----------------------------------------------------------------
+
+def disposition_names(value: str) -> tuple[str, str]:
+    """(``filename`` fallback, decoded ``filename*``) of a Content-Disposition value (RFC 6266 / 8187)."""
+    from urllib.parse import unquote
+
+    m = email.message.Message()
+    m["content-disposition"] = value
+    star = re.search(r"filename\*=UTF-8''([^;\s]+)", value)
+    return m.get_param("filename", header="content-disposition"), unquote(star.group(1)) if star else None
+
+
+def test_content_disposition_is_rfc6266_for_any_name():
+    from basinviz.server.security import content_disposition
+
+    for name, fallback in (("snow☃man.glb", "snow_man.glb"), ('a"b.glb', "a_b.glb"), ("cr\r\nlf.ply", "cr__lf.ply"),
+                           ("plain.glb", "plain.glb")):
+        value = content_disposition(name)
+        assert value.isascii() and "\r" not in value and "\n" not in value and value.startswith("attachment;")
+        assert disposition_names(value) == (fallback, name)
+
+
+def test_export_of_a_custom_system_with_a_unicode_name(hserver):
+    c = Client(hserver)
+    try:
+        eq = "x' = 0.5*x\ny' = 0.5*y\nz' = 0.5*z"
+        c.send({"type": "start", "custom": {"equations": eq, "name": "a\r\nb"}})
+        assert "control character" in c.next("error", timeout=10)["message"]
+        c.start(level=3, system=None, custom={"equations": eq, "name": "snow☃man"})
+        c.run_to_done(timeout=180)
+        r = httpx.get(f"{hserver.url}/api/session/{c.sid}/model.glb", timeout=60)
+        assert r.status_code == 200 and r.content[:4] == b"glTF"
+        assert disposition_names(r.headers["content-disposition"]) == ("snow_man.glb", "snow☃man.glb")
+    finally:
+        c.close()
+
+
+# ---- 9. idle sessions, per-client limit ----------------------------------------------------
+
+def test_idle_sessions_time_out_and_one_client_cannot_take_every_slot(hserver):
+    wait_idle(hserver, 5.0)
+    url = hserver.url.replace("http", "ws") + "/ws"
+    with contextlib.ExitStack() as stack:
+        idle = [stack.enter_context(connect(url, open_timeout=10)) for _ in range(3)]
+        for ws in idle:
+            assert json.loads(ws.recv(timeout=10))["type"] == "hello"
+        with connect(url, open_timeout=10) as fourth:
+            m = json.loads(fourth.recv(timeout=10))
+            assert m["type"] == "error" and m["fatal"] and "per-client limit is 3" in m["message"]
+        t0 = time.time()
+        for ws in idle:  # never sent 'start': told why, then closed
+            m = json.loads(ws.recv(timeout=START_TIMEOUT + 10))
+            assert m["type"] == "error" and "no 'start' message" in m["message"]
+        assert time.time() - t0 < START_TIMEOUT + 5
+        wait_idle(hserver, 2.0)
+        c = Client(hserver)  # the slots are free again
+        c.close()
+
+
+# ---- 10. memory ------------------------------------------------------------------------------
+
+def test_session_memory_budget_stops_refinement_with_a_clear_error(tmp_path):
+    from fastapi.testclient import TestClient
+
+    from basinviz.server import Limits, create_app
+
+    app = create_app(data_dir=tmp_path, limits=Limits(session_memory_mb=4))
+    with TestClient(app) as tc, tc.websocket_connect("/ws") as ws:
+        assert ws.receive_json()["type"] == "hello"
+        ws.send_text(json.dumps({"type": "start", "system": "game3d", "settings": {"max_level": 8}}))
+        t0 = time.time()
+        err = None
+        while err is None and time.time() - t0 < 120:
+            m = ws.receive()
+            if m.get("text"):
+                d = json.loads(m["text"])
+                assert not (d["type"] == "progress" and d["done"]), "finished without reaching the budget"
+                if d["type"] == "error":
+                    err = d
+        assert err is not None and "session memory budget" in err["message"] and "4 MB" in err["message"]
+        sess = next(iter(app.state.sessions.values()))
+        steps = sess.steps
+        time.sleep(1.0)
+        assert sess.steps == steps and sess.paused  # refinement stopped
+
+
+@contextlib.contextmanager
+def small_buffer_server(app):
+    """uvicorn serving ``app`` in a thread on a loopback socket whose connections have a 4 KiB send
+    buffer (accepted sockets inherit it), so a client that stops reading blocks the server's sends
+    after a few tens of KiB instead of the megabytes loopback buffers hold."""
+    import uvicorn
+
+    sock = socket.socket()
+    sock.setsockopt(socket.SOL_SOCKET, socket.SO_SNDBUF, 4096)
+    sock.bind(("127.0.0.1", 0))
+    server = uvicorn.Server(uvicorn.Config(app, log_level="warning", ws_ping_interval=None))
+    t = threading.Thread(target=server.run, kwargs={"sockets": [sock]}, daemon=True)
+    t.start()
+    while not server.started:
+        time.sleep(0.05)
+    try:
+        yield sock.getsockname()[1]
+    finally:
+        server.should_exit = True
+        t.join(10)
+
+
+def test_a_client_that_stops_reading_pauses_refinement(tmp_path):
+    from basinviz.server import create_app
+
+    app = create_app(data_dir=tmp_path)
+    with small_buffer_server(app) as port:
+        sock = socket.socket()
+        sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4096)  # a tiny window, and never read
+        sock.connect(("127.0.0.1", port))
+        with connect(f"ws://127.0.0.1:{port}/ws", sock=sock, max_queue=1, open_timeout=20, ping_interval=None) as ws:
+            ws.send(json.dumps({"type": "start", "system": "game3d", "settings": {"max_level": 9}}))
+            t0 = time.time()
+            while time.time() - t0 < 120 and not app.state.sessions:
+                time.sleep(0.05)
+            sess = next(iter(app.state.sessions.values()))
+            while time.time() - t0 < 120 and not sess.client_stalled:
+                assert not sess.engine or not sess.engine.stats().done, "finished before the client's buffers filled"
+                time.sleep(0.1)
+            assert sess.client_stalled
+            time.sleep(1.0)  # the step in flight ends
+            steps, held = sess.steps, sess.session_nbytes()
+            time.sleep(2.0)  # paused: no step, no thread at work, nothing piling up
+            assert sess.client_stalled and sess.steps == steps and not sess.busy
+            assert sess.session_nbytes() == held
+        t1 = time.time()
+        while app.state.sessions and time.time() - t1 < 5:
+            time.sleep(0.05)
+        assert not app.state.sessions
+
+
+def test_sigterm_stops_the_server_within_5_s_even_during_a_poison_start(tmp_path):
+    import signal
+
+    d = tmp_path / "data"
+    d.mkdir()
+    s = ServerProcess(d)
+    c = Client(s)
+    eq = f"x' = x + 0*{time.time_ns() % 10**9}*z\ny' = y\nz' = z"
+    c.send({"type": "start", "custom": {"equations": eq, "name": "fresh2"}})
+    time.sleep(1.0)
+    t0 = time.time()
+    s.proc.send_signal(signal.SIGTERM)
+    s.proc.wait(10)
+    assert time.time() - t0 < 5.0
+    c.close()
+    s.stop()
+
+
+# ---- 11. expressions: flat sums -------------------------------------------------------------
+
+def test_long_flat_sums_and_products_are_accepted_deep_nesting_is_not():
+    import numpy as np
+
+    from basinviz.systems import ExpressionError, evaluate_rhs, system_from_expressions
+
+    terms = " + ".join(f"{(i % 5) + 1}*x" for i in range(300)) + " - 2*y"
+    prod = " * ".join(["(1 + 0.001*z)"] * 120)
+    spec = system_from_expressions(f"x' = {terms}\ny' = {prod}\nz' = x / y / 2 / 3", name="flat")
+    pts = np.array([[0.5, 0.25, 0.1], [-1.0, 2.0, 0.3]])
+    out = evaluate_rhs(spec, pts)
+    x, y, z = pts.T
+    np.testing.assert_allclose(out[:, 0], sum((i % 5) + 1 for i in range(300)) * x - 2 * y, rtol=1e-12)
+    np.testing.assert_allclose(out[:, 1], (1 + 0.001 * z) ** 120, rtol=1e-12)
+    np.testing.assert_allclose(out[:, 2], x / y / 6, rtol=1e-12)
+    with pytest.raises(ExpressionError, match="nested too deeply"):
+        system_from_expressions("x' = " + "1 + (" * 120 + "x" + ")" * 120 + "\ny' = y\nz' = z")
