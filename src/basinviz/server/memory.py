@@ -43,3 +43,10 @@ def changes_nbytes(cs) -> int:
     if cs is None or not dataclasses.is_dataclass(cs):
         return 0
     return sum(v.nbytes for f in dataclasses.fields(cs) if isinstance(v := getattr(cs, f.name), np.ndarray))
+
+
+def session_nbytes(engine, pending) -> int:
+    """Memory a session holds that grows with its work: the octree (the refiner's public
+    ``nbytes``) and the change sets not yet sent (``pending``: ``(seq, change set)`` pairs)."""
+    ref = getattr(engine, "refiner", None)
+    return int(getattr(ref, "nbytes", 0) or 0) + sum(changes_nbytes(c) for _, c in list(pending))

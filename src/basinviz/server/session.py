@@ -18,14 +18,12 @@ Closing the socket cancels the coroutines and sets the engine's cancel flag; at 
 step in flight finishes (a level-8 Game3D step takes at most ≈ 0.5 s; the engine also aborts
 at its next classification batch).
 
-Hardening (issue 14, docs/SECURITY.md): the receiver only reads and validates; messages are
-handled by a separate task, and picks and full slices run as cancellable jobs, so a session
-whose client leaves releases its slot at once whatever it was doing. Each session has its own
-worker threads (no shared pool that a few sessions can fill); a start prepares its system —
-catalog seeding, single flight per system, with budgets — under the session's cancel event.
-A session that never starts is closed after ``Limits.start_timeout``; refinement pauses while
-the client does not read (a send blocked > ``BACKPRESSURE_SECONDS``) and stops with an error
-when the session's memory (octree + pending change sets) would exceed ``Limits.session_memory_mb``.
+Hardening (issue 14, docs/SECURITY.md): the receiver only reads and validates; a handler task
+applies messages, picks and full slices run as cancellable jobs, so a client that leaves frees its
+slot at once. Each session has its own threads; a start prepares its system (``prepare.py``) under
+the session's cancel event. Sessions that never start close after ``Limits.start_timeout``;
+refinement pauses while a send is blocked (the client does not read) and stops with an error
+beyond ``Limits.session_memory_mb``.
 """
 from __future__ import annotations
 
@@ -42,8 +40,9 @@ from . import protocol as P
 from .engines import EngineError, make_engine, full_slice
 from .jsonsafe import dumps
 from .limits import LimitError, Limits
-from .memory import changes_nbytes, trim
+from .memory import session_nbytes, trim
 from .picks import PickCancelled, orbit_chunks
+from .prepare import prepare_system
 
 GEOM_AGE_FRACTION = 0.5  # geometry frame interval = this × session age …
 GEOM_MAX_INTERVAL = 5.0  # … capped (seconds); progress JSON still goes every 0.5 s
@@ -61,25 +60,6 @@ def geom_interval(age: float) -> float:
 BACKPRESSURE_SECONDS = 1.0  # a send blocked this long pauses refinement until the client reads again
 QUEUE_MAX = 64  # control messages waiting to be handled (more: rejected with an error)
 PART_INTERVAL = 0.25  # seconds between streamed orbit parts
-
-
-def _prepare_system(m: P.Start, *, cancel: threading.Event, limits: Limits):
-    """Compile the system of ``m`` (in a killable child process when it is not on disk yet:
-    ``classify.compile_worker``) and seed its attractor catalog (single flight per system,
-    budgets) before the engine is built; all cancellable; errors → :class:`EngineError`."""
-    from ..classify.compile_worker import CompileError, compile_isolated
-    from ..classify.engine import SeedingError, prepare, seeded_catalog
-    from .refiner_engine import build_spec
-
-    spec = build_spec(m)
-    if spec.kind == "field":
-        return spec
-    try:
-        compile_isolated(spec, cancel=cancel, seconds=limits.compile_seconds)
-        seeded_catalog(prepare(spec), cancel=cancel, seconds=limits.seed_seconds)
-    except (SeedingError, CompileError) as e:
-        raise EngineError(f"cannot start {spec.name}: {e}") from None
-    return spec
 
 
 DEFAULTS = dict(max_level=8, curvature=20.0, smoothing=0.0, edge_search=0, max_iter=None)
@@ -349,7 +329,7 @@ class Session:
             self._check_ready("pick")
             if m.steps > self.limits.max_orbit_steps:
                 raise LimitError(f"pick.steps {m.steps} exceeds the server limit {self.limits.max_orbit_steps}")
-            self._cancel_jobs_of("pick")
+            self._job_cancel.set()  # a new pick replaces a running one
             self._job_cancel = threading.Event()
             self._job(self.pick(m, self._job_cancel))
         elif isinstance(m, P.Ping):
@@ -360,11 +340,6 @@ class Session:
     def _check_ready(self, what: str) -> None:
         if self.engine is None:
             raise P.ProtocolError(f"{what}: no system started yet (send a 'start' message first)")
-
-    def _cancel_jobs_of(self, kind: str) -> None:
-        """A new pick replaces a running one."""
-        if kind == "pick":
-            self._job_cancel.set()
 
     async def resync(self) -> None:
         """Send the whole current model as one change set after a ``reset`` (client lost sync)."""
@@ -409,7 +384,7 @@ class Session:
         # engine (store load) off the loop, in this session's threads, cancellable
         try:
             await self._in_thread(
-                lambda: _prepare_system(m, cancel=cancel, limits=self.limits))
+                lambda: prepare_system(m, cancel=cancel, limits=self.limits))
             engine = await self._in_thread(
                 lambda: make_engine(m, settings=settings, store=self.store, cancel=cancel,
                                                executor=self.executor.get() if self.executor else None))
@@ -444,12 +419,8 @@ class Session:
         self._wake.set()
 
     def session_nbytes(self) -> int:
-        """Memory this session holds that grows with its work: the octree (``Refiner.nbytes``)
-        and the change sets not yet sent."""
-        eng = self.engine
-        ref = getattr(eng, "refiner", None)
-        n = int(getattr(ref, "nbytes", 0) or 0)
-        return n + sum(changes_nbytes(c) for _, c in list(self.pending))
+        """Memory this session holds that grows with its work (``memory.session_nbytes``)."""
+        return session_nbytes(self.engine, self.pending)
 
     async def _check_memory(self) -> bool:
         """Stop refinement with a clear error when the session would exceed its memory budget."""

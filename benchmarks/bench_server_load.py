@@ -1,0 +1,177 @@
+"""Server load benchmark (issue 14, docs/SECURITY.md): memory and fairness of ``basinviz serve``.
+
+Three phases against one server subprocess (fresh store, warmed with a level-4 session):
+
+1. ``--sessions`` (8) concurrent Game3D sessions at ``--level`` (10), each on its own parameters;
+   first-surface time per session and the server's peak RSS while they run;
+2. a client that starts a level-``--level`` session and stops reading for ``--stall`` seconds
+   (tiny receive window): RSS growth meanwhile;
+3. ``--sequential`` (10) sessions one after another at ``--seq-level`` (8): RSS settled after each.
+
+It prints the post-warm-up baseline, the peak and the settled RSS after each phase (target: ≤ 3 GB
+peak for eight level-10 sessions, settled within 20 % of the baseline).
+
+    .venv/bin/python benchmarks/bench_server_load.py [--level 10] [--sessions 8] [--seq-level 8]
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import socket
+import statistics
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from pathlib import Path
+
+import httpx
+from websockets.sync.client import connect
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def rss_mb(pid: int) -> float:
+    with open(f"/proc/{pid}/statm") as fh:
+        return int(fh.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 2 ** 20
+
+
+class Peak:
+    """Samples a process's RSS every 0.1 s in a thread; ``peak`` is the largest seen."""
+
+    def __init__(self, pid: int):
+        self.pid, self.peak, self._stop = pid, 0.0, threading.Event()
+        self._t = threading.Thread(target=self._run, daemon=True)
+        self._t.start()
+
+    def _run(self):
+        while not self._stop.wait(0.1):
+            self.peak = max(self.peak, rss_mb(self.pid))
+
+    def stop(self) -> float:
+        self._stop.set()
+        self._t.join()
+        return self.peak
+
+
+def session(url: str, *, level: int, params: dict, timeout: float = 3600.0) -> dict:
+    """One session to ``done``: seconds to the first surface and in total (from 'start')."""
+    with connect(url, max_size=None, open_timeout=30) as ws:
+        ws.recv(timeout=30)
+        ws.send(json.dumps({"type": "start", "system": "game3d", "params": params, "settings": {"max_level": level}}))
+        t0, first = time.perf_counter(), None
+        while True:
+            m = ws.recv(timeout=timeout)
+            if isinstance(m, bytes):
+                continue
+            d = json.loads(m)
+            if d["type"] == "error":
+                return dict(first=first, total=time.perf_counter() - t0, error=d["message"])
+            if d["type"] == "progress":
+                if first is None and d["triangles"] > 0:
+                    first = time.perf_counter() - t0
+                if d["done"]:
+                    return dict(first=first, total=time.perf_counter() - t0, error=None)
+
+
+def settle(base: str, pid: int, timeout: float = 30.0) -> float:
+    """RSS once the server has no session and no busy thread (and 2 s more for memory trimming)."""
+    t0 = time.time()
+    while time.time() - t0 < timeout:
+        h = httpx.get(base + "/api/health", timeout=30).json()
+        if h["sessions"] == 0 and h["busy"] == 0:
+            break
+        time.sleep(0.2)
+    time.sleep(2.0)
+    return rss_mb(pid)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--level", type=int, default=10)
+    ap.add_argument("--sessions", type=int, default=8)
+    ap.add_argument("--stall", type=float, default=30.0, help="seconds the non-reading client stays")
+    ap.add_argument("--sequential", type=int, default=10)
+    ap.add_argument("--seq-level", type=int, default=8)
+    args = ap.parse_args(argv)
+    port = free_port()
+    with tempfile.TemporaryDirectory() as data:
+        log = open(Path(data) / "server.log", "w")
+        proc = subprocess.Popen([sys.executable, "-m", "basinviz.server", "--port", str(port), "--data-dir",
+                                 str(Path(data) / "store"), "--max-level", str(max(args.level, args.seq_level)),
+                                 "--max-sessions", str(max(8, args.sessions)),
+                                 "--max-per-client", str(max(8, args.sessions))],
+                                stdout=log, stderr=subprocess.STDOUT, cwd=ROOT, env=dict(os.environ))
+        base = f"http://127.0.0.1:{port}"
+        url = base.replace("http", "ws") + "/ws"
+        try:
+            for _ in range(600):
+                try:
+                    if httpx.get(base + "/api/health", timeout=1).status_code == 200:
+                        break
+                except httpx.HTTPError:
+                    time.sleep(0.2)
+            session(url, level=4, params={"lam": 0.5})
+            baseline = settle(base, proc.pid)
+            rows = [("baseline after warm-up", baseline, "")]
+
+            # 1. concurrent sessions
+            peak = Peak(proc.pid)
+            results: list[dict] = [{}] * args.sessions
+
+            def run(i):
+                results[i] = session(url, level=args.level, params={"lam": 0.40 + 0.01 * i})
+            ts = [threading.Thread(target=run, args=(i,)) for i in range(args.sessions)]
+            [t.start() for t in ts]
+            [t.join() for t in ts]
+            firsts = [r["first"] for r in results if r.get("first") is not None]
+            errors = [r["error"] for r in results if r.get("error")]
+            note = (f"first surface median {statistics.median(firsts):.2f} s, max {max(firsts):.2f} s; "
+                    f"total max {max(r['total'] for r in results):.0f} s" if firsts else "no surface")
+            if errors:
+                note += f"; {len(errors)} stopped: {errors[0][:80]}"
+            rows.append((f"{args.sessions} sessions level {args.level}: peak", peak.stop(), note))
+            rows.append(("  settled after they closed", settle(base, proc.pid), ""))
+
+            # 2. a client that stops reading
+            sock = socket.socket()
+            sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4096)
+            sock.connect(("127.0.0.1", port))
+            before = rss_mb(proc.pid)
+            peak = Peak(proc.pid)
+            with connect(url, sock=sock, max_queue=1, ping_interval=None) as ws:
+                ws.send(json.dumps({"type": "start", "system": "game3d", "params": {"lam": 0.3},
+                                    "settings": {"max_level": args.level}}))
+                time.sleep(args.stall)
+                h = httpx.get(base + "/api/health", timeout=30).json()
+            rows.append((f"non-reading client, {args.stall:.0f} s: peak", peak.stop(),
+                         f"+{peak.peak - before:.0f} MB; stalled={h.get('stalled')} sessions={h['sessions']}"))
+            rows.append(("  settled after it closed", settle(base, proc.pid), ""))
+
+            # 3. sequential sessions
+            seq = []
+            for i in range(args.sequential):
+                r = session(url, level=args.seq_level, params={"lam": 0.6 + 0.01 * i})
+                seq.append((settle(base, proc.pid), r["first"]))
+            rows.append((f"{args.sequential} sequential level {args.seq_level}: settled", seq[-1][0],
+                         "after each: " + " ".join(f"{m:.0f}" for m, _ in seq) + " MB; first surface median "
+                         f"{statistics.median(f for _, f in seq if f is not None):.2f} s"))
+        finally:
+            proc.terminate()
+            proc.wait(30)
+    print(f"{'phase':<42} {'RSS MB':>8}  {'vs baseline':>11}  notes")
+    for name, mb, note in rows:
+        print(f"{name:<42} {mb:8.0f}  {mb / baseline:10.2f}×  {note}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
