@@ -191,17 +191,53 @@ def test_start_view_is_validated(hserver):
 
 # ---- 6, 7. header decoding, Origin and Host --------------------------------------------------
 
+def raw_status(port: int, head: bytes) -> int:
+    """Status code of one raw HTTP/1.1 request (headers sent byte for byte, as no client library would)."""
+    with socket.create_connection(("127.0.0.1", port), timeout=30) as sock:
+        sock.sendall(head + b"\r\n")
+        reply = b""
+        while b"\r\n" not in reply:
+            chunk = sock.recv(4096)
+            if not chunk:
+                break
+            reply += chunk
+    return int(reply.split(b" ", 2)[1])
+
+
+class TokenServer(ServerProcess):
+    """``basinviz serve --token sekrit`` (readiness probed with the token)."""
+
+    def __init__(self, data_dir):
+        super().__init__(data_dir, extra=["--token", "sekrit"])
+
+    def wait_ready(self, timeout: float = 180.0) -> None:
+        t0 = time.time()
+        while time.time() - t0 < timeout:
+            if self.proc.poll() is not None:
+                raise RuntimeError(f"server exited early: {self.read_log()}")
+            try:
+                if httpx.get(self.url + "/api/health", headers={"authorization": "Bearer sekrit"},
+                             timeout=1.0).status_code == 200:
+                    return
+            except httpx.HTTPError:
+                pass
+            time.sleep(0.2)
+        raise RuntimeError(f"server did not come up: {self.read_log()}")
+
+
 def test_token_gate_answers_non_utf8_headers_without_a_500(tmp_path):
-    from fastapi.testclient import TestClient
-
-    from basinviz.server import create_app
-
-    app = create_app(data_dir=tmp_path, token="sekrit")
-    with TestClient(app, raise_server_exceptions=False) as tc:
-        bad = {"x-junk": b"\xff\xfe\x80", "user-agent": "caf\xe9".encode("latin-1")}
-        assert tc.get("/api/health", headers=bad).status_code == 401
-        ok = tc.get("/api/health", headers={**bad, "authorization": "Bearer sekrit"})
-        assert ok.status_code == 200 and ok.json()["status"] == "ok"
+    d = tmp_path / "data"
+    d.mkdir()
+    s = TokenServer(d)
+    try:
+        host = f"Host: 127.0.0.1:{s.port}\r\n".encode()
+        junk = b"X-Junk: \xff\xfe\x80 caf\xe9\r\nUser-Agent: \xc3\x28\r\n"
+        assert raw_status(s.port, b"GET /api/health HTTP/1.1\r\n" + host + junk) == 401
+        assert raw_status(s.port, b"GET /api/health HTTP/1.1\r\n" + host + junk
+                          + b"Authorization: Bearer sekrit\r\n") == 200
+        assert raw_status(s.port, b"GET /api/health?token=\xff HTTP/1.1\r\n" + host) in (400, 401)
+    finally:
+        s.stop()
 
 
 def test_cross_origin_websockets_and_foreign_hosts_are_refused(hserver):
@@ -382,15 +418,22 @@ def test_sigterm_stops_the_server_within_5_s_even_during_a_poison_start(tmp_path
     d.mkdir()
     s = ServerProcess(d)
     c = Client(s)
-    eq = f"x' = x + 0*{time.time_ns() % 10**9}*z\ny' = y\nz' = z"
-    c.send({"type": "start", "custom": {"equations": eq, "name": "fresh2"}})
+    c.send({"type": "start", "custom": {"equations": IDENTITY, "name": "identity"}})
+    t0 = time.time()
+    while health(s)["busy"] == 0:  # the poison is being worked on
+        assert time.time() - t0 < 60
+        time.sleep(0.1)
     time.sleep(1.0)
     t0 = time.time()
     s.proc.send_signal(signal.SIGTERM)
-    s.proc.wait(10)
-    assert time.time() - t0 < 5.0
+    try:
+        s.proc.wait(10)
+    except Exception:
+        pass
+    stopped = time.time() - t0
     c.close()
     s.stop()
+    assert stopped < 5.0
 
 
 # ---- 11. expressions: flat sums -------------------------------------------------------------
@@ -411,3 +454,30 @@ def test_long_flat_sums_and_products_are_accepted_deep_nesting_is_not():
     np.testing.assert_allclose(out[:, 2], x / y / 6, rtol=1e-12)
     with pytest.raises(ExpressionError, match="nested too deeply"):
         system_from_expressions("x' = " + "1 + (" * 120 + "x" + ")" * 120 + "\ny' = y\nz' = z")
+
+
+# ---- in the browser: a degenerate custom system is reported where the user started it --------
+
+@pytest.mark.browser
+def test_browser_shows_why_a_degenerate_custom_system_cannot_start(browser, server, bundle, tmp_path):
+    from conftest import browser_page
+    from test_browser import view_url, wait_for
+
+    with browser_page(browser, width=1280, height=800) as page:
+        page.goto(view_url(server, settings={"max_level": 4, "curvature": 20, "smoothing": 0, "edge_search": 0}))
+        wait_for(page, lambda s: s["triangles"] > 0, what="a surface")
+        page.click("#tabCustom")
+        page.fill("#customEq", IDENTITY)
+        page.click("#btnStart")
+        err = page.locator("#startErr")
+        err.wait_for(state="visible", timeout=120000)
+        page.wait_for_function("document.querySelector('#startErr').textContent.includes('fixed point')",
+                               timeout=120000)
+        assert "every point is a fixed point: no attractors to separate" in err.inner_text()
+        page.screenshot(path=str(tmp_path / "degenerate.png"))
+        # the running model is untouched and the page keeps working: a valid system starts
+        page.fill("#customEq", "x' = 0.5*x + y**2 - 0.3\ny' = 0.5*y + z**2 - 0.3\nz' = 0.5*z + x**2 - 0.3")
+        page.click("#btnStart")
+        wait_for(page, lambda s: s["generation"] >= 2 and s["triangles"] > 0, timeout=240,
+                 what="the custom system's surface")
+        assert page.errors == []
