@@ -28,5 +28,5 @@ def prepare_system(m: P.Start, *, cancel: threading.Event, limits: Limits):
         compile_isolated(spec, cancel=cancel, seconds=limits.compile_seconds)
         seeded_catalog(prepare(spec), cancel=cancel, seconds=limits.seed_seconds)
     except (SeedingError, CompileError) as e:
-        raise EngineError(f"cannot start {spec.name}: {e}") from None
+        raise EngineError(f"cannot start {e}") from None
     return spec
