@@ -12,6 +12,7 @@ import threading
 import time
 
 import httpx
+import numpy as np
 import pytest
 from websockets.sync.client import connect
 
@@ -481,3 +482,25 @@ def test_browser_shows_why_a_degenerate_custom_system_cannot_start(browser, serv
         wait_for(page, lambda s: s["generation"] >= 2 and s["triangles"] > 0, timeout=240,
                  what="the custom system's surface")
         assert page.errors == []
+
+
+def test_progress_keeps_coming_during_long_steps(hserver):
+    """Lorenz84 steps take seconds (flows: every classified point is integrated): progress messages
+    arrive about every second meanwhile (at most 3 s apart on the shared test machine), with a growing classification count."""
+    c = Client(hserver)
+    try:
+        c.start(level=6, system="lorenz84")
+        t0 = time.time()
+        times, counts = [], []
+        while time.time() - t0 < 30:
+            m = c.recv(timeout=30)
+            if m["type"] == "progress":
+                times.append(time.time())
+                counts.append(m["new_classified"])
+                if m["done"]:
+                    break
+        gaps = np.diff(times)
+        assert len(times) >= 5 and gaps.max() < 3.0, gaps
+        assert counts[-1] > counts[0]
+    finally:
+        c.close()

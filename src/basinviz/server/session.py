@@ -60,6 +60,7 @@ def geom_interval(age: float) -> float:
 BACKPRESSURE_SECONDS = 1.0  # a send blocked this long pauses refinement until the client reads again
 QUEUE_MAX = 64  # control messages waiting to be handled (more: rejected with an error)
 PART_INTERVAL = 0.25  # seconds between streamed orbit parts
+HEARTBEAT = 1.0  # seconds between progress messages while one step runs
 
 
 DEFAULTS = dict(max_level=8, curvature=20.0, smoothing=0.0, edge_search=0, max_iter=None)
@@ -170,10 +171,11 @@ class Session:
                     "done": False, "paused": self.paused}
         s = eng.stats()
         dt = max(time.monotonic() - self.started_at, 1e-6)
+        live = max(s.new_classified, int(getattr(eng, "new_classified", 0) or 0))  # also within a step
         return {
             "type": "progress", "generation": self.generation, "level": s.level, "max_level": eng.max_level,
-            "classified": s.classified, "new_classified": s.new_classified, "reused": s.reused,
-            "triangles": s.triangles, "bytes": self.bytes_sent, "rate": s.new_classified / dt,
+            "classified": s.classified, "new_classified": live, "reused": s.reused,
+            "triangles": s.triangles, "bytes": self.bytes_sent, "rate": live / dt,
             "work": s.work, "steps": self.steps, "coalesced": self.coalesced, "done": bool(s.done and not self.pending), "paused": self.paused,
             "fractions": {str(k): v for k, v in s.fractions.items()},
             "seconds": dt,
@@ -473,7 +475,7 @@ class Session:
                     return self._seq, r
 
             try:
-                seq, res = await self._in_thread(step)
+                seq, res = await self._step_with_heartbeat(step, gen)
             except Exception as e:  # engine failure: report, keep the session
                 if gen == self.generation:
                     self.paused = True
@@ -487,6 +489,17 @@ class Session:
             await self._check_memory()
             self._send_evt.set()
             await asyncio.sleep(0)
+
+    async def _step_with_heartbeat(self, step, gen: int):
+        """Run one step; while it lasts, send progress every HEARTBEAT seconds (a Lorenz84 level-6
+        step can take half a minute: the client sees the live classification count meanwhile)."""
+        fut = asyncio.ensure_future(self._in_thread(step))
+        while True:
+            done, _ = await asyncio.wait({fut}, timeout=HEARTBEAT)
+            if done:
+                return fut.result()
+            if gen == self.generation and not self.paused and not self.closed:
+                await self.send_json({**self.progress(), "working": True})
 
     async def _sender(self) -> None:
         while True:
