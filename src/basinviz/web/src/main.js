@@ -50,7 +50,18 @@ const analysis = new AnalysisPanel({
 
 function analysisParams() {
   const spec = systems.spec;
-  if (!spec || systems.mode !== 'builtin') return;
+  if (systems.mode === 'custom') {  // a custom system's own parameters, swept ±10 % (±0.1 near 0) by default
+    let vals = {};
+    try { vals = systems.parseCustomParams(); } catch (e) { vals = {}; }
+    const ranges = {};
+    for (const [n, v] of Object.entries(vals)) {
+      const w = Math.max(Math.abs(v), 1);
+      ranges[n] = { name: n, lo: v - w, hi: v + w, value: v };
+    }
+    analysis.setParams(Object.keys(ranges), ranges);
+    return;
+  }
+  if (!spec) return;
   const byName = Object.fromEntries(spec.params.map(p => [p.name, p]));
   const ranges = {};
   for (const [a, t] of spec.aliases || []) ranges[a] = { ...byName[t[0]], value: systems.values[a] ?? byName[t[0]].value };
