@@ -392,7 +392,7 @@ def test_a_client_that_stops_reading_pauses_refinement(tmp_path):
         sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4096)  # a tiny window, and never read
         sock.connect(("127.0.0.1", port))
         with connect(f"ws://127.0.0.1:{port}/ws", sock=sock, max_queue=1, open_timeout=20, ping_interval=None) as ws:
-            ws.send(json.dumps({"type": "start", "system": "game3d", "settings": {"max_level": 9}}))
+            ws.send(json.dumps({"type": "start", "system": "game3d", "settings": {"max_level": 10}}))
             t0 = time.time()
             while time.time() - t0 < 120 and not app.state.sessions:
                 time.sleep(0.05)

@@ -1032,7 +1032,7 @@ def _enc_transition(stats, st, buf, pr, ck, cv, hk, hv, ol0, ol1, ol2, sz, ox, o
     return 0
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)  # seconds on a large frame: the event loop runs meanwhile
 def encode_changes_kernel(buf, N, r_lev, r_key, a_lev, a_key, a_mor, a_perm, kind, labels, offsets, tris,
                           front, back, palette, use_tables, tri_count, tri_edges,
                           pr_lev, pr_mor, pr_face, pa_lev, pa_mor, pa_face, pa_perm, p_offsets, p_tris,

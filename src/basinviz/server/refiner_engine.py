@@ -72,6 +72,7 @@ STEPS_PER_PASS = 2
 ORDER = "leveled"
 ROOT_PASS = 3
 FRACTIONS_INTERVAL = 0.25  # seconds (progress goes every 0.5 s)
+KEEP_DELAY = 2.0  # seconds between a model's last frame and keeping it in the store
 PARALLEL_CLASSIFY_MIN = 16384  # classification batches at least this large use all numba threads
 
 
@@ -183,6 +184,7 @@ class RefinerEngine:
         def run():
             from ..octree.bvz import save
 
+            time.sleep(KEEP_DELAY)  # the final frame and the 'done' progress go out first
             with self._keep_lock:  # saves in order; a save overtaken by a longer stream is dropped
                 if len(frames) < self._kept:
                     return

@@ -494,7 +494,11 @@ class Session:
     async def _step_with_heartbeat(self, step, gen: int):
         """Run one step; while it lasts, send progress every HEARTBEAT seconds (a Lorenz84 level-6
         step can take half a minute: the client sees the live classification count meanwhile)."""
-        fut = asyncio.ensure_future(self._in_thread(step))
+        return await self._with_heartbeat(self._in_thread(step), gen)
+
+    async def _with_heartbeat(self, work, gen: int):
+        """Await ``work`` (a thread's future), sending progress every HEARTBEAT seconds meanwhile."""
+        fut = asyncio.ensure_future(work)
         while True:
             done, _ = await asyncio.wait({fut}, timeout=HEARTBEAT)
             if done:
@@ -544,8 +548,10 @@ class Session:
             # stream, so it is never dropped or re-merged (start/resync wait for this lock)
             batch, self.pending = [c for q, c in self.pending if q > self._snap_seq], []
             if batch:
-                merged = batch[0] if len(batch) == 1 else await self._in_thread(eng.merge, batch)
-                frames = await self._in_thread(eng.encode, merged)
+                # a large final frame takes seconds to merge and encode: progress keeps coming meanwhile
+                merged = batch[0] if len(batch) == 1 else await self._with_heartbeat(
+                    self._in_thread(eng.merge, batch), gen)
+                frames = await self._with_heartbeat(self._in_thread(eng.encode, merged), gen)
                 self.coalesced += len(batch) - 1
                 self._last_geom = time.monotonic()
                 await self._send_catalog_if_changed()
