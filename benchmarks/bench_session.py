@@ -131,7 +131,7 @@ def one_run(args) -> dict:
             cpu0 = _cpu_seconds(proc.pid)
             cold = session(url, level=args.level, system=args.system, view=view)
             cpu = _cpu_seconds(proc.pid) - cpu0
-            time.sleep(6.0)  # the finished model is kept in the store in the background (after 2 s)
+            time.sleep(4.0)  # the closed session's finished model is kept in the store in the background
             cpu1 = _cpu_seconds(proc.pid)
             again = session(url, level=args.level, system=args.system, view=view)
             again["cpu"] = _cpu_seconds(proc.pid) - cpu1

@@ -27,6 +27,7 @@ def _session(store, spec, settings=SETTINGS, view=(1.0, 0.5, 0.2)):
             pending = []
         if r is None or eng.stats().done:
             break
+    eng.close()  # the session ends: a finished model is kept
     if getattr(eng, "_keeper", None) is not None:
         eng._keeper.join(30)
     return eng, frames

@@ -43,7 +43,7 @@ def _coarser(x, y, z, level, N, nk, nv):
     return hash_get(nk, nv, _cid(level, x, y, z, N), np.int32(-2)) == -2
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)  # seconds on a large pass: the event loop runs meanwhile
 def check_leaves(slots, org, lev, N, ck, cv, nk, nv):
     """Returns (leaf slots to subdivide (may repeat), flags uint8[len(slots)])."""
     flags = np.zeros(slots.shape[0], np.uint8)

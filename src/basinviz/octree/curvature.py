@@ -189,7 +189,7 @@ def _best_cos(i, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, memo, n
     return best
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)  # seconds on a large pass: the event loop runs meanwhile
 def curvature(slots, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, memo):
     """Largest angle (degrees) between a binary leaf's representative normal and those of its
     touching binary leaves with the same label pair; ``inf`` without a normal (not meshed yet) or
@@ -204,7 +204,7 @@ def curvature(slots, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, mem
     return out
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)  # seconds on a large pass: the event loop runs meanwhile
 def curved(slots, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, memo, threshold):
     """``curvature(...) >= threshold`` without finishing a leaf once one neighbour's angle reaches
     the threshold (the angle is monotone in the cosine, so the answer is the same)."""

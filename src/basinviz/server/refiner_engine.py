@@ -6,7 +6,7 @@ and only the misses reach :func:`basinviz.classify.classify`. Every new batch is
 to the store in one transaction together with the catalog it refers to. (Proposed to the
 octree engineer as a public hook ``Refiner(..., known_labels=(keys, labels))``.)
 
-Model reuse: when a session's refinement is done, the refiner's state (``.bvz``) and the
+Model reuse: when a session whose refinement is done closes, the refiner's state (``.bvz``) and the
 change frames of its stream are kept in the store under the refinement settings
 (:meth:`RefinerEngine.model_key`). A later session with the same system and settings restores
 that refiner (done, nothing to refine) and replays the frames after the tables message: the
@@ -72,7 +72,6 @@ STEPS_PER_PASS = 2
 ORDER = "leveled"
 ROOT_PASS = 3
 FRACTIONS_INTERVAL = 0.25  # seconds (progress goes every 0.5 s)
-KEEP_DELAY = 2.0  # seconds between a model's last frame and keeping it in the store
 PARALLEL_CLASSIFY_MIN = 16384  # classification batches at least this large use all numba threads
 
 
@@ -118,6 +117,7 @@ class RefinerEngine:
         self._replay: list[bytes] | None = None  # frames of a kept model, sent once by prologue()
         self._frames: list[bytes] = []  # this stream's change frames, in order (kept when done)
         self._kept = -1  # number of frames of the last kept model (-1: none kept)
+        self._complete = 0  # frames up to the one holding the final change set (0: not done yet)
         self._keep_lock = threading.Lock()
         self.triangles = 0
         restored = self._restore(executor) if ds is not None and catalog is not None else None
@@ -173,18 +173,19 @@ class RefinerEngine:
         return r
 
     def _keep_model(self) -> None:
-        """Store the finished model (state + this stream's frames), once per stream length, in a
-        background thread (a level-8 ``.bvz`` takes about a second to write)."""
+        """Store the finished model (state + this stream's frames up to the final change set), once,
+        in a background thread (a level-8 ``.bvz`` takes about a second to write). Called when the
+        engine closes, so the work never competes with the session's own last frames."""
         ds = self.dataset
-        if ds is None or not self.refiner.done or len(self._frames) == self._kept:
+        n = self._complete
+        if ds is None or n <= 0 or n == self._kept:
             return
-        self._kept = len(self._frames)
-        frames, triangles, key = list(self._frames), int(self.triangles), self.model_key()
+        self._kept = n
+        frames, triangles, key = list(self._frames[:n]), int(self.triangles), self.model_key()
 
         def run():
             from ..octree.bvz import save
 
-            time.sleep(KEEP_DELAY)  # the final frame and the 'done' progress go out first
             with self._keep_lock:  # saves in order; a save overtaken by a longer stream is dropped
                 if len(frames) < self._kept:
                     return
@@ -242,7 +243,7 @@ class RefinerEngine:
         if self._replay is not None:
             frames += self._replay
             self._frames = list(self._replay)
-            self._kept = len(self._frames)
+            self._kept = self._complete = len(self._frames)
             self._replay = None
         return frames
 
@@ -374,14 +375,16 @@ class RefinerEngine:
         returned here must reach the client, in order — encode only what is sent right away."""
         frame = self.encoder.encode(cs)
         self._frames.append(frame)
-        if self.refiner.done:
-            self._keep_model()
+        r = self.refiner
+        if r.done and int(cs.step) >= r.steps - 1:  # this frame holds the final change set
+            self._complete = len(self._frames)
         return [frame]
 
     def reset_stream(self) -> None:
         """Start a fresh stream (client resync: it makes a new ``Decoder``)."""
         self.encoder.reset()
         self._frames = []
+        self._complete = 0
 
     # --------------------------------------------------------------------- state
     def stats(self) -> EngineStats:
@@ -539,6 +542,7 @@ class RefinerEngine:
                 return fh.read()
 
     def close(self) -> None:
+        self._keep_model()
         self._closed = True
         if self.cancel is not None:
             self.cancel.set()
