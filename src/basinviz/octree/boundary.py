@@ -273,6 +273,19 @@ def _pkey(x, y, z):
     return (x << 34) | (y << 17) | z
 
 
+@njit(cache=True, inline="always")
+def _push(poly, n, x, y, z):
+    """Append point (x, y, z) to the first ``n`` rows of ``poly`` (grown ×2 when full)."""
+    if n + 1 > poly.shape[0]:
+        p2 = np.empty((2 * poly.shape[0], 3), np.int64)
+        p2[:n] = poly[:n]
+        poly = p2
+    poly[n, 0] = x
+    poly[n, 1] = y
+    poly[n, 2] = z
+    return poly, n + 1
+
+
 @njit(cache=True)
 def _square_caps(origin, size, corner_off, ck, cv):
     """Triangles (fine units, int64[T,3,3]) and their square index of homogeneous squares: each
@@ -299,16 +312,8 @@ def _square_caps(origin, size, corner_off, ck, cv):
             bx = origin[i, 0] + corner_off[k2, 0] * s
             by = origin[i, 1] + corner_off[k2, 1] * s
             bz = origin[i, 2] + corner_off[k2, 2] * s
-            if npoly + 2 > poly.shape[0]:
-                p2 = np.empty((2 * poly.shape[0], 3), np.int64)
-                p2[:npoly] = poly[:npoly]
-                poly = p2
-            poly[npoly, 0] = ax
-            poly[npoly, 1] = ay
-            poly[npoly, 2] = az
-            npoly += 1
+            poly, npoly = _push(poly, npoly, ax, ay, az)
             # in-order walk of the midpoint tree of segment a -> b
-            sp = 0
             st_a[0, 0] = ax
             st_a[0, 1] = ay
             st_a[0, 2] = az
@@ -321,14 +326,7 @@ def _square_caps(origin, size, corner_off, ck, cv):
                 a0, a1, a2 = st_a[sp, 0], st_a[sp, 1], st_a[sp, 2]
                 b0, b1, b2 = st_b[sp, 0], st_b[sp, 1], st_b[sp, 2]
                 if b0 == -1:  # an emit marker: a is the point to output
-                    if npoly + 2 > poly.shape[0]:
-                        p2 = np.empty((2 * poly.shape[0], 3), np.int64)
-                        p2[:npoly] = poly[:npoly]
-                        poly = p2
-                    poly[npoly, 0] = a0
-                    poly[npoly, 1] = a1
-                    poly[npoly, 2] = a2
-                    npoly += 1
+                    poly, npoly = _push(poly, npoly, a0, a1, a2)
                     continue
                 d0, d1, d2 = b0 - a0, b1 - a1, b2 - a2
                 if max(abs(d0), abs(d1), abs(d2)) < 2:
