@@ -33,6 +33,12 @@ class EngineStats:
     done: bool = False
     fractions: dict = field(default_factory=dict)  # label -> volume fraction
     work: float = 0.0  # estimated share of the refinement done, in [0, 1], never decreasing (progress bar)
+    budget: int = 0  # triangle budget of the session (server/budget.py)
+    budget_mode: str = "full"  # 'full', 'view' (only the half facing the viewer) or 'stopped'
+    stopped: str = ""  # why refinement stopped before done: 'budget' or 'view' ('' while it goes on)
+    next_level: int = 0  # stopped: the level the budget stopped before, and its predicted triangles
+    needed: int = 0
+    projected: int = 0  # triangles of the model when refinement ends, if nothing stops it (estimate)
 
 
 class Engine(Protocol):

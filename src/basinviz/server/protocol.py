@@ -15,6 +15,7 @@ from typing import Annotated, Literal, Union
 
 import math
 
+from .budget import MAX_TRIANGLES, MIN_TRIANGLES
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field, TypeAdapter, ValidationError
 
 Vec3 = tuple[float, float, float]
@@ -76,6 +77,8 @@ class Settings(_Msg):
     check_every: int | None = Field(None, ge=1, le=4096, description="iterations between attractor checks")
     tol: float | None = Field(None, gt=0.0, le=1.0, description="fixed point / cycle tolerance")
     dt: float | None = Field(None, gt=0.0, le=10.0, description="flows: integration step")
+    triangle_budget: int | None = Field(None, ge=MIN_TRIANGLES, le=MAX_TRIANGLES,
+                                        description="triangles the session may draw (server/budget.py)")
 
 
 class Custom(_Msg):

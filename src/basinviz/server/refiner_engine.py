@@ -25,6 +25,7 @@ import numpy as np
 
 from .. import lattice
 from ..labels import SPECIAL_NAMES
+from .budget import DEFAULT_TRIANGLES, BudgetPlanner, units_of_cells, units_of_patches
 from .engine import EngineStats, StepResult
 from .engines import EngineError, slice_points
 from .known import KnownLabels
@@ -120,6 +121,10 @@ class RefinerEngine:
         self._complete = 0  # frames up to the one holding the final change set (0: not done yet)
         self._keep_lock = threading.Lock()
         self.triangles = 0
+        # triangle budget (issue 15): plans each step, see server/budget.py
+        self.planner = BudgetPlanner(int(settings.get("triangle_budget") or DEFAULT_TRIANGLES))
+        self.unit_tri = np.zeros(1 << 9, np.float64)  # triangles per progressive unit (level-3 roots)
+        self._remeshed = False  # a remesh changed smoothing / edge search after refinement decisions
         restored = self._restore(executor) if ds is not None and catalog is not None else None
         if restored is not None:
             self.refiner = restored
@@ -162,6 +167,8 @@ class RefinerEngine:
         if kept is None:
             return None
         state, frames, meta = kept
+        if int(meta.get("triangles", 0)) > self.planner.budget:
+            return None  # more than this session may draw: refine anew within the budget
         try:
             r = load(io.BytesIO(state), executor=executor)
         except (BVZError, ValueError, KeyError, OSError):
@@ -178,6 +185,8 @@ class RefinerEngine:
         engine closes, so the work never competes with the session's own last frames."""
         ds = self.dataset
         n = self._complete
+        if self._remeshed:  # refined under other smoothing / edge search: not what a fresh run gives
+            return
         if ds is None or n <= 0 or n == self._kept:
             return
         self._kept = n
@@ -265,23 +274,71 @@ class RefinerEngine:
         n = int(open_.sum()) if r.initialized else int(r.upass.shape[0])
         p = int(r.upass[open_].max()) if r.initialized and n else ROOT_PASS  # split once any unit is past
         units = max(1, -(-n // (STEPS_PER_PASS if p >= SPLIT_FROM else 1)))
+        plan = self.planner.plan(r, unit_tri=self.unit_tri, triangles=self.triangles, view_dir=view_dir,
+                                 units=units, order=ORDER)
+        if plan is None:  # the triangle budget stops refinement here (server/budget.py)
+            self._refresh_stats()
+            return None
         try:
             with numba_threads(1):
-                cs = r.step(view_dir, units=units, order=ORDER)
+                cs = r.step(view_dir, units=plan.units, order=plan.order)
         except _Cancelled:
             return None
-        for cid in cs.removed.tolist():
-            self.triangles -= self.ntri.pop(cid, 0)
+        self._account(cs)
+        self.planner.observe(self.triangles)
+        self._refresh_stats()
+        return StepResult(changes=cs, level=int(cs.level), done=r.done)
+
+    def _account(self, cs) -> None:
+        """Triangle counts (total, per cell, per patch, per unit) after change set ``cs``."""
+        rem = [self.ntri.pop(cid, 0) for cid in cs.removed.tolist()]
+        if rem:
+            self.triangles -= sum(rem)
+            np.subtract.at(self.unit_tri, units_of_cells(cs.removed), rem)
         n = np.diff(cs.offsets)
         for cid, k in zip(cs.ids.tolist(), n.tolist()):
             self.ntri[cid] = k
-            self.triangles += k
+        self.triangles += int(n.sum())
+        np.add.at(self.unit_tri, units_of_cells(cs.ids), n)
+        if cs.ids.size:
+            self.planner.deepest = max(self.planner.deepest, int((np.asarray(cs.ids, np.int64) >> 48).max()))
         bn = np.diff(cs.boundary_offsets)
+        dk = [k - self.npatch.get(pid, 0) for pid, k in zip(cs.boundary_ids.tolist(), bn.tolist())]
         for pid, k in zip(cs.boundary_ids.tolist(), bn.tolist()):
-            self.triangles += k - self.npatch.get(pid, 0)
             self.npatch[pid] = k
+        if dk:
+            self.triangles += sum(dk)
+            np.add.at(self.unit_tri, units_of_patches(cs.boundary_ids), dk)
+
+    def remesh(self, *, smoothing: float, edge_search: int):
+        """The whole model triangulated anew with other §2.3 smoothing / §2.1 edge search: the octree
+        and every label stay (no point is classified again; edge search classifies only bisection
+        samples it has not seen), only vertex positions change. Returns the change set that replaces
+        every emitted cell (``Refiner.full_changeset``); refinement goes on with the new settings."""
+        import dataclasses
+
+        r = self.refiner
+        r.settings = dataclasses.replace(r.settings, smoothing=float(smoothing), edge_search=int(edge_search))
+        self.settings = {**self.settings, "smoothing": float(smoothing), "edge_search": int(edge_search)}
+        self._remeshed = True
+        with numba_threads(1):
+            cs = r.full_changeset()
+        self._account(cs)
         self._refresh_stats()
-        return StepResult(changes=cs, level=int(cs.level), done=r.done)
+        return cs
+
+    def set_budget(self, triangles: int) -> None:
+        """A new triangle budget for the rest of the run (no restart)."""
+        self.settings = {**self.settings, "triangle_budget": int(triangles)}
+        self.planner.set_budget(int(triangles))
+        self._refresh_stats()
+
+    def stream_frames(self, start: int = 0) -> list[bytes]:
+        """The codec stream sent so far from frame ``start`` on: the tables message, then every change
+        frame (a kept model's replay included); a client that lost its connection resumes from here."""
+        from ..codec import encode_tables
+
+        return ([encode_tables()] + list(self._frames))[max(0, int(start)):]
 
     def snapshot(self):
         """The whole current model as one change set for a fresh client (nothing removed)."""
@@ -400,6 +457,13 @@ class RefinerEngine:
         s.classified = int(self.known.count)
         s.new_classified = self.new_classified
         s.triangles = int(self.triangles)
+        pl = self.planner
+        s.budget = pl.budget
+        s.budget_mode = pl.mode if not r.done else "full"
+        s.stopped = pl.reason if pl.mode == "stopped" and not r.done else ""
+        s.next_level, s.needed = (pl.next_level, pl.needed) if s.stopped else (0, 0)
+        s.projected = int(self.triangles) if r.done else pl.projected(r, unit_tri=self.unit_tri,
+                                                                      triangles=self.triangles)
         # the legend's volume fractions scan every leaf: at most every FRACTIONS_INTERVAL seconds
         now = time.monotonic()
         if s.done or now - self._fractions_at >= FRACTIONS_INTERVAL or not self._stats.fractions:

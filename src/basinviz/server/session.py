@@ -38,6 +38,7 @@ from starlette.websockets import WebSocket, WebSocketDisconnect
 
 from .. import palette
 from . import protocol as P
+from .budget import DEFAULT_TRIANGLES, eta_seconds
 from .engines import EngineError, make_engine, full_slice
 from .jsonsafe import dumps
 from .limits import LimitError, Limits
@@ -64,7 +65,11 @@ PART_INTERVAL = 0.25  # seconds between streamed orbit parts
 HEARTBEAT = 1.0  # seconds between progress messages while one step runs
 
 
-DEFAULTS = dict(max_level=8, curvature=20.0, smoothing=0.0, edge_search=0, max_iter=None)
+DEFAULTS = dict(max_level=8, curvature=20.0, smoothing=0.0, edge_search=0, max_iter=None,
+                triangle_budget=DEFAULT_TRIANGLES)
+#: settings a running session applies in place (no restart, no point classified again): the triangle
+#: budget (plans the next steps) and the surface's vertex positions (smoothing, edge search: a remesh)
+IN_PLACE = frozenset({"triangle_budget", "smoothing", "edge_search"})
 
 
 class Session:
@@ -117,6 +122,7 @@ class Session:
         self._start_cancel = threading.Event()  # of the start being prepared
         self.memory_error = False
         self._snap_seq = 0  # pending change sets up to this number are contained in the last snapshot
+        self._stop_view = None  # the view direction the budget stopped refinement for
 
     # ------------------------------------------------------------------ sending
     async def send_json(self, obj: dict) -> None:
@@ -180,6 +186,11 @@ class Session:
             "work": s.work, "steps": self.steps, "coalesced": self.coalesced, "done": bool(s.done and not self.pending), "paused": self.paused,
             "fractions": {str(k): v for k, v in s.fractions.items()},
             "seconds": dt,
+            # triangle budget and time estimate (server/budget.py)
+            "budget": s.budget, "budget_mode": s.budget_mode, "stopped": s.stopped if not self.pending else "",
+            "projected": s.projected, "next_level": s.next_level, "needed": s.needed,
+            "eta": eta_seconds(elapsed=dt, triangles=s.triangles, target=min(s.projected, s.budget or s.projected),
+                               done=s.done or bool(s.stopped)),
         }
 
     async def _send_catalog_if_changed(self) -> None:
@@ -312,6 +323,8 @@ class Session:
         elif isinstance(m, P.View):
             d = np.asarray(m.dir, np.float64)
             self.view_dir = d / np.linalg.norm(d)
+            if self.engine is not None and self.engine.stats().stopped:
+                self._wake.set()  # stopped by the budget: the half facing the new view may still fit
         elif isinstance(m, P.Pause):
             self.paused = True
             await self.send_json({"type": "state", "paused": True})
@@ -449,14 +462,44 @@ class Session:
             await self.send_json({"type": "state", "settings": self.settings})
             return
         merged = self.start_msg.settings.model_copy(update={**self.start_msg.settings.model_dump(), **new})
+        changed = {k for k, v in new.items() if self.settings.get(k) != v}
+        eng = self.engine
+        if eng is not None and changed <= IN_PLACE:
+            await self._apply_in_place(eng, {k: new[k] for k in changed})
+            self.start_msg = self.start_msg.model_copy(update={"settings": merged})
+            return
         await self.start(self.start_msg.model_copy(update={"settings": merged}))
+
+    async def _apply_in_place(self, eng, new: dict) -> None:
+        """Budget, smoothing, edge search of the running model: no restart, nothing classified again
+        (a remesh sends the whole surface with its new vertex positions as one change set)."""
+        gen = self.generation
+        self.settings = {**self.settings, **new}
+        if "triangle_budget" in new:
+            eng.set_budget(int(new["triangle_budget"]))
+        if "smoothing" in new or "edge_search" in new:
+            def remesh():
+                with self.engine_lock:
+                    cs = eng.remesh(smoothing=float(self.settings["smoothing"] or 0.0),
+                                    edge_search=int(self.settings["edge_search"] or 0))
+                    self._seq += 1
+                    return self._seq, cs
+            seq, cs = await self._with_heartbeat(self._in_thread(remesh), gen)
+            if gen != self.generation or self.closed:
+                return
+            self.pending.append((seq, cs))
+            self._send_evt.set()
+        self._stop_view = None
+        self._wake.set()
+        await self.send_json({"type": "state", "settings": self.settings})
+        await self.send_json(self.progress())
 
     # ------------------------------------------------------------------ workers
     async def _worker(self) -> None:
         while True:
             await self._wake.wait()
             eng, gen = self.engine, self.generation
-            if eng is None or self.paused or eng.stats().done:
+            if eng is None or self.paused or eng.stats().done or self._stopped_here(eng):
                 self._wake.clear()
                 if eng is not None and eng.stats().done and gen == self.generation:
                     self._send_evt.set()
@@ -490,6 +533,17 @@ class Session:
             await self._check_memory()
             self._send_evt.set()
             await asyncio.sleep(0)
+
+    def _stopped_here(self, eng) -> bool:
+        """Stopped by the triangle budget for the current view (a view message wakes the worker)."""
+        st = eng.stats()
+        if not st.stopped:
+            self._stop_view = None
+            return False
+        if self._stop_view is not None and self.view_dir is not None and np.array_equal(self._stop_view, self.view_dir):
+            return True
+        self._stop_view = None if self.view_dir is None else self.view_dir.copy()
+        return False
 
     async def _step_with_heartbeat(self, step, gen: int):
         """Run one step; while it lasts, send progress every HEARTBEAT seconds (a Lorenz84 level-6
@@ -531,13 +585,13 @@ class Session:
         # `interval` (half the session's age, at most GEOM_MAX_INTERVAL); everything produced
         # meanwhile is merged into one frame. Fewer, larger frames cost fewer bytes: coarse cells
         # replaced before the next frame are never sent, and a slow client never builds a queue.
-        if self._last_geom is not None and self.pending and not eng.stats().done:
+        if self._last_geom is not None and self.pending and not eng.stats().done and not eng.stats().stopped:
             interval = geom_interval(time.monotonic() - self.started_at)
             while (wait := self._last_geom + interval - time.monotonic()) > 0:
                 await asyncio.sleep(min(wait, 0.5))
                 if gen != self.generation:
                     return
-                if eng.stats().done or self.paused:  # the last step is in: send the model now
+                if eng.stats().done or eng.stats().stopped or self.paused:  # the last step is in: send it now
                     break
                 if wait > 0.5:  # keep the progress panel live while geometry is held back
                     await self.send_json(self.progress())
