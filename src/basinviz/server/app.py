@@ -127,7 +127,8 @@ def create_app(*, data_dir: str | os.PathLike | None = None, token: str | None =
 
     @app.get("/api/health")
     def health():
-        return {"status": "ok", "version": __version__, "sessions": len(sessions),
+        return {"status": "ok", "version": __version__, "sessions": sum(1 for s in list(sessions.values()) if not s.detached),
+                "detached": sum(1 for s in list(sessions.values()) if s.detached),
                 "busy": sum(1 for s in set(sessions.values()) | set(_closing) if s.busy),
                 "stalled": sum(1 for s in list(sessions.values()) if s.client_stalled),
                 "rss_mb": round(rss_bytes() / 2 ** 20, 1),
@@ -181,6 +182,12 @@ def create_app(*, data_dir: str | os.PathLike | None = None, token: str | None =
     async def ws_endpoint(ws: WebSocket):
         refuse = None
         peer = ws.client.host if ws.client else None
+        old = _resumable(ws)
+        if old is not None:  # a client whose connection dropped: its session goes on (Session.reattach)
+            q = ws.query_params
+            await old.reattach(ws, generation=_int(q.get("generation")), stream=_int(q.get("stream")),
+                               frames=_int(q.get("frames")))
+            return
         if len(sessions) >= limits.max_sessions:
             refuse = f"too many sessions: the server limit is {limits.max_sessions}"
         elif peer is not None and sum(1 for o in sessions.values() if o.peer == peer) >= limits.max_per_client:
@@ -195,6 +202,17 @@ def create_app(*, data_dir: str | os.PathLike | None = None, token: str | None =
         _closing.add(s)  # until its threads are idle (Session.close → on_closed)
         await s.run()
 
+    def _resumable(ws: WebSocket):
+        """The session a ``/ws?resume=<id>&key=<resume key>`` connection resumes, or None (then it
+        starts a new session, as after a server restart)."""
+        import secrets
+
+        q = ws.query_params
+        s = sessions.get(q.get("resume") or "")
+        if s is None or s.closed or not secrets.compare_digest(str(q.get("key") or ""), s.resume_key):
+            return None
+        return s
+
     @app.get("/")
     def index():
         return FileResponse(STATIC / "index.html", headers={"cache-control": "no-cache"})
@@ -206,6 +224,14 @@ def create_app(*, data_dir: str | os.PathLike | None = None, token: str | None =
     gated.state = app.state  # convenient for tests
     gated.fastapi = app
     return gated
+
+
+def _int(v) -> int:
+    """A query parameter as an int (-1 when missing or malformed: the resume then resyncs)."""
+    try:
+        return int(v)
+    except (TypeError, ValueError):
+        return -1
 
 
 class _LazyDask:

@@ -15,7 +15,8 @@ engine step against it:
 
 A unit pass refines surface cells one level, so its triangles grow by a factor ``g`` (about 4 for
 a smooth surface, up to 8 for a volume-filling fractal); ``g`` is measured from the last step
-(``1 + Δtriangles / triangles of the refined units``) and used with a safety margin.
+(``1 + Δtriangles / triangles of the refined units``, geometric mean over steps) and used with a
+safety margin.
 
 A step that creates the first leaves of a new deepest level is predicted as the whole model one
 level finer (``triangles × LEVEL_GROWTH``), not per unit: on a fractal boundary surface tracking
@@ -107,11 +108,11 @@ class BudgetPlanner:
             add[k:] = np.maximum(add[k:], triangles * (LEVEL_GROWTH - 1.0))
         return add
 
-    def _stop(self, refiner, sel, triangles: int, reason: str) -> None:
+    def _stop(self, refiner, sel, triangles: int, reason: str, add=None) -> None:
         self.mode, self.reason = "stopped", reason
-        if sel.size:
-            self.next_level = int(refiner.upass[sel].max()) + 1
-            self.needed = int(triangles * LEVEL_GROWTH) if self.next_level > self.deepest else 0
+        if sel.size:  # the first unit that did not fit: the level it would reach, the triangles then
+            self.next_level = int(refiner.upass[sel[0]]) + 1
+            self.needed = int(triangles + add[0]) if add is not None and add.size else 0
 
     def plan(self, refiner, *, unit_tri: np.ndarray, triangles: int, view_dir, units: int, order: str) -> Plan | None:
         """The next step's plan, or ``None`` (stopped: ``self.reason`` says why)."""
@@ -148,7 +149,7 @@ class BudgetPlanner:
         add = self._added(refiner, unit_tri, cand, triangles)
         k = int(np.searchsorted(add, room, side="right"))
         if k == 0:
-            self._stop(refiner, cand, triangles, "budget")
+            self._stop(refiner, cand, triangles, "budget", add)
             return None
         self.mode = "view"
         self._last = (int(triangles), float(unit_tri[cand[:k]].sum()))
@@ -161,8 +162,10 @@ class BudgetPlanner:
         before, base = self._last
         self._last = None
         if base >= 100:  # too few triangles say nothing about the growth
-            g = 1.0 + (int(triangles) - before) / base
-            self.growth = float(min(GROWTH_MAX, max(GROWTH_MIN, g)))
+            g = float(min(GROWTH_MAX, max(GROWTH_MIN, 1.0 + (int(triangles) - before) / base)))
+            # steps alternate between one that starts a level (tracking carries it far) and ones that
+            # finish it: a geometric mean over steps follows the growth per level
+            self.growth = float(np.exp(0.5 * np.log(self.growth) + 0.5 * np.log(g)))
         if triangles > self.budget:
             self.mode, self.reason = "stopped", "budget"
 

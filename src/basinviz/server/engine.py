@@ -38,6 +38,7 @@ class EngineStats:
     stopped: str = ""  # why refinement stopped before done: 'budget' or 'view' ('' while it goes on)
     next_level: int = 0  # stopped: the level the budget stopped before, and its predicted triangles
     needed: int = 0
+    deepest: int = 0  # deepest leaf level of the model (the budget may stop the rest short of it)
     projected: int = 0  # triangles of the model when refinement ends, if nothing stops it (estimate)
 
 

@@ -17,6 +17,7 @@ class Limits:
     session_memory_mb: int = 1024  #: octree + unsent change sets of one session
     max_slice_res: int = 1024  #: full-slice resolution
     max_orbit_steps: int = 20_000
+    resume_seconds: float = 60.0  #: a session whose connection dropped waits this long for its client to resume
 
 
 class LimitError(ValueError):

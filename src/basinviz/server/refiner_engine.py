@@ -462,6 +462,7 @@ class RefinerEngine:
         s.budget_mode = pl.mode if not r.done else "full"
         s.stopped = pl.reason if pl.mode == "stopped" and not r.done else ""
         s.next_level, s.needed = (pl.next_level, pl.needed) if s.stopped else (0, 0)
+        s.deepest = int(pl.deepest)
         s.projected = int(self.triangles) if r.done else pl.projected(r, unit_tri=self.unit_tri,
                                                                       triangles=self.triangles)
         # the legend's volume fractions scan every leaf: at most every FRACTIONS_INTERVAL seconds

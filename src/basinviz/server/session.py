@@ -28,6 +28,7 @@ beyond ``Limits.session_memory_mb``.
 from __future__ import annotations
 
 import asyncio
+import logging
 import secrets
 import threading
 import time
@@ -63,6 +64,11 @@ BACKPRESSURE_SECONDS = 1.0  # a send blocked this long pauses refinement until t
 QUEUE_MAX = 64  # control messages waiting to be handled (more: rejected with an error)
 PART_INTERVAL = 0.25  # seconds between streamed orbit parts
 HEARTBEAT = 1.0  # seconds between progress messages while one step runs
+#: close codes of a client that leaves on purpose (the session ends at once); any other end of the
+#: connection is a drop: a started session is kept ``Limits.resume_seconds`` for the client to resume
+DELIBERATE_CLOSE = frozenset({1000, 1001})
+
+log = logging.getLogger("basinviz.server")
 
 
 DEFAULTS = dict(max_level=8, curvature=20.0, smoothing=0.0, edge_search=0, max_iter=None,
@@ -86,6 +92,14 @@ class Session:
         self.registry = registry
         self.executor = executor  # lazily connected Dask executor (or None: local threads)
         self.id = secrets.token_urlsafe(9)
+        self.resume_key = secrets.token_urlsafe(18)  # proves a reconnecting client is this session's
+        self._attached = asyncio.Event()  # a client is connected (cleared while detached after a drop)
+        self._attached.set()
+        self._grace: asyncio.Task | None = None  # closes a detached session not resumed in time
+        self._tasks: list[asyncio.Task] = []
+        self._stream = 0  # codec stream number (one per 'started' / 'reset'), sent with both
+        self._started_json: dict | None = None  # the last 'started' message (sent again on a resume)
+        self.drops = 0  # connections lost and resumed (health, tests)
         self.engine = None
         self.engine_lock = threading.Lock()
         self.generation = 0
@@ -128,9 +142,14 @@ class Session:
     async def send_json(self, obj: dict) -> None:
         text = dumps(obj)  # always valid JSON: non-finite numbers become null
         async with self._out_lock:
+            ws = self.ws
+            if ws is None:  # detached: progress and state are sent afresh on a resume
+                return
             self._sending_since = time.monotonic()
             try:
-                await self.ws.send_text(text)
+                await ws.send_text(text)
+            except Exception:  # noqa: BLE001 - the connection dropped: the receiver sees it and detaches
+                pass
             finally:
                 self._sending_since = None
 
@@ -138,11 +157,18 @@ class Session:
         await self.send_json({"type": "error", "message": message, **extra})
 
     async def _send_frames(self, frames: list[bytes]) -> None:
+        """Send geometry frames (callers hold ``_geom_lock``). A frame that cannot go because the
+        connection dropped stays in the engine's stream (``stream_frames``): a resume sends it."""
         async with self._out_lock:
             for f in frames:
+                ws = self.ws
+                if ws is None:
+                    return
                 self._sending_since = time.monotonic()
                 try:
-                    await self.ws.send_bytes(f)
+                    await ws.send_bytes(f)
+                except Exception:  # noqa: BLE001 - dropped: the receiver detaches the session
+                    return
                 finally:
                     self._sending_since = None
                 self.bytes_sent += len(f)
@@ -189,6 +215,7 @@ class Session:
             # triangle budget and time estimate (server/budget.py)
             "budget": s.budget, "budget_mode": s.budget_mode, "stopped": s.stopped if not self.pending else "",
             "projected": s.projected, "next_level": s.next_level, "needed": s.needed,
+            "deepest": s.deepest,
             "eta": eta_seconds(elapsed=dt, triangles=s.triangles, target=min(s.projected, s.budget or s.projected),
                                done=s.done or bool(s.stopped)),
         }
@@ -200,21 +227,102 @@ class Session:
             await self.send_json({"type": "catalog", "generation": self.generation, "attractors": cat})
 
     # ----------------------------------------------------------------- lifecycle
+    def _hello(self, **extra) -> dict:
+        return {"type": "hello", "session": self.id, "resume_key": self.resume_key, "limits": self.limits.__dict__,
+                "defaults": self.settings, "palette": palette.palette_json(), **extra}
+
     async def run(self) -> None:
         await self.ws.accept()
         self.registry[self.id] = self
-        tasks = [asyncio.create_task(self._worker()), asyncio.create_task(self._sender()),
-                 asyncio.create_task(self._handler()), asyncio.create_task(self._watchdog())]
+        self._tasks = [asyncio.create_task(self._worker()), asyncio.create_task(self._sender()),
+                       asyncio.create_task(self._handler()), asyncio.create_task(self._watchdog())]
+        await self.send_json(self._hello())
+        await self._serve(self.ws)
+
+    async def _serve(self, ws) -> None:
+        """Receive from ``ws`` until it ends; then end or detach the session (``_lost``)."""
+        code = None
         try:
-            await self.send_json({"type": "hello", "session": self.id, "limits": self.limits.__dict__,
-                                  "defaults": self.settings, "palette": palette.palette_json()})
-            await self._receiver()
-        except (WebSocketDisconnect, RuntimeError):
+            await self._receiver(ws)
+        except WebSocketDisconnect as e:
+            code = e.code
+        except RuntimeError:
             pass
         finally:
+            self._lost(ws, code)
+
+    @property
+    def detached(self) -> bool:
+        """The connection dropped and the session waits for its client to resume (``reattach``)."""
+        return self.ws is None and not self.closed
+
+    def _lost(self, ws, code) -> None:
+        """The connection ``ws`` ended: a deliberate close ends the session; a drop of a started
+        session detaches it (refinement pauses after the step in flight) for the client to resume."""
+        if self.ws is not ws or self.closed:
+            return  # superseded by a resumed connection, or already closed
+        eng = self.engine
+        keep = (self.limits.resume_seconds > 0 and eng is not None and code not in DELIBERATE_CLOSE
+                and not self.memory_error)
+        if not keep:
             self.close()
-            for t in tasks:
-                t.cancel()
+            return
+        self.ws = None
+        self._attached.clear()
+        self.drops += 1
+        st = eng.stats()
+        log.warning("session %s: connection dropped (close code %s) at level %d, %d triangles, generation %d; "
+                    "kept %g s for the client to resume", self.id, code, st.level, st.triangles, self.generation,
+                    self.limits.resume_seconds)
+
+        async def expire():
+            await asyncio.sleep(self.limits.resume_seconds)
+            if self.ws is None and not self.closed:
+                log.warning("session %s: not resumed within %g s; closed", self.id, self.limits.resume_seconds)
+                self.close()
+        self._grace = asyncio.create_task(expire())
+
+    async def reattach(self, ws, *, generation: int, stream: int, frames: int) -> None:
+        """A client whose connection dropped is back (``/ws?resume=…``): it has applied ``frames``
+        frames of stream ``stream`` of ``generation``. It gets the frames it is missing from the
+        engine's stream (or, if its stream is not the current one, a resync); the session goes on
+        where it was: nothing is classified, refined or encoded again."""
+        await ws.accept()
+        old = self.ws
+        if self._grace is not None:
+            self._grace.cancel()
+            self._grace = None
+        async with self._geom_lock:  # no geometry goes to the new connection before the missing frames
+            self.ws = ws
+            if old is not None:  # the server had not noticed the drop: the new connection supersedes it
+                try:
+                    await old.close(code=4001)
+                except Exception:  # noqa: BLE001
+                    pass
+            eng = self.engine
+            have = eng.stream_frames(0) if eng is not None else []
+            same = eng is not None and generation == self.generation and stream == self._stream
+            replay = same and 0 <= frames <= len(have)
+            await self.send_json(self._hello(resumed=True, generation=self.generation))
+            if replay:
+                missing = have[frames:]
+                await self._send_frames(missing)
+            elif eng is not None and generation != self.generation and self._started_json is not None:
+                await self.send_json(self._started_json)  # a start it never saw: that model from scratch
+                await self._send_frames(have)
+                replay, missing = True, have
+        log.warning("session %s: resumed (generation %d, stream %d): %s", self.id, self.generation, self._stream,
+                    f"{len(missing)} frames the client missed sent again" if replay else "resync")
+        self._attached.set()
+        if eng is not None and not replay:
+            await self.resync()
+        self._catalog_sent = None
+        if eng is not None:
+            await self._send_catalog_if_changed()
+            await self.send_json(self.progress())
+        self._wake.set()
+        self._send_evt.set()
+        await self._serve(ws)
 
     def close(self) -> None:
         """Release everything at once (slot, tasks, jobs) and cancel the engine's work; the
@@ -222,6 +330,10 @@ class Session:
         if self.closed:
             return
         self.closed = True
+        if self._grace is not None:
+            self._grace.cancel()
+        for t in self._tasks:
+            t.cancel()
         self.cancel.set()
         self._start_cancel.set()
         self._job_cancel.set()
@@ -251,11 +363,11 @@ class Session:
                                   f"no 'start' message within {self.limits.start_timeout:g} s: closing the idle session"})
             await self.ws.close(code=1008)
 
-    async def _receiver(self) -> None:
+    async def _receiver(self, ws) -> None:
         """Read and validate; cheap messages are applied here, the rest queued for the handler
         (so the receiver always sees a disconnect at once)."""
         while True:
-            msg = await self.ws.receive()
+            msg = await ws.receive()
             if msg["type"] == "websocket.disconnect":
                 raise WebSocketDisconnect(msg.get("code", 1000))
             text = msg.get("text")
@@ -374,7 +486,8 @@ class Session:
             frames = await self._in_thread(eng.encode, cs)
             self._snap_seq = seq
             self.pending = [(q, c) for q, c in self.pending if q > seq]
-            await self.send_json({"type": "reset", "generation": gen})
+            self._stream += 1
+            await self.send_json({"type": "reset", "generation": gen, "stream": self._stream})
             await self._send_frames(eng.prologue() + frames)
             self._last_geom = time.monotonic()
         await self.send_json(self.progress())
@@ -427,8 +540,10 @@ class Session:
                 self.view_dir = np.asarray(m.view, np.float64) / np.linalg.norm(m.view)
             if old is not None:
                 old.close()
-            await self.send_json({"type": "started", "generation": self.generation, **engine.describe(),
-                                  "settings": settings})
+            self._stream += 1
+            self._started_json = {"type": "started", "generation": self.generation, **engine.describe(),
+                                  "settings": settings, "stream": self._stream}
+            await self.send_json(self._started_json)
             frames = engine.prologue()
             if frames:
                 await self._send_frames(frames)
@@ -498,6 +613,7 @@ class Session:
     async def _worker(self) -> None:
         while True:
             await self._wake.wait()
+            await self._attached.wait()  # detached after a drop: refinement pauses until a resume
             eng, gen = self.engine, self.generation
             if eng is None or self.paused or eng.stats().done or self._stopped_here(eng):
                 self._wake.clear()
@@ -577,6 +693,7 @@ class Session:
     async def _send_once(self) -> None:
         """Wait for new change sets; merge all pending ones (coalescing), encode, send, report."""
         await self._send_evt.wait()
+        await self._attached.wait()
         self._send_evt.clear()
         eng, gen = self.engine, self.generation
         if eng is None:

@@ -25,6 +25,9 @@ let paused = false, limits = null, domainKey = '', figureTitle = '';
 let rateWindow = [];
 let runKind = null, nAttractors = null, notice = null;
 let dropped = null;  // what was running when the connection dropped ({ level }), until the next 'started'
+// resuming after a drop (server: Session.reattach): this session's id and key, the codec stream this page
+// decodes (the number the server sent with 'started' / 'reset') and how many of its frames were received
+let resumeKey = null, streamNo = 0, streamFrames = 0, resumes = 0;
 const timing = { connected: null, startSent: null, started: null, firstFrame: null, firstSurface: null };
 
 const systems = new SystemPanel({
@@ -72,8 +75,15 @@ function analysisParams() {
 // ----------------------------------------------------------------- connection
 function wsUrl() {
   const proto = location.protocol === 'https:' ? 'wss:' : 'ws:';
+  const q = new URLSearchParams();
   const tok = new URLSearchParams(location.search).get('token');
-  return `${proto}//${location.host}/ws${tok ? `?token=${encodeURIComponent(tok)}` : ''}`;
+  if (tok) q.set('token', tok);
+  if (dropped && sid && resumeKey) {  // ask the server to resume this session where the stream left off
+    q.set('resume', sid); q.set('key', resumeKey); q.set('generation', String(generation));
+    q.set('stream', String(streamNo)); q.set('frames', String(resyncing ? -1 : streamFrames));
+  }
+  const qs = q.toString();
+  return `${proto}//${location.host}/ws${qs ? `?${qs}` : ''}`;
 }
 
 function connect() {
@@ -83,7 +93,7 @@ function connect() {
   ws.onclose = () => {
     $('#conn').textContent = 'offline'; $('#conn').className = 'pill off';
     if (started && !dropped) {
-      // the server keeps no session across connections: say so instead of silently starting again
+      // the server keeps a dropped session for a while: the next connection asks to resume it
       dropped = { level: progress.level || 0, done: !!progress.done };
       toast(`connection to the server lost${dropped.done ? '' : ` at level ${dropped.level}`}; reconnecting…`);
       $('#sStatus').textContent = 'connection lost, reconnecting…';
@@ -134,6 +144,7 @@ newStream();  // frames before the first 'started' (none are expected) decode as
 function onBinary(buf) {
   bytesReceived += buf.byteLength;
   if (resyncing || !wk.stream) return;  // frames before the server's reset refer to the model we dropped
+  streamFrames++;
   worker.postMessage({ type: 'frame', stream: wk.stream, seq: ++wk.posted, buf }, [buf]);
 }
 
@@ -200,7 +211,15 @@ function modelSettled() {
 function onJson(m) {
   switch (m.type) {
     case 'hello':
-      sid = m.session; limits = m.limits;
+      if (m.resumed && m.session === sid) {  // the same session goes on: the frames we missed follow
+        resumes++;
+        toast(`reconnected: the session resumed where it was${dropped && !dropped.done ? ` (level ${dropped.level})` : ''}; `
+          + 'nothing is computed again', 'info');
+        dropped = null;
+        $('#sStatus').textContent = 'resumed';
+        break;
+      }
+      sid = m.session; limits = m.limits; resumeKey = m.resume_key || null;
       legend.setPalette(m.palette);
       $('#inLevel').max = String(limits.max_level);
       if (+$('#inLevel').value > limits.max_level) { $('#inLevel').value = String(limits.max_level); $('#oLevel').textContent = $('#inLevel').value; }
@@ -208,7 +227,7 @@ function onJson(m) {
       systems.ready.then(() => systems.start());
       break;
     case 'started': {
-      generation = m.generation; started = true;
+      generation = m.generation; started = true; streamNo = m.stream || 0; streamFrames = 0;
       if (timing.started === null) timing.started = performance.now();
       bytesReceived = 0; resyncing = false;
       newStream(); wk.needBuild = true;
@@ -239,7 +258,7 @@ function onJson(m) {
     }
     case 'reset':
       if (m.generation !== generation) break;
-      resyncing = false;
+      resyncing = false; streamNo = m.stream || 0; streamFrames = 0;
       newStream(); wk.needBuild = true;
       break;
     case 'catalog':
@@ -308,19 +327,49 @@ function updateProgress() {
   // honest status: more than 1 % unresolved is said beside the state, "done" never alone then
   notice = started ? unresolvedNotice({ fractions: progress.fractions, kind: runKind, attractors: nAttractors,
     classifier: systems.classifierSettings() }) : null;
-  const what = progress.done ? 'done' : (paused ? 'paused'
-    : (wk.triangles ? 'refining' : 'preparing (compiling, seeding attractors)…'));
+  const what = progress.done ? 'done' : (progress.stopped ? stoppedText(progress) : (paused ? 'paused'
+    : (wk.triangles ? (progress.budget_mode === 'view' ? 'refining only the side facing you (triangle budget)' : 'refining')
+      : 'preparing (compiling, seeding attractors)…')));
   $('#sStatus').textContent = notice ? `${what} · ${notice.short}` : what;
-  $('#sStatus').classList.toggle('warn', !!notice);
+  $('#sStatus').classList.toggle('warn', !!notice || !!progress.stopped);
   $('#statusWarn').hidden = !notice;  // the banner over the view: the state and the share, then why and what to change
   $('#statusWarnHead').textContent = notice ? `${what} · ${notice.short}:` : '';
   $('#statusWarnText').textContent = notice ? notice.text : '';
-  $('#btnPause').disabled = !!progress.done;  // nothing to pause in a finished run
+  $('#btnPause').disabled = !!progress.done || !!progress.stopped;  // nothing to pause in a finished run
+  const budget = progress.budget || budgetFromUi();
+  $('#sBudget').textContent = `${fmtM(wk.triangles)} of ${fmtM(budget)} (${Math.round(100 * wk.triangles / budget)} %)`;
+  $('#sBudget').classList.toggle('warn', !!progress.stopped || progress.budget_mode === 'view');
+  $('#sEta').textContent = etaText(progress);
   const ml = progress.max_level || 8;
   const est = typeof progress.work === 'number' ? progress.work : (progress.level - 3) / Math.max(1, ml - 3);
   const pct = progress.done ? 100 : 100 * Math.max(0, Math.min(1, est));
   $('#progBar').style.width = `${pct}%`;
   $('#progBar').title = progress.done ? 'done' : `about ${Math.round(pct)} % of the refinement done`;
+}
+
+/** Millions of triangles, short ("1.25 M", "350 k"). */
+function fmtM(n) {
+  n = n || 0;
+  return n >= 1e6 ? `${+(n / 1e6).toFixed(2)} M` : (n >= 1e3 ? `${Math.round(n / 1e3)} k` : String(n));
+}
+/** Why refinement stopped before the model was complete (the triangle budget; server/budget.py). */
+function stoppedText(p) {
+  if (p.stopped === 'view') return 'stopped: triangle budget — the side facing you is refined as far as it goes; turn the view or raise the budget';
+  const lv = p.next_level ? ` with cells down to level ${p.deepest} of ${p.max_level}: refining on to level ${p.next_level} would need ≈ ${fmtM(p.needed)} triangles` : '';
+  return `stopped: triangle budget reached${lv} (budget ${fmtM(p.budget)}); raise the budget or lower the max level`;
+}
+/** Time left and triangles at the end, from the server's work measure (projected triangles). */
+function etaText(p) {
+  if (p.done) return `finished in ${Math.round(p.seconds || 0)} s`;
+  if (p.stopped) return `stopped after ${Math.round(p.seconds || 0)} s`;
+  if (p.eta === null || p.eta === undefined || !p.triangles) return 'after the first surface';
+  const end = Math.min(p.projected || 0, p.budget || Infinity);
+  const t = p.eta < 90 ? `${Math.max(1, Math.round(p.eta))} s` : `${Math.round(p.eta / 60)} min`;
+  return `≈ ${t} left · ≈ ${fmtM(end)} triangles at the end${(p.projected || 0) > (p.budget || Infinity) ? ` (${fmtM(p.projected)} without the budget)` : ''}`;
+}
+function budgetFromUi() {
+  const v = Number($('#inBudget').value);
+  return Number.isFinite(v) && v > 0 ? Math.round(Math.min(50, Math.max(0.01, v)) * 1e6) : 3e6;
 }
 
 function setPaused(p, tell = true) {
@@ -335,8 +384,15 @@ function setPaused(p, tell = true) {
 const sliders = [['#inLevel', '#oLevel', 'max_level', v => v], ['#inCurv', '#oCurv', 'curvature', v => `${v}°`],
   ['#inSmooth', '#oSmooth', 'smoothing', v => (+v).toFixed(2)], ['#inEdge', '#oEdge', 'edge_search', v => v]];
 function settingsFromUi() {
-  return { max_level: +$('#inLevel').value, curvature: +$('#inCurv').value, smoothing: +$('#inSmooth').value, edge_search: +$('#inEdge').value };
+  return { max_level: +$('#inLevel').value, curvature: +$('#inCurv').value, smoothing: +$('#inSmooth').value, edge_search: +$('#inEdge').value,
+    triangle_budget: budgetFromUi() };
 }
+// the triangle budget: applied to the running model in place (the server plans its next steps with it)
+if (state.settings && state.settings.triangle_budget !== undefined) $('#inBudget').value = String(state.settings.triangle_budget / 1e6);
+$('#inBudget').addEventListener('change', () => {
+  $('#inBudget').value = String(budgetFromUi() / 1e6);
+  send({ type: 'settings', triangle_budget: budgetFromUi() }); saveState(); updateProgress();
+});
 for (const [inp, out, key, fmt] of sliders) {
   const el = $(inp);
   if (state.settings && state.settings[key] !== undefined) el.value = state.settings[key];
@@ -505,12 +561,19 @@ requestAnimationFrame(frame);
 window.basinviz = {
   stats: () => ({ triangles: wk.triangles, bytesReceived, level: progress.level || 0,
     classified: progress.classified || 0, done: !!progress.done && modelSettled(), generation, drawn: scene.triangles,
+    stopped: progress.stopped || '', ended: (!!progress.done || !!progress.stopped) && modelSettled(),
+    budget: progress.budget || 0, budgetMode: progress.budget_mode || '', eta: progress.eta ?? null,
+    newClassified: progress.new_classified || 0,
     decoder: 'worker' }),
   /** The decode worker's bookkeeping (stream, frame seqs, builds, stale messages dropped, errors). */
   worker: () => ({ ...wk, pending: wk.pending !== null }),
   session: () => sid,
   /** The live WebSocket (tests drop it to check that the page tells the user). */
   socket: () => ws,
+  /** Drop the connection as a network failure would (close code 4000, not a deliberate 1000/1001). */
+  drop: () => ws && ws.close(4000, 'test: connection dropped'),
+  /** Resumes after drops, and the codec stream position a resume asks for. */
+  resume: () => ({ resumes, streamNo, streamFrames }),
   /** The unresolved-share notice shown beside the status, or null. */
   notice: () => notice,
   timing: () => ({ ...timing, firstSurfaceMs: timing.firstSurface && timing.connected ? timing.firstSurface - timing.connected : null }),
