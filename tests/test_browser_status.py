@@ -176,11 +176,14 @@ def test_pause_stays_pause_on_a_finished_run(page, server):
     assert not any(json.loads(f).get("type") == "pause" for f in page.sent)
 
 
-def test_a_dropped_websocket_is_reported_and_the_view_computed_again(page, server):
+def test_a_dropped_websocket_the_server_cannot_resume_is_reported_and_the_view_computed_again(page, server):
+    """A drop the server can resume goes on where it was (test_browser_budget.py); one it cannot (a server
+    restarted, a key it does not know) starts the view again, reusing the store's classifications."""
     page.goto(view_url(server, settings=L4))
     wait_for(page, lambda s: s["done"] and s["drawn"] > 0, timeout=120, what="Game3D")
     sid = page.evaluate("window.basinviz.session()")
     g = stats(page)["generation"]
+    page.evaluate("window.basinviz.spoilResume()")  # the server will not know this session's key
     page.evaluate("window.basinviz.socket().close()")  # a silent drop: no message from the server
     page.wait_for_function("document.querySelector('#toast').textContent.startsWith('connection to the server lost')",
                            timeout=5000)

@@ -572,6 +572,8 @@ window.basinviz = {
   socket: () => ws,
   /** Drop the connection as a network failure would (close code 4000, not a deliberate 1000/1001). */
   drop: () => ws && ws.close(4000, 'test: connection dropped'),
+  /** Make the next resume fail (a key the server does not know, as after a server restart). */
+  spoilResume: () => { resumeKey = `x${resumeKey}`; },
   /** Resumes after drops, and the codec stream position a resume asks for. */
   resume: () => ({ resumes, streamNo, streamFrames }),
   /** The unresolved-share notice shown beside the status, or null. */

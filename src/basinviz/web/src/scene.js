@@ -147,7 +147,19 @@ export class BasinScene {
     this.applyStyle();
   }
 
-  clearModel() {
+  /** Sum of every drawn vertex coordinate (weighted by position in its array): changes when vertices move
+   *  (tests: smoothing changes the drawn surface). */
+  positionsDigest() {
+    let d = 0;
+    for (const m of this.meshes.values()) {
+      const a = m.geometry.getAttribute('position');
+      if (!a) continue;
+      for (let i = 0; i < a.array.length; i += 1) d += a.array[i] * ((i % 7) + 1);
+    }
+    return d;
+  }
+
+    clearModel() {
     for (const m of this.meshes.values()) { this.surfaces.remove(m); m.geometry.dispose(); m.material.dispose(); }
     this.meshes.clear();
     this.triangles = 0;
