@@ -594,7 +594,7 @@ def test_max_level_slider_restarts_and_ends_at_that_level(page, server):
     assert page.errors == []
 
 
-def test_curvature_smoothing_and_edge_search_sliders_restart_with_their_values(page, server):
+def test_smoothing_and_edge_search_apply_in_place_and_curvature_restarts_with_its_value(page, server):
     log = ws_log(page)
     s0 = open_done(page, server)
     page.uncheck("#showGlyphs")
@@ -602,11 +602,23 @@ def test_curvature_smoothing_and_edge_search_sliders_restart_with_their_values(p
     g = s0["generation"]
     results = {}
     for sel, value, key in (("#inSmooth", "0.5", "smoothing"), ("#inEdge", "2", "edge_search"), ("#inCurv", "90", "curvature")):
+        n_state = sum(1 for m in log["recv"] if m.get("type") == "state" and "settings" in m)
         page.locator(sel).fill(value)
-        g += 1
-        results[key] = wait_for(page, lambda s: s["generation"] == g and s["done"] and s["drawn"] > 0, timeout=90, what=key)
-        started = [m for m in log["recv"] if m.get("type") == "started"][-1]
-        assert started["generation"] == g and started["settings"][key] == float(value), started["settings"]
+        if key == "curvature":  # refinement decisions change: a new run
+            g += 1
+            results[key] = wait_for(page, lambda s: s["generation"] == g and s["done"] and s["drawn"] > 0, timeout=90, what=key)
+            started = [m for m in log["recv"] if m.get("type") == "started"][-1]
+            assert started["generation"] == g and started["settings"][key] == float(value), started["settings"]
+        else:  # only vertex positions change: the same run, its surface triangulated anew (issue 15)
+            t0 = time.time()
+            while not [m for m in log["recv"] if m.get("type") == "state" and "settings" in m][n_state:]:
+                assert time.time() - t0 < 60, f"no settings state after {key}"
+                page.wait_for_timeout(100)
+            st = [m for m in log["recv"] if m.get("type") == "state" and "settings" in m][-1]
+            assert st["settings"][key] == float(value), st["settings"]
+            settle(page)
+            results[key] = wait_for(page, lambda s: s["done"] and s["drawn"] > 0, timeout=90, what=key)
+            assert results[key]["generation"] == g
         if key == "smoothing":  # smoothed vertices: the picture changes
             settle(page)
             diff = np.abs(gl_image(page) - img0).sum(axis=2) > 30

@@ -130,11 +130,15 @@ def test_smoothing_and_edge_search_change_the_surface_without_classifying_again(
         c.next("state", pred=lambda m: "settings" in m)
         p = c.next("progress", pred=lambda m: m["done"])
         assert p["new_classified"] == n0
-        # edge search classifies only its bisection samples, never a lattice point again
+        # edge search classifies its new bisection samples once; back and forth nothing more
         c.send({"type": "settings", "edge_search": 2})
         c.next("state", pred=lambda m: "settings" in m)
         p2 = c.next("progress", pred=lambda m: m["done"])
-        assert p2["classified"] == done["classified"]  # lattice points: the same set
+        for v in (0, 2):
+            c.send({"type": "settings", "edge_search": v})
+            c.next("state", pred=lambda m: "settings" in m)
+            p3 = c.next("progress", pred=lambda m: m["done"])
+            assert p3["new_classified"] == p2["new_classified"]
     finally:
         c.close()
 
