@@ -87,3 +87,30 @@ def test_vector_area_ignores_the_triangulation(pts, r1, r2):
     o = np.zeros((1, 3))
     _vector_areas(a, np.array([0, len(a)], np.int64), np.zeros(len(a), np.int16), np.ones(len(a), np.int16), o)
     assert np.allclose(o[0], -out[0])
+
+
+@pytest.mark.parametrize("name", ["game3d", "torus"])
+def test_estimates_kept_across_steps_equal_fresh_ones(name):
+    """Normals and neighbour lists kept between steps (modification grid, :mod:`.curvature`) give
+    the estimate a memo-free computation gives, after every step of a view-ordered run (a stale
+    list or normal — a neighbour subdivided since — changes some leaf's angle)."""
+    from basinviz.octree.curvature import curvature
+
+    r = Refiner(system(name), max_level=6, curvature=20.0)
+    view = (1.0, 0.8, 0.6)
+    checked = 0
+    while not r.done:
+        r.step(view)
+        f = r.forest
+        live = f.live()
+        b = np.ascontiguousarray(live[f.kind[live] == 1], np.int64)
+        kept = r.curvature_of(b)
+        n = r.normal.shape[0]
+        fresh_memo = (np.zeros(n, np.int32), np.zeros_like(r._gmod), np.int64(r._gsh), np.int32(1),
+                      np.full(n, -1, np.int64), np.zeros(n, np.int8), np.zeros(1 << 16, np.int32),
+                      np.zeros(1, np.int64))
+        fresh = curvature(b, f.org, f.lev, f.kind, f.lab, r.normal, r.max_level, f.nodes.keys_arr,
+                          f.nodes.vals_arr, np.zeros((n, 3), np.float32), np.zeros(n, np.int32), 1, fresh_memo)
+        np.testing.assert_array_equal(kept, fresh)
+        checked += len(b)
+    assert checked > 1000

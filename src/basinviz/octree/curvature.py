@@ -116,13 +116,19 @@ def _rep_normal(i, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, memo,
     the same label pair (the vertex normals of the leaf's vertices gather their triangles from all
     incident cells); zero when the leaf has no surface yet. With ``need`` (or when the normal is
     computed) writes those neighbours to ``nb`` and returns their number, else returns -1."""
-    epoch, gmod, gsh, E = memo
+    epoch, gmod, gsh, E, nbo, nbn, pool, fill = memo
     known = stamp[i] == tick
     if not known and _kept(i, org, lev, N, epoch, gmod, gsh):
         stamp[i] = tick
         known = True
     if known and not need:
         return -1
+    if known and nbo[i] >= 0:  # neighbour list kept with the normal: no leaf touching i changed
+        o = nbo[i]
+        m = np.int64(nbn[i])
+        for q in range(m):
+            nb[q] = pool[o + q]
+        return m
     m = 0
     l0 = lab[i, 0]
     l1 = lab[i, 1]
@@ -136,6 +142,15 @@ def _rep_normal(i, org, lev, kind, lab, area, N, nk, nv, rep, stamp, tick, memo,
                     continue
                 nb[m] = j
                 m += 1
+    f = fill[0]
+    if f + m <= pool.shape[0]:  # kept while the normal is (see _kept); a full pool keeps none
+        for q in range(m):
+            pool[f + q] = nb[q]
+        nbo[i] = f
+        nbn[i] = m
+        fill[0] = f + m
+    else:
+        nbo[i] = -1
     if known:
         return m
     stamp[i] = tick

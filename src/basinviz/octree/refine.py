@@ -199,6 +199,10 @@ class Refiner:
         self._gmod = np.zeros(1 << (3 * (N - self._gsh)), np.int32)
         self._E = 1
         self._tick = 0
+        self._nbo = np.zeros(0, np.int64)  # kept neighbour lists of binary leaves (see _memo)
+        self._nbn = np.zeros(0, np.int8)
+        self._pool = np.zeros(0, np.int32)
+        self._fill = np.zeros(1, np.int64)
         self.emitted = np.zeros(0, bool)
         self.ntri = np.zeros(0, np.int32)
         self.patch_ntri: dict[int, int] = {}
@@ -557,11 +561,20 @@ class Refiner:
                 new = np.zeros(shape, dt)
                 new[:k] = getattr(self, name)[:k]
                 setattr(self, name, new)
+        if self._nbo.shape[0] < n:
+            k = self._nbo.shape[0]
+            self._nbo = np.concatenate([self._nbo, np.full(n - k, -1, np.int64)])
+            self._nbn = np.concatenate([self._nbn, np.zeros(n - k, np.int8)])
+        if self._pool.shape[0] == 0 or self._fill[0] > 0.8 * self._pool.shape[0]:  # never freed one by one: anew
+            self._pool = np.empty(max(1 << 16, 12 * n), np.int32)
+            self._nbo[:] = -1
+            self._fill[0] = 0
         self._tick += 1
 
     def _memo(self):
         """The curvature kernels' memo across calls (see :mod:`.curvature`)."""
-        return (self._epoch, self._gmod, np.int64(self._gsh), np.int32(self._E))
+        return (self._epoch, self._gmod, np.int64(self._gsh), np.int32(self._E), self._nbo, self._nbn, self._pool,
+                self._fill)
 
     def _changed(self, slots) -> None:
         """Leaves ``slots`` are subdivided or re-meshed now: normals computed near them are stale."""
@@ -570,6 +583,7 @@ class Refiner:
             if self._E >= np.iinfo(np.int32).max - 1:  # stamps exhausted: forget every kept normal
                 self._gmod[:] = 0
                 self._epoch[:] = 0
+                self._nbo[:] = -1
                 self._E = 1
             mark(np.ascontiguousarray(slots, np.int64), f.org, f.lev, self.max_level, self._gmod,
                  np.int64(self._gsh), np.int32(self._E))
@@ -823,4 +837,4 @@ class Refiner:
     @property
     def nbytes(self) -> int:
         return (self.forest.nbytes + self.probes.nbytes + self.edge_cache.nbytes + self._probed.nbytes
-                + self.normal.nbytes + self.emitted.nbytes + self.ntri.nbytes)
+                + self.normal.nbytes + self.emitted.nbytes + self.ntri.nbytes + self._pool.nbytes + self._nbo.nbytes)
