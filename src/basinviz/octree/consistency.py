@@ -44,8 +44,10 @@ def _coarser(x, y, z, level, N, nk, nv):
 
 
 @njit(cache=True, nogil=True)  # seconds on a large pass: the event loop runs meanwhile
-def check_leaves(slots, org, lev, N, ck, cv, nk, nv):
-    """Returns (leaf slots to subdivide (may repeat), flags uint8[len(slots)])."""
+def check_leaves(slots, org, lev, N, ck, cv, nk, nv, kind, lab, mcase, gidx, glab):
+    """Returns (leaf slots to subdivide (may repeat), flags uint8[len(slots)]). Corner labels come
+    from the leaves' compact labels (``kind``, ``lab``, ``mcase``, ``gidx``/``glab``), the other
+    boundary samples from the corner cache ``ck``/``cv``."""
     flags = np.zeros(slots.shape[0], np.uint8)
     out = np.empty(64 + slots.shape[0] // 8, np.int64)
     nout = 0
@@ -86,8 +88,15 @@ def check_leaves(slots, org, lev, N, ck, cv, nk, nv):
                     if s == 1 and not is_corner:
                         g[a, b, c] = M
                         continue
-                    if s == 1:
-                        v = hash_get(ck, cv, _key(ox + a // 2, oy + b // 2, oz + c // 2), np.int16(M))
+                    if is_corner:
+                        ci = (a >> 1) | ((b >> 1) << 1) | ((c >> 1) << 2)
+                        kd = kind[i]
+                        if kd == 0:
+                            v = lab[i, 0]
+                        elif kd == 1:
+                            v = lab[i, 1] if (mcase[i] >> ci) & 1 else lab[i, 0]
+                        else:
+                            v = glab[gidx[i], ci]
                     else:
                         v = hash_get(ck, cv, _key(ox + a * h, oy + b * h, oz + c * h), np.int16(M))
                     g[a, b, c] = v
@@ -226,7 +235,8 @@ def check(forest, slots):
     """(unique slots to subdivide, flags uint8[len(slots)]) for the given live leaves."""
     slots = np.ascontiguousarray(slots, np.int64)
     sub, flags = check_leaves(slots, forest.org, forest.lev, forest.max_level, forest.cache.keys_arr,
-                              forest.cache.vals_arr, forest.nodes.keys_arr, forest.nodes.vals_arr)
+                              forest.cache.vals_arr, forest.nodes.keys_arr, forest.nodes.vals_arr, forest.kind,
+                          forest.lab, forest.mcase, forest.gidx, forest.glab)
     sub = forest.unique_slots(sub)
     sub = sub[forest.lev[sub] < forest.max_level]
     return sub, flags
