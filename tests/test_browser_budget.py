@@ -3,6 +3,7 @@ responsive while it refines, a dropped connection resumes, smoothing changes onl
 from __future__ import annotations
 
 import json
+import os
 
 import pytest
 
@@ -10,6 +11,7 @@ import conftest
 from test_browser import stats, view_url, wait_for
 
 pytestmark = pytest.mark.browser
+SHOTS = os.environ.get("BASINVIZ_SHOTS")  # a directory: save screenshots there (to look at them)
 
 # Lorenz at the page's defaults (max level 8, curvature 20°, no smoothing) with a lowered budget
 # (the default 3 M takes minutes on the shared test machine; the planning is the same)
@@ -106,6 +108,9 @@ def test_lorenz_at_the_defaults_stays_responsive_within_the_budget_and_ends_clea
     assert clicks[-1] < 4000, (clicks[-5:], p["long"])
     assert gaps[-1] < 6000 and gaps[len(gaps) // 2] < 100, gaps[-10:]
     assert page.locator("#btnPause").is_disabled()
+    if SHOTS:  # the progress panel: budget, estimate, the stopped state
+        page.locator("#sStatus").scroll_into_view_if_needed()
+        page.screenshot(path=os.path.join(SHOTS, "lorenz-budget-stopped.png"))
     assert page.errors == []
 
 
