@@ -137,6 +137,7 @@ class Session:
         self.memory_error = False
         self._snap_seq = 0  # pending change sets up to this number are contained in the last snapshot
         self._stop_view = None  # the view direction the budget stopped refinement for
+        self._encoding = False  # the sender holds a batch it merges / encodes (not sent yet)
 
     # ------------------------------------------------------------------ sending
     async def send_json(self, obj: dict) -> None:
@@ -197,6 +198,11 @@ class Session:
         t = self._sending_since
         return t is not None and time.monotonic() - t > BACKPRESSURE_SECONDS
 
+    @property
+    def _unsent(self) -> bool:
+        """Change sets not yet sent: pending, or being merged / encoded by the sender."""
+        return bool(self.pending) or self._encoding
+
     def progress(self) -> dict:
         eng = self.engine
         if eng is None:
@@ -209,11 +215,11 @@ class Session:
             "type": "progress", "generation": self.generation, "level": s.level, "max_level": eng.max_level,
             "classified": s.classified, "new_classified": live, "reused": s.reused,
             "triangles": s.triangles, "bytes": self.bytes_sent, "rate": live / dt,
-            "work": s.work, "steps": self.steps, "coalesced": self.coalesced, "done": bool(s.done and not self.pending), "paused": self.paused,
+            "work": s.work, "steps": self.steps, "coalesced": self.coalesced, "done": bool(s.done and not self._unsent), "paused": self.paused,
             "fractions": {str(k): v for k, v in s.fractions.items()},
             "seconds": dt,
             # triangle budget and time estimate (server/budget.py)
-            "budget": s.budget, "budget_mode": s.budget_mode, "stopped": s.stopped if not self.pending else "",
+            "budget": s.budget, "budget_mode": s.budget_mode, "stopped": s.stopped if not self._unsent else "",
             "projected": s.projected, "next_level": s.next_level, "needed": s.needed,
             "deepest": s.deepest,
             "eta": eta_seconds(elapsed=dt, triangles=s.triangles, target=min(s.projected, s.budget or s.projected),
@@ -720,13 +726,18 @@ class Session:
             batch, self.pending = [c for q, c in self.pending if q > self._snap_seq], []
             if batch:
                 # a large final frame takes seconds to merge and encode: progress keeps coming meanwhile
-                merged = batch[0] if len(batch) == 1 else await self._with_heartbeat(
-                    self._in_thread(eng.merge, batch), gen)
-                frames = await self._with_heartbeat(self._in_thread(eng.encode, merged), gen)
-                self.coalesced += len(batch) - 1
-                self._last_geom = time.monotonic()
-                await self._send_catalog_if_changed()
-                await self._send_frames(frames)
+                # (never 'done' / 'stopped' before the frame is sent: _unsent)
+                self._encoding = True
+                try:
+                    merged = batch[0] if len(batch) == 1 else await self._with_heartbeat(
+                        self._in_thread(eng.merge, batch), gen)
+                    frames = await self._with_heartbeat(self._in_thread(eng.encode, merged), gen)
+                    self.coalesced += len(batch) - 1
+                    self._last_geom = time.monotonic()
+                    await self._send_catalog_if_changed()
+                    await self._send_frames(frames)
+                finally:
+                    self._encoding = False
             elif self._catalog_sent is None:
                 await self._send_catalog_if_changed()
         await self.send_json(self.progress())
