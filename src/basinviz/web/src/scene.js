@@ -5,6 +5,9 @@ import { buildLabelGroups } from './geometry.js';
 import { DomainAxes, Triad, scaleBar } from './axes.js';
 import { ClipCaps, planeQuad } from './caps.js';
 
+const DUTY = 4;  // a render that took t ms is followed by at least (DUTY - 1) t ms without rendering
+const IDLE_DUTY = 20;  // an idle view (nothing changed) redraws at most every IDLE_DUTY × t ms
+
 export class BasinScene {
   constructor(canvas) {
     this.canvas = canvas;
@@ -63,6 +66,9 @@ export class BasinScene {
     this.needsRender = true;
     this.lastRender = -Infinity;
     this.idleRenderMs = 500;
+    // a render that takes long (millions of triangles, a software GPU) must not take the whole main thread:
+    // renders are spaced by DUTY × the last render's time (input and messages are handled in between)
+    this.drawMs = 0;
     this.controls.addEventListener('change', () => { this.needsRender = true; });
     this.onResize();
     window.addEventListener('resize', () => this.onResize());
@@ -400,8 +406,12 @@ export class BasinScene {
    *  last render is older than `idleRenderMs`. Returns whether it rendered. An idle view costs no GPU work. */
   frame(now = performance.now()) {
     if (this.controls.update()) this.needsRender = true;
-    if (!this.needsRender && now - this.lastRender < this.idleRenderMs) return false;
+    const since = now - this.lastRender;
+    if (!this.needsRender && since < Math.max(this.idleRenderMs, IDLE_DUTY * this.drawMs)) return false;
+    if (since < DUTY * this.drawMs) return false;  // a slow renderer: at most 1/DUTY of the time drawing
+    const t0 = performance.now();
     this.draw(now);  // not render(): a second controls.update() would double the damping step
+    this.drawMs = performance.now() - t0;
     return true;
   }
 }
