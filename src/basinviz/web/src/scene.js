@@ -5,7 +5,6 @@ import { buildLabelGroups } from './geometry.js';
 import { DomainAxes, Triad, scaleBar } from './axes.js';
 import { ClipCaps, planeQuad } from './caps.js';
 
-const DUTY = 4;  // a render that took t ms is followed by at least (DUTY - 1) t ms without rendering
 const IDLE_DUTY = 20;  // an idle view (nothing changed) redraws at most every IDLE_DUTY × t ms
 
 export class BasinScene {
@@ -66,8 +65,8 @@ export class BasinScene {
     this.needsRender = true;
     this.lastRender = -Infinity;
     this.idleRenderMs = 500;
-    // a render that takes long (millions of triangles, a software GPU) must not take the whole main thread:
-    // renders are spaced by DUTY × the last render's time (input and messages are handled in between)
+    // a render that takes long (millions of triangles, a software GPU) must not take the main thread when
+    // nothing changed: idle redraws are spaced by IDLE_DUTY × the last render's time
     this.drawMs = 0;
     this.controls.addEventListener('change', () => { this.needsRender = true; });
     this.onResize();
@@ -406,9 +405,8 @@ export class BasinScene {
    *  last render is older than `idleRenderMs`. Returns whether it rendered. An idle view costs no GPU work. */
   frame(now = performance.now()) {
     if (this.controls.update()) this.needsRender = true;
-    const since = now - this.lastRender;
-    if (!this.needsRender && since < Math.max(this.idleRenderMs, IDLE_DUTY * this.drawMs)) return false;
-    if (since < DUTY * this.drawMs) return false;  // a slow renderer: at most 1/DUTY of the time drawing
+    // an idle redraw (nothing changed) waits longer after a slow render; a needed one is never held back
+    if (!this.needsRender && now - this.lastRender < Math.max(this.idleRenderMs, IDLE_DUTY * this.drawMs)) return false;
     const t0 = performance.now();
     this.draw(now);  // not render(): a second controls.update() would double the damping step
     this.drawMs = performance.now() - t0;
