@@ -72,6 +72,36 @@ def test_forest_tiles_box_and_locates():
     assert np.array_equal(np.unique(lattice.point_keys(corners.reshape(-1, 3))), ck)
 
 
+@given(st.integers(0, 2**32 - 1), st.integers(1, 4))
+@settings(max_examples=25, deadline=None)
+def test_touching_finds_every_leaf_sharing_a_point_at_most_one_level_finer(seed, rounds):
+    """``Forest.touching(max_dlev=1)`` (one probe per face/edge/corner cell) equals the brute-force
+    set: live leaves whose closed boxes meet the leaf's, at most one level finer, in an unbalanced
+    forest of random subdivisions; and the children's compact labels equal their cached corners."""
+    N = 7
+    rng = np.random.default_rng(seed)
+    f = Forest(N)
+    fn = sphere_fn(N, r=0.31)
+    f.init_uniform(3, fn)
+    for _ in range(rounds):
+        live = f.live()
+        live = live[f.lev[live] < N]
+        pick = rng.choice(live, size=min(len(live), int(rng.integers(1, 60))), replace=False)
+        f.subdivide(np.sort(pick), fn)
+    live = f.live()
+    o = f.org[live].astype(np.int64)
+    s = f.size_of(live)
+    lv = f.lev[live].astype(np.int64)
+    for i in rng.choice(len(live), size=40, replace=False):
+        got = f.touching(np.array([live[i]]), max_dlev=1)
+        meet = ((o <= o[i] + s[i]) & (o + s[:, None] >= o[i])).all(1)
+        want = live[meet & (lv <= lv[i] + 1) & (live != live[i])]
+        assert np.array_equal(np.sort(got), np.sort(want))
+    L = f.leaves()
+    corners = L.origin[:, None, :] + lattice.morton_decode(np.arange(8))[None] * (1 << (N - L.level))[:, None, None]
+    assert np.array_equal(L.labels, f.cache.get(lattice.point_keys(corners.reshape(-1, 3))).reshape(-1, 8))
+
+
 def test_forest_rejects_bad_levels():
     with pytest.raises(ValueError, match="max_level"):
         Forest(2)

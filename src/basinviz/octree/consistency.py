@@ -43,11 +43,33 @@ def _coarser(x, y, z, level, N, nk, nv):
     return hash_get(nk, nv, _cid(level, x, y, z, N), np.int32(-2)) == -2
 
 
+@njit(cache=True, inline="always")
+def _in_parent(qx, qy, qz, ox, oy, oz, s):
+    """(q) lies in the parent cell of the leaf at ``o`` with edge ``s``: that cell is an internal
+    node, so the leaf there is at least as fine as this one (never coarser)."""
+    m = ~(2 * s - 1)
+    return (qx & m) == (ox & m) and (qy & m) == (oy & m) and (qz & m) == (oz & m) and qx >= 0 and qy >= 0 and qz >= 0
+
+
+@njit(cache=True)
+def _finest_near(ox, oy, oz, s, N, root_max):
+    """Finest level of any leaf ever placed in a root whose closed box meets the closed box
+    ``[o, o + s]`` (``Forest.root_max``): no cached sample in that box is finer."""
+    rs = N - 3
+    best = np.int64(0)
+    for rx in range(max(ox - 1, 0) >> rs, min((ox + s) >> rs, 7) + 1):
+        for ry in range(max(oy - 1, 0) >> rs, min((oy + s) >> rs, 7) + 1):
+            for rz in range(max(oz - 1, 0) >> rs, min((oz + s) >> rs, 7) + 1):
+                best = max(best, np.int64(root_max[(rx << 6) | (ry << 3) | rz]))
+    return best
+
+
 @njit(cache=True, nogil=True)  # seconds on a large pass: the event loop runs meanwhile
-def check_leaves(slots, org, lev, N, ck, cv, nk, nv, kind, lab, mcase, gidx, glab):
+def check_leaves(slots, org, lev, N, ck, cv, nk, nv, kind, lab, mcase, gidx, glab, root_max):
     """Returns (leaf slots to subdivide (may repeat), flags uint8[len(slots)]). Corner labels come
     from the leaves' compact labels (``kind``, ``lab``, ``mcase``, ``gidx``/``glab``), the other
-    boundary samples from the corner cache ``ck``/``cv``."""
+    boundary samples from the corner cache ``ck``/``cv``; where no finer leaf was ever placed
+    nearby (``root_max``) they cannot exist and are not looked up."""
     flags = np.zeros(slots.shape[0], np.uint8)
     out = np.empty(64 + slots.shape[0] // 8, np.int64)
     nout = 0
@@ -71,6 +93,7 @@ def check_leaves(slots, org, lev, N, ck, cv, nk, nv, kind, lab, mcase, gidx, gla
         oy = np.int64(org[i, 1])
         oz = np.int64(org[i, 2])
         h = s // 2
+        finer = _finest_near(ox, oy, oz, s, N, root_max) > l  # a half-grid sample may exist
         # --- half-grid samples
         la = M
         lb = M
@@ -85,7 +108,7 @@ def check_leaves(slots, org, lev, N, ck, cv, nk, nv, kind, lab, mcase, gidx, gla
                         g[a, b, c] = M
                         continue
                     is_corner = a != 1 and b != 1 and c != 1
-                    if s == 1 and not is_corner:
+                    if (s == 1 or not finer) and not is_corner:
                         g[a, b, c] = M
                         continue
                     if is_corner:
@@ -184,6 +207,8 @@ def check_leaves(slots, org, lev, N, ck, cv, nk, nv, kind, lab, mcase, gidx, gla
             qx = ox + (off if ax == 0 else 0)
             qy = oy + (off if ax == 1 else 0)
             qz = oz + (off if ax == 2 else 0)
+            if _in_parent(qx, qy, qz, ox, oy, oz, s):
+                continue
             if _coarser(qx, qy, qz, l - 1, N, nk, nv):
                 sub[ns] = locate_one(qx, qy, qz, N, nk, nv)
                 ns += 1
@@ -218,6 +243,8 @@ def check_leaves(slots, org, lev, N, ck, cv, nk, nv, kind, lab, mcase, gidx, gla
             qo = np.zeros(3, np.int64)
             qo[p1] = -1 if bb == 0 else s
             qo[p2] = -1 if cc == 0 else s
+            if _in_parent(ox + qo[0], oy + qo[1], oz + qo[2], ox, oy, oz, s):
+                continue
             if _coarser(ox + qo[0], oy + qo[1], oz + qo[2], l - 1, N, nk, nv):
                 sub[ns] = locate_one(ox + qo[0], oy + qo[1], oz + qo[2], N, nk, nv)
                 ns += 1
@@ -236,7 +263,7 @@ def check(forest, slots):
     slots = np.ascontiguousarray(slots, np.int64)
     sub, flags = check_leaves(slots, forest.org, forest.lev, forest.max_level, forest.cache.keys_arr,
                               forest.cache.vals_arr, forest.nodes.keys_arr, forest.nodes.vals_arr, forest.kind,
-                          forest.lab, forest.mcase, forest.gidx, forest.glab)
+                          forest.lab, forest.mcase, forest.gidx, forest.glab, forest.root_max)
     sub = forest.unique_slots(sub)
     sub = sub[forest.lev[sub] < forest.max_level]
     return sub, flags

@@ -199,6 +199,54 @@ def _touching(slots, org, lev, N, nk, nv, max_dlev, mask):
 
 
 @njit(cache=True)
+def _touching1(slots, org, lev, N, nk, nv, mask):
+    """:func:`_touching` with ``max_dlev = 1`` by cells, not points: per face, edge and corner
+    direction one probe of the same-level cell there — a leaf; internal (its children at the next
+    level that touch the leaf: 4, 2 or 1 probes); or no node (one coarser leaf covers it)."""
+    top = np.int64(1) << N
+    for k in range(slots.shape[0]):
+        i = slots[k]
+        l = np.int64(lev[i])
+        s = np.int64(1) << (N - l)
+        h = s // 2
+        for dx in range(-1, 2):
+            for dy in range(-1, 2):
+                for dz in range(-1, 2):
+                    if dx == 0 and dy == 0 and dz == 0:
+                        continue
+                    x = np.int64(org[i, 0]) + dx * s
+                    y = np.int64(org[i, 1]) + dy * s
+                    z = np.int64(org[i, 2]) + dz * s
+                    if x < 0 or y < 0 or z < 0 or x >= top or y >= top or z >= top:
+                        continue
+                    v = hash_get(nk, nv, _cid(l, x, y, z, N), np.int32(-2))
+                    if v >= 0:
+                        mask[v] = True
+                    elif v == INTERNAL:
+                        if h == 0:
+                            continue
+                        for c in range(8):  # children on the side facing the leaf
+                            bx = c & 1
+                            by = (c >> 1) & 1
+                            bz = (c >> 2) & 1
+                            if (dx == -1 and bx == 0) or (dx == 1 and bx == 1):
+                                continue
+                            if (dy == -1 and by == 0) or (dy == 1 and by == 1):
+                                continue
+                            if (dz == -1 and bz == 0) or (dz == 1 and bz == 1):
+                                continue
+                            w = hash_get(nk, nv, _cid(l + 1, x + bx * h, y + by * h, z + bz * h, N), np.int32(-2))
+                            if w >= 0:
+                                mask[w] = True
+                    else:
+                        for lv in range(l - 1, 2, -1):
+                            w = hash_get(nk, nv, _cid(lv, x, y, z, N), np.int32(-2))
+                            if w >= 0:
+                                mask[w] = True
+                                break
+
+
+@njit(cache=True)
 def _new_keys(slots, org, lev, N, ck, cv):
     """Unique keys of the 27-grid points of the slots that are not in the corner cache (first-seen order)."""
     n = slots.shape[0] * 27
@@ -265,6 +313,89 @@ def _compact_labels(lab):
                     cs |= 1 << c
             case[i] = cs
     return kind, lo, hi, case
+
+
+@njit(cache=True)
+def _half_grids(slots, org, lev, N, kind, lab, mcase, gidx, glab, ck, cv):
+    """The 3×3×3 half-step grid labels of each leaf (``int16[m, 27]``, index ``a + 3b + 9c``
+    along x, y, z; MISSING where not cached; corners from the compact labels) and the unique
+    keys of its missing points (first-seen order)."""
+    m = slots.shape[0]
+    grid = np.empty((m, 27), np.int16)
+    cap = 16
+    while cap < 2 * 19 * m:
+        cap *= 2
+    seen = np.full(cap, -1, np.int64)
+    mask = cap - 1
+    out = np.empty(19 * m, np.int64)
+    n = 0
+    for k in range(m):
+        i = slots[k]
+        h = (np.int64(1) << (N - lev[i])) // 2
+        for c in range(3):
+            for b in range(3):
+                for a in range(3):
+                    if a != 1 and b != 1 and c != 1:
+                        ci = (a >> 1) | ((b >> 1) << 1) | ((c >> 1) << 2)
+                        if kind[i] == 0:
+                            grid[k, a + 3 * b + 9 * c] = lab[i, 0]
+                        elif kind[i] == 1:
+                            grid[k, a + 3 * b + 9 * c] = lab[i, 1] if (mcase[i] >> ci) & 1 else lab[i, 0]
+                        else:
+                            grid[k, a + 3 * b + 9 * c] = glab[gidx[i], ci]
+                        continue
+                    key = ((np.int64(org[i, 0]) + a * h) << 34) | ((np.int64(org[i, 1]) + b * h) << 17) | (
+                        np.int64(org[i, 2]) + c * h)
+                    v = hash_get(ck, cv, key, np.int16(-32768))
+                    grid[k, a + 3 * b + 9 * c] = v
+                    if v != -32768:
+                        continue
+                    hh = np.uint64(key) * np.uint64(0x9E3779B97F4A7C15)
+                    j = np.int64((hh >> np.uint64(29)) ^ hh) & mask
+                    while True:
+                        if seen[j] == key:
+                            break
+                        if seen[j] == -1:
+                            seen[j] = key
+                            out[n] = key
+                            n += 1
+                            break
+                        j = (j + 1) & mask
+    return grid, out[:n]
+
+
+@njit(cache=True)
+def _fill_grids(grid, slots, org, lev, N, ck, cv):
+    """Fill the MISSING entries of :func:`_half_grids`' grids from the cache (after the new points
+    are classified); returns the number still missing."""
+    bad = 0
+    for k in range(slots.shape[0]):
+        i = slots[k]
+        h = (np.int64(1) << (N - lev[i])) // 2
+        for e in range(27):
+            if grid[k, e] != -32768:
+                continue
+            a = e % 3
+            b = (e // 3) % 3
+            c = e // 9
+            key = ((np.int64(org[i, 0]) + a * h) << 34) | ((np.int64(org[i, 1]) + b * h) << 17) | (
+                np.int64(org[i, 2]) + c * h)
+            v = hash_get(ck, cv, key, np.int16(-32768))
+            grid[k, e] = v
+            bad += v == -32768
+    return bad
+
+
+@njit(cache=True)
+def _place_geometry(slots, origins, levels, N, org, lev, alive, cid):
+    for k in range(slots.shape[0]):
+        i = slots[k]
+        org[i, 0] = origins[k, 0]
+        org[i, 1] = origins[k, 1]
+        org[i, 2] = origins[k, 2]
+        lev[i] = levels[k]
+        alive[i] = True
+        cid[i] = _cid(levels[k], origins[k, 0], origins[k, 1], origins[k, 2], N)
 
 
 @njit(cache=True)
@@ -339,6 +470,9 @@ class Forest:
         self.cache = LabelCache(capacity * 2)
         self.subdivisions = 0
         self._N = N
+        # finest level of any leaf ever placed in each root (x*64 + y*8 + z): a lattice point is in
+        # ``cache`` only as a corner of such a leaf, so no sample finer than this exists in a root
+        self.root_max = np.zeros(512, np.int8)
 
     # ---------------------------------------------------------------- storage
     def _alloc(self, cap):
@@ -441,16 +575,24 @@ class Forest:
             A = np.stack(np.meshgrid(a, a, a, indexing="ij"), -1).reshape(-1, 3)
             self.nodes.put(lattice.cell_ids(np.full(len(A), lev), A, max_level=N), INTERNAL)
 
-    def _place(self, slots, origins, levels):
+    def _place(self, slots, origins, levels, labels=None):
+        """Put leaves into ``slots``; corner ``labels`` int16[k,8] looked up in the cache if not given."""
         N = self.max_level
         slots = np.ascontiguousarray(slots, np.int64)
-        lab = np.empty((slots.shape[0], 8), np.int16)
-        _place_kernel(slots, np.ascontiguousarray(origins, np.int64), np.ascontiguousarray(levels, np.int64), N,
-                      self.org, self.lev, self.alive, self.cid, self.cache.keys_arr, self.cache.vals_arr, lab)
+        if labels is None:
+            lab = np.empty((slots.shape[0], 8), np.int16)
+            _place_kernel(slots, np.ascontiguousarray(origins, np.int64), np.ascontiguousarray(levels, np.int64), N,
+                          self.org, self.lev, self.alive, self.cid, self.cache.keys_arr, self.cache.vals_arr, lab)
+        else:
+            lab = labels
+            _place_geometry(slots, np.ascontiguousarray(origins, np.int64), np.ascontiguousarray(levels, np.int64),
+                            N, self.org, self.lev, self.alive, self.cid)
         if (lab == MISSING).any():
             raise RuntimeError("leaf corner without a classification (forest invariant broken)")
         self._set_labels(slots, lab)
         self.nodes.put(self.cid[slots], slots.astype(np.int32))
+        r = np.asarray(origins, np.int64) >> (N - ROOT_LEVEL)
+        np.maximum.at(self.root_max, (r[:, 0] << 6) | (r[:, 1] << 3) | r[:, 2], np.asarray(levels, np.int8))
 
     def new_points(self, slots) -> np.ndarray:
         """Unique lattice points of the 27-grids of ``slots`` not yet in the corner cache."""
@@ -470,12 +612,15 @@ class Forest:
             raise ValueError("cannot subdivide a leaf at max_level")
         if not self.alive[slots].all():
             raise ValueError("cannot subdivide a dead slot")
-        P = self.new_points(slots)
-        if len(P):
-            lab = np.asarray(classify_points(P), np.int16)
-            if lab.shape != (len(P),):
+        N = self.max_level
+        grid, keys = _half_grids(slots, self.org, self.lev, N, self.kind, self.lab, self.mcase, self.gidx,
+                                 self.glab, self.cache.keys_arr, self.cache.vals_arr)
+        if len(keys):
+            lab = np.asarray(classify_points(lattice.keys_to_points(keys)), np.int16)
+            if lab.shape != (len(keys),):
                 raise ValueError("classify_points returned the wrong shape")
-            self.cache.put(lattice.point_keys(P), lab)
+            self.cache.put(keys, lab)
+            _fill_grids(grid, slots, self.org, self.lev, N, self.cache.keys_arr, self.cache.vals_arr)
         m = slots.size
         h = (self.size_of(slots) // 2)
         org = self.org[slots].astype(np.int64)
@@ -487,7 +632,7 @@ class Forest:
         new = np.arange(base, base + 7 * m).reshape(m, 7)
         cs = np.concatenate([slots[:, None], new], axis=1).reshape(-1)
         self.n = base + 7 * m
-        self._place(cs, child_org, np.repeat(lev, 8))
+        self._place(cs, child_org, np.repeat(lev, 8), grid[:, _CHILD_CORNER].reshape(-1, 8))
         self.subdivisions += m
         return cs
 
@@ -503,7 +648,10 @@ class Forest:
         if s.size == 0:
             return s
         m = np.zeros(self.n, np.bool_)
-        _touching(s, self.org, self.lev, self.max_level, self.nodes.keys_arr, self.nodes.vals_arr, max_dlev, m)
+        if max_dlev == 1:
+            _touching1(s, self.org, self.lev, self.max_level, self.nodes.keys_arr, self.nodes.vals_arr, m)
+        else:
+            _touching(s, self.org, self.lev, self.max_level, self.nodes.keys_arr, self.nodes.vals_arr, max_dlev, m)
         return np.flatnonzero(m)
 
     def unique_slots(self, *arrays) -> np.ndarray:
