@@ -13,26 +13,10 @@ import os
 import sys
 
 from .cli_analysis import add_analyze_parser, add_sweep_parser
-
-
-class CliError(Exception):
-    """A user error with a message fit for stderr."""
+from .cli_systems import SYSTEM_HELP, CliError, add_system_overrides, system_from_args
 
 
 # --------------------------------------------------------------------------- helpers
-def _parse_params(items) -> dict[str, float]:
-    out = {}
-    for item in items or ():
-        name, sep, value = item.partition("=")
-        if not sep or not name.strip():
-            raise CliError(f"--param expects NAME=VALUE, got {item!r}")
-        try:
-            out[name.strip()] = float(value)
-        except ValueError:
-            raise CliError(f"--param {name.strip()}: {value!r} is not a number") from None
-    return out
-
-
 def _parse_settings(items) -> dict:
     """``--set NAME=VALUE`` classifier settings (``systems.ClassifierSettings`` validates them)."""
     out = {}
@@ -52,18 +36,7 @@ def _parse_settings(items) -> dict:
 
 
 def _spec_from_args(args):
-    from . import systems
-
-    if args.system.lower().endswith(".bvz"):
-        from .octree import bvz
-
-        if not os.path.exists(args.system):
-            raise CliError(f"{args.system!r}: no such file")
-        spec = bvz.load(args.system).spec
-        if args.param:
-            spec = spec.with_params(**_parse_params(args.param))
-    else:
-        spec = systems.system(args.system, **_parse_params(args.param))
+    spec = system_from_args(args)
     settings = _parse_settings(getattr(args, "set", None))
     if settings:
         if "max_iter" in settings and isinstance(settings.get("max_iter"), float):
@@ -225,6 +198,17 @@ def _cmd_classify(args) -> int:
 def _cmd_systems(args) -> int:
     from . import systems
 
+    if args.system is not None:  # one system in the text form with header lines (or its SystemSpec JSON)
+        from .systems.files import system_text
+
+        if args.system.lower().endswith(".bvz") and not (args.param or args.kind or args.domain) and not args.json:
+            from .octree import bvz
+
+            sys.stdout.write(bvz.load_system_text(args.system))
+            return 0
+        spec = system_from_args(args)
+        sys.stdout.write(spec.to_json(indent=2) + "\n" if args.json else system_text(spec))
+        return 0
     out = []
     for name in systems.list_systems():
         spec = systems.system(name)
@@ -473,8 +457,8 @@ def _cmd_serve(args) -> int:
 
 # --------------------------------------------------------------------------- parser
 def _add_common(p, *, scheduler=True):
-    p.add_argument("system", help="built-in system name (see `basinviz systems`) or a saved FILE.bvz")
-    p.add_argument("--param", action="append", metavar="NAME=VALUE", help="set a parameter (repeatable)")
+    p.add_argument("system", help=SYSTEM_HELP)
+    add_system_overrides(p)
     p.add_argument("--set", action="append", metavar="NAME=VALUE",
                    help="set a classifier setting, e.g. max_iter=20000, check_every=64, tol=1e-8, dt=0.005 "
                         "(repeatable; docs/CLASSIFY.md)")
@@ -559,8 +543,12 @@ def build_parser(argv=None) -> argparse.ArgumentParser:
     add_analyze_parser(sub)
     add_sweep_parser(sub)
 
-    p = sub.add_parser("systems", help="list built-in systems with parameters and ranges")
-    p.add_argument("--json", action="store_true", help="as JSON")
+    p = sub.add_parser("systems", help="list built-in systems, or print one system as a system file")
+    p.add_argument("system", nargs="?", default=None,
+                   help="print this system (" + SYSTEM_HELP + ") in the text form with header lines, "
+                        "ready to edit and pass back")
+    add_system_overrides(p)
+    p.add_argument("--json", action="store_true", help="as JSON (with SYSTEM: its SystemSpec JSON)")
     p.set_defaults(func=_cmd_systems)
 
     return parser

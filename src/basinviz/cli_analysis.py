@@ -6,18 +6,7 @@ import json
 import os
 import sys
 
-
-def spec_of(name: str, params: dict):
-    """A built-in system by name, or a system file (``SystemSpec`` JSON, as `to_json` writes)."""
-    from . import systems
-
-    if name.endswith(".json") or os.path.sep in name:
-        if not os.path.isfile(name):
-            raise ValueError(f"system file {name!r} does not exist")
-        with open(name) as f:
-            spec = systems.SystemSpec.from_json(f.read())
-        return spec.with_params(**params) if params else spec
-    return systems.system(name, **params)
+from .cli_systems import SYSTEM_HELP, add_system_overrides, parse_params, system_from_args
 
 
 def _refiner(args):
@@ -28,28 +17,15 @@ def _refiner(args):
         from .classify import DaskExecutor
 
         executor = DaskExecutor(args.scheduler, threads_per_task=args.threads)
-    if args.source.endswith(".bvz"):
-        if args.param:
-            raise ValueError("--param does not apply to a .bvz file (its parameters are saved in it)")
+    if args.source.lower().endswith(".bvz"):
+        if args.param or args.kind or args.domain:
+            raise ValueError("--param, --kind and --domain do not apply to a .bvz file (its system is saved in it)")
         r = bvz.load(args.source, executor=executor)
         if not r.done:
             r.run(emit=False)
         return r, executor
-    spec = spec_of(args.source, parse_params(args.param))
+    spec = system_from_args(args, source=args.source)
     return Refiner(spec, max_level=args.level, curvature=0.0, executor=executor).run(emit=False), executor
-
-
-def parse_params(items) -> dict:
-    out = {}
-    for item in items or ():
-        name, sep, value = item.partition("=")
-        if not sep or not name.strip():
-            raise ValueError(f"--param expects NAME=VALUE, got {item!r}")
-        try:
-            out[name.strip()] = float(value)
-        except ValueError:
-            raise ValueError(f"--param {name.strip()}: {value!r} is not a number") from None
-    return out
 
 
 def _fmt(v, lo, hi) -> str:
@@ -116,7 +92,9 @@ def cmd_sweep(args) -> int:
     from .store import Store, default_data_dir
 
     name, values = parse_range(args.param)
-    spec = spec_of(args.source, parse_params(args.fix))
+    fixed = parse_params(args.fix, option="--fix")
+    # the swept name is a parameter (a text-form file may declare it only through the sweep)
+    spec = system_from_args(args, source=args.source, params={name: float(values[0]), **fixed})
     for path in (args.out, args.plot):
         if path and not os.path.isdir(os.path.dirname(os.path.abspath(path))):
             raise ValueError(f"{path!r}: directory does not exist")
@@ -157,8 +135,8 @@ def _common(p):
 
 def add_analyze_parser(sub) -> None:
     p = sub.add_parser("analyze", help="basin fractions, boundary dimension, entropy and Wada test with intervals")
-    p.add_argument("source", help="FILE.bvz, a built-in system name or a system file (SystemSpec JSON)")
-    p.add_argument("--param", action="append", metavar="NAME=VALUE", help="set a parameter (repeatable)")
+    p.add_argument("source", help=SYSTEM_HELP)
+    add_system_overrides(p)
     p.add_argument("--level", type=int, default=6, help="octree level for a system (refined with curvature 0)")
     p.add_argument("--samples", type=int, default=20000, help="Monte-Carlo points for the fractions")
     p.add_argument("--pairs", type=int, default=20000, help="random point pairs per ε (uncertainty exponent)")
@@ -169,9 +147,10 @@ def add_analyze_parser(sub) -> None:
 
 def add_sweep_parser(sub) -> None:
     p = sub.add_parser("sweep", help="basin fractions across a parameter range, attractors matched (continuation)")
-    p.add_argument("source", help="a built-in system name or a system file (SystemSpec JSON)")
+    p.add_argument("source", help=SYSTEM_HELP.replace(", or a saved FILE.bvz", ""))
     p.add_argument("--param", required=True, metavar="NAME=START:STOP:COUNT", help="the parameter range")
     p.add_argument("--fix", action="append", metavar="NAME=VALUE", help="fix another parameter (repeatable)")
+    add_system_overrides(p, param=False)
     p.add_argument("--level", type=int, required=True, help="octree level per value")
     p.add_argument("--curvature", type=float, default=0.0, metavar="DEG", help="refinement threshold (§3.1.1)")
     p.add_argument("--out", help="FILE.json or FILE.csv")

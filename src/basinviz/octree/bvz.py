@@ -27,8 +27,11 @@ def _npy(a) -> bytes:
 
 
 def save(refiner, path) -> None:
-    """Write the refiner's state (spec, catalog, settings, classified points, leaves, progress)."""
+    """Write the refiner's state (spec and its text form, catalog, settings, classified points, leaves,
+    progress)."""
     from ..systems import SystemSpec  # noqa: F401  (spec must be a SystemSpec: to_dict)
+
+    from ..systems.files import system_text
 
     r = refiner
     if not r.initialized:
@@ -47,6 +50,7 @@ def save(refiner, path) -> None:
     header = {
         "format": FORMAT, "version": VERSION,
         "spec": r.spec.to_dict(),
+        "system_text": system_text(r.spec),
         "catalog": json.loads(r.catalog.to_json()) if r.catalog is not None else None,
         "settings": r.settings.to_dict(),
         "progress": {"steps": r.steps, "seconds": r.seconds, "counters": r.counters},
@@ -58,24 +62,65 @@ def save(refiner, path) -> None:
             z.writestr(name, b)
 
 
-def _read(path):
+def _open(path):
     try:
-        z = zipfile.ZipFile(path)
+        return zipfile.ZipFile(path)
     except FileNotFoundError:
         raise
     except (zipfile.BadZipFile, OSError, EOFError) as e:
         raise BVZError(f"{path}: not a readable .bvz file (truncated or not a zip archive): {e}") from None
+
+
+def _header(z, path) -> dict:
+    try:
+        header = json.loads(z.read("header.json"))
+    except KeyError:
+        raise BVZError(f"{path}: not a .bvz file (no header.json)") from None
+    except (zipfile.BadZipFile, OSError, EOFError, ValueError, zlib_error()) as e:
+        raise BVZError(f"{path}: corrupt header.json: {e}") from None
+    if not isinstance(header, dict) or header.get("format") != FORMAT:
+        raise BVZError(f"{path}: not a .bvz file (format field is {header.get('format') if isinstance(header, dict) else None!r})")
+    if header.get("version") != VERSION:
+        raise BVZError(f"{path}: unsupported .bvz version {header.get('version')!r} (this build reads {VERSION})")
+    return header
+
+
+def _spec(header, path):
+    """The saved system: ``spec`` (``SystemSpec.to_dict``), else the ``system_text`` form."""
+    from ..systems import SystemSpec
+    from ..systems.files import read_system
+
+    try:
+        if isinstance(header.get("spec"), dict):
+            return SystemSpec.from_dict(header["spec"])
+        if isinstance(header.get("system_text"), str):
+            return read_system(header["system_text"], where=f"{path}: system_text")
+        raise ValueError("no spec")
+    except Exception as e:  # noqa: BLE001 - any failure here is a malformed header
+        raise BVZError(f"{path}: malformed spec in header: {e}") from None
+
+
+def load_spec(path):
+    """The :class:`~basinviz.systems.SystemSpec` saved in a ``.bvz`` (reads only its header)."""
+    with _open(path) as z:
+        return _spec(_header(z, path), path)
+
+
+def load_system_text(path) -> str:
+    """The saved system in the text form with header lines (docs/SYSTEMS.md); files written before
+    ``system_text`` was stored get it generated from their spec."""
+    from ..systems.files import system_text
+
+    with _open(path) as z:
+        header = _header(z, path)
+    text = header.get("system_text")
+    return text if isinstance(text, str) else system_text(_spec(header, path))
+
+
+def _read(path):
+    z = _open(path)
     with z:
-        try:
-            header = json.loads(z.read("header.json"))
-        except KeyError:
-            raise BVZError(f"{path}: not a .bvz file (no header.json)") from None
-        except (zipfile.BadZipFile, OSError, EOFError, ValueError, zlib_error()) as e:
-            raise BVZError(f"{path}: corrupt header.json: {e}") from None
-        if not isinstance(header, dict) or header.get("format") != FORMAT:
-            raise BVZError(f"{path}: not a .bvz file (format field is {header.get('format') if isinstance(header, dict) else None!r})")
-        if header.get("version") != VERSION:
-            raise BVZError(f"{path}: unsupported .bvz version {header.get('version')!r} (this build reads {VERSION})")
+        header = _header(z, path)
         arrays = {}
         for name, meta in header.get("members", {}).items():
             try:
@@ -99,7 +144,6 @@ def zlib_error():
 def load(path, *, executor=None, mesher=None, boundary=None):
     """Reopen a ``.bvz`` as a :class:`~basinviz.octree.Refiner` that continues where it stopped."""
     from ..classify import AttractorCatalog
-    from ..systems import SystemSpec
     from .refine import Refiner
 
     header, A = _read(path)
@@ -107,12 +151,12 @@ def load(path, *, executor=None, mesher=None, boundary=None):
     missing = [n for n in need if n not in A]
     if missing:
         raise BVZError(f"{path}: missing arrays {missing}")
+    spec = _spec(header, path)
     try:
-        spec = SystemSpec.from_dict(header["spec"])
         catalog = AttractorCatalog.from_json(header["catalog"]) if header.get("catalog") else None
         st = dict(header["settings"])
     except Exception as e:  # noqa: BLE001 - any failure here is a malformed header
-        raise BVZError(f"{path}: malformed spec/catalog/settings in header: {e}") from None
+        raise BVZError(f"{path}: malformed catalog/settings in header: {e}") from None
     r = Refiner(spec, max_level=st["max_level"], start_level=st["start_level"], curvature=st["curvature"],
                 smoothing=st["smoothing"], edge_search=st["edge_search"], probes=st["probes"],
                 unit_level=st["unit_level"], executor=executor, catalog=catalog, mesher=mesher, boundary=boundary)

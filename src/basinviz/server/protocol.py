@@ -17,23 +17,13 @@ import math
 
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field, TypeAdapter, ValidationError
 
-Vec3 = tuple[float, float, float]
+from ..systems.spec import MAX_COORD, check_domain
 
-MAX_COORD = 1e12  #: largest |coordinate| of a domain corner or a picked point
-MIN_EXTENT = 1e-12  #: smallest domain extent on any axis (absolute) …
-REL_EXTENT = 1e-6  #: … and relative to the largest |coordinate| (the lattice needs 2^16 distinct steps)
+Vec3 = tuple[float, float, float]
 
 
 def _domain(box):
-    lo, hi = box
-    for a, (l, h) in enumerate(zip(lo, hi)):
-        if max(abs(l), abs(h)) > MAX_COORD:
-            raise ValueError(f"domain corner coordinates must be within ±{MAX_COORD:g}")
-        ext = h - l
-        need = max(MIN_EXTENT, REL_EXTENT * max(abs(l), abs(h)))
-        if not ext >= need:
-            raise ValueError(f"domain extent on axis {'xyz'[a]} is {ext:g}; it must be at least {need:g} "
-                             "(hi > lo with a usable extent)")
+    check_domain(box)  # the one domain rule of every front end (SpecError is a ValueError)
     return box
 
 

@@ -16,7 +16,8 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["SpecError", "Param", "ClassifierSettings", "SystemSpec", "KINDS"]
+__all__ = ["SpecError", "Param", "ClassifierSettings", "SystemSpec", "KINDS", "check_domain", "MAX_COORD",
+           "MIN_EXTENT", "REL_EXTENT"]
 
 KINDS = ("map", "flow", "field")
 
@@ -84,6 +85,26 @@ def _box(value: Any, what: str) -> _Box:
                 f"{what}: lo must be < hi on every axis; axis {axis} has lo={float(arr[0, axis])!r}, hi={float(arr[1, axis])!r}"
             )
     return (tuple(float(v) for v in arr[0]), tuple(float(v) for v in arr[1]))  # type: ignore[return-value]
+
+
+MAX_COORD = 1e12  #: largest |coordinate| of a domain corner a front end accepts
+MIN_EXTENT = 1e-12  #: smallest domain extent on any axis (absolute) …
+REL_EXTENT = 1e-6  #: … and relative to the largest |coordinate| (the lattice needs 2^16 distinct steps)
+
+
+def check_domain(value: Any, what: str = "domain") -> _Box:
+    """A domain a front end accepts (web start message, command line, system files): a valid box
+    with corners within ±:data:`MAX_COORD` and a usable extent on every axis."""
+    lo, hi = _box(value, what)
+    for a, (l, h) in enumerate(zip(lo, hi)):
+        if max(abs(l), abs(h)) > MAX_COORD:
+            raise SpecError(f"{what} corner coordinates must be within ±{MAX_COORD:g}")
+        ext = h - l
+        need = max(MIN_EXTENT, REL_EXTENT * max(abs(l), abs(h)))
+        if not ext >= need:
+            raise SpecError(f"{what} extent on axis {'xyz'[a]} is {ext:g}; it must be at least {need:g} "
+                            "(hi > lo with a usable extent)")
+    return lo, hi
 
 
 @dataclass(frozen=True)
