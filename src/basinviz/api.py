@@ -7,6 +7,7 @@ adaptive octree (§3) to a level and returns a :class:`ComputeResult`.
 """
 from __future__ import annotations
 
+import contextlib
 import os
 
 import numpy as np
@@ -18,16 +19,32 @@ from .classify.status import unresolved_status, warn_unresolved
 __all__ = ["classify", "slice", "compute", "ComputeResult"]
 
 
-def classify(spec, points, **options):
-    """Labels of start points (§1): :func:`basinviz.classify.classify` plus the unresolved warning."""
-    c = classify_points(spec, points, **options)
+def _points_progress(progress, description):
+    """``(callback, bar context)`` for a ``progress=`` option (basinviz/progress.py)."""
+    from .progress import PointsBar, wants_bar
+
+    if callable(progress):
+        return progress, contextlib.nullcontext()
+    bar = PointsBar(description, enabled=wants_bar(progress))
+    return bar, bar
+
+
+def classify(spec, points, *, progress=None, **options):
+    """Labels of start points (§1): :func:`basinviz.classify.classify` plus the unresolved warning.
+    ``progress``: ``None`` a rich bar when stderr is a terminal, ``False`` none, or ``progress(done, total)``."""
+    cb, bar = _points_progress(progress, f"{spec.name} classify")
+    with bar:
+        c = classify_points(spec, points, progress=cb, **options)
     warn_unresolved(c.status)
     return c
 
 
-def slice(spec, *, axis, at, **options):
-    """A full-resolution cutting plane (§4): :func:`basinviz.classify.slice` plus the unresolved warning."""
-    s = slice_plane(spec, axis=axis, at=at, **options)
+def slice(spec, *, axis, at, progress=None, **options):
+    """A full-resolution cutting plane (§4): :func:`basinviz.classify.slice` plus the unresolved warning.
+    ``progress`` as for :func:`classify`."""
+    cb, bar = _points_progress(progress, f"{spec.name} slice {axis} = {at:g}")
+    with bar:
+        s = slice_plane(spec, axis=axis, at=at, progress=cb, **options)
     if s.status is not None:
         warn_unresolved(s.status)
     return s
@@ -35,8 +52,9 @@ def slice(spec, *, axis, at, **options):
 
 class ComputeResult:
     """An octree computation (§3) of one system: ``refiner`` (:class:`basinviz.octree.Refiner`),
-    ``fractions`` (label → volume fraction of the domain), ``catalog`` (attractors), ``status``
-    (unresolved share of the classified lattice points), ``mesh()`` and ``save(path)``."""
+    ``fractions`` (label → volume fraction of the domain; :meth:`fractions_frame` as a pandas
+    DataFrame), ``catalog`` (attractors), ``status`` (unresolved share of the classified lattice
+    points), :meth:`to_trimesh` / :meth:`to_pyvista`, :meth:`save` (.bvz) and :meth:`load`."""
 
     def __init__(self, refiner):
         self.refiner = refiner
@@ -64,19 +82,44 @@ class ComputeResult:
     def stats(self) -> dict:
         return self.refiner.stats()
 
-    def mesh(self):
+    def fractions_frame(self):
+        """:attr:`fractions` as a ``pandas.DataFrame`` indexed by label, with the basin's ``name``
+        (attractor description or special region), ``kind``, ``fraction`` and ``color`` (needs
+        pandas: ``pip install 'basinviz[pandas]'``)."""
+        from .frames import fractions_frame
+
+        return fractions_frame(self.fractions, self.catalog)
+
+    def _mesh(self):
+        from .octree.export import model_mesh
+
+        return model_mesh(self.refiner)
+
+    def to_trimesh(self):
         """The basin surfaces as a ``trimesh.Trimesh`` in domain coordinates; per-face
         ``front``/``back`` labels and ``kind`` (0 interface, 1 junction, 2 domain boundary) are in
         ``face_attributes`` (docs/ARCHITECTURE.md, "Triangles")."""
-        import trimesh
+        from .mesh.export import to_trimesh
 
-        from .octree.export import model_mesh
+        return to_trimesh(self._mesh())
 
-        m = model_mesh(self.refiner)
-        return trimesh.Trimesh(vertices=np.asarray(m.vertices, np.float64), faces=np.asarray(m.faces, np.int64),
-                               face_attributes={"front": np.asarray(m.front), "back": np.asarray(m.back),
-                                                "kind": np.asarray(m.kind)},
-                               process=False)
+    mesh = to_trimesh  #: the earlier name of :meth:`to_trimesh`
+
+    def to_pyvista(self, *, by_label: bool = False):
+        """The basin surfaces as a ``pyvista.PolyData`` (cell data ``front``, ``back``, ``kind`` and
+        ``rgb``, the colour each face shows) or, ``by_label=True``, a ``pyvista.MultiBlock`` of one
+        closed, outward-oriented surface per label named after its basin (needs PyVista:
+        ``pip install 'basinviz[pyvista]'``)."""
+        from .mesh.export import to_pyvista
+
+        return to_pyvista(self._mesh(), catalog=self.catalog, by_label=by_label)
+
+    @classmethod
+    def load(cls, path) -> "ComputeResult":
+        """A saved computation (.bvz, docs/BVZ.md) as a result, without classifying anything."""
+        from .octree import bvz
+
+        return cls(bvz.load(os.fspath(path)))
 
     def save(self, path) -> str:
         """Write the state as ``.bvz`` (docs/BVZ.md; ``basinviz export``/``slice --preview`` read it)."""
@@ -99,7 +142,8 @@ def compute(spec, *, level: int, curvature: float = 20.0, smoothing: float = 0.0
     smoothing §2.3, ``edge_search`` bisection steps, ``probes`` missed-parts probes per simple cell).
 
     ``threads``: numba threads of the local executor (default all); ``executor``: e.g. a
-    ``DaskExecutor``; ``progress(refiner)``: called after every step. Warns
+    ``DaskExecutor``; ``progress``: ``None`` a rich bar when stderr is a terminal, ``False`` none,
+    or ``progress(refiner)`` called after every step (basinviz/progress.py). Warns
     (:class:`UnresolvedWarning`) when more than 1 % of the classified points are unresolved."""
     from .classify import LocalExecutor
     from .octree import Refiner
@@ -110,7 +154,13 @@ def compute(spec, *, level: int, curvature: float = 20.0, smoothing: float = 0.0
         executor = LocalExecutor(threads=threads)
     r = Refiner(spec, max_level=int(level), curvature=float(curvature), smoothing=float(smoothing),
                 edge_search=int(edge_search), probes=int(probes), executor=executor)
-    r.run(progress=progress, emit=False)
+    from .progress import RefinerBar, wants_bar
+
+    if callable(progress):
+        r.run(progress=progress, emit=False)
+    else:
+        with RefinerBar(f"{spec.name} octree", r, enabled=wants_bar(progress)) as bar:
+            r.run(progress=bar, emit=False)
     res = ComputeResult(r)
     warn_unresolved(res.status)
     return res

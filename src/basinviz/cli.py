@@ -14,6 +14,7 @@ import sys
 
 from .cli_analysis import add_analyze_parser, add_sweep_parser
 from .cli_systems import SYSTEM_HELP, CliError, add_system_overrides, system_from_args
+from .progress import PointsBar, RefinerBar
 
 
 # --------------------------------------------------------------------------- helpers
@@ -57,34 +58,6 @@ def _executor(args):
 
         return DaskExecutor(args.scheduler, threads_per_task=args.threads)
     return None
-
-
-class _Progress:
-    """A rich progress bar on stderr, fed by ``classify``'s ``progress(done, total)`` callback."""
-
-    def __init__(self, description: str):
-        from rich.console import Console
-        from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
-
-        console = Console(stderr=True)
-        self._p = Progress(TextColumn("[bold]{task.description}"), BarColumn(),
-                           TextColumn("{task.completed:,}/{task.total:,} points"), TimeElapsedColumn(),
-                           TimeRemainingColumn(), console=console, transient=True,
-                           disable=not console.is_terminal)
-        self._desc = description
-        self._task = None
-
-    def __enter__(self):
-        self._p.__enter__()
-        return self
-
-    def __exit__(self, *exc):
-        self._p.__exit__(*exc)
-
-    def __call__(self, done: int, total: int):
-        if self._task is None:
-            self._task = self._p.add_task(self._desc, total=total)
-        self._p.update(self._task, completed=done)
 
 
 def _summary(spec, labels, catalog) -> dict:
@@ -143,7 +116,7 @@ def _cmd_slice(args) -> int:
     if not lo[a] <= args.at <= hi[a]:
         raise CliError(f"--at {args.at:g}: outside the domain of {spec.name} on {args.axis} "
                        f"({spec.variables[a]}): [{lo[a]:g}, {hi[a]:g}]")
-    with _Progress(f"{spec.name} slice {spec.variables[a]}={args.at:g}") as prog:
+    with PointsBar(f"{spec.name} slice {spec.variables[a]}={args.at:g}") as prog:
         res = classify_slice(spec, axis=args.axis, at=args.at, extent=args.extent, res=args.res,
                              res_v=args.res_v, threads=args.threads, executor=_executor(args), progress=prog)
     if kind == "npy":
@@ -182,7 +155,7 @@ def _cmd_classify(args) -> int:
     if pts.ndim != 2 or pts.shape[1] != 3 or not np.issubdtype(pts.dtype, np.number):
         raise CliError(f"--points {args.points!r}: expected a numeric (N, 3) array, got {pts.dtype} {pts.shape}")
     spec = _spec_from_args(args)
-    with _Progress(f"{spec.name} classify") as prog:
+    with PointsBar(f"{spec.name} classify") as prog:
         c = classify(spec, pts.astype(np.float64), threads=args.threads, executor=_executor(args), progress=prog)
     np.save(args.out, c.labels)
     status = _cli_status(spec, c.labels, c.catalog)
@@ -250,7 +223,7 @@ def _cmd_mesh(args) -> int:
     axes = [np.linspace(lo[i], hi[i], n + 1) for i in range(3)]
     pts = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
     t0 = time.perf_counter()
-    with _Progress(f"{spec.name} classify {n + 1}^3 lattice") as prog:
+    with PointsBar(f"{spec.name} classify {n + 1}^3 lattice") as prog:
         c = classify(spec, pts, threads=args.threads, executor=_executor(args), progress=prog)
     t1 = time.perf_counter()
     classify_points = None
@@ -304,30 +277,14 @@ def _cmd_compute(args) -> int:
     else:
         r = Refiner(spec, max_level=args.level, start_level=args.start_level, curvature=args.curvature,
                     smoothing=args.smoothing, probes=args.probes, executor=_executor(args))
-    from rich.console import Console
-    from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
-
-    console = Console(stderr=True)
-    prog = Progress(TextColumn("[bold]{task.description}"), BarColumn(), TextColumn("level {task.fields[level]}"),
-                    TextColumn("{task.fields[points]:,} classified"), TextColumn("{task.fields[tris]} triangles"),
-                    TextColumn("{task.fields[rate]:,.0f} pts/s"), TimeElapsedColumn(), console=console,
-                    transient=True, disable=not console.is_terminal)
     interrupted = False
-    with prog:
-        task = prog.add_task(f"{spec.name} octree", total=max(1, r.max_level - r.settings.start_level), level="-",
-                             points=0, tris="-", rate=0.0)
-
-        def update(rr):
-            s = rr.stats()
-            prog.update(task, completed=s["pass_level"] - rr.settings.start_level, level=s["pass_level"],
-                        points=s["classified_points"], rate=s["classified_points"] / max(1e-9, time.perf_counter() - t0))
-
+    with RefinerBar(f"{spec.name} octree", r) as bar:
         try:
-            r.run(progress=update, emit=False)
+            r.run(progress=bar, emit=False)
         except KeyboardInterrupt:
             interrupted = True
         mesh_tris = int((r.soup()[3] == 0).sum()) if not interrupted else 0
-        prog.update(task, tris=f"{r.stats()['triangles']:,}")
+        bar.done(r.stats()["triangles"])
     secs = time.perf_counter() - t0
     if args.out:
         bvz.save(r, args.out)

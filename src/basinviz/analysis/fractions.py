@@ -47,6 +47,14 @@ class Fractions:
                 return b
         raise KeyError(f"no basin with label {label}")
 
+    def to_frame(self):
+        """The basins as a ``pandas.DataFrame`` indexed by ``label``: ``octree``, ``mc``, ``lo``,
+        ``hi``, ``hits``, ``inside`` (needs pandas)."""
+        from ..frames import pandas
+
+        cols = ["label", "octree", "mc", "lo", "hi", "hits", "inside"]
+        return pandas().DataFrame([{c: getattr(b, c) for c in cols} for b in self.basins], columns=cols).set_index("label")
+
     def to_dict(self) -> dict:
         return {"samples": self.samples, "confidence": self.confidence,
                 "basins": [b.to_dict() for b in self.basins], "flagged": list(self.flagged())}

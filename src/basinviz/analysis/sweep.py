@@ -60,6 +60,17 @@ class Sweep:
                 "changes": [{"value": v, "born": list(b), "vanished": list(d), "returned": list(r)}
                             for v, b, d, r in self.changes()]}
 
+    def to_frame(self):
+        """Fractions as a ``pandas.DataFrame``: one row per parameter value (index named after the
+        parameter), one column ``basin_<id>`` per matched attractor id (as the CSV; needs pandas)."""
+        from ..frames import pandas
+
+        ids = self.ids()
+        df = pandas().DataFrame([[p.fractions.get(i, 0.0) for i in ids] for p in self.points],
+                                columns=[f"basin_{i}" for i in ids], index=[p.value for p in self.points])
+        df.index.name = self.param
+        return df
+
     def write_json(self, path) -> None:
         with open(path, "w") as f:
             json.dump(self.to_dict(), f, indent=1)

@@ -59,7 +59,9 @@ def spec_metadata(spec, catalog=None) -> dict:
             "attractors": [{"label": int(a.id), "kind": a.kind, "name": a.describe(), "color": a.color} for a in atts]}
 
 
-def _trimesh(mesh):
+def to_trimesh(mesh):
+    """``mesh`` as one ``trimesh.Trimesh`` (domain coordinates, unprocessed) with face attributes
+    ``front``/``back``/``kind``."""
     import trimesh
 
     tm = trimesh.Trimesh(vertices=np.asarray(mesh.vertices, np.float64), faces=np.asarray(mesh.faces, np.int64),
@@ -68,6 +70,42 @@ def _trimesh(mesh):
     tm.face_attributes["back"] = np.asarray(mesh.back, np.int16)
     tm.face_attributes["kind"] = np.asarray(mesh.kind, np.uint8)
     return tm
+
+
+def _pyvista():
+    try:
+        import pyvista
+    except ImportError:
+        raise ImportError("to_pyvista needs PyVista, which is not installed: pip install 'basinviz[pyvista]'") from None
+    return pyvista
+
+
+def to_pyvista(mesh, *, catalog=None, by_label: bool = False):
+    """``mesh`` as a ``pyvista.PolyData`` with cell data ``front``, ``back``, ``kind`` and ``rgb`` (the
+    colour a face shows from its front side: its ``back`` label's, ARCHITECTURE.md "Triangles"); or,
+    ``by_label=True``, a ``pyvista.MultiBlock`` with one block per label (its closed skin, normals
+    outward, named ``"L: name"``, cell data ``rgb``). Colours come from ``catalog`` or the palette."""
+    pv = _pyvista()
+    if by_label:
+        parts = side_meshes(mesh, catalog)
+        names = label_names(parts, catalog)
+        blocks = pv.MultiBlock()
+        for L, tm in parts.items():
+            pd = pv.PolyData.from_regular_faces(np.asarray(tm.vertices), np.asarray(tm.faces))
+            pd.cell_data["rgb"] = np.asarray(tm.visual.face_colors[:, :3], np.uint8)
+            pd.field_data["label"] = np.array([L])
+            blocks.append(pd, name=f"{L}: {names[L]}")
+        return blocks
+    faces = np.asarray(mesh.faces, np.int64)
+    pd = pv.PolyData.from_regular_faces(np.asarray(mesh.vertices, np.float64), faces)
+    pd.cell_data["front"] = np.asarray(mesh.front, np.int16)
+    pd.cell_data["back"] = np.asarray(mesh.back, np.int16)
+    pd.cell_data["kind"] = np.asarray(mesh.kind, np.uint8)
+    keys, inv = np.unique(np.asarray(mesh.back), return_inverse=True)
+    cols = label_colors(keys, catalog)
+    lut = np.array([cols[int(k)] for k in keys], np.uint8).reshape(-1, 3)
+    pd.cell_data["rgb"] = lut[inv.reshape(-1)]
+    return pd
 
 
 def side_meshes(mesh, catalog=None):
@@ -105,7 +143,7 @@ def export_mesh(mesh, path, *, catalog=None, metadata: dict | None = None) -> Pa
     import trimesh
 
     if ext == ".ply":
-        data = trimesh.exchange.ply.export_ply(_trimesh(mesh), encoding="binary", include_attributes=True)
+        data = trimesh.exchange.ply.export_ply(to_trimesh(mesh), encoding="binary", include_attributes=True)
         path.write_bytes(data)
     elif ext == ".glb":
         scene = trimesh.Scene()
@@ -118,6 +156,6 @@ def export_mesh(mesh, path, *, catalog=None, metadata: dict | None = None) -> Pa
         scene.metadata["labels"] = {str(L): names[L] for L in parts}
         path.write_bytes(scene.export(file_type="glb"))
     else:
-        tm = _trimesh(mesh)
+        tm = to_trimesh(mesh)
         path.write_text(trimesh.exchange.obj.export_obj(tm, include_normals=False, include_color=False))
     return path

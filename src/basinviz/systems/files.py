@@ -395,8 +395,9 @@ def load_system(source: str, *, kind: str | None = None, params: dict | None = N
     if source in BUILTINS:
         return override(builtin(source), kind=kind, params=params, domain=domain, where=source)
     if not os.path.exists(source):
-        raise SystemFileError(f"unknown system: not a built-in ({', '.join(BUILTINS)}) and no such file",
-                              where=source)
+        if os.path.sep in source or os.path.splitext(source)[1]:
+            raise SpecError(f"system file {source!r} does not exist")
+        raise SpecError(f"unknown system {source!r}: not a built-in ({', '.join(BUILTINS)}) and no such file")
     if os.path.isdir(source):
         raise SystemFileError("is a directory, not a system file", where=source)
     try:
