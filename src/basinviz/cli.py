@@ -14,7 +14,7 @@ import sys
 
 from .cli_analysis import add_analyze_parser, add_sweep_parser
 from .cli_systems import SYSTEM_HELP, CliError, add_system_overrides, system_from_args
-from .progress import PointsBar, RefinerBar
+from .progress import PointsBar, RefinerBar, wants_bar
 
 
 # --------------------------------------------------------------------------- helpers
@@ -116,7 +116,7 @@ def _cmd_slice(args) -> int:
     if not lo[a] <= args.at <= hi[a]:
         raise CliError(f"--at {args.at:g}: outside the domain of {spec.name} on {args.axis} "
                        f"({spec.variables[a]}): [{lo[a]:g}, {hi[a]:g}]")
-    with PointsBar(f"{spec.name} slice {spec.variables[a]}={args.at:g}") as prog:
+    with PointsBar(f"{spec.name} slice {spec.variables[a]}={args.at:g}", enabled=wants_bar(None)) as prog:
         res = classify_slice(spec, axis=args.axis, at=args.at, extent=args.extent, res=args.res,
                              res_v=args.res_v, threads=args.threads, executor=_executor(args), progress=prog)
     if kind == "npy":
@@ -155,7 +155,7 @@ def _cmd_classify(args) -> int:
     if pts.ndim != 2 or pts.shape[1] != 3 or not np.issubdtype(pts.dtype, np.number):
         raise CliError(f"--points {args.points!r}: expected a numeric (N, 3) array, got {pts.dtype} {pts.shape}")
     spec = _spec_from_args(args)
-    with PointsBar(f"{spec.name} classify") as prog:
+    with PointsBar(f"{spec.name} classify", enabled=wants_bar(None)) as prog:
         c = classify(spec, pts.astype(np.float64), threads=args.threads, executor=_executor(args), progress=prog)
     np.save(args.out, c.labels)
     status = _cli_status(spec, c.labels, c.catalog)
@@ -223,7 +223,7 @@ def _cmd_mesh(args) -> int:
     axes = [np.linspace(lo[i], hi[i], n + 1) for i in range(3)]
     pts = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
     t0 = time.perf_counter()
-    with PointsBar(f"{spec.name} classify {n + 1}^3 lattice") as prog:
+    with PointsBar(f"{spec.name} classify {n + 1}^3 lattice", enabled=wants_bar(None)) as prog:
         c = classify(spec, pts, threads=args.threads, executor=_executor(args), progress=prog)
     t1 = time.perf_counter()
     classify_points = None
@@ -278,7 +278,7 @@ def _cmd_compute(args) -> int:
         r = Refiner(spec, max_level=args.level, start_level=args.start_level, curvature=args.curvature,
                     smoothing=args.smoothing, probes=args.probes, executor=_executor(args))
     interrupted = False
-    with RefinerBar(f"{spec.name} octree", r) as bar:
+    with RefinerBar(f"{spec.name} octree", r, enabled=wants_bar(None)) as bar:
         try:
             r.run(progress=bar, emit=False)
         except KeyboardInterrupt:

@@ -12,10 +12,10 @@ from __future__ import annotations
 import time
 
 
-def _console():
+def _console(force: bool = False):
     from rich.console import Console
 
-    return Console(stderr=True)
+    return Console(stderr=True, force_terminal=True if force else None)
 
 
 def wants_bar(progress) -> bool:
@@ -29,16 +29,16 @@ def wants_bar(progress) -> bool:
 
 
 class PointsBar:
-    """A bar fed by ``progress(done, total)`` (points classified); a no-op when ``enabled`` is False."""
+    """A bar fed by ``progress(done, total)`` (points classified); a no-op when ``enabled`` is False
+    (the command line passes ``wants_bar(None)``: a bar only on a terminal)."""
 
     def __init__(self, description: str, *, enabled: bool = True):
         from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
-        console = _console()
+        console = _console(force=enabled)
         self._p = Progress(TextColumn("[bold]{task.description}"), BarColumn(),
                            TextColumn("{task.completed:,}/{task.total:,} points"), TimeElapsedColumn(),
-                           TimeRemainingColumn(), console=console, transient=True,
-                           disable=not (enabled and (console.is_terminal or console.is_jupyter)))
+                           TimeRemainingColumn(), console=console, transient=True, disable=not enabled)
         self._desc = description
         self._task = None
 
@@ -62,12 +62,12 @@ class RefinerBar:
     def __init__(self, description: str, refiner, *, enabled: bool = True):
         from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
-        console = _console()
+        console = _console(force=enabled)
         self._p = Progress(TextColumn("[bold]{task.description}"), BarColumn(), TextColumn("level {task.fields[level]}"),
                            TextColumn("{task.fields[points]:,} classified"),
                            TextColumn("{task.fields[tris]} triangles"),
                            TextColumn("{task.fields[rate]:,.0f} pts/s"), TimeElapsedColumn(), console=console,
-                           transient=True, disable=not (enabled and (console.is_terminal or console.is_jupyter)))
+                           transient=True, disable=not enabled)
         self._start = refiner.settings.start_level
         self._task = self._p.add_task(description, total=max(1, refiner.max_level - self._start), level="-",
                                       points=0, tris="-", rate=0.0)
