@@ -134,6 +134,9 @@ def test_overrides_set_and_check_kind_params_domain():
 
 def test_load_system_names_files_and_stdin(tmp_path):
     assert load_system("lorenz", params={"rho": 30}).param_values["rho"] == 30
+    import basinviz
+
+    assert basinviz.load_system is load_system and "load_system" in dir(basinviz)
     f = tmp_path / "w.txt"
     f.write_text(WELL)
     assert load_system(str(f)).hash == read_system(WELL).hash

@@ -3,6 +3,7 @@
 Public API (curated, lazy: importing basinviz compiles nothing)::
 
     system(name, **params), system_from_expressions(text, ...), list_systems()
+    load_system(name_or_file, kind=, params=, domain=)   a built-in or a system file (docs/SYSTEMS.md)
     classify(spec, points)              -> Classification(labels, catalog, status)
     slice(spec, axis=, at=, res=)       -> SliceResult (a full cutting plane, §4)
     compute(spec, level=, curvature=)   -> ComputeResult (.fractions, .catalog, .mesh(), .save(path))
@@ -15,11 +16,13 @@ from __future__ import annotations
 
 __version__ = "0.1.0"
 
-__all__ = ["system", "system_from_expressions", "list_systems", "classify", "slice", "compute", "ComputeResult",
+__all__ = ["system", "system_from_expressions", "list_systems", "load_system", "classify", "slice", "compute",
+           "ComputeResult",
            "SystemSpec", "ClassifierSettings", "UnresolvedWarning"]
 
 _FROM = {
     "system": "systems", "system_from_expressions": "systems", "list_systems": "systems",
+    "load_system": "systems.files",
     "SystemSpec": "systems", "ClassifierSettings": "systems",
     "classify": "api", "slice": "api", "compute": "api", "ComputeResult": "api",
     "UnresolvedWarning": "classify.status",

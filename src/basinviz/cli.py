@@ -341,7 +341,7 @@ def _cmd_slice_preview(args) -> int:
     kind = _out_kind(args.out, ("npy", "png"))
     if not args.system.lower().endswith(".bvz"):
         raise CliError(f"--preview reads a saved computation: {args.system!r} is not a FILE.bvz "
-                       "(without --preview, slice classifies the plane of a built-in system)")
+                       "(without --preview, slice classifies the plane of a system)")
     if not os.path.exists(args.system):
         raise CliError(f"{args.system!r}: no such file")
     r = bvz.load(args.system)
