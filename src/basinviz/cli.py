@@ -13,26 +13,11 @@ import os
 import sys
 
 from .cli_analysis import add_analyze_parser, add_sweep_parser
-
-
-class CliError(Exception):
-    """A user error with a message fit for stderr."""
+from .cli_systems import SYSTEM_HELP, CliError, add_system_overrides, system_from_args
+from .progress import PointsBar, RefinerBar, wants_bar
 
 
 # --------------------------------------------------------------------------- helpers
-def _parse_params(items) -> dict[str, float]:
-    out = {}
-    for item in items or ():
-        name, sep, value = item.partition("=")
-        if not sep or not name.strip():
-            raise CliError(f"--param expects NAME=VALUE, got {item!r}")
-        try:
-            out[name.strip()] = float(value)
-        except ValueError:
-            raise CliError(f"--param {name.strip()}: {value!r} is not a number") from None
-    return out
-
-
 def _parse_settings(items) -> dict:
     """``--set NAME=VALUE`` classifier settings (``systems.ClassifierSettings`` validates them)."""
     out = {}
@@ -52,18 +37,7 @@ def _parse_settings(items) -> dict:
 
 
 def _spec_from_args(args):
-    from . import systems
-
-    if args.system.lower().endswith(".bvz"):
-        from .octree import bvz
-
-        if not os.path.exists(args.system):
-            raise CliError(f"{args.system!r}: no such file")
-        spec = bvz.load(args.system).spec
-        if args.param:
-            spec = spec.with_params(**_parse_params(args.param))
-    else:
-        spec = systems.system(args.system, **_parse_params(args.param))
+    spec = system_from_args(args)
     settings = _parse_settings(getattr(args, "set", None))
     if settings:
         if "max_iter" in settings and isinstance(settings.get("max_iter"), float):
@@ -84,34 +58,6 @@ def _executor(args):
 
         return DaskExecutor(args.scheduler, threads_per_task=args.threads)
     return None
-
-
-class _Progress:
-    """A rich progress bar on stderr, fed by ``classify``'s ``progress(done, total)`` callback."""
-
-    def __init__(self, description: str):
-        from rich.console import Console
-        from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
-
-        console = Console(stderr=True)
-        self._p = Progress(TextColumn("[bold]{task.description}"), BarColumn(),
-                           TextColumn("{task.completed:,}/{task.total:,} points"), TimeElapsedColumn(),
-                           TimeRemainingColumn(), console=console, transient=True,
-                           disable=not console.is_terminal)
-        self._desc = description
-        self._task = None
-
-    def __enter__(self):
-        self._p.__enter__()
-        return self
-
-    def __exit__(self, *exc):
-        self._p.__exit__(*exc)
-
-    def __call__(self, done: int, total: int):
-        if self._task is None:
-            self._task = self._p.add_task(self._desc, total=total)
-        self._p.update(self._task, completed=done)
 
 
 def _summary(spec, labels, catalog) -> dict:
@@ -170,7 +116,7 @@ def _cmd_slice(args) -> int:
     if not lo[a] <= args.at <= hi[a]:
         raise CliError(f"--at {args.at:g}: outside the domain of {spec.name} on {args.axis} "
                        f"({spec.variables[a]}): [{lo[a]:g}, {hi[a]:g}]")
-    with _Progress(f"{spec.name} slice {spec.variables[a]}={args.at:g}") as prog:
+    with PointsBar(f"{spec.name} slice {spec.variables[a]}={args.at:g}", enabled=wants_bar(None)) as prog:
         res = classify_slice(spec, axis=args.axis, at=args.at, extent=args.extent, res=args.res,
                              res_v=args.res_v, threads=args.threads, executor=_executor(args), progress=prog)
     if kind == "npy":
@@ -209,7 +155,7 @@ def _cmd_classify(args) -> int:
     if pts.ndim != 2 or pts.shape[1] != 3 or not np.issubdtype(pts.dtype, np.number):
         raise CliError(f"--points {args.points!r}: expected a numeric (N, 3) array, got {pts.dtype} {pts.shape}")
     spec = _spec_from_args(args)
-    with _Progress(f"{spec.name} classify") as prog:
+    with PointsBar(f"{spec.name} classify", enabled=wants_bar(None)) as prog:
         c = classify(spec, pts.astype(np.float64), threads=args.threads, executor=_executor(args), progress=prog)
     np.save(args.out, c.labels)
     status = _cli_status(spec, c.labels, c.catalog)
@@ -225,6 +171,17 @@ def _cmd_classify(args) -> int:
 def _cmd_systems(args) -> int:
     from . import systems
 
+    if args.system is not None:  # one system in the text form with header lines (or its SystemSpec JSON)
+        from .systems.files import system_text
+
+        if args.system.lower().endswith(".bvz") and not (args.param or args.kind or args.domain) and not args.json:
+            from .octree import bvz
+
+            sys.stdout.write(bvz.load_system_text(args.system))
+            return 0
+        spec = system_from_args(args)
+        sys.stdout.write(spec.to_json(indent=2) + "\n" if args.json else system_text(spec))
+        return 0
     out = []
     for name in systems.list_systems():
         spec = systems.system(name)
@@ -266,7 +223,7 @@ def _cmd_mesh(args) -> int:
     axes = [np.linspace(lo[i], hi[i], n + 1) for i in range(3)]
     pts = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
     t0 = time.perf_counter()
-    with _Progress(f"{spec.name} classify {n + 1}^3 lattice") as prog:
+    with PointsBar(f"{spec.name} classify {n + 1}^3 lattice", enabled=wants_bar(None)) as prog:
         c = classify(spec, pts, threads=args.threads, executor=_executor(args), progress=prog)
     t1 = time.perf_counter()
     classify_points = None
@@ -320,30 +277,14 @@ def _cmd_compute(args) -> int:
     else:
         r = Refiner(spec, max_level=args.level, start_level=args.start_level, curvature=args.curvature,
                     smoothing=args.smoothing, probes=args.probes, executor=_executor(args))
-    from rich.console import Console
-    from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
-
-    console = Console(stderr=True)
-    prog = Progress(TextColumn("[bold]{task.description}"), BarColumn(), TextColumn("level {task.fields[level]}"),
-                    TextColumn("{task.fields[points]:,} classified"), TextColumn("{task.fields[tris]} triangles"),
-                    TextColumn("{task.fields[rate]:,.0f} pts/s"), TimeElapsedColumn(), console=console,
-                    transient=True, disable=not console.is_terminal)
     interrupted = False
-    with prog:
-        task = prog.add_task(f"{spec.name} octree", total=max(1, r.max_level - r.settings.start_level), level="-",
-                             points=0, tris="-", rate=0.0)
-
-        def update(rr):
-            s = rr.stats()
-            prog.update(task, completed=s["pass_level"] - rr.settings.start_level, level=s["pass_level"],
-                        points=s["classified_points"], rate=s["classified_points"] / max(1e-9, time.perf_counter() - t0))
-
+    with RefinerBar(f"{spec.name} octree", r, enabled=wants_bar(None)) as bar:
         try:
-            r.run(progress=update, emit=False)
+            r.run(progress=bar, emit=False)
         except KeyboardInterrupt:
             interrupted = True
         mesh_tris = int((r.soup()[3] == 0).sum()) if not interrupted else 0
-        prog.update(task, tris=f"{r.stats()['triangles']:,}")
+        bar.done(r.stats()["triangles"])
     secs = time.perf_counter() - t0
     if args.out:
         bvz.save(r, args.out)
@@ -400,7 +341,7 @@ def _cmd_slice_preview(args) -> int:
     kind = _out_kind(args.out, ("npy", "png"))
     if not args.system.lower().endswith(".bvz"):
         raise CliError(f"--preview reads a saved computation: {args.system!r} is not a FILE.bvz "
-                       "(without --preview, slice classifies the plane of a built-in system)")
+                       "(without --preview, slice classifies the plane of a system)")
     if not os.path.exists(args.system):
         raise CliError(f"{args.system!r}: no such file")
     r = bvz.load(args.system)
@@ -473,8 +414,8 @@ def _cmd_serve(args) -> int:
 
 # --------------------------------------------------------------------------- parser
 def _add_common(p, *, scheduler=True):
-    p.add_argument("system", help="built-in system name (see `basinviz systems`) or a saved FILE.bvz")
-    p.add_argument("--param", action="append", metavar="NAME=VALUE", help="set a parameter (repeatable)")
+    p.add_argument("system", help=SYSTEM_HELP)
+    add_system_overrides(p)
     p.add_argument("--set", action="append", metavar="NAME=VALUE",
                    help="set a classifier setting, e.g. max_iter=20000, check_every=64, tol=1e-8, dt=0.005 "
                         "(repeatable; docs/CLASSIFY.md)")
@@ -559,8 +500,12 @@ def build_parser(argv=None) -> argparse.ArgumentParser:
     add_analyze_parser(sub)
     add_sweep_parser(sub)
 
-    p = sub.add_parser("systems", help="list built-in systems with parameters and ranges")
-    p.add_argument("--json", action="store_true", help="as JSON")
+    p = sub.add_parser("systems", help="list built-in systems, or print one system as a system file")
+    p.add_argument("system", nargs="?", default=None,
+                   help="print this system (" + SYSTEM_HELP + ") in the text form with header lines, "
+                        "ready to edit and pass back")
+    add_system_overrides(p)
+    p.add_argument("--json", action="store_true", help="as JSON (with SYSTEM: its SystemSpec JSON)")
     p.set_defaults(func=_cmd_systems)
 
     return parser
