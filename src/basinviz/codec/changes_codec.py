@@ -488,7 +488,7 @@ class ChangesEncoder:
         self.skip_unchanged = skip_unchanged
         self.state = StreamState()
         self._sent: dict = {}  # patch id -> digest of the version the client holds
-        self._cells: dict = {}  # cell id -> 128-bit digest of the version the client holds
+        self._cells = _HeldCells()  # cell id -> 128-bit digest of the version the client holds
 
     def encode(self, change_set, *, return_stats: bool = False):
         cs = change_set
@@ -506,10 +506,8 @@ class ChangesEncoder:
             if ids.size and rem.size:
                 again = np.isin(ids, rem)
                 if again.any():
-                    held = self._cells
                     same = np.zeros(ids.size, bool)
-                    for k in np.flatnonzero(again).tolist():
-                        same[k] = held.get(int(ids[k])) == c_dig[k]
+                    same[again] = self._cells.holds(ids[again], c_dig[again])
                     if same.any():
                         n_cells_skipped = int(same.sum())
                         add_keep = ~same
@@ -522,12 +520,8 @@ class ChangesEncoder:
             for p, d in zip(pids.tolist(), p_dig):
                 self._sent[int(p)] = d
         if c_dig is not None:
-            held = self._cells
-            for cid in np.asarray(cs.removed, np.int64).tolist():
-                held.pop(cid, None)
-            kept = c_dig if add_keep is None else [d for d, k in zip(c_dig, add_keep.tolist()) if k]
-            for cid, d in zip(np.asarray(cs.ids, np.int64).tolist(), kept):
-                held[cid] = d
+            self._cells.drop(np.asarray(cs.removed, np.int64))
+            self._cells.hold(np.asarray(cs.ids, np.int64), c_dig if add_keep is None else c_dig[add_keep])
         if return_stats:
             out[1]["patches_skipped_unchanged"] = int(pids.size - np.asarray(cs.boundary_ids).size)
             out[1]["cells_skipped_unchanged"] = n_cells_skipped
@@ -537,17 +531,60 @@ class ChangesEncoder:
         """Start a fresh stream (e.g. after a client resync): the next message does not continue."""
         self.state = StreamState()
         self._sent = {}
-        self._cells = {}
+        self._cells = _HeldCells()
 
 
-def _cell_digests(cs) -> list:
-    """128-bit content digest (two independent 64-bit hashes) per added cell: kind, labels, triangles."""
+class _HeldCells:
+    """Cell id → 128-bit digest of the version the client holds (numpy hash table + digest rows;
+    a dropped cell keeps its row, marked not held)."""
+
+    def __init__(self):
+        from ..octree.cache import HashTable
+
+        self.index = HashTable(np.int64, -1)
+        self.dig = np.zeros((1024, 2), np.uint64)
+        self.held = np.zeros(1024, bool)
+        self.n = 0
+
+    def holds(self, ids, dig) -> np.ndarray:
+        """Whether the client holds each cell with exactly this digest."""
+        k = self.index.get(ids)
+        ok = k >= 0
+        kk = np.where(ok, k, 0)
+        return ok & self.held[kk] & (self.dig[kk] == dig).all(axis=1)
+
+    def drop(self, ids) -> None:
+        k = self.index.get(ids)
+        self.held[k[k >= 0]] = False
+
+    def hold(self, ids, dig) -> None:
+        if ids.size == 0:
+            return
+        k = self.index.get(ids)
+        new = np.flatnonzero(k < 0)
+        if new.size:
+            uid, first = np.unique(ids[new], return_index=True)
+            rows = self.n + np.arange(uid.size)
+            self.n += uid.size
+            if self.n > self.held.size:
+                cap = max(self.n, 2 * self.held.size)
+                self.dig = np.concatenate([self.dig, np.zeros((cap - self.dig.shape[0], 2), np.uint64)])
+                self.held = np.concatenate([self.held, np.zeros(cap - self.held.size, bool)])
+            self.index.put(uid, rows)
+            k = self.index.get(ids)
+        self.dig[k] = dig  # a repeated id: its last row wins, as a dict's last assignment
+        self.held[k] = True
+
+
+def _cell_digests(cs) -> np.ndarray:
+    """128-bit content digest (two independent 64-bit hashes) per added cell: kind, labels, triangles
+    (``uint64[n, 2]``)."""
     ids = np.asarray(cs.ids, np.int64)
-    if ids.size == 0:
-        return []
     h = np.zeros((ids.size, 2), np.uint64)
+    if ids.size == 0:
+        return h
     _cell_hash_kernel(np.ascontiguousarray(cs.kind, np.uint8), np.ascontiguousarray(cs.labels, np.int16).reshape(-1, 8),
                       np.ascontiguousarray(cs.offsets, np.int64),
                       np.ascontiguousarray(cs.triangles, np.int32).reshape(-1, 9),
                       np.ascontiguousarray(cs.front, np.int16), np.ascontiguousarray(cs.back, np.int16), h)
-    return [(int(a) << 64) | int(b) for a, b in h.tolist()]
+    return h
