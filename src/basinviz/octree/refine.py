@@ -104,6 +104,31 @@ def _collect(level, ox, oy, oz, N, nk, nv):
     return out[:n]
 
 
+@njit(cache=True)
+def _unit_slots(n, alive, org, sh, want):
+    """Live slots whose unit (Morton code of ``org >> sh``) has ``want[unit] >= 0``, in slot order,
+    with that value (the unit's pass level) per slot: one sequential scan, no hash probes."""
+    m = 0
+    for i in range(n):
+        if alive[i]:
+            u = _spread3(np.int64(org[i, 0]) >> sh) | (_spread3(np.int64(org[i, 1]) >> sh) << 1) | (
+                _spread3(np.int64(org[i, 2]) >> sh) << 2)
+            if want[u] >= 0:
+                m += 1
+    out = np.empty(m, np.int64)
+    ps = np.empty(m, np.int64)
+    m = 0
+    for i in range(n):
+        if alive[i]:
+            u = _spread3(np.int64(org[i, 0]) >> sh) | (_spread3(np.int64(org[i, 1]) >> sh) << 1) | (
+                _spread3(np.int64(org[i, 2]) >> sh) << 2)
+            if want[u] >= 0:
+                out[m] = i
+                ps[m] = want[u]
+                m += 1
+    return out, ps
+
+
 @dataclass(frozen=True)
 class RefinerSettings:
     max_level: int
@@ -293,6 +318,17 @@ class Refiner:
         f = self.forest
         return _collect(self.settings.unit_level, o[0], o[1], o[2], self.max_level, f.nodes.keys_arr,
                         f.nodes.vals_arr)
+
+    def _leaves_of_units(self, us, ps):
+        """Leaf slots of units ``us`` and each one's unit pass level (from ``ps``). A few units:
+        their subtrees through the node hash; many: one scan of the slot arrays."""
+        if len(us) <= 8:
+            parts = [self.unit_leaves(int(u)) for u in us]
+            return np.concatenate(parts), np.repeat(ps, [len(x) for x in parts])
+        f = self.forest
+        want = np.full(self.upass.shape[0], -1, np.int64)
+        want[us] = ps
+        return _unit_slots(f.n, f.alive, f.org, np.int64(self.max_level - self.settings.unit_level), want)
 
     @property
     def done(self) -> bool:
@@ -633,11 +669,10 @@ class Refiner:
         N = self.max_level
         us = np.atleast_1d(np.asarray(us, np.int64))
         ps = np.broadcast_to(np.asarray(p, np.int64), us.shape).copy()
-        parts = [self.unit_leaves(int(u)) for u in us]
-        slots = np.concatenate(parts)
+        slots, sp = self._leaves_of_units(us, ps)
         lev = f.lev[slots].astype(np.int64)
         kind = f.kind[slots]
-        cand = (lev <= np.repeat(ps, [len(x) for x in parts])) & (lev < N)
+        cand = (lev <= sp) & (lev < N)
         gen = slots[cand & (kind == 2)]
         binm = cand & (kind == 1)
         binary = slots[binm]
