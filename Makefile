@@ -9,6 +9,7 @@ NODE_STAMP := node_modules/.installed-$(shell cksum package.json | cut -d' ' -f1
 WEB_SRC := $(wildcard src/basinviz/web/src/*.js)
 BUNDLE := src/basinviz/web/static/bundle.js
 WORKER := src/basinviz/web/static/decode_worker.js
+FIGURE := src/basinviz/web/static/figure_bundle.js
 CHROMIUM ?= /usr/bin/chromium
 PY_SRC := $(shell find src/basinviz -name '*.py')
 WARM_STAMP := $(VENV)/.warm
@@ -32,7 +33,11 @@ $(BUNDLE): $(NODE_STAMP) $(WEB_SRC)
 $(WORKER): $(NODE_STAMP) $(WEB_SRC)
 	npx esbuild src/basinviz/web/src/decode_worker.js --bundle --format=esm --minify --sourcemap --outfile=$(WORKER)
 
-setup: $(PY_STAMP) $(BUNDLE) $(WORKER)
+# the one-file figure's client (basinviz/figure.py embeds it): one classic script, no worker file, no source map
+$(FIGURE): $(NODE_STAMP) $(WEB_SRC)
+	npx esbuild src/basinviz/web/src/figure_page.js --bundle --format=iife --minify --legal-comments=none --outfile=$(FIGURE)
+
+setup: $(PY_STAMP) $(BUNDLE) $(WORKER) $(FIGURE)
 
 chromium:
 	@test -x $(CHROMIUM) || (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null)
@@ -55,4 +60,4 @@ bench: setup
 	for b in benchmarks/bench_*.py; do $(PY) $$b || exit 1; done
 
 clean:
-	rm -rf $(VENV) node_modules $(BUNDLE) $(WORKER) .basinviz-cache
+	rm -rf $(VENV) node_modules $(BUNDLE) $(WORKER) $(FIGURE) .basinviz-cache

@@ -375,14 +375,24 @@ def _cmd_compute(args) -> int:
 
 
 def _cmd_export(args) -> int:
-    """Write the current model of a .bvz as PLY/GLB/OBJ (octree-core engineer)."""
+    """Write the current model of a .bvz as PLY/GLB/OBJ, or as a one-file HTML figure (basinviz.figure)."""
     from .mesh import export_mesh
     from .mesh.export import spec_metadata
     from .octree import bvz
     from .octree.export import model_mesh
 
-    _out_kind(args.out, ("ply", "glb", "obj"))
+    kind = _out_kind(args.out, ("ply", "glb", "obj", "html"))
     r = bvz.load(args.file)
+    if kind == "html":
+        from .figure import FigureError, write_figure
+
+        try:
+            n = write_figure(r, args.out)
+        except FigureError as e:
+            raise CliError(str(e)) from None
+        print(f"wrote {args.out}: one-file figure, {n:,} bytes (level {r.max_level}; opens without a server)",
+              file=sys.stderr)
+        return 0
     m = model_mesh(r)
     export_mesh(m, args.out, catalog=r.catalog, metadata=spec_metadata(r.spec, r.catalog))
     print(f"wrote {args.out}: {m.n_faces:,} triangles, {m.n_vertices:,} vertices (level {r.max_level})",
@@ -539,9 +549,10 @@ def build_parser(argv=None) -> argparse.ArgumentParser:
     p.add_argument("--out", default=None, help="FILE.bvz to save the state")
     p.set_defaults(func=_cmd_compute)
 
-    p = sub.add_parser("export", help="write the current model of a .bvz as PLY/GLB/OBJ")
+    p = sub.add_parser("export", help="write the current model of a .bvz as PLY/GLB/OBJ or a one-file HTML figure")
     p.add_argument("file", help="FILE.bvz")
-    p.add_argument("--out", required=True, help="FILE.ply, FILE.glb or FILE.obj")
+    p.add_argument("--out", required=True,
+                   help="FILE.ply, FILE.glb, FILE.obj, or FILE.html (a self-contained figure: opens from disk, no server)")
     p.set_defaults(func=_cmd_export)
 
     p = sub.add_parser("serve", help="serve the web app (§5): one refinement session per browser tab")

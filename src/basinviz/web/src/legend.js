@@ -18,7 +18,8 @@ const LARGE = 0.15;         // volume fraction above which a basin is transparen
 const LARGE_OPACITY = 0.28;
 
 export class Legend {
-  constructor(tbody, onChange) {
+  /** `save(userChoices)`: keeps the user's choices (default: the page URL's state). */
+  constructor(tbody, onChange, { save = (o) => patchState({ legend: o }) } = {}) {
     this.tbody = tbody;
     // rows of drawn regions that are not basins (no volume fraction) go below the basins, in the tfoot
     this.tfoot = tbody.parentElement && tbody.parentElement.createTFoot ? tbody.parentElement.createTFoot() : tbody;
@@ -32,7 +33,7 @@ export class Legend {
     // junction cells, §2.2): they get a row too, so every surface on the screen can be found and hidden
     this.extra = new Set();
     this.renderSoon = false;
-    this.saveSoon = throttle(() => patchState({ legend: this.urlState() }), 250);
+    this.saveSoon = throttle(() => save(this.urlState()), 250);
   }
 
   userChanged() { this.onChange(); this.saveSoon(); }

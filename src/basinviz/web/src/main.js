@@ -1,31 +1,34 @@
-// basinviz client entry: connects one WebSocket session, streams the progressive model (§3.2, §5)
-// into the 3D view, and drives legend, refinement controls, cutting plane and system editor.
-// Decoding and model building run in a module worker (decode_worker.js): this thread hands it every binary
+// basinviz client entry: connects one WebSocket session and feeds what it sends to the viewer (viewer.js: the
+// progressive model (§3.2, §5) in the 3D view, legend, view options, cutting plane); drives the system editor,
+// refinement controls, progress panel, Analysis panel and the URL state.
+// Decoding and model building run in a module worker (decode_worker.js): the viewer hands it every binary
 // frame (transferred) and uploads the per-label Float32Arrays it sends back.
-import { BasinScene } from './scene.js';
 import { AnalysisPanel } from './analysis.js';
-import { Legend } from './legend.js';
-import { composeFigure } from './figure.js';
-import { SlicePanel } from './slice.js';
 import { SystemPanel } from './systems.js';
+import { Viewer, download } from './viewer.js';
 import { unresolvedNotice } from './status.js';
 import { readState, writeState } from './urlstate.js';
 import { $, fmtBytes, fmtInt, throttle, toast } from './util.js';
 
 const state = readState();
-const scene = new BasinScene($('#gl'));
-const legend = new Legend($('#legend tbody'), () => { scene.applyStyle(); refreshSliceImage(); });
-scene.style = (label) => legend.style(label);
-const slice = new SlicePanel($('#slice2d'), legend);
-
 let ws = null, sid = null;
-let lastBuild = 0, bytesReceived = 0, generation = 0, started = false;
 let progress = { level: 0, classified: 0, triangles: 0, done: false };
-let paused = false, limits = null, domainKey = '', figureTitle = '';
+let paused = false, limits = null;
 let rateWindow = [];
 let runKind = null, nAttractors = null, notice = null;
 let dropped = null;  // what was running when the connection dropped ({ level }), until the next 'started'
-const timing = { connected: null, startSent: null, started: null, firstFrame: null, firstSurface: null };
+const timing = { connected: null, startSent: null, started: null };
+
+const viewer = new Viewer({
+  send: (m) => send(m),
+  makeDecoder: () => new Worker(new URL('./decode_worker.js', import.meta.url), { type: 'module' }),
+  toast,
+  state,
+  onViewChange: ({ camera = false } = {}) => (camera ? saveStateSoon() : saveState()),
+  hooks: { started: onStarted, progress: onProgress, catalog: (m) => { nAttractors = m.attractors.length; },
+    drawn: () => updateProgress() },
+});
+const { scene, legend, slice, wk } = viewer;
 
 const systems = new SystemPanel({
   state,
@@ -82,7 +85,7 @@ function connect() {
   ws.onopen = () => { $('#conn').textContent = 'connected'; $('#conn').className = 'pill on'; };
   ws.onclose = () => {
     $('#conn').textContent = 'offline'; $('#conn').className = 'pill off';
-    if (started && !dropped) {
+    if (viewer.started && !dropped) {
       // the server keeps no session across connections: say so instead of silently starting again
       dropped = { level: progress.level || 0, done: !!progress.done };
       toast(`connection to the server lost${dropped.done ? '' : ` at level ${dropped.level}`}; reconnecting…`);
@@ -92,7 +95,7 @@ function connect() {
   };
   ws.onmessage = (ev) => {
     if (typeof ev.data === 'string') onJson(JSON.parse(ev.data));
-    else onBinary(ev.data);
+    else viewer.onBinary(ev.data);
   };
 }
 
@@ -100,169 +103,15 @@ function send(obj) {
   if (ws && ws.readyState === WebSocket.OPEN) ws.send(JSON.stringify(obj));
 }
 
-// Geometry frames are one codec stream per generation (server: codec.ChangesEncoder): each frame
-// continues the decoder state of the previous one, so every binary frame goes, in order, to the worker's one
-// Decoder — none may be skipped except while resyncing. A fresh stream (new Decoder and model in the worker)
-// starts on 'started' (new generation) and on 'reset' (the server resets its encoder before the snapshot).
-// Every worker message names its stream: results of an older stream are dropped here.
-const worker = new Worker(new URL('./decode_worker.js', import.meta.url), { type: 'module' });
-const wk = {
-  stream: 0,          // current stream id (one per 'started' / 'reset')
-  posted: 0,          // seq of the last frame posted (frames are numbered across streams)
-  processed: 0,       // seq of the last frame the worker has processed (any stream)
-  changesSeq: 0,      // seq of the last frame of this stream that changed the model
-  builtSeq: 0,        // seq of the last frame included in the latest model received for this stream
-  drawnSeq: 0,        // ... and drawn
-  needBuild: false,   // build even without new changes (the model was replaced by a reset)
-  inFlight: false,    // a build request is out (at most one)
-  pending: null,      // a model received from the worker, drawn in the next animation frame
-  triangles: 0,       // the worker's decoded model (ahead of what is drawn)
-  stale: 0,           // messages of older streams dropped
-  builds: 0, errors: 0, dead: false,
-  decodeMs: 0, decodeMaxMs: 0, buildMs: 0, buildMaxMs: 0,   // worker time (this page), for the record
-};
-let resyncing = false;
-
-function newStream() {
-  wk.stream++;
-  worker.postMessage({ type: 'stream', stream: wk.stream, generation });
-  wk.changesSeq = wk.builtSeq = wk.drawnSeq = wk.posted;
-  wk.inFlight = false; wk.pending = null; wk.triangles = 0;
-}
-newStream();  // frames before the first 'started' (none are expected) decode as they did with the initial Decoder
-
-function onBinary(buf) {
-  bytesReceived += buf.byteLength;
-  if (resyncing || !wk.stream) return;  // frames before the server's reset refer to the model we dropped
-  worker.postMessage({ type: 'frame', stream: wk.stream, seq: ++wk.posted, buf }, [buf]);
-}
-
-function lostSync(why, { internal = false } = {}) {
-  // a frame the worker cannot decode or apply: ask for the whole model again instead of drawing garbage
-  // (the rest of this stream is useless to the decoder: frames are dropped until the server's 'reset')
-  wk.errors++;
-  const text = `lost sync with the server model (${why}); resynchronising`;
-  if (internal) { console.error(`decode worker: ${why}`); toast(`decode worker error: ${why}; resynchronising`); }
-  else { console.warn(text); toast(text, 'info'); }
-  wk.inFlight = false;
-  if (!resyncing) { resyncing = true; send({ type: 'resync' }); }
-}
-
-worker.onmessage = (ev) => {
-  const m = ev.data;
-  if (m.seq !== undefined && m.type !== 'model') wk.processed = Math.max(wk.processed, m.seq);
-  if (m.stream !== wk.stream) { wk.stale++; return; }
-  switch (m.type) {
-    case 'applied':
-      wk.triangles = m.triangleCount;
-      wk.decodeMs += m.ms; wk.decodeMaxMs = Math.max(wk.decodeMaxMs, m.ms);
-      if (m.building) wk.inFlight = true;  // the worker builds the first surface unasked: a model follows
-      if (m.changes) {
-        wk.changesSeq = m.seq;
-        if (timing.firstFrame === null) timing.firstFrame = performance.now();
-      }
-      break;
-    case 'error':
-      if (m.stack) console.debug(m.stack);
-      lostSync(m.message, { internal: !m.codec });
-      break;
-    case 'model':
-      wk.inFlight = false;
-      if (!m.skipped && !resyncing && (wk.pending === null || m.seq >= wk.pending.seq)) {
-        wk.pending = m; wk.builtSeq = Math.max(wk.builtSeq, m.seq); wk.builds++;
-        wk.buildMs += m.ms; wk.buildMaxMs = Math.max(wk.buildMaxMs, m.ms);
-      }
-      break;
-    default:
-      break;
-  }
-};
-worker.onerror = (ev) => {
-  ev.preventDefault();
-  if (ev.message) {  // an uncaught error inside the worker: its state is unknown, start the stream again
-    lostSync(`${ev.message} (${ev.filename || 'decode_worker.js'}:${ev.lineno || '?'})`, { internal: true });
-    return;
-  }
-  // the worker script did not load (a plain Event): nothing can be decoded, a resync would not help
-  wk.dead = true;
-  const why = 'decode worker failed to load (static/decode_worker.js missing or invalid: run make); no surfaces can be shown';
-  console.error(why);
-  toast(why);
-};
-worker.onmessageerror = () => lostSync('a worker message could not be deserialised', { internal: true });
-
-/** The worker has everything this page posted, and the drawn model includes every change of the stream. */
-function modelSettled() {
-  return !resyncing && !wk.dead && wk.stream > 0 && wk.processed >= wk.posted && !wk.needBuild && !wk.inFlight && wk.pending === null
-    && wk.drawnSeq >= wk.changesSeq;
-}
-
 function onJson(m) {
   switch (m.type) {
     case 'hello':
       sid = m.session; limits = m.limits;
-      legend.setPalette(m.palette);
       $('#inLevel').max = String(limits.max_level);
       if (+$('#inLevel').value > limits.max_level) { $('#inLevel').value = String(limits.max_level); $('#oLevel').textContent = $('#inLevel').value; }
       timing.connected = performance.now();
+      viewer.onJson(m);
       systems.ready.then(() => systems.start());
-      break;
-    case 'started': {
-      generation = m.generation; started = true;
-      if (timing.started === null) timing.started = performance.now();
-      bytesReceived = 0; resyncing = false;
-      newStream(); wk.needBuild = true;
-      scene.clearModel();
-      const key = JSON.stringify([m.system, m.domain]);
-      const first = domainKey === '';
-      scene.setDomain(m.domain, m.max_level, { fit: first ? !state.cam : key !== domainKey, names: m.variables });
-      if (first && state.cam) applyCamera(state.cam);
-      domainKey = key;
-      placeSlice();  // the plane is a fraction of the domain: into this run's box (also when only clipping)
-      legend.reset(m.special);
-      systems.started(m);
-      runKind = m.kind || null; nAttractors = null;
-      if (dropped) {
-        toast(`reconnected: the server computes this view again${dropped.done ? '' : ` (it was at level ${dropped.level})`}; `
-          + 'points classified before are reused from its store', 'info');
-        dropped = null;
-      }
-      $('#sysTitle').textContent = `${m.system} · ${Object.entries(m.params || {}).slice(0, 6).map(([k, v]) => `${k}=${+v.toFixed(4)}`).join(' ')}`;
-      figureTitle = `${m.system} · ${Object.entries(m.params || {}).map(([k, v]) => `${k}=${+v.toFixed(4)}`).join(' ')}`;
-      progress = { level: 0, classified: 0, triangles: 0, done: false };
-      rateWindow = [];
-      slice.clear();
-      setPaused(false, false);
-      if (slice.visible) requestPreview();
-      saveState();
-      break;
-    }
-    case 'reset':
-      if (m.generation !== generation) break;
-      resyncing = false;
-      newStream(); wk.needBuild = true;
-      break;
-    case 'catalog':
-      nAttractors = m.attractors.length;
-      legend.setCatalog(m.attractors);
-      scene.setGlyphs(m.attractors, (id) => legend.color(id));
-      scene.setGlyphsVisible($('#showGlyphs').checked);
-      break;
-    case 'progress':
-      if (m.generation !== undefined && m.generation !== generation) break;
-      progress = m;
-      legend.setFractions(m.fractions || {});
-      updateProgress();
-      break;
-    case 'slice':
-      slice.show(m);
-      scene.setSlice({ axis: m.axis, at: m.at, canvas: slice.canvas, visible: slice.visible });
-      $('#sliceInfo').textContent = m.preview ? `preview from the octree (${m.res}², no new classifications)`
-        : (m.complete ? `full slice ${m.res}² computed` : `computing full slice… rows ${m.rows[1]}/${m.res}`);
-      break;
-    case 'orbit':
-      scene.setOrbit(m.points, legend.color(m.label));
-      toast(`orbit of (${m.start.map(v => v.toFixed(3)).join(', ')}): ${m.points.length} points → ${legend.name(m.label)}`, 'info');
       break;
     case 'state':
       if (m.paused !== undefined) setPaused(m.paused, false);
@@ -274,8 +123,31 @@ function onJson(m) {
       console.info('server error:', m.message);
       break;
     default:
+      viewer.onJson(m);  // started, reset, catalog, progress, slice, orbit
       break;
   }
+}
+
+/** After the viewer took a 'started' (new stream, domain, legend): this page's panels. */
+function onStarted(m) {
+  if (timing.started === null) timing.started = performance.now();
+  systems.started(m);
+  runKind = m.kind || null; nAttractors = null;
+  if (dropped) {
+    toast(`reconnected: the server computes this view again${dropped.done ? '' : ` (it was at level ${dropped.level})`}; `
+      + 'points classified before are reused from its store', 'info');
+    dropped = null;
+  }
+  $('#sysTitle').textContent = `${m.system} · ${Object.entries(m.params || {}).slice(0, 6).map(([k, v]) => `${k}=${+v.toFixed(4)}`).join(' ')}`;
+  progress = { level: 0, classified: 0, triangles: 0, done: false };
+  rateWindow = [];
+  setPaused(false, false);
+  saveState();
+}
+
+function onProgress(m) {
+  progress = m;
+  updateProgress();
 }
 
 function startSystem(msg) {
@@ -284,7 +156,7 @@ function startSystem(msg) {
   analysisParams();
   analysis.started(lastStart);
   send({ ...msg, settings: { ...(msg.settings || {}), ...settingsFromUi() },
-    view: started || !state.cam ? scene.viewDir() : camDir(state.cam) });
+    view: viewer.started || !state.cam ? scene.viewDir() : camDir(state.cam) });
 }
 
 /** View direction of a URL camera [px, py, pz, tx, ty, tz] (before the domain, and so the camera, is set). */
@@ -303,10 +175,11 @@ function updateProgress() {
   $('#sLevel').textContent = `${progress.level} / ${progress.max_level ?? '–'}`;
   $('#sClass').textContent = `${fmtInt(progress.classified)}${progress.reused ? ` (${fmtInt(progress.reused)} from store)` : ''}`;
   $('#sTri').textContent = fmtInt(wk.triangles);
+  const bytesReceived = viewer.bytesReceived;
   $('#sBytes').textContent = `${fmtBytes(bytesReceived)}${wk.triangles ? ` · ${(bytesReceived / wk.triangles).toFixed(2)} B/tri` : ''}`;
   $('#sRate').textContent = progress.done ? '–' : `${fmtInt(Math.max(0, rate))} points/s`;
   // honest status: more than 1 % unresolved is said beside the state, "done" never alone then
-  notice = started ? unresolvedNotice({ fractions: progress.fractions, kind: runKind, attractors: nAttractors,
+  notice = viewer.started ? unresolvedNotice({ fractions: progress.fractions, kind: runKind, attractors: nAttractors,
     classifier: systems.classifierSettings() }) : null;
   const what = progress.done ? 'done' : (paused ? 'paused'
     : (wk.triangles ? 'refining' : 'preparing (compiling, seeding attractors)…'));
@@ -346,90 +219,18 @@ for (const [inp, out, key, fmt] of sliders) {
   el.addEventListener('change', () => { send({ type: 'settings', ...settingsFromUi() }); saveState(); });
 }
 
-// ----------------------------------------------------------------- slices
-const requestPreview = throttle(() => {
-  if (!started) return;
-  send({ type: 'slice_preview', axis: +$('#sliceAxis').value, at: +$('#inSlice').value, res: 256 });
-}, 80);
-function refreshSliceImage() { slice.redraw(); if (slice.last) scene.setSlice({ axis: slice.last.axis, at: slice.last.at, canvas: slice.canvas, visible: slice.visible }); }
-/** The cutting / clip plane and its readout (a domain coordinate) from the controls. */
-function placeSlice() {
-  $('#oSlice').textContent = sliceCoord().toFixed(4);
-  const axis = +$('#sliceAxis').value, names = scene.names || ['x', 'y', 'z'], [lo, hi] = scene.domain;
-  [...$('#sliceAxis').options].forEach((o, k) => { o.textContent = names[k]; });
-  $('#sliceName').textContent = names[axis];
-  $('#sliceRange').textContent = `in [${+lo[axis].toPrecision(4)}, ${+hi[axis].toPrecision(4)}]`;
-  if (document.activeElement !== $('#numSlice')) { $('#numSlice').value = String(+sliceCoord().toPrecision(6)); $('#numSlice').classList.remove('bad'); }
-  slice.setFrame({ names, domain: scene.domain, axis });
-  scene.setSlice({ axis: +$('#sliceAxis').value, at: +$('#inSlice').value, canvas: slice.canvas, visible: slice.visible });
-}
-function sliceChanged() {
-  placeSlice();
-  // a full slice of this very plane stays (ticking 'show' or 'clip' does not replace it by a preview)
-  if (!slice.isFullAt(+$('#sliceAxis').value, +$('#inSlice').value)) {
-    if (slice.visible && !slice.last) slice.clear({ waiting: true });
-    requestPreview();
-  }
-  saveState();
-}
-/** The number box: an exact position (domain coordinate); outside the domain it is refused and says so. */
-$('#numSlice').addEventListener('change', () => {
-  const box = $('#numSlice'), a = +$('#sliceAxis').value, [lo, hi] = scene.domain, v = Number(box.value);
-  const name = (scene.names || ['x', 'y', 'z'])[a];
-  if (box.value.trim() === '' || !Number.isFinite(v) || v < lo[a] || v > hi[a]) {
-    box.classList.add('bad');
-    toast(`${name} = ${box.value || '(empty)'} is outside the domain [${lo[a]}, ${hi[a]}]; the plane stays at ${+sliceCoord().toPrecision(6)}`);
-    return;
-  }
-  box.classList.remove('bad');
-  $('#inSlice').value = String((v - lo[a]) / (hi[a] - lo[a]));
-  sliceChanged();
-  box.blur();
-});
-function sliceCoord() {
-  const a = +$('#sliceAxis').value, [lo, hi] = scene.domain;
-  return lo[a] + (+$('#inSlice').value) * (hi[a] - lo[a]);
-}
-if (state.slice) {
-  $('#sliceAxis').value = String(state.slice.axis); $('#inSlice').value = String(state.slice.at);
-  $('#sliceOn').checked = !!state.slice.on; $('#clipOn').checked = !!state.slice.clip;
-  if (state.slice.caps !== undefined) $('#capsOn').checked = !!state.slice.caps;
-  if (state.slice.res) $('#sliceRes').value = String(state.slice.res);
-}
-if (state.glyphs !== undefined) $('#showGlyphs').checked = !!state.glyphs;
-slice.visible = $('#sliceOn').checked;
-scene.setClip($('#clipOn').checked);
-scene.setCaps($('#capsOn').checked);
-$('#inSlice').addEventListener('input', sliceChanged);
-$('#sliceAxis').addEventListener('change', sliceChanged);
-$('#sliceOn').addEventListener('change', () => { slice.visible = $('#sliceOn').checked; sliceChanged(); });
-$('#clipOn').addEventListener('change', () => { scene.setClip($('#clipOn').checked); sliceChanged(); });
-$('#capsOn').addEventListener('change', () => { scene.setCaps($('#capsOn').checked); saveState(); });
+// ----------------------------------------------------------------- slices (the viewer holds the plane and its preview)
 $('#btnFullSlice').addEventListener('click', () => {
   send({ type: 'slice_full', axis: +$('#sliceAxis').value, at: +$('#inSlice').value, res: +$('#sliceRes').value });
   $('#sliceInfo').textContent = 'computing full slice…';
 });
-$('#btnSlicePng').addEventListener('click', () => download(slice.canvas.toDataURL('image/png'), 'basinviz-slice.png'));
-slice.onPick = (p) => send({ type: 'pick', point: p, steps: 600 });
-setInterval(() => { if (slice.visible && started && !progress.done && !paused && (!slice.last || slice.last.preview)) requestPreview(); }, 1500);
-
-// ----------------------------------------------------------------- view options, actions
-$('#boundaryMode').value = state.boundary || 'on';
-scene.setBoundaryMode($('#boundaryMode').value);
-$('#boundaryMode').addEventListener('change', () => { scene.setBoundaryMode($('#boundaryMode').value); saveState(); });
-if (state.axes !== undefined) $('#showAxes').checked = !!state.axes;
-scene.setAxesVisible($('#showAxes').checked);
-$('#showGlyphs').addEventListener('change', () => { scene.setGlyphsVisible($('#showGlyphs').checked); saveState(); });
-$('#showAxes').addEventListener('change', () => { scene.setAxesVisible($('#showAxes').checked); saveState(); });
 $('#sliceRes').addEventListener('change', saveState);
+setInterval(() => {
+  if (slice.visible && viewer.started && !progress.done && !paused && (!slice.last || slice.last.preview)) viewer.requestPreview();
+}, 1500);
+
+// ----------------------------------------------------------------- actions
 $('#btnPause').addEventListener('click', () => setPaused(!paused));
-$('#btnShot').addEventListener('click', () => { scene.render(); download(scene.canvas.toDataURL('image/png'), 'basinviz.png'); });
-$('#btnFigure').addEventListener('click', () => {
-  const [width, height] = $('#figSize').value.split('x').map(Number);
-  const fig = composeFigure({ width, height, title: figureTitle || $('#sysTitle').textContent, rows: legend.figureRows(),
-    renderView: (w, h) => scene.renderImage(w, h) });
-  download(fig.toDataURL('image/png'), 'basinviz-figure.png');
-});
 $('#btnGlb').addEventListener('click', () => sid && download(`/api/session/${sid}/model.glb`, 'basinviz.glb'));
 $('#btnPly').addEventListener('click', () => sid && download(`/api/session/${sid}/model.ply`, 'basinviz.ply'));
 $('#btnLink').addEventListener('click', async () => {
@@ -437,75 +238,19 @@ $('#btnLink').addEventListener('click', async () => {
   try { await navigator.clipboard.writeText(location.href); toast('link copied', 'info'); } catch { toast(location.href, 'info'); }
 });
 
-function download(href, name) {
-  const a = document.createElement('a');
-  a.href = href; a.download = name;
-  document.body.appendChild(a); a.click(); a.remove();
-}
-
-// click (not drag) on a surface -> orbit of that point
-let down = null;
-scene.canvas.addEventListener('pointerdown', (e) => { down = [e.clientX, e.clientY]; });
-scene.canvas.addEventListener('pointerup', (e) => {
-  if (!down || Math.hypot(e.clientX - down[0], e.clientY - down[1]) > 4 || e.button !== 0) return;
-  const p = scene.pick(e.clientX, e.clientY);
-  if (p) send({ type: 'pick', point: p, steps: 600 });
-});
-
-// camera -> selective refinement follows the view (§3.2); camera goes into the URL
-const sendView = throttle(() => send({ type: 'view', dir: scene.viewDir() }), 250);
-scene.controls.addEventListener('change', () => { sendView(); saveStateSoon(); });
-
-function applyCamera(c) {
-  scene.camera.position.set(c[0], c[1], c[2]);
-  scene.controls.target.set(c[3], c[4], c[5]);
-  scene.controls.update();
-}
-
 // ----------------------------------------------------------------- URL state
 function saveState() {
-  const p = scene.camera.position, t = scene.controls.target;
   writeState({
     ...systems.urlState(),
     settings: settingsFromUi(),
-    cam: [p.x, p.y, p.z, t.x, t.y, t.z].map(v => +v.toFixed(4)),
-    slice: { axis: +$('#sliceAxis').value, at: +$('#inSlice').value, on: $('#sliceOn').checked ? 1 : 0, clip: $('#clipOn').checked ? 1 : 0,
-      caps: $('#capsOn').checked ? 1 : 0, res: +$('#sliceRes').value },
-    boundary: $('#boundaryMode').value,
-    glyphs: $('#showGlyphs').checked ? 1 : 0,
-    axes: $('#showAxes').checked ? 1 : 0,
-    legend: legend.urlState(),
+    ...viewer.viewState(),
   });
 }
 const saveStateSoon = throttle(saveState, 500);
-if (state.legend) legend.restore(state.legend);
-
-// ----------------------------------------------------------------- render loop
-function frame(now) {
-  // ask the worker for the model's label groups (at most one build in flight, throttled as the model grows)
-  const dirty = wk.needBuild || wk.changesSeq > wk.builtSeq;
-  if (dirty && !wk.inFlight && !resyncing && now - lastBuild > Math.min(600, 60 + wk.triangles / 4000)) {
-    lastBuild = now; wk.inFlight = true; wk.needBuild = false;
-    worker.postMessage({ type: 'build', stream: wk.stream });
-  }
-  const m = wk.pending;
-  if (m) {
-    wk.pending = null;
-    scene.setModel(m);
-    wk.drawnSeq = m.seq;
-    if (timing.firstSurface === null && scene.triangles > 0) timing.firstSurface = performance.now();
-    updateProgress();
-  }
-  scene.frame(now);
-  requestAnimationFrame(frame);
-}
-requestAnimationFrame(frame);
 
 // ----------------------------------------------------------------- automation hook
 window.basinviz = {
-  stats: () => ({ triangles: wk.triangles, bytesReceived, level: progress.level || 0,
-    classified: progress.classified || 0, done: !!progress.done && modelSettled(), generation, drawn: scene.triangles,
-    decoder: 'worker' }),
+  stats: () => ({ ...viewer.stats(), decoder: 'worker' }),
   /** The decode worker's bookkeeping (stream, frame seqs, builds, stale messages dropped, errors). */
   worker: () => ({ ...wk, pending: wk.pending !== null }),
   session: () => sid,
@@ -513,8 +258,12 @@ window.basinviz = {
   socket: () => ws,
   /** The unresolved-share notice shown beside the status, or null. */
   notice: () => notice,
-  timing: () => ({ ...timing, firstSurfaceMs: timing.firstSurface && timing.connected ? timing.firstSurface - timing.connected : null }),
+  timing: () => {
+    const t = { ...timing, ...viewer.timing };
+    return { ...t, firstSurfaceMs: t.firstSurface && t.connected ? t.firstSurface - t.connected : null };
+  },
   scene,
+  viewer,
   analysis,
   send,
 };

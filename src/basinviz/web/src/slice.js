@@ -1,8 +1,9 @@
 // The 2D cutting-plane panel (§4): label image from the octree preview or the full slice;
 // clicking a pixel asks for the orbit of that point.
 export class SlicePanel {
-  constructor(canvas, legend) {
+  constructor(canvas, legend, { root = document } = {}) {
     this.canvas = canvas;
+    this.root = root;  // where the axis labels (#sliceU, …) are looked up
     this.ctx = canvas.getContext('2d');
     this.legend = legend;
     this.last = null;
@@ -45,19 +46,24 @@ export class SlicePanel {
     const [lo, hi] = domain;
     const [u, v] = [0, 1, 2].filter((a) => a !== axis);
     const fmt = (x) => String(+x.toPrecision(4));
-    const el = (id) => document.getElementById(id);
+    const el = (id) => this.root.querySelector(`#${id}`);
     el('sliceU').textContent = `${names[u]} →`;
     el('sliceULo').textContent = fmt(lo[u]);
     el('sliceUHi').textContent = fmt(hi[u]);
     el('sliceV').textContent = `${fmt(lo[v])}   ${names[v]} →   ${fmt(hi[v])}`;
   }
 
-  /** m: {axis, at, res, labels (base64 int16, rows = second in-plane axis, row 0 at the bottom), domain, preview} */
+  /** m: {axis, at, res, labels (base64 int16 or an Int16Array, rows = second in-plane axis, row 0 at the bottom),
+   *  domain, preview} */
   show(m) {
-    const raw = atob(m.labels);
-    const bytes = new Uint8Array(raw.length);
-    for (let i = 0; i < raw.length; i++) bytes[i] = raw.charCodeAt(i);
-    this.last = { ...m, labels: new Int16Array(bytes.buffer) };
+    let labels = m.labels;
+    if (typeof labels === 'string') {
+      const raw = atob(labels);
+      const bytes = new Uint8Array(raw.length);
+      for (let i = 0; i < raw.length; i++) bytes[i] = raw.charCodeAt(i);
+      labels = new Int16Array(bytes.buffer);
+    }
+    this.last = { ...m, labels };
     this.redraw();
   }
 
