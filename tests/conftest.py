@@ -22,6 +22,7 @@ if "BASINVIZ_PATTERN_CACHE" not in os.environ:
     os.environ["BASINVIZ_PATTERN_CACHE"] = tempfile.mkdtemp(prefix="basinviz-test-patterns-")
     atexit.register(shutil.rmtree, os.environ["BASINVIZ_PATTERN_CACHE"], ignore_errors=True)
 BUNDLE = ROOT / "src" / "basinviz" / "web" / "static" / "bundle.js"
+FIGURE_BUNDLE = BUNDLE.with_name("figure_bundle.js")
 CHROMIUM = os.environ.get("BASINVIZ_CHROMIUM", "/usr/bin/chromium")
 
 
@@ -108,12 +109,15 @@ def server(tmp_path_factory):
 
 @pytest.fixture(scope="session")
 def bundle():
-    """The esbuild bundles, main and decode worker (built here when missing or stale, as the Makefile does)."""
+    """The esbuild bundles — main, decode worker, one-file figure — built here when missing or stale, as the
+    Makefile does."""
     src = BUNDLE.parent.parent / "src"
-    for entry, out in (("main.js", BUNDLE), ("decode_worker.js", BUNDLE.with_name("decode_worker.js"))):
+    esm = ["--format=esm", "--minify", "--sourcemap"]
+    for entry, out, opts in (("main.js", BUNDLE, esm), ("decode_worker.js", BUNDLE.with_name("decode_worker.js"), esm),
+                             ("figure_page.js", FIGURE_BUNDLE, ["--format=iife", "--minify", "--legal-comments=none"])):
         if not out.exists() or any(p.stat().st_mtime > out.stat().st_mtime for p in src.glob("*.js")):
-            subprocess.run(["npx", "esbuild", f"src/basinviz/web/src/{entry}", "--bundle", "--format=esm", "--minify",
-                            "--sourcemap", f"--outfile={out.relative_to(ROOT)}"], cwd=ROOT, check=True)
+            subprocess.run(["npx", "esbuild", f"src/basinviz/web/src/{entry}", "--bundle", *opts,
+                            f"--outfile={out.relative_to(ROOT)}"], cwd=ROOT, check=True)
     return BUNDLE
 
 

@@ -52,7 +52,13 @@ def session_messages(refiner) -> list[dict]:
     if not r.initialized:
         raise FigureError("nothing to show: the model has not been computed (no refinement step yet)")
     spec, N = r.spec, r.max_level
-    cs = r.full_changeset()
+    steps, emitted = r.steps, r.emitted.copy()
+    try:  # a live session's refiner goes on as if nothing happened: its step count and emitted cells stay
+        cs = r.full_changeset()
+    finally:
+        r.steps = steps
+        if r.emitted.shape == emitted.shape:
+            r.emitted[:] = emitted
     cs = dataclasses.replace(cs, removed=np.zeros(0, np.int64))  # a fresh stream: nothing to remove
     frames = [encode_tables(), ChangesEncoder(max_level=N).encode(cs)]
     triangles = int(cs.triangles.shape[0] + cs.boundary_triangles.shape[0])
@@ -76,16 +82,45 @@ def _title(spec) -> str:
     return f"{spec.name} · " + " ".join(f"{k}={float(v):.4g}" for k, v in spec.param_values.items())
 
 
+VIEW_KEYS = {"cam", "slice", "boundary", "glyphs", "axes", "legend"}
+MAX_VIEW_BYTES = 65536
+
+
+def check_view(view) -> dict:
+    """A view state (``viewer.js`` ``viewState()``: cam, slice, boundary, glyphs, axes, legend) or a
+    :class:`ValueError` naming what is wrong."""
+    if view is None:
+        return {}
+    if not isinstance(view, dict):
+        raise ValueError(f"view must be an object, got {type(view).__name__}")
+    unknown = sorted(set(view) - VIEW_KEYS)
+    if unknown:
+        raise ValueError(f"view: unknown field(s) {', '.join(unknown)}; known: {', '.join(sorted(VIEW_KEYS))}")
+    try:
+        n = len(json.dumps(view, allow_nan=False))
+    except (TypeError, ValueError) as e:
+        raise ValueError(f"view: not plain finite JSON ({e})") from None
+    if n > MAX_VIEW_BYTES:
+        raise ValueError(f"view: {n} bytes, more than {MAX_VIEW_BYTES}")
+    cam = view.get("cam")
+    if cam is not None and (not isinstance(cam, list) or len(cam) != 6
+                            or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in cam)):
+        raise ValueError("view.cam must be 6 numbers [px, py, pz, tx, ty, tz]")
+    return dict(view)
+
+
 def figure_data(refiner, *, view: dict | None = None) -> dict:
     """The JSON the page reads: messages, preview data, view state, title."""
     from .octree.preview_data import preview_data
+
+    view = check_view(view)
 
     pd = preview_data(refiner.forest)
     return {"format": "basinviz-figure", "version": 1, "title": _title(refiner.spec),
             "messages": session_messages(refiner),
             "preview": {"levels": base64.b64encode(pd["levels"]).decode("ascii"),
                         "samples": base64.b64encode(pd["samples"]).decode("ascii")},
-            "settings": refiner.settings.to_dict(), "view": dict(view or {})}
+            "settings": refiner.settings.to_dict(), "view": view}
 
 
 _LOADER = """(async () => {

@@ -13,7 +13,7 @@ from pathlib import Path
 from urllib.parse import parse_qs
 
 import numpy as np
-from fastapi import FastAPI, HTTPException, WebSocket
+from fastapi import FastAPI, HTTPException, Request, WebSocket
 from fastapi.responses import FileResponse, JSONResponse, Response
 from fastapi.staticfiles import StaticFiles
 
@@ -158,6 +158,34 @@ def create_app(*, data_dir: str | os.PathLike | None = None, token: str | None =
         name = f"{s.engine.describe()['system']}.{fmt}"
         mt = "model/gltf-binary" if fmt == "glb" else "application/octet-stream"
         return Response(data, media_type=mt, headers={"content-disposition": content_disposition(name)})
+
+    @app.post("/api/session/{sid}/figure.html")
+    async def save_figure(sid: str, request: Request):
+        """The one-file figure (basinviz.figure) of the session's current model; body: {"view": viewState}."""
+        from ..figure import FigureError, check_view, figure_html
+
+        s = _session(sid)
+        raw = await request.body()
+        if len(raw) > 2 * 65536:
+            raise HTTPException(413, "figure request body too large")
+        try:
+            body = json.loads(raw) if raw.strip() else {}
+            if not isinstance(body, dict):
+                raise ValueError("the body must be a JSON object {\"view\": …}")
+            view = check_view(body.get("view"))
+        except ValueError as e:
+            raise HTTPException(400, f"bad figure request: {e}") from None
+
+        def build():
+            with s.engine_lock:
+                return figure_html(s.engine.refiner, view=view)
+        try:
+            page = await asyncio.get_running_loop().run_in_executor(pool, build)
+        except FigureError as e:
+            raise HTTPException(409, str(e)) from None
+        name = f"{s.engine.describe()['system']}-figure.html"
+        return Response(page, media_type="text/html; charset=utf-8",
+                        headers={"content-disposition": content_disposition(name)})
 
     @app.get("/api/session/{sid}/slice.{fmt}")
     def export_slice(sid: str, fmt: str):

@@ -233,6 +233,25 @@ setInterval(() => {
 $('#btnPause').addEventListener('click', () => setPaused(!paused));
 $('#btnGlb').addEventListener('click', () => sid && download(`/api/session/${sid}/model.glb`, 'basinviz.glb'));
 $('#btnPly').addEventListener('click', () => sid && download(`/api/session/${sid}/model.ply`, 'basinviz.ply'));
+$('#btnSaveFigure').addEventListener('click', async () => {
+  // the server builds the one-file figure (basinviz/figure.py) from this session's model and the view here
+  if (!sid || !viewer.started) { toast('nothing to save yet: start a system first'); return; }
+  const btn = $('#btnSaveFigure');
+  btn.disabled = true;
+  try {
+    const r = await fetch(`/api/session/${sid}/figure.html`, { method: 'POST', headers: { 'content-type': 'application/json' },
+      body: JSON.stringify({ view: viewer.viewState() }) });
+    if (!r.ok) throw new Error(((await r.json().catch(() => ({}))).detail) || `HTTP ${r.status}`);
+    const url = URL.createObjectURL(await r.blob());
+    download(url, `${(lastStart && (lastStart.system || (lastStart.custom && lastStart.custom.name))) || 'basinviz'}-figure.html`);
+    setTimeout(() => URL.revokeObjectURL(url), 10000);
+    toast('figure saved: one HTML file, opens without a server', 'info');
+  } catch (e) {
+    toast(`could not save the figure: ${e.message}`);
+  } finally {
+    btn.disabled = false;
+  }
+});
 $('#btnLink').addEventListener('click', async () => {
   saveState();
   try { await navigator.clipboard.writeText(location.href); toast('link copied', 'info'); } catch { toast(location.href, 'info'); }

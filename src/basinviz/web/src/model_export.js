@@ -37,12 +37,12 @@ export function modelPly(scene, { colorOf }) {
   const n = groups.reduce((s, g) => s + g.geometry.getAttribute('position').count, 0);
   const pos = new Float32Array(3 * n), col = new Float32Array(3 * n);
   let k = 0;
+  const c = new THREE.Color();
   for (const g of groups) {
     const p = g.geometry.getAttribute('position');
     pos.set(p.array, 3 * k);
-    const h = g.color.replace('#', '');  // sRGB bytes as they are (no colour management)
-    const c = [0, 2, 4].map((o) => parseInt(h.slice(o, o + 2), 16) / 255);
-    for (let i = 0; i < p.count; i++) col.set(c, 3 * (k + i));
+    c.set(g.color);  // into three's working (linear) space: the exporter writes the palette's sRGB bytes back
+    for (let i = 0; i < p.count; i++) { col[3 * (k + i)] = c.r; col[3 * (k + i) + 1] = c.g; col[3 * (k + i) + 2] = c.b; }
     k += p.count;
   }
   const geo = new THREE.BufferGeometry();
