@@ -2,6 +2,7 @@
 figure.html`` and by the web app's "Save figure", opened from a file:// URL with no server, in Debian's chromium."""
 from __future__ import annotations
 
+import base64
 import io
 import json
 
@@ -38,9 +39,15 @@ def open_figure(pg, html):
     return pg.evaluate("window.basinviz.stats()")
 
 
+def canvas_pixels(pg, expr) -> np.ndarray:
+    """The pixels of a canvas (read back in the page: no wait for the compositor on a loaded machine)."""
+    url = pg.evaluate(f"({expr}).toDataURL('image/png')")
+    return np.asarray(Image.open(io.BytesIO(base64.b64decode(url.split(",", 1)[1]))).convert("RGB"), np.int16)
+
+
 def view_pixels(pg) -> np.ndarray:
     pg.evaluate("window.basinviz.scene.render()")
-    return np.asarray(Image.open(io.BytesIO(pg.locator("#gl").screenshot())).convert("RGB"), np.int16)
+    return canvas_pixels(pg, "window.basinviz.scene.canvas")
 
 
 def lit(img) -> int:
@@ -110,7 +117,7 @@ def test_cli_figure_opens_from_disk_without_a_server_and_its_controls_work(brows
         got = np.asarray(last["labels"], np.int16).reshape(want.shape)
         assert last["axis"] == 2 and abs(last["at"] - (0.65 + 0.5) / 2.3) < 1e-9
         assert np.array_equal(got, want)
-        img = np.asarray(Image.open(io.BytesIO(pg.locator("#slice2d").screenshot())).convert("RGB"))
+        img = canvas_pixels(pg, "document.querySelector('#slice2d')")
         cols = {tuple(c) for c in img.reshape(-1, 3)[:: 7].tolist()}
         for L in np.unique(want).tolist():
             hexc = pg.evaluate(f"window.basinviz.viewer.legend.color({L})").lstrip("#")

@@ -16,17 +16,22 @@ function start() {
   document.body.insertAdjacentHTML('beforeend', viewerMarkup({ title: data.title || '' }));
   const toast = rootToast(document);
   const started = data.messages.find((m) => m.type === 'started');
-  let octree = null;  // built on the first preview request
-  const previewReady = (async () => {
-    const [levels, samples] = await Promise.all([inflate(b64bytes(data.preview.levels)), inflate(b64bytes(data.preview.samples))]);
-    octree = new OctreePreview({ levels, samples, maxLevel: started.max_level, domain: started.domain });
-    return octree;
-  })();
-  previewReady.catch((e) => { console.error(`preview data: ${e.message}`); toast(`the stored preview data cannot be read: ${e.message}`); });
+  let octree = null, building = null;  // built on the first preview request (a level-8 model: a second or more)
+  const previewReady = () => {
+    if (!building) {
+      building = (async () => {
+        const [levels, samples] = await Promise.all([inflate(b64bytes(data.preview.levels)), inflate(b64bytes(data.preview.samples))]);
+        octree = new OctreePreview({ levels, samples, maxLevel: started.max_level, domain: started.domain });
+        return octree;
+      })();
+      building.catch((e) => { console.error(`preview data: ${e.message}`); toast(`the stored preview data cannot be read: ${e.message}`); });
+    }
+    return building;
+  };
 
   const send = (m) => {
     if (m.type === 'slice_preview') {
-      previewReady.then((o) => {
+      previewReady().then((o) => {
         const labels = o.slice(m.axis, m.at, m.res);
         viewer.onJson({ type: 'slice', axis: m.axis, at: m.at, res: m.res, preview: true, domain: started.domain, labels });
       }, () => {});
@@ -60,7 +65,7 @@ function start() {
     stats: () => ({ ...viewer.stats(), decoder: 'inline' }),
     viewer,
     scene: viewer.scene,
-    preview: () => previewReady,
+    preview: () => previewReady(),
     previewSlice: (axis, at, res) => Array.from(octree.slice(axis, at, res)),
     glb: () => modelGlb(viewer.scene, opts),
     ply: () => modelPly(viewer.scene, opts),

@@ -89,15 +89,24 @@ export class OctreePreview {
       M += 2 ** (3 * (N - L));
     }
     if (M !== total) throw new Error('preview data: the leaves do not tile the domain');
-    // sample labels, first met in leaf order
-    this.samples = new PointHash(samples.length);
+    // sample labels, first met in leaf order (the loops of eachSample, inlined: this runs once per point visit)
+    const H = new PointHash(samples.length);
+    this.samples = H;
+    const org = this.org, keys = H.keys, vals = H.vals;
     let k = 0;
-    this.eachSample((x, y, z) => {
-      if (!this.samples.add(x, y, z, 0)) return;  // met before
-      if (k >= samples.length) throw new Error('preview data: fewer sample labels than sample points');
-      const v = samples[k++];
-      this.samples.vals[this.samples.slot(x, y, z, x * 17179869184 + y * 131072 + z)] = v === ABSENT ? -32768 : v - 4;
-    });
+    for (let i = 0; i < n; i++) {
+      const s = 2 ** (N - levels[i]), h = s > 1 ? s / 2 : s, m = s > 1 ? 3 : 2;
+      const ox = org[3 * i], oy = org[3 * i + 1], oz = org[3 * i + 2];
+      for (let a = 0; a < m; a++) for (let b = 0; b < m; b++) for (let c = 0; c < m; c++) {
+        if (s > 1 && a === 1 && b === 1 && c === 1) continue;
+        const x = ox + a * h, y = oy + b * h, z = oz + c * h, key = x * 17179869184 + y * 131072 + z;
+        const slot = H.slot(x, y, z, key);
+        if (keys[slot] === key) continue;  // met before
+        if (k >= samples.length) throw new Error('preview data: fewer sample labels than sample points');
+        const v = samples[k++];
+        keys[slot] = key; vals[slot] = v === ABSENT ? -32768 : v - 4;
+      }
+    }
     if (k !== samples.length) throw new Error('preview data: more sample labels than sample points');
   }
 
