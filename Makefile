@@ -10,6 +10,7 @@ WEB_SRC := $(wildcard src/basinviz/web/src/*.js)
 BUNDLE := src/basinviz/web/static/bundle.js
 WORKER := src/basinviz/web/static/decode_worker.js
 FIGURE := src/basinviz/web/static/figure_bundle.js
+WIDGET := src/basinviz/web/static/widget_bundle.js
 CHROMIUM ?= /usr/bin/chromium
 PY_SRC := $(shell find src/basinviz -name '*.py')
 WARM_STAMP := $(VENV)/.warm
@@ -37,7 +38,11 @@ $(WORKER): $(NODE_STAMP) $(WEB_SRC)
 $(FIGURE): $(NODE_STAMP) $(WEB_SRC)
 	npx esbuild src/basinviz/web/src/figure_page.js --bundle --format=iife --minify --legal-comments=none --outfile=$(FIGURE)
 
-setup: $(PY_STAMP) $(BUNDLE) $(WORKER) $(FIGURE)
+# the notebook widget's client (basinviz/widget.py, anywidget ESM)
+$(WIDGET): $(NODE_STAMP) $(WEB_SRC)
+	npx esbuild src/basinviz/web/src/widget_page.js --bundle --format=esm --minify --legal-comments=none --outfile=$(WIDGET)
+
+setup: $(PY_STAMP) $(BUNDLE) $(WORKER) $(FIGURE) $(WIDGET)
 
 chromium:
 	@test -x $(CHROMIUM) || (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null)
@@ -60,4 +65,4 @@ bench: setup
 	for b in benchmarks/bench_*.py; do $(PY) $$b || exit 1; done
 
 clean:
-	rm -rf $(VENV) node_modules $(BUNDLE) $(WORKER) $(FIGURE) .basinviz-cache
+	rm -rf $(VENV) node_modules $(BUNDLE) $(WORKER) $(FIGURE) $(WIDGET) .basinviz-cache

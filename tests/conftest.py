@@ -109,12 +109,13 @@ def server(tmp_path_factory):
 
 @pytest.fixture(scope="session")
 def bundle():
-    """The esbuild bundles — main, decode worker, one-file figure — built here when missing or stale, as the
+    """The esbuild bundles — main, decode worker, one-file figure, notebook widget — built here when missing or stale, as the
     Makefile does."""
     src = BUNDLE.parent.parent / "src"
     esm = ["--format=esm", "--minify", "--sourcemap"]
     for entry, out, opts in (("main.js", BUNDLE, esm), ("decode_worker.js", BUNDLE.with_name("decode_worker.js"), esm),
-                             ("figure_page.js", FIGURE_BUNDLE, ["--format=iife", "--minify", "--legal-comments=none"])):
+                             ("figure_page.js", FIGURE_BUNDLE, ["--format=iife", "--minify", "--legal-comments=none"]),
+                             ("widget_page.js", BUNDLE.with_name("widget_bundle.js"), ["--format=esm", "--minify", "--legal-comments=none"])):
         if not out.exists() or any(p.stat().st_mtime > out.stat().st_mtime for p in src.glob("*.js")):
             subprocess.run(["npx", "esbuild", f"src/basinviz/web/src/{entry}", "--bundle", *opts,
                             f"--outfile={out.relative_to(ROOT)}"], cwd=ROOT, check=True)

@@ -95,7 +95,9 @@ def numba_threads(n: int | None):
 
 
 class RefinerEngine:
-    def __init__(self, spec, *, settings: dict, store=None, cancel: threading.Event | None = None, executor=None):
+    def __init__(self, spec, *, settings: dict, store=None, cancel: threading.Event | None = None, executor=None,
+                 refiner=None):
+        """``refiner``: continue this refiner (a reopened ``.bvz``) instead of building one."""
         from ..classify import AttractorCatalog
 
         self.spec = spec
@@ -120,8 +122,10 @@ class RefinerEngine:
         self._complete = 0  # frames up to the one holding the final change set (0: not done yet)
         self._keep_lock = threading.Lock()
         self.triangles = 0
-        restored = self._restore(executor) if ds is not None and catalog is not None else None
-        if restored is not None:
+        restored = self._restore(executor) if ds is not None and catalog is not None and refiner is None else None
+        if refiner is not None:
+            self.refiner = refiner
+        elif restored is not None:
             self.refiner = restored
         else:
             Refiner = _refiner_class()

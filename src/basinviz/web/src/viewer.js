@@ -71,8 +71,17 @@ export class Viewer {
       if (!this.started) return;
       this.send({ type: 'slice_preview', axis: +$('#sliceAxis').value, at: +$('#inSlice').value, res: 256 });
     }, 80);
-    const loop = (now) => { this.frame(now); requestAnimationFrame(loop); };
+    this.alive = true;
+    const loop = (now) => { if (!this.alive) return; this.frame(now); requestAnimationFrame(loop); };
     requestAnimationFrame(loop);
+  }
+
+  /** Stop drawing and free the GPU resources (a notebook view that goes away). */
+  dispose() {
+    this.alive = false;
+    this.scene.clearModel();
+    this.scene.renderer.dispose();
+    if (this.worker.terminate) this.worker.terminate();
   }
 
   // ------------------------------------------------------------- the codec stream

@@ -1,0 +1,227 @@
+"""The notebook widget (anywidget): the web client's viewer inline, refined by a thread in the kernel (§3.2, §5).
+
+``basinviz.show(spec_or_bvz, max_level=…, curvature=…)`` returns a :class:`BasinWidget`. A thread runs the
+production engine (``server.refiner_engine.RefinerEngine``: octree refiner + codec) in this kernel — no server
+process, no port — and sends what a web session sends over the widget's comm: the JSON messages as custom
+messages, each binary change frame as a buffer. The page's part (``web/src/widget_page.js``, bundled to
+``web/static/widget_bundle.js``) mounts the same ``Viewer`` as the web app and the one-file figure, decoding
+on the page's thread. Each new view asks for the whole model (``view_ready``) and gets a fresh stream.
+
+View state traitlets (set from Python, or by the user in the view): ``camera`` ``[px, py, pz, tx, ty, tz]``,
+``visible`` (shown labels), ``slice`` ``{axis, at, on, clip}``; read-only progress: ``level``,
+``triangles``, ``done``, ``drawn`` (triangles the view draws). ``widget.model`` is the current model
+(``octree.changes.Model``), ``widget.fractions`` the volume fraction per label.
+"""
+from __future__ import annotations
+
+import base64
+import threading
+import time
+from pathlib import Path
+
+import anywidget
+import numpy as np
+import traitlets
+
+STATIC = Path(__file__).resolve().parent / "web" / "static"
+
+
+class BasinWidget(anywidget.AnyWidget):
+    """The 3D basins of one system, refined progressively in this kernel (see the module docstring)."""
+
+    _esm = STATIC / "widget_bundle.js"
+    _viewer_css = traitlets.Unicode("").tag(sync=True)
+    height = traitlets.Int(600).tag(sync=True)
+    camera = traitlets.List(traitlets.Float(), default_value=[]).tag(sync=True)
+    visible = traitlets.List(traitlets.Int(), default_value=[]).tag(sync=True)
+    slice = traitlets.Dict(default_value={}).tag(sync=True)
+    level = traitlets.Int(0).tag(sync=True)
+    max_level = traitlets.Int(0).tag(sync=True)
+    triangles = traitlets.Int(0).tag(sync=True)
+    done = traitlets.Bool(False).tag(sync=True)
+    drawn = traitlets.Int(0).tag(sync=True)
+    error = traitlets.Unicode("").tag(sync=True)
+
+    def __init__(self, engine, *, height: int = 600):
+        css = (STATIC / "basinviz.css").read_text(encoding="utf-8") if (STATIC / "basinviz.css").exists() else ""
+        super().__init__(_viewer_css=css, height=int(height), max_level=int(engine.max_level))
+        self._engine = engine
+        self._lock = threading.Lock()       # the engine: the refining thread, previews, picks, model reads
+        self._send_lock = threading.Lock()  # one stream: a resync never interleaves with a step's frames
+        self._view_dir = None
+        self._resync = threading.Event()
+        self._stop = threading.Event()
+        self._finished = threading.Event()
+        self._catalog_sent = None
+        self.on_msg(self._on_msg)
+        self._thread = threading.Thread(target=self._run, name="basinviz-widget", daemon=True)
+        self._thread.start()
+
+    # ------------------------------------------------------------------ Python face
+    @property
+    def model(self):
+        """The current model (``octree.changes.Model``, re-triangulated from the octree)."""
+        with self._lock:
+            return self._engine.refiner.current_model()
+
+    @property
+    def fractions(self) -> dict:
+        """Volume fraction per label (labels as ints; the legend's numbers)."""
+        with self._lock:
+            return {int(k): float(v) for k, v in self._engine.fractions().items()}
+
+    @property
+    def catalog(self):
+        """The attractor catalog (``classify.AttractorCatalog``)."""
+        return self._engine.refiner.catalog
+
+    def wait(self, timeout: float | None = None) -> bool:
+        """Block until the refinement is done (or failed); returns whether it finished."""
+        return self._finished.wait(timeout)
+
+    def stop(self) -> None:
+        """Stop refining (the model so far stays)."""
+        self._stop.set()
+
+    # ------------------------------------------------------------------ comm
+    def _send_json(self, msg: dict) -> None:
+        self.send({"kind": "json", "msg": msg})
+
+    def _send_frames(self, frames) -> None:
+        for f in frames:
+            self.send({"kind": "frame"}, buffers=[bytes(f)])
+
+    def _on_msg(self, _widget, content, buffers) -> None:
+        t = content.get("type") if isinstance(content, dict) else None
+        try:
+            if t in ("view_ready", "resync"):
+                self._resync.set()
+                if self._finished.is_set() or not self._thread.is_alive():
+                    self._do_resync()
+            elif t == "view":
+                d = content.get("dir")
+                if isinstance(d, list) and len(d) == 3 and all(isinstance(v, (int, float)) for v in d):
+                    self._view_dir = np.asarray(d, np.float64)
+            elif t == "slice_preview":
+                self._preview(int(content["axis"]), float(content["at"]), int(content["res"]))
+            elif t == "pick":
+                self._pick(content["point"], int(content.get("steps", 600)))
+        except (KeyError, TypeError, ValueError) as e:
+            self._send_json({"type": "error", "message": f"bad {t!r} request from the view: {e}"})
+
+    def _preview(self, axis: int, at: float, res: int) -> None:
+        if axis not in (0, 1, 2) or not 0.0 <= at <= 1.0 or not 2 <= res <= 1024:
+            raise ValueError(f"axis {axis}, at {at}, res {res} out of range")
+        with self._lock:
+            labels = self._engine.preview_slice(axis, at, res)
+        lo, hi = self._engine.domain()
+        self._send_json({"type": "slice", "axis": axis, "at": at, "res": res, "preview": True,
+                         "domain": [list(lo), list(hi)],
+                         "labels": base64.b64encode(np.ascontiguousarray(labels, "<i2").tobytes()).decode()})
+
+    def _pick(self, point, steps: int) -> None:
+        p = np.asarray(point, np.float64)
+        if p.shape != (3,) or not np.isfinite(p).all():
+            raise ValueError("point must be 3 finite numbers")
+        with self._lock:
+            pts, label = self._engine.orbit(p, min(max(steps, 1), 5000))
+        self._send_json({"type": "orbit", "start": p.tolist(), "points": np.round(pts, 6).tolist(), "label": int(label)})
+
+    # ------------------------------------------------------------------ the refining thread
+    def _messages_for_new_view(self) -> list[dict]:
+        from . import palette
+
+        eng = self._engine
+        return [{"type": "hello", "palette": palette.palette_json()},
+                {"type": "started", "generation": 1, **eng.describe()}]
+
+    def _do_resync(self) -> None:
+        """A fresh stream for every view: started, catalog, the tables and the whole model, progress."""
+        with self._send_lock:
+            self._resync.clear()
+            eng = self._engine
+            for m in self._messages_for_new_view():
+                self._send_json(m)
+            with self._lock:
+                cs = eng.snapshot()
+                eng.reset_stream()
+                frames = eng.prologue() + eng.encode(cs)
+                cat = eng.catalog()
+            self._send_json({"type": "catalog", "attractors": cat})
+            self._catalog_sent = len(cat)
+            self._send_frames(frames)
+            if not eng.triangles:  # a reopened .bvz: the engine counted no steps
+                eng.triangles = int(cs.triangles.shape[0] + cs.boundary_triangles.shape[0])
+            self._progress()
+
+    def _progress(self) -> None:
+        eng = self._engine
+        s = eng.stats()
+        self.level, self.triangles, self.done = int(s.level), int(eng.triangles), bool(s.done)
+        self._send_json({"type": "progress", "generation": 1, "level": s.level, "max_level": eng.max_level,
+                         "classified": s.classified, "triangles": int(eng.triangles), "done": bool(s.done),
+                         "work": s.work, "fractions": {str(k): float(v) for k, v in s.fractions.items()}})
+
+    def _run(self) -> None:
+        eng = self._engine
+        try:
+            while not self._stop.is_set():
+                if self._resync.is_set():
+                    self._do_resync()
+                with self._lock:
+                    res = eng.step(self._view_dir)
+                if res is None:  # done
+                    break
+                with self._send_lock:
+                    if self._resync.is_set():
+                        continue  # the next resync sends the model, this step included
+                    with self._lock:
+                        frames = eng.encode(res.changes)
+                        cat = eng.catalog()
+                    if len(cat) != self._catalog_sent:
+                        self._send_json({"type": "catalog", "attractors": cat})
+                        self._catalog_sent = len(cat)
+                    self._send_frames(frames)
+                    self._progress()
+                time.sleep(0)
+            with self._send_lock:
+                with self._lock:
+                    eng.step(None)  # refreshes the stats of a finished engine
+                self._progress()
+        except Exception as e:  # noqa: BLE001 - reported in the view and on the widget; the model so far stays
+            self.error = f"refinement failed: {type(e).__name__}: {e}"
+            self._send_json({"type": "error", "message": self.error})
+        finally:
+            self._finished.set()
+            if self._resync.is_set():
+                self._do_resync()
+
+
+def show(spec_or_bvz, *, max_level: int = 7, curvature: float = 20.0, smoothing: float = 0.0, edge_search: int = 0,
+         height: int = 600, **params) -> BasinWidget:
+    """The basins of a system (a built-in name, a ``SystemSpec``) or of a saved ``.bvz``, inline in a notebook,
+    refined progressively to ``max_level`` by a thread in this kernel. ``params`` set a built-in's parameters."""
+    from .server.refiner_engine import RefinerEngine
+    from .systems import SystemSpec, system
+
+    refiner = None
+    if isinstance(spec_or_bvz, (str, Path)) and str(spec_or_bvz).endswith(".bvz"):
+        from .octree import bvz
+
+        refiner = bvz.load(spec_or_bvz)
+        spec = refiner.spec
+        st = refiner.settings.to_dict()
+        settings = {"max_level": refiner.max_level, "curvature": st["curvature"], "smoothing": st["smoothing"],
+                    "edge_search": st["edge_search"]}
+    else:
+        if isinstance(spec_or_bvz, SystemSpec):
+            spec = spec_or_bvz.with_params(**params) if params else spec_or_bvz
+        elif isinstance(spec_or_bvz, str):
+            spec = system(spec_or_bvz, **params)
+        else:
+            raise TypeError(f"show() takes a system name, a SystemSpec or a .bvz path, got {type(spec_or_bvz).__name__}")
+        if not 3 <= int(max_level) <= 12:
+            raise ValueError(f"max_level must be in 3..12 for the widget, got {max_level}")
+        settings = {"max_level": int(max_level), "curvature": float(curvature), "smoothing": float(smoothing),
+                    "edge_search": int(edge_search)}
+    return BasinWidget(RefinerEngine(spec, settings=settings, store=None, refiner=refiner), height=height)
