@@ -1,0 +1,87 @@
+"""The notebook widget (basinviz/widget.py): the example notebook executed headless (nbclient, a real ipykernel),
+and the widget's Python face in this process."""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+TOUR = ROOT / "examples" / "game3d_tour.ipynb"
+
+
+def run_notebook(path, tmp_path):
+    import nbformat
+    from nbclient import NotebookClient
+
+    nb = nbformat.read(path, as_version=4)
+    NotebookClient(nb, timeout=900, kernel_name="python3", resources={"metadata": {"path": str(tmp_path)}}).execute()
+    return nb
+
+
+def test_the_game3d_tour_notebook_runs_and_its_widget_holds_the_refined_model(tmp_path):
+    nb = run_notebook(TOUR, tmp_path)
+    outs = [o for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", [])]
+    assert not [o for o in outs if o.get("output_type") == "error"]
+    views = [o for o in outs if "application/vnd.jupyter.widget-view+json" in o.get("data", {})]
+    assert len(views) == 1  # the widget is displayed (a view of its model)
+    line = next(ln for o in outs if o.get("output_type") == "stream" for ln in o["text"].splitlines() if ln.startswith("STATE "))
+    st = json.loads(line[len("STATE "):])
+    assert st["done"] and st["level"] == st["max_level"] == 6
+    assert st["triangles"] == st["model_triangles"] > 1000  # the stream's count is the model's
+    assert st["attractors"] == 4  # Game3D's four fixed points
+    fr = {int(k): v for k, v in st["fractions"].items()}
+    assert set(fr) == {-1, 0, 1, 2, 3} and abs(sum(fr.values()) - 1) < 1e-9
+    assert fr[0] == pytest.approx(fr[1], rel=0.05) == pytest.approx(fr[3], rel=0.05)  # the map's symmetry
+    # the view state set in the notebook, read back from the widget's traitlets
+    assert st["camera"] == [3.2, -2.6, 2.4, 0.65, 0.65, 0.65]
+    assert st["visible"] == [0, 1, 2, 3] and st["slice"] == {"axis": 2, "at": 0.5, "on": True, "clip": False}
+
+
+def test_show_sends_a_decodable_stream_and_answers_the_view(tmp_path):
+    """In-process: what the widget sends to a new view decodes (Python reference decoder) to the model's
+    triangles; previews and bad requests are answered."""
+    import base64
+
+    import numpy as np
+
+    import basinviz
+    from basinviz.codec import ClientModel
+
+    w = basinviz.show("game3d", max_level=4, curvature=20)
+    assert w.wait(timeout=300) and w.done and w.error == ""
+    sent = []
+    w.send = lambda content, buffers=None: sent.append((content, buffers))
+    w._handle_custom_msg({"type": "view_ready"}, [])
+    kinds = [c["msg"]["type"] if c["kind"] == "json" else "frame" for c, _ in sent]
+    assert kinds[:3] == ["hello", "started", "catalog"] and kinds[-1] == "progress" and kinds.count("frame") >= 2
+    cm = ClientModel()
+    for c, b in sent:
+        if c["kind"] == "frame":
+            cm.feed(b[0])
+    n = len(cm.arrays()[1])  # (triangles, front, back, kind)
+    assert n == w.triangles == len(w.model.soup()[0])
+    sent.clear()
+    w._handle_custom_msg({"type": "slice_preview", "axis": 2, "at": 0.5, "res": 32}, [])
+    (c, _), = sent
+    lab = np.frombuffer(base64.b64decode(c["msg"]["labels"]), "<i2")
+    assert c["msg"]["type"] == "slice" and lab.size == 32 * 32 and set(np.unique(lab)) <= {-1, 0, 1, 2, 3}
+    sent.clear()
+    w._handle_custom_msg({"type": "slice_preview", "axis": 5, "at": 0.5, "res": 32}, [])
+    assert sent[0][0]["msg"]["type"] == "error" and "axis 5" in sent[0][0]["msg"]["message"]
+    with pytest.raises(ValueError, match="max_level"):
+        basinviz.show("game3d", max_level=20)
+    with pytest.raises(TypeError, match="system name"):
+        basinviz.show(42)
+
+
+def test_show_opens_a_saved_bvz(tmp_path):
+    import basinviz
+
+    r = basinviz.compute(basinviz.system("game3d"), level=4, curvature=20)
+    p = tmp_path / "g4.bvz"
+    r.save(p)
+    w = basinviz.show(str(p))
+    assert w.wait(timeout=120) and w.done and w.max_level == 4
+    assert w.fractions == pytest.approx({int(k): v for k, v in r.fractions.items()})
