@@ -22,8 +22,12 @@ function render({ model, el }) {
     + `<div class="bv">${viewerMarkup({ title: '' })}</div>`;
   const toast = rootToast(root);
   let applying = false;  // a traitlet change from Python being applied: not echoed back
+  // The view pushes its state to the traitlets only once it shows the model (drawn, legend with fractions) and
+  // has applied what Python set meanwhile: a kernel busy in a cell answers this view late, and an early push
+  // (the camera fit, an empty legend) would overwrite the notebook's settings.
+  let ready = false, drawnOnce = false, fractionsOnce = false;
   const push = throttle(() => {
-    if (applying) return;
+    if (applying || !ready) return;
     const st = viewer.viewState();
     model.set('camera', viewer.camera());
     model.set('visible', viewer.visibleLabels());
@@ -38,16 +42,14 @@ function render({ model, el }) {
       drawn: () => {
         root.querySelector('#sTri').textContent = `${fmtInt(viewer.scene.triangles)} triangles`;
         model.set('drawn', viewer.scene.triangles); model.save_changes();
+        drawnOnce = true; becomeReady();
       },
-      catalog: () => {  // labels hidden from Python before this view had its legend
-        const want = model.get('visible');
-        if (want.length) apply(() => viewer.setVisibleLabels(want)); else push();
-      },
-      progress: (m) => { if (m.done) push(); },
+      progress: (m) => { if (m.fractions && Object.keys(m.fractions).length) { fractionsOnce = true; becomeReady(); } },
     },
   });
   model.on('msg:custom', (msg, buffers) => {
     if (msg.kind === 'frame') {
+      if (!viewer.started) return;  // the middle of a stream this view joined late: its own starts with 'started'
       const b = buffers[0];  // a DataView (or ArrayBuffer) over the comm message's buffer
       const buf = b instanceof ArrayBuffer ? b : b.buffer.slice(b.byteOffset, b.byteOffset + b.byteLength);
       viewer.onBinary(buf);
@@ -57,6 +59,17 @@ function render({ model, el }) {
     }
   });
   const apply = (fn) => { applying = true; try { fn(); } finally { applying = false; } };
+  function becomeReady() {
+    if (ready || !drawnOnce || !fractionsOnce) return;
+    const c = model.get('camera'), v = model.get('visible'), s = model.get('slice');
+    apply(() => {
+      if (c.length === 6) viewer.applyCamera(c);
+      if (v.length) viewer.setVisibleLabels(v);
+      if (s && Object.keys(s).length) viewer.setSliceState(s);
+    });
+    ready = true;
+    push();
+  }
   model.on('change:camera', () => {
     const c = model.get('camera');
     if (c.length === 6 && !same(c, viewer.camera())) apply(() => viewer.applyCamera(c));
