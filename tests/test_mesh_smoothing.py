@@ -61,9 +61,14 @@ def test_edge_search_accuracy_and_cost(k):
     err = _vertex_error(m)
     nv = np.unique(m.faces[m.kind == KIND_INTERFACE]).size
     assert m.stats["extra_classifications"] == k * nv  # one new point per edge and step
-    assert err.max() <= 2.0 ** -k + 1e-6
-    if k == 5:
-        assert err.max() < 1 / 32
+    # bisection bound: after k steps the crossing lies in an interval of 2^-k cells and the vertex
+    # sits at its middle, at most 2^-(k+1) away along the edge (k = 5: the middle is rounded to the
+    # 1/32 grid, +1/64); the distance to the sphere is at most the distance along the edge. Achieved:
+    # 0.2476 / 0.0618 / 0.0309 cells for k = 1 / 3 / 5, so the bound is nearly tight (margin: float32
+    # vertex rounding only)
+    bound = 2.0 ** -(k + 1) if k < 5 else 1 / 32
+    assert err.max() <= bound + 1e-5, (err.max(), bound)
+    assert err.mean() < 0.4 * bound  # and most vertices are far closer (achieved 0.33 / 0.33 / 0.34 × bound)
 
 
 def test_edge_search_cache_reuses_classifications():

@@ -158,15 +158,19 @@ def assert_closed_per_label(tri, front, back):
     for L in labels:
         if L in (OUTSIDE, UNDEFINED):
             continue
-        t = np.concatenate([tri[back == L], tri[front == L][:, ::-1]])
-        edges = Counter()
-        for a, b, c in t.tolist():
-            for u, v in ((a, b), (b, c), (c, a)):
-                edges[(tuple(u), tuple(v))] += 1
-        # every directed edge matched by its reverse (a Marching Cubes fan chord lying in a face
-        # can make a pinch: an edge used by 4 triangles, 2 each way — still closed and oriented)
-        bad = [e for e, n in edges.items() if edges.get((e[1], e[0]), 0) != n]
-        assert not bad, f"label {L}: {len(bad)} unmatched directed edges, e.g. {bad[:3]}"
+        t = np.concatenate([tri[back == L], tri[front == L][:, ::-1]]).astype(np.int64)
+        # directed edges (u, v) as rows of 6 coordinates; each must occur as often as (v, u) (a
+        # Marching Cubes fan chord lying in a face can make a pinch: an edge used by 4 triangles,
+        # 2 each way — still closed and oriented)
+        fwd = np.concatenate([np.concatenate([t[:, i], t[:, (i + 1) % 3]], axis=1) for i in range(3)])
+        rev = np.concatenate([fwd[:, 3:], fwd[:, :3]], axis=1)
+        ef, nf = np.unique(fwd, axis=0, return_counts=True)
+        er, nr = np.unique(rev, axis=0, return_counts=True)
+        ok = ef.shape == er.shape and np.array_equal(ef, er) and np.array_equal(nf, nr)
+        if not ok:
+            cnt = Counter(map(tuple, fwd.tolist()))
+            bad = [e for e, n in cnt.items() if cnt.get(e[3:] + e[:3], 0) != n]
+            raise AssertionError(f"label {L}: {len(bad)} unmatched directed edges, e.g. {bad[:3]}")
 
 
 def assert_no_duplicates_or_degenerates(tri):
@@ -249,7 +253,10 @@ def test_uniform_sphere_closed_and_volume():
     assert not m.transition.any()
     t = np.concatenate([tri[back == 1], tri[front == 1][:, ::-1]]).astype(float) / lattice.FINE
     vol = signed_volume(t) / (1 << N) ** 3
-    assert abs(vol - 4 / 3 * math.pi * 0.3 ** 3) < 0.15 * vol
+    # midpoint vertices on a 32³ lattice (radius 9.6 cells) give 0.39 % (deterministic); the bound
+    # leaves 4× that for a different but valid triangulation, and catches a vertex bias of 1/8 edge
+    # (≈ 2 %) that keeps the surface closed
+    assert abs(vol - 4 / 3 * math.pi * 0.3 ** 3) < 0.015 * vol, vol
     # the sphere does not touch the box: label 0's caps cover the whole box surface
     assert set(b.back.tolist()) == {0}
     assert b.rect_size.min() == 1 << (N - 3)  # all caps merged up to root squares
@@ -341,7 +348,7 @@ def test_every_transition_configuration_of_one_face_side():
     """All 2^9 binary labelings of a coarse leaf's 3×3 face samples (finer neighbour beyond)."""
     N = 5
     s = 1 << (N - 3)
-    for bits in range(0, 512, 9):
+    for bits in range(512):
         def fn(p, bits=bits):
             # points on the plane x = s inside root (1,0,0)'s low face get the pattern
             out = np.zeros(len(p), np.int16)
@@ -352,10 +359,21 @@ def test_every_transition_configuration_of_one_face_side():
         f = MiniForest(N, fn)
         f.subdivide((f.origin == 0).all(axis=1))  # refine root (0,0,0): its +x face is 3×3 for root (1,0,0)
         m, b, tri, front, back = full_surface(f)
-        if tri.shape[0]:
-            assert_closed_per_label(tri, front, back)
-            assert_no_duplicates_or_degenerates(tri)
-            assert_no_t_junctions(tri)
+        # label 1 exists exactly when a bit is set: then there is an interior surface (the caps are
+        # always there), and the coarse leaf
+        # (root (1,0,0)) meshes its face pattern as a transition cell
+        assert (m.triangles.shape[0] > 0) == (bits != 0), bits
+        if bits == 0:
+            continue
+        assert set(m.back.tolist()) | set(m.front.tolist()) == {0, 1}, bits
+        lv = f.leaves()
+        coarse = np.flatnonzero((lv.origin == [s, 0, 0]).all(axis=1) & (lv.level == 3))
+        assert coarse.size == 1 and m.transition[coarse[0]], bits
+        assert_closed_per_label(tri, front, back)
+        assert_no_duplicates_or_degenerates(tri)
+        # T-junctions on label 1's surface: the only part the pattern changes (the rest is the all-0
+        # forest's surface); keeps the 512 cases cheap
+        assert_no_t_junctions(tri[(front == 1) | (back == 1)])
 
 
 def _patches(f, roots=None):

@@ -58,8 +58,11 @@ def test_rows_are_the_constructive_topologies():
     assert any(a.check) and (a.hdr[:, 0] > 64).any()  # the rare paths are exercised
     for p in bad:  # no topology: codec rows say so, the mesher gets the build's error
         assert a.hdr[tab.ids([p])[0], 0] == -1 and tab.topology(p) is None
-        with pytest.raises((ValueError, KeyError, AssertionError)):
+        with pytest.raises(Exception) as own:  # the build's own error, as the constructive builder raises it
+            tr.build_topology(np.frombuffer(p, np.uint8))
+        with pytest.raises(own.type) as info:
             tab.ids([PATS[0], p], strict=True)
+        assert info.type is own.type and str(info.value) == str(own.value), (info.value, own.value)
     assert tt.pattern_find(a.hs, a.pats, np.full(26, 3, np.uint8)) == -1
 
 
