@@ -379,6 +379,9 @@ def test_thomas_two_fixed_points_attract_everything():
 
 
 def test_lorenz84_fixed_point_and_two_large_attractors():
+    from basinviz.classify import classify
+    from basinviz.systems.codegen import orbit_kernel
+
     s = system("lorenz84")
     f, p = compile_rhs(s), s.param_array()
     from scipy.optimize import fsolve
@@ -387,13 +390,20 @@ def test_lorenz84_fixed_point_and_two_large_attractors():
     np.testing.assert_allclose(fp, [0.0175, 1.3033, 0.0926], atol=1e-4)
     assert np.allclose(f(*fp, p), 0, atol=1e-10)
     assert np.linalg.eigvals(num_jacobian(f, fp, p)).real.max() < 0
-    fun = lambda u: np.array(ref_lorenz84(u.T, p)).T
-    # two large-amplitude attractors (docs/SYSTEMS.md): start on each, record the extent
-    u = rk4(fun, np.array([[1.1876, -0.4172, 0.0133], [-0.3723, 0.8613, -0.7941], [1.5, 0.0, 0.0]]), 0.02, 2500)
-    lo, hi = u.copy(), u.copy()
-    for _ in range(1500):
-        u = rk4(fun, u, 0.02, 4)
-        lo, hi = np.minimum(lo, u), np.maximum(hi, u)
+    # two large-amplitude attractors (docs/SYSTEMS.md): start on each and record the extent of
+    # basinviz's own orbit integrator (the kernel behind picked orbits: RK4, dt 0.02) after a transient
+    starts = np.array([[1.1876, -0.4172, 0.0133], [-0.3723, 0.8613, -0.7941], [1.5, 0.0, 0.0]])
+    orbit = orbit_kernel(s)
+    lo, hi = [], []
+    for x0 in starts:
+        u = orbit(x0, p, 2500, True, 0.02, 1, 1e6)
+        assert len(u) == 2500  # stays bounded
+        o = orbit(u[-1].copy(), p, 1500, True, 0.02, 4, 1e6)
+        lo.append(o.min(0))
+        hi.append(o.max(0))
+    lo, hi = np.array(lo), np.array(hi)
+    # the documented extents (x in [-0.62, 2.18] and [-0.43, 2.10]); 0.03: the orbit's samples
+    # every 0.08 time units over 120 time units reach the extremes to about 0.01
     np.testing.assert_allclose(lo[0], [-0.62, -1.70, -1.72], atol=0.03)
     np.testing.assert_allclose(hi[0], [2.18, 2.06, 1.58], atol=0.03)
     np.testing.assert_allclose(lo[1], [-0.43, -1.76, -1.65], atol=0.03)
@@ -401,6 +411,20 @@ def test_lorenz84_fixed_point_and_two_large_attractors():
     assert np.all(hi - lo > 1.0)  # large amplitude, not converging to the fixed point
     dlo, dhi = np.array(s.domain)
     assert np.all(lo > dlo) and np.all(hi < dhi)  # the attractors lie in the default domain
+    # an independent integrator (this file's numpy RK4 of the reference equations) agrees
+    fun = lambda u: np.array(ref_lorenz84(u.T, p)).T
+    u = rk4(fun, starts, 0.02, 2500)
+    rlo, rhi = u.copy(), u.copy()
+    for _ in range(1500):
+        u = rk4(fun, u, 0.02, 4)
+        rlo, rhi = np.minimum(rlo, u), np.maximum(rhi, u)
+    np.testing.assert_allclose(lo, rlo, atol=0.02)
+    np.testing.assert_allclose(hi, rhi, atol=0.02)
+    # and basinviz's classifier tells the three apart: the fixed point, and two different attractors
+    c = classify(s, np.vstack([fp, starts[:2]]))
+    kinds = [c.catalog.attractors[k].kind for k in c.labels.tolist()]
+    assert kinds[0] == "fixed point" and len(set(c.labels.tolist())) == 3, (c.labels, kinds)
+    assert kinds[1] != "fixed point" and kinds[2] != "fixed point", kinds
 
 
 def newton_roots(a=2.0):
@@ -468,15 +492,26 @@ def test_voronoi_field_has_quadruple_points():
     got = evaluate_field(s, pts)
     np.testing.assert_array_equal(got, want)
     assert set(np.unique(got)) == set(range(5))
-    # the point equidistant from seeds 0..3 (circumcentre) is a quadruple point inside the domain:
-    # labels 0..3 all occur within a small ball around it
-    A = 2 * (seeds[1:4] - seeds[0])
-    b = (seeds[1:4] ** 2).sum(1) - (seeds[0] ** 2).sum()
-    c = np.linalg.solve(A, b)
-    dist = np.linalg.norm(seeds - c, axis=1)
-    if dist[4] > dist[0]:  # seed 4 is farther: a true quadruple point of cells 0..3
-        ball = c + np.random.default_rng(3).normal(size=(4000, 3)) * 0.01
-        assert set(np.unique(evaluate_field(s, ball))) == {0, 1, 2, 3}
-    else:  # otherwise seed 4's cell covers it; check some quadruple point exists near seed 4's cell
-        ball = c + np.random.default_rng(3).normal(size=(4000, 3)) * 0.01
-        assert 4 in set(np.unique(evaluate_field(s, ball)))
+    # quadruple points (docs/SYSTEMS.md: "four cells meet at quadruple points"): the Voronoi vertices, i.e. circumcentres of four seeds with no seed nearer.
+    # Every such vertex inside the domain must show exactly its four labels in a small ball around it
+    # (radius below a quarter of the gap to the fifth seed's distance, so no other label can appear)
+    import itertools
+
+    found = []
+    for quad in itertools.combinations(range(5), 4):
+        q = seeds[list(quad)]
+        A = 2 * (q[1:] - q[0])
+        if abs(np.linalg.det(A)) < 1e-9:
+            continue  # four coplanar seeds: no common circumcentre
+        c = np.linalg.solve(A, (q[1:] ** 2).sum(1) - (q[0] ** 2).sum())
+        dist = np.linalg.norm(seeds - c, axis=1)
+        other = [k for k in range(5) if k not in quad]
+        gap = dist[other].min() - dist[list(quad)].max()
+        if gap <= 0 or not np.all(np.abs(c) < 1):
+            continue  # not a Voronoi vertex (a fifth seed is nearer), or outside the domain
+        found.append(quad)
+        r = min(0.01, gap / 4)
+        ball = c + np.random.default_rng(3).uniform(-1, 1, size=(4000, 3)) * r / np.sqrt(3)
+        assert set(np.unique(evaluate_field(s, ball)).tolist()) == set(quad), (quad, c)
+    # the defaults (seed 5 near the centre, four seeds around it) have four, one per outer triple
+    assert len(found) == 4, found
