@@ -6,6 +6,7 @@ import subprocess
 import sys
 
 import numpy as np
+import pytest
 
 from basinviz import systems
 from basinviz.classify import classify
@@ -68,8 +69,17 @@ def test_module_call_forwards_keyword_options():
 
     pts = _pts(100)
     assert callable(mod) and basinviz.classify is mod
-    r = basinviz.classify(basinviz.system("game3d"), pts, threads=1, batch_size=7)
-    assert np.array_equal(r.labels, classify(systems.system("game3d"), pts).labels)
+    spec = basinviz.system("game3d")
+    ref = classify(systems.system("game3d"), pts)
+    seen = []
+    r = basinviz.classify(spec, pts, threads=1, batch_size=7, catalog=ref.catalog,
+                          progress=lambda done, total: seen.append((done, total)))
+    assert np.array_equal(r.labels, ref.labels)
+    # batch_size and progress reach the engine: one progress call per batch of 7 (labels cannot show it)
+    assert seen == [(0, 100)] + [(min(100, k), 100) for k in range(7, 107, 7)], seen
+    assert r.catalog is ref.catalog  # the catalog is forwarded, not re-seeded
+    with pytest.raises(ValueError, match="batch_size must be positive"):
+        basinviz.classify(spec, pts, batch_size=-1)
 
 
 def _run_kernel(prep, cat, pts, excl, trap2=None):

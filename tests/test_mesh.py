@@ -124,6 +124,32 @@ def test_voronoi_has_junctions_and_quadruple_points():
     # interfaces between all neighbouring pairs exist, with back < front
     inter = m.kind == KIND_INTERFACE
     assert np.all(m.back[inter] < m.front[inter])
+    corners = np.stack([lab[i:24 + i, j:24 + j, k:24 + k] for k in (0, 1) for j in (0, 1) for i in (0, 1)],
+                       -1).reshape(-1, 8)
+    n_lab = np.array([len(set(r)) for r in corners.tolist()])
+    pairs = set(zip(m.back[inter].tolist(), m.front[inter].tolist()))
+    # every pair meeting in a binary cell has its interface; no interface between labels that never
+    # neighbour on the lattice (a pair meeting only inside general cells may be parted by -4)
+    binary = {tuple(sorted(set(r))) for r in corners[n_lab == 2].tolist()}
+    near = set()
+    for ax in range(3):
+        a = np.moveaxis(lab, ax, 0)
+        u, v = a[:-1].ravel(), a[1:].ravel()
+        d = u != v
+        near |= set(zip(np.minimum(u[d], v[d]).tolist(), np.maximum(u[d], v[d]).tolist()))
+    assert binary <= pairs <= near, (binary - pairs, pairs - near)
+    # quadruple points: each cell with >= 4 labels holds junction faces that part every one of its
+    # labels from the not-defined region (triangles assigned to cells by their centroids)
+    quad = np.flatnonzero(n_lab >= 4)
+    assert quad.size >= 3, quad.size  # this volume has 5
+    cell = np.floor(m.vertices[m.faces].mean(axis=1) * 24).astype(int).clip(0, 23)
+    cell = cell[:, 0] + 24 * (cell[:, 1] + 24 * cell[:, 2])
+    cell_index = np.arange(24 ** 3).reshape(24, 24, 24).transpose(2, 1, 0).ravel()  # corners' order: x fastest
+    jn = m.kind == KIND_JUNCTION
+    for q in quad.tolist():
+        here = jn & (cell == cell_index[q])
+        got = set(m.back[here].tolist())
+        assert got == set(corners[q].tolist()), (q, got, corners[q])
 
 
 def _ball(n, r, c=(0.5, 0.5, 0.5)):

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import json
+import re
 
 import numpy as np
 import trimesh
@@ -22,12 +23,22 @@ def test_cli_mesh_writes_ply_with_labels(tmp_path, capsys):
     assert info["boundary"] == int(np.sum(raw["front"] == -3))
 
 
-def test_cli_mesh_edge_search_and_glb(tmp_path, capsys):
+def test_cli_mesh_edge_search_and_glb(tmp_path, capsys, monkeypatch):
+    import basinviz.classify as classify_mod
+
+    # count the points the command classifies: the (8+1)^3 lattice, then the edge search's extra ones
+    calls = []
+    real = classify_mod.classify
+    monkeypatch.setattr(classify_mod, "classify", lambda spec, pts, **kw: calls.append(len(pts)) or real(spec, pts, **kw))
     out = tmp_path / "g.glb"
     rc = main(["mesh", "game3d", "--res", "8", "--edge-search", "2", "--param", "mu=2.0", "--out", str(out)])
     assert rc == 0
     text = capsys.readouterr().out
-    assert "triangles" in text and "extra classifications" in text
+    extra = int(re.search(r"([\d,]+) extra classifications", text).group(1).replace(",", ""))
+    assert calls[0] == 9 ** 3 and extra > 0 and sum(calls[1:]) == extra, (calls, extra)
+    # 2 bisection steps per intersected edge: each step classifies one new point per edge
+    nv = int(re.search(r"([\d,]+) vertices", text).group(1).replace(",", ""))
+    assert len(calls) == 3 and calls[1] == calls[2] <= nv, calls
     assert len(trimesh.load(out).geometry) >= 2
     # the GLB names the system, its parameters and attractors in the scene's glTF extras
     from test_mesh_export import glb_json
