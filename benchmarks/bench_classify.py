@@ -2,11 +2,15 @@
 and the same stopping rule, compiled now with ``gcc -O3 -march=native`` (+ OpenMP for 2 threads).
 
 Both iterate points in lockstep blocks of 32 lanes, check every 16 iterations (divergence,
-then the catalog's cell grid + validated trapping radius, ``confirm`` consecutive checks),
+then the catalog's cell grid + validated trapping radius, ``confirm`` consecutive checks; both
+first test the entry the lane was near at its previous check when the catalog marks it exclusive),
 refill/compact finished lanes, and run chunks of 256 points with dynamic scheduling. The C code
 gets the very catalog basinviz seeded, so both must give identical labels (checked).
+Every implementation is timed warm: numba after a warm-up call in this process, C in one process
+per round whose first run is dropped (the sample is the median of ``--c-runs`` further runs).
+Rounds interleave all six variants; the table shows medians over ``--repeats`` rounds.
 
-    .venv/bin/python benchmarks/bench_classify.py [--res 1024] [--repeats 9]
+    .venv/bin/python benchmarks/bench_classify.py [--res 1024] [--repeats 9] [--c-runs 5]
 """
 from __future__ import annotations
 
@@ -35,7 +39,7 @@ C_SOURCE = r"""
 
 static long n, max_iter, check, confirm, g0, g1, g2, E, K;
 static double P[6], glo[3], ginv[3], div2;
-static short *grid; static double *epts, *erad2; static long *eper;
+static short *grid; static double *epts, *erad2; static long *eper, *excl;
 static double *pts; static short *labels; static long *iters;
 
 static inline void step(double *x, double *y, double *z) {
@@ -88,7 +92,10 @@ static void run_chunk(long s, long e) {
             double r2 = x * x + y * y + z * z;
             if (!(r2 <= div2)) lab = -1;
             else {
-                long g = near(x, y, z);
+                /* the numba kernel's nearest-entry shortcut: the entry this lane was near at its
+                   previous check first, when the catalog marks it exclusive (same labels) */
+                long g = blab[l];
+                if (!(g >= 0 && excl[g] && dist2(x, y, z, g) <= erad2[g])) g = near(x, y, z);
                 if (g == EMPTY) { bcnt[l] = 0; blab[l] = EMPTY; }
                 else {
                     if (g == blab[l]) bcnt[l]++; else { blab[l] = g; bcnt[l] = 1; }
@@ -132,6 +139,7 @@ int main(int argc, char **argv) {
     epts = slurp(f, sizeof(double) * E * K * 3);
     eper = slurp(f, sizeof(long) * E);
     erad2 = slurp(f, sizeof(double) * E);
+    excl = slurp(f, sizeof(long) * E);
     pts = slurp(f, sizeof(double) * 3 * n);
     fclose(f);
     labels = malloc(sizeof(short) * n); iters = malloc(sizeof(long) * n);
@@ -183,16 +191,18 @@ def write_input(path: Path, prep, catalog, pts):
     vals = dict(zip(prep.spec.param_names, prep.p))
     P = np.array([vals["mu1"], vals["mu2"], vals["mu3"], vals["lam1"], vals["lam2"], vals["lam3"]])
     d = np.concatenate([P, fset[8:11], fset[11:14], [fset[1]]])
+    excl = np.asarray(catalog.exclusive_entries()[:len(eper)], np.int64)
     with open(path, "wb") as f:
         for a in (hdr, d, np.ascontiguousarray(grid, np.int16), np.ascontiguousarray(epts), eper.astype(np.int64),
-                  erad2, np.ascontiguousarray(pts)):
+                  erad2, excl, np.ascontiguousarray(pts)):
             f.write(np.ascontiguousarray(a).tobytes())
 
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--res", type=int, default=1024)
-    ap.add_argument("--repeats", type=int, default=9)
+    ap.add_argument("--repeats", type=int, default=9, help="interleaved rounds (the median is reported)")
+    ap.add_argument("--c-runs", type=int, default=5, help="warm C runs per round after one dropped warm-up run")
     args = ap.parse_args(argv)
     if shutil.which("gcc") is None:
         sys.exit("gcc not found")
@@ -230,14 +240,18 @@ def main(argv=None):
         agree = {}
 
         def run_c(threads):
+            # one process per round, warm: a first run (page faults, OpenMP thread start-up) is
+            # dropped, the sample is the median of the next --c-runs runs in the same process,
+            # as the numba kernel is timed warm in this process
             env = dict(os.environ, OMP_NUM_THREADS=str(threads))
-            r = subprocess.run([str(exes[threads]), str(tmp / "in.bin"), str(tmp / "out.bin"), "1"],
+            r = subprocess.run([str(exes[threads]), str(tmp / "in.bin"), str(tmp / "out.bin"), str(1 + args.c_runs)],
                                capture_output=True, text=True, env=env, check=True)
             raw = (tmp / "out.bin").read_bytes()
             lab_c = np.frombuffer(raw[:2 * n], np.int16)
             it_c = np.frombuffer(raw[2 * n:], np.int64)
             agree[threads] = (float(np.mean(lab_c == lab_nb)), int(it_c.sum()))
-            return tuple(float(x) for x in r.stdout.split()[:2])  # timed inside C: no start-up, no I/O
+            runs = np.array([[float(x) for x in line.split()] for line in r.stdout.splitlines()])[1:]
+            return tuple(float(x) for x in np.median(runs, axis=0))  # timed inside C: no start-up, no I/O
 
         # rounds interleave all six so that the (shared, noisy) machine load hits them alike
         for _ in range(args.repeats):
@@ -254,6 +268,8 @@ def main(argv=None):
     print(f"Game3D default slice q3 = 1-1/(2mu), {args.res}x{args.res} = {n:,} points, "
           f"{iters / n:.1f} iterations/point on average, median of {args.repeats} interleaved rounds, load average {load:.1f}")
     print("wall: elapsed time; CPU: process CPU time summed over threads (less sensitive to other jobs)")
+    print(f"C: warm, median of {args.c_runs} runs per round in one process after a dropped warm-up run; "
+          "both implementations take the exclusive-entry shortcut")
     print(f"{'implementation':<34} {'thr':>3} {'wall s':>7} {'Mpoints/s':>9} {'Miter/s':>8} {'vs C1':>6}"
           f" {'CPU s':>7} {'Mpts/CPU-s':>10} {'vs C1':>6}")
     for name, th, t, c in rows:

@@ -30,9 +30,16 @@ def test_preview_uses_no_classifications_and_agrees_with_full_slice(refined):
     assert calls == [] and r.stats()["classified_points"] == before
     full = full_slice(r.spec, axis="x", at=0.1, res=128, catalog=r.catalog)
     assert pv.shape == full.labels.shape == (128, 128)
-    agree = (pv == full.labels).mean()
-    assert agree > 0.9
     assert set(np.unique(pv)) == set(np.unique(full.labels))
+    # agreement with the exact slice on three planes: achieved 0.984 / 0.983 / 0.974 (deterministic;
+    # the misses are pixels nearer a boundary than the leaf's vertex spacing). The bound leaves ~1 %
+    # for a different but valid refinement; taking any classified vertex instead of the nearest one
+    # gives 0.978 / 0.939 / 0.938
+    agree = [(pv == full.labels).mean()]
+    for axis, at in (("y", 0.3), ("z", -0.2)):
+        full_b = full_slice(r.spec, axis=axis, at=at, res=128, catalog=r.catalog)
+        agree.append((r.preview_slice(axis, at, 128) == full_b.labels).mean())
+    assert min(agree) > 0.965, agree
     with pytest.raises(ValueError, match="outside the domain"):
         r.preview_slice("x", 5.0, 16)
     with pytest.raises(ValueError, match="axis"):
