@@ -6,7 +6,7 @@ Runs ``octree.Refiner`` on the default Game3D system to ``--level`` (smooth orde
 change set in order (plus the tables and catalog messages), decodes them in Python and in node
 (the browser decoder), and compares — in the same run, on the final model — with raw float32 +
 uint32, zstd of raw, Draco at 11 and 14 quantisation bits (lossy, no labels), meshoptimizer +
-zstd (lossless uint16 positions + labels), and the seed's 35 bits/triangle + 51 bits/cell.
+zstd (lossless uint16 positions; triangles sorted by label pair, labels delta-coded), and the seed's 35 bits/triangle + 51 bits/cell.
 The machine is shared: throughputs are medians of ``--repeat`` runs, CPU time where noted.
 """
 from __future__ import annotations
@@ -130,14 +130,32 @@ def others(tris, front, back, n_cells, max_level, *, decode_speed=None):
     try:
         import meshoptimizer as mo
 
-        idx = faces.ravel().copy()
-        mo.optimize_vertex_cache(idx, idx, len(idx), len(verts))
+        # fair to meshoptimizer: triangles sorted by their (front, back) label pair, the vertex cache
+        # optimised within each label run (runs stay contiguous), labels delta-coded along the sorted
+        # order (mostly zeros) before zstd — the layout a user of meshoptimizer would choose
+        order = np.lexsort((lab[:, 1], lab[:, 0]))
+        lab_s, faces_s = lab[order], faces[order]
+        run_start = np.flatnonzero(np.r_[True, np.any(lab_s[1:] != lab_s[:-1], axis=1)])
+        idx = faces_s.ravel().copy()
+        for a_, b_ in zip(run_start, np.r_[run_start[1:], len(faces_s)]):
+            part = idx[3 * a_:3 * b_].copy()
+            mo.optimize_vertex_cache(part, part, len(part), len(verts))
+            idx[3 * a_:3 * b_] = part
         vq = np.zeros((len(verts), 4), np.uint16)  # lossless: fine units fit 16 bits up to level 11
         vq[:, :3] = verts
         dst = np.zeros_like(vq)
         nv = mo.optimize_vertex_fetch(dst, idx, vq, len(idx), len(verts), 8)
         enc = mo.encode_vertex_buffer(dst[:nv], nv, 8) + mo.encode_index_buffer(idx, len(idx), nv)
-        out["meshoptimizer + zstd (lossless, labels)"] = len(z.compress(enc)) + len(z.compress(lab.tobytes()))
+        lab_delta = np.diff(lab_s.astype(np.int32), axis=0, prepend=0).astype(np.int16)
+        out["meshoptimizer + zstd (lossless, labels sorted + delta-coded)"] = (
+            len(z.compress(enc)) + len(z.compress(lab_delta.tobytes())))
+        # as before issue 16, for comparison: cache order over all triangles, raw int16 label pairs
+        idx0 = faces.ravel().copy()
+        mo.optimize_vertex_cache(idx0, idx0, len(idx0), len(verts))
+        dst0 = np.zeros_like(vq)
+        nv0 = mo.optimize_vertex_fetch(dst0, idx0, vq, len(idx0), len(verts), 8)
+        enc0 = mo.encode_vertex_buffer(dst0[:nv0], nv0, 8) + mo.encode_index_buffer(idx0, len(idx0), nv0)
+        out["meshoptimizer + zstd (unsorted, raw int16 labels)"] = len(z.compress(enc0)) + len(z.compress(lab.tobytes()))
         if decode_speed is not None:
             ev, ei = mo.encode_vertex_buffer(dst[:nv], nv, 8), mo.encode_index_buffer(idx, len(idx), nv)
             decode_speed["meshoptimizer, native decoder (before zstd)"] = T / _median_time(
