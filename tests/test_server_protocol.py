@@ -180,7 +180,10 @@ def test_slice_preview_and_full_slice(client):
     full = np.frombuffer(base64.b64decode(parts[-1]["labels"]), "<i2").reshape(64, 64)
     assert len(parts) > 1 and (full != -2).all()
     agree = (full == lab).mean()
-    assert agree > 0.999, agree  # PROBE
+    # the octree preview resembles the exact slice: achieved 0.952 (Game3D level 5, curvature 20,
+    # deterministic); 2 % margin for the schedule. Taking any classified vertex of the leaf instead
+    # of the nearest gives 0.910
+    assert agree > 0.93, agree
     r = httpx.get(client.server.url + f"/api/session/{client.sid}/slice.npy")
     assert r.status_code == 200 and np.array_equal(np.load(io.BytesIO(r.content)), full)
     r = httpx.get(client.server.url + f"/api/session/{client.sid}/slice.png")
