@@ -13,7 +13,7 @@ CHROMIUM ?= /usr/bin/chromium
 PY_SRC := $(shell find src/basinviz -name '*.py')
 WARM_STAMP := $(VENV)/.warm
 
-.PHONY: setup run test test-py test-js bench chromium clean
+.PHONY: setup run test test-py test-js bench bench-check chromium clean
 
 $(PY_STAMP): pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -52,7 +52,11 @@ test: setup chromium
 
 bench: setup
 	$(PY) -m pip install -q -e '.[test,bench]'
-	for b in benchmarks/bench_*.py; do $(PY) $$b || exit 1; done
+	for b in benchmarks/bench_*.py; do [ $$b = benchmarks/bench_check.py ] || $(PY) $$b || exit 1; done
+
+# every figure of docs/PERFORMANCE.md with the committed command that reproduces it (RUN=1: run them)
+bench-check: setup
+	$(PY) benchmarks/bench_check.py $(if $(RUN),--run)
 
 clean:
 	rm -rf $(VENV) node_modules $(BUNDLE) $(WORKER) .basinviz-cache
