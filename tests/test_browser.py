@@ -79,20 +79,27 @@ def test_loads_without_errors_first_surface_fast_and_grows(page, server):
 
 def test_parameter_change_restarts_refinement(page, server):
     page.goto(view_url(server, settings={"max_level": 5, "curvature": 20, "smoothing": 0, "edge_search": 0}))
-    wait_for(page, lambda s: s["done"], what="first run")
+    first = wait_for(page, lambda s: s["done"], what="first run")
     g0 = stats(page)["generation"]
     mu = page.locator('#paramBox input[data-name="mu"]')
     mu.fill("2.1")
     mu.dispatch_event("change")
-    s = wait_for(page, lambda s: s["generation"] == g0 + 1, what="restart")
-    assert s["triangles"] < 10**7
-    wait_for(page, lambda s: s["generation"] == g0 + 1 and s["done"] and s["triangles"] > 0, what="second run")
+    wait_for(page, lambda s: s["generation"] == g0 + 1, what="restart")
+    second = wait_for(page, lambda s: s["generation"] == g0 + 1 and s["done"] and s["triangles"] > 0, what="second run")
     assert "mu1=2.1" in page.locator("#sysTitle").inner_text()
+    # the restarted model is mu = 2.1's alone: the same triangles as a page opened at mu = 2.1 (the
+    # refinement is deterministic), and not the first model's (nothing of it is kept)
+    assert second["triangles"] != first["triangles"], (first, second)
     # an out-of-range value is refused in the page, with the reason
     mu.fill("7")
     mu.dispatch_event("input")
     assert "must be a number in [0, 4]" in page.locator("#startErr").inner_text()
     assert page.locator("#btnStart").is_disabled()
+    assert page.errors == []
+    page.goto(view_url(server, params={"mu": 2.1}, settings={"max_level": 5, "curvature": 20, "smoothing": 0,
+                                                              "edge_search": 0}))
+    fresh = wait_for(page, lambda s: s["done"] and s["triangles"] > 0, what="a fresh run at mu = 2.1")
+    assert fresh["triangles"] == second["triangles"], (fresh, second)
     assert page.errors == []
 
 
@@ -109,8 +116,28 @@ def test_slice_preview_appears_and_orbit_pick(page, server):
     box = page.locator("#slice2d").bounding_box()
     page.mouse.click(box["x"] + box["width"] * 0.55, box["y"] + box["height"] * 0.45)
     page.wait_for_function("window.basinviz.scene.orbitGroup.children.length > 0", timeout=10000)
+    # the drawn orbit is a real orbit: many distinct, finite points
+    pts = np.array(page.evaluate("""() => { const out = [];
+        window.basinviz.scene.orbitGroup.traverse(o => { const p = o.geometry && o.geometry.attributes.position;
+          if (p) for (let i = 0; i < p.count; i++) out.push([p.getX(i), p.getY(i), p.getZ(i)]); }); return out; }"""))
+    assert len(pts) >= 10 and np.isfinite(pts).all() and len(np.unique(pts.round(5), axis=0)) >= 5, pts[:5]
     page.click("#btnFullSlice")
     page.wait_for_function("document.querySelector('#sliceInfo').textContent.includes('computed')", timeout=60000)
+    # the panel shows the server's full slice pixel for pixel: one palette colour per label, the same
+    # partition as the labels of /api/session/<id>/slice.npy (row 0 at the bottom)
+    import httpx
+
+    sid = page.evaluate("window.basinviz.session()")
+    r = httpx.get(server.url + f"/api/session/{sid}/slice.npy")
+    assert r.status_code == 200, r.text
+    labels = np.load(io.BytesIO(r.content))
+    rgba = np.array(page.evaluate("""() => { const c = document.querySelector('#slice2d');
+        return Array.from(c.getContext('2d').getImageData(0, 0, c.width, c.height).data); }"""), np.int64)
+    n = labels.shape[0]
+    col = rgba.reshape(n, n, 4)[::-1, :, :3]
+    key = col[..., 0] * 65536 + col[..., 1] * 256 + col[..., 2]
+    pairs = set(zip(labels.ravel().tolist(), key.ravel().tolist()))
+    assert len(pairs) == len(np.unique(labels)) == len(np.unique(key)) >= 3, pairs
     assert page.errors == []
 
 
@@ -145,7 +172,12 @@ def test_export_downloads_a_valid_glb(page, server, tmp_path):
         page.click("#btnShot")
     shot = tmp_path / "s.png"
     dl.value.save_as(shot)
-    assert Image.open(shot).size[0] > 100
+    # the screenshot is the 3D view at the canvas' size, with the surface on it
+    im = np.asarray(Image.open(shot).convert("RGB")).astype(int)
+    assert im.shape[1] == page.evaluate("document.querySelector('#gl').width"), im.shape
+    assert im.shape[0] == page.evaluate("document.querySelector('#gl').height"), im.shape
+    assert (np.abs(im - np.array([14, 17, 22])).sum(axis=2) > 30).mean() > 0.05
+    assert len(np.unique(im.reshape(-1, 3) // 16, axis=0)) > 20
     assert page.errors == []
 
 

@@ -231,6 +231,16 @@ def test_legend_volume_fractions_sum_to_one_and_follow_refinement(page, server):
     names = page.locator("#legend tbody td.name").all_inner_texts()
     sym = [f for n, f in zip(names, fr) if "0.5461" in n]
     assert len(sym) == 3 and max(sym) - min(sym) < 0.15, (names, fr)
+    # and they are the refined model's: the octree volume fractions of the same refinement
+    # (level 4, curvature 20) computed here, to the legend's display precision (0.1 %: ±0.05)
+    import basinviz
+
+    want = basinviz.compute(basinviz.system("game3d"), level=4, curvature=20).fractions
+    shown = {int(tr.get_attribute("data-label")): float(tr.locator("td.vol").inner_text().replace("%", ""))
+             for tr in page.locator("#legend tbody tr[data-label]").all()}
+    assert set(shown) == set(want), (shown, want)
+    for lab, f in want.items():
+        assert abs(shown[lab] - 100 * f) <= 0.051, (lab, shown, want)
     assert page.errors == []
 
 
@@ -508,6 +518,16 @@ def test_switching_builtin_system_computes_it(page, server):
     wait_for(page, lambda s: s["generation"] == g0 + 1 and s["done"] and s["drawn"] > 0, timeout=90, what="torus")
     assert page.locator("#sysTitle").inner_text().startswith("torus")
     assert "R=0.6" in page.locator("#sysTitle").inner_text()
+    # a torus was drawn: label 1's surface spans |x|, |y| <= R + r = 0.85 and |z| <= r = 0.25 (to within
+    # the level-4 lattice's 0.125 spacing), and it shows on the canvas
+    box = page.evaluate("""() => { const lo = [1e9, 1e9, 1e9], hi = [-1e9, -1e9, -1e9];
+        for (const [key, m] of window.basinviz.scene.meshes) { if (!key.startsWith('1:') || !m.visible) continue;
+          m.geometry.computeBoundingBox(); const b = m.geometry.boundingBox.clone().applyMatrix4(m.matrixWorld);
+          for (let i = 0; i < 3; i++) { lo[i] = Math.min(lo[i], b.min.getComponent(i)); hi[i] = Math.max(hi[i], b.max.getComponent(i)); } }
+        return [lo, hi]; }""")
+    np.testing.assert_allclose(box[0], [-0.85, -0.85, -0.25], atol=0.13)
+    np.testing.assert_allclose(box[1], [0.85, 0.85, 0.25], atol=0.13)
+    assert lit(gl_image(page)).mean() > 0.02
     # its own parameters replace Game3D's
     names = page.locator("#paramBox input").evaluate_all("els => els.map(e => e.dataset.name)")
     assert names == ["R", "r"]
@@ -530,8 +550,15 @@ def test_individual_parameters_and_alias(page, server):
     wait_for(page, lambda s: s["generation"] == g0 + 1 and s["done"], what="the restart with mu2")
     title = page.locator("#sysTitle").inner_text()
     assert "mu1=1.95" in title and "mu2=2.05" in title and "mu3=1.95" in title, title
-    # the asymmetric firm breaks the three-fold symmetry of the basins
+    # the asymmetric firm breaks the three-fold symmetry of the basins: at mu2 = 2.05 the three
+    # symmetric fixed points (3.5 % each at 1.95) are gone — one attractor and the diverged region
+    # remain (basinviz.compute at level 4: 31.8 % / 68.2 %)
     page.wait_for_function("document.querySelectorAll('#legend tbody td.vol')[0].textContent !== '–'", timeout=10000)
+    vols = [float(v.replace("%", "")) for v in page.locator("#legend tbody td.vol").all_inner_texts()]
+    names = page.locator("#legend tbody td.name").all_inner_texts()
+    fixed = sorted(v for n, v in zip(names, vols) if "fixed point" in n and v > 0)
+    assert not any(fixed[i + 2] - fixed[i] < 0.15 for i in range(len(fixed) - 2)), (names, vols)
+    assert abs(max(vols) - 68.2) < 0.2 and any(abs(v - 31.8) < 0.2 for v in vols), (names, vols)
     # the alias sets all three
     mu = page.locator('#paramBox input[data-name="mu"]')
     mu.fill("2")
@@ -758,6 +785,17 @@ def test_clip_plane_follows_a_new_domain(page, server):
     dom = page.evaluate("window.basinviz.scene.domain")
     c = page.evaluate("window.basinviz.scene.clipPlane.constant")
     assert abs(c - (dom[0][2] + 0.5 * (dom[1][2] - dom[0][2]))) < 1e-6, (dom, c)
+    # and the torus is drawn clipped there: seen from the side (z up), its upper half is gone and the
+    # cut face's cap is edge-on, so about half of its pixels go (without clipping none would)
+    page.uncheck("#showGlyphs")
+    page.uncheck("#showAxes")
+    page.evaluate("""() => { const s = window.basinviz.scene; s.camera.position.set(4, 0, 0);
+        s.controls.target.set(0, 0, 0); s.controls.update(); s.invalidate(); }""")
+    clipped = lit(gl_image(page)).mean()
+    page.uncheck("#clipOn")
+    whole = lit(gl_image(page)).mean()
+    assert 0.002 < clipped < 0.75 * whole, (clipped, whole)
+    assert page.errors == []
 
 
 def test_transparent_boundary_dims_at_the_default_opacities(page, server):
