@@ -4,8 +4,8 @@
 
 Reads the document section by section (``##`` / ``###`` headings). A *command* is a line
 ``Command: `…` `` or any backticked ``python benchmarks/…`` / ``.venv/bin/python benchmarks/…`` /
-``basinviz …`` command in the text; it covers the figures from where it appears to the end of its
-``###`` subsection (a command before the first ``###`` of a ``##`` section covers the whole section).
+``basinviz …`` command in the text; it covers the figures of its ``###`` subsection (a command
+before the first ``###`` of a ``##`` section covers the subsections that name none).
 A *figure* is a table row or text line holding a number. Sections whose heading starts with
 ``History`` are dated records, listed but not checked. Prints ``section | command | figure`` per
 figure line, then the figures no command covers, and exits 1 if there are any.
@@ -39,10 +39,9 @@ class Figure:
 
 
 def figures(doc: Path) -> list[Figure]:
-    out: list[Figure] = []
+    out: list[tuple[tuple[str, str], Figure]] = []
+    cmds: dict[tuple[str, str], list[str]] = {}
     h2 = h3 = ""
-    cmd2: list[str] = []
-    cmd3: list[str] = []
     in_code = False
     for no, line in enumerate(doc.read_text().splitlines(), 1):
         if line.startswith("```"):
@@ -51,24 +50,27 @@ def figures(doc: Path) -> list[Figure]:
         if in_code:
             continue
         if line.startswith("## "):
-            h2, h3, cmd2, cmd3 = line[3:].strip(), "", [], []
+            h2, h3 = line[3:].strip(), ""
             continue
         if line.startswith("### "):
-            h3, cmd3 = line[4:].strip(), []
+            h3 = line[4:].strip()
             continue
         if line.startswith("# "):
             continue
-        found = [c.strip() for c in CMD.findall(line)]
-        if found:
-            (cmd3 if h3 else cmd2).extend(c for c in found if c not in (cmd3 if h3 else cmd2))
+        key = (h2, h3)
+        for c in (c.strip() for c in CMD.findall(line)):
+            if c not in cmds.setdefault(key, []):
+                cmds[key].append(c)
         if not NUMBER.search(line) or re.fullmatch(r"\|?[\s\-:|]+\|?", line.strip()):
             continue
         if line.strip().startswith("Command:") or not h2:  # the preamble holds no figures
             continue
         section = f"{h2} / {h3}" if h3 else h2
         history = h2.lower().startswith("history") or h3.lower().startswith("history")
-        out.append(Figure(section, no, line.strip(), list(cmd3 or cmd2), history))
-    return out
+        out.append((key, Figure(section, no, line.strip(), [], history)))
+    for (h2, h3), f in out:  # a subsection's commands cover all of it; a section's preamble, the whole section
+        f.commands = list(cmds.get((h2, h3)) or cmds.get((h2, "")) or [])
+    return [f for _, f in out]
 
 
 def main(argv=None) -> int:
