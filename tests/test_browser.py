@@ -96,6 +96,8 @@ def test_parameter_change_restarts_refinement(page, server):
     assert "must be a number in [0, 4]" in page.locator("#startErr").inner_text()
     assert page.locator("#btnStart").is_disabled()
     assert page.errors == []
+    page.goto("about:blank")  # a new document: the next URL differs only in its #fragment, which
+    # would navigate within the page while the old session's scripts still run
     page.goto(view_url(server, params={"mu": 2.1}, settings={"max_level": 5, "curvature": 20, "smoothing": 0,
                                                               "edge_search": 0}))
     fresh = wait_for(page, lambda s: s["done"] and s["triangles"] > 0, what="a fresh run at mu = 2.1")
