@@ -247,41 +247,6 @@ def _touching1(slots, org, lev, N, nk, nv, mask):
 
 
 @njit(cache=True)
-def _new_keys(slots, org, lev, N, ck, cv):
-    """Unique keys of the 27-grid points of the slots that are not in the corner cache (first-seen order)."""
-    n = slots.shape[0] * 27
-    cap = 16
-    while cap < 2 * n:
-        cap *= 2
-    seen = np.full(cap, -1, np.int64)
-    mask = cap - 1
-    out = np.empty(n, np.int64)
-    m = 0
-    for k in range(slots.shape[0]):
-        i = slots[k]
-        h = (np.int64(1) << (N - lev[i])) // 2
-        for c in range(3):
-            for b in range(3):
-                for a in range(3):
-                    key = ((np.int64(org[i, 0]) + a * h) << 34) | ((np.int64(org[i, 1]) + b * h) << 17) | (
-                        np.int64(org[i, 2]) + c * h)
-                    if hash_get(ck, cv, key, np.int16(-32768)) != -32768:
-                        continue
-                    hh = np.uint64(key) * np.uint64(0x9E3779B97F4A7C15)
-                    j = np.int64((hh >> np.uint64(29)) ^ hh) & mask
-                    while True:
-                        if seen[j] == key:
-                            break
-                        if seen[j] == -1:
-                            seen[j] = key
-                            out[m] = key
-                            m += 1
-                            break
-                        j = (j + 1) & mask
-    return out[:m]
-
-
-@njit(cache=True)
 def _compact_labels(lab):
     n = lab.shape[0]
     kind = np.zeros(n, np.uint8)
@@ -593,12 +558,6 @@ class Forest:
         self.nodes.put(self.cid[slots], slots.astype(np.int32))
         r = np.asarray(origins, np.int64) >> (N - ROOT_LEVEL)
         np.maximum.at(self.root_max, (r[:, 0] << 6) | (r[:, 1] << 3) | r[:, 2], np.asarray(levels, np.int8))
-
-    def new_points(self, slots) -> np.ndarray:
-        """Unique lattice points of the 27-grids of ``slots`` not yet in the corner cache."""
-        slots = np.ascontiguousarray(slots, np.int64)
-        keys = _new_keys(slots, self.org, self.lev, self.max_level, self.cache.keys_arr, self.cache.vals_arr)
-        return lattice.keys_to_points(keys)
 
     def subdivide(self, slots, classify_points) -> np.ndarray:
         """Replace leaves by their 8 children; new corner points go to ``classify_points`` in one
