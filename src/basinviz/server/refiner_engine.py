@@ -96,7 +96,9 @@ def numba_threads(n: int | None):
 
 
 class RefinerEngine:
-    def __init__(self, spec, *, settings: dict, store=None, cancel: threading.Event | None = None, executor=None):
+    def __init__(self, spec, *, settings: dict, store=None, cancel: threading.Event | None = None, executor=None,
+                 refiner=None):
+        """``refiner``: continue this refiner (a reopened ``.bvz``) instead of building one."""
         from ..classify import AttractorCatalog
 
         self.spec = spec
@@ -125,8 +127,10 @@ class RefinerEngine:
         self.planner = BudgetPlanner(int(settings.get("triangle_budget") or DEFAULT_TRIANGLES))
         self.unit_tri = np.zeros(1 << 9, np.float64)  # triangles per progressive unit (level-3 roots)
         self._remeshed = False  # a remesh changed smoothing / edge search after refinement decisions
-        restored = self._restore(executor) if ds is not None and catalog is not None else None
-        if restored is not None:
+        restored = self._restore(executor) if ds is not None and catalog is not None and refiner is None else None
+        if refiner is not None:
+            self.refiner = refiner
+        elif restored is not None:
             self.refiner = restored
         else:
             Refiner = _refiner_class()
