@@ -108,15 +108,8 @@ def _collect(level, ox, oy, oz, N, nk, nv):
 def _unit_slots(n, alive, org, sh, want):
     """Live slots whose unit (Morton code of ``org >> sh``) has ``want[unit] >= 0``, in slot order,
     with that value (the unit's pass level) per slot: one sequential scan, no hash probes."""
-    m = 0
-    for i in range(n):
-        if alive[i]:
-            u = _spread3(np.int64(org[i, 0]) >> sh) | (_spread3(np.int64(org[i, 1]) >> sh) << 1) | (
-                _spread3(np.int64(org[i, 2]) >> sh) << 2)
-            if want[u] >= 0:
-                m += 1
-    out = np.empty(m, np.int64)
-    ps = np.empty(m, np.int64)
+    out = np.empty(n, np.int64)
+    ps = np.empty(n, np.int64)
     m = 0
     for i in range(n):
         if alive[i]:
@@ -126,7 +119,7 @@ def _unit_slots(n, alive, org, sh, want):
                 out[m] = i
                 ps[m] = want[u]
                 m += 1
-    return out, ps
+    return out[:m].copy(), ps[:m].copy()
 
 
 @dataclass(frozen=True)
