@@ -65,6 +65,26 @@ def test_revisit_replays_the_kept_model(tmp_path):
     assert np.array_equal(order(ks), order(kb))
 
 
+def test_remesh_after_a_replay_replaces_what_the_client_holds(tmp_path):
+    """The replayed stream's cells are what the client holds: a smoothing change removes exactly those
+    (the CI failure of 2026-12-20: a restored refiner thought it had sent nothing, so the client got
+    every cell added a second time), and the triangle count is that of the new model."""
+    store = Store(tmp_path)
+    _session(store, system("game3d"))
+    b = RefinerEngine(system("game3d"), settings=SETTINGS, store=store)
+    frames = list(b.prologue())
+    assert b.refiner.done and len(frames) > 1  # replayed
+    c, _ = _decoded(frames)
+    held = set(c.cells)
+    cs = b.remesh(smoothing=0.75, edge_search=0)
+    assert set(cs.removed.tolist()) == held
+    for f in b.encode(cs):
+        c.feed(f)  # raises CodecError on a cell added twice or an unknown removal
+    assert c.n_triangles == b.stats().triangles
+    t, fr, bk, kd = b.refiner.current_model().soup()
+    assert c.n_triangles == len(t)
+
+
 def test_other_settings_or_parameters_refine_anew(tmp_path):
     store = Store(tmp_path)
     _session(store, system("game3d"))

@@ -54,7 +54,8 @@ def health(server) -> dict:
 
 def test_a_dropped_connection_resumes_the_session_without_computing_again(server):
     a = Resumable(server)
-    a.start(level=7, view=[0.3, 0.5, -0.8])
+    # parameters no other test uses: no kept model or stored labels (a replay is done at once)
+    a.start(level=7, view=[0.3, 0.5, -0.8], params={"lam1": 0.4987})
     p = a.next("progress", timeout=180, pred=lambda m: m["triangles"] > 0 and not m["done"])
     assert a.frames >= 2  # tables + a first surface
     a.drop()

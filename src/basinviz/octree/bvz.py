@@ -41,10 +41,14 @@ def save(refiner, path) -> None:
     pk, pv = r.probes.items()
     ek, ev = r.edge_cache.items()
     qk, _ = r._probed.items()
+    live = f.live()
+    order = np.argsort(f.cid[live])
+    r._sync()
     arrays = {
         "corner_keys": ck, "corner_labels": cv, "probe_keys": pk, "probe_labels": pv,
         "edge_keys": ek, "edge_labels": ev, "probed_cells": qk,
-        "leaf_ids": np.sort(f.cid[f.live()]), "unit_pass": r.upass, "unit_done": r.udone,
+        "leaf_ids": f.cid[live][order], "leaf_emitted": r.emitted[live][order],
+        "unit_pass": r.upass, "unit_done": r.udone,
     }
     blobs = {f"{k}.npy": _npy(v) for k, v in arrays.items()}
     header = {
@@ -203,4 +207,9 @@ def load(path, *, executor=None, mesher=None, boundary=None):
     r.seconds = float(prog.get("seconds", 0.0))
     r.counters.update({k: int(v) for k, v in prog.get("counters", {}).items() if k in r.counters})
     r._sync()
+    em = A.get("leaf_emitted")
+    if em is not None:  # which leaves the saving refiner's stream holds (a kept model replays that stream)
+        if em.shape != ids.shape:
+            raise BVZError(f"{path}: leaf_emitted has {em.size} entries for {ids.size} leaves")
+        r.emitted[:m] = em.astype(bool)
     return r

@@ -160,7 +160,8 @@ class RefinerEngine:
         st = self.settings
         return json.dumps({"max_level": self.max_level, "curvature": float(st.get("curvature") or 0.0),
                            "smoothing": float(st.get("smoothing") or 0.0),
-                           "edge_search": int(st.get("edge_search") or 0), "wire": WIRE, "bvz": BVZ},
+                           "edge_search": int(st.get("edge_search") or 0), "wire": WIRE, "bvz": BVZ,
+                           "held": 1},  # held 1: the state records the leaves its stream holds
                           sort_keys=True)
 
     def _restore(self, executor):
@@ -327,6 +328,10 @@ class RefinerEngine:
         self._remeshed = True
         with numba_threads(1):
             cs = r.full_changeset()
+        # the change set replaces the whole model: count it from nothing (a restored kept model has
+        # no per-cell counts, only its total)
+        self.triangles, self.ntri, self.npatch = 0, {}, {}
+        self.unit_tri[:] = 0
         self._account(cs)
         self._refresh_stats()
         return cs
