@@ -126,6 +126,49 @@ def test_a_client_leaving_during_a_poison_start_frees_its_slot_and_cpu_within_a_
     assert wait_idle(hserver, 1.5) < 1.0
 
 
+def test_the_kernel_cache_is_a_bounded_lru_set_by_the_server_limits(tmp_path):
+    """Every distinct custom system used to stay loaded for the life of the process (≈ 0.4 MB
+    each): loaded modules are a bounded LRU (``Limits.kernel_modules``), evicted ones leave
+    ``sys.modules`` and are freed, and a system used again after its eviction still works."""
+    import gc
+    import sys
+    import weakref
+
+    from basinviz import systems
+    from basinviz.server import Limits, create_app
+    from basinviz.systems import codegen
+
+    old = systems.module_cache_size()
+    try:
+        create_app(data_dir=tmp_path, limits=Limits(kernel_modules=3))
+        assert systems.module_cache_size() == 3
+        specs = [systems.system_from_expressions(f"x' = 0.5*x + {k + 1}e-9\ny' = 0.5*y\nz' = 0.5*z",
+                                                 name=f"lru{k}") for k in range(5)]
+        srcs = [systems.module_source(sp) for sp in specs]
+        mods = [systems.load_module(srcs[0], tag="lru"), systems.load_module(srcs[1], tag="lru"),
+                systems.load_module(srcs[2], tag="lru")]
+        names = [m.__name__ for m in mods]
+        assert systems.load_module(srcs[0], tag="lru") is mods[0]  # a hit: now the most recently used
+        systems.load_module(srcs[3], tag="lru")  # evicts srcs[1], the least recently used
+        assert systems.loaded_modules() == 3
+        assert names[1] not in sys.modules and names[0] in sys.modules and names[2] in sys.modules
+        systems.load_module(srcs[4], tag="lru")  # evicts srcs[2]
+        assert names[2] not in sys.modules and names[0] in sys.modules
+        gone = weakref.ref(mods[1])
+        del mods
+        gc.collect()
+        assert gone() is None, "an evicted module is still referenced"
+        # used again after eviction: loaded anew (from the disk cache), same results
+        pts = np.array([[0.2, -0.4, 0.8]])
+        np.testing.assert_allclose(systems.evaluate_rhs(specs[1], pts), [[0.1 + 2e-9, -0.2, 0.4]])
+        assert systems.loaded_modules() == 3
+        with pytest.raises(ValueError, match="at least 1"):
+            systems.set_module_cache_size(0)
+    finally:
+        codegen.set_module_cache_size(None)
+        assert systems.module_cache_size() == old
+
+
 def test_long_picks_are_cancellable_and_do_not_starve_other_sessions(hserver):
     bound = surface_bound(hserver, 0.465)
     a = Client(hserver)

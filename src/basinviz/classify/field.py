@@ -1,7 +1,6 @@
 """Kind ``'field'``: analytic label fields (used by octree/mesh tests) — evaluate, no dynamics."""
 from __future__ import annotations
 
-import threading
 
 import numpy as np
 
@@ -23,19 +22,11 @@ def eval_field(pts, p, out):
         out[i] = v
 '''
 
-_mods: dict[str, object] = {}
-_lock = threading.Lock()
-
-
 def field_module(spec):
+    """The compiled field module for ``spec`` (kept in ``systems.load_module``'s bounded LRU)."""
     from .. import systems
 
-    src = systems.field_source(spec) + _TEMPLATE
-    with _lock:
-        mod = _mods.get(src)
-        if mod is None:
-            mod = _mods[src] = systems.load_module(src, tag="field")
-    return mod
+    return systems.load_module(systems.field_source(spec) + _TEMPLATE, tag="field")
 
 
 def classify_field(spec, pts, *, catalog=None, threads=None, progress=None):

@@ -13,7 +13,6 @@ chunk, or compacted away when the chunk is exhausted.
 from __future__ import annotations
 
 import re
-import threading
 from contextlib import contextmanager
 
 import numpy as np
@@ -479,21 +478,11 @@ def module_source(spec) -> str:
     return _HEADER + "\n" + systems.rhs_source(spec) + "\n" + _ptuple_source(len(spec.param_names)) + adv + body
 
 
-_modules: dict[str, object] = {}
-_lock = threading.Lock()
-
-
 def kernel_module(spec):
-    """The compiled kernel module for ``spec`` (generated once per source text)."""
+    """The compiled kernel module for ``spec`` (kept in ``systems.load_module``'s bounded LRU)."""
     from .. import systems
 
-    src = module_source(spec)
-    with _lock:
-        mod = _modules.get(src)
-        if mod is None:
-            mod = systems.load_module(src, tag="classify")
-            _modules[src] = mod
-    return mod
+    return systems.load_module(module_source(spec), tag="classify")
 
 
 @contextmanager

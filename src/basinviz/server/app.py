@@ -20,6 +20,7 @@ from fastapi.staticfiles import StaticFiles
 from .. import __version__
 from ..octree.pattern_cache import save_pattern_cache
 from ..store import Store
+from ..systems import set_module_cache_size
 from .analysis_api import add_analysis_routes
 from .limits import Limits
 from .memory import rss_bytes
@@ -97,6 +98,7 @@ def create_app(*, data_dir: str | os.PathLike | None = None, token: str | None =
     ``Host`` names accepted (``None``: any; ``serve`` passes the bound names); ``allow_origins``:
     browser origins accepted besides the server's own."""
     limits = limits or Limits()
+    set_module_cache_size(limits.kernel_modules)  # the loaded-kernel LRU (systems.codegen)
     store = Store(data_dir)
     sessions: dict[str, Session] = {}
 

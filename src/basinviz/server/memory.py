@@ -46,7 +46,10 @@ def changes_nbytes(cs) -> int:
 
 
 def session_nbytes(engine, pending) -> int:
-    """Memory a session holds that grows with its work: the octree (the refiner's public
-    ``nbytes``) and the change sets not yet sent (``pending``: ``(seq, change set)`` pairs)."""
-    ref = getattr(engine, "refiner", None)
-    return int(getattr(ref, "nbytes", 0) or 0) + sum(changes_nbytes(c) for _, c in list(pending))
+    """Memory a session holds that grows with its work: the engine's (``RefinerEngine.nbytes``:
+    octree, known labels, the stream's encoded frames; other engines: their refiner's ``nbytes``)
+    and the change sets not yet sent (``pending``: ``(seq, change set)`` pairs)."""
+    held = getattr(engine, "nbytes", None)
+    if held is None:
+        held = getattr(getattr(engine, "refiner", None), "nbytes", 0)
+    return int(held or 0) + sum(changes_nbytes(c) for _, c in list(pending))

@@ -446,6 +446,16 @@ class RefinerEngine:
             self._complete = len(self._frames)
         return [frame]
 
+    @property
+    def nbytes(self) -> int:
+        """Memory this engine holds that grows with its work (the session memory budget): the
+        octree (``Refiner.nbytes``), the labels loaded from the store and classified since, and the
+        encoded frames of its stream (kept for a resume and the kept model)."""
+        k = self.known
+        frames = sum(len(f) for f in self._frames) + sum(len(f) for f in (self._replay or ()))
+        return (int(self.refiner.nbytes) + int(k.keys.nbytes + k.labels.nbytes) + int(k.new.nbytes)
+                + int(frames))
+
     def reset_stream(self) -> None:
         """Start a fresh stream (client resync: it makes a new ``Decoder``)."""
         self.encoder.reset()

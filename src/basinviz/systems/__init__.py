@@ -9,19 +9,20 @@ Public face::
     compile_field(spec)               numba field(x, y, z, p) -> int
     evaluate_rhs(spec, pts)           rhs at float64[N,3] points; evaluate_field(spec, pts) -> int16[N]
     rhs_source(spec), field_source(spec), load_module(source, tag=...)
+    set_module_cache_size(n), module_cache_size(), loaded_modules()   the loaded-kernel LRU bound
 """
 from __future__ import annotations
 
 from .builtins import BUILTINS, builtin
 from .codegen import (cache_dir, compile_field, compile_rhs, evaluate_field, evaluate_rhs, field_source, load_module,
-                      module_source, rhs_source)
+                      loaded_modules, module_cache_size, module_source, rhs_source, set_module_cache_size)
 from .expr import CONSTANTS, FUNCTIONS, ExpressionError, parse_text
 from .spec import ClassifierSettings, Param, SpecError, SystemSpec
 
 __all__ = [
     "system", "system_from_expressions", "list_systems", "SystemSpec", "Param", "ClassifierSettings",
     "SpecError", "ExpressionError", "compile_rhs", "compile_field", "rhs_source", "field_source",
-    "module_source", "load_module", "cache_dir", "evaluate_rhs", "evaluate_field", "FUNCTIONS", "CONSTANTS",
+    "module_source", "load_module", "cache_dir", "set_module_cache_size", "module_cache_size", "loaded_modules", "evaluate_rhs", "evaluate_field", "FUNCTIONS", "CONSTANTS",
 ]
 
 

@@ -18,6 +18,7 @@ import re
 import sys
 import tempfile
 import threading
+from collections import OrderedDict
 from pathlib import Path
 
 import numpy as np
@@ -25,7 +26,8 @@ import numpy as np
 from .expr import CONSTANTS, CheckedSystem, chain_continues, check_spec
 
 __all__ = ["rhs_source", "field_source", "module_source", "load_module", "compile_rhs", "compile_field", "orbit_kernel",
-           "cache_dir", "module_path", "JIT_OPTIONS", "evaluate_rhs", "evaluate_field"]
+           "cache_dir", "module_path", "JIT_OPTIONS", "evaluate_rhs", "evaluate_field", "module_cache_size",
+           "set_module_cache_size", "loaded_modules", "DEFAULT_MODULE_CACHE"]
 
 #: options of every generated function (callers that inline rhs should use error_model='numpy' too)
 JIT_OPTIONS = "cache=True, inline='always', error_model='numpy'"
@@ -234,7 +236,47 @@ def module_source(spec) -> str:
 # ---- disk cache + import --------------------------------------------------------------
 
 _lock = threading.Lock()
-_modules: dict[str, object] = {}
+#: loaded kernel modules, least recently used first: sha256 of the source -> (module, sys.modules name)
+_modules: OrderedDict[str, tuple[object, str]] = OrderedDict()
+#: default bound of ``_modules`` (env ``BASINVIZ_KERNEL_MODULES``; the server sets ``Limits.kernel_modules``)
+DEFAULT_MODULE_CACHE = 64
+_module_cache_size: int | None = None
+
+
+def module_cache_size() -> int:
+    """How many generated modules stay loaded (LRU): ``set_module_cache_size``, else env
+    ``BASINVIZ_KERNEL_MODULES``, else ``DEFAULT_MODULE_CACHE``."""
+    if _module_cache_size is not None:
+        return _module_cache_size
+    try:
+        return max(1, int(os.environ.get("BASINVIZ_KERNEL_MODULES", DEFAULT_MODULE_CACHE)))
+    except ValueError:
+        return DEFAULT_MODULE_CACHE
+
+
+def set_module_cache_size(n: int | None) -> None:
+    """Bound the loaded-module LRU to ``n`` (≥ 1; ``None``: back to the default), evicting at once."""
+    global _module_cache_size
+    if n is not None and int(n) < 1:
+        raise ValueError(f"kernel module cache size must be at least 1, got {n}")
+    with _lock:
+        _module_cache_size = None if n is None else int(n)
+        _evict()
+
+
+def loaded_modules() -> int:
+    """Number of generated modules loaded now (at most ``module_cache_size()``)."""
+    return len(_modules)
+
+
+def _evict() -> None:
+    """Drop the least recently used modules beyond the bound (callers hold ``_lock``): out of this
+    cache and ``sys.modules``; a module still in use (a running session's kernels) lives on until
+    its last reference goes, and a later ``load_module`` loads it again from numba's disk cache."""
+    size = module_cache_size()
+    while len(_modules) > size:
+        _, (_, name) = _modules.popitem(last=False)
+        sys.modules.pop(name, None)
 
 
 def cache_dir() -> Path:
@@ -261,14 +303,17 @@ def load_module(source: str, *, tag: str):
     """Write ``source`` to the cache dir under its sha256 (once), import it, return the module.
 
     The file is never rewritten once present with the same content (numba's cache index is
-    keyed by the file's timestamp), so compiled code is reused across processes.
+    keyed by the file's timestamp), so compiled code is reused across processes. Loaded modules
+    are kept in a bounded LRU (``module_cache_size``): custom systems cannot grow the process
+    without bound.
     """
     sha = hashlib.sha256(source.encode("utf-8")).hexdigest()
     safe = re.sub(r"[^A-Za-z0-9_]", "_", tag)[:40] or "k"
     with _lock:
-        mod = _modules.get(sha)
-        if mod is not None:
-            return mod
+        hit = _modules.get(sha)
+        if hit is not None:
+            _modules.move_to_end(sha)
+            return hit[0]
         d = cache_dir()
         path = d / f"bvk_{sha}.py"
         try:
@@ -289,7 +334,8 @@ def load_module(source: str, *, tag: str):
         except BaseException:
             sys.modules.pop(modname, None)
             raise
-        _modules[sha] = mod
+        _modules[sha] = (mod, modname)
+        _evict()
         return mod
 
 
