@@ -404,6 +404,42 @@ def test_session_memory_budget_stops_refinement_with_a_clear_error(tmp_path):
         assert sess.steps == steps and sess.paused  # refinement stopped
 
 
+def test_the_server_memory_ceiling_stops_the_largest_refining_session(tmp_path):
+    """Past ``Limits.memory_ceiling_mb`` of resident memory (here 1 MB: always) the session that
+    holds the most stops refining with an error naming the ceiling; its model stays and it still
+    answers; the next session is stopped the same way."""
+    from fastapi.testclient import TestClient
+
+    from basinviz.server import Limits, create_app
+
+    app = create_app(data_dir=tmp_path, limits=Limits(memory_ceiling_mb=1))
+    with TestClient(app) as tc:
+        for lam in (0.5, 0.51):
+            with tc.websocket_connect("/ws") as ws:
+                assert ws.receive_json()["type"] == "hello"
+                ws.send_text(json.dumps({"type": "start", "system": "game3d", "params": {"lam": lam},
+                                         "settings": {"max_level": 7}}))
+                t0, err, tri = time.time(), None, 0
+                while err is None and time.time() - t0 < 120:
+                    m = ws.receive()
+                    if m.get("text"):
+                        d = json.loads(m["text"])
+                        assert not (d["type"] == "progress" and d["done"]), "finished past the ceiling"
+                        if d["type"] == "error":
+                            err = d
+                        elif d["type"] == "progress":
+                            tri = d["triangles"]
+                assert err is not None and err["limit"] == "memory_ceiling_mb", err
+                assert "server memory ceiling reached" in err["message"] and "of 1 MB" in err["message"]
+                sess = next(s for s in app.state.sessions.values() if not s.closed)
+                steps = sess.steps
+                time.sleep(1.0)
+                assert sess.steps == steps and sess.paused
+                ws.send_text('{"type":"ping"}')
+                while json.loads(ws.receive().get("text") or "{}").get("type") != "pong":
+                    pass
+
+
 @contextlib.contextmanager
 def small_buffer_server(app):
     """uvicorn serving ``app`` in a thread on a loopback socket whose connections have a 4 KiB send

@@ -15,6 +15,7 @@ class Limits:
     seed_seconds: float = 120.0  #: time budget to build one system's attractor catalog
     compile_seconds: float = 300.0  #: time budget to compile one system's kernels (in a child process)
     session_memory_mb: int = 1024  #: octree + unsent change sets of one session
+    memory_ceiling_mb: int = 3072  #: server RSS beyond which the largest refining session stops (0: none)
     kernel_modules: int = 64  #: generated kernel modules kept loaded (LRU; custom systems beyond it are unloaded)
     max_slice_res: int = 1024  #: full-slice resolution
     max_orbit_steps: int = 20_000

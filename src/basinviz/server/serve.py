@@ -25,6 +25,8 @@ def add_serve_arguments(p: argparse.ArgumentParser) -> None:
                    help="seconds a session may stay without a 'start' message")
     p.add_argument("--session-memory", type=int, default=Limits.session_memory_mb,
                    help="memory budget of one session in MB (octree + unsent changes)")
+    p.add_argument("--memory-ceiling", type=int, default=Limits.memory_ceiling_mb,
+                   help="server memory (RSS, MB) beyond which the largest refining session stops (0: no ceiling)")
     p.add_argument("--kernel-modules", type=int, default=Limits.kernel_modules,
                    help="generated kernel modules kept loaded (least recently used ones are unloaded)")
     p.add_argument("--resume-seconds", type=float, default=Limits.resume_seconds,
@@ -108,7 +110,8 @@ def _exit_when_idle(grace: float) -> None:
 def run_from_args(args: argparse.Namespace) -> int:
     limits = Limits(max_level=args.max_level, max_sessions=args.max_sessions, max_per_client=args.max_per_client,
                     start_timeout=args.start_timeout, session_memory_mb=args.session_memory,
-                    resume_seconds=args.resume_seconds, kernel_modules=args.kernel_modules)
+                    resume_seconds=args.resume_seconds, kernel_modules=args.kernel_modules,
+                    memory_ceiling_mb=args.memory_ceiling)
     serve(host=args.host, port=args.port, data_dir=args.data_dir, scheduler=args.scheduler, token=args.token,
           warmup=getattr(args, "warmup", True), limits=limits, allow_origins=args.allow_origin,
           allow_hosts=args.allow_host)

@@ -43,7 +43,7 @@ from .budget import DEFAULT_TRIANGLES, eta_seconds
 from .engines import EngineError, make_engine, full_slice
 from .jsonsafe import dumps
 from .limits import LimitError, Limits
-from .memory import session_nbytes, trim
+from .memory import rss_bytes, session_nbytes, trim
 from .picks import PickCancelled, orbit_chunks
 from .prepare import prepare_system
 
@@ -560,20 +560,41 @@ class Session:
         return session_nbytes(self.engine, self.pending)
 
     async def _check_memory(self) -> bool:
-        """Stop refinement with a clear error when the session would exceed its memory budget."""
+        """Stop refinement with a clear error when the session would exceed its memory budget, or
+        when the server's resident memory is past ``Limits.memory_ceiling_mb`` and this session
+        holds the most of the sessions still refining (the largest stops first, each keeping its
+        model; the next check stops the next one if the server is still above the ceiling)."""
         budget = self.limits.session_memory_mb * 2 ** 20
         used = self.session_nbytes()
-        if used <= budget:
-            return True
+        lv = self.engine.stats().level if self.engine is not None else 0
+        if used > budget:
+            msg = (f"session memory budget reached: {used / 2 ** 20:.0f} MB of {self.limits.session_memory_mb} MB "
+                   f"(octree, labels and change frames) at level {lv}; refinement stopped — lower max_level "
+                   "or raise the server's --session-memory")
+            limit = "session_memory_mb"
+        else:
+            ceiling = self.limits.memory_ceiling_mb * 2 ** 20
+            rss = rss_bytes()
+            if not ceiling or rss <= ceiling or not self._holds_most(used):
+                return True
+            msg = (f"server memory ceiling reached: {rss / 2 ** 20:.0f} MB of {self.limits.memory_ceiling_mb} MB "
+                   f"with {len(self.registry)} sessions; this session holds the most ({used / 2 ** 20:.0f} MB) at "
+                   f"level {lv}: refinement stopped — lower max_level or try again when fewer sessions run")
+            limit = "memory_ceiling_mb"
         self.paused = True
         self.memory_error = True
-        lv = self.engine.stats().level if self.engine is not None else 0
-        await self.error(f"session memory budget reached: {used / 2 ** 20:.0f} MB of "
-                         f"{self.limits.session_memory_mb} MB (octree and unsent changes) at level {lv}; "
-                         "refinement stopped — lower max_level or raise the server's --session-memory",
-                         limit="session_memory_mb")
+        await self.error(msg, limit=limit)
         await self.send_json({"type": "state", "paused": True})
         return False
+
+    def _holds_most(self, used: int) -> bool:
+        """No other session still refining holds more memory than ``used`` (this one's)."""
+        for o in list(self.registry.values()):
+            if o is self or o.memory_error or o.closed or o.engine is None or o.engine.stats().done:
+                continue
+            if o.session_nbytes() > used:
+                return False
+        return True
 
     async def change_settings(self, m: P.SetSettings) -> None:
         new = {k: v for k, v in m.model_dump().items() if k != "type" and v is not None}
