@@ -47,14 +47,22 @@ def rss_mb(pid: int) -> float:
 class Peak:
     """Samples a process's RSS every 0.1 s in a thread; ``peak`` is the largest seen."""
 
-    def __init__(self, pid: int):
+    def __init__(self, pid: int, base: str | None = None):
         self.pid, self.peak, self._stop = pid, 0.0, threading.Event()
+        self.base, self.held = base, 0.0  # largest sum of the sessions' budgeted memory (/api/health held_mb)
         self._t = threading.Thread(target=self._run, daemon=True)
         self._t.start()
 
     def _run(self):
+        n = 0
         while not self._stop.wait(0.1):
             self.peak = max(self.peak, rss_mb(self.pid))
+            n += 1
+            if self.base and n % 10 == 0:
+                try:
+                    self.held = max(self.held, httpx.get(self.base + "/api/health", timeout=5).json().get("held_mb", 0))
+                except httpx.HTTPError:
+                    pass
 
     def stop(self) -> float:
         self._stop.set()
@@ -83,11 +91,12 @@ def session(url: str, *, level: int, params: dict, timeout: float = 3600.0) -> d
 
 
 def settle(base: str, pid: int, timeout: float = 30.0) -> float:
-    """RSS once the server has no session and no busy thread (and 2 s more for memory trimming)."""
+    """RSS once the server has no session, no busy thread and no closing session (their kept models
+    saved and memory trimmed), plus 2 s."""
     t0 = time.time()
     while time.time() - t0 < timeout:
         h = httpx.get(base + "/api/health", timeout=30).json()
-        if h["sessions"] == 0 and h["busy"] == 0:
+        if h["sessions"] == 0 and h["busy"] == 0 and h.get("closing", 0) == 0:
             break
         time.sleep(0.2)
     time.sleep(2.0)
@@ -101,6 +110,8 @@ def main(argv=None) -> int:
     ap.add_argument("--stall", type=float, default=30.0, help="seconds the non-reading client stays")
     ap.add_argument("--sequential", type=int, default=10)
     ap.add_argument("--seq-level", type=int, default=8)
+    ap.add_argument("--serve-arg", action="append", default=[], metavar="ARG",
+                    help="extra argument of the server (repeatable), e.g. --serve-arg=--memory-ceiling=0")
     args = ap.parse_args(argv)
     port = free_port()
     with tempfile.TemporaryDirectory() as data:
@@ -108,7 +119,7 @@ def main(argv=None) -> int:
         proc = subprocess.Popen([sys.executable, "-m", "basinviz.server", "--port", str(port), "--data-dir",
                                  str(Path(data) / "store"), "--max-level", str(max(args.level, args.seq_level)),
                                  "--max-sessions", str(max(8, args.sessions)),
-                                 "--max-per-client", str(max(8, args.sessions))],
+                                 "--max-per-client", str(max(8, args.sessions)), *args.serve_arg],
                                 stdout=log, stderr=subprocess.STDOUT, cwd=ROOT, env=dict(os.environ))
         base = f"http://127.0.0.1:{port}"
         url = base.replace("http", "ws") + "/ws"
@@ -119,12 +130,16 @@ def main(argv=None) -> int:
                         break
                 except httpx.HTTPError:
                     time.sleep(0.2)
+            for _ in range(3000):  # the server's background warm-up is part of the baseline
+                if "session kernels ready" in (text := (Path(data) / "server.log").read_text()) or "warm-up failed" in text:
+                    break
+                time.sleep(0.2)
             session(url, level=4, params={"lam": 0.5})
             baseline = settle(base, proc.pid)
             rows = [("baseline after warm-up", baseline, "")]
 
             # 1. concurrent sessions
-            peak = Peak(proc.pid)
+            peak = Peak(proc.pid, base)
             results: list[dict] = [{}] * args.sessions
 
             def run(i):
@@ -138,10 +153,13 @@ def main(argv=None) -> int:
                     f"total max {max(r['total'] for r in results):.0f} s" if firsts else "no surface")
             if errors:
                 note += f"; {len(errors)} stopped: {errors[0][:80]}"
+            note += f"; sessions' budgeted memory peak {peak.held:.0f} MB"
             rows.append((f"{args.sessions} sessions level {args.level}: peak", peak.stop(), note))
             rows.append(("  settled after they closed", settle(base, proc.pid), ""))
 
             # 2. a client that stops reading
+            if args.stall <= 0:
+                return report(rows, baseline)
             sock = socket.socket()
             sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4096)
             sock.connect(("127.0.0.1", port))
@@ -157,6 +175,8 @@ def main(argv=None) -> int:
             rows.append(("  settled after it closed", settle(base, proc.pid), ""))
 
             # 3. sequential sessions
+            if args.sequential <= 0:
+                return report(rows, baseline)
             seq = []
             for i in range(args.sequential):
                 r = session(url, level=args.seq_level, params={"lam": 0.6 + 0.01 * i})
@@ -167,9 +187,13 @@ def main(argv=None) -> int:
         finally:
             proc.terminate()
             proc.wait(30)
-    print(f"{'phase':<42} {'RSS MB':>8}  {'vs baseline':>11}  notes")
+    return report(rows, baseline)
+
+
+def report(rows, baseline: float) -> int:
+    print(f"{'phase':<42} {'RSS MB':>8}  {'vs baseline':>11}  notes", flush=True)
     for name, mb, note in rows:
-        print(f"{name:<42} {mb:8.0f}  {mb / baseline:10.2f}×  {note}")
+        print(f"{name:<42} {mb:8.0f}  {mb / baseline:10.2f}×  {note}", flush=True)
     return 0
 
 

@@ -133,7 +133,9 @@ def create_app(*, data_dir: str | os.PathLike | None = None, token: str | None =
                 "detached": sum(1 for s in list(sessions.values()) if s.detached),
                 "busy": sum(1 for s in set(sessions.values()) | set(_closing) if s.busy),
                 "stalled": sum(1 for s in list(sessions.values()) if s.client_stalled),
+                "closing": len(set(_closing) - set(sessions.values())),  # ended; threads, save, trim still running
                 "rss_mb": round(rss_bytes() / 2 ** 20, 1),
+                "held_mb": round(sum(s.session_nbytes() for s in list(sessions.values())) / 2 ** 20, 1),
                 "max_sessions": limits.max_sessions, "store": str(store.path)}
 
     @app.get("/api/systems")

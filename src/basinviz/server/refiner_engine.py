@@ -213,6 +213,14 @@ class RefinerEngine:
         self._keeper = threading.Thread(target=run, name="keep-model", daemon=True)
         self._keeper.start()
 
+    def wait_kept(self, timeout: float | None = None) -> bool:
+        """Wait for the background save of the kept model (if one runs); False if still running."""
+        t = getattr(self, "_keeper", None)
+        if t is not None:
+            t.join(timeout)
+            return not t.is_alive()
+        return True
+
     # -------------------------------------------------------------- classification
     def _classify_domain(self, X: np.ndarray) -> np.ndarray:
         if self._closed or (self.cancel is not None and self.cancel.is_set()):

@@ -64,6 +64,7 @@ BACKPRESSURE_SECONDS = 1.0  # a send blocked this long pauses refinement until t
 QUEUE_MAX = 64  # control messages waiting to be handled (more: rejected with an error)
 PART_INTERVAL = 0.25  # seconds between streamed orbit parts
 HEARTBEAT = 1.0  # seconds between progress messages while one step runs
+KEEP_WAIT = 60.0  # seconds a closed session waits for its kept model's save before memory is trimmed
 #: close codes of a client that leaves on purpose (the session ends at once); any other end of the
 #: connection is a drop: a started session is kept ``Limits.resume_seconds`` for the client to resume
 DELIBERATE_CLOSE = frozenset({1000, 1001})
@@ -353,6 +354,8 @@ class Session:
 
         def release():
             pool.shutdown(wait=True, cancel_futures=True)
+            if eng is not None and hasattr(eng, "wait_kept"):  # the kept model's save allocates the .bvz
+                eng.wait_kept(KEEP_WAIT)
             self.engine = None
             self.pending = []
             self.last_slice = None
