@@ -17,7 +17,7 @@ import pytest
 from websockets.sync.client import connect
 
 from conftest import ServerProcess
-from test_server_protocol import Client
+from test_server_protocol import Client, drain
 
 IDENTITY = "x' = x\ny' = y\nz' = z"  # every point is a fixed point
 START_TIMEOUT = 6.0  # --start-timeout of the hardened server
@@ -124,6 +124,29 @@ def test_a_client_leaving_during_a_poison_start_frees_its_slot_and_cpu_within_a_
     assert health(hserver)["busy"] == 1  # it is at work
     c.close()
     assert wait_idle(hserver, 1.5) < 1.0
+
+
+def test_compiling_a_new_custom_system_does_not_delay_other_sessions(hserver):
+    """Issue 14 #2: a system never compiled before used to compile under the global seed lock
+    (another session's first surface 0.4 s → 5.3 s); now it compiles in a child process while the
+    other sessions go on."""
+    bound = surface_bound(hserver, 0.475)
+    a, b = Client(hserver), Client(hserver)
+    try:
+        k = time.time_ns() % 10**9  # a source no kernel cache holds yet
+        eq = (f"x' = 0.5*x + y**2 - 0.3 + {k}e-18\ny' = 0.5*y + z**2 - 0.3\nz' = 0.5*z + x**2 - 0.3")
+        a.send({"type": "start", "custom": {"equations": eq, "name": "fresh"}, "settings": {"max_level": 4}})
+        t0 = time.time()
+        while health(hserver)["busy"] == 0:  # a is compiling now
+            assert time.time() - t0 < 30
+            time.sleep(0.05)
+        b.start(level=4, params={"lam": 0.48})
+        assert first_surface(b) < bound
+X
+    finally:
+        a.close()
+        b.close()
+    wait_idle(hserver, 2.0)
 
 
 def test_the_kernel_cache_is_a_bounded_lru_set_by_the_server_limits(tmp_path):
