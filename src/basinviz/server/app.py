@@ -23,7 +23,7 @@ from ..store import Store
 from ..systems import set_module_cache_size
 from .analysis_api import add_analysis_routes
 from .limits import Limits
-from .memory import rss_bytes
+from .memory import rss_bytes, trim
 from .security import (COOKIE, content_disposition, header_text, host_ok, normalize_origin, origin_ok,
                        token_ok)
 from .session import Session
@@ -230,9 +230,16 @@ def create_app(*, data_dir: str | os.PathLike | None = None, token: str | None =
             await ws.close(code=1013)
             return
         s = Session(ws, store=store, limits=limits, registry=sessions, executor=executor, peer=peer,
-                    on_closed=_closing.discard)
+                    on_closed=_closed)
         _closing.add(s)  # until its threads are idle (Session.close → on_closed)
         await s.run()
+
+    def _closed(s: Session) -> None:
+        """A session's threads are idle and its memory trimmed; the last one trims once more (what
+        other sessions freed meanwhile: their release threads ran concurrently)."""
+        _closing.discard(s)
+        if not _closing:
+            trim()
 
     def _resumable(ws: WebSocket):
         """The session a ``/ws?resume=<id>&key=<resume key>`` connection resumes, or None (then it

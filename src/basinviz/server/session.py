@@ -351,11 +351,14 @@ class Session:
         if eng is not None:
             eng.close()
         pool, done = self.pool, self.on_closed
+        held = [eng]  # no reference to the engine may outlive the save: trim() must find it freed
 
         def release():
             pool.shutdown(wait=True, cancel_futures=True)
-            if eng is not None and hasattr(eng, "wait_kept"):  # the kept model's save allocates the .bvz
-                eng.wait_kept(KEEP_WAIT)
+            wait_kept = getattr(held.pop(), "wait_kept", None)
+            if wait_kept is not None:  # the kept model's save allocates the whole .bvz
+                wait_kept(KEEP_WAIT)
+            del wait_kept
             self.engine = None
             self.pending = []
             self.last_slice = None
