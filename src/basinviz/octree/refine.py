@@ -865,4 +865,5 @@ class Refiner:
     @property
     def nbytes(self) -> int:
         return (self.forest.nbytes + self.probes.nbytes + self.edge_cache.nbytes + self._probed.nbytes
-                + self.normal.nbytes + self.emitted.nbytes + self.ntri.nbytes + self._pool.nbytes + self._nbo.nbytes)
+                + self.normal.nbytes + self.emitted.nbytes + self.ntri.nbytes + self._pool.nbytes + self._nbo.nbytes
+                + self._gmod.nbytes + self._rep.nbytes + self._stamp.nbytes + self._epoch.nbytes)

@@ -38,6 +38,30 @@ def trim() -> None:
         pass
 
 
+def arrays_nbytes(obj, *, depth: int = 4) -> int:
+    """Bytes of the numpy arrays (owning their data) and byte strings reachable from ``obj`` through
+    attributes, lists, tuples and dict values, ``depth`` levels deep (e.g. a codec stream's state)."""
+    seen: set[int] = set()
+
+    def walk(o, d):
+        if id(o) in seen or d < 0:
+            return 0
+        seen.add(id(o))
+        if isinstance(o, np.ndarray):
+            return o.nbytes if o.base is None else 0
+        if isinstance(o, (bytes, bytearray)):
+            return len(o)
+        if isinstance(o, (list, tuple)):
+            return sum(walk(v, d - 1) for v in o)
+        if isinstance(o, dict):
+            return sum(walk(v, d - 1) for v in o.values())
+        attrs = getattr(o, "__dict__", None)
+        if attrs is not None and not isinstance(o, type):
+            return sum(walk(v, d - 1) for v in attrs.values())
+        return 0
+    return walk(obj, depth)
+
+
 def changes_nbytes(cs) -> int:
     """Bytes held by the numpy arrays of a change set (any dataclass of arrays)."""
     if cs is None or not dataclasses.is_dataclass(cs):

@@ -457,12 +457,15 @@ class RefinerEngine:
     @property
     def nbytes(self) -> int:
         """Memory this engine holds that grows with its work (the session memory budget): the
-        octree (``Refiner.nbytes``), the labels loaded from the store and classified since, and the
-        encoded frames of its stream (kept for a resume and the kept model)."""
+        octree (``Refiner.nbytes``), the labels loaded from the store and classified since, the
+        encoded frames of its stream (kept for a resume and the kept model) and the codec stream's
+        state (what the client holds)."""
+        from .memory import arrays_nbytes
+
         k = self.known
         frames = sum(len(f) for f in self._frames) + sum(len(f) for f in (self._replay or ()))
         return (int(self.refiner.nbytes) + int(k.keys.nbytes + k.labels.nbytes) + int(k.new.nbytes)
-                + int(frames))
+                + int(frames) + arrays_nbytes(self.encoder) + self.unit_tri.nbytes)
 
     def reset_stream(self) -> None:
         """Start a fresh stream (client resync: it makes a new ``Decoder``)."""
