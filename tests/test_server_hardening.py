@@ -142,7 +142,7 @@ def test_compiling_a_new_custom_system_does_not_delay_other_sessions(hserver):
             time.sleep(0.05)
         b.start(level=4, params={"lam": 0.48})
         assert first_surface(b) < bound
-X
+        assert all(m["type"] != "started" for m in drain(a, 0.2)), "the compilation ended before b's surface"
     finally:
         a.close()
         b.close()
