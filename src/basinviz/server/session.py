@@ -64,6 +64,7 @@ BACKPRESSURE_SECONDS = 1.0  # a send blocked this long pauses refinement until t
 QUEUE_MAX = 64  # control messages waiting to be handled (more: rejected with an error)
 PART_INTERVAL = 0.25  # seconds between streamed orbit parts
 HEARTBEAT = 1.0  # seconds between progress messages while one step runs
+CEILING_SHARE = 0.95  # sessions stop at this share of Limits.memory_ceiling_mb: room for the steps in flight
 KEEP_WAIT = 60.0  # seconds a closed session waits for its kept model's save before memory is trimmed
 #: close codes of a client that leaves on purpose (the session ends at once); any other end of the
 #: connection is a drop: a started session is kept ``Limits.resume_seconds`` for the client to resume
@@ -567,7 +568,7 @@ class Session:
 
     async def _check_memory(self) -> bool:
         """Stop refinement with a clear error when the session would exceed its memory budget, or
-        when the server's resident memory is past ``Limits.memory_ceiling_mb`` and this session
+        when the server's resident memory is past ``CEILING_SHARE`` of ``Limits.memory_ceiling_mb`` and this session
         holds the most of the sessions still refining (the largest stops first, each keeping its
         model; the next check stops the next one if the server is still above the ceiling)."""
         budget = self.limits.session_memory_mb * 2 ** 20
@@ -581,7 +582,7 @@ class Session:
         else:
             ceiling = self.limits.memory_ceiling_mb * 2 ** 20
             rss = rss_bytes()
-            if not ceiling or rss <= ceiling or not self._holds_most(used):
+            if not ceiling or rss <= CEILING_SHARE * ceiling or not self._holds_most(used):
                 return True
             msg = (f"server memory ceiling reached: {rss / 2 ** 20:.0f} MB of {self.limits.memory_ceiling_mb} MB "
                    f"with {len(self.registry)} sessions; this session holds the most ({used / 2 ** 20:.0f} MB) at "
@@ -706,7 +707,9 @@ class Session:
             done, _ = await asyncio.wait({fut}, timeout=HEARTBEAT)
             if done:
                 return fut.result()
-            if gen == self.generation and not self.paused and not self.closed:
+            # best effort: never wait behind a send in progress (a client that stopped reading would
+            # hold the worker here; backpressure is the worker's own check, ``client_stalled``)
+            if gen == self.generation and not self.paused and not self.closed and not self._out_lock.locked():
                 await self.send_json({**self.progress(), "working": True})
 
     async def _sender(self) -> None:
