@@ -486,6 +486,10 @@ def small_buffer_server(app):
 
 
 def test_a_client_that_stops_reading_pauses_refinement(tmp_path):
+    """A client that stops reading (tiny socket buffers, never read) blocks the server's sends: while
+    a send is blocked refinement pauses — no step runs, the session's memory stays as it is — and the
+    session still ends when the client goes. The cutting-plane preview it asked for (≈ 170 kB of JSON)
+    fills the buffers at once, whatever the machine's load."""
     from basinviz.server import create_app
 
     app = create_app(data_dir=tmp_path)
@@ -499,15 +503,21 @@ def test_a_client_that_stops_reading_pauses_refinement(tmp_path):
             while time.time() - t0 < 120 and not app.state.sessions:
                 time.sleep(0.05)
             sess = next(iter(app.state.sessions.values()))
-            while time.time() - t0 < 120 and not sess.client_stalled:
-                assert not sess.engine or not sess.engine.stats().done, "finished before the client's buffers filled"
+            while time.time() - t0 < 120 and sess.steps < 1:
+                time.sleep(0.1)
+            assert sess.steps >= 1, "no refinement step within 120 s"
+            ws.send(json.dumps({"type": "slice_preview", "axis": 2, "at": 0.5, "res": 512}))
+            while time.time() - t0 < 180 and not sess.client_stalled:
+                assert not sess.engine.stats().done, "finished before the client's buffers filled"
                 time.sleep(0.1)
             assert sess.client_stalled
-            time.sleep(1.0)  # the step in flight ends
+            while time.time() - t0 < 240 and sess.busy:  # the step in flight ends
+                time.sleep(0.1)
             steps, held = sess.steps, sess.session_nbytes()
-            time.sleep(2.0)  # paused: no step, no thread at work, nothing piling up
+            time.sleep(3.0)  # paused: no step, no thread at work, nothing piling up
             assert sess.client_stalled and sess.steps == steps and not sess.busy
             assert sess.session_nbytes() == held
+            assert not sess.engine.stats().done
         t1 = time.time()
         while app.state.sessions and time.time() - t1 < 5:
             time.sleep(0.05)
