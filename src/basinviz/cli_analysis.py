@@ -46,7 +46,9 @@ def print_report(rep, console) -> None:
         t.add_row(names.get(b.label, str(b.label)), f"{b.octree:.4f}", _fmt(b.mc, b.lo, b.hi),
                   "yes" if b.inside else "[bold red]NO[/]")
     console.print(t)
-    t = Table(title="boundary dimension (95 % intervals)")
+    where = "" if rep.region is None else (" in the region " + " – ".join(
+        "(" + ", ".join(f"{v:.4g}" for v in c) + ")" for c in rep.region))
+    t = Table(title=f"boundary dimension{where} (95 % intervals)")
     for c in ("pair", "box counting", "uncertainty exponent", "agree"):
         t.add_column(c)
     pairs = sorted({dm.pair for dm in rep.dimensions}, key=lambda p: (p is not None, p))
@@ -78,7 +80,9 @@ def cmd_analyze(args) -> int:
     from .analysis import analyze
 
     r, executor = _refiner(args)
-    rep = analyze(r, samples=args.samples, pairs=args.pairs, seed=args.seed, executor=executor)
+    region = None if args.region is None else (tuple(args.region[:3]), tuple(args.region[3:]))
+    rep = analyze(r, samples=args.samples, pairs=args.pairs, seed=args.seed, region=region,
+                  min_level=args.min_level, executor=executor)
     if args.json:
         print(json.dumps(rep.to_dict()))
     else:
@@ -141,6 +145,10 @@ def add_analyze_parser(sub) -> None:
     p.add_argument("--samples", type=int, default=20000, help="Monte-Carlo points for the fractions")
     p.add_argument("--pairs", type=int, default=20000, help="random point pairs per ε (uncertainty exponent)")
     p.add_argument("--seed", type=int, default=0, help="random seed")
+    p.add_argument("--region", type=float, nargs=6, metavar=("XLO", "YLO", "ZLO", "XHI", "YHI", "ZHI"),
+                   help="measure the boundary dimension in this box only (rounded inward to whole boxes of "
+                        "--min-level; needs curvature 0 only there)")
+    p.add_argument("--min-level", type=int, default=3, help="coarsest box-counting level (default 3)")
     _common(p)
     p.set_defaults(func=cmd_analyze)
 

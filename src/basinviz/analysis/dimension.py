@@ -51,10 +51,50 @@ def boundary_mask(leaves: LeafSet, pair=None) -> np.ndarray:
     return leaves.has(a) & leaves.has(b)
 
 
-def box_counts(leaves: LeafSet, pair=None, *, min_level: int = 3) -> tuple[np.ndarray, np.ndarray]:
+def check_region(domain, region) -> tuple[np.ndarray, np.ndarray]:
+    """``(lo, hi)`` float64[3] of ``region`` — ``((x0, y0, z0), (x1, y1, z1))`` in domain
+    coordinates — after checking it is a non-empty box inside ``domain``."""
+    lo_d, hi_d = (np.asarray(v, np.float64) for v in domain)
+    try:
+        r = np.asarray(region, np.float64).reshape(2, 3)
+    except (TypeError, ValueError):
+        raise ValueError(f"region must be two corners (x0, y0, z0), (x1, y1, z1); got {region!r}") from None
+    if not np.isfinite(r).all() or (r[1] <= r[0]).any():
+        raise ValueError(f"region {r.tolist()}: every upper corner coordinate must exceed the lower one")
+    tol = 1e-12 * (hi_d - lo_d)
+    if (r[0] < lo_d - tol).any() or (r[1] > hi_d + tol).any():
+        raise ValueError(f"region {r.tolist()} is not inside the domain {[lo_d.tolist(), hi_d.tolist()]}")
+    return np.maximum(r[0], lo_d), np.minimum(r[1], hi_d)
+
+
+def region_box(leaves: LeafSet, region, level: int) -> tuple[np.ndarray, np.ndarray]:
+    """Lattice corners ``(lo, hi)`` (int64[3] each) of ``region`` (:func:`check_region`) rounded
+    inward to whole boxes of ``level``, so that every box of that level or finer lies wholly
+    inside or wholly outside it."""
+    r0, r1 = check_region(leaves.domain, region)
+    lo_d, hi_d = (np.asarray(v, np.float64) for v in leaves.domain)
+    N = leaves.max_level
+    step = np.int64(1) << (N - int(level))
+    t0, t1 = ((r - lo_d) / (hi_d - lo_d) * float(1 << N) / step for r in (r0, r1))
+    a = np.ceil(t0 - 1e-9).astype(np.int64) * step
+    b = np.floor(t1 + 1e-9).astype(np.int64) * step
+    if (b <= a).any():
+        raise ValueError(f"region {[r0.tolist(), r1.tolist()]} holds no whole box of level {level} (edge "
+                         f"1/{1 << int(level)} of the domain): enlarge it or raise min_level")
+    return a, b
+
+
+def box_counts(leaves: LeafSet, pair=None, *, min_level: int = 3, region=None) -> tuple[np.ndarray, np.ndarray]:
     """Levels ℓ (``min_level`` … the coarsest level of any boundary leaf) and N(ℓ), the number
-    of distinct level-ℓ boxes that contain a boundary leaf."""
+    of distinct level-ℓ boxes that contain a boundary leaf. ``region`` (two corners in domain
+    coordinates, rounded inward to whole boxes of ``min_level``: :func:`region_box`) counts only
+    the boxes inside it; only its boundary leaves then need to be at the finest level (a model
+    refined with curvature 0 in the region, anything elsewhere)."""
     m = boundary_mask(leaves, pair)
+    if region is not None:
+        a, b = region_box(leaves, region, int(min_level))
+        o = leaves.origin
+        m &= ((o < b) & (o + leaves.edge()[:, None] > a)).all(axis=1)
     if not m.any():
         return np.zeros(0, np.int64), np.zeros(0, np.int64)
     org = leaves.origin[m]
@@ -69,14 +109,16 @@ def box_counts(leaves: LeafSet, pair=None, *, min_level: int = 3) -> tuple[np.nd
     return np.asarray(levels, np.int64), np.asarray(counts, np.int64)
 
 
-def box_counting_dimension(leaves: LeafSet, pair=None, *, min_level: int = 3,
+def box_counting_dimension(leaves: LeafSet, pair=None, *, min_level: int = 3, region=None,
                            confidence: float = 0.95) -> Dimension:
     """Slope of log₂ N(ℓ) over ℓ ∈ [``min_level``, finest] with the finite-size term (module
-    docstring); needs at least 4 levels."""
+    docstring), over the whole domain or the boxes inside ``region`` (:func:`box_counts`);
+    needs at least 4 levels."""
     lo = int(min_level)
-    levels, counts = box_counts(leaves, pair, min_level=lo)
+    levels, counts = box_counts(leaves, pair, min_level=lo, region=region)
     if levels.size < 4:
-        raise ValueError(f"box counting needs boundary leaves over at least 4 levels from {lo}; got "
+        where = "" if region is None else " in the region"
+        raise ValueError(f"box counting needs boundary leaves{where} over at least 4 levels from {lo}; got "
                          f"{levels.size} (refine with curvature 0 to a deeper max_level)")
     lv = levels.astype(np.float64)
     f = fit_line(lv, np.log2(counts.astype(np.float64)), extra=np.exp2(-lv), confidence=confidence)
@@ -84,23 +126,28 @@ def box_counting_dimension(leaves: LeafSet, pair=None, *, min_level: int = 3,
                      scales=tuple(int(v) for v in levels), counts=tuple(int(v) for v in counts), fit=f)
 
 
-def uncertain_pairs(spec, eps_rel, *, pairs: int, seed: int = 0, catalog=None, executor=None):
-    """Labels of ``pairs`` random point pairs at distance ``eps_rel`` × (domain edge, per axis)
+def uncertain_pairs(spec, eps_rel, *, pairs: int, seed: int = 0, catalog=None, executor=None, box=None):
+    """Labels of ``pairs`` random point pairs at distance ``eps_rel`` × (box edge, per axis)
     for every ε: a list of (labels of first points, labels of second points), and the catalog.
-    The second point is the first moved by ε along a random unit direction (axes scaled to the
-    domain box); both lie in the domain."""
+    The first point is uniform in the box (``box``, default the domain); the second is the first
+    moved by ε along a random unit direction (axes scaled to the box) and mirrored back at a wall
+    it crosses. Mirroring keeps every first point uniform over the whole box and every pair inside
+    it: drawing the first points from the box shrunk by ε instead (so that the second cannot leave)
+    raises the density of the pairs around a boundary inside the box by (1 − 2ε)⁻³ ≈ 1 + 6ε, which
+    bends ln f(ε) and biased D low by 0.02–0.04 on smooth spheres (D = 2 outside its interval)."""
     from ..classify import classify
 
-    lo, hi = (np.asarray(v, np.float64) for v in spec.domain)
+    lo, hi = (np.asarray(v, np.float64) for v in spec.domain) if box is None else check_region(spec.domain, box)
     w = hi - lo
     rng = np.random.default_rng(seed)
     out = []
     for e in np.asarray(eps_rel, np.float64):  # independent pairs per ε: independent residuals
-        u = rng.uniform(0.0, 1.0, (int(pairs), 3))
+        a = rng.uniform(0.0, 1.0, (int(pairs), 3))
         d = rng.normal(size=(int(pairs), 3))
         d /= np.linalg.norm(d, axis=1, keepdims=True)
-        a = e + (1.0 - 2.0 * e) * u  # keep both points inside: |d_i| ≤ 1
-        b = a + e * d
+        b = a + e * d  # ε < 1/2: at most one wall crossed per axis
+        b = np.where(b < 0.0, -b, b)
+        b = np.where(b > 1.0, 2.0 - b, b)
         r = classify(spec, lo + w * np.concatenate([a, b]), catalog=catalog, executor=executor)
         catalog = r.catalog
         out.append((r.labels[: len(a)], r.labels[len(a):]))
@@ -124,29 +171,44 @@ def default_eps() -> np.ndarray:
     return np.exp2(-np.arange(6.0, 14.0))
 
 
-def exponent_fit(eps_rel, hits, pairs: int, *, pair=None, confidence: float = 0.95) -> Dimension:
+def exponent_fit(eps_rel, hits, pairs: int, *, pair=None, confidence: float = 0.95,
+                 lack_of_fit: float = 0.05) -> Dimension:
     """D = 3 − α from f(ε) = C ε^α (Grebogi et al. 1983), α by least squares of ln f on ln ε
     weighted by the binomial variance of each f; ε with fewer than 5 uncertain pairs are left
-    out. (No finite-size term here: with binomial noise it costs more than it corrects.)"""
+    out. The scaling range: while the straight line is rejected by the χ² test of its weighted
+    residuals at level ``lack_of_fit`` (f(ε) bends at large ε, where corrections of relative
+    order ε, or (2/3)^k on the sierpinski set, still count) the largest ε is dropped, keeping at
+    least 4. (No finite-size term here: with binomial noise it costs more than it corrects.)"""
+    from scipy.stats import chi2
+
     eps = np.asarray(eps_rel, np.float64)
     hits = np.asarray(hits, np.int64)
+    if eps.shape != hits.shape:
+        raise ValueError("one hit count per ε")
     ok = hits >= 5
     if ok.sum() < 4:
         raise ValueError(f"too few uncertain pairs ({hits.tolist()} of {pairs} per ε): raise pairs or ε")
-    e, hk = eps[ok], hits[ok]
-    fk = hk / float(pairs)
-    var = (1.0 - fk) / hk  # var(ln f) of a binomial proportion
-    fit = fit_line(np.log(e), np.log(fk), weights=1.0 / var, confidence=confidence)
+    order = np.argsort(-eps[ok], kind="stable")  # largest ε first: the first to drop
+    e, hk = eps[ok][order], hits[ok][order]
+    while True:
+        fk = hk / float(pairs)
+        var = (1.0 - fk) / hk  # var(ln f) of a binomial proportion
+        fit = fit_line(np.log(e), np.log(fk), weights=1.0 / var, confidence=confidence)
+        stat = float(np.sum(np.square(fit.residuals) / var))
+        if e.size <= 4 or chi2.sf(stat, e.size - 2) >= lack_of_fit:
+            break
+        e, hk = e[1:], hk[1:]
     return Dimension(method="uncertainty exponent", pair=tuple(pair) if pair else None, value=3.0 - fit.slope,
                      lo=3.0 - fit.hi, hi=3.0 - fit.lo, scales=tuple(float(v) for v in e),
                      counts=tuple(float(v) for v in fk), fit=fit)
 
 
 def uncertainty_dimension(spec, *, eps_rel=None, pairs: int = 20000, seed: int = 0, catalog=None, pair=None,
-                          confidence: float = 0.95, executor=None) -> Dimension:
-    """Classify random pairs (:func:`uncertain_pairs`) and fit the exponent (:func:`exponent_fit`)."""
+                          box=None, confidence: float = 0.95, executor=None) -> Dimension:
+    """Classify random pairs (:func:`uncertain_pairs`, in ``box`` or the domain) and fit the
+    exponent (:func:`exponent_fit`)."""
     eps = default_eps() if eps_rel is None else np.asarray(eps_rel, np.float64)
     if eps.size < 4 or (eps <= 0).any() or (eps >= 0.5).any():
         raise ValueError("eps_rel needs at least 4 values in (0, 0.5)")
-    labels, _ = uncertain_pairs(spec, eps, pairs=pairs, seed=seed, catalog=catalog, executor=executor)
+    labels, _ = uncertain_pairs(spec, eps, pairs=pairs, seed=seed, catalog=catalog, executor=executor, box=box)
     return exponent_fit(eps, uncertain_hits(labels, pair), pairs, pair=pair, confidence=confidence)
