@@ -71,3 +71,57 @@ def test_sweep_rejects_bad_parameters():
         sweep(basinviz.system("game3d"), "mu", [1.9, 9.0], level=3)
     with pytest.raises(ValueError, match="unknown parameter"):
         sweep(basinviz.system("game3d"), "nope", [1.0], level=3)
+
+
+@pytest.fixture(scope="module")
+def dask_cluster():
+    distributed = pytest.importorskip("distributed")
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=False,
+                                  dashboard_address=None) as cluster, distributed.Client(cluster) as client:
+        yield cluster, client
+
+
+def _tasks_done(cluster) -> int:
+    """Classification tasks the cluster has finished so far (transitions into memory)."""
+    return sum(v.state_counts.get("memory", 0) for k, v in cluster.scheduler.task_prefixes.items() if "dask_task" in k)
+
+
+def test_sweep_on_a_dask_cluster_equals_the_local_sweep(dask_cluster):
+    from basinviz.classify import DaskExecutor
+
+    cluster, client = dask_cluster
+    spec = basinviz.system("game3d")
+    values = [1.8, 1.95, 2.1]
+    n0 = _tasks_done(cluster)
+    dist = sweep(spec, "mu", values, level=4, executor=DaskExecutor(client=client))
+    assert _tasks_done(cluster) > n0  # the classifications ran as tasks of the cluster
+    local = sweep(spec, "mu", values, level=4)
+    assert [p.fractions for p in dist.points] == [p.fractions for p in local.points]
+    assert dist.changes() == local.changes() and [c[0] for c in dist.changes()] == [1.95, 2.1]
+    assert [[a["id"] for a in p.attractors] for p in dist.points] == [[a["id"] for a in p.attractors]
+                                                                      for p in local.points]
+
+
+def test_sweep_cli_and_server_route_use_the_scheduler(dask_cluster, tmp_path, capsys):
+    from fastapi.testclient import TestClient
+
+    from basinviz.cli import main
+    from basinviz.server.app import create_app
+
+    cluster, _ = dask_cluster
+    addr = cluster.scheduler_address
+    n0 = _tasks_done(cluster)
+    assert main(["sweep", "game3d", "--param", "mu=1.9:2.0:2", "--level", "3", "--no-store", "--json",
+                 "--scheduler", addr]) == 0
+    d = json.loads(capsys.readouterr().out)
+    n1 = _tasks_done(cluster)
+    assert n1 > n0
+    local = sweep(basinviz.system("game3d"), "mu", [1.9, 2.0], level=3).to_dict()
+    assert [p["fractions"] for p in d["points"]] == [p["fractions"] for p in local["points"]]
+    with TestClient(create_app(data_dir=tmp_path / "d", scheduler=addr)) as tc:
+        body = {"start": {"type": "start", "system": "game3d"}, "param": "mu", "lo": 1.9, "hi": 2.0, "count": 2,
+                "level": 3}
+        r = tc.post("/api/sweep", json=body)
+        assert r.status_code == 200, r.text
+        assert [p["fractions"] for p in r.json()["points"]] == [p["fractions"] for p in local["points"]]
+    assert _tasks_done(cluster) > n1  # the web sweep classified on the cluster too

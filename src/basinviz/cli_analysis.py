@@ -9,23 +9,27 @@ import sys
 from .cli_systems import SYSTEM_HELP, add_system_overrides, parse_params, system_from_args
 
 
-def _refiner(args):
+def _executor(args):
+    """The Dask executor of ``--scheduler`` (its own client: close it), or None."""
+    if not getattr(args, "scheduler", None):
+        return None
+    from .classify import DaskExecutor
+
+    return DaskExecutor(args.scheduler, threads_per_task=args.threads)
+
+
+def _refiner(args, executor):
     from .octree import Refiner, bvz
 
-    executor = None
-    if getattr(args, "scheduler", None):
-        from .classify import DaskExecutor
-
-        executor = DaskExecutor(args.scheduler, threads_per_task=args.threads)
     if args.source.lower().endswith(".bvz"):
         if args.param or args.kind or args.domain:
             raise ValueError("--param, --kind and --domain do not apply to a .bvz file (its system is saved in it)")
         r = bvz.load(args.source, executor=executor)
         if not r.done:
             r.run(emit=False)
-        return r, executor
+        return r
     spec = system_from_args(args, source=args.source)
-    return Refiner(spec, max_level=args.level, curvature=0.0, executor=executor).run(emit=False), executor
+    return Refiner(spec, max_level=args.level, curvature=0.0, executor=executor).run(emit=False)
 
 
 def _fmt(v, lo, hi) -> str:
@@ -79,10 +83,14 @@ def cmd_analyze(args) -> int:
 
     from .analysis import analyze
 
-    r, executor = _refiner(args)
     region = None if args.region is None else (tuple(args.region[:3]), tuple(args.region[3:]))
-    rep = analyze(r, samples=args.samples, pairs=args.pairs, seed=args.seed, region=region,
-                  min_level=args.min_level, executor=executor)
+    executor = _executor(args)
+    try:
+        rep = analyze(_refiner(args, executor), samples=args.samples, pairs=args.pairs, seed=args.seed, region=region,
+                      min_level=args.min_level, executor=executor)
+    finally:
+        if executor is not None:
+            executor.close()  # its own client: left open it keeps reconnecting after the scheduler goes
     if args.json:
         print(json.dumps(rep.to_dict()))
     else:
@@ -107,17 +115,17 @@ def cmd_sweep(args) -> int:
     if args.plot and not args.plot.endswith(".png"):
         raise ValueError(f"--plot {args.plot!r}: use FILE.png")
     store = None if args.no_store else Store(args.data_dir or default_data_dir())
-    executor = None
-    if args.scheduler:
-        from .classify import DaskExecutor
-
-        executor = DaskExecutor(args.scheduler, threads_per_task=args.threads)
+    executor = _executor(args)
 
     def tell(done, total):
         print(f"basinviz sweep: {done}/{total}", file=sys.stderr, flush=True)
 
-    sw = sweep(spec, name, values, level=args.level, curvature=args.curvature, store=store, keep=args.keep,
-               executor=executor, progress=tell)
+    try:
+        sw = sweep(spec, name, values, level=args.level, curvature=args.curvature, store=store, keep=args.keep,
+                   executor=executor, progress=tell)
+    finally:
+        if executor is not None:
+            executor.close()
     if args.out:
         (sw.write_json if args.out.endswith(".json") else sw.write_csv)(args.out)
     if args.plot:

@@ -1,6 +1,7 @@
 """REST routes of the web client's Analysis panel (docs/ANALYSIS.md): one model's measures
 (``POST /api/analysis``) and a parameter sweep (``POST /api/sweep``), computed in the app's
-thread pool; bad input → 400 with the problem named."""
+thread pool, their classifications on the app's Dask executor when it has one (``serve
+--scheduler``); bad input → 400 with the problem named."""
 from __future__ import annotations
 
 import asyncio
@@ -52,8 +53,12 @@ def _spec(start: Start):
         raise HTTPException(400, str(e)) from None
 
 
-def add_analysis_routes(app, *, pool, store) -> None:
-    """Register the two routes on ``app`` (their work runs on ``pool``; sweeps use ``store``)."""
+def add_analysis_routes(app, *, pool, store, executor=None) -> None:
+    """Register the two routes on ``app`` (their work runs on ``pool``; sweeps use ``store``;
+    ``executor``: None, or an object whose ``get()`` gives the classification executor)."""
+
+    def ex():
+        return None if executor is None else executor.get()
 
     @app.post("/api/analysis")
     async def analysis(req: AnalysisRequest):
@@ -63,8 +68,9 @@ def add_analysis_routes(app, *, pool, store) -> None:
             from ..analysis import analyze
             from ..octree import Refiner
 
-            r = Refiner(spec, max_level=req.level, curvature=0.0).run(emit=False)
-            d = analyze(r, samples=req.samples, pairs=req.pairs).to_dict()
+            e = ex()
+            r = Refiner(spec, max_level=req.level, curvature=0.0, executor=e).run(emit=False)
+            d = analyze(r, samples=req.samples, pairs=req.pairs, executor=e).to_dict()
             d["general_cells"] = general_cells(r)
             return d
         try:
@@ -80,7 +86,7 @@ def add_analysis_routes(app, *, pool, store) -> None:
             from ..analysis.sweep import sweep
 
             return sweep(spec, req.param, np.linspace(req.lo, req.hi, req.count), level=req.level,
-                         store=store).to_dict()
+                         store=store, executor=ex()).to_dict()
         try:
             return await asyncio.get_running_loop().run_in_executor(pool, run)
         except ValueError as e:

@@ -123,7 +123,7 @@ def create_app(*, data_dir: str | os.PathLike | None = None, token: str | None =
     app.state.pool = pool
     executor = _LazyDask(scheduler) if scheduler else None
 
-    add_analysis_routes(app, pool=pool, store=store)
+    add_analysis_routes(app, pool=pool, store=store, executor=executor)
 
     @app.get("/api/health")
     def health():
