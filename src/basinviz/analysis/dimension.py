@@ -172,14 +172,16 @@ def default_eps() -> np.ndarray:
 
 
 def exponent_fit(eps_rel, hits, pairs: int, *, pair=None, confidence: float = 0.95,
-                 lack_of_fit: float = 0.05) -> Dimension:
+                 bend_level: float = 0.01) -> Dimension:
     """D = 3 − α from f(ε) = C ε^α (Grebogi et al. 1983), α by least squares of ln f on ln ε
     weighted by the binomial variance of each f; ε with fewer than 5 uncertain pairs are left
-    out. The scaling range: while the straight line is rejected by the χ² test of its weighted
-    residuals at level ``lack_of_fit`` (f(ε) bends at large ε, where corrections of relative
-    order ε, or (2/3)^k on the sierpinski set, still count) the largest ε is dropped, keeping at
-    least 4. (No finite-size term here: with binomial noise it costs more than it corrects.)"""
-    from scipy.stats import chi2
+    out. The scaling range: while a first-order finite-size term b·ε (ln f = α ln ε + c + b ε)
+    is significant at ``bend_level`` (two-sided), f(ε) bends at large ε — corrections of
+    relative order ε (triple lines, walls), or (2/3)^k on the sierpinski set, still count
+    there — and the largest ε is dropped, keeping at least 4. The test only sees bends larger
+    than the noise: a smaller one stays a bias of the order of the interval. (No finite-size
+    term in the reported fit: with binomial noise it costs more than it corrects.)"""
+    from scipy.stats import norm
 
     eps = np.asarray(eps_rel, np.float64)
     hits = np.asarray(hits, np.int64)
@@ -190,14 +192,18 @@ def exponent_fit(eps_rel, hits, pairs: int, *, pair=None, confidence: float = 0.
         raise ValueError(f"too few uncertain pairs ({hits.tolist()} of {pairs} per ε): raise pairs or ε")
     order = np.argsort(-eps[ok], kind="stable")  # largest ε first: the first to drop
     e, hk = eps[ok][order], hits[ok][order]
+    zcrit = float(norm.isf(bend_level / 2.0)) if bend_level > 0 else np.inf
     while True:
         fk = hk / float(pairs)
-        var = (1.0 - fk) / hk  # var(ln f) of a binomial proportion
-        fit = fit_line(np.log(e), np.log(fk), weights=1.0 / var, confidence=confidence)
-        stat = float(np.sum(np.square(fit.residuals) / var))
-        if e.size <= 4 or chi2.sf(stat, e.size - 2) >= lack_of_fit:
+        w = hk / (1.0 - fk)  # 1 / var(ln f) of a binomial proportion
+        x, y = np.log(e), np.log(fk)
+        if e.size <= 4:
+            break
+        bend = fit_line(x, y, extra=e, weights=w, confidence=confidence)
+        if abs(bend.correction) <= zcrit * bend.correction_stderr:
             break
         e, hk = e[1:], hk[1:]
+    fit = fit_line(x, y, weights=w, confidence=confidence)
     return Dimension(method="uncertainty exponent", pair=tuple(pair) if pair else None, value=3.0 - fit.slope,
                      lo=3.0 - fit.hi, hi=3.0 - fit.lo, scales=tuple(float(v) for v in e),
                      counts=tuple(float(v) for v in fk), fit=fit)

@@ -9,7 +9,8 @@ import numpy as np
 @dataclass(frozen=True)
 class LineFit:
     """``y ≈ slope·x + intercept (+ correction·extra)``; ``[lo, hi]`` the slope's interval at
-    ``confidence``; ``residuals`` y − fit at each point."""
+    ``confidence``; ``residuals`` y − fit at each point; ``correction`` the coefficient of the
+    extra regressor and ``correction_stderr`` its standard error."""
 
     slope: float
     intercept: float
@@ -19,11 +20,12 @@ class LineFit:
     residuals: tuple
     confidence: float
     correction: float | None = None
+    correction_stderr: float | None = None
 
     def to_dict(self) -> dict:
         return {"slope": self.slope, "intercept": self.intercept, "interval": [self.lo, self.hi],
                 "stderr": self.stderr, "residuals": list(self.residuals), "confidence": self.confidence,
-                "correction": self.correction}
+                "correction": self.correction, "correction_stderr": self.correction_stderr}
 
 
 def fit_line(x, y, *, extra=None, weights=None, confidence: float = 0.95) -> LineFit:
@@ -57,4 +59,5 @@ def fit_line(x, y, *, extra=None, weights=None, confidence: float = 0.95) -> Lin
     slope = float(coef[0])
     return LineFit(slope=slope, intercept=float(coef[1]), lo=slope - q * se, hi=slope + q * se, stderr=se,
                    residuals=tuple(float(r) for r in res), confidence=float(confidence),
-                   correction=float(coef[2]) if k > 2 else None)
+                   correction=float(coef[2]) if k > 2 else None,
+                   correction_stderr=float(np.sqrt(max(cov[2, 2], 0.0))) if k > 2 else None)
