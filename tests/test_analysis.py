@@ -10,7 +10,9 @@ import pytest
 import basinviz
 from basinviz.analysis import (LeafSet, analyze, basin_entropy, basin_fractions, box_counting_dimension,
                                box_counts, uncertainty_dimension, wada_test)
+from basinviz.analysis.dimension import default_eps, exponent_fit, region_box, uncertain_hits, uncertain_pairs
 from basinviz.analysis.fit import fit_line
+from basinviz.analysis.report import region_bounds
 from basinviz.analysis.fractions import fractions_from_labels
 from basinviz.octree import Refiner
 
@@ -79,6 +81,95 @@ def test_smooth_boundaries_have_dimension_two(name, torus, plane):
     assert box.lo <= 2.0 <= box.hi and box.hi - box.lo < 0.1
     assert unc.lo <= 2.0 <= unc.hi and unc.hi - unc.lo < 0.2
     assert box.agrees(unc)
+
+
+def spheres_boundary_area(ra, rin, rb, sep, **_):
+    """Area of every label interface of the spheres field (closed form): sphere A (its cap inside
+    B is the 1|3 interface), the nested sphere, and sphere B without its cap inside A (A wins)."""
+    x_b = sep - (sep ** 2 + ra ** 2 - rb ** 2) / (2 * sep)  # from B's centre to the plane of the circle
+    return 4 * math.pi * (ra ** 2 + rin ** 2 + rb ** 2) - 2 * math.pi * rb * (rb - x_b)
+
+
+def test_uncertain_fraction_of_the_spheres_is_the_closed_form_at_each_eps():
+    """f(ε) = area · ε / (2 · volume) for pairs at distance ε around a smooth surface (x uniform in
+    the domain, direction uniform). Drawing x from the domain shrunk by ε (the earlier sampler)
+    gives 1.10× at ε = 2^-6: 5 standard errors at this many pairs."""
+    from scipy.stats import binomtest
+
+    spec = basinviz.system("spheres")
+    area = spheres_boundary_area(**dict(spec.values))
+    eps = np.exp2([-6.0, -7.0, -8.0])
+    n = 200000
+    labels, _ = uncertain_pairs(spec, eps, pairs=n, seed=11)
+    for e, (la, lb), h in zip(eps, labels, uncertain_hits(labels)):
+        want = area * (e * 2.0) / (2 * 8.0)  # domain edge 2, volume 8
+        assert binomtest(int(h), n, want).pvalue > 1e-3, (e, h / n, want)
+        assert la.shape == lb.shape == (n,)
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_spheres_uncertainty_interval_holds_two_for_every_pair(seed):
+    """The first five seeds at 100 000 pairs: D = 2 inside the interval overall and for every pair
+    with enough uncertain pairs (0|1, 0|3, 1|2). The shrunk-box sampler missed it at seeds 0, 1, 4."""
+    spec = basinviz.system("spheres")
+    eps = default_eps()
+    labels, _ = uncertain_pairs(spec, eps, pairs=100000, seed=seed)
+    for pair in (None, (0, 1), (0, 3), (1, 2)):
+        d = exponent_fit(eps, uncertain_hits(labels, pair), 100000, pair=pair)
+        assert d.lo <= 2.0 <= d.hi, (pair, d.value, d.lo, d.hi)
+        if pair is None:
+            assert d.hi - d.lo < 0.15
+
+
+def test_exponent_fit_drops_the_largest_eps_where_f_bends():
+    """Synthetic binomial counts: a pure power law keeps every ε; f = 2ε(1 + 12ε) bends at large ε,
+    the finite-size test drops ε there and the rest is nearer D = 2 than the straight line over all
+    ε (bend_level=0), whose interval excludes it. (The test has the power of the data: a bend
+    below the noise is not seen, so the remaining bias is of the order of the interval.)"""
+    eps = default_eps()
+    rng = np.random.default_rng(0)
+    n = 10 ** 6
+    straight = exponent_fit(eps, rng.binomial(n, 2 * eps), n)
+    assert len(straight.scales) == 8 and straight.lo <= 2.0 <= straight.hi
+    hits = rng.binomial(n, 2 * eps * (1 + 12 * eps))
+    bent = exponent_fit(eps, hits, n)
+    every = exponent_fit(eps, hits, n, bend_level=0.0)
+    assert len(every.scales) == 8 and every.hi < 2.0
+    assert max(bent.scales) < eps.max() and abs(bent.value - 2.0) < abs(every.value - 2.0)
+    with pytest.raises(ValueError, match="too few uncertain pairs"):
+        exponent_fit(eps, np.array([9, 7, 4, 3, 2, 1, 0, 0]), n)
+
+
+def test_box_counting_in_a_region_equals_a_model_of_that_region(torus):
+    """Counting only inside the octant [0, 1]³ of a level-7 model gives, level for level, the counts
+    of a level-6 model refined over the octant alone (the same lattice); rounding and bad regions."""
+    spec, r = torus
+    leaves = LeafSet.from_refiner(r)
+    octant = ((0.0, 0.0, 0.0), (1.0, 1.0, 1.0))
+    lv, cnt = box_counts(leaves, region=octant)
+    part = Refiner(spec.with_domain(*octant), max_level=6, curvature=0).run(emit=False)
+    lv2, cnt2 = box_counts(LeafSet.from_refiner(part), min_level=2)
+    assert list(lv) == [3, 4, 5, 6, 7] and list(lv2) == [2, 3, 4, 5, 6] and list(cnt) == list(cnt2)
+    assert (cnt < box_counts(leaves)[1]).all()  # fewer boxes than the whole domain's
+    d = box_counting_dimension(leaves, region=octant)
+    assert d.lo <= 2.0 <= d.hi and d.hi - d.lo < 0.1
+    # a region rounds inward to whole level-3 boxes (edge 1/4 in this domain)
+    a, b = region_box(leaves, ((0.1, -0.3, 0.0), (0.9, 1.0, 0.26)), 3)
+    assert a.tolist() == [80, 48, 64] and b.tolist() == [112, 128, 80]
+    assert region_bounds(leaves, ((0.1, -0.3, 0.0), (0.9, 1.0, 0.26)), 3) == ((0.25, -0.25, 0.0), (0.75, 1.0, 0.25))
+    for bad, msg in ((((0, 0, 0), (2, 1, 1)), "not inside the domain"), (((0, 0, 0), (1, -1, 1)), "must exceed"),
+                     (((0.0, 0.0, 0.0), (0.2, 0.2, 0.2)), "no whole box of level 3"), ((1, 2, 3), "two corners")):
+        with pytest.raises(ValueError, match=msg):
+            box_counts(leaves, region=bad)
+
+
+def test_analyze_in_a_region_measures_both_dimensions_there(torus):
+    spec, r = torus
+    rep = analyze(r, samples=5000, pairs=60000, region=((0.0, 0.0, 0.0), (1.0, 1.0, 1.0)), seed=3)
+    assert rep.region == ((0.0, 0.0, 0.0), (1.0, 1.0, 1.0)) and rep.to_dict()["region"] == [[0, 0, 0], [1, 1, 1]]
+    box, unc = rep.dimension("box counting"), rep.dimension("uncertainty exponent")
+    assert box.counts == tuple(box_counts(LeafSet.from_refiner(r), region=rep.region)[1])
+    assert box.lo <= 2.0 <= box.hi and unc.lo <= 2.0 <= unc.hi and box.agrees(unc)
 
 
 def test_sierpinski_dimension_both_estimators(sierpinski):
@@ -159,6 +250,8 @@ def test_analyze_report_on_spheres():
     for est in d["dimension"].values():
         lo, hi = est["all"]["interval"]
         assert lo < est["all"]["value"] < hi
+        for key, e in est.items():  # every measure holds the exact D = 2, overall and per pair
+            assert e["interval"][0] <= 2.0 <= e["interval"][1], key
     assert "0,1" in d["dimension"]["box counting"]
     assert d["wada"] and all(w["verdict"] != "wada" for w in d["wada"])
     assert not d["entropy"]["fractal_by_ln2"]

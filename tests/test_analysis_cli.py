@@ -45,3 +45,19 @@ def test_sweep_cli_writes_csv_and_plot(tmp_path, capsys):
     assert out.read_text().startswith("mu,") and Image.open(png).format == "PNG"
     assert main(["sweep", "game3d", "--param", "mu=1.9", "--level", "3", "--no-store"]) == 2
     assert "NAME=START:STOP:COUNT" in capsys.readouterr().err
+
+
+def test_analyze_region_option_measures_the_dimension_in_that_box(capsys):
+    argv = ["analyze", "torus", "--level", "6", "--samples", "2000", "--pairs", "20000", "--json"]
+    assert main(argv + ["--region", "0", "0", "0", "1", "1", "1"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["region"] == [[0, 0, 0], [1, 1, 1]]
+    box = d["dimension"]["box counting"]["all"]
+    assert box["interval"][0] <= 2.0 <= box["interval"][1]
+    assert main(argv) == 0  # the whole domain: about 8 times the boxes at the finest level
+    whole = json.loads(capsys.readouterr().out)["dimension"]["box counting"]["all"]["counts"]
+    assert whole[-1] > 6 * box["counts"][-1] and whole[-1] < 10 * box["counts"][-1]
+    assert main(argv + ["--region", "0", "0", "0", "0.1", "0.1", "0.1"]) == 2
+    assert "no whole box of level 3" in capsys.readouterr().err
+    assert main(argv + ["--region", "0", "0", "0", "2", "1", "1"]) == 2
+    assert "not inside the domain" in capsys.readouterr().err
