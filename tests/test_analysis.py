@@ -246,6 +246,16 @@ def test_analyze_report_on_spheres():
     rep = analyze(r, samples=20000, pairs=40000)
     d = rep.to_dict()
     assert {b["label"] for b in d["fractions"]["basins"]} == {0, 1, 2, 3}
+    v = dict(spec.values)
+    a, b, dd = v["ra"], v["rb"], v["sep"]
+    lens = math.pi * (a + b - dd) ** 2 * (dd ** 2 + 2 * dd * b - 3 * b ** 2 + 2 * dd * a + 6 * a * b - 3 * a ** 2) / (12 * dd)
+    ball = lambda r: 4 / 3 * math.pi * r ** 3  # noqa: E731
+    exact = {2: ball(v["rin"]) / 8, 1: (ball(a) - ball(v["rin"])) / 8, 3: (ball(b) - lens) / 8}
+    exact[0] = 1 - sum(exact.values())
+    for f in d["fractions"]["basins"]:  # the closed-form volumes inside every Monte-Carlo interval
+        assert f["interval"][0] <= exact[f["label"]] <= f["interval"][1], f
+        assert abs(f["octree"] - exact[f["label"]]) < 0.004
+    assert d["fractions"]["flagged"] == []  # and so is every octree volume
     assert set(d["dimension"]) == {"box counting", "uncertainty exponent"}
     for est in d["dimension"].values():
         lo, hi = est["all"]["interval"]
