@@ -18,7 +18,13 @@ def test_analyze_json_has_every_estimator_with_an_interval(capsys):
         assert lo < e["value"] < hi and 1.7 < e["value"] < 2.3
     assert d["dimension_agree"] is True
     assert {b["label"] for b in d["fractions"]["basins"]} == {0, 1}
-    assert d["entropy"]["S_bb"] < d["entropy"]["ln2"]
+    assert d["entropy"]["S_bb"] < d["entropy"]["ln2"] and d["entropy"]["box_level"] == 3
+    assert main(["analyze", "torus", "--level", "6", "--samples", "500", "--pairs", "20000", "--json",
+                 "--box-level", "4"]) == 0
+    e = json.loads(capsys.readouterr().out)["entropy"]
+    assert e["box_level"] == 4 and e["boundary_boxes"] > d["entropy"]["boundary_boxes"]
+    assert main(["analyze", "torus", "--level", "6", "--box-level", "9"]) == 2
+    assert "box_level" in capsys.readouterr().err
 
 
 def test_analyze_a_bvz_file_prints_tables(tmp_path, capsys):

@@ -87,7 +87,7 @@ def cmd_analyze(args) -> int:
     executor = _executor(args)
     try:
         rep = analyze(_refiner(args, executor), samples=args.samples, pairs=args.pairs, seed=args.seed, region=region,
-                      min_level=args.min_level, executor=executor)
+                      min_level=args.min_level, box_level=args.box_level, executor=executor)
     finally:
         if executor is not None:
             executor.close()  # its own client: left open it keeps reconnecting after the scheduler goes
@@ -157,6 +157,8 @@ def add_analyze_parser(sub) -> None:
                    help="measure the boundary dimension in this box only (rounded inward to whole boxes of "
                         "--min-level; needs curvature 0 only there)")
     p.add_argument("--min-level", type=int, default=3, help="coarsest box-counting level (default 3)")
+    p.add_argument("--box-level", type=int, default=None,
+                   help="level of the basin-entropy boxes (default: the model's level − 3)")
     _common(p)
     p.set_defaults(func=cmd_analyze)
 

@@ -72,6 +72,7 @@ def analyze(refiner, *, samples: int = 20000, pairs: int = 20000, seed: int = 0,
     its edge); fractions, entropy and Wada stay over the whole domain."""
     leaves = LeafSet.from_refiner(refiner)
     box = None if region is None else region_bounds(leaves, region, min_level)
+    ent = basin_entropy(leaves, box_level=box_level)  # first: bad options fail before any classification
     spec = refiner.spec
     cat = refiner.catalog
     notes = []
@@ -90,7 +91,6 @@ def analyze(refiner, *, samples: int = 20000, pairs: int = 20000, seed: int = 0,
             except ValueError as e:
                 if pair is None:
                     notes.append(f"{name}: {e}")
-    ent = basin_entropy(leaves, box_level=box_level)
     wada = wada_test(leaves, labels=big) if len(big) >= 3 else ()
     attractors = tuple({"id": a.id, "kind": a.kind, "period": a.period, "point": a.points[0].tolist(),
                         "color": a.color} for a in (cat.attractors if cat is not None else ()))
