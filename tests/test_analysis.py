@@ -163,6 +163,24 @@ def test_box_counting_in_a_region_equals_a_model_of_that_region(torus):
             box_counts(leaves, region=bad)
 
 
+def test_box_counting_in_a_region_needs_curvature_0_only_there():
+    """A curvature-20 torus leaves flat parts of its boundary at level 5, so the whole domain cannot be
+    counted to level 6; in a corner box where every boundary leaf reached level 6 the counts go to
+    6 and equal those of a curvature-0 model in the same box."""
+    spec = basinviz.system("torus")
+    adaptive = LeafSet.from_refiner(Refiner(spec, max_level=6, curvature=20).run(emit=False))
+    full = LeafSet.from_refiner(Refiner(spec, max_level=6, curvature=0).run(emit=False))
+    assert box_counts(adaptive)[0].max() == 5
+    with pytest.raises(ValueError, match="at least 4 levels"):
+        box_counting_dimension(adaptive)
+    corner = ((-1.0, -1.0, -0.5), (-0.5, -0.5, 0.0))
+    lv, cnt = box_counts(adaptive, region=corner, min_level=2)
+    assert list(lv) == [2, 3, 4, 5, 6]
+    assert list(cnt) == list(box_counts(full, region=corner, min_level=2)[1])
+    d = box_counting_dimension(adaptive, region=corner, min_level=2)
+    assert d.lo <= 2.0 <= d.hi
+
+
 def test_analyze_in_a_region_measures_both_dimensions_there(torus):
     spec, r = torus
     rep = analyze(r, samples=5000, pairs=60000, region=((0.0, 0.0, 0.0), (1.0, 1.0, 1.0)), seed=3)
