@@ -125,3 +125,20 @@ def test_sweep_cli_and_server_route_use_the_scheduler(dask_cluster, tmp_path, ca
         assert r.status_code == 200, r.text
         assert [p["fractions"] for p in r.json()["points"]] == [p["fractions"] for p in local["points"]]
     assert _tasks_done(cluster) > n1  # the web sweep classified on the cluster too
+
+
+@pytest.mark.slow
+def test_game3d_acceptance_sweep_keeps_ids_consistent(tmp_path):
+    """The issue's sweep: Game3D, mu in [1.8, 2.1], 31 values, level 6. The set of attractors changes
+    twice — the three off-diagonal points appear between 1.91 and 1.92, the Nash point (id 0)
+    vanishes between 2.00 and 2.01 (docs/ANALYSIS.md) — and no id is reassigned or comes back."""
+    from basinviz.analysis.sweep import parse_range
+
+    _, values = parse_range("mu=1.8:2.1:31")
+    sw = sweep(basinviz.system("game3d"), "mu", values, level=6)
+    ch = sw.changes()
+    assert [(round(v, 2), b, g, r) for v, b, g, r in ch] == [(1.92, (1, 2, 3), (), ()), (2.01, (), (0,), ())]
+    for p in sw.points:
+        ids = {a["id"] for a in p.attractors}
+        assert ids == ({0} if p.value < 1.915 else {0, 1, 2, 3} if p.value < 2.005 else {1, 2, 3})
+        assert sum(p.fractions.values()) == pytest.approx(1.0)

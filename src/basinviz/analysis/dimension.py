@@ -3,11 +3,13 @@
 * **Box counting over octree levels**: the number N(ℓ) of level-ℓ boxes holding a boundary leaf
   (a leaf whose corners carry both labels of the pair) for every level ℓ of the model; D is the
   slope of log₂ N against ℓ (box edge 2^-ℓ of the domain), fitted with a first-order
-  finite-size term, log₂ N = D ℓ + c + b 2^-ℓ (a smooth surface has N = A ε^-2 (1 + O(ε))). Needs a model refined at every
-  boundary cell (``curvature=0``), so boundary leaves sit at the finest level.
+  finite-size term, log₂ N = D ℓ + c + b 2^-ℓ (a smooth surface has N = A ε^-2 (1 + O(ε))),
+  over the whole domain or the whole boxes inside a region. Needs a model refined at every
+  boundary cell (``curvature=0``) there, so boundary leaves sit at the finest level.
 * **Uncertainty exponent** (Grebogi, McDonald, Ott & Yorke, Phys. Lett. A 99 (1983) 415): the
   fraction f(ε) of random point pairs at distance ε with different labels scales as ε^α;
-  D = 3 − α. Points are classified by the classifier, not read from the octree.
+  D = 3 − α. Points are classified by the classifier, not read from the octree; first points
+  uniform over the domain (or a region), second points mirrored at its walls.
 """
 from __future__ import annotations
 
