@@ -463,6 +463,22 @@ def test_the_server_memory_ceiling_stops_the_largest_refining_session(tmp_path):
                     pass
 
 
+def test_the_server_tunes_malloc_unless_the_environment_does(tmp_path):
+    """``basinviz serve`` fixes glibc's mmap threshold and bounds its arenas (memory.tune_malloc:
+    measured in docs/PERFORMANCE.md "Server memory"); a setting in the environment wins."""
+    import subprocess
+    import sys
+
+    code = "from basinviz.server.memory import tune_malloc; import json; print(json.dumps(tune_malloc()))"
+    run = lambda env: json.loads(subprocess.run([sys.executable, "-c", code], env=env, capture_output=True,
+                                                text=True, check=True).stdout)
+    import os
+
+    base = {k: v for k, v in os.environ.items() if not k.startswith("MALLOC_")}
+    assert run(base) == {"MALLOC_MMAP_THRESHOLD_": 1 << 20, "MALLOC_ARENA_MAX": 2}
+    assert run({**base, "MALLOC_ARENA_MAX": "4"}) == {"MALLOC_MMAP_THRESHOLD_": 1 << 20}
+
+
 @contextlib.contextmanager
 def small_buffer_server(app):
     """uvicorn serving ``app`` in a thread on a loopback socket whose connections have a 4 KiB send

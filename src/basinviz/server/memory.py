@@ -62,6 +62,35 @@ def arrays_nbytes(obj, *, depth: int = 4) -> int:
     return walk(obj, depth)
 
 
+M_MMAP_THRESHOLD, M_ARENA_MAX = -3, -8  # glibc mallopt parameters (malloc.h)
+MMAP_THRESHOLD = 1 << 20  #: allocations of at least this many bytes get their own mapping (freed at once)
+ARENAS = 2  #: malloc arenas shared by the server's threads
+
+
+def tune_malloc(*, mmap_threshold: int = MMAP_THRESHOLD, arenas: int = ARENAS) -> dict:
+    """Make a long-lived server give freed memory back (glibc only; call before threads start).
+
+    glibc raises its mmap threshold up to 32 MB after the first large frees, so a session's numpy
+    arrays end up in heap arenas — one per thread, up to 8 per core — where ``malloc_trim`` cannot
+    return what live small blocks pin. A fixed threshold keeps arrays of ``mmap_threshold`` bytes
+    and more in their own mappings (returned on free), and ``arenas`` bounds the arenas. A setting
+    given in the environment (``MALLOC_MMAP_THRESHOLD_``, ``MALLOC_ARENA_MAX``) is left alone.
+    Returns what was set."""
+    global _libc
+    done: dict = {}
+    try:
+        if _libc is None:
+            _libc = ctypes.CDLL(ctypes.util.find_library("c") or "libc.so.6")
+        mallopt = _libc.mallopt
+    except (OSError, AttributeError):
+        return done
+    for env, param, value in (("MALLOC_MMAP_THRESHOLD_", M_MMAP_THRESHOLD, mmap_threshold),
+                              ("MALLOC_ARENA_MAX", M_ARENA_MAX, arenas)):
+        if env not in os.environ and value and mallopt(param, int(value)) == 1:
+            done[env] = int(value)
+    return done
+
+
 def changes_nbytes(cs) -> int:
     """Bytes held by the numpy arrays of a change set (any dataclass of arrays)."""
     if cs is None or not dataclasses.is_dataclass(cs):

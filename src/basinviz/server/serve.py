@@ -72,6 +72,9 @@ def serve(*, host: str = "127.0.0.1", port: int = 8000, data_dir=None, scheduler
     if not is_loopback(host) and not tok:
         raise SystemExit("refusing to bind to a non-loopback address without an access token")
     limits = limits or Limits(max_level=max_level, max_sessions=max_sessions)
+    from .memory import tune_malloc
+
+    tune_malloc()  # before any thread starts: freed session memory goes back to the system
     app = create_app(data_dir=data_dir, token=tok, scheduler=scheduler, limits=limits,
                      hosts=bound_hosts(host, allow_hosts), allow_origins=allow_origins)
     shown = "127.0.0.1" if host in ("0.0.0.0", "::") else host
