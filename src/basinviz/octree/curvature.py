@@ -64,10 +64,25 @@ def _near(i, ax, ay, az, org, lev, N, nk, nv):
     return j if j != i else -1
 
 
+def grid_size(G: int) -> int:
+    """Length of the modification grid of ``G³`` cells with its max-stamp pyramid (:func:`mark`)."""
+    return sum((G >> k) ** 3 for k in range(G.bit_length()))
+
+
+@njit(cache=True, inline="always")
+def _level_offset(G, k):
+    off = np.int64(0)
+    for j in range(k):
+        off += (G >> j) ** 3
+    return off
+
+
 @njit(cache=True)
 def mark(slots, org, lev, N, gmod, gsh, E):
     """Record that leaves ``slots`` (their closed boxes) change now: grid cells of edge ``2^gsh``
-    overlapping them get modification stamp ``E``."""
+    overlapping them get modification stamp ``E``, and so do the cells above them in the pyramid
+    that follows the grid in ``gmod`` (level ``k``: cells of edge ``2^(gsh+k)``, each the newest
+    stamp of the ``2^k``-blocks below it — stamps only grow, so writing ``E`` keeps the maximum)."""
     G = np.int64(1) << (N - gsh)
     for k in range(slots.shape[0]):
         i = slots[k]
@@ -76,17 +91,26 @@ def mark(slots, org, lev, N, gmod, gsh, E):
         x1 = min((org[i, 0] + s) >> gsh, G - 1)
         y1 = min((org[i, 1] + s) >> gsh, G - 1)
         z1 = min((org[i, 2] + s) >> gsh, G - 1)
-        for cx in range(x0, x1 + 1):
-            for cy in range(y0, y1 + 1):
-                for cz in range(z0, z1 + 1):
-                    gmod[(cx * G + cy) * G + cz] = E
+        off = np.int64(0)
+        g = G
+        q = 0
+        while g > 0:
+            for cx in range(x0 >> q, (x1 >> q) + 1):
+                for cy in range(y0 >> q, (y1 >> q) + 1):
+                    for cz in range(z0 >> q, (z1 >> q) + 1):
+                        gmod[off + (cx * g + cy) * g + cz] = E
+            off += g * g * g
+            g >>= 1
+            q += 1
 
 
 @njit(cache=True)
 def _kept(i, org, lev, N, epoch, gmod, gsh):
     """Leaf ``i``'s normal, computed at stamp ``epoch[i]``, is still exact: no leaf touching it (nor
     itself) changed since — no grid cell overlapping its box grown by one lattice unit has a newer
-    modification stamp (a changed leaf touching it shares a point with that grown box)."""
+    modification stamp (a changed leaf touching it shares a point with that grown box). First asked
+    of the pyramid level where the box spans at most two cells per axis (at most 8 reads; all older:
+    kept), then, only if something there is newer, of the grid itself (exact)."""
     e = epoch[i]
     if e == 0:
         return False
@@ -99,6 +123,20 @@ def _kept(i, org, lev, N, epoch, gmod, gsh):
     x1 = min(min(org[i, 0] + s + 1, top) >> gsh, G - 1)
     y1 = min(min(org[i, 1] + s + 1, top) >> gsh, G - 1)
     z1 = min(min(org[i, 2] + s + 1, top) >> gsh, G - 1)
+    q = 0
+    while (x1 >> q) - (x0 >> q) > 1 or (y1 >> q) - (y0 >> q) > 1 or (z1 >> q) - (z0 >> q) > 1:
+        q += 1
+    if q > 0:
+        g = G >> q
+        off = _level_offset(G, q)
+        newer = False
+        for cx in range(x0 >> q, (x1 >> q) + 1):
+            for cy in range(y0 >> q, (y1 >> q) + 1):
+                for cz in range(z0 >> q, (z1 >> q) + 1):
+                    if gmod[off + (cx * g + cy) * g + cz] >= e:
+                        newer = True
+        if not newer:
+            return True
     for cx in range(x0, x1 + 1):
         for cy in range(y0, y1 + 1):
             for cz in range(z0, z1 + 1):

@@ -51,7 +51,7 @@ from ..lattice import ROOT_LEVEL, _spread3
 from .cache import MISSING, HashTable, LabelCache, hash_get
 from .changes import ChangeSet, Model
 from .consistency import check
-from .curvature import curvature, curved, mark, vector_areas
+from .curvature import curvature, curved, grid_size, mark, vector_areas
 from .forest import Forest, locate_one
 
 _ALPHA = np.array([0.8191725133961645, 0.6710436067037893, 0.5497004779019703])  # R3 sequence (Roberts)
@@ -214,7 +214,7 @@ class Refiner:
         self._stamp = np.zeros(0, np.int32)
         self._epoch = np.zeros(0, np.int32)  # modification stamp at which each leaf's normal was computed
         self._gsh = N - min(N, 7)  # modification grid (≤ 128³ cells) for the normals kept across calls
-        self._gmod = np.zeros(1 << (3 * (N - self._gsh)), np.int32)
+        self._gmod = np.zeros(grid_size(1 << (N - self._gsh)), np.int32)  # + its max-stamp pyramid
         self._E = 1
         self._tick = 0
         self._nbo = np.zeros(0, np.int64)  # kept neighbour lists of binary leaves (see _memo)
