@@ -153,16 +153,20 @@ def _cell_tris(lab, face_corners, tri_count, tri_edges, out_e, out_back, out_fro
     return n
 
 
+_CHUNK = 512  # cells per parallel chunk: the per-cell scratch is allocated once per chunk
+
+
 @njit(cache=True, parallel=True)
 def _count_cells(labels, face_corners, tri_count, tri_edges):
     m = labels.shape[0]
     counts = np.zeros(m, np.int64)
-    for c in prange(m):
+    for ch in prange((m + _CHUNK - 1) // _CHUNK):
         e = np.empty((MAX_CELL_TRIS, 3), np.int8)
         bk = np.empty(MAX_CELL_TRIS, np.int16)
         fr = np.empty(MAX_CELL_TRIS, np.int16)
         kd = np.empty(MAX_CELL_TRIS, np.uint8)
-        counts[c] = _cell_tris(labels[c], face_corners, tri_count, tri_edges, e, bk, fr, kd)
+        for c in range(ch * _CHUNK, min(m, (ch + 1) * _CHUNK)):
+            counts[c] = _cell_tris(labels[c], face_corners, tri_count, tri_edges, e, bk, fr, kd)
     return counts
 
 
@@ -170,30 +174,31 @@ def _count_cells(labels, face_corners, tri_count, tri_edges):
 def _emit_cells(labels, origins, sizes, shifts, offsets, face_corners, tri_count, tri_edges, edge_corners,
                 edge_axis, corner_off, tris, edges, back, front, kind, cell):
     m = labels.shape[0]
-    for c in prange(m):
-        o = offsets[c]
-        n = offsets[c + 1] - o
-        if n == 0:
-            continue
+    for ch in prange((m + _CHUNK - 1) // _CHUNK):
         e = np.empty((MAX_CELL_TRIS, 3), np.int8)
         bk = np.empty(MAX_CELL_TRIS, np.int16)
         fr = np.empty(MAX_CELL_TRIS, np.int16)
         kd = np.empty(MAX_CELL_TRIS, np.uint8)
-        _cell_tris(labels[c], face_corners, tri_count, tri_edges, e, bk, fr, kd)
-        s = sizes[c]
-        for t in range(n):
-            for k in range(3):
-                ed = e[t, k]
-                sc = edge_corners[ed, 0]
-                ax = edge_axis[ed]
-                for d in range(3):
-                    tris[o + t, k, d] = origins[c, d] * FINE + corner_off[sc, d] * s * FINE
-                tris[o + t, k, ax] += shifts[c, ed] * s
-                edges[o + t, k] = ed
-            back[o + t] = bk[t]
-            front[o + t] = fr[t]
-            kind[o + t] = kd[t]
-            cell[o + t] = c
+        for c in range(ch * _CHUNK, min(m, (ch + 1) * _CHUNK)):
+            o = offsets[c]
+            n = offsets[c + 1] - o
+            if n == 0:
+                continue
+            _cell_tris(labels[c], face_corners, tri_count, tri_edges, e, bk, fr, kd)
+            s = sizes[c]
+            for t in range(n):
+                for k in range(3):
+                    ed = e[t, k]
+                    sc = edge_corners[ed, 0]
+                    ax = edge_axis[ed]
+                    for d in range(3):
+                        tris[o + t, k, d] = origins[c, d] * FINE + corner_off[sc, d] * s * FINE
+                    tris[o + t, k, ax] += shifts[c, ed] * s
+                    edges[o + t, k] = ed
+                back[o + t] = bk[t]
+                front[o + t] = fr[t]
+                kind[o + t] = kd[t]
+                cell[o + t] = c
 
 
 @dataclass(frozen=True)

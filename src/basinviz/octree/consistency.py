@@ -76,6 +76,8 @@ def check_leaves(slots, org, lev, N, ck, cv, nk, nv, kind, lab, mcase, gidx, gla
     g = np.empty((3, 3, 3), np.int16)
     faces = np.empty((6, 3, 3), np.int16)
     sub = np.empty(19, np.int64)
+    idx = np.zeros(3, np.int64)  # scratch of the edge test, allocated once (not per edge and leaf)
+    qo = np.zeros(3, np.int64)
     ns = 0
     for k in range(slots.shape[0]):
         if nout + 19 > out.shape[0]:
@@ -224,7 +226,6 @@ def check_leaves(slots, org, lev, N, ck, cv, nk, nv, kind, lab, mcase, gidx, gla
                 p1, p2 = 0, 2
             else:
                 p1, p2 = 0, 1
-            idx = np.zeros(3, np.int64)
             idx[p1] = 2 * bb
             idx[p2] = 2 * cc
             v0 = M
@@ -240,7 +241,7 @@ def check_leaves(slots, org, lev, N, ck, cv, nk, nv, kind, lab, mcase, gidx, gla
                     het = True
             if not het:
                 continue
-            qo = np.zeros(3, np.int64)
+            qo[ax] = 0
             qo[p1] = -1 if bb == 0 else s
             qo[p2] = -1 if cc == 0 else s
             if _in_parent(ox + qo[0], oy + qo[1], oz + qo[2], ox, oy, oz, s):
