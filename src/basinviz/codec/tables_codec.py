@@ -6,6 +6,8 @@ de-duplicated table of :func:`basinviz.mesh.tables.tables_as_data` (``index[case
 """
 from __future__ import annotations
 
+import functools
+
 from dataclasses import dataclass
 
 import numpy as np
@@ -154,11 +156,21 @@ _TERR = {1: "range-coded stream does not start with a 0 byte", 2: "triangle coun
 
 
 def encode_tables(data: dict | None = None) -> bytes:
-    """The ``tables`` message for ``data`` (default: ``basinviz.mesh.tables.tables_as_data()``)."""
+    """The ``tables`` message for ``data`` (default: ``basinviz.mesh.tables.tables_as_data()``,
+    encoded once per process: every session starts with it)."""
     if data is None:
-        from ..mesh import tables as mt
+        return _default_tables_message()
+    return _encode_tables(data)
 
-        data = mt.tables_as_data()
+
+@functools.lru_cache(maxsize=1)
+def _default_tables_message() -> bytes:
+    from ..mesh import tables as mt
+
+    return _encode_tables(mt.tables_as_data())
+
+
+def _encode_tables(data: dict) -> bytes:
     t = Tables.from_data(data)  # validates
     body = bytearray()
     body.append(int(t.version) & 0xFF)

@@ -66,6 +66,7 @@ class BoundaryPatch:
     front: np.ndarray
     tri_rect: np.ndarray
     tri_face: np.ndarray  # uint8[T]
+    tri_leaf: np.ndarray | None = None  # int64[T]: input leaf of a mixed face's triangle, -1 on a square
 
 
 def _on_face(origin, size, face, max_level):
@@ -107,7 +108,7 @@ def boundary_patch(leaves, *, face: int, cache, max_level: int, smoothing: float
     sq_tris, sq_rect = _square_caps(np.ascontiguousarray(r_origin, np.int64), np.ascontiguousarray(r_size, np.int64),
                                     _FACE_CORNER_OFFSETS[face], cache.keys_arr, cache.vals_arr)
     tris, backs, trect = [sq_tris], [r_label[sq_rect].astype(np.int16)], [sq_rect]
-    mixed_tris, mixed_backs, mixed_rect = [], [], []
+    mixed_tris, mixed_backs, mixed_leaf = [], [], []
     # --- mixed leaf faces
     mixed = np.flatnonzero(~homo)
     if mixed.size:
@@ -136,6 +137,7 @@ def boundary_patch(leaves, *, face: int, cache, max_level: int, smoothing: float
                     t[ti, vi] = cpos[(int(m), se)]
             mixed_tris.extend(t)
             mixed_backs.extend(np.where(rank >= 0, labmap[j, np.maximum(rank, 0)], UNDEFINED).tolist())
+            mixed_leaf.extend([int(sel[m])] * len(rank))
     tris.append(np.array(mixed_tris, np.int64).reshape(-1, 3, 3))
     backs.append(np.array(mixed_backs, np.int16))
     trect.append(np.full(len(mixed_tris), -1, np.int64))
@@ -146,6 +148,7 @@ def boundary_patch(leaves, *, face: int, cache, max_level: int, smoothing: float
         rect_origin=r_origin, rect_size=r_size, rect_label=r_label,
         triangles=tri, back=np.concatenate(backs), front=np.full(Tn, OUTSIDE, np.int16),
         tri_rect=np.concatenate(trect), tri_face=np.full(Tn, face, np.uint8),
+        tri_leaf=np.concatenate([np.full(len(sq_rect), -1, np.int64), np.array(mixed_leaf, np.int64)]),
     )
 
 

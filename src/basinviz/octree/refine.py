@@ -416,27 +416,67 @@ class Refiner:
         return np.unique(np.concatenate(out)) if out else np.zeros(0, np.int64)
 
     def _build_patches(self, pids):
+        """Caps of patches ``pids`` (§2.4 domain-boundary faces): (ids, offsets, triangles, backs).
+        With the default cap builder all patches of one box face are built by one call over their
+        roots' leaves and split by root afterwards (squares never merge across roots, so each
+        patch's triangles and their order are those of a call of its own)."""
         N = self.max_level
         top = 1 << N
-        bfn = self._boundary or _default_boundary()
         f = self.forest
-        ids, offs, tris, backs = [], [0], [], []
-        for pid in np.asarray(pids, np.int64).tolist():
-            face = pid & 7
-            rl, ro = lattice.cell_from_ids(np.array([pid >> 3]), max_level=N)
-            slots = _collect(ROOT_LEVEL, ro[0, 0], ro[0, 1], ro[0, 2], N, f.nodes.keys_arr, f.nodes.vals_arr)
+        pids = np.asarray(pids, np.int64)
+        batched = self._boundary is None
+        bfn = self._boundary or _default_boundary()
+        parts: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+        for face in range(6):
+            fp = pids[(pids & 7) == face] if batched else pids[(pids & 7) == face][:0]
+            if fp.size == 0:
+                continue
             a, side = face // 2, face % 2
-            s = f.size_of(slots)
-            oa = f.org[slots, a].astype(np.int64)
-            on = (oa == 0) if side == 0 else (oa + s == top)
-            bp = bfn(f.leaves(slots[on]), face=face, cache=f.cache, max_level=N,
+            _, ro = lattice.cell_from_ids(fp >> 3, max_level=N)
+            groups = []
+            for k in range(fp.size):
+                sl = _collect(ROOT_LEVEL, ro[k, 0], ro[k, 1], ro[k, 2], N, f.nodes.keys_arr, f.nodes.vals_arr)
+                oa = f.org[sl, a].astype(np.int64)
+                groups.append(sl[(oa == 0) if side == 0 else (oa + f.size_of(sl) == top)])
+            owner = np.repeat(np.arange(fp.size), [len(g) for g in groups])
+            bp = bfn(f.leaves(np.concatenate(groups)), face=face, cache=f.cache, max_level=N,
                      smoothing=self.settings.smoothing, edge_search=self.settings.edge_search,
                      sampler=self.sampler)
             t = np.asarray(bp.triangles, np.int32).reshape(-1, 3, 3)
-            b = bp.back
+            b = np.asarray(bp.back, np.int16)
+            rr = np.asarray(bp.rect_origin, np.int64).reshape(-1, 3) >> (N - ROOT_LEVEL)
+            rcode = lattice.morton_encode(rr[:, 0], rr[:, 1], rr[:, 2])
+            pcode = lattice.morton_encode(ro[:, 0] >> (N - ROOT_LEVEL), ro[:, 1] >> (N - ROOT_LEVEL),
+                                          ro[:, 2] >> (N - ROOT_LEVEL))
+            order = np.argsort(pcode, kind="stable")
+            rect_pid = order[np.searchsorted(pcode[order], rcode)]
+            leaf = np.asarray(bp.tri_leaf, np.int64)
+            sq = leaf < 0
+            tri_pid = np.where(sq, rect_pid[np.maximum(np.asarray(bp.tri_rect, np.int64), 0)],
+                               owner[np.maximum(leaf, 0)])
+            o = np.argsort(tri_pid * 2 + (~sq), kind="stable")  # per patch: squares, then mixed faces
+            cut = np.searchsorted(tri_pid[o], np.arange(fp.size + 1))
+            t, b = t[o], b[o]
+            for k, pid in enumerate(fp.tolist()):
+                parts[pid] = (t[cut[k]:cut[k + 1]], b[cut[k]:cut[k + 1]])
+        ids, offs, tris, backs = [], [0], [], []
+        for pid in pids.tolist():
+            if pid in parts:
+                t, b = parts[pid]
+            else:  # a custom cap builder: one call per patch
+                face = pid & 7
+                _, ro = lattice.cell_from_ids(np.array([pid >> 3]), max_level=N)
+                slots = _collect(ROOT_LEVEL, ro[0, 0], ro[0, 1], ro[0, 2], N, f.nodes.keys_arr, f.nodes.vals_arr)
+                a, side = face // 2, face % 2
+                oa = f.org[slots, a].astype(np.int64)
+                on = (oa == 0) if side == 0 else (oa + f.size_of(slots) == top)
+                bp = bfn(f.leaves(slots[on]), face=face, cache=f.cache, max_level=N,
+                         smoothing=self.settings.smoothing, edge_search=self.settings.edge_search,
+                         sampler=self.sampler)
+                t, b = np.asarray(bp.triangles, np.int32).reshape(-1, 3, 3), np.asarray(bp.back, np.int16)
             ids.append(pid)
             tris.append(t)
-            backs.append(np.asarray(b, np.int16))
+            backs.append(b)
             offs.append(offs[-1] + len(t))
             self.patch_ntri[pid] = len(t)
         if not ids:
