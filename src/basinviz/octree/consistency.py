@@ -259,12 +259,39 @@ def check_leaves(slots, org, lev, N, ck, cv, nk, nv, kind, lab, mcase, gidx, gla
     return out[:nout], flags
 
 
+SPLIT_MIN = 1 << 15  # leaves per check above which both halves run at once (numba threads > 1)
+_pool = None
+
+
+def _two_threads():
+    global _pool
+    if _pool is None:
+        from concurrent.futures import ThreadPoolExecutor
+
+        _pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="basinviz-check")
+    return _pool
+
+
 def check(forest, slots):
-    """(unique slots to subdivide, flags uint8[len(slots)]) for the given live leaves."""
+    """(unique slots to subdivide, flags uint8[len(slots)]) for the given live leaves.
+
+    The kernel only reads the forest, so a large call is split in two halves run at once (the
+    second in a helper thread; the kernel releases the GIL) when numba may use more than one
+    thread here — a server step, pinned to one thread, stays on one."""
+    import numba
+
     slots = np.ascontiguousarray(slots, np.int64)
-    sub, flags = check_leaves(slots, forest.org, forest.lev, forest.max_level, forest.cache.keys_arr,
-                              forest.cache.vals_arr, forest.nodes.keys_arr, forest.nodes.vals_arr, forest.kind,
-                          forest.lab, forest.mcase, forest.gidx, forest.glab, forest.root_max)
+    f = forest
+    args = (f.org, f.lev, f.max_level, f.cache.keys_arr, f.cache.vals_arr, f.nodes.keys_arr, f.nodes.vals_arr,
+            f.kind, f.lab, f.mcase, f.gidx, f.glab, f.root_max)
+    if slots.size >= SPLIT_MIN and numba.get_num_threads() > 1:
+        h = slots.size // 2
+        other = _two_threads().submit(check_leaves, slots[h:], *args)
+        sub0, fl0 = check_leaves(slots[:h], *args)
+        sub1, fl1 = other.result()
+        sub, flags = np.concatenate([sub0, sub1]), np.concatenate([fl0, fl1])
+    else:
+        sub, flags = check_leaves(slots, *args)
     sub = forest.unique_slots(sub)
     sub = sub[forest.lev[sub] < forest.max_level]
     return sub, flags
