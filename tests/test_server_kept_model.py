@@ -106,3 +106,40 @@ def test_damaged_kept_model_is_ignored(tmp_path):
     assert b.stats().done and b.new_classified == 0  # labels from the store, model refined again
     assert b.refiner.steps > 1
     assert _decoded(fb)[0].n_triangles == a.stats().triangles
+
+
+STOP = dict(max_level=6, curvature=20.0, smoothing=0.0, edge_search=0, triangle_budget=12_000)
+VIEW = (0.3, 0.5, -0.8)
+
+
+def test_a_model_the_budget_stopped_is_kept_and_replayed_as_stopped(tmp_path):
+    """Lorenz stopped by a small budget: the revisit with the same settings and budget replays the
+    stream, classifies nothing and says 'stopped' (never 'done'); another budget refines anew; a
+    larger budget refines on (three steps) from the replayed model with counts that match what the client holds."""
+    store = Store(tmp_path)
+    a, fa = _session(store, system("lorenz"), settings=STOP, view=VIEW)
+    sa = a.stats()
+    assert not sa.done and sa.stopped == "budget" and sa.triangles <= 12_000
+    b = RefinerEngine(system("lorenz"), settings=STOP, store=store)
+    sb = b.stats()  # before any step: the kept model's state
+    assert not sb.done and sb.stopped == "budget" and sb.triangles == sa.triangles
+    assert (sb.next_level, sb.needed, sb.deepest) == (sa.next_level, sa.needed, sa.deepest)
+    fb = b.prologue()
+    assert fb == fa and len(fb) > 1  # the same stream: tables + the first session's change frames
+    assert b.step(VIEW) is None  # the same view: nothing more fits
+    sb = b.stats()
+    assert not sb.done and sb.stopped == "budget" and b.new_classified == 0
+    assert np.array_equal(b.unit_tri, a.unit_tri)
+    # a finished model is what the done key holds; a stopped one is never replayed as done
+    assert store.dataset(system("lorenz").hash).load_model(a.model_key()) is None
+    other = RefinerEngine(system("lorenz"), settings=dict(STOP, triangle_budget=15_000), store=store)
+    assert len(other.prologue()) == 1 and not other.refiner.initialized  # not this budget's model
+    # refining on from the replayed model: the counts are rebuilt from the stream
+    b.set_budget(10_000_000)
+    for _ in range(3):
+        fb += b.encode(b.step(VIEW).changes)
+    c, _ = _decoded(fb)  # raises CodecError on a cell added twice or an unknown removal
+    s = b.stats()
+    assert not s.stopped and b.new_classified > 0 and s.triangles > sa.triangles
+    assert c.n_triangles == s.triangles == int(b.unit_tri.sum())
+    assert len(b.refiner.current_model().soup()[0]) == s.triangles

@@ -12,6 +12,13 @@ change frames of its stream are kept in the store under the refinement settings
 that refiner (done, nothing to refine) and replays the frames after the tables message: the
 client decodes the same stream the first session sent, and the server classifies, refines,
 meshes and encodes nothing (§3: reuse every classification — here every result).
+
+A model the triangle budget stopped (``server/budget.py``) is kept too, under the same settings plus
+the budget (``model_key(budget=…)``), with the planner's state (reason, next level, growth, per-unit
+triangles): a revisit with the same settings and budget replays it and shows the same "stopped"
+reason, never "done". A finished model is preferred when one is kept and fits the budget. A replayed
+stopped model refines on when the view turns to a part that still fits, as a live one does; its
+per-cell triangle counts are then rebuilt from the replayed stream (``_recount``).
 """
 from __future__ import annotations
 
@@ -127,6 +134,10 @@ class RefinerEngine:
         self.planner = BudgetPlanner(int(settings.get("triangle_budget") or DEFAULT_TRIANGLES))
         self.unit_tri = np.zeros(1 << 9, np.float64)  # triangles per progressive unit (level-3 roots)
         self._remeshed = False  # a remesh changed smoothing / edge search after refinement decisions
+        self._sent_steps = -1  # refiner steps the frames so far hold (-1: a change set is not encoded yet)
+        self._interrupted = False  # a step was cancelled part-way: the refiner is not kept
+        self._uncounted = False  # a replayed stopped model: per-cell counts not rebuilt yet
+        self._step_lock = threading.Lock()
         restored = self._restore(executor) if ds is not None and catalog is not None and refiner is None else None
         if refiner is not None:
             self.refiner = refiner
@@ -150,63 +161,122 @@ class RefinerEngine:
         from ..codec import ChangesEncoder
 
         self.encoder = ChangesEncoder(max_level=N)  # one stream per session generation
+        if restored is not None and not restored.done:
+            self._refresh_stats()  # a replayed stopped model says "stopped" from the start
 
     # -------------------------------------------------------------- kept models
-    def model_key(self) -> str:
-        """The settings a kept model is stored under: refinement settings + wire and state formats."""
+    def model_key(self, *, budget: int | None = None) -> str:
+        """The settings a kept model is stored under: refinement settings + wire and state formats;
+        a model the budget stopped also under that ``budget`` (triangles)."""
         from ..codec.framing import VERSION as WIRE
         from ..octree.bvz import VERSION as BVZ
 
         st = self.settings
-        return json.dumps({"max_level": self.max_level, "curvature": float(st.get("curvature") or 0.0),
-                           "smoothing": float(st.get("smoothing") or 0.0),
-                           "edge_search": int(st.get("edge_search") or 0), "wire": WIRE, "bvz": BVZ,
-                           "held": 1},  # held 1: the state records the leaves its stream holds
-                          sort_keys=True)
+        key = {"max_level": self.max_level, "curvature": float(st.get("curvature") or 0.0),
+               "smoothing": float(st.get("smoothing") or 0.0),
+               "edge_search": int(st.get("edge_search") or 0), "wire": WIRE, "bvz": BVZ,
+               "held": 1}  # held 1: the state records the leaves its stream holds
+        if budget is not None:
+            key["stopped_at_budget"] = int(budget)
+        return json.dumps(key, sort_keys=True)
 
     def _restore(self, executor):
-        """The finished refiner kept for these settings (its frames go to ``_replay``), or None."""
+        """The refiner kept for these settings (its frames go to ``_replay``), or None: the finished
+        one if it fits the budget, else the one this budget stopped (planner state restored)."""
+        r = self._load_kept(self.model_key(), executor, done=True)
+        if r is None:
+            r = self._load_kept(self.model_key(budget=self.planner.budget), executor, done=False)
+        return r
+
+    def _load_kept(self, key: str, executor, *, done: bool):
         from ..octree.bvz import BVZError, load
 
-        kept = self.dataset.load_model(self.model_key())
+        kept = self.dataset.load_model(key)
         if kept is None:
             return None
         state, frames, meta = kept
         if int(meta.get("triangles", 0)) > self.planner.budget:
             return None  # more than this session may draw: refine anew within the budget
+        stop = meta.get("stopped")
+        if not done and not (isinstance(stop, dict) and stop.get("reason") in ("budget", "view")):
+            return None
         try:
             r = load(io.BytesIO(state), executor=executor)
-        except (BVZError, ValueError, KeyError, OSError):
+            unit_tri = None if done else np.asarray(stop["unit_tri"], np.float64)
+            if unit_tri is not None and unit_tri.shape != self.unit_tri.shape:
+                return None
+        except (BVZError, ValueError, KeyError, TypeError, OSError):
             return None  # a damaged row is ignored: the session refines anew and replaces it
-        if not r.done or r.spec.hash != self.spec.hash or r.max_level != self.max_level:
+        if r.done != done or r.spec.hash != self.spec.hash or r.max_level != self.max_level:
             return None
         self._replay = frames
         self.triangles = int(meta.get("triangles", 0))
+        if not done:  # the planner as it stopped: the same reason, and the same plans for the same view
+            pl = self.planner
+            pl.mode, pl.reason = "stopped", str(stop["reason"])
+            pl.next_level, pl.needed = int(stop["next_level"]), int(stop["needed"])
+            pl.deepest, pl.growth = int(stop["deepest"]), float(stop["growth"])
+            self.unit_tri[:] = unit_tri
+            self._uncounted = True
         return r
 
+    def _recount(self) -> None:
+        """Per-cell and per-patch triangle counts of a replayed stopped model, from its stream (what
+        the client holds), before refinement goes on from it."""
+        from ..codec import ClientModel
+
+        c = ClientModel()
+        for f in self.stream_frames(0):
+            c.feed(f)
+        self.ntri = {cid: len(v[2]) for cid, v in c.cells.items()}
+        self.npatch = {pid: len(v[0]) for pid, v in c.patches.items()}
+        self.triangles = int(c.n_triangles)
+        self.unit_tri[:] = 0
+        if self.ntri:
+            np.add.at(self.unit_tri, units_of_cells(np.fromiter(self.ntri, np.int64)),
+                      np.fromiter(self.ntri.values(), np.float64))
+        if self.npatch:
+            np.add.at(self.unit_tri, units_of_patches(np.fromiter(self.npatch, np.int64)),
+                      np.fromiter(self.npatch.values(), np.float64))
+        self._uncounted = False
+
     def _keep_model(self) -> None:
-        """Store the finished model (state + this stream's frames up to the final change set), once,
-        in a background thread (a level-8 ``.bvz`` takes about a second to write). Called when the
+        """Store the finished model (state + this stream's frames up to the final change set), or the
+        model the budget stopped (state + every frame, when they hold every step taken), once, in a
+        background thread (a level-8 ``.bvz`` takes about a second to write). Called when the
         engine closes, so the work never competes with the session's own last frames."""
         ds = self.dataset
-        n = self._complete
-        if self._remeshed:  # refined under other smoothing / edge search: not what a fresh run gives
+        if self._remeshed or self._interrupted:  # other smoothing / edge search, or a step cut short
             return
-        if ds is None or n <= 0 or n == self._kept:
+        if ds is None:
+            return
+        r, pl = self.refiner, self.planner
+        if r.done:
+            n, key, meta = self._complete, self.model_key(), {"triangles": int(self.triangles)}
+        elif pl.mode == "stopped" and self._sent_steps == r.steps and not self._step_lock.locked():
+            n, key = len(self._frames), self.model_key(budget=pl.budget)
+            meta = {"triangles": int(self.triangles),
+                    "stopped": {"reason": pl.reason, "next_level": int(pl.next_level), "needed": int(pl.needed),
+                                "deepest": int(pl.deepest), "growth": float(pl.growth),
+                                "unit_tri": self.unit_tri.tolist()}}
+        else:
+            return
+        if n <= 0 or n == self._kept:
             return
         self._kept = n
-        frames, triangles, key = list(self._frames[:n]), int(self.triangles), self.model_key()
+        frames = list(self._frames[:n])
+        steps = r.steps
 
         def run():
             from ..octree.bvz import save
 
-            with self._keep_lock:  # saves in order; a save overtaken by a longer stream is dropped
-                if len(frames) < self._kept:
+            with self._keep_lock, self._step_lock:  # saves in order; no step runs while one saves
+                if len(frames) < self._kept or r.steps != steps or self._interrupted:  # overtaken / cut short
                     return
                 try:
                     b = io.BytesIO()
                     save(self.refiner, b)
-                    ds.save_model(key, state=b.getvalue(), frames=frames, meta={"triangles": triangles})
+                    ds.save_model(key, state=b.getvalue(), frames=frames, meta=meta)
                 except Exception:  # noqa: BLE001 - keeping the model is an optimisation, never an error
                     pass
 
@@ -257,7 +327,9 @@ class RefinerEngine:
         if self._replay is not None:
             frames += self._replay
             self._frames = list(self._replay)
-            self._kept = self._complete = len(self._frames)
+            self._kept = len(self._frames)
+            self._complete = self._kept if self.refiner.done else 0
+            self._sent_steps = self.refiner.steps
             self._replay = None
         return frames
 
@@ -284,11 +356,17 @@ class RefinerEngine:
         if plan is None:  # the triangle budget stops refinement here (server/budget.py)
             self._refresh_stats()
             return None
-        try:
-            with numba_threads(1):
-                cs = r.step(view_dir, units=plan.units, order=plan.order)
-        except _Cancelled:
-            return None
+        with self._step_lock:
+            if self._closed:
+                return None
+            if self._uncounted:  # a replayed stopped model refines on: count what its stream holds
+                self._recount()
+            try:
+                with numba_threads(1):
+                    cs = r.step(view_dir, units=plan.units, order=plan.order)
+            except _Cancelled:
+                self._interrupted = True
+                return None
         self._account(cs)
         self.planner.observe(self.triangles)
         self._refresh_stats()
@@ -442,8 +520,10 @@ class RefinerEngine:
         frame = self.encoder.encode(cs)
         self._frames.append(frame)
         r = self.refiner
-        if r.done and int(cs.step) >= r.steps - 1:  # this frame holds the final change set
-            self._complete = len(self._frames)
+        if int(cs.step) >= r.steps - 1:  # the frames now hold every step taken
+            self._sent_steps = r.steps
+            if r.done:  # this frame holds the final change set
+                self._complete = len(self._frames)
         return [frame]
 
     def reset_stream(self) -> None:
@@ -451,6 +531,7 @@ class RefinerEngine:
         self.encoder.reset()
         self._frames = []
         self._complete = 0
+        self._sent_steps = -1
 
     # --------------------------------------------------------------------- state
     def stats(self) -> EngineStats:
