@@ -145,6 +145,46 @@ def glyph_points(pg):
     xy = project(pg, "sc.glyphs.children.filter(c => c.type === 'Mesh' && !c.userData.ghost).map(c => c.position)")
     return [(i, x, y) for i, (x, y) in zip(ids, xy)]
 
+def test_attractors_outside_the_domain_are_drawn_hollow_with_a_leader_and_named_so(page, server):
+    """Sierpinski's fixed points (0, 0, ±0.8) lie outside its box (z in [-0.5, 0.5]): no solid glyph with a white
+    rim (which reads as a point inside), a hollow cage of three circles with a dashed line to the nearest point of the box,
+    and the legend rows say "outside the domain"; Game3D's fixed points, inside, keep their solid glyphs."""
+    open_done(page, server, system="sierpinski", boundary="off")
+    names = page.locator("#legend tbody td.name").all_inner_texts()
+    assert len(names) == 2 and all(n.endswith("· outside the domain") for n in names), names
+    assert "outside the domain box" in page.locator("#legend tbody td.name").first.get_attribute("title")
+    g = page.evaluate("""() => { const sc = window.basinviz.scene, [lo, hi] = sc.domain;
+        const solid = sc.glyphs.children.filter(c => !c.userData.ghost);
+        return solid.map(c => ({ type: c.type, outside: !!c.userData.outside, leader: !!c.userData.leader,
+          hollow: c.type === 'Group' && c.children.length === 3 && c.children.every(l => l.type === 'LineLoop'),
+          filled: c.type === 'Mesh' || c.children.some(l => l.type === 'Mesh'),
+          ends: c.userData.leader ? [0, 1].map(i => [0, 1, 2].map(k => c.geometry.attributes.position.array[3 * i + k]))
+            : null, lo, hi })); }""")
+    cages = [c for c in g if c["outside"] and not c["leader"]]
+    leaders = [c for c in g if c["leader"]]
+    assert len(g) == 4 and len(cages) == 2 and all(c["hollow"] and not c["filled"] for c in cages), g
+    assert len(leaders) == 2
+    lo, hi = g[0]["lo"], g[0]["hi"]
+    for c in leaders:
+        p, q = c["ends"]
+        assert abs(abs(p[2]) - 0.8) < 1e-6 and q[2] == pytest.approx(0.5 if p[2] > 0 else -0.5)  # to the face
+        assert all(lo[k] - 1e-6 <= q[k] <= hi[k] + 1e-6 for k in range(3))
+    # on the screen: the glyph is drawn (pixels change with the toggle) but has no white rim
+    pts = project(page, "sc.glyphs.children.filter(c => c.type === 'Group' && !c.userData.ghost).map(c => c.position)")
+    on = gl_image(page)
+    page.uncheck("#showGlyphs")
+    off = gl_image(page)
+    for x, y in pts:
+        win = (slice(int(y) - 6, int(y) + 7), slice(int(x) - 6, int(x) + 7))
+        assert rims(on, x, y) == 0 and np.abs(on[win].astype(int) - off[win]).sum(axis=2).max() > 60, (x, y)
+    assert page.errors == []
+    # a system whose attractors lie inside: solid glyphs, and no row says "outside"
+    page.goto("about:blank")  # a URL differing only in its #fragment would navigate inside the same document
+    open_done(page, server)
+    assert not any("outside" in n for n in page.locator("#legend tbody td.name").all_inner_texts())
+    assert page.evaluate("window.basinviz.scene.glyphs.children.every(c => !c.userData.outside)")
+
+
 
 def test_glyphs_are_hidden_by_opaque_surfaces_shown_faintly_and_clipped(page, server):
     open_done(page, server, boundary="off")

@@ -46,3 +46,17 @@ export function buildLabelGroups(arrays) {
   }
   return groups;
 }
+
+/** Whether point `p` lies outside the domain box `[lo, hi]` (a point on a face, up to round-off, is inside). */
+export function outsideDomain(p, [lo, hi]) {
+  for (let i = 0; i < 3; i++) {
+    const tol = 1e-9 * Math.max(1, Math.abs(hi[i] - lo[i]));
+    if (p[i] < lo[i] - tol || p[i] > hi[i] + tol) return true;
+  }
+  return false;
+}
+
+/** The point of the domain box nearest to `p` (where a leader from an outside glyph meets the box). */
+export function nearestInDomain(p, [lo, hi]) {
+  return p.map((v, i) => Math.min(hi[i], Math.max(lo[i], v)));
+}

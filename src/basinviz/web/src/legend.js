@@ -3,6 +3,7 @@
 // The user's choices go into the URL state at once, so a link or a reload keeps them.
 import { patchState } from './urlstate.js';
 import { throttle } from './util.js';
+import { outsideDomain } from './geometry.js';
 
 // names and help texts of the special regions; their colours, like the basins', come from the server's one
 // palette (basinviz/palette.py, in the 'hello' message): the same in the PNG and GLB exports
@@ -32,6 +33,7 @@ export class Legend {
     // labels drawn but neither in the catalog nor in the volume fractions (-4, the not-defined region of
     // junction cells, §2.2): they get a row too, so every surface on the screen can be found and hidden
     this.extra = new Set();
+    this.domain = null;  // [lo, hi]: an attractor outside it is named so
     this.renderSoon = false;
     this.saveSoon = throttle(() => save(this.urlState()), 250);
   }
@@ -44,6 +46,14 @@ export class Legend {
   setPalette(p) { if (p && p.basins && p.basins.length) { this.palette = p; this.render(); this.onChange(); } }
 
   setCatalog(atts) { this.attractors = atts; this.render(); this.onChange(); }
+
+  /** The domain box `[lo, hi]`: attractors with every point outside it are named "outside the domain". */
+  setDomain(domain) { this.domain = domain; if (this.attractors.length) this.render(); }
+
+  /** Whether every point of attractor `a` lies outside the domain box. */
+  outside(a) {
+    return !!(this.domain && a.points && a.points.length && a.points.every((p) => outsideDomain(p, this.domain)));
+  }
 
   setFractions(fr) {
     const changedClass = Object.keys(fr).some(k => ((fr[k] > LARGE) !== ((this.fractions[k] || 0) > LARGE)));
@@ -71,7 +81,7 @@ export class Legend {
 
   name(label) {
     const a = this.attractors.find(x => x.id === label);
-    if (a) return a.description || describe(a);
+    if (a) return (a.description || describe(a)) + (this.outside(a) ? ' · outside the domain' : '');
     return (SPECIAL[String(label)] || { name: `label ${label}` }).name;
   }
 
@@ -113,7 +123,10 @@ export class Legend {
       sw.style.background = st.color;
       const nm = tr.querySelector('.name');
       nm.textContent = this.name(label);
-      const help = SPECIAL[String(label)] && SPECIAL[String(label)].help;
+      const att = this.attractors.find((x) => x.id === label);
+      const help = (SPECIAL[String(label)] && SPECIAL[String(label)].help) || (att && this.outside(att)
+        ? 'this attractor lies outside the domain box: its basin is drawn, the attractor is shown hollow with a '
+          + 'dashed line to the nearest point of the box' : '');
       if (help) { nm.title = help; nm.classList.add('help'); }
       const op = tr.querySelector('input');
       op.value = String(st.opacity);

@@ -1,7 +1,7 @@
 // 3D view: renderer, orbit controls, per-basin surfaces under the rendering rule, glyphs, orbit, slice plane.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
-import { buildLabelGroups } from './geometry.js';
+import { buildLabelGroups, nearestInDomain, outsideDomain } from './geometry.js';
 import { DomainAxes, Triad, scaleBar } from './axes.js';
 import { ClipCaps, planeQuad } from './caps.js';
 
@@ -107,6 +107,7 @@ export class BasinScene {
     this.scene.add(this.box);
     this.center = new THREE.Vector3((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2);
     this.diag = Math.hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
+    if (this.glyphArgs) this.setGlyphs(...this.glyphArgs);  // which glyphs are outside depends on the box
     if (fit) this.fit();
   }
 
@@ -207,15 +208,26 @@ export class BasinScene {
 
   /** Attractors as glyphs (§5): a sphere with a white rim per fixed point or cycle point, cycles joined by a
    *  line loop, chaotic sets as a light cloud of small points. Glyphs are depth-tested and clipped like the
-   *  surfaces; where a surface hides one, a faint ghost of it shows through, so none is lost. */
+   *  surfaces; where a surface hides one, a faint ghost of it shows through, so none is lost. A point outside
+   *  the domain box (an attractor the box leaves out, e.g. Sierpinski's at z = ±0.8) is drawn hollow (a
+   *  three great circles, no filled sphere or rim) with a dashed leader to the nearest point of the box, so it cannot be read as a
+   *  point inside; its legend row says so (Legend.name). */
   setGlyphs(attractors, colorOf) {
     this.needsRender = true;
+    this.glyphArgs = [attractors, colorOf];  // drawn again when the domain changes (inside / outside)
     for (const m of this.glyphMaterials || []) m.dispose();
     this.glyphs.traverse((o) => { if (o.geometry) o.geometry.dispose(); });
     this.glyphs.clear();
     this.glyphMaterials = [];
     const r = (this.diag || 1) * 0.011;
     const sphere = new THREE.SphereGeometry(r, 18, 12), rim = new THREE.SphereGeometry(r * 1.5, 18, 12);
+    // an outside point: three great circles (a hollow cage), no filled sphere
+    const ring = (i, j) => new THREE.BufferGeometry().setFromPoints(Array.from({ length: 32 }, (_, k) => {
+      const v = [0, 0, 0], t = (2 * Math.PI * k) / 32;
+      v[i] = 1.7 * r * Math.cos(t); v[j] = 1.7 * r * Math.sin(t);
+      return new THREE.Vector3(...v);
+    }));
+    const cage = [ring(0, 1), ring(0, 2), ring(1, 2)];
     // each glyph twice: as it is where nothing is in front of it, and as a ghost where a surface is
     const passes = [{ depthFunc: THREE.LessEqualDepth, opacity: 1, order: 11 },
       { depthFunc: THREE.GreaterDepth, opacity: 0.22, order: 12 }];
@@ -243,7 +255,25 @@ export class BasinScene {
       for (const pass of passes) {
         const smat = mat(THREE.MeshBasicMaterial, { color: col }, pass);
         const rmat = mat(THREE.MeshBasicMaterial, { color: 0xffffff, side: THREE.BackSide }, pass);
+        const omat = mat(THREE.LineBasicMaterial, { color: col }, pass);
+        const lmat = mat(THREE.LineDashedMaterial, { color: col, dashSize: r, gapSize: r * 0.8, opacity: 0.8 }, pass);
         for (const p of pts) {
+          if (outsideDomain(p, this.domain)) {
+            const s = new THREE.Group();
+            for (const c of cage) s.add(new THREE.LineLoop(c, omat));
+            s.position.set(p[0], p[1], p[2]);
+            s.renderOrder = pass.order + 0.5;
+            s.userData = { attractor: a.id, kind: a.kind, ghost: pass.opacity < 1, outside: true };
+            this.glyphs.add(s);
+            const g = new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(...p),
+              new THREE.Vector3(...nearestInDomain(p, this.domain))]);
+            const lead = new THREE.Line(g, lmat);
+            lead.computeLineDistances();
+            lead.renderOrder = pass.order;
+            lead.userData = { attractor: a.id, kind: a.kind, ghost: pass.opacity < 1, outside: true, leader: true };
+            this.glyphs.add(lead);
+            continue;
+          }
           const s = new THREE.Mesh(sphere, smat);
           s.position.set(p[0], p[1], p[2]);
           s.renderOrder = pass.order + 0.5;

@@ -189,6 +189,7 @@ export class Viewer {
         const first = this.domainKey === '';
         const cam = this.state.cam;
         this.scene.setDomain(m.domain, m.max_level, { fit: first ? !cam : key !== this.domainKey, names: m.variables });
+        this.legend.setDomain(m.domain);
         if (first && cam) this.applyCamera(cam);
         this.domainKey = key;
         this.placeSlice();  // the plane is a fraction of the domain: into this run's box (also when only clipping)
