@@ -85,3 +85,33 @@ def test_show_opens_a_saved_bvz(tmp_path):
     w = basinviz.show(str(p))
     assert w.wait(timeout=120) and w.done and w.max_level == 4
     assert w.fractions == pytest.approx({int(k): v for k, v in r.fractions.items()})
+
+
+def test_the_widget_reports_progress_and_how_it_ended(tmp_path, monkeypatch):
+    """The progress the view's progress line shows: 'progress' messages with level, work and triangles while it
+    refines; a model the triangle budget stops is 'stopped' = 'budget' and never done; widget.stop() says 'user'
+    and takes no step it does not send (every refiner step is one change frame on the comm)."""
+    import basinviz
+    from basinviz.widget import BasinWidget
+
+    sent = {}
+    monkeypatch.setattr(BasinWidget, "send", lambda self, content, buffers=None: sent.setdefault(id(self), []).append(content))
+    w = basinviz.show("lorenz", max_level=6, curvature=20, triangle_budget=40_000)
+    assert w.wait(timeout=600) and w.error == ""
+    assert not w.done and w.stopped == "budget" and 0 < w.triangles <= 40_000 and 0 < w.work < 1
+    prog = [c["msg"] for c in sent[id(w)] if c["kind"] == "json" and c["msg"]["type"] == "progress"]
+    assert len(prog) >= 2 and all(not p["done"] for p in prog)
+    assert [p["work"] for p in prog] == sorted(p["work"] for p in prog)  # the bar never goes back
+    assert prog[-1]["stopped"] == "budget" and prog[-1]["budget"] == 40_000 and prog[-1]["next_level"] > 0
+    assert not prog[0]["stopped"]  # while refining: no reason yet
+    assert sum(c["kind"] == "frame" for c in sent[id(w)]) == w._engine.refiner.steps
+    with pytest.raises(ValueError, match="triangle_budget"):
+        basinviz.show("game3d", max_level=4, triangle_budget=0)
+
+    v = basinviz.show("game3d", max_level=7, curvature=20)
+    v.stop()
+    assert v.wait(timeout=300)
+    assert not v.done and v.stopped == "user"
+    assert sum(c["kind"] == "frame" for c in sent.get(id(v), [])) == v._engine.refiner.steps
+    last = [c["msg"] for c in sent[id(v)] if c["kind"] == "json" and c["msg"]["type"] == "progress"][-1]
+    assert last["stopped"] == "user" and not last["done"]

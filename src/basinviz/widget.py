@@ -9,7 +9,10 @@ on the page's thread. Each new view asks for the whole model (``view_ready``) an
 
 View state traitlets (set from Python, or by the user in the view): ``camera`` ``[px, py, pz, tx, ty, tz]``,
 ``visible`` (shown labels), ``slice`` ``{axis, at, on, clip}``; read-only progress: ``level``,
-``triangles``, ``done``, ``drawn`` (triangles the view draws). ``widget.model`` is the current model
+``triangles``, ``done``, ``stopped`` (why refinement ended short of done: ``'budget'`` / ``'view'`` — the
+triangle budget, ``server/budget.py`` — or ``'user'`` after :meth:`BasinWidget.stop`; ``''`` otherwise),
+``work`` (share of the refinement done), ``drawn`` (triangles the view draws). The view shows them as a
+progress line under its top bar. ``widget.model`` is the current model
 (``octree.changes.Model``), ``widget.fractions`` the volume fraction per label.
 """
 from __future__ import annotations
@@ -39,6 +42,8 @@ class BasinWidget(anywidget.AnyWidget):
     max_level = traitlets.Int(0).tag(sync=True)
     triangles = traitlets.Int(0).tag(sync=True)
     done = traitlets.Bool(False).tag(sync=True)
+    stopped = traitlets.Unicode("").tag(sync=True)
+    work = traitlets.Float(0.0).tag(sync=True)
     drawn = traitlets.Int(0).tag(sync=True)
     error = traitlets.Unicode("").tag(sync=True)
 
@@ -157,10 +162,13 @@ class BasinWidget(anywidget.AnyWidget):
     def _progress(self) -> None:
         eng = self._engine
         s = eng.stats()
+        stopped = s.stopped or ("user" if self._stop.is_set() and not s.done else "")
         self.level, self.triangles, self.done = int(s.level), int(eng.triangles), bool(s.done)
+        self.stopped, self.work = stopped, float(s.work)
         self._send_json({"type": "progress", "generation": 1, "level": s.level, "max_level": eng.max_level,
                          "classified": s.classified, "triangles": int(eng.triangles), "done": bool(s.done),
-                         "work": s.work, "fractions": {str(k): float(v) for k, v in s.fractions.items()}})
+                         "work": s.work, "stopped": stopped, "budget": s.budget, "next_level": s.next_level,
+                         "fractions": {str(k): float(v) for k, v in s.fractions.items()}})
 
     def _run(self) -> None:
         eng = self._engine
@@ -185,8 +193,9 @@ class BasinWidget(anywidget.AnyWidget):
                     self._progress()
                 time.sleep(0)
             with self._send_lock:
-                with self._lock:
-                    eng.step(None)  # refreshes the stats of a finished engine
+                if eng.refiner.done:  # (a stopped engine is not stepped again: its step would never be sent)
+                    with self._lock:
+                        eng.step(None)  # refreshes the stats of a finished engine
                 self._progress()
         except Exception as e:  # noqa: BLE001 - reported in the view and on the widget; the model so far stays
             self.error = f"refinement failed: {type(e).__name__}: {e}"
@@ -198,9 +207,11 @@ class BasinWidget(anywidget.AnyWidget):
 
 
 def show(spec_or_bvz, *, max_level: int = 7, curvature: float = 20.0, smoothing: float = 0.0, edge_search: int = 0,
-         height: int = 600, **params) -> BasinWidget:
+         triangle_budget: int | None = None, height: int = 600, **params) -> BasinWidget:
     """The basins of a system (a built-in name, a ``SystemSpec``) or of a saved ``.bvz``, inline in a notebook,
-    refined progressively to ``max_level`` by a thread in this kernel. ``params`` set a built-in's parameters."""
+    refined progressively to ``max_level`` by a thread in this kernel. ``params`` set a built-in's parameters.
+    ``triangle_budget``: refinement stops (``widget.stopped == 'budget'``) before the model would exceed it
+    (default ``server.budget.DEFAULT_TRIANGLES``, as in the web app)."""
     from .server.refiner_engine import RefinerEngine
     from .systems import SystemSpec, system
 
@@ -224,4 +235,8 @@ def show(spec_or_bvz, *, max_level: int = 7, curvature: float = 20.0, smoothing:
             raise ValueError(f"max_level must be in 3..12 for the widget, got {max_level}")
         settings = {"max_level": int(max_level), "curvature": float(curvature), "smoothing": float(smoothing),
                     "edge_search": int(edge_search)}
+    if triangle_budget is not None:
+        if not int(triangle_budget) >= 1:
+            raise ValueError(f"triangle_budget must be a positive number of triangles, got {triangle_budget}")
+        settings["triangle_budget"] = int(triangle_budget)
     return BasinWidget(RefinerEngine(spec, settings=settings, store=None, refiner=refiner), height=height)

@@ -27,3 +27,27 @@ test('a map without any attractor: says none was found, no dt', () => {
   assert.match(n.text, /iterations/);
   assert.doesNotMatch(n.text, /dt \(/);
 });
+
+import { progressLine } from '../../src/basinviz/web/src/status.js';
+
+test('the widget progress line: refining with the share of work, done only when done, stopped says why', () => {
+  const r = progressLine({ level: 5, max_level: 7, triangles: 12345, work: 0.42, done: false, fractions: { 0: 1 } });
+  assert.equal(r.state, 'refining');
+  assert.equal(r.share, 0.42);
+  assert.match(r.text, /^refining level 5 \/ 7 · 12,345 triangles · 42 % of the work$/);
+  const d = progressLine({ level: 7, max_level: 7, triangles: 9, work: 0.9, done: true, fractions: { 0: 1 } });
+  assert.deepEqual([d.state, d.share], ['done', 1]);
+  assert.match(d.text, /^done · level 7 \/ 7/);
+  const b = progressLine({ level: 6, max_level: 8, triangles: 3e6, work: 0.5, done: false, stopped: 'budget',
+    budget: 3000000, next_level: 7 });
+  assert.equal(b.state, 'stopped');
+  assert.match(b.text, /^stopped by the triangle budget \(3,000,000\) before level 7 · level 6 \/ 8/);
+  assert.doesNotMatch(b.text, /done/);
+  assert.equal(progressLine({ level: 4, max_level: 7, work: 0.2, stopped: 'user' }).state, 'stopped');
+  const u = progressLine({ level: 7, max_level: 7, done: true, fractions: { 0: 0.9, '-2': 0.1 } }, { attractors: 1 });
+  assert.equal(u.state, 'warn');
+  assert.match(u.text, /10\.0 % unresolved: raise max_iter or check_every/);
+  const f = progressLine({ level: 3, max_level: 7, triangles: 10 }, { error: 'refinement failed: ValueError: x' });
+  assert.equal(f.state, 'failed');
+  assert.match(f.text, /^refinement failed: ValueError: x — level 3 \/ 7, 10 triangles kept$/);
+});

@@ -232,7 +232,7 @@ class Dataset:
                 con.execute("UPDATE datasets SET catalog_json = ? WHERE hash = ?", (catalog_json, self.key))
 
     def save_model(self, settings: str, *, state: bytes, frames: list[bytes], meta: dict) -> None:
-        """Keep a finished model for ``settings`` (a canonical JSON string); replaces an older one."""
+        """Keep a model (finished, or stopped by a budget) for ``settings`` (a canonical JSON string); replaces an older one."""
         with self.store._lock:
             con = self.store._con()
             with con:

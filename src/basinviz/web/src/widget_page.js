@@ -3,10 +3,14 @@
 // over the widget's comm — {kind:'json', msg} and {kind:'frame'} with the binary change frame as the buffer —
 // decoding on the page's thread (no worker file). Slice previews, orbits and the view direction go back to the
 // kernel; the view state (camera, shown labels, cutting plane) is synced with the widget's traitlets both ways.
+// A progress line under the top bar says what the kernel's refiner is doing (status.js progressLine): level, triangles, the
+// share of the work done as a bar, and how it ended (done, stopped by the triangle budget or by widget.stop(),
+// failed) — never "done" for a model that stopped short.
 import { Viewer, download } from './viewer.js';
 import { viewerMarkup, rootToast } from './viewer_markup.js';
 import { modelGlb, modelPly } from './model_export.js';
 import { fmtInt, throttle } from './util.js';
+import { progressLine } from './status.js';
 
 const same = (a, b) => a.length === b.length && a.every((v, i) => Math.abs(v - b[i]) < 1e-4);
 
@@ -20,6 +24,22 @@ function render({ model, el }) {
   const css = model.get('_viewer_css').replace(':root', ':host').replace('html, body {', '.bv {').replace(/\bbody \{/, '.bv {');
   root.innerHTML = `<style>${css}\n:host { display: block; }\n.bv { display: flex; flex-direction: column; height: 100%; }</style>`
     + `<div class="bv">${viewerMarkup({ title: '' })}</div>`;
+  // the progress line, between the top bar and the view
+  const prog = document.createElement('div');
+  prog.id = 'wProgress';
+  prog.className = 'refining';
+  prog.innerHTML = '<div class="wbar" role="progressbar" aria-valuemin="0" aria-valuemax="100"><div></div></div><span class="wtext">waiting for the kernel…</span>';
+  root.querySelector('#topbar').after(prog);
+  let lastProgress = null;
+  const showProgress = () => {
+    if (!lastProgress && !model.get('error')) return;
+    const p = progressLine(lastProgress || {}, { error: model.get('error'), attractors: viewer.legend.attractors.length });
+    prog.className = p.state;
+    prog.querySelector('.wtext').textContent = p.text;
+    prog.querySelector('.wbar > div').style.width = `${(100 * p.share).toFixed(1)}%`;
+    prog.querySelector('.wbar').setAttribute('aria-valuenow', String(Math.round(100 * p.share)));
+  };
+  model.on('change:error', showProgress);
   const toast = rootToast(root);
   let applying = false;  // a traitlet change from Python being applied: not echoed back
   // The view pushes its state to the traitlets only once it shows the model (drawn, legend with fractions) and
@@ -44,7 +64,10 @@ function render({ model, el }) {
         model.set('drawn', viewer.scene.triangles); model.save_changes();
         drawnOnce = true; becomeReady();
       },
-      progress: (m) => { if (m.fractions && Object.keys(m.fractions).length) { fractionsOnce = true; becomeReady(); } },
+      progress: (m) => {
+        lastProgress = m; showProgress();
+        if (m.fractions && Object.keys(m.fractions).length) { fractionsOnce = true; becomeReady(); }
+      },
     },
   });
   model.on('msg:custom', (msg, buffers) => {
