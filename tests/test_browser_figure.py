@@ -123,6 +123,10 @@ def test_cli_figure_opens_from_disk_without_a_server_and_its_controls_work(brows
             hexc = pg.evaluate(f"window.basinviz.viewer.legend.color({L})").lstrip("#")
             rgb = tuple(int(hexc[i:i + 2], 16) for i in (0, 2, 4))
             assert any(max(abs(a - b) for a, b in zip(rgb, c)) <= 3 for c in cols), (L, hexc)
+        # no classifier in a file: no full-slice button, and the panel says what needs a live session
+        assert pg.locator("#btnFullSlice").count() == 0
+        note = pg.locator("#viewNote").inner_text()
+        assert "Full slices and orbits need the system's classifier" in note and "basinviz.show" in note
         before_clip = view_pixels(pg)
         pg.check("#clipOn")
         assert changed(view_pixels(pg), before_clip) > 0.05 * lit(full)

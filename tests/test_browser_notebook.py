@@ -121,6 +121,17 @@ def test_jupyter_runs_the_tour_and_draws_the_basins_in_the_output_cell(browser, 
         # the state set from Python reached the view: the diverged row hidden, the plane shown with its preview
         pg.wait_for_function("() => { const v = document.querySelector('.basinviz-widget').basinviz;"
                              " return !v.visibleLabels().includes(-1) && v.slice.last && v.slice.last.preview; }", timeout=120000)
+        # a full slice computed by the kernel from the view's button: streamed in strips, then complete
+        assert pg.locator(".basinviz-widget #viewNote").count() == 0
+        pg.locator(".basinviz-widget #sliceRes").select_option("128")
+        pg.locator(".basinviz-widget #btnFullSlice").click()
+        pg.wait_for_function("() => { const v = document.querySelector('.basinviz-widget').basinviz;"
+                             " return v.slice.last && !v.slice.last.preview && v.slice.last.complete; }", timeout=300000)
+        full = host.evaluate("h => { const l = h.basinviz.slice.last; return {res: l.res, axis: l.axis, n: l.labels.length,"
+                             " labels: [...new Set(l.labels)].sort()}; }")
+        assert full["res"] == 128 and full["axis"] == 2 and full["n"] == 128 * 128
+        assert set(full["labels"]) <= {-1, 0, 1, 2, 3} and len(full["labels"]) >= 3
+        assert "full slice 128² computed" in pg.locator(".basinviz-widget #sliceInfo").inner_text()
         cam = host.evaluate("h => h.basinviz.camera()")
         assert cam == pytest.approx([3.2, -2.6, 2.4, 0.65, 0.65, 0.65], abs=1e-3)
         host.scroll_into_view_if_needed()

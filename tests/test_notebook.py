@@ -3,6 +3,7 @@ and the widget's Python face in this process."""
 from __future__ import annotations
 
 import json
+import time
 from pathlib import Path
 
 import pytest
@@ -67,6 +68,20 @@ def test_show_sends_a_decodable_stream_and_answers_the_view(tmp_path):
     (c, _), = sent
     lab = np.frombuffer(base64.b64decode(c["msg"]["labels"]), "<i2")
     assert c["msg"]["type"] == "slice" and lab.size == 32 * 32 and set(np.unique(lab)) <= {-1, 0, 1, 2, 3}
+    # the full slice: eight strips of rows, the last complete; it agrees with the octree preview nearly everywhere
+    sent.clear()
+    w._handle_custom_msg({"type": "slice_full", "axis": 2, "at": 0.5, "res": 32}, [])
+    t0 = time.time()
+    while not (sent and sent[-1][0]["msg"].get("complete")):
+        assert time.time() - t0 < 120, sent[-1:] if sent else "no full slice"
+        time.sleep(0.05)
+    msgs = [c["msg"] for c, _ in sent]
+    assert [m["rows"] for m in msgs] == [[r, r + 4] for r in range(0, 32, 4)] and not any(m["preview"] for m in msgs)
+    full = np.frombuffer(base64.b64decode(msgs[-1]["labels"]), "<i2").reshape(32, 32)
+    assert set(np.unique(full)) <= {-1, 0, 1, 2, 3} and (full == lab.reshape(32, 32)).mean() > 0.85
+    assert np.array_equal(w.full_slice(2, 0.5, 32), full)  # the Python face: the same plane
+    with pytest.raises(ValueError, match="res 1"):
+        w.full_slice(2, 0.5, 1)
     sent.clear()
     w._handle_custom_msg({"type": "slice_preview", "axis": 5, "at": 0.5, "res": 32}, [])
     assert sent[0][0]["msg"]["type"] == "error" and "axis 5" in sent[0][0]["msg"]["message"]

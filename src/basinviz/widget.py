@@ -13,7 +13,8 @@ View state traitlets (set from Python, or by the user in the view): ``camera`` `
 triangle budget, ``server/budget.py`` — or ``'user'`` after :meth:`BasinWidget.stop`; ``''`` otherwise),
 ``work`` (share of the refinement done), ``drawn`` (triangles the view draws). The view shows them as a
 progress line under its top bar. ``widget.model`` is the current model
-(``octree.changes.Model``), ``widget.fractions`` the volume fraction per label.
+(``octree.changes.Model``), ``widget.fractions`` the volume fraction per label, ``widget.full_slice(axis, at,
+res)`` the exact cutting plane (also the view's "Compute full slice"). Orbits of clicked points are answered.
 """
 from __future__ import annotations
 
@@ -58,6 +59,8 @@ class BasinWidget(anywidget.AnyWidget):
         self._stop = threading.Event()
         self._finished = threading.Event()
         self._catalog_sent = None
+        self._slice_lock = threading.Lock()
+        self._slice_gen = 0  # full-slice requests: a newer one stops an older one
         self.on_msg(self._on_msg)
         self._thread = threading.Thread(target=self._run, name="basinviz-widget", daemon=True)
         self._thread.start()
@@ -109,6 +112,8 @@ class BasinWidget(anywidget.AnyWidget):
                     self._view_dir = np.asarray(d, np.float64)
             elif t == "slice_preview":
                 self._preview(int(content["axis"]), float(content["at"]), int(content["res"]))
+            elif t == "slice_full":
+                self.full_slice(int(content["axis"]), float(content["at"]), int(content["res"]), wait=False)
             elif t == "pick":
                 self._pick(content["point"], int(content.get("steps", 600)))
         except (KeyError, TypeError, ValueError) as e:
@@ -123,6 +128,45 @@ class BasinWidget(anywidget.AnyWidget):
         self._send_json({"type": "slice", "axis": axis, "at": at, "res": res, "preview": True,
                          "domain": [list(lo), list(hi)],
                          "labels": base64.b64encode(np.ascontiguousarray(labels, "<i2").tobytes()).decode()})
+
+    def full_slice(self, axis: int, at: float, res: int = 256, *, wait: bool = True):
+        """The exact ``res × res`` cutting plane (§4: every pixel classified, the catalog shared with the
+        refiner) at ``at`` (fraction of the domain) along ``axis``, streamed to the view in strips of rows as
+        the web app's; the view's "Compute full slice" asks for it. Returns the labels (``wait``) or the
+        thread computing them; a newer request stops an older one at its next strip."""
+        if axis not in (0, 1, 2) or not 0.0 <= at <= 1.0 or not 2 <= res <= 1024:
+            raise ValueError(f"axis {axis}, at {at}, res {res} out of range")
+        with self._slice_lock:
+            self._slice_gen += 1
+            gen = self._slice_gen
+        out = np.full((res, res), -2, np.int16)
+        lo, hi = self._engine.domain()
+
+        def run():
+            try:
+                strips()
+            except Exception as e:  # noqa: BLE001 - reported in the view; the model is untouched
+                self._send_json({"type": "error", "message": f"full slice failed: {type(e).__name__}: {e}"})
+                if wait:
+                    raise
+
+        def strips():
+            bounds = np.linspace(0, res, 9).astype(int)
+            for i, (r0, r1) in enumerate(zip(bounds[:-1], bounds[1:])):
+                if gen != self._slice_gen:
+                    return
+                with self._lock:  # the catalog is shared with the refiner's classifications
+                    out[r0:r1] = self._engine.full_slice_rows(axis, at, res, int(r0), int(r1))
+                self._send_json({"type": "slice", "axis": axis, "at": at, "res": res, "preview": False,
+                                 "rows": [int(r0), int(r1)], "complete": i == 7, "domain": [list(lo), list(hi)],
+                                 "labels": base64.b64encode(np.ascontiguousarray(out, "<i2").tobytes()).decode()})
+
+        if wait:
+            run()
+            return out
+        th = threading.Thread(target=run, name="basinviz-full-slice", daemon=True)
+        th.start()
+        return th
 
     def _pick(self, point, steps: int) -> None:
         p = np.asarray(point, np.float64)

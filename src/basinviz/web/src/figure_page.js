@@ -10,10 +10,15 @@ import { OctreePreview, b64bytes, inflate } from './octree_preview.js';
 import { modelGlb, modelPly } from './model_export.js';
 import { fmtInt } from './util.js';
 
+// what a file with no server cannot do, said where the plane's controls are
+const FIGURE_NOTE = 'This figure holds the model and its stored labels: the plane shows the octree preview '
+  + '(no new classifications). Full slices and orbits need the system\'s classifier: open the .bvz with '
+  + '"basinviz serve" or basinviz.show(…) in a notebook.';
+
 function start() {
   const el = document.getElementById('bv-data');
   const data = JSON.parse(el.textContent);
-  document.body.insertAdjacentHTML('beforeend', viewerMarkup({ title: data.title || '' }));
+  document.body.insertAdjacentHTML('beforeend', viewerMarkup({ title: data.title || '', note: FIGURE_NOTE }));
   const toast = rootToast(document);
   const started = data.messages.find((m) => m.type === 'started');
   let octree = null, building = null;  // built on the first preview request (a level-8 model: a second or more)

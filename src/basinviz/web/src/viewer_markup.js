@@ -2,8 +2,11 @@
 // the view panel with the element ids viewer.js looks up (the web app's index.html holds the same elements among
 // its own). Styled by basinviz.css.
 
-/** The top bar, the view and the view panel. `exports`: show the GLB / PLY buttons; `title`: the system line. */
-export function viewerMarkup({ title = '', exports = true, hint = 'drag: rotate · right-drag: pan · wheel: zoom' } = {}) {
+/** The top bar, the view and the view panel. `exports`: show the GLB / PLY buttons; `title`: the system line;
+ *  `fullSlice`: the page can compute full slices (a kernel behind it: the Res select and "Compute full slice"),
+ *  else `note` says what the page cannot do (the figure: no classifier, so no full slices or orbits). */
+export function viewerMarkup({ title = '', exports = true, hint = 'drag: rotate · right-drag: pan · wheel: zoom',
+  fullSlice = false, note = '' } = {}) {
   const esc = (t) => String(t).replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' }[c]));
   return `
 <header id="topbar">
@@ -53,7 +56,10 @@ export function viewerMarkup({ title = '', exports = true, hint = 'drag: rotate 
         <span></span>
         <div class="axisu"><span id="sliceULo"></span><span id="sliceU"></span><span id="sliceUHi"></span></div>
       </div>
-      <div class="row"><button id="btnSlicePng">PNG</button></div>
+      <div class="row">${fullSlice ? `<label>Res <select id="sliceRes"><option>128</option><option selected>256</option><option>512</option></select></label>
+        <button id="btnFullSlice" title="classify every pixel of the plane (the kernel computes it)">Compute full slice</button>` : ''}
+        <button id="btnSlicePng">PNG</button></div>
+      ${note ? `<div id="viewNote" class="doc">${esc(note)}</div>` : ''}
       <div id="sliceInfo" class="doc"></div>
     </section>
   </aside>

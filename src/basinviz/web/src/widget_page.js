@@ -23,7 +23,7 @@ function render({ model, el }) {
   // the stylesheet in the shadow root: the page's rules scoped to this view
   const css = model.get('_viewer_css').replace(':root', ':host').replace('html, body {', '.bv {').replace(/\bbody \{/, '.bv {');
   root.innerHTML = `<style>${css}\n:host { display: block; }\n.bv { display: flex; flex-direction: column; height: 100%; }</style>`
-    + `<div class="bv">${viewerMarkup({ title: '' })}</div>`;
+    + `<div class="bv">${viewerMarkup({ title: '', fullSlice: true, hint: 'drag: rotate · right-drag: pan · wheel: zoom · click a surface: orbit' })}</div>`;
   // the progress line, between the top bar and the view
   const prog = document.createElement('div');
   prog.id = 'wProgress';
@@ -113,6 +113,11 @@ function render({ model, el }) {
     download(url, name);
     setTimeout(() => URL.revokeObjectURL(url), 10000);
   };
+  root.querySelector('#btnFullSlice').addEventListener('click', () => {
+    const q = (s) => root.querySelector(s);
+    model.send({ type: 'slice_full', axis: +q('#sliceAxis').value, at: +q('#inSlice').value, res: +q('#sliceRes').value });
+    q('#sliceInfo').textContent = 'computing full slice…';
+  });
   root.querySelector('#btnGlb').addEventListener('click', async () => save(await modelGlb(viewer.scene, opts()), `${base()}.glb`, 'model/gltf-binary'));
   root.querySelector('#btnPly').addEventListener('click', async () => save(await modelPly(viewer.scene, opts()), `${base()}.ply`, 'application/octet-stream'));
   // a cutting plane set from Python before this view existed
