@@ -12,6 +12,7 @@ from test_browser import stats, view_url, wait_for
 
 pytestmark = pytest.mark.browser
 SHOTS = os.environ.get("BASINVIZ_SHOTS")  # a directory: save screenshots there (to look at them)
+TIMING = os.environ.get("BASINVIZ_TIMING")  # a file: the Lorenz run's responsiveness breakdown as JSON (idle machine)
 
 # Lorenz at the page's defaults (max level 8, curvature 20°, no smoothing) with a lowered budget
 # (the default 3 M takes minutes on the shared test machine; the planning is the same)
@@ -23,7 +24,7 @@ LORENZ = {"system": "lorenz", "settings": {"max_level": 8, "curvature": 20, "smo
 # largest drawn / decoded triangle counts, whether an estimate was shown, the classification counter
 PROBE = """
 if (!window.__probe) {
-window.__probe = { long: [], gaps: [], clicks: [], maxDrawn: 0, maxTri: 0, minDrawnAfterDrop: null, dropAt: null,
+window.__probe = { long: [], gaps: [], clicks: [], events: [], draws: [], maxDrawn: 0, maxTri: 0, minDrawnAfterDrop: null, dropAt: null,
                    etaShown: '', newClassified: [], last: 0 };
 (function () {
   let prev = null;
@@ -35,6 +36,8 @@ window.__probe = { long: [], gaps: [], clicks: [], maxDrawn: 0, maxTri: 0, minDr
       const s = window.basinviz.stats();
       p.maxDrawn = Math.max(p.maxDrawn, s.drawn); p.maxTri = Math.max(p.maxTri, s.triangles);
       if (p.dropAt !== null) p.minDrawnAfterDrop = Math.min(p.minDrawnAfterDrop ?? Infinity, s.drawn);
+      const d = window.basinviz.scene && window.basinviz.scene.drawMs;
+      if (d !== undefined && d !== p.draws[p.draws.length - 1]) p.draws.push(d);
       const n = s.newClassified;
       if (n !== p.newClassified[p.newClassified.length - 1]) p.newClassified.push(n);
       const e = document.querySelector('#sEta');
@@ -50,6 +53,12 @@ window.__probe = { long: [], gaps: [], clicks: [], maxDrawn: 0, maxTri: 0, minDr
     new PerformanceObserver((l) => { for (const e of l.getEntries()) window.__probe.long.push(Math.round(e.duration)); })
       .observe({ entryTypes: ['longtask'] });
   } catch (e) { /* no long-task timing */ }
+  try {  // Event Timing: input delay (queued behind other work), handler time, and to the next paint
+    new PerformanceObserver((l) => { for (const e of l.getEntries()) if (e.name === 'click' || e.name === 'pointerdown')
+      window.__probe.events.push({ name: e.name, delay: e.processingStart - e.startTime,
+        handlers: e.processingEnd - e.processingStart, paint: e.duration }); })
+      .observe({ type: 'event', durationThreshold: 16, buffered: true });
+  } catch (e) { /* no event timing */ }
 })();
 }
 """
@@ -107,6 +116,20 @@ def test_lorenz_at_the_defaults_stays_responsive_within_the_budget_and_ends_clea
     assert clicks[len(clicks) // 2] < 100, (clicks, p["long"])
     assert clicks[-1] < 4000, (clicks[-5:], p["long"])
     assert gaps[-1] < 6000 and gaps[len(gaps) // 2] < 100, gaps[-10:]
+    # what the page's own code costs per input (Event Timing: handlers of clicks / pointerdowns slower than 16 ms
+    # to paint): the handlers answer within 200 ms; what adds up to more is queueing behind other work (delay) and
+    # the paint (software WebGL rasterising the model on a loaded machine), in the breakdown below
+    ev = p["events"]
+    assert all(e["handlers"] < 200 for e in ev), sorted(ev, key=lambda e: -e["handlers"])[:5]
+    if TIMING:
+        def q(v):
+            v = sorted(v)
+            return {"n": len(v), "p50": v[len(v) // 2], "p90": v[int(0.9 * (len(v) - 1))], "max": v[-1]} if v else None
+        with open(TIMING, "w") as fh:
+            json.dump({"load": os.getloadavg(), "triangles": s["triangles"], "click_to_handler_ms": q(clicks),
+                       "event_delay_ms": q([e["delay"] for e in ev]), "event_handlers_ms": q([e["handlers"] for e in ev]),
+                       "event_to_paint_ms": q([e["paint"] for e in ev]), "frame_gap_ms": q(gaps),
+                       "draw_submit_ms": q(p["draws"]), "long_tasks_ms": q(p["long"])}, fh, indent=1)
     assert page.locator("#btnPause").is_disabled()
     if SHOTS:  # the progress panel: budget, estimate, the stopped state
         page.locator("#sStatus").scroll_into_view_if_needed()
