@@ -159,7 +159,8 @@ def test_the_budget_control_raises_the_budget_in_place_and_round_trips(page, ser
 
 
 def test_a_dropped_connection_resumes_without_a_restart(page, server):
-    page.goto(view_url(server, **LORENZ))
+    # its own budget: the first test's model, stopped by the budget, is kept and would be replayed at once
+    page.goto(view_url(server, **{**LORENZ, "settings": {**LORENZ["settings"], "triangle_budget": BUDGET - 10_000}}))
     wait_for(page, lambda s: s["drawn"] > 0 and not s["ended"], timeout=180, what="Lorenz refining")
     sid, g = page.evaluate("window.basinviz.session()"), stats(page)["generation"]
     before = stats(page)
@@ -177,6 +178,29 @@ def test_a_dropped_connection_resumes_without_a_restart(page, server):
     nc = p["newClassified"]
     assert nc == sorted(nc) and s["newClassified"] >= before["newClassified"]  # counter never restarted
     assert s["stopped"] == "budget" and s["triangles"] <= BUDGET
+    assert page.errors == []
+
+
+def test_a_revisit_replays_the_model_the_budget_stopped_and_says_stopped(page, server):
+    """The same link again, after the first page closed: the kept stopped model is replayed (nothing classified),
+    the page says "stopped", never "done", and draws the same triangles; raising the budget goes on from it."""
+    small = {**LORENZ, "settings": {**LORENZ["settings"], "max_level": 6, "triangle_budget": 15_000}}
+    page.goto(view_url(server, **small))
+    a = wait_for(page, lambda s: s["ended"], timeout=300, what="Lorenz level 6 at 15 k triangles")
+    assert a["stopped"] == "budget" and a["newClassified"] > 0
+    page.goto("about:blank")  # the session closes: its model is kept
+    page.wait_for_timeout(3000)
+    page.goto(view_url(server, **small))
+    b = wait_for(page, lambda s: s["ended"] and s["drawn"] > 0, timeout=120, what="the replayed model")
+    assert b["stopped"] == "budget" and not b["done"] and b["newClassified"] == 0
+    assert b["triangles"] == b["drawn"] == a["triangles"]
+    status = page.locator("#sStatus").inner_text()
+    assert status.startswith("stopped: triangle budget reached") and "done" not in status, status
+    page.fill("#inBudget", "2")
+    page.locator("#inBudget").dispatch_event("change")
+    c = wait_for(page, lambda s: s["ended"] and s["done"], timeout=300, what="the rest of level 6 from the replay")
+    assert c["newClassified"] > 0 and c["drawn"] == c["triangles"] > b["triangles"]
+    assert page.locator("#sStatus").inner_text().startswith("done")
     assert page.errors == []
 
 
