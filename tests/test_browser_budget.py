@@ -184,15 +184,26 @@ def test_a_dropped_connection_resumes_without_a_restart(page, server):
 def test_a_revisit_replays_the_model_the_budget_stopped_and_says_stopped(page, server):
     """The same link again, after the first page closed: the kept stopped model is replayed (nothing classified),
     the page says "stopped", never "done", and draws the same triangles; raising the budget goes on from it."""
-    small = {**LORENZ, "settings": {**LORENZ["settings"], "max_level": 6, "triangle_budget": 15_000}}
+    # parameters of its own: no other test's labels or models in the server's store
+    small = {**LORENZ, "params": {"rho": 21.0},
+             "settings": {**LORENZ["settings"], "max_level": 6, "triangle_budget": 60_000}}
+    recv = []
+    page.on("websocket", lambda ws: ws.on("framereceived", lambda f: recv.append(f) if isinstance(f, str) else None))
+
+    def progress():  # the server's progress messages of the started system
+        return [m for m in (json.loads(f) for f in recv) if m.get("type") == "progress" and "generation" in m]
     page.goto(view_url(server, **small))
-    a = wait_for(page, lambda s: s["ended"], timeout=300, what="Lorenz level 6 at 15 k triangles")
+    a = wait_for(page, lambda s: s["ended"], timeout=300, what="Lorenz level 6 at 60 k triangles")
     assert a["stopped"] == "budget" and a["newClassified"] > 0
+    assert not progress()[0]["stopped"] and progress()[-1]["stopped"] == "budget"  # refined (steps), then stopped
     page.goto("about:blank")  # the session closes: its model is kept
     page.wait_for_timeout(3000)
+    recv.clear()
     page.goto(view_url(server, **small))
     b = wait_for(page, lambda s: s["ended"] and s["drawn"] > 0, timeout=120, what="the replayed model")
     assert b["stopped"] == "budget" and not b["done"] and b["newClassified"] == 0
+    # replayed: stopped from the first progress message on, at the level the first session reached
+    assert progress() and all(m["stopped"] == "budget" and m["level"] == progress()[-1]["level"] for m in progress())
     assert b["triangles"] == b["drawn"] == a["triangles"]
     status = page.locator("#sStatus").inner_text()
     assert status.startswith("stopped: triangle budget reached") and "done" not in status, status
