@@ -12,8 +12,8 @@ import { fmtInt } from './util.js';
 
 // what a file with no server cannot do, said where the plane's controls are
 const FIGURE_NOTE = 'This figure holds the model and its stored labels: the plane shows the octree preview '
-  + '(no new classifications). Full slices and orbits need the system\'s classifier: open the .bvz with '
-  + '"basinviz serve" or basinviz.show(…) in a notebook.';
+  + '(no new classifications). Full slices and orbits need the system\'s classifier: basinviz.show("model.bvz") '
+  + 'in a notebook, "basinviz slice model.bvz --axis … --at …", or the web app (basinviz serve) with the same system.';
 
 function start() {
   const el = document.getElementById('bv-data');
