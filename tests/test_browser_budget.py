@@ -12,6 +12,7 @@ from test_browser import stats, view_url, wait_for
 
 pytestmark = pytest.mark.browser
 SHOTS = os.environ.get("BASINVIZ_SHOTS")  # a directory: save screenshots there (to look at them)
+TIMING = os.environ.get("BASINVIZ_TIMING")  # a file: the Lorenz run's responsiveness breakdown as JSON (idle machine)
 
 # Lorenz at the page's defaults (max level 8, curvature 20°, no smoothing) with a lowered budget
 # (the default 3 M takes minutes on the shared test machine; the planning is the same)
@@ -23,7 +24,7 @@ LORENZ = {"system": "lorenz", "settings": {"max_level": 8, "curvature": 20, "smo
 # largest drawn / decoded triangle counts, whether an estimate was shown, the classification counter
 PROBE = """
 if (!window.__probe) {
-window.__probe = { long: [], gaps: [], clicks: [], maxDrawn: 0, maxTri: 0, minDrawnAfterDrop: null, dropAt: null,
+window.__probe = { long: [], gaps: [], clicks: [], events: [], draws: [], maxDrawn: 0, maxTri: 0, minDrawnAfterDrop: null, dropAt: null,
                    etaShown: '', newClassified: [], last: 0 };
 (function () {
   let prev = null;
@@ -35,6 +36,8 @@ window.__probe = { long: [], gaps: [], clicks: [], maxDrawn: 0, maxTri: 0, minDr
       const s = window.basinviz.stats();
       p.maxDrawn = Math.max(p.maxDrawn, s.drawn); p.maxTri = Math.max(p.maxTri, s.triangles);
       if (p.dropAt !== null) p.minDrawnAfterDrop = Math.min(p.minDrawnAfterDrop ?? Infinity, s.drawn);
+      const d = window.basinviz.scene && window.basinviz.scene.drawMs;
+      if (d !== undefined && d !== p.draws[p.draws.length - 1]) p.draws.push(d);
       const n = s.newClassified;
       if (n !== p.newClassified[p.newClassified.length - 1]) p.newClassified.push(n);
       const e = document.querySelector('#sEta');
@@ -50,6 +53,12 @@ window.__probe = { long: [], gaps: [], clicks: [], maxDrawn: 0, maxTri: 0, minDr
     new PerformanceObserver((l) => { for (const e of l.getEntries()) window.__probe.long.push(Math.round(e.duration)); })
       .observe({ entryTypes: ['longtask'] });
   } catch (e) { /* no long-task timing */ }
+  try {  // Event Timing: input delay (queued behind other work), handler time, and to the next paint
+    new PerformanceObserver((l) => { for (const e of l.getEntries()) if (e.name === 'click' || e.name === 'pointerdown')
+      window.__probe.events.push({ name: e.name, delay: e.processingStart - e.startTime,
+        handlers: e.processingEnd - e.processingStart, paint: e.duration }); })
+      .observe({ type: 'event', durationThreshold: 16, buffered: true });
+  } catch (e) { /* no event timing */ }
 })();
 }
 """
@@ -107,6 +116,20 @@ def test_lorenz_at_the_defaults_stays_responsive_within_the_budget_and_ends_clea
     assert clicks[len(clicks) // 2] < 100, (clicks, p["long"])
     assert clicks[-1] < 4000, (clicks[-5:], p["long"])
     assert gaps[-1] < 6000 and gaps[len(gaps) // 2] < 100, gaps[-10:]
+    # what the page's own code costs per input (Event Timing: handlers of clicks / pointerdowns slower than 16 ms
+    # to paint): the handlers answer within 200 ms; what adds up to more is queueing behind other work (delay) and
+    # the paint (software WebGL rasterising the model on a loaded machine), in the breakdown below
+    ev = p["events"]
+    assert all(e["handlers"] < 200 for e in ev), sorted(ev, key=lambda e: -e["handlers"])[:5]
+    if TIMING:
+        def q(v):
+            v = sorted(v)
+            return {"n": len(v), "p50": v[len(v) // 2], "p90": v[int(0.9 * (len(v) - 1))], "max": v[-1]} if v else None
+        with open(TIMING, "w") as fh:
+            json.dump({"load": os.getloadavg(), "triangles": s["triangles"], "click_to_handler_ms": q(clicks),
+                       "event_delay_ms": q([e["delay"] for e in ev]), "event_handlers_ms": q([e["handlers"] for e in ev]),
+                       "event_to_paint_ms": q([e["paint"] for e in ev]), "frame_gap_ms": q(gaps),
+                       "draw_submit_ms": q(p["draws"]), "long_tasks_ms": q(p["long"])}, fh, indent=1)
     assert page.locator("#btnPause").is_disabled()
     if SHOTS:  # the progress panel: budget, estimate, the stopped state
         page.locator("#sStatus").scroll_into_view_if_needed()
@@ -136,7 +159,8 @@ def test_the_budget_control_raises_the_budget_in_place_and_round_trips(page, ser
 
 
 def test_a_dropped_connection_resumes_without_a_restart(page, server):
-    page.goto(view_url(server, **LORENZ))
+    # its own budget: the first test's model, stopped by the budget, is kept and would be replayed at once
+    page.goto(view_url(server, **{**LORENZ, "settings": {**LORENZ["settings"], "triangle_budget": BUDGET - 10_000}}))
     wait_for(page, lambda s: s["drawn"] > 0 and not s["ended"], timeout=180, what="Lorenz refining")
     sid, g = page.evaluate("window.basinviz.session()"), stats(page)["generation"]
     before = stats(page)
@@ -154,6 +178,40 @@ def test_a_dropped_connection_resumes_without_a_restart(page, server):
     nc = p["newClassified"]
     assert nc == sorted(nc) and s["newClassified"] >= before["newClassified"]  # counter never restarted
     assert s["stopped"] == "budget" and s["triangles"] <= BUDGET
+    assert page.errors == []
+
+
+def test_a_revisit_replays_the_model_the_budget_stopped_and_says_stopped(page, server):
+    """The same link again, after the first page closed: the kept stopped model is replayed (nothing classified),
+    the page says "stopped", never "done", and draws the same triangles; raising the budget goes on from it."""
+    # parameters of its own: no other test's labels or models in the server's store
+    small = {**LORENZ, "params": {"rho": 21.0},
+             "settings": {**LORENZ["settings"], "max_level": 6, "triangle_budget": 60_000}}
+    recv = []
+    page.on("websocket", lambda ws: ws.on("framereceived", lambda f: recv.append(f) if isinstance(f, str) else None))
+
+    def progress():  # the server's progress messages of the started system
+        return [m for m in (json.loads(f) for f in recv) if m.get("type") == "progress" and "generation" in m]
+    page.goto(view_url(server, **small))
+    a = wait_for(page, lambda s: s["ended"], timeout=300, what="Lorenz level 6 at 60 k triangles")
+    assert a["stopped"] == "budget" and a["newClassified"] > 0
+    assert not progress()[0]["stopped"] and progress()[-1]["stopped"] == "budget"  # refined (steps), then stopped
+    page.goto("about:blank")  # the session closes: its model is kept
+    page.wait_for_timeout(3000)
+    recv.clear()
+    page.goto(view_url(server, **small))
+    b = wait_for(page, lambda s: s["ended"] and s["drawn"] > 0, timeout=120, what="the replayed model")
+    assert b["stopped"] == "budget" and not b["done"] and b["newClassified"] == 0
+    # replayed: stopped from the first progress message on, at the level the first session reached
+    assert progress() and all(m["stopped"] == "budget" and m["level"] == progress()[-1]["level"] for m in progress())
+    assert b["triangles"] == b["drawn"] == a["triangles"]
+    status = page.locator("#sStatus").inner_text()
+    assert status.startswith("stopped: triangle budget reached") and "done" not in status, status
+    page.fill("#inBudget", "2")
+    page.locator("#inBudget").dispatch_event("change")
+    c = wait_for(page, lambda s: s["ended"] and s["done"], timeout=300, what="the rest of level 6 from the replay")
+    assert c["newClassified"] > 0 and c["drawn"] == c["triangles"] > b["triangles"]
+    assert page.locator("#sStatus").inner_text().startswith("done")
     assert page.errors == []
 
 

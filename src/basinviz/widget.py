@@ -9,8 +9,12 @@ on the page's thread. Each new view asks for the whole model (``view_ready``) an
 
 View state traitlets (set from Python, or by the user in the view): ``camera`` ``[px, py, pz, tx, ty, tz]``,
 ``visible`` (shown labels), ``slice`` ``{axis, at, on, clip}``; read-only progress: ``level``,
-``triangles``, ``done``, ``drawn`` (triangles the view draws). ``widget.model`` is the current model
-(``octree.changes.Model``), ``widget.fractions`` the volume fraction per label.
+``triangles``, ``done``, ``stopped`` (why refinement ended short of done: ``'budget'`` / ``'view'`` — the
+triangle budget, ``server/budget.py`` — or ``'user'`` after :meth:`BasinWidget.stop`; ``''`` otherwise),
+``work`` (share of the refinement done), ``drawn`` (triangles the view draws). The view shows them as a
+progress line under its top bar. ``widget.model`` is the current model
+(``octree.changes.Model``), ``widget.fractions`` the volume fraction per label, ``widget.full_slice(axis, at,
+res)`` the exact cutting plane (also the view's "Compute full slice"). Orbits of clicked points are answered.
 """
 from __future__ import annotations
 
@@ -39,6 +43,8 @@ class BasinWidget(anywidget.AnyWidget):
     max_level = traitlets.Int(0).tag(sync=True)
     triangles = traitlets.Int(0).tag(sync=True)
     done = traitlets.Bool(False).tag(sync=True)
+    stopped = traitlets.Unicode("").tag(sync=True)
+    work = traitlets.Float(0.0).tag(sync=True)
     drawn = traitlets.Int(0).tag(sync=True)
     error = traitlets.Unicode("").tag(sync=True)
 
@@ -53,6 +59,8 @@ class BasinWidget(anywidget.AnyWidget):
         self._stop = threading.Event()
         self._finished = threading.Event()
         self._catalog_sent = None
+        self._slice_lock = threading.Lock()
+        self._slice_gen = 0  # full-slice requests: a newer one stops an older one
         self.on_msg(self._on_msg)
         self._thread = threading.Thread(target=self._run, name="basinviz-widget", daemon=True)
         self._thread.start()
@@ -104,6 +112,8 @@ class BasinWidget(anywidget.AnyWidget):
                     self._view_dir = np.asarray(d, np.float64)
             elif t == "slice_preview":
                 self._preview(int(content["axis"]), float(content["at"]), int(content["res"]))
+            elif t == "slice_full":
+                self.full_slice(int(content["axis"]), float(content["at"]), int(content["res"]), wait=False)
             elif t == "pick":
                 self._pick(content["point"], int(content.get("steps", 600)))
         except (KeyError, TypeError, ValueError) as e:
@@ -118,6 +128,45 @@ class BasinWidget(anywidget.AnyWidget):
         self._send_json({"type": "slice", "axis": axis, "at": at, "res": res, "preview": True,
                          "domain": [list(lo), list(hi)],
                          "labels": base64.b64encode(np.ascontiguousarray(labels, "<i2").tobytes()).decode()})
+
+    def full_slice(self, axis: int, at: float, res: int = 256, *, wait: bool = True):
+        """The exact ``res × res`` cutting plane (§4: every pixel classified, the catalog shared with the
+        refiner) at ``at`` (fraction of the domain) along ``axis``, streamed to the view in strips of rows as
+        the web app's; the view's "Compute full slice" asks for it. Returns the labels (``wait``) or the
+        thread computing them; a newer request stops an older one at its next strip."""
+        if axis not in (0, 1, 2) or not 0.0 <= at <= 1.0 or not 2 <= res <= 1024:
+            raise ValueError(f"axis {axis}, at {at}, res {res} out of range")
+        with self._slice_lock:
+            self._slice_gen += 1
+            gen = self._slice_gen
+        out = np.full((res, res), -2, np.int16)
+        lo, hi = self._engine.domain()
+
+        def run():
+            try:
+                strips()
+            except Exception as e:  # noqa: BLE001 - reported in the view; the model is untouched
+                self._send_json({"type": "error", "message": f"full slice failed: {type(e).__name__}: {e}"})
+                if wait:
+                    raise
+
+        def strips():
+            bounds = np.linspace(0, res, 9).astype(int)
+            for i, (r0, r1) in enumerate(zip(bounds[:-1], bounds[1:])):
+                if gen != self._slice_gen:
+                    return
+                with self._lock:  # the catalog is shared with the refiner's classifications
+                    out[r0:r1] = self._engine.full_slice_rows(axis, at, res, int(r0), int(r1))
+                self._send_json({"type": "slice", "axis": axis, "at": at, "res": res, "preview": False,
+                                 "rows": [int(r0), int(r1)], "complete": i == 7, "domain": [list(lo), list(hi)],
+                                 "labels": base64.b64encode(np.ascontiguousarray(out, "<i2").tobytes()).decode()})
+
+        if wait:
+            run()
+            return out
+        th = threading.Thread(target=run, name="basinviz-full-slice", daemon=True)
+        th.start()
+        return th
 
     def _pick(self, point, steps: int) -> None:
         p = np.asarray(point, np.float64)
@@ -157,10 +206,13 @@ class BasinWidget(anywidget.AnyWidget):
     def _progress(self) -> None:
         eng = self._engine
         s = eng.stats()
+        stopped = s.stopped or ("user" if self._stop.is_set() and not s.done else "")
         self.level, self.triangles, self.done = int(s.level), int(eng.triangles), bool(s.done)
+        self.stopped, self.work = stopped, float(s.work)
         self._send_json({"type": "progress", "generation": 1, "level": s.level, "max_level": eng.max_level,
                          "classified": s.classified, "triangles": int(eng.triangles), "done": bool(s.done),
-                         "work": s.work, "fractions": {str(k): float(v) for k, v in s.fractions.items()}})
+                         "work": s.work, "stopped": stopped, "budget": s.budget, "next_level": s.next_level,
+                         "fractions": {str(k): float(v) for k, v in s.fractions.items()}})
 
     def _run(self) -> None:
         eng = self._engine
@@ -185,8 +237,9 @@ class BasinWidget(anywidget.AnyWidget):
                     self._progress()
                 time.sleep(0)
             with self._send_lock:
-                with self._lock:
-                    eng.step(None)  # refreshes the stats of a finished engine
+                if eng.refiner.done:  # (a stopped engine is not stepped again: its step would never be sent)
+                    with self._lock:
+                        eng.step(None)  # refreshes the stats of a finished engine
                 self._progress()
         except Exception as e:  # noqa: BLE001 - reported in the view and on the widget; the model so far stays
             self.error = f"refinement failed: {type(e).__name__}: {e}"
@@ -198,9 +251,11 @@ class BasinWidget(anywidget.AnyWidget):
 
 
 def show(spec_or_bvz, *, max_level: int = 7, curvature: float = 20.0, smoothing: float = 0.0, edge_search: int = 0,
-         height: int = 600, **params) -> BasinWidget:
+         triangle_budget: int | None = None, height: int = 600, **params) -> BasinWidget:
     """The basins of a system (a built-in name, a ``SystemSpec``) or of a saved ``.bvz``, inline in a notebook,
-    refined progressively to ``max_level`` by a thread in this kernel. ``params`` set a built-in's parameters."""
+    refined progressively to ``max_level`` by a thread in this kernel. ``params`` set a built-in's parameters.
+    ``triangle_budget``: refinement stops (``widget.stopped == 'budget'``) before the model would exceed it
+    (default ``server.budget.DEFAULT_TRIANGLES``, as in the web app)."""
     from .server.refiner_engine import RefinerEngine
     from .systems import SystemSpec, system
 
@@ -224,4 +279,8 @@ def show(spec_or_bvz, *, max_level: int = 7, curvature: float = 20.0, smoothing:
             raise ValueError(f"max_level must be in 3..12 for the widget, got {max_level}")
         settings = {"max_level": int(max_level), "curvature": float(curvature), "smoothing": float(smoothing),
                     "edge_search": int(edge_search)}
+    if triangle_budget is not None:
+        if not int(triangle_budget) >= 1:
+            raise ValueError(f"triangle_budget must be a positive number of triangles, got {triangle_budget}")
+        settings["triangle_budget"] = int(triangle_budget)
     return BasinWidget(RefinerEngine(spec, settings=settings, store=None, refiner=refiner), height=height)
