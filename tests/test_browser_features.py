@@ -221,23 +221,75 @@ def test_every_drawn_surface_has_a_legend_row_that_hides_it(page, server):
     assert page.errors == []
 
 
+LEGEND_RECORDER = """
+window.__legendStates = [];
+document.addEventListener('DOMContentLoaded', () => {
+  const rec = () => {
+    const rows = [...document.querySelectorAll('#legend tbody tr[data-label]')];
+    const st = Object.fromEntries(rows.map(tr => [tr.dataset.label, tr.querySelector('td.vol').textContent]));
+    const last = window.__legendStates[window.__legendStates.length - 1];
+    if (rows.length && JSON.stringify(st) !== JSON.stringify(last)) window.__legendStates.push(st);
+  };
+  new MutationObserver(rec).observe(document.body, {subtree: true, childList: true, characterData: true});
+});
+"""
+
+
+def _vol(text: str) -> float | None:
+    """A legend cell's percentage ('12.3 %'), None for '–' (no fraction yet)."""
+    t = text.replace("%", "").strip()
+    return None if t in ("", "–") else float(t)
+
+
+def _shows(state: dict, fractions: dict) -> bool:
+    """Whether a legend state displays these fractions (1 decimal, 2 below 1 %: within half a unit)."""
+    want = {k: v for k, v in fractions.items() if k != "-3"}
+    if set(state) != set(want):
+        return False
+    return all(_vol(state[k]) is not None and abs(_vol(state[k]) - 100 * f) <= (0.005 if f < 0.01 else 0.05) + 1e-9
+               for k, f in want.items())
+
+
+def _as_state(fractions: dict) -> dict:
+    """The legend's cells for these fractions, formatted as legend.js does."""
+    return {k: f"{100 * f:.{2 if f < 0.01 else 1}f} %" for k, f in fractions.items() if k != "-3"}
+
+
 def test_legend_volume_fractions_sum_to_one_and_follow_refinement(page, server):
-    open_done(page, server)
+    # λ = 0.48 is in no other test's store, so the session refines levels 3 → 5 and the basins' volume
+    # fractions change on the way (level 3: 3.5 % per permutation basin, level 5: 4.0 %)
+    log = ws_log(page)
+    page.add_init_script(LEGEND_RECORDER)
+    open_done(page, server, params={"lam": 0.48}, settings={**L4, "max_level": 5}, timeout=180)
     vols = page.locator("#legend tbody td.vol").all_inner_texts()
-    fr = [float(v.replace("%", "").strip()) for v in vols]
-    assert len(fr) == 5 and all(0 < f < 100 for f in fr), vols
+    fr = [_vol(v) for v in vols]
+    assert len(fr) == 5 and all(f is not None and 0 < f < 100 for f in fr), vols
     assert abs(sum(fr) - 100) < 0.6, vols
-    # the three symmetric fixed points of Game3D have equal basins (§6: q1, q2, q3 permutations)
+    # the three symmetric fixed points of Game3D have equal basins (§6: q1, q2, q3 permutations; λ moves no
+    # fixed point)
     names = page.locator("#legend tbody td.name").all_inner_texts()
     sym = [f for n, f in zip(names, fr) if "0.5461" in n]
     assert len(sym) == 3 and max(sym) - min(sym) < 0.15, (names, fr)
-    # and they are the refined model's: the octree volume fractions of the same refinement
-    # (level 4, curvature 20) computed here, to the legend's display precision (0.1 %: ±0.05)
+    # the legend follows the server: every fractions message of the stream, in order, and nothing else
+    msgs = [m["fractions"] for m in log["recv"] if m.get("type") == "progress" and m.get("fractions")]
+    states = [s for s in page.evaluate("window.__legendStates") if all(_vol(v) is not None for v in s.values())]
+    assert msgs and states, (msgs, states)
+    assert not _shows(_as_state(msgs[-1]), msgs[0]), ("the stream's fractions never changed: a legend stuck at its first update "
+                                 "would pass", msgs[0], msgs[-1])
+    i = 0
+    for st in states:  # each shown state is one of the messages, never an older one than the last shown
+        while i < len(msgs) and not _shows(st, msgs[i]):
+            i += 1
+        assert i < len(msgs), ("the legend showed fractions the server never sent (or out of order)", st, msgs)
+    assert _shows(states[-1], msgs[-1]) and states[-1] == {
+        tr.get_attribute("data-label"): tr.locator("td.vol").inner_text()
+        for tr in page.locator("#legend tbody tr[data-label]").all()}, (states[-1], msgs[-1])
+    # and the server's are the refined model's: the octree volume fractions of the same refinement
+    # (level 5, curvature 20) computed here, to the legend's display precision (0.1 %: ±0.05)
     import basinviz
 
-    want = basinviz.compute(basinviz.system("game3d"), level=4, curvature=20).fractions
-    shown = {int(tr.get_attribute("data-label")): float(tr.locator("td.vol").inner_text().replace("%", ""))
-             for tr in page.locator("#legend tbody tr[data-label]").all()}
+    want = basinviz.compute(basinviz.system("game3d", lam=0.48), level=5, curvature=20).fractions
+    shown = {int(k): _vol(v) for k, v in states[-1].items()}
     assert set(shown) == set(want), (shown, want)
     for lab, f in want.items():
         assert abs(shown[lab] - 100 * f) <= 0.051, (lab, shown, want)
