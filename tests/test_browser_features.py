@@ -258,6 +258,7 @@ def _as_state(fractions: dict) -> dict:
 def test_legend_volume_fractions_sum_to_one_and_follow_refinement(page, server):
     # λ = 0.48 is in no other test's store, so the session refines levels 3 → 5 and the basins' volume
     # fractions change on the way (level 3: 3.5 % per permutation basin, level 5: 4.0 %)
+    # (a legend that keeps its first fractions message fails below: it stays at the level-3 3.5 %)
     log = ws_log(page)
     page.add_init_script(LEGEND_RECORDER)
     open_done(page, server, params={"lam": 0.48}, settings={**L4, "max_level": 5}, timeout=180)
