@@ -3,6 +3,7 @@ and the widget's Python face in this process."""
 from __future__ import annotations
 
 import json
+import time
 from pathlib import Path
 
 import pytest
@@ -67,6 +68,20 @@ def test_show_sends_a_decodable_stream_and_answers_the_view(tmp_path):
     (c, _), = sent
     lab = np.frombuffer(base64.b64decode(c["msg"]["labels"]), "<i2")
     assert c["msg"]["type"] == "slice" and lab.size == 32 * 32 and set(np.unique(lab)) <= {-1, 0, 1, 2, 3}
+    # the full slice: eight strips of rows, the last complete; it agrees with the octree preview nearly everywhere
+    sent.clear()
+    w._handle_custom_msg({"type": "slice_full", "axis": 2, "at": 0.5, "res": 32}, [])
+    t0 = time.time()
+    while not (sent and sent[-1][0]["msg"].get("complete")):
+        assert time.time() - t0 < 120, sent[-1:] if sent else "no full slice"
+        time.sleep(0.05)
+    msgs = [c["msg"] for c, _ in sent]
+    assert [m["rows"] for m in msgs] == [[r, r + 4] for r in range(0, 32, 4)] and not any(m["preview"] for m in msgs)
+    full = np.frombuffer(base64.b64decode(msgs[-1]["labels"]), "<i2").reshape(32, 32)
+    assert set(np.unique(full)) <= {-1, 0, 1, 2, 3} and (full == lab.reshape(32, 32)).mean() > 0.85
+    assert np.array_equal(w.full_slice(2, 0.5, 32), full)  # the Python face: the same plane
+    with pytest.raises(ValueError, match="res 1"):
+        w.full_slice(2, 0.5, 1)
     sent.clear()
     w._handle_custom_msg({"type": "slice_preview", "axis": 5, "at": 0.5, "res": 32}, [])
     assert sent[0][0]["msg"]["type"] == "error" and "axis 5" in sent[0][0]["msg"]["message"]
@@ -85,3 +100,33 @@ def test_show_opens_a_saved_bvz(tmp_path):
     w = basinviz.show(str(p))
     assert w.wait(timeout=120) and w.done and w.max_level == 4
     assert w.fractions == pytest.approx({int(k): v for k, v in r.fractions.items()})
+
+
+def test_the_widget_reports_progress_and_how_it_ended(tmp_path, monkeypatch):
+    """The progress the view's progress line shows: 'progress' messages with level, work and triangles while it
+    refines; a model the triangle budget stops is 'stopped' = 'budget' and never done; widget.stop() says 'user'
+    and takes no step it does not send (every refiner step is one change frame on the comm)."""
+    import basinviz
+    from basinviz.widget import BasinWidget
+
+    sent = {}
+    monkeypatch.setattr(BasinWidget, "send", lambda self, content, buffers=None: sent.setdefault(id(self), []).append(content))
+    w = basinviz.show("lorenz", max_level=6, curvature=20, triangle_budget=40_000)
+    assert w.wait(timeout=600) and w.error == ""
+    assert not w.done and w.stopped == "budget" and 0 < w.triangles <= 40_000 and 0 < w.work < 1
+    prog = [c["msg"] for c in sent[id(w)] if c["kind"] == "json" and c["msg"]["type"] == "progress"]
+    assert len(prog) >= 2 and all(not p["done"] for p in prog)
+    assert [p["work"] for p in prog] == sorted(p["work"] for p in prog)  # the bar never goes back
+    assert prog[-1]["stopped"] == "budget" and prog[-1]["budget"] == 40_000 and prog[-1]["next_level"] > 0
+    assert not prog[0]["stopped"]  # while refining: no reason yet
+    assert sum(c["kind"] == "frame" for c in sent[id(w)]) == w._engine.refiner.steps
+    with pytest.raises(ValueError, match="triangle_budget"):
+        basinviz.show("game3d", max_level=4, triangle_budget=0)
+
+    v = basinviz.show("game3d", max_level=7, curvature=20)
+    v.stop()
+    assert v.wait(timeout=300)
+    assert not v.done and v.stopped == "user"
+    assert sum(c["kind"] == "frame" for c in sent.get(id(v), [])) == v._engine.refiner.steps
+    last = [c["msg"] for c in sent[id(v)] if c["kind"] == "json" and c["msg"]["type"] == "progress"][-1]
+    assert last["stopped"] == "user" and not last["done"]
