@@ -42,7 +42,8 @@ WARM_PARAMS = {"game3d": {"mu": 2.0}, "lorenz": {"rho": 21.0}, "lorenz84": {"F":
 
 
 def session(url: str, *, level: int, system: str = "game3d", params=None, view=None, timeout=900.0) -> dict:
-    """One session to ``done``: timings (from connection open), bytes and counters."""
+    """One session to ``done`` (or stopped by the triangle budget: ``end`` says which): timings (from
+    connection open), bytes and counters."""
     t0 = time.perf_counter()
     with connect(url, max_size=None) as ws:
         t_open = time.perf_counter()
@@ -73,10 +74,11 @@ def session(url: str, *, level: int, system: str = "game3d", params=None, view=N
                 first = now
             for lv in range(3, d["level"] + 1):
                 levels.setdefault(lv, now)
-            if d["done"]:
+            if d["done"] or d.get("stopped"):  # stopped: the triangle budget ended it short of the level
                 return dict(first=first, levels=levels, total=now, bytes=nbytes, frames=frames,
                             triangles=d["triangles"], classified=d["classified"], new=d["new_classified"],
-                            reused=d["reused"], connect=t_open - t0, server_bytes=d["bytes"])
+                            reused=d["reused"], connect=t_open - t0, server_bytes=d["bytes"],
+                            end="done" if d["done"] else f"stopped at level {d['level']}: {d['stopped']}")
 
 
 def main(argv=None) -> int:
@@ -98,7 +100,7 @@ def main(argv=None) -> int:
 
     cold = dict(first=med("first"), total=med("total"), triangles=int(med("triangles")), bytes=int(med("bytes")),
                 frames=int(med("frames")), new=int(med("new")),
-                levels={L: med_level(L) for L in runs[0]["cold"]["levels"]})
+                levels={L: med_level(L) for L in runs[0]["cold"]["levels"]}, end=runs[0]["cold"]["end"])
     again = dict(first=med("first", "again"), new=int(med("new", "again")), cpu=med("cpu", "again"),
                  total=med("total", "again"), bytes=int(med("bytes", "again")),
                  levels={L: med_level(L, "again") for L in runs[0]["again"]["levels"]})
@@ -156,8 +158,9 @@ def report(args, cold, again, cpu, load, n) -> None:
     full = (2 ** L + 1) ** 3
     rows = [
         ("time to first surface (warm)", f"{cold['first']:.3f} s", "≤ 1 s", cold["first"] / 1.0),
-        (f"time to level {L}", f"{cold['levels'][L]:.2f} s", "≤ 15 s", cold["levels"][L] / 15.0),
-        ("total session", f"{cold['total']:.2f} s", "", None),
+        (f"time to level {L}", f"{cold['levels'].get(L, float('nan')):.2f} s", "≤ 15 s",
+         cold["levels"].get(L, float("nan")) / 15.0),
+        ("total session", f"{cold['total']:.2f} s", cold["end"], None),
         ("server CPU, first session", f"{cpu:.2f} s", "(both cores)", None),
         ("final triangles", f"{cold['triangles']:,}", "", None),
         ("wire bytes (whole session)", f"{cold['bytes']:,}", "", None),
@@ -167,8 +170,8 @@ def report(args, cold, again, cpu, load, n) -> None:
         ("classifications", f"{cold['new']:,}", f"vs (2^{L}+1)^3 = {full:,}", cold["new"] / full),
         ("revisit: new classifications", f"{again['new']:,}", "≤ 5 % of first", again["new"] / max(1, cold["new"]) / 0.05),
         ("revisit: time to first surface", f"{again['first']:.3f} s", "", None),
-        (f"revisit: time to level {L}", f"{again['levels'][L]:.2f} s", "≤ 0.3x of cold",
-         again["levels"][L] / cold["levels"][L]),
+        (f"revisit: time to level {L}", f"{again['levels'].get(L, float('nan')):.2f} s", "≤ 0.3x of cold",
+         again["levels"].get(L, float("nan")) / cold["levels"].get(L, float("nan"))),
         ("revisit: done", f"{again['total']:.2f} s", "", again["total"] / cold["total"]),
         ("revisit: server CPU", f"{again['cpu']:.2f} s", "", again["cpu"] / max(1e-9, cpu)),
         ("revisit: wire bytes", f"{again['bytes']:,}", "", again["bytes"] / max(1, cold["bytes"])),
