@@ -5,6 +5,7 @@ the store's reuse (a revisit with the same settings replays the kept model: ``Re
 revisit ≤ 5 % new classifications.
 
     .venv/bin/python benchmarks/bench_session.py [--level 8] [--system game3d] [--view] [--repeat 3] [--warm-level 4]
+        [--budget TRIANGLES]
 
 ``--view`` sends a view direction with ``start`` as the web client does (selective order, §3.2);
 without it the session runs in smooth order. ``--warm-level`` is the level of the warm-up session
@@ -41,7 +42,8 @@ WARM_PARAMS = {"game3d": {"mu": 2.0}, "lorenz": {"rho": 21.0}, "lorenz84": {"F":
                "newton3d": {"a": 2.1}}
 
 
-def session(url: str, *, level: int, system: str = "game3d", params=None, view=None, timeout=900.0) -> dict:
+def session(url: str, *, level: int, system: str = "game3d", params=None, view=None, timeout=900.0,
+            budget: int | None = None) -> dict:
     """One session to ``done`` (or stopped by the triangle budget: ``end`` says which): timings (from
     connection open), bytes and counters."""
     t0 = time.perf_counter()
@@ -49,6 +51,8 @@ def session(url: str, *, level: int, system: str = "game3d", params=None, view=N
         t_open = time.perf_counter()
         ws.recv(timeout=30)  # hello
         msg = {"type": "start", "system": system, "settings": {"max_level": level}}
+        if budget:
+            msg["settings"]["triangle_budget"] = int(budget)
         if params:
             msg["params"] = params
         if view is not None:
@@ -88,6 +92,7 @@ def main(argv=None) -> int:
     ap.add_argument("--view", action="store_true", help="selective refinement with a fixed view direction")
     ap.add_argument("--repeat", type=int, default=1, help="cold/revisit pairs (fresh store each); medians")
     ap.add_argument("--warm-level", type=int, default=4, help="level of the warm-up session (other parameters)")
+    ap.add_argument("--budget", type=int, default=None, help="triangle budget of the measured sessions (default: the server's)")
     args = ap.parse_args(argv)
     runs = [one_run(args) for _ in range(max(1, args.repeat))]
     import statistics
@@ -131,11 +136,11 @@ def one_run(args) -> dict:
             session(url, level=args.warm_level, system=args.system, params=WARM_PARAMS.get(args.system))
             load = os.getloadavg()[0]
             cpu0 = _cpu_seconds(proc.pid)
-            cold = session(url, level=args.level, system=args.system, view=view)
+            cold = session(url, level=args.level, system=args.system, view=view, budget=args.budget)
             cpu = _cpu_seconds(proc.pid) - cpu0
             time.sleep(4.0)  # the closed session's finished model is kept in the store in the background
             cpu1 = _cpu_seconds(proc.pid)
-            again = session(url, level=args.level, system=args.system, view=view)
+            again = session(url, level=args.level, system=args.system, view=view, budget=args.budget)
             again["cpu"] = _cpu_seconds(proc.pid) - cpu1
         finally:
             proc.terminate()
