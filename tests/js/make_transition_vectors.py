@@ -74,7 +74,7 @@ def constants() -> dict:
 
 
 def normalise(labels: np.ndarray, present: np.ndarray) -> bytes:
-    """Dense ranks of the present samples' labels (as octree.surface._ranks), 255 where absent."""
+    """Dense ranks of the present samples' labels (as octree.surface.label_ranks), 255 where absent."""
     out = np.full(26, tr.ABSENT, np.uint8)
     distinct = sorted(set(labels[present].tolist()))
     rank = {v: k for k, v in enumerate(distinct)}

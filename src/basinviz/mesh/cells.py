@@ -63,7 +63,7 @@ def _face_bits(lab, L, face_corners):
 
 
 @njit(cache=True)
-def _cell_tris(lab, face_corners, tri_count, tri_edges, out_e, out_back, out_front, out_kind):
+def cell_tris(lab, face_corners, tri_count, tri_edges, out_e, out_back, out_front, out_kind):
     """Triangles of one cell into the output buffers; returns their number (§2.1, §2.2).
 
     ``out_e`` int8[K,3] edge ids; kind 0 interface, 1 junction (front = -4).
@@ -166,7 +166,7 @@ def _count_cells(labels, face_corners, tri_count, tri_edges):
         fr = np.empty(MAX_CELL_TRIS, np.int16)
         kd = np.empty(MAX_CELL_TRIS, np.uint8)
         for c in range(ch * _CHUNK, min(m, (ch + 1) * _CHUNK)):
-            counts[c] = _cell_tris(labels[c], face_corners, tri_count, tri_edges, e, bk, fr, kd)
+            counts[c] = cell_tris(labels[c], face_corners, tri_count, tri_edges, e, bk, fr, kd)
     return counts
 
 
@@ -184,7 +184,7 @@ def _emit_cells(labels, origins, sizes, shifts, offsets, face_corners, tri_count
             n = offsets[c + 1] - o
             if n == 0:
                 continue
-            _cell_tris(labels[c], face_corners, tri_count, tri_edges, e, bk, fr, kd)
+            cell_tris(labels[c], face_corners, tri_count, tri_edges, e, bk, fr, kd)
             s = sizes[c]
             for t in range(n):
                 for k in range(3):
@@ -277,7 +277,7 @@ def cell_triangle_edges(labels8):
     bk = np.empty(MAX_CELL_TRIS, np.int16)
     fr = np.empty(MAX_CELL_TRIS, np.int16)
     kd = np.empty(MAX_CELL_TRIS, np.uint8)
-    n = _cell_tris(lab, _FACE_CORNERS, _TRI_COUNT, _TRI_EDGES, e, bk, fr, kd)
+    n = cell_tris(lab, _FACE_CORNERS, _TRI_COUNT, _TRI_EDGES, e, bk, fr, kd)
     return e[:n].copy(), bk[:n].copy(), fr[:n].copy(), kd[:n].copy()
 
 

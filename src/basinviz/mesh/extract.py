@@ -137,7 +137,7 @@ def extract(labels_volume, *, lo=(0.0, 0.0, 0.0), hi=(1.0, 1.0, 1.0), smoothing:
     return Mesh(verts, fine, faces, front, back, kind, stats)
 
 
-def _edge_vids(q, ax, bits, numbering):
+def edge_vertex_ids(q, ax, bits, numbering):
     """Vertex ids of lattice edges (start points q int[n,3], axes ax) — edge-indexed welding."""
     q = np.ascontiguousarray(q, np.int64).reshape(-1, 3)
     return edge_vids(bits, numbering, q, np.ascontiguousarray(np.broadcast_to(np.asarray(ax, np.int64), (q.shape[0],))))
@@ -176,7 +176,7 @@ def _boundary(lab, bits, numbering, ncell, split):
         ref = np.full(codes.size, -1, np.int64)
         for t_, ax in ((1, ua), (2, va)):
             m = typ == t_
-            ref[m] = _edge_vids(p[m], ax, bits, numbering)
+            ref[m] = edge_vertex_ids(p[m], ax, bits, numbering)
         ext = p * FINE
         rc = m3 & (idx < nr)  # rectangle centres
         r = idx[rc]

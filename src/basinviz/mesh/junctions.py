@@ -80,7 +80,7 @@ def split_junction_cells(lab, bits, numbering, fine):
     """All general cells of a uniform volume, split (see module doc). Returns ``(refs
     int64[T,3], extras int64[E,3] fine coords, back int16[T], front int16[T], n_cells)``;
     ``refs >= 0`` are interior (lattice-edge) vertex ids, ``refs < 0`` extra vertex ``-1 - ref``."""
-    from .extract import _edge_vids
+    from .extract import edge_vertex_ids
 
     origins, labs = general_cells(lab, bits)
     edge_pts, edge_ax = [], []
@@ -102,7 +102,7 @@ def split_junction_cells(lab, bits, numbering, fine):
         z = np.zeros((0, 3), np.int64)
         return z, z.copy(), np.zeros(0, np.int16), np.zeros(0, np.int16), len(origins)
     refs = np.array(refs, np.int64)
-    vids = _edge_vids(np.array(edge_pts, np.int64), np.array(edge_ax, np.int64), bits, numbering)
+    vids = edge_vertex_ids(np.array(edge_pts, np.int64), np.array(edge_ax, np.int64), bits, numbering)
     pos = refs >= 0
     refs[pos] = vids[refs[pos]]
     # apex per cell: mean of the cell's distinct surface vertices (every triangle has the apex first)

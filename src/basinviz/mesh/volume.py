@@ -17,7 +17,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit, prange
 
-from .cells import MAX_CELL_TRIS, _cell_tris
+from .cells import MAX_CELL_TRIS, cell_tris
 
 POPC = np.array([bin(i).count("1") for i in range(8)], np.int64)
 
@@ -215,7 +215,7 @@ def count_cells(lab, bits, face_corners, tri_count, tri_edges, skip_general):
                 if case >= 0:
                     c += tri_count[case * 64 + 63]
                 elif not skip_general:
-                    c += _cell_tris(l8, face_corners, tri_count, tri_edges, e, bk, fr, kd)
+                    c += cell_tris(l8, face_corners, tri_count, tri_edges, e, bk, fr, kd)
         counts[x] = c
     return counts
 
@@ -272,7 +272,7 @@ def _emit_cells(lab, bits, rowbase, rank8, slab_base, face_corners, tri_count, t
                         kind[o] = 0
                         o += 1
                 elif not skip_general:
-                    n = _cell_tris(l8, face_corners, tri_count, tri_edges, e, bk, fr, kd)
+                    n = cell_tris(l8, face_corners, tri_count, tri_edges, e, bk, fr, kd)
                     for t in range(n):
                         faces[o, 0] = vid[e[t, 0]]
                         faces[o, 1] = vid[e[t, 1]]

@@ -47,7 +47,7 @@ from ..mesh import tables as T
 from ..mesh.construct import edge_vertex, polygon_segments
 from . import transition as tr
 from .cache import hash_get
-from .surface import _ranks, leaf_samples
+from .surface import label_ranks, leaf_samples
 from .surface_edges import crossing_positions
 
 FINE = lattice.FINE
@@ -112,7 +112,7 @@ def boundary_patch(leaves, *, face: int, cache, max_level: int, smoothing: float
     # --- mixed leaf faces
     mixed = np.flatnonzero(~homo)
     if mixed.size:
-        ranks, labmap, _ = _ranks(fs[mixed], cache.MISSING)
+        ranks, labmap, _ = label_ranks(fs[mixed], cache.MISSING)
         pbits = present[mixed].astype(np.int64) @ (1 << np.arange(8, dtype=np.int64))
         tmpl = [_mixed_template(face, int(pbits[j]), ranks[j].tobytes()) for j in range(mixed.size)]
         exact_mid = not smoothing and not edge_search  # every crossing at its sub-edge's midpoint

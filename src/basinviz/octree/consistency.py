@@ -21,7 +21,7 @@ import numpy as np
 from numba import njit
 
 from .cache import hash_get
-from .forest import _cid, locate_one
+from .forest import cell_key, locate_one
 from .validity import adaptive_valid_faces, ambiguous_centre_face, face_grids_from_cube, mc_valid_faces
 
 M = -32768
@@ -40,7 +40,7 @@ def _coarser(x, y, z, level, N, nk, nv):
     top = np.int64(1) << N
     if x < 0 or y < 0 or z < 0 or x >= top or y >= top or z >= top:
         return False
-    return hash_get(nk, nv, _cid(level, x, y, z, N), np.int32(-2)) == -2
+    return hash_get(nk, nv, cell_key(level, x, y, z, N), np.int32(-2)) == -2
 
 
 @njit(cache=True, inline="always")

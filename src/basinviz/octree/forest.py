@@ -101,7 +101,7 @@ class Leaves:
 
 
 @njit(cache=True, inline="always")
-def _cid(level, x, y, z, N):
+def cell_key(level, x, y, z, N):
     sh = N - level
     return (np.int64(level) << 48) | _spread3(np.int64(x) >> sh) | (_spread3(np.int64(y) >> sh) << 1) | (
         _spread3(np.int64(z) >> sh) << 2)
@@ -114,7 +114,7 @@ def locate_one(x, y, z, N, nk, nv):
     if x < 0 or y < 0 or z < 0 or x >= top or y >= top or z >= top:
         return -2
     for lev in range(3, N + 1):
-        v = hash_get(nk, nv, _cid(lev, x, y, z, N), np.int32(-2))
+        v = hash_get(nk, nv, cell_key(lev, x, y, z, N), np.int32(-2))
         if v >= 0:
             return v
         if v == -2:
@@ -131,13 +131,13 @@ def locate_near(x, y, z, start, N, nk, nv):
     if x < 0 or y < 0 or z < 0 or x >= top or y >= top or z >= top:
         return -2
     st = min(max(start, 3), N)
-    v = hash_get(nk, nv, _cid(st, x, y, z, N), np.int32(-2))
+    v = hash_get(nk, nv, cell_key(st, x, y, z, N), np.int32(-2))
     if v >= 0:
         return v
     if v == -1:
         return -3
     for lev in range(st - 1, 2, -1):
-        v = hash_get(nk, nv, _cid(lev, x, y, z, N), np.int32(-2))
+        v = hash_get(nk, nv, cell_key(lev, x, y, z, N), np.int32(-2))
         if v >= 0:
             return v
     return -2
@@ -152,16 +152,16 @@ def locate_adjacent(x, y, z, level, N, nk, nv):
     top = np.int64(1) << N
     if x < 0 or y < 0 or z < 0 or x >= top or y >= top or z >= top:
         return -1
-    v = hash_get(nk, nv, _cid(level, x, y, z, N), np.int32(-2))
+    v = hash_get(nk, nv, cell_key(level, x, y, z, N), np.int32(-2))
     if v >= 0:
         return v
     if v == INTERNAL:
         if level + 1 > N:
             return -1
-        v = hash_get(nk, nv, _cid(level + 1, x, y, z, N), np.int32(-2))
+        v = hash_get(nk, nv, cell_key(level + 1, x, y, z, N), np.int32(-2))
         return v if v >= 0 else -1
     for lev in range(level - 1, 2, -1):
-        v = hash_get(nk, nv, _cid(lev, x, y, z, N), np.int32(-2))
+        v = hash_get(nk, nv, cell_key(lev, x, y, z, N), np.int32(-2))
         if v >= 0:
             return v
     return -1
@@ -219,7 +219,7 @@ def _touching1(slots, org, lev, N, nk, nv, mask):
                     z = np.int64(org[i, 2]) + dz * s
                     if x < 0 or y < 0 or z < 0 or x >= top or y >= top or z >= top:
                         continue
-                    v = hash_get(nk, nv, _cid(l, x, y, z, N), np.int32(-2))
+                    v = hash_get(nk, nv, cell_key(l, x, y, z, N), np.int32(-2))
                     if v >= 0:
                         mask[v] = True
                     elif v == INTERNAL:
@@ -235,12 +235,12 @@ def _touching1(slots, org, lev, N, nk, nv, mask):
                                 continue
                             if (dz == -1 and bz == 0) or (dz == 1 and bz == 1):
                                 continue
-                            w = hash_get(nk, nv, _cid(l + 1, x + bx * h, y + by * h, z + bz * h, N), np.int32(-2))
+                            w = hash_get(nk, nv, cell_key(l + 1, x + bx * h, y + by * h, z + bz * h, N), np.int32(-2))
                             if w >= 0:
                                 mask[w] = True
                     else:
                         for lv in range(l - 1, 2, -1):
-                            w = hash_get(nk, nv, _cid(lv, x, y, z, N), np.int32(-2))
+                            w = hash_get(nk, nv, cell_key(lv, x, y, z, N), np.int32(-2))
                             if w >= 0:
                                 mask[w] = True
                                 break
@@ -360,7 +360,7 @@ def _place_geometry(slots, origins, levels, N, org, lev, alive, cid):
         org[i, 2] = origins[k, 2]
         lev[i] = levels[k]
         alive[i] = True
-        cid[i] = _cid(levels[k], origins[k, 0], origins[k, 1], origins[k, 2], N)
+        cid[i] = cell_key(levels[k], origins[k, 0], origins[k, 1], origins[k, 2], N)
 
 
 @njit(cache=True)
@@ -376,7 +376,7 @@ def _place_kernel(slots, origins, levels, N, org, lev, alive, cid, ck, cv, lab):
         org[i, 2] = z
         lev[i] = l
         alive[i] = True
-        cid[i] = _cid(l, x, y, z, N)
+        cid[i] = cell_key(l, x, y, z, N)
         s = np.int64(1) << (N - l)
         for c in range(8):
             key = ((x + (c & 1) * s) << 34) | ((y + ((c >> 1) & 1) * s) << 17) | (z + ((c >> 2) & 1) * s)

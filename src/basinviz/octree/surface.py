@@ -88,7 +88,7 @@ def leaf_samples(origin: np.ndarray, level: np.ndarray, corner_labels: np.ndarra
     return out
 
 
-def _ranks(samples: np.ndarray, missing: int):
+def label_ranks(samples: np.ndarray, missing: int):
     """Dense label ranks per row (uint8, ``ABSENT`` where missing), labels per rank, label count."""
     return _ranks_kernel(np.ascontiguousarray(samples, np.int16), np.int16(missing), np.uint8(tr.ABSENT))
 
@@ -173,7 +173,7 @@ def mesh_leaves(leaves, *, cache, max_level: int, smoothing: float = 0.0, edge_s
         parts_ax.append(T.EDGE_AXIS.astype(np.int64)[pl_e])
         parts_ln.append(size[plain][pl_own])
     if trans.size:
-        ranks, labmap, nlab = _ranks(samples[trans], cache.MISSING)
+        ranks, labmap, nlab = label_ranks(samples[trans], cache.MISSING)
         first_i, inv = _unique_rows(ranks)
         inv = _tt.TABLE.ids([ranks[i].tobytes() for i in first_i], strict=True)[inv]  # pattern id per leaf
         tab = _tt.TABLE.arrays  # read after ids(): holds every id above
