@@ -322,11 +322,9 @@ def _link_state(text: str, where: str) -> dict:
         raise SystemFileError(f"malformed basinviz link state: {e}", where=where) from None
 
 
-def read_system(text: str, *, where: str = "<system>", name: str = "custom", kind: str | None = None,
-                params: dict | None = None, domain=None) -> SystemSpec:
-    """A spec from the contents of a system file (text form, JSON or a link), then the overrides:
-    ``kind`` (``map``/``flow``/``field``), ``params`` (name → value; in the text form a new name
-    becomes a parameter if the expressions use it) and ``domain`` ``((lo,lo,lo),(hi,hi,hi))``."""
+def _checked_options(kind, domain, where: str):
+    """The ``--kind`` and ``--domain`` overrides checked before anything is read; returns the domain
+    as ``check_domain`` normalises it (or None)."""
     if kind is not None and kind not in KINDS:
         raise SystemFileError(f"--kind must be one of {', '.join(KINDS)}, got {kind!r}", where=where)
     if domain is not None:
@@ -336,6 +334,15 @@ def read_system(text: str, *, where: str = "<system>", name: str = "custom", kin
             domain = check_domain(domain, "--domain")
         except SpecError as e:
             raise SystemFileError(str(e), where=where) from None
+    return domain
+
+
+def read_system(text: str, *, where: str = "<system>", name: str = "custom", kind: str | None = None,
+                params: dict | None = None, domain=None) -> SystemSpec:
+    """A spec from the contents of a system file (text form, JSON or a link), then the overrides:
+    ``kind`` (``map``/``flow``/``field``), ``params`` (name → value; in the text form a new name
+    becomes a parameter if the expressions use it) and ``domain`` ``((lo,lo,lo),(hi,hi,hi))``."""
+    domain = _checked_options(kind, domain, where)
     stripped = text.lstrip()
     if stripped.startswith(("http://", "https://")) or stripped.startswith("#s="):
         spec, applied = _from_json(_link_state(stripped if "://" in stripped else "x:" + stripped, where),
@@ -372,15 +379,7 @@ def _override(spec: SystemSpec, where: str, *, kind=None, params=None, domain=No
 def override(spec: SystemSpec, *, kind=None, params=None, domain=None, where: str = "") -> SystemSpec:
     """``spec`` with the command line's ``--kind``, ``--param`` and ``--domain`` applied (checked)."""
     where = where or spec.name
-    if kind is not None and kind not in KINDS:
-        raise SystemFileError(f"--kind must be one of {', '.join(KINDS)}, got {kind!r}", where=where)
-    if domain is not None:
-        from .spec import check_domain
-
-        try:
-            domain = check_domain(domain, "--domain")
-        except SpecError as e:
-            raise SystemFileError(str(e), where=where) from None
+    domain = _checked_options(kind, domain, where)
     return _override(spec, where, kind=kind, params=params, domain=domain)
 
 
