@@ -87,3 +87,30 @@ def test_square_caps_match_the_reference(sq):
     assert (got[:, :, a] == (0 if side == 0 else (1 << 8) * FINE)).all()
     n = np.cross(got[:, 1] - got[:, 0], got[:, 2] - got[:, 0])
     assert (np.sign(n[:, a]) == (1 if side else -1)).all()
+
+
+def test_caps_batched_per_face_equal_one_call_per_patch():
+    """The refiner builds the patches of one box face in one call and splits them by root; a custom
+    cap builder is called once per patch. Passing the default builder explicitly takes the second
+    path: both must give every patch the same triangles in the same order."""
+    import numpy as np
+
+    from basinviz.octree.boundary import boundary_patch
+    from basinviz.octree.refine import Refiner
+    from basinviz.systems import system
+
+    calls = []
+
+    def one(leaves, **kw):
+        calls.append(kw["face"])
+        return boundary_patch(leaves, **kw)
+
+    a = Refiner(system("newton3d"), max_level=5, curvature=20.0).run(emit=False)
+    b = Refiner(system("newton3d"), max_level=5, curvature=20.0, boundary=one).run(emit=False)
+    pids = a._patches_of_roots(np.arange(512, dtype=np.int64))
+    calls.clear()
+    ia, oa, ta, ba = a._build_patches(pids)
+    ib, ob, tb, bb = b._build_patches(pids)
+    assert len(calls) == len(pids) == 6 * 64
+    assert np.array_equal(ia, ib) and np.array_equal(oa, ob)
+    assert np.array_equal(ta, tb) and np.array_equal(ba, bb)

@@ -419,35 +419,41 @@ class Refiner:
         """Caps of patches ``pids`` (§2.4 domain-boundary faces): (ids, offsets, triangles, backs).
         With the default cap builder all patches of one box face are built by one call over their
         roots' leaves and split by root afterwards (squares never merge across roots, so each
-        patch's triangles and their order are those of a call of its own)."""
+        patch's triangles and their order are those of a call of its own); a custom builder gets
+        one call per patch."""
         N = self.max_level
         top = 1 << N
         f = self.forest
         pids = np.asarray(pids, np.int64)
-        batched = self._boundary is None
         bfn = self._boundary or _default_boundary()
+        if self._boundary is None:
+            batches = [fp for fp in (pids[(pids & 7) == face] for face in range(6)) if fp.size]
+        else:
+            batches = [pids[k:k + 1] for k in range(pids.size)]
         parts: dict[int, tuple[np.ndarray, np.ndarray]] = {}
-        for face in range(6):
-            fp = pids[(pids & 7) == face] if batched else pids[(pids & 7) == face][:0]
-            if fp.size == 0:
-                continue
+        for fp in batches:
+            face = int(fp[0] & 7)
             a, side = face // 2, face % 2
             _, ro = lattice.cell_from_ids(fp >> 3, max_level=N)
-            groups = []
+            groups = []  # each patch's leaves on the face, in its root's order
             for k in range(fp.size):
                 sl = _collect(ROOT_LEVEL, ro[k, 0], ro[k, 1], ro[k, 2], N, f.nodes.keys_arr, f.nodes.vals_arr)
                 oa = f.org[sl, a].astype(np.int64)
                 groups.append(sl[(oa == 0) if side == 0 else (oa + f.size_of(sl) == top)])
-            owner = np.repeat(np.arange(fp.size), [len(g) for g in groups])
             bp = bfn(f.leaves(np.concatenate(groups)), face=face, cache=f.cache, max_level=N,
                      smoothing=self.settings.smoothing, edge_search=self.settings.edge_search,
                      sampler=self.sampler)
             t = np.asarray(bp.triangles, np.int32).reshape(-1, 3, 3)
             b = np.asarray(bp.back, np.int16)
+            if fp.size == 1:
+                parts[int(fp[0])] = (t, b)
+                continue
+            # split by root: squares by their rectangle's root, mixed faces by their leaf's patch
+            owner = np.repeat(np.arange(fp.size), [len(g) for g in groups])
             rr = np.asarray(bp.rect_origin, np.int64).reshape(-1, 3) >> (N - ROOT_LEVEL)
             rcode = lattice.morton_encode(rr[:, 0], rr[:, 1], rr[:, 2])
-            pcode = lattice.morton_encode(ro[:, 0] >> (N - ROOT_LEVEL), ro[:, 1] >> (N - ROOT_LEVEL),
-                                          ro[:, 2] >> (N - ROOT_LEVEL))
+            pr = ro >> (N - ROOT_LEVEL)
+            pcode = lattice.morton_encode(pr[:, 0], pr[:, 1], pr[:, 2])
             order = np.argsort(pcode, kind="stable")
             rect_pid = order[np.searchsorted(pcode[order], rcode)]
             leaf = np.asarray(bp.tri_leaf, np.int64)
@@ -461,19 +467,7 @@ class Refiner:
                 parts[pid] = (t[cut[k]:cut[k + 1]], b[cut[k]:cut[k + 1]])
         ids, offs, tris, backs = [], [0], [], []
         for pid in pids.tolist():
-            if pid in parts:
-                t, b = parts[pid]
-            else:  # a custom cap builder: one call per patch
-                face = pid & 7
-                _, ro = lattice.cell_from_ids(np.array([pid >> 3]), max_level=N)
-                slots = _collect(ROOT_LEVEL, ro[0, 0], ro[0, 1], ro[0, 2], N, f.nodes.keys_arr, f.nodes.vals_arr)
-                a, side = face // 2, face % 2
-                oa = f.org[slots, a].astype(np.int64)
-                on = (oa == 0) if side == 0 else (oa + f.size_of(slots) == top)
-                bp = bfn(f.leaves(slots[on]), face=face, cache=f.cache, max_level=N,
-                         smoothing=self.settings.smoothing, edge_search=self.settings.edge_search,
-                         sampler=self.sampler)
-                t, b = np.asarray(bp.triangles, np.int32).reshape(-1, 3, 3), np.asarray(bp.back, np.int16)
+            t, b = parts[pid]
             ids.append(pid)
             tris.append(t)
             backs.append(b)
