@@ -422,8 +422,9 @@ def wait_slice_change(pg, before, timeout=10.0):
 
 # ----------------------------------------------------------------------------- top bar
 def test_pause_stops_geometry_and_resume_finishes(page, server):
-    # λ = 0.44 is not in the store: level 6 takes several seconds to refine
-    page.goto(view_url(server, params={"lam": 0.44}, settings={**L4, "max_level": 6}))
+    # λ = 0.44 is not in the store: level 7 takes several seconds to refine (level 6 could finish
+    # before the click on an idle machine once the caps were batched)
+    page.goto(view_url(server, params={"lam": 0.44}, settings={**L4, "max_level": 7}))
     wait_for(page, lambda s: s["drawn"] > 0, what="a first surface")
     assert page.locator("#sStatus").inner_text() in ("refining", "done")
     page.click("#btnPause")
@@ -438,7 +439,7 @@ def test_pause_stops_geometry_and_resume_finishes(page, server):
             break
         time.sleep(0.1)
     a = stats(page)
-    assert not a["done"] and a["level"] < 6
+    assert not a["done"] and a["level"] < 7
     assert page.locator("#sStatus").inner_text() == "paused"
     # the progress bar stands part-way
     bar = float(page.evaluate("document.querySelector('#progBar').style.width").rstrip("%"))
@@ -449,7 +450,7 @@ def test_pause_stops_geometry_and_resume_finishes(page, server):
     page.click("#btnPause")
     page.wait_for_function("document.querySelector('#btnPause').textContent === 'Pause'", timeout=5000)
     done = wait_for(page, lambda s: s["done"], timeout=120, what="refinement to finish after resume")
-    assert done["level"] == 6 and done["classified"] > a["classified"] and done["bytesReceived"] > a["bytesReceived"]
+    assert done["level"] == 7 and done["classified"] > a["classified"] and done["bytesReceived"] > a["bytesReceived"]
     assert page.locator("#sStatus").inner_text() == "done"
     assert page.evaluate("document.querySelector('#progBar').style.width") == "100%"
     assert page.errors == []
