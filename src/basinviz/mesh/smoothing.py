@@ -8,11 +8,12 @@ the edge (the 5 bits of §3.3) and clamped strictly inside the edge::
     shift = clamp(round(16 + 8 * factor * n), 1, 31)        # in 1/32 of the edge
 
 i.e. a quarter edge per net orthogonal crossing, towards the end with more crossings. Sign
-and scale were chosen by measurement on an analytic sphere (radius 12.4 cells): mean vertex
-distance to the true surface 0.165 cells unsmoothed, 0.106 at factor 0.5, 0.080 at factor 1
-(the optimum; 0.090 at 1.5); the opposite sign makes it worse (0.197 at −0.25). ``factor = 0``
-is off. On tilted planes the face normals are best at 0.5–0.75 (mean normal error 23° → 8°),
-while 1.0 starts to ripple them (16°): 0.5 is a good visual default. See
+and scale were chosen by measurement on an analytic sphere (radius 12.4 cells; docs/PERFORMANCE.md
+"Mesh accuracy", ``benchmarks/bench_mesh_accuracy.py``): mean vertex distance to the true surface
+0.165 cells unsmoothed, 0.104 at factor 0.5, 0.087 at factor 1 (the optimum; 0.093 at 1.5); the
+opposite sign makes it worse. ``factor = 0`` is off. On tilted planes the face normals are best at
+0.5–0.75 (mean normal error 22.7° unsmoothed, 11.1° at 0.5, 8.4° at 0.75), while 1.0 starts to
+ripple them (11.5°): 0.5 is a good visual default. See
 tests/test_mesh_smoothing.py and docs/PERFORMANCE.md.
 
 **Edge search.** ``k`` bisection steps on every intersected edge with extra classifications

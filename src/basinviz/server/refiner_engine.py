@@ -352,8 +352,8 @@ class RefinerEngine:
         # facing the viewer gets each level first ("visualized with a higher level of detail than
         # its surrounding") while levels grow everywhere, and units reopened by tracking are taken
         # with the next group instead of in chains of tiny steps. Level-8 Game3D in-process, warm
-        # (docs/PERFORMANCE.md "Web session"): 64 steps, 6.4 s CPU; lowest pass only and 2^(p-3)
-        # steps per pass: 572 steps, 14 s; depth-first (nearest unit to completion): 25 s.
+        # (docs/PERFORMANCE.md, history 2026-12-13): 64–81 steps, 6.2 s CPU; lowest pass only:
+        # 250–572 steps, 7.7–14.4 s; depth-first (nearest unit to completion): 654 steps, 25 s.
         # Deterministic given the view directions: the final model depends on the grouping.
         open_ = ~r.udone
         n = int(open_.sum()) if r.initialized else int(r.upass.shape[0])

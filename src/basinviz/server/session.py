@@ -54,9 +54,9 @@ GEOM_MAX_INTERVAL = 5.0  # … capped (seconds); progress JSON still goes every 
 def geom_interval(age: float) -> float:
     """Seconds between geometry frames ``age`` seconds into a generation (see ``_send_once``).
 
-    Frames at geometrically growing ages: level-8 Game3D, stream encoder, same change sets
-    (docs/PERFORMANCE.md "Web session"): min(2, age/10) → 14 frames, 1.46 B/final triangle;
-    min(5, age/2) → 6 frames, 1.12; one frame at the end → 0.73."""
+    Frames at geometrically growing ages: level-8 Game3D, stream encoder, same change sets, codec
+    v1 (docs/PERFORMANCE.md, history 2026-12-13): min(2, age/10) → 14 frames, 1.46 B/final
+    triangle; min(5, age/2) → 6 frames, 1.04–1.12; the final model's snapshot alone 0.69."""
     return min(GEOM_MAX_INTERVAL, max(0.1, age * GEOM_AGE_FRACTION))
 
 
