@@ -11,7 +11,8 @@ revisit ≤ 5 % new classifications.
 without it the session runs in smooth order. ``--warm-level`` is the level of the warm-up session
 (other parameters, so the store stays cold): 4 loads the numba kernels; 8 also memoises the
 transition-cell patterns (``octree.transition``, per process) as a server that has served one
-deep session has them. ``--repeat`` runs that many cold/revisit pairs (fresh store each) and
+deep session has them. Measured sessions start once the server's background warm-up has ended
+(its log line; the time it took is printed). ``--repeat`` runs that many cold/revisit pairs (fresh store each) and
 reports medians.
 """
 from __future__ import annotations
@@ -112,7 +113,23 @@ def main(argv=None) -> int:
     cpu = statistics.median(r["cpu"] for r in runs)
     load = [r["load"] for r in runs]
     report(args, cold, again, cpu, load, len(runs))
+    print("server warm-up (background, before the measured sessions): "
+          + ", ".join(f"{r['ready']:.1f} s" for r in runs))
     return 0
+
+
+def wait_warm(log: Path, timeout: float = 600.0) -> float:
+    """Seconds until the server's background warm-up (``basinviz.warmup``) reported its end in
+    ``log`` ("session kernels ready" or "warm-up failed"): measured sessions start after it, as a
+    user's first session does after ``make run`` has printed its URL; otherwise the warm-up's
+    kernel loading competes with the measured session for the two cores."""
+    t0 = time.perf_counter()
+    while time.perf_counter() - t0 < timeout:
+        text = log.read_text(errors="replace") if log.exists() else ""
+        if "session kernels ready" in text or "warm-up failed" in text:
+            break
+        time.sleep(0.1)
+    return time.perf_counter() - t0
 
 
 def one_run(args) -> dict:
@@ -132,6 +149,7 @@ def one_run(args) -> dict:
                     time.sleep(0.2)
             url = base.replace("http", "ws") + "/ws"
             view = [-0.55, 0.7, -0.45] if args.view else None
+            ready = wait_warm(Path(data) / "server.log")  # a user opens the page after the kernels are in
             # warm the server (numba kernels, seeding) on *other* parameters: the store stays cold
             session(url, level=args.warm_level, system=args.system, params=WARM_PARAMS.get(args.system))
             load = os.getloadavg()[0]
@@ -145,7 +163,7 @@ def one_run(args) -> dict:
         finally:
             proc.terminate()
             proc.wait(20)
-    return dict(cold=cold, again=again, cpu=cpu, load=load)
+    return dict(cold=cold, again=again, cpu=cpu, load=load, ready=ready)
 
 
 def _cpu_seconds(pid: int) -> float:

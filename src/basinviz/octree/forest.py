@@ -72,7 +72,7 @@ import numpy as np
 from numba import njit
 
 from .. import lattice
-from ..lattice import ROOT_LEVEL, _spread3
+from ..lattice import ROOT_LEVEL, spread3
 from .cache import MISSING, HashTable, LabelCache, hash_get
 
 INTERNAL = -1  # node-hash value of a cell that has been subdivided
@@ -103,8 +103,8 @@ class Leaves:
 @njit(cache=True, inline="always")
 def cell_key(level, x, y, z, N):
     sh = N - level
-    return (np.int64(level) << 48) | _spread3(np.int64(x) >> sh) | (_spread3(np.int64(y) >> sh) << 1) | (
-        _spread3(np.int64(z) >> sh) << 2)
+    return (np.int64(level) << 48) | spread3(np.int64(x) >> sh) | (spread3(np.int64(y) >> sh) << 1) | (
+        spread3(np.int64(z) >> sh) << 2)
 
 
 @njit(cache=True)
