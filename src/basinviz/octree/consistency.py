@@ -21,7 +21,7 @@ import numpy as np
 from numba import njit
 
 from .cache import hash_get
-from .forest import cell_key, locate_one
+from .forest import cell_key, finest_near, locate_one
 from .validity import adaptive_valid_faces, ambiguous_centre_face, face_grids_from_cube, mc_valid_faces
 
 M = -32768
@@ -49,19 +49,6 @@ def _in_parent(qx, qy, qz, ox, oy, oz, s):
     node, so the leaf there is at least as fine as this one (never coarser)."""
     m = ~(2 * s - 1)
     return (qx & m) == (ox & m) and (qy & m) == (oy & m) and (qz & m) == (oz & m) and qx >= 0 and qy >= 0 and qz >= 0
-
-
-@njit(cache=True)
-def _finest_near(ox, oy, oz, s, N, root_max):
-    """Finest level of any leaf ever placed in a root whose closed box meets the closed box
-    ``[o, o + s]`` (``Forest.root_max``): no cached sample in that box is finer."""
-    rs = N - 3
-    best = np.int64(0)
-    for rx in range(max(ox - 1, 0) >> rs, min((ox + s) >> rs, 7) + 1):
-        for ry in range(max(oy - 1, 0) >> rs, min((oy + s) >> rs, 7) + 1):
-            for rz in range(max(oz - 1, 0) >> rs, min((oz + s) >> rs, 7) + 1):
-                best = max(best, np.int64(root_max[(rx << 6) | (ry << 3) | rz]))
-    return best
 
 
 @njit(cache=True, nogil=True)  # seconds on a large pass: the event loop runs meanwhile
@@ -95,7 +82,7 @@ def check_leaves(slots, org, lev, N, ck, cv, nk, nv, kind, lab, mcase, gidx, gla
         oy = np.int64(org[i, 1])
         oz = np.int64(org[i, 2])
         h = s // 2
-        finer = _finest_near(ox, oy, oz, s, N, root_max) > l  # a half-grid sample may exist
+        finer = finest_near(ox, oy, oz, s, N, root_max) > l  # a half-grid sample may exist
         # --- half-grid samples
         la = M
         lb = M

@@ -281,22 +281,45 @@ def _compact_labels(lab):
 
 
 @njit(cache=True)
-def _half_grids(slots, org, lev, N, kind, lab, mcase, gidx, glab, ck, cv):
+def finest_near(ox, oy, oz, s, N, root_max):
+    """Finest level of any leaf ever placed in a root whose closed box meets the closed box
+    ``[o, o + s]`` (``Forest.root_max``): no cached sample in that box is finer."""
+    rs = N - 3
+    best = np.int64(0)
+    for rx in range(max(ox - 1, 0) >> rs, min((ox + s) >> rs, 7) + 1):
+        for ry in range(max(oy - 1, 0) >> rs, min((oy + s) >> rs, 7) + 1):
+            for rz in range(max(oz - 1, 0) >> rs, min((oz + s) >> rs, 7) + 1):
+                best = max(best, np.int64(root_max[(rx << 6) | (ry << 3) | rz]))
+    return best
+
+
+@njit(cache=True)
+def _half_grids(slots, org, lev, N, kind, lab, mcase, gidx, glab, ck, cv, root_max):
     """The 3×3×3 half-step grid labels of each leaf (``int16[m, 27]``, index ``a + 3b + 9c``
-    along x, y, z; MISSING where not cached; corners from the compact labels) and the unique
-    keys of its missing points (first-seen order)."""
+    along x, y, z; MISSING where not cached; corners from the compact labels), the unique keys of
+    its missing points (first-seen order) and, per grid entry, the index of its missing key
+    (``int32[m, 27]``, -1 where the label is known). A half-step point is a corner of leaves one
+    level finer only, so where none was ever placed near the leaf (``root_max``) the cache is not
+    asked: the point is new."""
     m = slots.shape[0]
     grid = np.empty((m, 27), np.int16)
+    where = np.full((m, 27), -1, np.int32)
     cap = 16
     while cap < 2 * 19 * m:
         cap *= 2
     seen = np.full(cap, -1, np.int64)
+    seen_at = np.empty(cap, np.int32)
     mask = cap - 1
     out = np.empty(19 * m, np.int64)
     n = 0
     for k in range(m):
         i = slots[k]
-        h = (np.int64(1) << (N - lev[i])) // 2
+        s = np.int64(1) << (N - lev[i])
+        h = s // 2
+        ox = np.int64(org[i, 0])
+        oy = np.int64(org[i, 1])
+        oz = np.int64(org[i, 2])
+        finer = finest_near(ox, oy, oz, s, N, root_max) > lev[i]
         for c in range(3):
             for b in range(3):
                 for a in range(3):
@@ -309,9 +332,8 @@ def _half_grids(slots, org, lev, N, kind, lab, mcase, gidx, glab, ck, cv):
                         else:
                             grid[k, a + 3 * b + 9 * c] = glab[gidx[i], ci]
                         continue
-                    key = ((np.int64(org[i, 0]) + a * h) << 34) | ((np.int64(org[i, 1]) + b * h) << 17) | (
-                        np.int64(org[i, 2]) + c * h)
-                    v = hash_get(ck, cv, key, np.int16(-32768))
+                    key = ((ox + a * h) << 34) | ((oy + b * h) << 17) | (oz + c * h)
+                    v = hash_get(ck, cv, key, np.int16(-32768)) if finer else np.int16(-32768)
                     grid[k, a + 3 * b + 9 * c] = v
                     if v != -32768:
                         continue
@@ -319,36 +341,27 @@ def _half_grids(slots, org, lev, N, kind, lab, mcase, gidx, glab, ck, cv):
                     j = np.int64((hh >> np.uint64(29)) ^ hh) & mask
                     while True:
                         if seen[j] == key:
+                            where[k, a + 3 * b + 9 * c] = seen_at[j]
                             break
                         if seen[j] == -1:
                             seen[j] = key
+                            seen_at[j] = n
+                            where[k, a + 3 * b + 9 * c] = n
                             out[n] = key
                             n += 1
                             break
                         j = (j + 1) & mask
-    return grid, out[:n]
+    return grid, out[:n], where
 
 
 @njit(cache=True)
-def _fill_grids(grid, slots, org, lev, N, ck, cv):
-    """Fill the MISSING entries of :func:`_half_grids`' grids from the cache (after the new points
-    are classified); returns the number still missing."""
-    bad = 0
-    for k in range(slots.shape[0]):
-        i = slots[k]
-        h = (np.int64(1) << (N - lev[i])) // 2
+def _fill_grids(grid, where, labels):
+    """Fill the MISSING entries of :func:`_half_grids`' grids with the new points' labels."""
+    for k in range(grid.shape[0]):
         for e in range(27):
-            if grid[k, e] != -32768:
-                continue
-            a = e % 3
-            b = (e // 3) % 3
-            c = e // 9
-            key = ((np.int64(org[i, 0]) + a * h) << 34) | ((np.int64(org[i, 1]) + b * h) << 17) | (
-                np.int64(org[i, 2]) + c * h)
-            v = hash_get(ck, cv, key, np.int16(-32768))
-            grid[k, e] = v
-            bad += v == -32768
-    return bad
+            w = where[k, e]
+            if w >= 0:
+                grid[k, e] = labels[w]
 
 
 @njit(cache=True)
@@ -572,14 +585,14 @@ class Forest:
         if not self.alive[slots].all():
             raise ValueError("cannot subdivide a dead slot")
         N = self.max_level
-        grid, keys = _half_grids(slots, self.org, self.lev, N, self.kind, self.lab, self.mcase, self.gidx,
-                                 self.glab, self.cache.keys_arr, self.cache.vals_arr)
+        grid, keys, where = _half_grids(slots, self.org, self.lev, N, self.kind, self.lab, self.mcase, self.gidx,
+                                        self.glab, self.cache.keys_arr, self.cache.vals_arr, self.root_max)
         if len(keys):
             lab = np.asarray(classify_points(lattice.keys_to_points(keys)), np.int16)
             if lab.shape != (len(keys),):
                 raise ValueError("classify_points returned the wrong shape")
             self.cache.put(keys, lab)
-            _fill_grids(grid, slots, self.org, self.lev, N, self.cache.keys_arr, self.cache.vals_arr)
+            _fill_grids(grid, where, np.ascontiguousarray(lab))
         m = slots.size
         h = (self.size_of(slots) // 2)
         org = self.org[slots].astype(np.int64)
