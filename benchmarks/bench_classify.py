@@ -20,10 +20,11 @@ import shutil
 import subprocess
 import sys
 import tempfile
-import time
 from pathlib import Path
 
 import numpy as np
+
+from timing import Stopwatch
 
 C_SOURCE = r"""
 #include <math.h>
@@ -225,9 +226,9 @@ def main(argv=None):
     classify(spec, pts, catalog=cat, threads=1)
 
     def timed(fn):
-        t, c = time.perf_counter(), time.process_time()
-        fn()
-        return time.perf_counter() - t, time.process_time() - c
+        with Stopwatch() as sw:
+            fn()
+        return sw.wall, sw.cpu
 
     names = [("basinviz kernel (numba)", 1), ("basinviz kernel (numba)", 2),
              ("basinviz classify() end-to-end", 1), ("basinviz classify() end-to-end", 2),

@@ -26,6 +26,7 @@ import numpy as np
 from basinviz import codec, systems
 from basinviz.octree.changes import ChangeSet, Model
 from basinviz.octree.refine import Refiner
+from timing import median_time
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -92,15 +93,6 @@ def indexed(tris_fine):
     return uniq, inv.reshape(-1, 3).astype(np.uint32)
 
 
-def _median_time(f, n=7):
-    ts = []
-    for _ in range(n):
-        t0 = time.perf_counter()
-        f()
-        ts.append(time.perf_counter() - t0)
-    return statistics.median(ts)
-
-
 def others(tris, front, back, n_cells, max_level, *, decode_speed=None):
     """Bytes of the final model in other representations; with ``decode_speed`` (a dict) also the
     native (C++) decode throughput of Draco and meshoptimizer, M triangles/s, median of 7."""
@@ -124,7 +116,7 @@ def others(tris, front, back, n_cells, max_level, *, decode_speed=None):
             blob = DracoPy.encode(vf, faces, quantization_bits=q, compression_level=10)
             out[f"Draco {q} bits (lossy, no labels)"] = len(blob)
             if decode_speed is not None:
-                decode_speed[f"Draco {q} bits, native decoder"] = T / _median_time(lambda: DracoPy.decode(blob)) / 1e6
+                decode_speed[f"Draco {q} bits, native decoder"] = T / median_time(lambda: DracoPy.decode(blob)) / 1e6
     except Exception as e:  # noqa: BLE001
         out["Draco"] = f"unavailable: {e}"
     try:
@@ -158,7 +150,7 @@ def others(tris, front, back, n_cells, max_level, *, decode_speed=None):
         out["meshoptimizer + zstd (unsorted, raw int16 labels)"] = len(z.compress(enc0)) + len(z.compress(lab.tobytes()))
         if decode_speed is not None:
             ev, ei = mo.encode_vertex_buffer(dst[:nv], nv, 8), mo.encode_index_buffer(idx, len(idx), nv)
-            decode_speed["meshoptimizer, native decoder (before zstd)"] = T / _median_time(
+            decode_speed["meshoptimizer, native decoder (before zstd)"] = T / median_time(
                 lambda: (mo.decode_vertex_buffer(nv, 8, ev), mo.decode_index_buffer(len(idx), 4, ei))) / 1e6
     except Exception as e:  # noqa: BLE001
         out["meshoptimizer"] = f"unavailable: {e}"
@@ -261,7 +253,7 @@ def main(argv=None):
     snap, snap_st = codec.encode_changes(snap_cs, return_stats=True)
     d = codec.decode(snap)
     assert d.n_triangles == n_final
-    t_snap_dec = _median_time(lambda: codec.decode(snap), n=max(3, a.repeat))
+    t_snap_dec = median_time(lambda: codec.decode(snap), n=max(3, a.repeat))
     stream_total = sum(len(m) for m in stream_msgs) + len(tables_msg) + len(catalog_msg)
     res = {
         "one_change_set_per_pass_B_per_final_tri": pass_bytes / n1,

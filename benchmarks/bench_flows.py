@@ -24,10 +24,11 @@ import statistics
 import subprocess
 import sys
 import tempfile
-import time
 from pathlib import Path
 
 import numpy as np
+
+from timing import Stopwatch
 
 HERE = Path(__file__).resolve()
 SRC = HERE.parents[1] / "src"
@@ -62,15 +63,15 @@ def worker(inp: str, out: str, threads: int) -> None:
         spec = system(name)
         prep = engine.prepare(spec)
         prep.run(prep.empty_catalog(), data[f"{name}_random"][:4], threads=1)  # load / compile the kernel
-        t, c = time.perf_counter(), time.process_time()
-        cat = engine.seeded_catalog(prep, threads=threads)
-        seed = (time.perf_counter() - t, time.process_time() - c)
+        with Stopwatch() as sw:
+            cat = engine.seeded_catalog(prep, threads=threads)
+        seed = (sw.wall, sw.cpu)
         prep.run(cat, data[f"{name}_random"][:64], threads=threads)  # warm-up
         for kind in ("random", "boundary"):
             pts = data[f"{name}_{kind}"]
-            t, c = time.perf_counter(), time.process_time()
-            lab, _, it, _ = prep.run(cat, pts, threads=threads)
-            res[f"{name}_{kind}"] = dict(wall=time.perf_counter() - t, cpu=time.process_time() - c,
+            with Stopwatch() as sw:
+                lab, _, it, _ = prep.run(cat, pts, threads=threads)
+            res[f"{name}_{kind}"] = dict(wall=sw.wall, cpu=sw.cpu,
                                          samples=int(it.sum()), labels=lab.tolist(), catalog=len(cat))
         res[f"{name}_seed"] = dict(wall=seed[0], cpu=seed[1], steps=prep.settings.sample_steps)
     Path(out).write_text(json.dumps(res))

@@ -11,9 +11,10 @@ from __future__ import annotations
 
 import argparse
 import statistics
-import time
 
 import numpy as np
+
+from timing import Stopwatch
 
 
 def volume(n: int) -> np.ndarray:
@@ -117,10 +118,10 @@ def main(argv=None):
                 fn(threads)  # warm-up (thread pools, caches)
                 times, cpu = [], []
                 for _ in range(args.repeats):
-                    t0, c0 = time.perf_counter(), time.process_time()
-                    ntri, tris = fn(threads)
-                    times.append(time.perf_counter() - t0)
-                    cpu.append(time.process_time() - c0)
+                    with Stopwatch() as sw:
+                        ntri, tris = fn(threads)
+                    times.append(sw.wall)
+                    cpu.append(sw.cpu)
                 med = statistics.median(times)
                 once = "yes" if _dups(tris()) == 0 else "no"
                 rows.append((n, threads, name, cells / med / 1e6, cells / statistics.median(cpu) / 1e6, ntri, once))

@@ -13,8 +13,6 @@ from __future__ import annotations
 
 import argparse
 import os
-import statistics
-import time
 
 import numpy as np
 
@@ -23,16 +21,7 @@ from basinviz.octree import Refiner
 from basinviz.octree.boundary import boundary_faces
 from basinviz.octree.surface import mesh_leaves
 from basinviz.systems import system
-
-
-def _median(f, n):
-    f()  # warm-up
-    ts = []
-    for _ in range(n):
-        t0 = time.perf_counter()
-        f()
-        ts.append(time.perf_counter() - t0)
-    return statistics.median(ts)
+from timing import median_time
 
 
 def row(level: int, curvature: float, repeat: int) -> dict:
@@ -46,9 +35,9 @@ def row(level: int, curvature: float, repeat: int) -> dict:
     m = mesh_leaves(sub, cache=f.cache, max_level=N)
     b = boundary_faces(lv, cache=f.cache, max_level=N)
     return {"leaves": len(mixed), "transition": int(m.transition.sum()), "triangles": int(m.triangles.shape[0]),
-            "mesh_leaves": _median(lambda: mesh_leaves(sub, cache=f.cache, max_level=N), repeat),
-            "raw": _median(lambda: triangulate_cells(sub.labels, sub.origin, size), repeat),
-            "caps": _median(lambda: boundary_faces(lv, cache=f.cache, max_level=N), repeat),
+            "mesh_leaves": median_time(lambda: mesh_leaves(sub, cache=f.cache, max_level=N), repeat, warmup=True),
+            "raw": median_time(lambda: triangulate_cells(sub.labels, sub.origin, size), repeat, warmup=True),
+            "caps": median_time(lambda: boundary_faces(lv, cache=f.cache, max_level=N), repeat, warmup=True),
             "cap_tris": int(b.triangles.shape[0])}
 
 

@@ -538,24 +538,25 @@ def test_transition_mismatch_falls_back_to_explicit(sessions):
 def test_cached_samples_must_match_or_the_cell_is_explicit():
     """The dry run of step 1: a cached optional point must be a present sample with the cached
     label; the check leaves the corner cache as it was."""
-    from basinviz.codec.kernels import _tr_cache_ok, _slot3
+    from basinviz.codec.encode_parts import tr_cache_ok
+    from basinviz.codec.kernel_primitives import slot3
 
     ck = np.full(1 << 18, -1, np.int64)
     cv = np.zeros(1 << 18, np.int64)
     o, s = (8, 16, 0), 4  # lattice origin and size; optional sample 8 (g = 1) is o + (2, 0, 0)
     p = (10, 16, 0)
-    slot = _slot3(*p)
+    slot = slot3(*p)
     ck[slot] = (p[0] << 34) | (p[1] << 17) | p[2]
     cv[slot] = 5
     row = np.full(18, -32768, np.int16)
     row[1] = 7  # another sample (g = 3) present, not cached: written during the dry run, then undone
     save = [np.zeros(18, np.int64) for _ in range(3)]
     ck0, cv0 = ck.copy(), cv.copy()
-    assert not _tr_cache_ok(ck, cv, *o, s, row, *save)  # cached but absent
+    assert not tr_cache_ok(ck, cv, *o, s, row, *save)  # cached but absent
     row[0] = 3
-    assert not _tr_cache_ok(ck, cv, *o, s, row, *save)  # cached with another label
+    assert not tr_cache_ok(ck, cv, *o, s, row, *save)  # cached with another label
     row[0] = 5
-    assert _tr_cache_ok(ck, cv, *o, s, row, *save)
+    assert tr_cache_ok(ck, cv, *o, s, row, *save)
     np.testing.assert_array_equal(ck, ck0)
     np.testing.assert_array_equal(cv, cv0)
 

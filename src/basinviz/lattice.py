@@ -18,7 +18,8 @@ LEVEL_SHIFT = 48
 
 
 @njit(cache=True, inline="always")
-def _spread3(v):
+def spread3(v):
+    """The low 16 bits of ``v`` spread to every third bit (one axis of a Morton code)."""
     v = v & 0xFFFF
     v = (v | (v << 16)) & 0x0000FF0000FF
     v = (v | (v << 8)) & 0x00F00F00F00F
@@ -28,7 +29,8 @@ def _spread3(v):
 
 
 @njit(cache=True, inline="always")
-def _compact3(v):
+def compact3(v):
+    """Inverse of :func:`spread3`: every third bit of ``v`` gathered to the low 16 bits."""
     v = v & 0x249249249249
     v = (v | (v >> 2)) & 0x0C30C30C30C3
     v = (v | (v >> 4)) & 0x00F00F00F00F
@@ -37,12 +39,15 @@ def _compact3(v):
     return v
 
 
+_spread3, _compact3 = spread3, compact3  # the old names, still imported by octree/forest.py and octree/refine.py
+
+
 @njit(cache=True)
 def morton_encode(ix, iy, iz):
     """Interleave three ≤16-bit integers (x in bit 0, y bit 1, z bit 2)."""
     out = np.empty(ix.shape[0], np.int64)
     for i in range(ix.shape[0]):
-        out[i] = _spread3(np.int64(ix[i])) | (_spread3(np.int64(iy[i])) << 1) | (_spread3(np.int64(iz[i])) << 2)
+        out[i] = spread3(np.int64(ix[i])) | (spread3(np.int64(iy[i])) << 1) | (spread3(np.int64(iz[i])) << 2)
     return out
 
 
@@ -52,9 +57,9 @@ def morton_decode(code):
     out = np.empty((code.shape[0], 3), np.int64)
     for i in range(code.shape[0]):
         c = np.int64(code[i])
-        out[i, 0] = _compact3(c)
-        out[i, 1] = _compact3(c >> 1)
-        out[i, 2] = _compact3(c >> 2)
+        out[i, 0] = compact3(c)
+        out[i, 1] = compact3(c >> 1)
+        out[i, 2] = compact3(c >> 2)
     return out
 
 

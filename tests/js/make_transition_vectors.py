@@ -39,7 +39,7 @@ from pathlib import Path
 import numpy as np
 
 from basinviz.mesh import tables as T
-from basinviz.octree import transition as tr
+from basinviz.octree import half_grid, transition as tr
 
 MAGIC = b"BVTP"
 VERSION = 1
@@ -50,9 +50,9 @@ DEFAULT_OUT = HERE / "vectors" / "transition_patterns"
 _FACE_CENTRE, _FACE_MIDS = [], []
 for _f in range(6):
     _cs = [int(tr.CORNER_G[c]) for c in T.FACE_CORNERS[_f]]
-    _FACE_MIDS.append([tr._g((tr.GRID[_cs[k]] + tr.GRID[_cs[(k + 1) % 4]]) // 2) for k in range(4)])
-    _FACE_CENTRE.append(tr._g(sum(tr.GRID[c] for c in _cs) // 4))
-_SAMPLE_OF_G = {int(g): i for i, g in enumerate(tr.SAMPLE_G)}
+    _FACE_MIDS.append([half_grid.grid_index((tr.GRID[_cs[k]] + tr.GRID[_cs[(k + 1) % 4]]) // 2) for k in range(4)])
+    _FACE_CENTRE.append(half_grid.grid_index(sum(tr.GRID[c] for c in _cs) // 4))
+_SAMPLE_OF_G = half_grid.SAMPLE_OF_G
 _EDGE_MID_S = sorted({_SAMPLE_OF_G[m] for ms in _FACE_MIDS for m in ms})  # 12 sample indices
 _FACE_S = [_SAMPLE_OF_G[c] for c in _FACE_CENTRE]
 _FACE_MID_S = [[_SAMPLE_OF_G[m] for m in ms] for ms in _FACE_MIDS]

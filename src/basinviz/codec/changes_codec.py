@@ -19,10 +19,14 @@ import numpy as np
 
 from ..lattice import FINE, LEVEL_SHIFT, MAX_LEVEL
 from ..octree.changes import gather_segments
-from .errors import CodecError
+from .cell_hash import cell_hash_kernel
+from .decode_kernel import decode_changes_kernel
+from .encode_kernel import encode_changes_kernel
+from .encode_parts import ACCOUNT, ACCOUNT_DETAIL
+from .errors import ERRORS, CodecError
 from .framing import T_CHANGES, frame, get_varint, put_varint
-from .kernels import (ACCOUNT, ACCOUNT_DETAIL, CACHE_BITS, ERRORS, MISSING, cell_hash_kernel as _cell_hash_kernel,
-                      decode_changes_kernel, encode_changes_kernel, transition_ranks_kernel, transition_verify_kernel)
+from .kernel_primitives import CACHE_BITS, MISSING
+from .transition_kernels import transition_ranks_kernel, transition_verify_kernel
 from .models import MAX_PALETTE, MAX_TRANSITION_TRIS, N_PROBS
 from .tables_codec import Tables, default_tables
 from . import transitions as _tr
@@ -583,7 +587,7 @@ def _cell_digests(cs) -> np.ndarray:
     h = np.zeros((ids.size, 2), np.uint64)
     if ids.size == 0:
         return h
-    _cell_hash_kernel(np.ascontiguousarray(cs.kind, np.uint8), np.ascontiguousarray(cs.labels, np.int16).reshape(-1, 8),
+    cell_hash_kernel(np.ascontiguousarray(cs.kind, np.uint8), np.ascontiguousarray(cs.labels, np.int16).reshape(-1, 8),
                       np.ascontiguousarray(cs.offsets, np.int64),
                       np.ascontiguousarray(cs.triangles, np.int32).reshape(-1, 9),
                       np.ascontiguousarray(cs.front, np.int16), np.ascontiguousarray(cs.back, np.int16), h)

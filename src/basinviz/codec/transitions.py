@@ -12,17 +12,17 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from ..octree import transition as tr
+from ..octree import half_grid as hg
 from ..octree.cache import hash_get, hash_put
 from ..octree.topology_table import TABLE as TABLES, pattern_find  # noqa: F401
 from .errors import CodecError
 from .models import MAX_TRANSITION_TRIS
 
-GRID = np.ascontiguousarray(tr.GRID, np.int64)  # half-step coordinates of g = x + 3y + 9z
-SAMPLE_G = np.ascontiguousarray(tr.SAMPLE_G, np.int64)
-N_SUB = tr.N_SUB  # 60
-GRID_V = tr.GRID_V  # 60
-CENT_V = tr.CENT_V  # 87
+GRID = np.ascontiguousarray(hg.GRID, np.int64)  # half-step coordinates of g = x + 3y + 9z
+SAMPLE_G = np.ascontiguousarray(hg.SAMPLE_G, np.int64)
+N_SUB = hg.N_SUB  # 60
+GRID_V = hg.GRID_V  # 60
+CENT_V = hg.CENT_V  # 87
 
 _ones = (GRID[SAMPLE_G] == 1).sum(axis=1)
 #: sample indices (8…25) in coding order: the 6 face centres, then the 12 edge midpoints (ascending g each)
@@ -51,8 +51,8 @@ def _sublines():
     line = np.zeros(N_SUB, np.int64)
     m = np.zeros(N_SUB, np.int64)
     for u in range(N_SUB):
-        c = GRID[tr.SUB_START[u]]
-        a = int(tr.SUB_AXIS[u])
+        c = GRID[hg.SUB_START[u]]
+        a = int(hg.SUB_AXIS[u])
         if u < 12:
             line[u], m[u] = u, 0
             continue

@@ -45,10 +45,11 @@ from .. import lattice
 from ..labels import OUTSIDE, UNDEFINED
 from ..mesh import tables as T
 from ..mesh.construct import edge_vertex, polygon_segments
-from . import transition as tr
+from . import half_grid as hg
 from .cache import hash_get
 from .surface import label_ranks, leaf_samples
 from .surface_edges import crossing_positions
+from .transition import degenerate_through, polygon_connected
 
 FINE = lattice.FINE
 
@@ -94,9 +95,9 @@ def boundary_patch(leaves, *, face: int, cache, max_level: int, smoothing: float
     labels = np.asarray(leaves.labels)[sel]
     samples = leaf_samples(origin, level, labels, cache=cache, max_level=max_level)
     # only this face's samples: its 4 corners and 4 edge midpoints
-    fc = [int(tr.CORNER_G[c]) for c in T.FACE_CORNERS[face]]
-    fg = fc + [tr._g((tr.GRID[fc[k]] + tr.GRID[fc[(k + 1) % 4]]) // 2) for k in range(4)]
-    cols = np.array([tr._SAMPLE_OF_G[g] for g in fg])
+    fc = [int(hg.CORNER_G[c]) for c in T.FACE_CORNERS[face]]
+    fg = fc + [hg.grid_index((hg.GRID[fc[k]] + hg.GRID[fc[(k + 1) % 4]]) // 2) for k in range(4)]
+    cols = np.array([hg.SAMPLE_OF_G[g] for g in fg])
     fs = samples[:, cols]
     present = fs != cache.MISSING
     lab_or = np.where(present, fs, fs[:, :1])
@@ -120,9 +121,9 @@ def boundary_patch(leaves, *, face: int, cache, max_level: int, smoothing: float
             need = [(m, se) for t, m in zip(tmpl, mixed) for se in t[2]]
             need_leaf = np.array([n[0] for n in need], np.int64)
             need_se = np.array([n[1] for n in need], np.int64)
-            p = origin[need_leaf] + (tr.GRID[tr.SUB_START[need_se]] * size[need_leaf][:, None]) // 2
-            ax = tr.SUB_AXIS[need_se]
-            ln = (tr.SUB_LEN[need_se] * size[need_leaf]) // 2
+            p = origin[need_leaf] + (hg.GRID[hg.SUB_START[need_se]] * size[need_leaf][:, None]) // 2
+            ax = hg.SUB_AXIS[need_se]
+            ln = (hg.SUB_LEN[need_se] * size[need_leaf]) // 2
             pos, _ = crossing_positions(p, ax, ln, cache=cache, max_level=max_level, smoothing=smoothing,
                                         edge_search=edge_search, sampler=sampler)
             cpos = {(int(m), int(se)): pos[i] for i, (m, se) in enumerate(need)}
@@ -162,29 +163,29 @@ def _mixed_template(face: int, present_bits: int, ranks: bytes):
     midpoints here; smoothing / edge search move them afterwards. Each label's region is the same
     polygon-rule region as the interior surface's (§2.2), ear-clipped (ear clipping commutes with
     scaling and translation, so the template gives the same triangles as the leaf itself)."""
-    fc = [int(tr.CORNER_G[c]) for c in T.FACE_CORNERS[face]]
-    fg = fc + [tr._g((tr.GRID[fc[k]] + tr.GRID[fc[(k + 1) % 4]]) // 2) for k in range(4)]
+    fc = [int(hg.CORNER_G[c]) for c in T.FACE_CORNERS[face]]
+    fg = fc + [hg.grid_index((hg.GRID[fc[k]] + hg.GRID[fc[(k + 1) % 4]]) // 2) for k in range(4)]
     rk = np.frombuffer(ranks, np.uint8)
     poly = []
     for k in range(4):
         poly.append(fc[k])
         if present_bits >> (4 + k) & 1:
             poly.append(fg[4 + k])
-    rank_of_g = {g: int(r) for g, r in zip(fg, rk) if r != tr.ABSENT}
+    rank_of_g = {g: int(r) for g, r in zip(fg, rk) if r != hg.ABSENT}
     subs = []
     for k in range(len(poly)):
         a, b = poly[k], poly[(k + 1) % len(poly)]
         if rank_of_g[a] != rank_of_g[b]:
-            subs.append(tr._SUB_OF_PAIR[edge_vertex(a, b)])
+            subs.append(hg.SUB_OF_PAIR[edge_vertex(a, b)])
     half = FINE // 2
 
     def xyz(v):
         if isinstance(v, tuple):
-            se = tr._SUB_OF_PAIR[v]
-            q = tr.GRID[tr.SUB_START[se]] * half
-            q[tr.SUB_AXIS[se]] += tr.SUB_LEN[se] * (half // 2)
+            se = hg.SUB_OF_PAIR[v]
+            q = hg.GRID[hg.SUB_START[se]] * half
+            q[hg.SUB_AXIS[se]] += hg.SUB_LEN[se] * (half // 2)
             return q
-        return tr.GRID[v] * half
+        return hg.GRID[v] * half
 
     tris, rank, vsub = [], [], {}
 
@@ -194,7 +195,7 @@ def _mixed_template(face: int, present_bits: int, ranks: bytes):
             for vi, q in enumerate(tri):
                 hit = [v for v, p in zip(region, pts) if isinstance(v, tuple) and (p == q).all()]
                 if hit:
-                    vsub[(len(tris), vi)] = tr._SUB_OF_PAIR[hit[0]]
+                    vsub[(len(tris), vi)] = hg.SUB_OF_PAIR[hit[0]]
             tris.append(tri)
             rank.append(r)
 
@@ -395,7 +396,7 @@ def _regions(poly, rank_of_g, L):
     n = len(poly)
     labs = [rank_of_g[g] for g in poly]
     ins = [lab == L for lab in labs]
-    segs = polygon_segments(poly, ins, tr.polygon_connected(labs, L))
+    segs = polygon_segments(poly, ins, polygon_connected(labs, L))
     jump = dict(segs)  # leaving crossing -> entering crossing
     seq = []  # boundary sequence with crossings inserted
     for k in range(n):
@@ -422,7 +423,7 @@ def _regions(poly, rank_of_g, L):
             else:
                 region.append(v)  # leaving crossing
                 w = jump[v]
-                g = tr.degenerate_through(v, w)
+                g = degenerate_through(v, w)
                 if g is not None:
                     region.append(g)  # segment along the side through a one-point run
                     chords += [(v, g), (g, w)]

@@ -37,7 +37,7 @@ FORMAT = 1
 SAVE_EVERY = 2048  #: save after this many new patterns (and at exit)
 IDLE_SECONDS = 2.0  #: save once no new pattern has appeared for this long (a session ended)
 MAX_PATTERNS = 2_000_000  #: stop growing the file beyond this
-_SOURCES = ("octree/transition.py", "mesh/construct.py", "mesh/tables.py")
+_SOURCES = ("octree/transition.py", "octree/half_grid.py", "mesh/construct.py", "mesh/tables.py")
 _PKG = Path(__file__).resolve().parent.parent
 #: payload arrays (name, dtype, trailing shape) in file order
 _FIELDS = (("pats", np.uint8, (26,)), ("ntri", np.int32, ()), ("tris", np.int16, (3,)), ("back", np.int16, ()),

@@ -1,7 +1,7 @@
 // basinviz wire-format decoder (docs/FORMAT.md, format version 2). ES module; its only import is
 // ./transition.js (the port of octree.transition.pattern_topology, which rebuilds implied transition cells);
 // runs in browsers and under node >= 20. Bit-exact port of the Python reference decoder
-// (src/basinviz/codec/kernels.py: decode_changes_kernel; tables_codec.py: _dec_kernel).
+// (src/basinviz/codec/decode_kernel.py: decode_changes_kernel, decode_parts.py, kernel_primitives.py; tables_codec.py: _dec_kernel).
 // Speed notes (benchmarks/js/decode_bench.mjs, docs/PERFORMANCE.md "JS decoder"): the hottest loops
 // (cellCorners, impliedCell, decodeCellSet) inline the range coder with its state in locals; keep per-symbol
 // work free of closures, allocations and Math.pow; the caches are memory-bound (8-byte slots, one cache line per
