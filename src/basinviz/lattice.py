@@ -19,7 +19,7 @@ LEVEL_SHIFT = 48
 
 @njit(cache=True, inline="always")
 def spread3(v):
-    """Bits of ``v`` (16) spread to every third bit (one axis of a Morton code)."""
+    """The low 16 bits of ``v`` spread to every third bit (one axis of a Morton code)."""
     v = v & 0xFFFF
     v = (v | (v << 16)) & 0x0000FF0000FF
     v = (v | (v << 8)) & 0x00F00F00F00F
@@ -30,17 +30,13 @@ def spread3(v):
 
 @njit(cache=True, inline="always")
 def compact3(v):
-    """Inverse of :func:`spread3`: every third bit of ``v`` gathered."""
+    """Inverse of :func:`spread3`: every third bit of ``v`` gathered to the low 16 bits."""
     v = v & 0x249249249249
     v = (v | (v >> 2)) & 0x0C30C30C30C3
     v = (v | (v >> 4)) & 0x00F00F00F00F
     v = (v | (v >> 8)) & 0x0000FF0000FF
     v = (v | (v >> 16)) & 0xFFFF
     return v
-
-
-_spread3 = spread3  # older private names (codec kernels until they move)
-_compact3 = compact3
 
 
 @njit(cache=True)
