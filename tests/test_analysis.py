@@ -238,6 +238,34 @@ def test_entropy_of_a_box_split_in_half_is_ln2():
     assert e.boundary_boxes == 1 and e.s_bb == pytest.approx(-(p * np.log(p)).sum())
 
 
+def test_entropy_per_pair_on_the_spheres_and_on_interleaved_slabs():
+    """Per basin pair: the boxes of the a|b boundary are those holding both; the nested sphere's
+    1|2 interface is smooth and meets no third basin (its boxes are the level-3 boxes of the
+    pair's box counts, S_bb(1, 2) < ln 2); balls 2 and 3 never meet; on slabs of period 3 cells
+    every box of the 0|1 boundary holds basin 2 too, so S_bb(0, 1) ≈ ln 3 passes the ln 2 test
+    (a two-basin entropy renormalised to the pair could not exceed ln 2)."""
+    spec = basinviz.system("spheres")
+    leaves = LeafSet.from_refiner(Refiner(spec, max_level=6, curvature=0).run(emit=False))
+    e = basin_entropy(leaves, box_level=3)
+    assert {p.pair for p in e.pairs} == {(a, b) for a in range(4) for b in range(a + 1, 4)}
+    p12 = e.pair(2, 1)
+    lv, cnt = box_counts(leaves, (1, 2))
+    assert p12.boundary_boxes == cnt[list(lv).index(3)] > 0
+    assert 0 < p12.s_bb < math.log(2) and not p12.fractal and p12.s_b < e.s_b
+    assert e.pair(2, 3).boundary_boxes == 0 and e.pair(2, 3).s_bb == 0.0
+    for p in e.pairs:  # every pair's boxes are boundary boxes
+        assert p.boundary_boxes <= e.boundary_boxes and p.s_b <= e.s_b + 1e-12
+    d = e.to_dict()["pairs"]["1,2"]
+    assert d["pair"] == [1, 2] and d["boundary_boxes"] == p12.boundary_boxes
+    slabs = basinviz.system_from_expressions("label = mod(floor(x * 64 + 0.5), 3)", kind="field",
+                                             domain=((0, 0, 0), (1, 1, 1)), name="slabs")
+    s = basin_entropy(LeafSet.from_refiner(Refiner(slabs, max_level=6, curvature=0).run(emit=False)), box_level=3)
+    for p in s.pairs:
+        assert p.boundary_boxes == 8 ** 3 and abs(p.s_bb - math.log(3)) < 0.01 and p.fractal
+    with pytest.raises(ValueError, match="two different labels"):
+        basin_entropy(leaves, box_level=3, pairs=[(1, 1)])
+
+
 def test_wada_voronoi_triple_lines_are_not_wada():
     spec = basinviz.system("voronoi")
     r = Refiner(spec, max_level=6, curvature=0).run(emit=False)
@@ -283,6 +311,8 @@ def test_analyze_report_on_spheres():
     assert "0,1" in d["dimension"]["box counting"]
     assert d["wada"] and all(w["verdict"] != "wada" for w in d["wada"])
     assert not d["entropy"]["fractal_by_ln2"]
+    big = sorted(f["label"] for f in d["fractions"]["basins"])  # the report's pairs: those of the dimensions
+    assert sorted(d["entropy"]["pairs"]) == sorted(f"{a},{b}" for a in big for b in big if a < b)
 
 
 @pytest.mark.slow

@@ -8,7 +8,7 @@ import numpy as np
 
 from .dimension import (Dimension, box_counting_dimension, default_eps, exponent_fit, region_box, uncertain_hits,
                         uncertain_pairs)
-from .entropy import BasinEntropy, basin_entropy
+from .entropy import BasinEntropy, basin_entropy, entropy_level
 from .fractions import Fractions, basin_fractions
 from .leafset import LeafSet
 from .wada import wada_test
@@ -17,7 +17,7 @@ from .wada import wada_test
 @dataclass(frozen=True)
 class AnalysisReport:
     """Fractions, boundary dimensions (overall and per basin pair, both estimators), basin
-    entropy and the Wada triples of one model; ``notes`` name measures that could not be made.
+    entropy (overall and per basin pair) and the Wada triples of one model; ``notes`` name measures that could not be made.
     ``region``: the box (domain coordinates, rounded to whole boxes) the dimensions were
     measured in, or None for the whole domain."""
 
@@ -72,7 +72,7 @@ def analyze(refiner, *, samples: int = 20000, pairs: int = 20000, seed: int = 0,
     its edge); fractions, entropy and Wada stay over the whole domain."""
     leaves = LeafSet.from_refiner(refiner)
     box = None if region is None else region_bounds(leaves, region, min_level)
-    ent = basin_entropy(leaves, box_level=box_level)  # first: bad options fail before any classification
+    box_level = entropy_level(leaves, box_level)  # first: bad options fail before any classification
     spec = refiner.spec
     cat = refiner.catalog
     notes = []
@@ -91,6 +91,7 @@ def analyze(refiner, *, samples: int = 20000, pairs: int = 20000, seed: int = 0,
             except ValueError as e:
                 if pair is None:
                     notes.append(f"{name}: {e}")
+    ent = basin_entropy(leaves, box_level=box_level, pairs=combinations(big, 2))
     wada = wada_test(leaves, labels=big) if len(big) >= 3 else ()
     attractors = tuple({"id": a.id, "kind": a.kind, "period": a.period, "point": a.points[0].tolist(),
                         "color": a.color} for a in (cat.attractors if cat is not None else ()))
