@@ -19,6 +19,8 @@ def test_analyze_json_has_every_estimator_with_an_interval(capsys):
     assert d["dimension_agree"] is True
     assert {b["label"] for b in d["fractions"]["basins"]} == {0, 1}
     assert d["entropy"]["S_bb"] < d["entropy"]["ln2"] and d["entropy"]["box_level"] == 3
+    (pair,) = d["entropy"]["pairs"].values()  # two basins: their pair's boxes are every boundary box
+    assert pair["pair"] == [0, 1] and pair["boundary_boxes"] == d["entropy"]["boundary_boxes"]
     assert main(["analyze", "torus", "--level", "6", "--samples", "500", "--pairs", "20000", "--json",
                  "--box-level", "4"]) == 0
     e = json.loads(capsys.readouterr().out)["entropy"]
@@ -34,6 +36,7 @@ def test_analyze_a_bvz_file_prints_tables(tmp_path, capsys):
     assert main(["analyze", str(f), "--samples", "2000", "--pairs", "20000"]) == 0
     out = capsys.readouterr().out
     assert "basin fractions" in out and "boundary dimension" in out and "basin entropy" in out
+    assert "entropy per pair" in out and "0–1" in out
 
 
 def test_analyze_errors_are_one_line(tmp_path, capsys):

@@ -73,9 +73,15 @@ def region_box(leaves: LeafSet, region, level: int) -> tuple[np.ndarray, np.ndar
     """Lattice corners ``(lo, hi)`` (int64[3] each) of ``region`` (:func:`check_region`) rounded
     inward to whole boxes of ``level``, so that every box of that level or finer lies wholly
     inside or wholly outside it."""
-    r0, r1 = check_region(leaves.domain, region)
-    lo_d, hi_d = (np.asarray(v, np.float64) for v in leaves.domain)
-    N = leaves.max_level
+    return region_lattice(leaves.domain, leaves.max_level, region, level)
+
+
+def region_lattice(domain, max_level: int, region, level: int) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`region_box` on the lattice ``[0, 2^max_level]³`` over ``domain``: usable before
+    any model exists (a front end checks a region before refining)."""
+    r0, r1 = check_region(domain, region)
+    lo_d, hi_d = (np.asarray(v, np.float64) for v in domain)
+    N = int(max_level)
     step = np.int64(1) << (N - int(level))
     t0, t1 = ((r - lo_d) / (hi_d - lo_d) * float(1 << N) / step for r in (r0, r1))
     a = np.ceil(t0 - 1e-9).astype(np.int64) * step

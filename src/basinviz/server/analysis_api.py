@@ -1,5 +1,5 @@
 """REST routes of the web client's Analysis panel (docs/ANALYSIS.md): one model's measures
-(``POST /api/analysis``) and a parameter sweep (``POST /api/sweep``), computed in the app's
+(``POST /api/analysis``; ``region``, ``min_level``, ``box_level`` as in ``analyze``) and a parameter sweep (``POST /api/sweep``), computed in the app's
 thread pool, their classifications on the app's Dask executor when it has one (``serve
 --scheduler``); bad input → 400 with the problem named."""
 from __future__ import annotations
@@ -18,11 +18,32 @@ MAX_HIGHLIGHT = 20000  # general-cell centres sent for the 3D highlight
 
 
 class AnalysisRequest(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
     start: Start
     level: int = Field(6, ge=4, le=7)
     samples: int = Field(20000, ge=100, le=200000)
     pairs: int = Field(20000, ge=1000, le=200000)
+    region: tuple[tuple[float, float, float], tuple[float, float, float]] | None = None
+    min_level: int = Field(3, ge=1, le=4)
+    box_level: int | None = Field(None, ge=3, le=7)
+
+
+def check_options(req: AnalysisRequest, spec) -> None:
+    """The options that depend on the model's level and the system's domain, checked before any
+    refinement (a bad region costs nothing): 400 naming the problem."""
+    from ..analysis.dimension import region_lattice
+
+    if "min_level" in req.model_fields_set and req.min_level > req.level - 3:  # the default: a note if too few
+        raise HTTPException(400, f"min_level {req.min_level}: box counting needs at least 4 levels from it to the "
+                                 f"model's level {req.level}; use at most {req.level - 3}")
+    if req.box_level is not None and req.box_level > req.level:
+        raise HTTPException(400, f"box_level {req.box_level}: the entropy boxes cannot be finer than the model's "
+                                 f"level {req.level}")
+    if req.region is not None:
+        try:
+            region_lattice(spec.domain, req.level, req.region, req.min_level)
+        except ValueError as e:
+            raise HTTPException(400, str(e)) from None
 
 
 class SweepRequest(BaseModel):
@@ -63,6 +84,7 @@ def add_analysis_routes(app, *, pool, store, executor=None) -> None:
     @app.post("/api/analysis")
     async def analysis(req: AnalysisRequest):
         spec = _spec(req.start)
+        check_options(req, spec)
 
         def run():
             from ..analysis import analyze
@@ -70,7 +92,8 @@ def add_analysis_routes(app, *, pool, store, executor=None) -> None:
 
             e = ex()
             r = Refiner(spec, max_level=req.level, curvature=0.0, executor=e).run(emit=False)
-            d = analyze(r, samples=req.samples, pairs=req.pairs, executor=e).to_dict()
+            d = analyze(r, samples=req.samples, pairs=req.pairs, region=req.region, min_level=req.min_level,
+                        box_level=req.box_level, executor=e).to_dict()
             d["general_cells"] = general_cells(r)
             return d
         try:

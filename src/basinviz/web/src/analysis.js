@@ -1,5 +1,6 @@
 // The Analysis panel (docs/ANALYSIS.md): one model's measures from POST /api/analysis — basin fractions with
-// their Monte-Carlo error bars, boundary dimension per estimator and pair, basin entropy, Wada verdicts, and a
+// their Monte-Carlo error bars, boundary dimension per estimator and pair (over the domain or a region, checked
+// here and by the server), basin entropy overall and per pair, Wada verdicts, and a
 // toggle highlighting the general cells (three or more basins meet) in the 3D view — and a sweep view
 // (POST /api/sweep): fractions against a parameter, a click on a value loads its model, Play steps through them.
 import { $ } from './util.js';
@@ -26,11 +27,44 @@ async function post(url, body) {
   return d;
 }
 
+function regionError(message, fields) { return Object.assign(new Error(message), { fields }); }
+
+/** A region corner typed as "x, y, z" (commas and/or spaces) → three finite numbers, or an Error naming the
+ * problem (its `fields`: the corner fields at fault, 'lo' / 'hi'). */
+export function parseCorner(text, which) {
+  const parts = String(text).trim().split(/[\s,;]+/).filter(t => t !== '');
+  const v = parts.map(Number);
+  if (parts.length !== 3 || v.some(x => !Number.isFinite(x))) {
+    return regionError(`region: the ${which} corner needs three numbers x, y, z (got "${String(text).trim()}")`,
+      [which === 'lower' ? 'lo' : 'hi']);
+  }
+  return v;
+}
+
+/** The region of the two corner fields: [[x0, y0, z0], [x1, y1, z1]], or an Error naming the problem (a lower
+ * corner not below the upper one on some axis, a corner outside `domain` when given). */
+export function parseRegion(loText, hiText, domain = null, names = ['x', 'y', 'z']) {
+  const lo = parseCorner(loText, 'lower'), hi = parseCorner(hiText, 'upper');
+  if (lo instanceof Error) return lo;
+  if (hi instanceof Error) return hi;
+  for (let a = 0; a < 3; a++) {
+    if (!(lo[a] < hi[a])) {
+      return regionError(`region: the lower corner must be below the upper one on ${names[a]} (${lo[a]} ≥ ${hi[a]})`, ['lo', 'hi']);
+    }
+    if (domain && (lo[a] < domain[0][a] || hi[a] > domain[1][a])) {
+      return regionError(`region: ${names[a]} from ${lo[a]} to ${hi[a]} is not inside the domain ` +
+        `[${domain[0][a]}, ${domain[1][a]}]`, [lo[a] < domain[0][a] ? 'lo' : 'hi']);
+    }
+  }
+  return [lo, hi];
+}
+
 export class AnalysisPanel {
   /** `currentStart()` → the last start message (system, params, domain) or null; `colorOf(label)`;
    * `loadValue(param, value)` restarts the session at a parameter value. */
-  constructor({ scene, currentStart, colorOf, nameOf, loadValue, paramNames }) {
-    Object.assign(this, { scene, currentStart, colorOf, nameOf, loadValue, paramNames });
+  constructor({ scene, currentStart, colorOf, nameOf, loadValue, paramNames, currentDomain = () => null,
+    variableNames = () => ['x', 'y', 'z'] }) {
+    Object.assign(this, { scene, currentStart, colorOf, nameOf, loadValue, paramNames, currentDomain, variableNames });
     this.report = null;
     this.sweep = null;
     this.playTimer = null;
@@ -38,6 +72,36 @@ export class AnalysisPanel {
     $('#anHighlight').addEventListener('change', () => this.applyHighlight(JSON.stringify(this.currentStart()) === this.reportStart));
     $('#btnSweep').addEventListener('click', () => this.runSweep());
     $('#btnPlay').addEventListener('click', () => this.togglePlay());
+    $('#anRegionOn').addEventListener('change', () => this.toggleRegion());
+    for (const id of ['#anRegionLo', '#anRegionHi']) $(id).addEventListener('input', () => $(id).classList.remove('bad'));
+  }
+
+  /** Show the region's corner fields; empty ones start as the current domain's corners. */
+  toggleRegion() {
+    const on = $('#anRegionOn').checked;
+    $('#anRegionRow').hidden = !on;
+    const d = this.currentDomain();
+    if (on && d) {
+      if (!$('#anRegionLo').value.trim()) $('#anRegionLo').value = d[0].join(', ');
+      if (!$('#anRegionHi').value.trim()) $('#anRegionHi').value = d[1].join(', ');
+    }
+  }
+
+  /** The request's options (level, min_level, box_level, region), or an Error naming the bad field. */
+  options() {
+    const body = { level: +$('#anLevel').value };
+    if ($('#anMinLevel').value !== '') body.min_level = +$('#anMinLevel').value;
+    if ($('#anBoxLevel').value !== '') body.box_level = +$('#anBoxLevel').value;
+    for (const id of ['#anRegionLo', '#anRegionHi']) $(id).classList.remove('bad');
+    if ($('#anRegionOn').checked) {
+      const r = parseRegion($('#anRegionLo').value, $('#anRegionHi').value, this.currentDomain(), this.variableNames());
+      if (r instanceof Error) {
+        for (const f of r.fields) $(f === 'lo' ? '#anRegionLo' : '#anRegionHi').classList.add('bad');
+        return r;
+      }
+      body.region = r;
+    }
+    return body;
   }
 
   /** Refill the sweep parameter list (aliases first) for the current system. */
@@ -73,10 +137,12 @@ export class AnalysisPanel {
   async analyze() {
     const start = this.currentStart();
     if (!start) { this.status('start a system first', true); return; }
+    const opts = this.options();
+    if (opts instanceof Error) { this.status(opts.message, true); return; }  // the last report stays shown
     this.status('analysing …');
     $('#btnAnalyze').disabled = true;
     try {
-      this.report = await post('/api/analysis', { start, level: +$('#anLevel').value });
+      this.report = await post('/api/analysis', { start, ...opts });
       this.reportStart = JSON.stringify(start);
       this.render();
       this.status(`${this.report.system}, octree level ${this.report.max_level}` +
@@ -104,9 +170,23 @@ export class AnalysisPanel {
       }
       tb.appendChild(tr);
     }
+    $('#anRegionInfo').textContent = d.region ?
+      `in ${d.region.map(c => `(${c.map(v => +v.toPrecision(4)).join(', ')})`).join(' – ')}` : '';
     const e = d.entropy;
-    $('#anEntropy').textContent = `S_b = ${fmt(e.S_b)} ± ${fmt(e.S_b_err)}, S_bb = ${fmt(e.S_bb)} ± ${fmt(e.S_bb_err)} ` +
-      (e.fractal_by_ln2 ? '> ln 2: fractal boundary' : '≤ ln 2: test not passed');
+    $('#anEntropy').textContent = `boxes of level ${e.box_level}: S_b = ${fmt(e.S_b)} ± ${fmt(e.S_b_err)}, ` +
+      `S_bb = ${fmt(e.S_bb)} ± ${fmt(e.S_bb_err)} ` + (e.fractal_by_ln2 ? '> ln 2: fractal boundary' : '≤ ln 2: test not passed');
+    const eb = $('#anEntPairs tbody');
+    eb.innerHTML = '';
+    for (const [key, p] of Object.entries(e.pairs || {})) {
+      const tr = document.createElement('tr');
+      tr.dataset.pair = key;
+      tr.dataset.fractal = String(p.fractal_by_ln2);
+      const test = !p.boundary_boxes ? '–' : p.fractal_by_ln2 ? '> ln 2: fractal' : 'not passed';
+      for (const t of [key.replace(',', '–'), String(p.boundary_boxes), `${fmt(p.S_bb)} ± ${fmt(p.S_bb_err)}`, test]) {
+        const td = document.createElement('td'); td.textContent = t; tr.appendChild(td);
+      }
+      eb.appendChild(tr);
+    }
     const wl = $('#anWada');
     wl.innerHTML = '';
     if (!d.wada.length) wl.textContent = 'fewer than three basins';

@@ -42,6 +42,9 @@ let lastStart = null;  // the last start message (what the Analysis panel analys
 const analysis = new AnalysisPanel({
   scene,
   currentStart: () => lastStart,
+  currentDomain: () => (lastStart && (lastStart.domain || (lastStart.custom && lastStart.custom.domain))) ||
+    (systems.spec && systems.mode !== 'custom' ? systems.spec.domain : null),
+  variableNames: () => systems.variableNames(),
   colorOf: (label) => legend.color(label),
   nameOf: (label) => ({ '-1': 'diverged', '-2': 'unresolved' }[String(label)] || `basin ${label}`),
   loadValue: (param, value) => {
