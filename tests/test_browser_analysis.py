@@ -46,6 +46,17 @@ def test_analysis_panel_reports_measures_and_highlights_general_cells(page, serv
     d_box = float(row[1].split()[0])
     assert 1.5 < d_box < 2.6
     assert "S_bb" in page.inner_text("#anEntropy")
+    # boundary basin entropy per pair: a row per pair of the five basins, S_bb with its error, the ln 2 test
+    ent = page.evaluate("""[...document.querySelectorAll('#anEntPairs tbody tr')].map(tr => ({pair: tr.dataset.pair,
+        cells: [...tr.querySelectorAll('td')].map(td => td.textContent), fractal: tr.dataset.fractal}))""")
+    assert sorted(r["pair"] for r in ent) == sorted(f"{a},{b}" for a in (-1, 0, 1, 2, 3) for b in (-1, 0, 1, 2, 3)
+                                                   if a < b)
+    boxes = {r["pair"]: int(r["cells"][1]) for r in ent}
+    assert all(v > 0 for v in boxes.values())  # every pair of Game3D's basins meets somewhere
+    assert all("±" in r["cells"][2] and r["cells"][3] in ("> ln 2: fractal", "not passed") for r in ent)
+    whole = float(page.inner_text("#anEntropy").split("S_bb = ")[1].split()[0])
+    s_bb = {r["pair"]: float(r["cells"][2].split()[0]) for r in ent}
+    assert max(s_bb.values()) >= whole  # the pairs' boxes are the boundary boxes split by pair
     verdicts = page.evaluate("[...document.querySelectorAll('#anWada li')].map(li => li.dataset.verdict)")
     assert len(verdicts) == 10 and set(verdicts) <= {"wada", "partial", "not wada"}
     # the highlight draws the general cells on top of the surfaces
@@ -95,3 +106,52 @@ def test_sweep_bad_input_names_the_problem(page, server):
     page.click("#btnSweep")
     page.wait_for_function("document.querySelector('#anStatus').textContent.includes('failed')", timeout=60_000)
     assert "outside its range" in page.inner_text("#anStatus")
+
+
+def _dims_row(page):
+    return page.locator('#anDims tr[data-pair="all"] td').all_inner_texts()
+
+
+def test_analysis_region_control_and_its_errors(page, server, tmp_path):
+    """Box counting in a region from the panel: the corners start as the domain's, the report gives the region
+    rounded to whole boxes and fewer boxes than the whole domain; bad corners are named (on the page, or by the
+    server for a region with no whole box) and the last report stays shown."""
+    open_done(page, server, system="torus")
+    page.select_option("#anLevel", "6")
+    page.click("#btnAnalyze")
+    page.wait_for_selector("#anResult:not([hidden])", timeout=240_000)
+    assert page.inner_text("#anRegionInfo") == ""
+    whole = _dims_row(page)
+    assert page.locator("#anRegionRow").is_hidden()
+    page.check("#anRegionOn")
+    assert page.input_value("#anRegionLo") == "-1, -1, -1" and page.input_value("#anRegionHi") == "1, 1, 1"
+    page.fill("#anRegionLo", "0.1 -0.3 0")
+    page.fill("#anRegionHi", "0.9, 1, 0.26")
+    page.select_option("#anMinLevel", "3")
+    page.select_option("#anBoxLevel", "4")
+    page.click("#btnAnalyze")
+    page.wait_for_function("document.querySelector('#anRegionInfo').textContent !== ''", timeout=240_000)
+    assert page.inner_text("#anRegionInfo") == "in (0.25, -0.25, 0) – (0.75, 1, 0.25)"  # whole level-3 boxes
+    assert page.inner_text("#anEntropy").startswith("boxes of level 4:")
+    region = _dims_row(page)
+    assert region[0] == "all" and all("[" in c for c in region[1:]) and region != whole
+
+    def fails(lo, hi, message, bad):
+        page.fill("#anRegionLo", lo)
+        page.fill("#anRegionHi", hi)
+        page.click("#btnAnalyze")
+        page.wait_for_function("document.querySelector('#anStatus').classList.contains('err')", timeout=120_000)
+        assert message in page.inner_text("#anStatus"), page.inner_text("#anStatus")
+        assert page.evaluate("['#anRegionLo', '#anRegionHi'].filter(id => document.querySelector(id)"
+                             ".classList.contains('bad'))") == bad
+        assert _dims_row(page) == region and not page.locator("#anResult").is_hidden()  # nothing lost
+
+    page.locator("#analysisPanel").screenshot(path=str(tmp_path / "region.png"))
+    fails("0, 0", "1, 1, 1", "the lower corner needs three numbers", ["#anRegionLo"])
+    fails("0, 0, 0", "1, 1, nope", "the upper corner needs three numbers", ["#anRegionHi"])
+    fails("0, 0, 0", "1, -1, 1", "lower corner must be below the upper one on y", ["#anRegionLo", "#anRegionHi"])
+    fails("0, 0, 0", "2, 1, 1", "x from 0 to 2 is not inside the domain [-1, 1]", ["#anRegionHi"])
+    # the page cannot know the rounding: the server names it (before refining)
+    fails("0, 0, 0", "0.2, 0.2, 0.2", "no whole box of level 3", [])
+    page.select_option("#anMinLevel", "4")
+    fails("0, 0, 0", "1, 1, 1", "min_level 4: box counting needs at least 4 levels", [])

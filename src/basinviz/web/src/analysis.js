@@ -18,6 +18,8 @@ function svgEl(tag, attrs, parent) {
 }
 
 function fmt(v, d = 3) { return Number(v).toFixed(d); }
+/** A pair key "a,b" of the report as shown: "−1 | 0" (a real minus, a bar between: "-1–0" reads as a range). */
+const pairName = (key) => key === 'all' ? 'all' : key.split(',').map(v => v.replace('-', '−')).join(' | ');
 
 async function post(url, body) {
   const r = await fetch(url + location.search, { method: 'POST', headers: { 'content-type': 'application/json' },
@@ -165,7 +167,7 @@ export class AnalysisPanel {
       const tr = document.createElement('tr');
       tr.dataset.pair = key;
       const cell = (e) => e ? `${fmt(e.value, 2)} [${fmt(e.interval[0], 2)}, ${fmt(e.interval[1], 2)}]` : '–';
-      for (const t of [key === 'all' ? 'all' : key.replace(',', '–'), cell(box[key]), cell(unc[key])]) {
+      for (const t of [pairName(key), cell(box[key]), cell(unc[key])]) {
         const td = document.createElement('td'); td.textContent = t; tr.appendChild(td);
       }
       tb.appendChild(tr);
@@ -182,7 +184,7 @@ export class AnalysisPanel {
       tr.dataset.pair = key;
       tr.dataset.fractal = String(p.fractal_by_ln2);
       const test = !p.boundary_boxes ? '–' : p.fractal_by_ln2 ? '> ln 2: fractal' : 'not passed';
-      for (const t of [key.replace(',', '–'), String(p.boundary_boxes), `${fmt(p.S_bb)} ± ${fmt(p.S_bb_err)}`, test]) {
+      for (const t of [pairName(key), String(p.boundary_boxes), `${fmt(p.S_bb)} ± ${fmt(p.S_bb_err)}`, test]) {
         const td = document.createElement('td'); td.textContent = t; tr.appendChild(td);
       }
       eb.appendChild(tr);
