@@ -131,11 +131,18 @@ def test_sweep_cli_and_server_route_use_the_scheduler(dask_cluster, tmp_path, ca
 def test_game3d_acceptance_sweep_keeps_ids_consistent(tmp_path):
     """The issue's sweep: Game3D, mu in [1.8, 2.1], 31 values, level 6. The set of attractors changes
     twice — the three off-diagonal points appear between 1.91 and 1.92, the Nash point (id 0)
-    vanishes between 2.00 and 2.01 (docs/ANALYSIS.md) — and no id is reassigned or comes back."""
+    vanishes between 2.00 and 2.01 (docs/ANALYSIS.md) — and no id is reassigned or comes back.
+    The issue's bound: it completes within 10 minutes on this machine (no store: every value computed)."""
+    import time
+
     from basinviz.analysis.sweep import parse_range
 
     _, values = parse_range("mu=1.8:2.1:31")
+    t0 = time.monotonic()
     sw = sweep(basinviz.system("game3d"), "mu", values, level=6)
+    elapsed = time.monotonic() - t0
+    assert elapsed < 600.0, f"the sweep took {elapsed:.0f} s (the issue's bound: 10 minutes)"
+    assert not any(p.cached for p in sw.points)  # the time is that of 31 computed values
     ch = sw.changes()
     assert [(round(v, 2), b, g, r) for v, b, g, r in ch] == [(1.92, (1, 2, 3), (), ()), (2.01, (), (0,), ())]
     for p in sw.points:
