@@ -140,6 +140,43 @@ def test_exponent_fit_drops_the_largest_eps_where_f_bends():
         exponent_fit(eps, np.array([9, 7, 4, 3, 2, 1, 0, 0]), n)
 
 
+@pytest.mark.parametrize("name", ["torus", "sierpinski"])
+@pytest.mark.parametrize("seed", range(5))
+def test_uncertainty_interval_holds_the_exact_dimension(name, seed):
+    """The first five seeds at 100 000 pairs: the interval holds D = 2 (torus) and 1 + log2 3
+    (sierpinski). Before the f ≤ 5 % scaling range the sierpinski intervals (2^-6 … 2^-13) missed
+    2.585 at four of them (D = 2.596 … 2.609, 0.008–0.02 above)."""
+    spec = basinviz.system(name)
+    want = 2.0 if name == "torus" else 1 + LOG2_3
+    d = uncertainty_dimension(spec, pairs=100000, seed=seed)
+    assert d.lo <= want <= d.hi, (d.value, d.lo, d.hi, d.scales)
+    assert d.hi - d.lo < (0.2 if name == "torus" else 0.05)
+
+
+def test_exponent_fit_scaling_range_covers_the_sierpinski_dimension():
+    """Binomial draws from the sierpinski set's f(ε) = C ε^α (1 − ε^0.585) (α = 2 − log2 3; the
+    (2/3)^k of the dividing lines; it fits 3 M exact pairs per ε to 0.3 %) at ε = 2^-6 … 2^-19,
+    100 000 pairs: with the f ≤ 5 % scaling range the 95 % interval holds 1 + log2 3 in at least
+    90 % of 200 runs; fitting every ε (f_max = 1, the old range) it does in under half — the drift
+    of the local slope (D = 2.63 at 2^-6) is below what the finite-size test can see."""
+    eps = np.exp2(-np.arange(6.0, 20.0))
+    alpha = 2.0 - LOG2_3
+    f = 1.3876 * eps ** alpha * (1.0 - eps ** math.log2(1.5))
+    rng = np.random.default_rng(4)
+    n, runs = 100000, 200
+    draws = rng.binomial(n, f, size=(runs, eps.size))
+    want = 1 + LOG2_3
+
+    def covered(**kw):
+        ds = [exponent_fit(eps, h, n, **kw) for h in draws]
+        return np.mean([d.lo <= want <= d.hi for d in ds]), ds
+
+    ok, ds = covered()
+    assert ok >= 0.90 and all(max(d.counts) <= 0.05 for d in ds)
+    old, _ = covered(f_max=1.0)
+    assert old < 0.5
+
+
 def test_box_counting_in_a_region_equals_a_model_of_that_region(torus):
     """Counting only inside the octant [0, 1]³ of a level-7 model gives, level for level, the counts
     of a level-6 model refined over the octant alone (the same lattice); rounding and bad regions."""
@@ -196,7 +233,9 @@ def test_sierpinski_dimension_both_estimators(sierpinski):
     box = box_counting_dimension(LeafSet.from_refiner(r))
     unc = uncertainty_dimension(spec, pairs=100000, seed=1, catalog=r.catalog)
     assert abs(box.value - want) < 0.05 and abs(unc.value - want) < 0.05
+    assert box.lo <= want <= box.hi and unc.lo <= want <= unc.hi  # both intervals hold the exact value
     assert box.agrees(unc)
+    assert max(unc.counts) <= 0.05 and min(unc.scales) < default_eps().min()  # its scaling range: finer ε added
     smooth = box_counting_dimension(LeafSet.from_refiner(r), pair=(0, 1))
     assert smooth.value == box.value  # two basins: the pair is the whole boundary
 
@@ -239,9 +278,9 @@ def test_entropy_of_a_box_split_in_half_is_ln2():
 
 
 def test_entropy_per_pair_on_the_spheres_and_on_interleaved_slabs():
-    """Per basin pair: the boxes of the a|b boundary are those holding both; the nested sphere's
-    1|2 interface is smooth and meets no third basin (its boxes are the level-3 boxes of the
-    pair's box counts, S_bb(1, 2) < ln 2); balls 2 and 3 never meet; on slabs of period 3 cells
+    """Per basin pair: the boxes of the a|b boundary are those holding a leaf with both labels, the
+    boxes of the pair's box counts; the nested sphere's 1|2 interface is smooth and meets no third
+    basin (S_bb(1, 2) < ln 2); 0 and 2, 2 and 3 never meet; on slabs of period 3 cells
     every box of the 0|1 boundary holds basin 2 too, so S_bb(0, 1) ≈ ln 3 passes the ln 2 test
     (a two-basin entropy renormalised to the pair could not exceed ln 2)."""
     spec = basinviz.system("spheres")
@@ -249,10 +288,13 @@ def test_entropy_per_pair_on_the_spheres_and_on_interleaved_slabs():
     e = basin_entropy(leaves, box_level=3)
     assert {p.pair for p in e.pairs} == {(a, b) for a in range(4) for b in range(a + 1, 4)}
     p12 = e.pair(2, 1)
-    lv, cnt = box_counts(leaves, (1, 2))
-    assert p12.boundary_boxes == cnt[list(lv).index(3)] > 0
+    assert p12.pair == (1, 2) and p12.boundary_boxes > 0
     assert 0 < p12.s_bb < math.log(2) and not p12.fractal and p12.s_b < e.s_b
-    assert e.pair(2, 3).boundary_boxes == 0 and e.pair(2, 3).s_bb == 0.0
+    for a, b in ((0, 2), (2, 3)):  # never touch (a level-3 box may hold 0, 1 and 2: not a 0|2 boundary)
+        assert e.pair(a, b).boundary_boxes == 0 and e.pair(a, b).s_bb == 0.0
+    for p in e.pairs:  # the boxes box counting counts at level 3
+        lv, cnt = box_counts(leaves, p.pair)
+        assert p.boundary_boxes == (cnt[list(lv).index(3)] if len(lv) else 0)
     for p in e.pairs:  # every pair's boxes are boundary boxes
         assert p.boundary_boxes <= e.boundary_boxes and p.s_b <= e.s_b + 1e-12
     d = e.to_dict()["pairs"]["1,2"]
@@ -333,3 +375,37 @@ def test_game3d_and_newton3d_every_measure_with_intervals_and_agreeing_dimension
         assert any(w.verdict == "wada" for w in rep.wada)
     else:  # Game3D at the defaults: no triple is Wada
         assert all(w.verdict != "wada" for w in rep.wada)
+
+
+def test_fraction_flags_by_chance_alone():
+    """The chance that some exact octree fraction is flagged: 1 − 0.95^k for k basins."""
+    labels = np.repeat([0, 1, 2, 3, 4], 200)
+    fr = fractions_from_labels({k: 0.2 for k in range(5)}, labels)
+    assert fr.chance_flag == pytest.approx(1 - 0.95 ** 5) and fr.to_dict()["chance_flag"] == fr.chance_flag
+
+
+def test_game3d_level6_basin_flag_is_sampling_noise_not_a_lattice_bias():
+    """At level 6 basin 1 (an off-diagonal fixed point) is flagged with 20 000 Monte-Carlo points. Not
+    a bias of the corner-shared leaf volumes: the three off-diagonal basins, images of one another
+    under the cyclic permutation of (q1, q2, q3) — which maps the cubic domain and its lattice onto
+    themselves — have one octree fraction; levels 6 and 7 agree to 3e-4; 200 000 points (intervals
+    3× narrower) hold every octree fraction, and the three basins' 20 000-point counts are
+    consistent with one fraction (chi-square)."""
+    from scipy.stats import chi2
+
+    spec = basinviz.system("game3d")
+    r6 = Refiner(spec, max_level=6, curvature=0).run(emit=False)
+    v6 = LeafSet.from_refiner(r6).volumes
+    v7 = LeafSet.from_refiner(Refiner(spec, max_level=7, curvature=0).run(emit=False)).volumes
+    off = [a.id for a in r6.catalog.attractors if abs(a.points[0][0] - a.points[0][1]) > 0.1
+           or abs(a.points[0][1] - a.points[0][2]) > 0.1]
+    assert len(off) == 3
+    assert max(v6[k] for k in off) - min(v6[k] for k in off) < 1e-12
+    assert all(abs(v6[k] - v7[k]) < 3e-4 for k in v6)
+    small = basin_fractions(spec, v6, samples=20000, seed=0, catalog=r6.catalog)
+    assert small.flagged()  # the flag of the report (seed 0)
+    hits = np.array([small.get(k).hits for k in off])
+    expect = v6[off[0]] * small.samples
+    assert chi2.sf(float((((hits - expect) ** 2) / expect).sum()), 3) > 0.01
+    big = basin_fractions(spec, v6, samples=200000, seed=0, catalog=r6.catalog)
+    assert big.flagged() == ()

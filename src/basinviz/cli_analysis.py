@@ -50,6 +50,10 @@ def print_report(rep, console) -> None:
         t.add_row(names.get(b.label, str(b.label)), f"{b.octree:.4f}", _fmt(b.mc, b.lo, b.hi),
                   "yes" if b.inside else "[bold red]NO[/]")
     console.print(t)
+    if rep.fractions.flagged():
+        console.print(f"flagged: {', '.join(map(str, rep.fractions.flagged()))} — with {len(rep.fractions.basins)} "
+                      f"basins at 95 % each, some basin is flagged by chance alone with probability "
+                      f"{rep.fractions.chance_flag:.0%} (a real bias persists with more --samples)")
     where = "" if rep.region is None else (" in the region " + " – ".join(
         "(" + ", ".join(f"{v:.4g}" for v in c) + ")" for c in rep.region))
     t = Table(title=f"boundary dimension{where} (95 % intervals)")

@@ -175,20 +175,60 @@ def uncertain_hits(labels, pair=None) -> np.ndarray:
 
 
 def default_eps() -> np.ndarray:
-    """ε of the uncertainty exponent: 2^-6 … 2^-13 of the domain edge."""
+    """ε of the uncertainty exponent: 2^-6 … 2^-13 of the domain edge (halved further by
+    :func:`scaling_pairs` while too few lie in the scaling range)."""
     return np.exp2(-np.arange(6.0, 14.0))
 
 
+F_MAX = 0.05  # the scaling range of the uncertainty exponent: ε with f(ε) ≤ F_MAX
+MIN_EPS = 2.0 ** -24  # finest ε scaling_pairs goes to (a lattice of 2^16 cells has edge 2^-16)
+
+
+def scaling_pairs(spec, eps_rel, *, pairs: int, seed: int = 0, catalog=None, executor=None, box=None,
+                  f_max: float = F_MAX, min_eps: float = MIN_EPS):
+    """:func:`uncertain_pairs` at ``eps_rel``, then at ε halved below the smallest, one at a time,
+    while fewer than ``len(eps_rel)`` of the ε are in the scaling range (f(ε) ≤ ``f_max`` with
+    at least 5 uncertain pairs), the finest still has 20 uncertain pairs or more, and ε ≥
+    ``min_eps``. A smooth boundary (f ≈ ε) adds none; a fractal one, whose f(ε) ∝ ε^(3−D)
+    falls slowly, adds the finer ε its scaling range needs. Returns (ε float64[K], labels,
+    catalog)."""
+    eps = [float(e) for e in np.asarray(eps_rel, np.float64)]
+    labels, catalog = uncertain_pairs(spec, eps, pairs=pairs, seed=seed, catalog=catalog, executor=executor, box=box)
+    want, k = len(eps), 0
+    while True:
+        hits = uncertain_hits(labels)
+        usable = int(((hits >= 5) & (hits <= f_max * pairs)).sum())
+        e = min(eps) / 2.0
+        if usable >= want or hits[int(np.argmin(eps))] < 20 or e < min_eps:
+            return np.asarray(eps), labels, catalog
+        k += 1
+        more, catalog = uncertain_pairs(spec, [e], pairs=pairs, seed=seed + 7919 * k, catalog=catalog,
+                                        executor=executor, box=box)
+        eps.append(e)
+        labels += more
+
+
 def exponent_fit(eps_rel, hits, pairs: int, *, pair=None, confidence: float = 0.95,
-                 bend_level: float = 0.01) -> Dimension:
+                 bend_level: float = 0.01, f_max: float = F_MAX) -> Dimension:
     """D = 3 − α from f(ε) = C ε^α (Grebogi et al. 1983), α by least squares of ln f on ln ε
     weighted by the binomial variance of each f; ε with fewer than 5 uncertain pairs are left
-    out. The scaling range: while a first-order finite-size term b·ε (ln f = α ln ε + c + b ε)
-    is significant at ``bend_level`` (two-sided), f(ε) bends at large ε — corrections of
-    relative order ε (triple lines, walls), or (2/3)^k on the sierpinski set, still count
-    there — and the largest ε is dropped, keeping at least 4. The test only sees bends larger
-    than the noise: a smaller one stays a bias of the order of the interval. (No finite-size
-    term in the reported fit: with binomial noise it costs more than it corrects.)"""
+    out. The scaling range, in two steps:
+
+    * only ε with f(ε) ≤ ``f_max`` (5 %; at least the 4 smallest ε with uncertain pairs): f is
+      about the share of the box within ε of the boundary, and where that is not small ε is not
+      small against the boundary's structure. On the sierpinski set f = C ε^α (1 − ε^0.585)
+      (the (2/3)^k of the dividing lines; 0.3 % fit to 3 M exact pairs): f(2^-6) = 0.23 and the
+      local slope gives D = 2.63 there, 2.59 at f = 0.05; a fit over 2^-6 … 2^-13 gave
+      2.600 ± 0.009, its interval without 2.585 in 87 % of simulated runs (1.7 % with this
+      range, nominal 5 %). A smooth boundary (f ≈ ε · area / volume, under 5 % at 2^-6 for the
+      built-in fields) loses no ε; :func:`scaling_pairs` adds finer ε where it is needed;
+    * then, while a first-order finite-size term b·ε (ln f = α ln ε + c + b ε) is significant
+      at ``bend_level`` (two-sided), f(ε) bends at large ε (corrections of relative order ε:
+      triple lines, walls) and the largest ε is dropped, keeping at least 4. The test only sees
+      bends larger than the noise: a smaller one stays a bias of the order of the interval.
+
+    (No finite-size term in the reported fit: with binomial noise it costs more than it
+    corrects — the interval of a fit with b·ε^ω grew 3–8× on the spheres.)"""
     from scipy.stats import norm
 
     eps = np.asarray(eps_rel, np.float64)
@@ -198,6 +238,10 @@ def exponent_fit(eps_rel, hits, pairs: int, *, pair=None, confidence: float = 0.
     ok = hits >= 5
     if ok.sum() < 4:
         raise ValueError(f"too few uncertain pairs ({hits.tolist()} of {pairs} per ε): raise pairs or ε")
+    small = ok & (hits <= f_max * pairs)
+    if small.sum() < 4:  # the 4 smallest ε with uncertain pairs
+        small = ok & (eps <= np.sort(eps[ok])[3])
+    ok = small
     order = np.argsort(-eps[ok], kind="stable")  # largest ε first: the first to drop
     e, hk = eps[ok][order], hits[ok][order]
     zcrit = float(norm.isf(bend_level / 2.0)) if bend_level > 0 else np.inf
@@ -219,10 +263,10 @@ def exponent_fit(eps_rel, hits, pairs: int, *, pair=None, confidence: float = 0.
 
 def uncertainty_dimension(spec, *, eps_rel=None, pairs: int = 20000, seed: int = 0, catalog=None, pair=None,
                           box=None, confidence: float = 0.95, executor=None) -> Dimension:
-    """Classify random pairs (:func:`uncertain_pairs`, in ``box`` or the domain) and fit the
-    exponent (:func:`exponent_fit`)."""
+    """Classify random pairs (:func:`scaling_pairs`, in ``box`` or the domain: ``eps_rel`` and
+    finer ε where the scaling range needs them) and fit the exponent (:func:`exponent_fit`)."""
     eps = default_eps() if eps_rel is None else np.asarray(eps_rel, np.float64)
     if eps.size < 4 or (eps <= 0).any() or (eps >= 0.5).any():
         raise ValueError("eps_rel needs at least 4 values in (0, 0.5)")
-    labels, _ = uncertain_pairs(spec, eps, pairs=pairs, seed=seed, catalog=catalog, executor=executor, box=box)
+    eps, labels, _ = scaling_pairs(spec, eps, pairs=pairs, seed=seed, catalog=catalog, executor=executor, box=box)
     return exponent_fit(eps, uncertain_hits(labels, pair), pairs, pair=pair, confidence=confidence)

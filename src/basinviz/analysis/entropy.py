@@ -8,7 +8,8 @@ N_b boxes with S_i > 0 (the boundary boxes). S_bb > ln 2 is a sufficient conditi
 boundary (the "ln 2 test").
 
 *Per basin pair* (a, b): the same means over the boxes of the a|b boundary only — the N_b(a, b)
-boxes holding both a and b — with each box's full S_i (every basin in it): S_bb(a, b) > ln 2
+boxes holding a leaf with corners of both a and b, the boxes box counting counts at this level
+(``dimension.boundary_mask``) — with each box's full S_i (every basin in it): S_bb(a, b) > ln 2
 says that the a|b boundary's boxes hold a third basin as well, as a fractal (Wada-like) a|b
 boundary does; a smooth a|b interface, away from lines where a third basin touches it, has
 boxes of a and b only, S_i ≤ ln 2.
@@ -40,7 +41,7 @@ def _means(s: np.ndarray, n: int) -> tuple[float, float, float, float]:
 @dataclass(frozen=True)
 class PairEntropy:
     """S_b and S_bb of the boundary between basins ``pair`` = (a, b): means of the full box
-    entropy S_i over the ``boundary_boxes`` boxes holding both (S_b: over all ``boxes``)."""
+    entropy S_i over the ``boundary_boxes`` boxes on the a|b boundary (S_b: over all ``boxes``)."""
 
     pair: tuple
     s_b: float
@@ -96,26 +97,29 @@ class BasinEntropy:
 
 @dataclass(frozen=True)
 class BoxTable:
-    """The boxes with more than one basin: ``entropy float64[B]`` (S_i), ``count int64[B]`` (how
-    many boxes the row stands for: a mixed leaf coarser than a box is one row for all its boxes),
-    ``labels`` the column labels and ``present bool[B, L]`` which basins each box holds."""
+    """The boxes of level ``box_level`` with more than one basin: ``entropy float64[B]`` (S_i),
+    ``count int64[B]`` (how many boxes the row stands for: a mixed leaf coarser than a box is one
+    row for all its boxes) and ``leaf int64[M]``, the row of each leaf's box (−1: a box of one
+    basin)."""
 
+    box_level: int
     entropy: np.ndarray
     count: np.ndarray
-    labels: np.ndarray
-    present: np.ndarray
+    leaf: np.ndarray
 
     def expanded(self, rows=None) -> np.ndarray:
         """S_i of every box (of ``rows``, a bool mask, if given), a row repeated ``count`` times."""
         e, c = (self.entropy, self.count) if rows is None else (self.entropy[rows], self.count[rows])
         return np.repeat(e, c)
 
-    def holding(self, a: int, b: int) -> np.ndarray:
-        """bool[B]: the boxes that hold both basins."""
-        col = {int(v): i for i, v in enumerate(self.labels)}
-        if a not in col or b not in col:
-            return np.zeros(self.entropy.size, bool)
-        return self.present[:, col[a]] & self.present[:, col[b]]
+    def boundary(self, leaves: LeafSet, pair) -> np.ndarray:
+        """bool[B]: the boxes holding a leaf on the boundary of ``pair`` (both labels at its corners)."""
+        a, b = pair
+        m = leaves.has(a) & leaves.has(b)
+        rows = np.zeros(self.entropy.size, bool)
+        r = self.leaf[m]
+        rows[r[r >= 0]] = True
+        return rows
 
 
 def entropy_level(leaves: LeafSet, box_level: int | None = None) -> int:
@@ -134,12 +138,12 @@ def box_table(leaves: LeafSet, *, box_level: int) -> BoxTable:
     N = leaves.max_level
     box_level = entropy_level(leaves, box_level)
     sh = N - box_level
-    labels = leaves.present()
+    leaf_row = np.full(len(leaves), -1, np.int64)
     mixed = leaves.kind > 0
-    fine = mixed & (leaves.level >= box_level)
+    fine = np.flatnonzero(mixed & (leaves.level >= box_level))
     coarse = np.flatnonzero(mixed & (leaves.level < box_level))
-    ent, cnt, pres = [], [], []
-    if fine.any():
+    ent, cnt = [np.zeros(0)], [np.zeros(0, np.int64)]
+    if fine.size:
         c = leaves.origin[fine] >> sh
         box = (c[:, 0] << 40) | (c[:, 1] << 20) | c[:, 2]
         vol = np.exp2(-3.0 * leaves.level[fine]) / 8.0
@@ -160,24 +164,19 @@ def box_table(leaves: LeafSet, *, box_level: int) -> BoxTable:
         ub, binv = np.unique(uk // 64, return_inverse=True)
         p = wk / np.bincount(binv, weights=wk)[binv]
         s = np.bincount(binv, weights=-p * np.log(p))
-        col = np.searchsorted(labels, uk % 64 - 8)
-        pr = np.zeros((ub.size, labels.size), bool)
-        pr[binv, col] = True
         keep = s > 1e-12
+        row = np.cumsum(keep) - 1
+        leaf_row[fine] = np.where(keep, row, -1)[np.searchsorted(ub, box)]
         ent.append(s[keep])
         cnt.append(np.ones(int(keep.sum()), np.int64))
-        pres.append(pr[keep])
-    for k in coarse:  # a mixed leaf larger than a box: each of its boxes gets the leaf's corner shares
-        u, n = np.unique(leaves.labels[k], return_counts=True)
+    n0 = sum(e.size for e in ent)
+    for i, k in enumerate(coarse):  # a mixed leaf larger than a box: each of its boxes gets the leaf's corner shares
+        _, n = np.unique(leaves.labels[k], return_counts=True)
         p = n / 8.0
         ent.append(np.array([float(-(p * np.log(p)).sum())]))
         cnt.append(np.array([8 ** int(box_level - leaves.level[k])], np.int64))
-        pr = np.zeros((1, labels.size), bool)
-        pr[0, np.searchsorted(labels, u)] = True
-        pres.append(pr)
-    if not ent:
-        return BoxTable(np.zeros(0), np.zeros(0, np.int64), labels, np.zeros((0, labels.size), bool))
-    return BoxTable(np.concatenate(ent), np.concatenate(cnt), labels, np.concatenate(pres))
+        leaf_row[k] = n0 + i
+    return BoxTable(box_level=box_level, entropy=np.concatenate(ent), count=np.concatenate(cnt), leaf=leaf_row)
 
 
 def box_entropies(leaves: LeafSet, *, box_level: int) -> np.ndarray:
@@ -194,13 +193,13 @@ def basin_entropy(leaves: LeafSet, *, box_level: int | None = None, pairs=None) 
     n = 8 ** lev
     s_b, s_b_err, s_bb, s_bb_err = _means(tab.expanded(), n)
     if pairs is None:
-        pairs = combinations([int(v) for v in tab.labels if v >= -1], 2)
+        pairs = combinations([int(v) for v in leaves.present() if v >= -1], 2)
     out = []
     for a, b in pairs:
         a, b = min(int(a), int(b)), max(int(a), int(b))
         if a == b:
             raise ValueError(f"a basin pair needs two different labels, got ({a}, {b})")
-        s = tab.expanded(tab.holding(a, b))
+        s = tab.expanded(tab.boundary(leaves, (a, b)))
         pb, pbe, pbb, pbbe = _means(s, n)
         out.append(PairEntropy(pair=(a, b), s_b=pb, s_bb=pbb, s_b_err=pbe, s_bb_err=pbbe, boxes=n,
                                boundary_boxes=int(s.size)))

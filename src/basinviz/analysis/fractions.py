@@ -41,6 +41,13 @@ class Fractions:
         """Labels whose octree fraction lies outside the Monte-Carlo interval."""
         return tuple(b.label for b in self.basins if not b.inside)
 
+    @property
+    def chance_flag(self) -> float:
+        """The probability that some basin is flagged by chance alone when every octree fraction
+        is exact: 1 − confidence^k for k basins (each interval misses its true value with
+        probability 1 − confidence; independence assumed). Five basins at 95 %: 23 %."""
+        return 1.0 - self.confidence ** len(self.basins)
+
     def get(self, label: int) -> BasinFraction:
         for b in self.basins:
             if b.label == label:
@@ -57,7 +64,8 @@ class Fractions:
 
     def to_dict(self) -> dict:
         return {"samples": self.samples, "confidence": self.confidence,
-                "basins": [b.to_dict() for b in self.basins], "flagged": list(self.flagged())}
+                "basins": [b.to_dict() for b in self.basins], "flagged": list(self.flagged()),
+                "chance_flag": self.chance_flag}
 
 
 def binomial_interval(hits: int, n: int, *, confidence: float = 0.95) -> tuple[float, float]:

@@ -6,8 +6,8 @@ from itertools import combinations
 
 import numpy as np
 
-from .dimension import (Dimension, box_counting_dimension, default_eps, exponent_fit, region_box, uncertain_hits,
-                        uncertain_pairs)
+from .dimension import (Dimension, box_counting_dimension, default_eps, exponent_fit, region_box, scaling_pairs,
+                        uncertain_hits)
 from .entropy import BasinEntropy, basin_entropy, entropy_level
 from .fractions import Fractions, basin_fractions
 from .leafset import LeafSet
@@ -80,7 +80,7 @@ def analyze(refiner, *, samples: int = 20000, pairs: int = 20000, seed: int = 0,
     big = [b.label for b in fr.basins if b.label != -2 and max(b.octree, b.mc) > min_share]
     dims = []
     eps = default_eps() if eps_rel is None else np.asarray(eps_rel, np.float64)
-    labels, _ = uncertain_pairs(spec, eps, pairs=pairs, seed=seed + 1, catalog=cat, executor=executor, box=box)
+    eps, labels, _ = scaling_pairs(spec, eps, pairs=pairs, seed=seed + 1, catalog=cat, executor=executor, box=box)
     for pair in [None] + list(combinations(big, 2)):
         for name, make in (("box counting", lambda: box_counting_dimension(leaves, pair, min_level=min_level,
                                                                            region=box)),

@@ -160,6 +160,10 @@ export class AnalysisPanel {
     const d = this.report;
     $('#anResult').hidden = false;
     this.renderFractions(d.fractions);
+    const fl = d.fractions.flagged;
+    $('#anFlagNote').textContent = fl.length ? `${fl.map(l => this.nameOf(l)).join(', ')} outside the Monte-Carlo ` +
+      `interval (!); with ${d.fractions.basins.length} basins at 95 % each, a flag by chance alone has probability ` +
+      `${Math.round(100 * d.fractions.chance_flag)} %` : '';
     const tb = $('#anDims tbody');
     tb.innerHTML = '';
     const box = d.dimension['box counting'] || {}, unc = d.dimension['uncertainty exponent'] || {};
