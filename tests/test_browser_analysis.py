@@ -52,11 +52,20 @@ def test_analysis_panel_reports_measures_and_highlights_general_cells(page, serv
     assert sorted(r["pair"] for r in ent) == sorted(f"{a},{b}" for a in (-1, 0, 1, 2, 3) for b in (-1, 0, 1, 2, 3)
                                                    if a < b)
     boxes = {r["pair"]: int(r["cells"][1]) for r in ent}
-    assert all(v > 0 for v in boxes.values())  # every pair of Game3D's basins meets somewhere
-    assert all("±" in r["cells"][2] and r["cells"][3] in ("> ln 2: fractal", "not passed") for r in ent)
+    # at level 6 divergence borders the Nash basin (2) only; the off-diagonal basins border each other and 2
+    assert {k for k, v in boxes.items() if v > 0} >= {"-1,2", "0,1", "0,2", "1,3"} and boxes["-1,0"] == 0
+    for r in ent:
+        assert ("±" in r["cells"][2]) == (boxes[r["pair"]] > 0)
+        assert r["cells"][3] == ("–" if boxes[r["pair"]] == 0 else "> ln 2: fractal" if r["fractal"] == "true"
+                                 else "not passed")
+    assert page.locator('#anEntPairs tr[data-pair="-1,2"] td').first.inner_text() == "−1 | 2"
     whole = float(page.inner_text("#anEntropy").split("S_bb = ")[1].split()[0])
-    s_bb = {r["pair"]: float(r["cells"][2].split()[0]) for r in ent}
+    s_bb = {r["pair"]: float(r["cells"][2].split()[0]) for r in ent if boxes[r["pair"]]}
     assert max(s_bb.values()) >= whole  # the pairs' boxes are the boundary boxes split by pair
+    # the flag note names the flagged basins and the chance of a flag by chance alone
+    flagged = page.evaluate("[...document.querySelectorAll('#anFractions g.flagged')].map(g => +g.dataset.label)")
+    note = page.inner_text("#anFlagNote")
+    assert (("by chance alone has probability 23 %" in note) if flagged else note == "")
     verdicts = page.evaluate("[...document.querySelectorAll('#anWada li')].map(li => li.dataset.verdict)")
     assert len(verdicts) == 10 and set(verdicts) <= {"wada", "partial", "not wada"}
     # the highlight draws the general cells on top of the surfaces

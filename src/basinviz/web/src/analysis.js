@@ -18,7 +18,7 @@ function svgEl(tag, attrs, parent) {
 }
 
 function fmt(v, d = 3) { return Number(v).toFixed(d); }
-/** A pair key "a,b" of the report as shown: "−1 | 0" (a real minus, a bar between: "-1–0" reads as a range). */
+/** A pair (or triple) key "a,b" of the report as shown: "−1 | 0" (a real minus, a bar between: "-1–0" reads as a range). */
 const pairName = (key) => key === 'all' ? 'all' : key.split(',').map(v => v.replace('-', '−')).join(' | ');
 
 async function post(url, body) {
@@ -188,7 +188,8 @@ export class AnalysisPanel {
       tr.dataset.pair = key;
       tr.dataset.fractal = String(p.fractal_by_ln2);
       const test = !p.boundary_boxes ? '–' : p.fractal_by_ln2 ? '> ln 2: fractal' : 'not passed';
-      for (const t of [pairName(key), String(p.boundary_boxes), `${fmt(p.S_bb)} ± ${fmt(p.S_bb_err)}`, test]) {
+      const sbb = p.boundary_boxes ? `${fmt(p.S_bb)} ± ${fmt(p.S_bb_err)}` : '–';
+      for (const t of [pairName(key), String(p.boundary_boxes), sbb, test]) {
         const td = document.createElement('td'); td.textContent = t; tr.appendChild(td);
       }
       eb.appendChild(tr);
@@ -199,7 +200,7 @@ export class AnalysisPanel {
     for (const w of d.wada) {
       const li = document.createElement('li');
       li.dataset.verdict = w.verdict;
-      li.textContent = `${w.triple.join('–')}: ${w.verdict} (W₁ ${fmt(w.W['1'], 2)}, W₂ ${fmt(w.W['2'], 2)}, ` +
+      li.textContent = `${pairName(w.triple.join(','))}: ${w.verdict} (W₁ ${fmt(w.W['1'], 2)}, W₂ ${fmt(w.W['2'], 2)}, ` +
         `W₄ ${fmt(w.W['4'], 2)}; ${w.meeting_cells} cells where all meet)`;
       wl.appendChild(li);
     }
