@@ -70,13 +70,15 @@ def print_report(rep, console) -> None:
                   f"boundary): S_b = {e.s_b:.4f} ± {e.s_b_err:.4f}, S_bb = {e.s_bb:.4f} ± {e.s_bb_err:.4f} "
                   f"→ {'fractal (S_bb > ln 2)' if e.fractal else 'ln 2 test not passed (S_bb ≤ ln 2)'}")
     if e.pairs:
-        t = Table(title="boundary basin entropy per pair (boxes holding both basins)")
+        t = Table(title="boundary basin entropy per pair (boxes holding a leaf with both basins at its corners)")
         for c in ("pair", "boundary boxes", "S_b", "S_bb", "ln 2 test"):
             t.add_column(c)
         for p in e.pairs:
+            if not p.boundary_boxes:
+                t.add_row(f"{p.pair[0]}–{p.pair[1]}", "0", "–", "–", "–")
+                continue
             t.add_row(f"{p.pair[0]}–{p.pair[1]}", f"{p.boundary_boxes:,}", f"{p.s_b:.4f} ± {p.s_b_err:.4f}",
-                      f"{p.s_bb:.4f} ± {p.s_bb_err:.4f}", "fractal" if p.fractal else ("–" if not p.boundary_boxes
-                                                                                  else "not passed"))
+                      f"{p.s_bb:.4f} ± {p.s_bb_err:.4f}", "fractal (> ln 2)" if p.fractal else "not passed")
         console.print(t)
     if rep.wada:
         t = Table(title="Wada grid test per triple (share of boundary cells seeing all three within r cells)")
