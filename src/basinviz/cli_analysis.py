@@ -50,6 +50,10 @@ def print_report(rep, console) -> None:
         t.add_row(names.get(b.label, str(b.label)), f"{b.octree:.4f}", _fmt(b.mc, b.lo, b.hi),
                   "yes" if b.inside else "[bold red]NO[/]")
     console.print(t)
+    if rep.fractions.flagged():
+        console.print(f"flagged: {', '.join(map(str, rep.fractions.flagged()))} — with {len(rep.fractions.basins)} "
+                      f"basins at 95 % each, some basin is flagged by chance alone with probability "
+                      f"{rep.fractions.chance_flag:.0%} (a real bias persists with more --samples)")
     where = "" if rep.region is None else (" in the region " + " – ".join(
         "(" + ", ".join(f"{v:.4g}" for v in c) + ")" for c in rep.region))
     t = Table(title=f"boundary dimension{where} (95 % intervals)")
@@ -65,6 +69,17 @@ def print_report(rep, console) -> None:
     console.print(f"basin entropy (boxes of level {e.box_level}, {e.boundary_boxes:,} of {e.boxes:,} on the "
                   f"boundary): S_b = {e.s_b:.4f} ± {e.s_b_err:.4f}, S_bb = {e.s_bb:.4f} ± {e.s_bb_err:.4f} "
                   f"→ {'fractal (S_bb > ln 2)' if e.fractal else 'ln 2 test not passed (S_bb ≤ ln 2)'}")
+    if e.pairs:
+        t = Table(title="boundary basin entropy per pair (boxes holding a leaf with both basins at its corners)")
+        for c in ("pair", "boundary boxes", "S_b", "S_bb", "ln 2 test"):
+            t.add_column(c)
+        for p in e.pairs:
+            if not p.boundary_boxes:
+                t.add_row(f"{p.pair[0]}–{p.pair[1]}", "0", "–", "–", "–")
+                continue
+            t.add_row(f"{p.pair[0]}–{p.pair[1]}", f"{p.boundary_boxes:,}", f"{p.s_b:.4f} ± {p.s_b_err:.4f}",
+                      f"{p.s_bb:.4f} ± {p.s_bb_err:.4f}", "fractal (> ln 2)" if p.fractal else "not passed")
+        console.print(t)
     if rep.wada:
         t = Table(title="Wada grid test per triple (share of boundary cells seeing all three within r cells)")
         for c in ("triple", "boundary cells", "W_1", "W_2", "W_4", "cells where all meet", "verdict"):
