@@ -130,3 +130,63 @@ def test_the_widget_reports_progress_and_how_it_ended(tmp_path, monkeypatch):
     assert sum(c["kind"] == "frame" for c in sent.get(id(v), [])) == v._engine.refiner.steps
     last = [c["msg"] for c in sent[id(v)] if c["kind"] == "json" and c["msg"]["type"] == "progress"][-1]
     assert last["stopped"] == "user" and not last["done"]
+
+
+def test_a_budget_stopped_widget_refines_on_where_the_view_turns(monkeypatch):
+    """As the web app's session (server/session.py): a widget the triangle budget stopped refines on when the view
+    turns — a 'view' message from the page, or ``camera`` set from Python — in the budget's view order (only units
+    of the half facing the new view), within the budget, every step sent; the same view again takes no step, and
+    after ``stop()`` no turn refines."""
+    import numpy as np
+
+    import basinviz
+    from basinviz import lattice
+    from basinviz.widget import BasinWidget
+
+    sent = []
+    monkeypatch.setattr(BasinWidget, "send", lambda self, content, buffers=None: sent.append(content))
+    budget = 40_000
+    w = basinviz.show("lorenz", max_level=6, curvature=20, triangle_budget=budget)
+    assert w.wait(timeout=600) and w.error == "" and w.stopped == "budget" and not w.done
+    r = w._engine.refiner
+    lo, hi = (np.asarray(x, np.float64) for x in r.spec.domain)
+    centres = lo + (lattice.morton_decode(np.arange(r.upass.shape[0], dtype=np.int64)) + 0.5) / (1 << r.settings.unit_level) * (hi - lo)
+
+    def turn(how, d):
+        """Turn the view along d; the units refined meanwhile, and the progress messages sent."""
+        p0, n0 = r.upass.copy(), len(sent)
+        how(d)
+        assert w.wait(timeout=600) and w.error == ""
+        changed = np.flatnonzero(r.upass != p0)
+        prog = [c["msg"] for c in sent[n0:] if c["kind"] == "json" and c["msg"]["type"] == "progress"]
+        return changed, prog
+
+    frames = lambda: sum(c["kind"] == "frame" for c in sent)  # noqa: E731
+    s0, t0 = r.steps, w.triangles
+    # the view the budget planned for (no view yet: looking along -z): nothing more fits, no step
+    changed, prog = turn(lambda d: w._handle_custom_msg({"type": "view", "dir": d}, []), [0.0, 0.0, -1.0])
+    assert r.steps == s0 and changed.size == 0 and w.stopped == "budget" and prog[-1]["stopped"] == "budget"
+    # the page turns the view to look along -x: the half x < 0 refines on, as far as the budget allows
+    d = np.array([-1.0, 0.0, 0.0])
+    changed, prog = turn(lambda d: w._handle_custom_msg({"type": "view", "dir": d.tolist()}, []), d)
+    assert r.steps > s0 and t0 < w.triangles <= budget and not w.done and w.stopped in ("budget", "view")
+    assert changed.size and (centres[changed] @ d < (lo + hi) / 2 @ d).all()  # only the half facing the viewer
+    assert any(p["stopped"] == "" for p in prog) and prog[-1]["stopped"] == w.stopped  # refining, then stopped
+    assert frames() == r.steps and w.triangles == len(w.model.soup()[0])  # every step sent; the count is the model's
+    # the same view again: no step
+    s1 = r.steps
+    changed, _ = turn(lambda d: w._handle_custom_msg({"type": "view", "dir": d.tolist()}, []), d)
+    assert r.steps == s1 and changed.size == 0
+    # the camera set from Python turns the view too (looking along +y from below)
+    d = np.array([0.0, 1.0, 0.0])
+    changed, prog = turn(lambda d: setattr(w, "camera", [0.0, -100.0, 20.0, 0.0, 0.0, 20.0]), d)
+    assert r.steps > s1 and w.triangles <= budget and changed.size and (centres[changed] @ d < (lo + hi) / 2 @ d).all()
+    assert frames() == r.steps
+    # stop(): the thread ends, and a turn no longer refines
+    w.stop()
+    w._thread.join(timeout=60)
+    assert not w._thread.is_alive()
+    s2 = r.steps
+    w._handle_custom_msg({"type": "view", "dir": [1.0, 0.0, 0.0]}, [])
+    time.sleep(0.5)
+    assert w.wait(timeout=1) and r.steps == s2

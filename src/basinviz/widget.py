@@ -12,7 +12,9 @@ View state traitlets (set from Python, or by the user in the view): ``camera`` `
 ``triangles``, ``done``, ``stopped`` (why refinement ended short of done: ``'budget'`` / ``'view'`` — the
 triangle budget, ``server/budget.py`` — or ``'user'`` after :meth:`BasinWidget.stop`; ``''`` otherwise),
 ``work`` (share of the refinement done), ``drawn`` (triangles the view draws). The view shows them as a
-progress line under its top bar. ``widget.model`` is the current model
+progress line under its top bar. As in the web app (``server/session.py``), a model the triangle budget
+stopped refines on when the view turns — the view's camera moves, or ``camera`` set from Python — in the
+budget's view order (the half facing the viewer, nearest first), within the budget. ``widget.model`` is the current model
 (``octree.changes.Model``), ``widget.fractions`` the volume fraction per label, ``widget.full_slice(axis, at,
 res)`` the exact cutting plane (also the view's "Compute full slice"). Orbits of clicked points are answered.
 """
@@ -54,10 +56,13 @@ class BasinWidget(anywidget.AnyWidget):
         self._engine = engine
         self._lock = threading.Lock()       # the engine: the refining thread, previews, picks, model reads
         self._send_lock = threading.Lock()  # one stream: a resync never interleaves with a step's frames
-        self._view_dir = None
+        self._view_dir = None  # where the viewer looks (unit vector; None: no view yet)
+        self._turn = threading.Condition()  # guards the view direction and the budget stop's; wakes a stopped run
+        self._stop_view = None  # the view direction the triangle budget stopped refinement for
+        self._budget_idle = False  # stopped by the budget, waiting for the view to turn
         self._resync = threading.Event()
         self._stop = threading.Event()
-        self._finished = threading.Event()
+        self._finished = threading.Event()  # the refining thread is not refining: done, stopped or failed
         self._catalog_sent = None
         self._slice_lock = threading.Lock()
         self._slice_gen = 0  # full-slice requests: a newer one stops an older one
@@ -84,12 +89,44 @@ class BasinWidget(anywidget.AnyWidget):
         return self._engine.refiner.catalog
 
     def wait(self, timeout: float | None = None) -> bool:
-        """Block until the refinement is done (or failed); returns whether it finished."""
+        """Block until the refinement is done, stopped (``stopped``) or failed; returns whether it ended in
+        time. A model the triangle budget stopped refines on when the view turns: ``wait()`` after setting
+        ``camera`` waits for that."""
         return self._finished.wait(timeout)
 
     def stop(self) -> None:
-        """Stop refining (the model so far stays)."""
+        """Stop refining (the model so far stays); a budget-stopped model no longer refines on a turn."""
         self._stop.set()
+        with self._turn:
+            self._turn.notify_all()
+
+    def close(self) -> None:
+        """Close the widget and end its refining thread."""
+        self.stop()
+        super().close()
+
+    @traitlets.observe("camera")
+    def _on_camera(self, change) -> None:
+        c = change["new"]
+        if len(c) == 6:
+            self._set_view(np.asarray(c[3:], np.float64) - np.asarray(c[:3], np.float64))
+
+    def _set_view(self, d) -> None:
+        """The viewer looks along ``d``: later steps are ordered for it (§3.2); a model the triangle budget
+        stopped for another direction tries to refine on for this one (``server/session.py`` does the same)."""
+        d = np.asarray(d, np.float64)
+        n = float(np.linalg.norm(d))
+        if d.shape != (3,) or not np.isfinite(d).all() or n == 0.0:
+            return
+        with self._turn:
+            self._view_dir = d / n
+            if self._budget_idle and not self._stop.is_set() and not self._same_view(self._stop_view, self._view_dir):
+                self._finished.clear()  # (before wait() can be called on it)
+                self._turn.notify_all()
+
+    @staticmethod
+    def _same_view(a, b) -> bool:
+        return a is not None and b is not None and np.array_equal(a, b)
 
     # ------------------------------------------------------------------ comm
     def _send_json(self, msg: dict) -> None:
@@ -104,12 +141,15 @@ class BasinWidget(anywidget.AnyWidget):
         try:
             if t in ("view_ready", "resync"):
                 self._resync.set()
-                if self._finished.is_set() or not self._thread.is_alive():
+                with self._turn:
+                    idle = self._budget_idle
+                    self._turn.notify_all()  # a budget-stopped thread sends it
+                if not idle and (self._finished.is_set() or not self._thread.is_alive()):
                     self._do_resync()
             elif t == "view":
                 d = content.get("dir")
                 if isinstance(d, list) and len(d) == 3 and all(isinstance(v, (int, float)) for v in d):
-                    self._view_dir = np.asarray(d, np.float64)
+                    self._set_view(d)
             elif t == "slice_preview":
                 self._preview(int(content["axis"]), float(content["at"]), int(content["res"]))
             elif t == "slice_full":
@@ -214,16 +254,50 @@ class BasinWidget(anywidget.AnyWidget):
                          "work": s.work, "stopped": stopped, "budget": s.budget, "next_level": s.next_level,
                          "fractions": {str(k): float(v) for k, v in s.fractions.items()}})
 
+    def _await_turn(self, view) -> bool:
+        """Stopped by the triangle budget for the view ``view``: wait until the viewer looks another way (or a
+        view asks for the stream); False when refinement is to end (``stop()``)."""
+        with self._turn:
+            self._stop_view = None if view is None else view.copy()
+            self._budget_idle = True
+            if self._same_view(self._stop_view, self._view_dir) or self._view_dir is None:
+                self._finished.set()
+            try:
+                while True:
+                    if self._stop.is_set():
+                        return False
+                    if self._resync.is_set():
+                        self._turn.release()
+                        try:
+                            self._do_resync()
+                        finally:
+                            self._turn.acquire()
+                        continue
+                    if self._view_dir is not None and not self._same_view(self._stop_view, self._view_dir):
+                        self._finished.clear()
+                        return True
+                    self._turn.wait()
+            finally:
+                self._budget_idle = False
+
     def _run(self) -> None:
         eng = self._engine
         try:
             while not self._stop.is_set():
                 if self._resync.is_set():
                     self._do_resync()
+                with self._turn:
+                    view = self._view_dir
                 with self._lock:
-                    res = eng.step(self._view_dir)
-                if res is None:  # done
-                    break
+                    res = eng.step(view)
+                if res is None:
+                    if eng.refiner.done or not eng.stats().stopped:
+                        break  # done (or the engine was closed)
+                    with self._send_lock:
+                        self._progress()  # how it stopped, for this view
+                    if not self._await_turn(view):
+                        break
+                    continue
                 with self._send_lock:
                     if self._resync.is_set():
                         continue  # the next resync sends the model, this step included

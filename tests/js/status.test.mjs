@@ -43,6 +43,7 @@ test('the widget progress line: refining with the share of work, done only when 
   assert.equal(b.state, 'stopped');
   assert.match(b.text, /^stopped by the triangle budget \(3,000,000\) before level 7 · level 6 \/ 8/);
   assert.doesNotMatch(b.text, /done/);
+  assert.match(b.text, /turn the view to refine the side facing you$/);  // the widget refines on when the view turns
   assert.equal(progressLine({ level: 4, max_level: 7, work: 0.2, stopped: 'user' }).state, 'stopped');
   const u = progressLine({ level: 7, max_level: 7, done: true, fractions: { 0: 0.9, '-2': 0.1 } }, { attractors: 1 });
   assert.equal(u.state, 'warn');

@@ -42,7 +42,8 @@ export function progressLine(m, { error = '', attractors = null } = {}) {
     const why = m.stopped === 'budget'
       ? `stopped by the triangle budget (${fmtInt(m.budget || 0)})${m.next_level ? ` before level ${m.next_level}` : ''}`
       : 'stopped: the half facing the viewer is complete within the triangle budget';
-    return { text: `${why} · ${lv} · ${tri}${warn}`, share, state: 'stopped' };
+    // as in the web app, a turned view refines on where the budget still allows (basinviz/widget.py)
+    return { text: `${why} · ${lv} · ${tri} · turn the view to refine the side facing you${warn}`, share, state: 'stopped' };
   }
   if (m.stopped === 'user') return { text: `stopped (widget.stop()) · ${lv} · ${tri}`, share, state: 'stopped' };
   return { text: `refining ${lv} · ${tri} · ${Math.round(100 * share)} % of the work`, share, state: 'refining' };
