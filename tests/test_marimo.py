@@ -1,0 +1,142 @@
+"""The notebook widget in marimo (``mo.ui.anywidget``): the example app ``examples/game3d_marimo.py`` run by marimo's
+own runtime (``marimo export ipynb --include-outputs``: the widget's comm is marimo's), and served by ``marimo run``
+(started here on a free port) in Debian's chromium, where the basins are drawn in the app's output and the view
+state travels both ways."""
+from __future__ import annotations
+
+import base64
+import io
+import json
+import os
+import re
+import secrets
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from conftest import browser_page, free_port
+
+ROOT = Path(__file__).resolve().parent.parent
+APP = ROOT / "examples" / "game3d_marimo.py"
+MARIMO = [sys.executable, "-m", "marimo"]
+
+
+def marimo_env(tmp_path) -> dict:
+    """marimo's config, state and caches in ``tmp_path``; no update check (no network)."""
+    home = tmp_path / "home"
+    home.mkdir(exist_ok=True)
+    return dict(os.environ, HOME=str(home), XDG_CONFIG_HOME=str(home / "cfg"), XDG_STATE_HOME=str(home / "state"),
+                XDG_CACHE_HOME=str(home / "cache"), MARIMO_SERVER_SKIP_UPDATE_CHECK="1", PYTHONUNBUFFERED="1")
+
+
+def state_line(text: str) -> dict:
+    """The app's ``STATE {...}`` line (what the widget holds once refined)."""
+    m = re.search(r"^STATE (\{.*\})$", text, re.M)
+    assert m, text[-3000:]
+    return json.loads(m.group(1))
+
+
+def check_state(st: dict) -> None:
+    assert st["error"] == "" and st["done"] and st["level"] == st["max_level"] == 6
+    assert st["triangles"] == st["model_triangles"] > 1000  # the stream's count is the model's
+    assert st["attractors"] == 4  # Game3D's four fixed points
+    fr = {int(k): v for k, v in st["fractions"].items()}
+    assert set(fr) == {-1, 0, 1, 2, 3} and abs(sum(fr.values()) - 1) < 1e-9
+    assert fr[0] == pytest.approx(fr[1], rel=0.05) == pytest.approx(fr[3], rel=0.05)  # the map's symmetry
+    assert st["camera"] == [3.2, -2.6, 2.4, 0.65, 0.65, 0.65]  # the view state set in a cell, read back
+    assert st["visible"] == [0, 1, 2, 3] and st["slice"] == {"axis": 2, "at": 0.5, "on": True}
+
+
+def test_the_marimo_app_runs_in_marimo_and_its_widget_holds_the_refined_model(tmp_path):
+    import nbformat
+
+    out = tmp_path / "app.ipynb"
+    r = subprocess.run([*MARIMO, "export", "ipynb", str(APP), "-o", str(out), "--include-outputs", "-f"],
+                       capture_output=True, text=True, env=marimo_env(tmp_path), cwd=tmp_path, timeout=900)
+    assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-3000:]
+    nb = nbformat.read(out, as_version=4)
+    outs = [o for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", [])]
+    assert not [o for o in outs if o.get("output_type") == "error"], outs
+    # the widget is shown as marimo's anywidget element (a view of the widget's model)
+    shown = " ".join(str(o.get("data", {})) for o in outs)
+    assert "marimo-anywidget" in shown
+    st = state_line("\n".join(o.get("text", "") for o in outs if o.get("output_type") == "stream"))
+    check_state(st)
+
+
+@pytest.fixture
+def marimo_app(tmp_path, bundle):
+    """``marimo run examples/game3d_marimo.py`` on a free port (a token of its own): the app's URL and its log."""
+    import httpx
+
+    port, token = free_port(), secrets.token_urlsafe(12)
+    log_path = tmp_path / "marimo.log"
+    log = open(log_path, "w")
+    proc = subprocess.Popen([*MARIMO, "run", str(APP), "--headless", "--host", "127.0.0.1", "--port", str(port),
+                             "--token-password", token, "--no-sandbox"],
+                            stdout=log, stderr=subprocess.STDOUT, env=marimo_env(tmp_path), cwd=tmp_path,
+                            start_new_session=True)
+    url = f"http://127.0.0.1:{port}"
+    try:
+        t0 = time.time()
+        while True:
+            if proc.poll() is not None:
+                raise RuntimeError(f"marimo exited: {log_path.read_text()[-3000:]}")
+            try:
+                if httpx.get(f"{url}/health", timeout=2).status_code == 200:
+                    break
+            except httpx.HTTPError:
+                pass
+            if time.time() - t0 > 180:
+                raise RuntimeError(f"marimo did not come up: {log_path.read_text()[-3000:]}")
+            time.sleep(0.5)
+        yield type("App", (), {"url": f"{url}/?access_token={token}", "log": log_path})
+    finally:
+        proc.terminate()
+        try:
+            proc.wait(20)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+        log.close()
+
+
+@pytest.mark.browser
+def test_marimo_run_draws_the_basins_and_syncs_the_view_both_ways(browser, marimo_app, tmp_path):
+    with browser_page(browser, width=1400, height=1100) as pg:
+        pg.goto(marimo_app.url)
+        host = pg.locator(".basinviz-widget").first  # (inside marimo's output element: locators pierce shadow roots)
+        host.wait_for(state="attached", timeout=300000)
+        host.evaluate("h => new Promise((ok) => { const t = setInterval(() => { const s = h.basinviz && h.basinviz.stats();"
+                      " if (s && s.done && s.drawn > 0) { clearInterval(t); ok(); } }, 200); })")
+        s = host.evaluate("h => h.basinviz.stats()")
+        line = host.evaluate("h => { const p = h.shadowRoot.querySelector('#wProgress');"
+                             " return { cls: p.className, text: p.textContent, shown: p.getBoundingClientRect().height > 8 }; }")
+        assert line["shown"] and line["cls"] == "done" and line["text"].startswith("done · level 6 / 6 · "), line
+        # the page decoded the kernel's stream to the model the app reports (its STATE line, on marimo's console)
+        t0 = time.time()
+        while "STATE " not in marimo_app.log.read_text():
+            assert time.time() - t0 < 600, marimo_app.log.read_text()[-3000:]
+            time.sleep(0.5)
+        st = state_line(marimo_app.log.read_text())
+        check_state(st)
+        assert s["drawn"] == s["triangles"] == st["model_triangles"]
+        assert pg.locator(".basinviz-widget #legend tr[data-label]").count() >= 5  # four fixed points, diverged
+        url = host.evaluate("h => { h.basinviz.scene.render(); return h.basinviz.scene.canvas.toDataURL('image/png'); }")
+        img = np.asarray(Image.open(io.BytesIO(base64.b64decode(url.split(",", 1)[1]))).convert("RGB"), np.int16)
+        assert (np.abs(img - np.array([0x0E, 0x11, 0x16])).sum(axis=2) > 40).mean() > 0.1  # basins drawn
+        # Python → view: the cell's camera, shown basins and cutting plane reached the view
+        host.evaluate("h => new Promise((ok) => { const t = setInterval(() => { const v = h.basinviz;"
+                      " if (!v.visibleLabels().includes(-1) && v.slice.last && v.slice.last.preview) { clearInterval(t); ok(); } }, 200); })")
+        assert host.evaluate("h => h.basinviz.camera()") == pytest.approx([3.2, -2.6, 2.4, 0.65, 0.65, 0.65], abs=1e-3)
+        # view → Python: the view turned (as a drag does: the controls' change) reaches the widget's traitlet, and
+        # marimo runs the cell that reads the element again
+        host.evaluate("h => h.basinviz.applyCamera([0.65, 0.65, 6, 0.65, 0.65, 0.65])")
+        pg.get_by_text("the view's camera (position, target): [0.65, 0.65, 6.0, 0.65, 0.65, 0.65]").wait_for(timeout=60000)
+        pg.screenshot(path=str(tmp_path / "marimo.png"))
+        ours = [e for e in pg.errors + pg.warnings if any(w in e.lower() for w in ("basinviz", "lost sync", "decode worker", "preview data", "refinement failed"))]
+        assert ours == [], ours
