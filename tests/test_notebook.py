@@ -190,3 +190,22 @@ def test_a_budget_stopped_widget_refines_on_where_the_view_turns(monkeypatch):
     w._handle_custom_msg({"type": "view", "dir": [1.0, 0.0, 0.0]}, [])
     time.sleep(0.5)
     assert w.wait(timeout=1) and r.steps == s2
+
+
+def test_the_widget_front_end_is_installed_where_vs_code_loads_it():
+    """Not a VS Code test (VS Code cannot run here; README says so): the one thing its Jupyter extension needs
+    beyond the comm protocol JupyterLab uses — for a local kernel it loads a widget's front-end module from the
+    kernel environment's ``share/jupyter/nbextensions/<module>/index.js``. The widget's module is anywidget's, and
+    the installed file defines the model and view the widget names."""
+    import sys
+
+    from basinviz.widget import BasinWidget
+
+    w = BasinWidget.class_traits()
+    module = w["_model_module"].default_value
+    assert module == w["_view_module"].default_value == "anywidget"
+    index = Path(sys.prefix) / "share" / "jupyter" / "nbextensions" / module / "index.js"
+    assert index.is_file(), f"{index} missing: the anywidget front end VS Code loads for a local kernel"
+    text = index.read_text(encoding="utf-8")
+    for name in (w["_model_name"].default_value, w["_view_name"].default_value):
+        assert f"class {name} " in text, name
