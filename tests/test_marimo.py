@@ -10,6 +10,7 @@ import json
 import os
 import re
 import secrets
+import shutil
 import subprocess
 import sys
 import time
@@ -34,6 +35,14 @@ def marimo_env(tmp_path) -> dict:
                 XDG_CACHE_HOME=str(home / "cache"), MARIMO_SERVER_SKIP_UPDATE_CHECK="1", PYTHONUNBUFFERED="1")
 
 
+def app_copy(tmp_path) -> Path:
+    """The example app copied to ``tmp_path`` (marimo keeps session files beside an app: none in the repo)."""
+    dst = tmp_path / "app" / APP.name
+    dst.parent.mkdir(exist_ok=True)
+    shutil.copy(APP, dst)
+    return dst
+
+
 def state_line(text: str) -> dict:
     """The app's ``STATE {...}`` line (what the widget holds once refined)."""
     m = re.search(r"^STATE (\{.*\})$", text, re.M)
@@ -56,7 +65,7 @@ def test_the_marimo_app_runs_in_marimo_and_its_widget_holds_the_refined_model(tm
     import nbformat
 
     out = tmp_path / "app.ipynb"
-    r = subprocess.run([*MARIMO, "export", "ipynb", str(APP), "-o", str(out), "--include-outputs", "-f"],
+    r = subprocess.run([*MARIMO, "export", "ipynb", str(app_copy(tmp_path)), "-o", str(out), "--include-outputs", "-f"],
                        capture_output=True, text=True, env=marimo_env(tmp_path), cwd=tmp_path, timeout=900)
     assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-3000:]
     nb = nbformat.read(out, as_version=4)
@@ -77,7 +86,7 @@ def marimo_app(tmp_path, bundle):
     port, token = free_port(), secrets.token_urlsafe(12)
     log_path = tmp_path / "marimo.log"
     log = open(log_path, "w")
-    proc = subprocess.Popen([*MARIMO, "run", str(APP), "--headless", "--host", "127.0.0.1", "--port", str(port),
+    proc = subprocess.Popen([*MARIMO, "run", str(app_copy(tmp_path)), "--headless", "--host", "127.0.0.1", "--port", str(port),
                              "--token-password", token, "--no-sandbox"],
                             stdout=log, stderr=subprocess.STDOUT, env=marimo_env(tmp_path), cwd=tmp_path,
                             start_new_session=True)
