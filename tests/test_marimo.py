@@ -5,6 +5,7 @@ state travels both ways."""
 from __future__ import annotations
 
 import base64
+import contextlib
 import io
 import json
 import os
@@ -78,15 +79,15 @@ def test_the_marimo_app_runs_in_marimo_and_its_widget_holds_the_refined_model(tm
     check_state(st)
 
 
-@pytest.fixture
-def marimo_app(tmp_path, bundle):
-    """``marimo run examples/game3d_marimo.py`` on a free port (a token of its own): the app's URL and its log."""
+@contextlib.contextmanager
+def marimo_run(app: Path, tmp_path):
+    """``marimo run APP`` on a free port (a token of its own): the app's URL and its log."""
     import httpx
 
     port, token = free_port(), secrets.token_urlsafe(12)
     log_path = tmp_path / "marimo.log"
     log = open(log_path, "w")
-    proc = subprocess.Popen([*MARIMO, "run", str(app_copy(tmp_path)), "--headless", "--host", "127.0.0.1", "--port", str(port),
+    proc = subprocess.Popen([*MARIMO, "run", str(app), "--headless", "--host", "127.0.0.1", "--port", str(port),
                              "--token-password", token, "--no-sandbox"],
                             stdout=log, stderr=subprocess.STDOUT, env=marimo_env(tmp_path), cwd=tmp_path,
                             start_new_session=True)
@@ -114,14 +115,27 @@ def marimo_app(tmp_path, bundle):
         log.close()
 
 
+@pytest.fixture
+def marimo_app(tmp_path, bundle):
+    """``marimo run examples/game3d_marimo.py`` (a copy)."""
+    with marimo_run(app_copy(tmp_path), tmp_path) as app:
+        yield app
+
+
+def wait_host(pg, host, cond: str, timeout: float = 600000) -> None:
+    """Wait (in the page, with a timeout) until ``cond`` — a JS expression of the widget's host element ``h`` (its
+    viewer is ``h.basinviz``) — holds. The host is inside marimo's output element's shadow root: passed as a handle."""
+    pg.wait_for_function(f"h => {{ try {{ return !!({cond}); }} catch (e) {{ return false; }} }}",
+                         arg=host.element_handle(), timeout=timeout)
+
+
 @pytest.mark.browser
 def test_marimo_run_draws_the_basins_and_syncs_the_view_both_ways(browser, marimo_app, tmp_path):
     with browser_page(browser, width=1400, height=1100) as pg:
         pg.goto(marimo_app.url)
         host = pg.locator(".basinviz-widget").first  # (inside marimo's output element: locators pierce shadow roots)
         host.wait_for(state="attached", timeout=300000)
-        host.evaluate("h => new Promise((ok) => { const t = setInterval(() => { const s = h.basinviz && h.basinviz.stats();"
-                      " if (s && s.done && s.drawn > 0) { clearInterval(t); ok(); } }, 200); })")
+        wait_host(pg, host, "h.basinviz.stats().done && h.basinviz.stats().drawn > 0")
         s = host.evaluate("h => h.basinviz.stats()")
         line = host.evaluate("h => { const p = h.shadowRoot.querySelector('#wProgress');"
                              " return { cls: p.className, text: p.textContent, shown: p.getBoundingClientRect().height > 8 }; }")
@@ -139,8 +153,7 @@ def test_marimo_run_draws_the_basins_and_syncs_the_view_both_ways(browser, marim
         img = np.asarray(Image.open(io.BytesIO(base64.b64decode(url.split(",", 1)[1]))).convert("RGB"), np.int16)
         assert (np.abs(img - np.array([0x0E, 0x11, 0x16])).sum(axis=2) > 40).mean() > 0.1  # basins drawn
         # Python → view: the cell's camera, shown basins and cutting plane reached the view
-        host.evaluate("h => new Promise((ok) => { const t = setInterval(() => { const v = h.basinviz;"
-                      " if (!v.visibleLabels().includes(-1) && v.slice.last && v.slice.last.preview) { clearInterval(t); ok(); } }, 200); })")
+        wait_host(pg, host, "!h.basinviz.visibleLabels().includes(-1) && h.basinviz.slice.last.preview", timeout=120000)
         assert host.evaluate("h => h.basinviz.camera()") == pytest.approx([3.2, -2.6, 2.4, 0.65, 0.65, 0.65], abs=1e-3)
         # view → Python: the view turned (as a drag does: the controls' change) reaches the widget's traitlet, and
         # marimo runs the cell that reads the element again
@@ -148,4 +161,64 @@ def test_marimo_run_draws_the_basins_and_syncs_the_view_both_ways(browser, marim
         pg.get_by_text("the view's camera (position, target): [0.65, 0.65, 6.0, 0.65, 0.65, 0.65]").wait_for(timeout=60000)
         pg.screenshot(path=str(tmp_path / "marimo.png"))
         ours = [e for e in pg.errors + pg.warnings if any(w in e.lower() for w in ("basinviz", "lost sync", "decode worker", "preview data", "refinement failed"))]
+        assert ours == [], ours
+
+
+BUDGET_APP = """
+import marimo
+
+app = marimo.App()
+
+
+@app.cell
+def _():
+    import marimo as mo
+
+    import basinviz
+
+    # a fractal boundary under a small triangle budget, looked at along (0.3, -0.8, -0.5)
+    w = basinviz.show("lorenz", max_level=6, curvature=20, triangle_budget=40_000, height=500)
+    w.camera = [-30.0, 80.0, 70.0, 0.0, 0.0, 20.0]
+    view = mo.ui.anywidget(w)
+    view
+    return
+
+
+if __name__ == "__main__":
+    app.run()
+"""
+
+
+@pytest.mark.browser
+def test_marimo_a_budget_stopped_view_refines_on_when_turned(browser, tmp_path, bundle):
+    """The triangle budget stops the widget (the progress line says so and to turn the view); turned to look the
+    other way, as a drag does, the kernel refines the side now facing the viewer and the view draws it, within
+    the budget, stopped again."""
+    app = tmp_path / "app" / "budget.py"
+    app.parent.mkdir()
+    app.write_text(BUDGET_APP)
+    with marimo_run(app, tmp_path) as mo_app, browser_page(browser, width=1200, height=800) as pg:
+        pg.goto(mo_app.url)
+        host = pg.locator(".basinviz-widget").first
+        host.wait_for(state="attached", timeout=300000)
+        line = "h.shadowRoot.querySelector('#wProgress')"
+        wait_host(pg, host, f"{line}.className === 'stopped' && h.basinviz.stats().drawn > 0"
+                            " && h.basinviz.stats().drawn === h.basinviz.stats().triangles")
+        text = host.evaluate(f"h => {line}.textContent")
+        assert text.startswith("stopped by the triangle budget (40,000)") and "turn the view" in text, text
+        before = host.evaluate("h => h.basinviz.stats()")
+        assert 0 < before["triangles"] <= 40_000
+        assert host.evaluate("h => h.basinviz.camera()") == pytest.approx([-30, 80, 70, 0, 0, 20], abs=1e-3)
+        pg.wait_for_timeout(1500)  # the view's own direction (the camera above) takes no step
+        assert host.evaluate("h => h.basinviz.stats().triangles") == before["triangles"]
+        # turn the view to look the other way (the controls' change, as a drag)
+        host.evaluate("h => h.basinviz.applyCamera([30, -80, -30, 0, 0, 20])")
+        wait_host(pg, host, f"{line}.className === 'stopped' && h.basinviz.stats().triangles > {before['triangles']}"
+                            " && h.basinviz.stats().drawn === h.basinviz.stats().triangles", timeout=300000)
+        after = host.evaluate("h => h.basinviz.stats()")
+        assert before["triangles"] < after["triangles"] <= 40_000 and not after["done"]
+        text = host.evaluate(f"h => {line}.textContent")
+        assert text.startswith("stopped by the triangle budget") and f"{after['triangles']:,} triangles" in text, text
+        pg.screenshot(path=str(tmp_path / "budget.png"))
+        ours = [e for e in pg.errors + pg.warnings if any(w in e.lower() for w in ("basinviz", "lost sync", "decode worker", "refinement failed"))]
         assert ours == [], ours
