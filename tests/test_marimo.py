@@ -122,6 +122,12 @@ def marimo_app(tmp_path, bundle):
         yield app
 
 
+def widget_messages(pg) -> list[str]:
+    """The page's errors and warnings from the widget (marimo's own console noise aside)."""
+    words = ("basinviz", "lost sync", "decode worker", "preview data", "refinement failed")
+    return [e for e in pg.errors + pg.warnings if any(w in e.lower() for w in words)]
+
+
 def wait_host(pg, host, cond: str, timeout: float = 600000) -> None:
     """Wait (in the page, with a timeout) until ``cond`` — a JS expression of the widget's host element ``h`` (its
     viewer is ``h.basinviz``) — holds. The host is inside marimo's output element's shadow root: passed as a handle."""
@@ -138,7 +144,8 @@ def test_marimo_run_draws_the_basins_and_syncs_the_view_both_ways(browser, marim
         wait_host(pg, host, "h.basinviz.stats().done && h.basinviz.stats().drawn > 0")
         s = host.evaluate("h => h.basinviz.stats()")
         line = host.evaluate("h => { const p = h.shadowRoot.querySelector('#wProgress');"
-                             " return { cls: p.className, text: p.textContent, shown: p.getBoundingClientRect().height > 8 }; }")
+                             " return { cls: p.className, text: p.textContent,"
+                             " shown: p.getBoundingClientRect().height > 8 }; }")
         assert line["shown"] and line["cls"] == "done" and line["text"].startswith("done · level 6 / 6 · "), line
         # the page decoded the kernel's stream to the model the app reports (its STATE line, on marimo's console)
         t0 = time.time()
@@ -160,8 +167,7 @@ def test_marimo_run_draws_the_basins_and_syncs_the_view_both_ways(browser, marim
         host.evaluate("h => h.basinviz.applyCamera([0.65, 0.65, 6, 0.65, 0.65, 0.65])")
         pg.get_by_text("the view's camera (position, target): [0.65, 0.65, 6.0, 0.65, 0.65, 0.65]").wait_for(timeout=60000)
         pg.screenshot(path=str(tmp_path / "marimo.png"))
-        ours = [e for e in pg.errors + pg.warnings if any(w in e.lower() for w in ("basinviz", "lost sync", "decode worker", "preview data", "refinement failed"))]
-        assert ours == [], ours
+        assert widget_messages(pg) == []
 
 
 BUDGET_APP = """
@@ -220,5 +226,4 @@ def test_marimo_a_budget_stopped_view_refines_on_when_turned(browser, tmp_path, 
         text = host.evaluate(f"h => {line}.textContent")
         assert text.startswith("stopped by the triangle budget") and f"{after['triangles']:,} triangles" in text, text
         pg.screenshot(path=str(tmp_path / "budget.png"))
-        ours = [e for e in pg.errors + pg.warnings if any(w in e.lower() for w in ("basinviz", "lost sync", "decode worker", "refinement failed"))]
-        assert ours == [], ours
+        assert widget_messages(pg) == []

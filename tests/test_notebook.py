@@ -150,7 +150,8 @@ def test_a_budget_stopped_widget_refines_on_where_the_view_turns(monkeypatch):
     assert w.wait(timeout=600) and w.error == "" and w.stopped == "budget" and not w.done
     r = w._engine.refiner
     lo, hi = (np.asarray(x, np.float64) for x in r.spec.domain)
-    centres = lo + (lattice.morton_decode(np.arange(r.upass.shape[0], dtype=np.int64)) + 0.5) / (1 << r.settings.unit_level) * (hi - lo)
+    ijk = lattice.morton_decode(np.arange(r.upass.shape[0], dtype=np.int64)) + 0.5
+    centres = lo + ijk / (1 << r.settings.unit_level) * (hi - lo)  # of the progressive units
 
     def turn(how, d):
         """Turn the view along d; the units refined meanwhile, and the progress messages sent."""
