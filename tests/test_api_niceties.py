@@ -116,3 +116,25 @@ def test_missing_optional_packages_say_how_to_install(monkeypatch, result):
         result.to_pyvista()
     with pytest.raises(ImportError, match=r"basinviz\[pandas\]"):
         result.fractions_frame()
+
+
+def test_the_api_takes_a_built_in_name_as_well_as_a_spec():
+    """``basinviz.compute('game3d', …)`` (and classify, slice) as the README's readers type it; a
+    name that is no built-in, or another type, is refused with the reason."""
+    import numpy as np
+
+    import basinviz
+    from basinviz.systems import SpecError, system
+
+    by_name = basinviz.compute("game3d", level=4, progress=False)
+    by_spec = basinviz.compute(system("game3d"), level=4, progress=False)
+    assert by_name.fractions == by_spec.fractions and len(by_name.mesh().faces) == len(by_spec.mesh().faces) > 0
+    pts = np.array([[0.1, 0.2, 0.3], [0.6, 0.6, 0.6]])
+    assert np.array_equal(basinviz.classify("game3d", pts, progress=False).labels,
+                          basinviz.classify(system("game3d"), pts, progress=False).labels)
+    s = basinviz.slice("game3d", axis="z", at=0.5, res=16, progress=False)
+    assert s.labels.shape == (16, 16)
+    with pytest.raises(SpecError, match="unknown system 'gamme3d'"):
+        basinviz.compute("gamme3d", level=4)
+    with pytest.raises(TypeError, match="SystemSpec or a built-in system's name"):
+        basinviz.compute(42, level=4)

@@ -210,3 +210,27 @@ def test_the_widget_front_end_is_installed_where_vs_code_loads_it():
     text = index.read_text(encoding="utf-8")
     for name in (w["_model_name"].default_value, w["_view_name"].default_value):
         assert f"class {name} " in text, name
+
+
+def test_long_calls_draw_a_live_progress_bar_in_a_notebook(tmp_path):
+    """``basinviz.compute`` in a Jupyter kernel: by default a live rich bar in the cell's output
+    (an ipywidgets Output view, updated while it refines), none with ``progress=False``."""
+    import nbformat
+
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell("import basinviz\nr = basinviz.compute('game3d', level=5)\n"
+                                          "print('TRIS', len(r.mesh().faces))"),
+                nbformat.v4.new_code_cell("r2 = basinviz.compute('game3d', level=5, progress=False)\n"
+                                          "print('TRIS', len(r2.mesh().faces))")]
+    path = tmp_path / "bar.ipynb"
+    nbformat.write(nb, path)
+    nb = run_notebook(path, tmp_path)
+    with_bar, without = ([o for o in c.get("outputs", [])] for c in nb.cells)
+    for outs in (with_bar, without):
+        assert not [o for o in outs if o.get("output_type") == "error"]
+        tris = [ln for o in outs if o.get("output_type") == "stream" for ln in o["text"].splitlines() if ln.startswith("TRIS")]
+        assert tris and int(tris[0].split()[1]) > 1000
+    widget = "application/vnd.jupyter.widget-view+json"
+    assert [o for o in with_bar if widget in o.get("data", {})], with_bar  # the bar's output widget
+    assert not [o for o in without if widget in o.get("data", {})]
+    assert not [o for o in with_bar if o.get("output_type") == "stream" and "\x1b[" in o["text"]]  # no terminal codes

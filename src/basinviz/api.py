@@ -15,6 +15,7 @@ import numpy as np
 from .classify.engine import classify as classify_points
 from .classify.slices import slice as slice_plane
 from .classify.status import unresolved_status, warn_unresolved
+from .systems import as_spec
 
 __all__ = ["classify", "slice", "compute", "ComputeResult"]
 
@@ -30,8 +31,10 @@ def _points_progress(progress, description):
 
 
 def classify(spec, points, *, progress=None, **options):
-    """Labels of start points (§1): :func:`basinviz.classify.classify` plus the unresolved warning.
+    """Labels of start points (§1) of ``spec`` (a SystemSpec or a built-in name):
+    :func:`basinviz.classify.classify` plus the unresolved warning.
     ``progress``: ``None`` a rich bar when stderr is a terminal, ``False`` none, or ``progress(done, total)``."""
+    spec = as_spec(spec)
     cb, bar = _points_progress(progress, f"{spec.name} classify")
     with bar:
         c = classify_points(spec, points, progress=cb, **options)
@@ -42,6 +45,7 @@ def classify(spec, points, *, progress=None, **options):
 def slice(spec, *, axis, at, progress=None, **options):
     """A full-resolution cutting plane (§4): :func:`basinviz.classify.slice` plus the unresolved warning.
     ``progress`` as for :func:`classify`."""
+    spec = as_spec(spec)
     cb, bar = _points_progress(progress, f"{spec.name} slice {axis} = {at:g}")
     with bar:
         s = slice_plane(spec, axis=axis, at=at, progress=cb, **options)
@@ -138,7 +142,7 @@ class ComputeResult:
 
 def compute(spec, *, level: int, curvature: float = 20.0, smoothing: float = 0.0, edge_search: int = 0,
             probes: int = 0, threads: int | None = None, executor=None, progress=None) -> ComputeResult:
-    """Refine the basin-boundary octree of ``spec`` to ``level`` (§3.4: curvature §3.1.1 in degrees,
+    """Refine the basin-boundary octree of ``spec`` (a SystemSpec or a built-in name) to ``level`` (§3.4: curvature §3.1.1 in degrees,
     smoothing §2.3, ``edge_search`` bisection steps, ``probes`` missed-parts probes per simple cell).
 
     ``threads``: numba threads of the local executor (default all); ``executor``: e.g. a
@@ -150,6 +154,7 @@ def compute(spec, *, level: int, curvature: float = 20.0, smoothing: float = 0.0
 
     if isinstance(level, bool) or not isinstance(level, (int, np.integer)):
         raise TypeError(f"level must be an integer octree level, got {level!r}")
+    spec = as_spec(spec)
     if executor is None and threads is not None:
         executor = LocalExecutor(threads=threads)
     r = Refiner(spec, max_level=int(level), curvature=float(curvature), smoothing=float(smoothing),

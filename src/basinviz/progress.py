@@ -1,9 +1,10 @@
-"""Progress of long calls: rich bars on a terminal's stderr, or the caller's own callback.
+"""Progress of long calls: rich bars on a terminal's stderr, live bars in a notebook, or the caller's
+own callback.
 
-Every long call takes ``progress=``: ``None`` (default) shows a bar when stderr is a terminal (not
-in a notebook kernel: a notebook front end passes its own callback), ``False`` shows nothing,
-``True`` forces a bar, a callable is called instead of any bar (the hook for other front ends,
-e.g. a notebook widget). Point-classifying calls call it as ``progress(done, total)``; the octree
+Every long call takes ``progress=``: ``None`` (default) shows a bar when stderr is a terminal, or
+in a Jupyter kernel (rich draws it in an output widget of the cell, so ipywidgets is needed: the
+``[notebook]`` extra), ``False`` shows nothing, ``True`` forces a bar, a callable is called
+instead of any bar (the hook for other front ends, e.g. the notebook widget's own progress line). Point-classifying calls call it as ``progress(done, total)``; the octree
 refinement (``compute``) as ``progress(refiner)`` after every step (``refiner.stats()`` has
 ``pass_level``, ``classified_points``, ``triangles``; ``refiner.max_level`` the target).
 """
@@ -15,7 +16,18 @@ import time
 def _console(force: bool = False):
     from rich.console import Console
 
+    c = Console(stderr=True)
+    if c.is_jupyter:  # a live bar in the cell's output (rich's Live in an ipywidgets Output)
+        return c
     return Console(stderr=True, force_terminal=True if force else None)
+
+
+def _has_ipywidgets() -> bool:
+    try:
+        import ipywidgets  # noqa: F401
+    except ImportError:
+        return False
+    return True
 
 
 def wants_bar(progress) -> bool:
@@ -25,7 +37,9 @@ def wants_bar(progress) -> bool:
     if progress is not None:
         return False
     c = _console()
-    return c.is_terminal and not c.is_jupyter
+    if c.is_jupyter:
+        return _has_ipywidgets()
+    return c.is_terminal
 
 
 class PointsBar:

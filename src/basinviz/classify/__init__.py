@@ -12,6 +12,7 @@ from __future__ import annotations
 import sys
 import types
 
+from ..systems import as_spec
 from .catalog import Attractor, AttractorCatalog
 from .engine import Classification, classify
 from .executors import DaskExecutor, LocalExecutor
@@ -26,7 +27,7 @@ class _CallableModule(types.ModuleType):
     """``basinviz.classify`` module that can be called like :func:`classify`."""
 
     def __call__(self, spec, points, **options):
-        c = classify(spec, points, **options)
+        c = classify(as_spec(spec), points, **options)
         warn_unresolved(c.status)  # the public entry point says so (docs/CLASSIFY.md, "Honest status")
         return c
 

@@ -20,7 +20,7 @@ from .expr import CONSTANTS, FUNCTIONS, ExpressionError, parse_text
 from .spec import ClassifierSettings, Param, SpecError, SystemSpec
 
 __all__ = [
-    "system", "system_from_expressions", "list_systems", "SystemSpec", "Param", "ClassifierSettings",
+    "system", "as_spec", "system_from_expressions", "list_systems", "SystemSpec", "Param", "ClassifierSettings",
     "SpecError", "ExpressionError", "compile_rhs", "compile_field", "rhs_source", "field_source",
     "module_source", "load_module", "cache_dir", "set_module_cache_size", "module_cache_size", "loaded_modules", "evaluate_rhs", "evaluate_field", "FUNCTIONS", "CONSTANTS",
 ]
@@ -40,6 +40,15 @@ def system(name: str, **params) -> SystemSpec:
         raise SpecError(f"unknown system {name!r}; built-ins: {', '.join(BUILTINS)}")
     spec = builtin(name)
     return spec.with_params(**params) if params else spec
+
+
+def as_spec(spec) -> SystemSpec:
+    """``spec`` itself if it is a :class:`SystemSpec`, else the built-in system of that name."""
+    if isinstance(spec, SystemSpec):
+        return spec
+    if isinstance(spec, str):
+        return system(spec)  # an unknown name raises, listing the built-ins
+    raise TypeError(f"expected a SystemSpec or a built-in system's name, got {type(spec).__name__}")
 
 
 def system_from_expressions(text_or_mapping, *, kind: str = "map", variables=("x", "y", "z"), params=None,
