@@ -133,6 +133,8 @@ def create_app(*, data_dir: str | os.PathLike | None = None, token: str | None =
                 "detached": sum(1 for s in list(sessions.values()) if s.detached),
                 "busy": sum(1 for s in set(sessions.values()) | set(_closing) if s.busy),
                 "stalled": sum(1 for s in list(sessions.values()) if s.client_stalled),
+                "acking": sum(1 for s in list(sessions.values()) if s.window.active),  # flow control (flow.py)
+                "window_full": sum(1 for s in list(sessions.values()) if s.window.full),
                 "closing": len(set(_closing) - set(sessions.values())),  # ended; threads, save, trim still running
                 "rss_mb": round(rss_bytes() / 2 ** 20, 1),
                 "held_mb": round(sum(s.session_nbytes() for s in list(sessions.values())) / 2 ** 20, 1),

@@ -20,6 +20,9 @@ class Limits:
     max_slice_res: int = 1024  #: full-slice resolution
     max_orbit_steps: int = 20_000
     resume_seconds: float = 60.0  #: a session whose connection dropped waits this long for its client to resume
+    ack_window_frames: int = 4  #: geometry frames sent and not yet acknowledged by an acking client (server/flow.py)
+    ack_window_mb: float = 8.0  #: … and their bytes (one frame may exceed it when nothing else is in flight)
+    stall_seconds: float = 120.0  #: a client that neither reads nor acknowledges for this long is disconnected
 
 
 class LimitError(ValueError):

@@ -139,8 +139,18 @@ class Resync(_Msg):
     type: Literal["resync"]
 
 
+class Ack(_Msg):
+    """Flow control (server/flow.py, docs/PROTOCOL.md): the client has applied ``frames`` geometry
+    frames of codec stream ``stream`` of ``generation`` (counted from that stream's first frame)."""
+
+    type: Literal["ack"]
+    generation: int = Field(..., ge=0)
+    stream: int = Field(..., ge=0)
+    frames: int = Field(..., ge=0)
+
+
 ClientMessage = Annotated[
-    Union[Start, View, Pause, Resume, SetSettings, SlicePreview, SliceFull, Pick, Ping, Resync],
+    Union[Start, View, Pause, Resume, SetSettings, SlicePreview, SliceFull, Pick, Ping, Resync, Ack],
     Field(discriminator="type"),
 ]
 _adapter = TypeAdapter(ClientMessage)

@@ -31,6 +31,10 @@ def add_serve_arguments(p: argparse.ArgumentParser) -> None:
                    help="generated kernel modules kept loaded (least recently used ones are unloaded)")
     p.add_argument("--resume-seconds", type=float, default=Limits.resume_seconds,
                    help="seconds a session whose connection dropped waits for its client to resume (0: end it)")
+    p.add_argument("--ack-window", type=int, default=Limits.ack_window_frames,
+                   help="geometry frames an acknowledging client may have unacknowledged before refinement pauses")
+    p.add_argument("--stall-seconds", type=float, default=Limits.stall_seconds,
+                   help="seconds a client may neither read nor acknowledge before its session is closed")
     p.add_argument("--allow-origin", action="append", default=[], metavar="ORIGIN",
                    help="browser origin allowed besides the server's own, e.g. https://lab.example (repeatable)")
     p.add_argument("--allow-host", action="append", default=[], metavar="NAME",
@@ -114,7 +118,8 @@ def run_from_args(args: argparse.Namespace) -> int:
     limits = Limits(max_level=args.max_level, max_sessions=args.max_sessions, max_per_client=args.max_per_client,
                     start_timeout=args.start_timeout, session_memory_mb=args.session_memory,
                     resume_seconds=args.resume_seconds, kernel_modules=args.kernel_modules,
-                    memory_ceiling_mb=args.memory_ceiling)
+                    memory_ceiling_mb=args.memory_ceiling, ack_window_frames=args.ack_window,
+                    stall_seconds=args.stall_seconds)
     serve(host=args.host, port=args.port, data_dir=args.data_dir, scheduler=args.scheduler, token=args.token,
           warmup=getattr(args, "warmup", True), limits=limits, allow_origins=args.allow_origin,
           allow_hosts=args.allow_host)

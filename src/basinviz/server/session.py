@@ -22,8 +22,10 @@ Hardening (issue 14, docs/SECURITY.md): the receiver only reads and validates; a
 applies messages, picks and full slices run as cancellable jobs, so a client that leaves frees its
 slot at once. Each session has its own threads; a start prepares its system (``prepare.py``) under
 the session's cancel event. Sessions that never start close after ``Limits.start_timeout``;
-refinement pauses while a send is blocked (the client does not read) and stops with an error
-beyond ``Limits.session_memory_mb``.
+refinement pauses while a send is blocked (the client does not read) or, for a client that
+acknowledges what it applied, while its window of unacknowledged frames is full (``flow.py``);
+a client that does neither for ``Limits.stall_seconds`` is disconnected; refinement stops with an
+error beyond ``Limits.session_memory_mb``.
 """
 from __future__ import annotations
 
@@ -41,6 +43,7 @@ from .. import palette
 from . import protocol as P
 from .budget import DEFAULT_TRIANGLES, eta_seconds
 from .engines import EngineError, make_engine, full_slice
+from .flow import AckError, AckWindow
 from .jsonsafe import dumps
 from .limits import LimitError, Limits
 from .memory import rss_bytes, session_nbytes, trim
@@ -140,6 +143,11 @@ class Session:
         self._snap_seq = 0  # pending change sets up to this number are contained in the last snapshot
         self._stop_view = None  # the view direction the budget stopped refinement for
         self._encoding = False  # the sender holds a batch it merges / encodes (not sent yet)
+        # flow control (flow.py): frames of the current stream sent and not yet acknowledged
+        self.window = AckWindow(frames=limits.ack_window_frames, nbytes=int(limits.ack_window_mb * 2 ** 20))
+        self._ack_evt = asyncio.Event()  # set by every ack that moves the window
+        self.stall_error: str | None = None  # why the session was ended for not reading / acknowledging
+        self._hangup: asyncio.Task | None = None
 
     # ------------------------------------------------------------------ sending
     async def send_json(self, obj: dict) -> None:
@@ -168,6 +176,7 @@ class Session:
                 if ws is None:
                     return
                 self._sending_since = time.monotonic()
+                self.window.sent(len(f))  # before the send: the client may ack it before the send returns
                 try:
                     await ws.send_bytes(f)
                 except Exception:  # noqa: BLE001 - dropped: the receiver detaches the session
@@ -200,6 +209,34 @@ class Session:
         t = self._sending_since
         return t is not None and time.monotonic() - t > BACKPRESSURE_SECONDS
 
+    def stalled_for(self) -> float:
+        """Seconds the client has neither read (a send blocked) nor, with the window full, acknowledged."""
+        now = time.monotonic()
+        t = self._sending_since
+        return max(0.0 if t is None else now - t, self.window.waited(now))
+
+    async def _wait_ack(self, timeout: float = 0.5) -> None:
+        """Wait until an ack moves the window (or ``timeout``): the worker and sender while it is full."""
+        self._ack_evt.clear()
+        try:
+            await asyncio.wait_for(self._ack_evt.wait(), timeout)
+        except asyncio.TimeoutError:
+            pass
+
+    def on_ack(self, m: P.Ack) -> None:
+        """The client applied ``m.frames`` frames of its stream: the window moves, work goes on."""
+        if m.generation != self.generation:
+            self.window.active = True  # an acking client, still on an older generation's stream
+            return
+        try:
+            moved = self.window.ack(m.stream, m.frames)
+        except AckError as e:
+            raise P.ProtocolError(str(e)) from None
+        if moved:
+            self._ack_evt.set()
+            self._wake.set()
+            self._send_evt.set()
+
     @property
     def _unsent(self) -> bool:
         """Change sets not yet sent: pending, or being merged / encoded by the sender."""
@@ -223,7 +260,7 @@ class Session:
             # triangle budget and time estimate (server/budget.py)
             "budget": s.budget, "budget_mode": s.budget_mode, "stopped": s.stopped if not self._unsent else "",
             "projected": s.projected, "next_level": s.next_level, "needed": s.needed,
-            "deepest": s.deepest,
+            "deepest": s.deepest, "window_full": self.window.full, "unacked": self.window.in_flight_frames,
             "eta": eta_seconds(elapsed=dt, triangles=s.triangles, target=min(s.projected, s.budget or s.projected),
                                done=s.done or bool(s.stopped)),
         }
@@ -243,7 +280,8 @@ class Session:
         await self.ws.accept()
         self.registry[self.id] = self
         self._tasks = [asyncio.create_task(self._worker()), asyncio.create_task(self._sender()),
-                       asyncio.create_task(self._handler()), asyncio.create_task(self._watchdog())]
+                       asyncio.create_task(self._handler()), asyncio.create_task(self._watchdog()),
+                       asyncio.create_task(self._stall_watch())]
         await self.send_json(self._hello())
         await self._serve(self.ws)
 
@@ -314,9 +352,11 @@ class Session:
             await self.send_json(self._hello(resumed=True, generation=self.generation))
             if replay:
                 missing = have[frames:]
+                self.window.new_stream(self._stream, [len(f) for f in have[:frames]], acked=frames)
                 await self._send_frames(missing)
             elif eng is not None and generation != self.generation and self._started_json is not None:
                 await self.send_json(self._started_json)  # a start it never saw: that model from scratch
+                self.window.new_stream(self._stream)
                 await self._send_frames(have)
                 replay, missing = True, have
         log.warning("session %s: resumed (generation %d, stream %d): %s", self.id, self.generation, self._stream,
@@ -368,6 +408,40 @@ class Session:
                 done(self)
         threading.Thread(target=release, name="basinviz-session-release", daemon=True).start()
 
+    async def _stall_watch(self) -> None:
+        """End a session whose client has neither read nor acknowledged for ``Limits.stall_seconds``
+        (refinement is paused meanwhile: it costs no CPU, but it holds a slot and its memory)."""
+        limit = self.limits.stall_seconds
+        if not limit or limit <= 0:
+            return
+        while not self.closed:
+            await asyncio.sleep(min(1.0, limit / 4))
+            ws = self.ws
+            if ws is None or self.closed:
+                continue  # detached: the resume grace period ends it
+            waited = self.stalled_for()
+            if waited <= limit:
+                continue
+            what = ("acknowledged no geometry frame" if self._sending_since is None
+                    else "read nothing")
+            self.stall_error = (f"the client {what} for {waited:.0f} s (limit stall_seconds = {limit:g} s; "
+                                f"{self.window.in_flight_frames} frames unacknowledged): closing the session")
+            log.warning("session %s: %s", self.id, self.stall_error)
+            if not self._out_lock.locked():  # a blocked send holds the lock: the error cannot go anyway
+                try:
+                    await asyncio.wait_for(self.error(self.stall_error, fatal=True, limit="stall_seconds"), 1.0)
+                except (asyncio.TimeoutError, Exception):  # noqa: BLE001
+                    pass
+
+            async def hang_up():
+                try:
+                    await asyncio.wait_for(ws.close(code=1008), 2.0)
+                except (asyncio.TimeoutError, Exception):  # noqa: BLE001 - the connection is given up anyway
+                    pass
+            self._hangup = asyncio.create_task(hang_up())  # not one of _tasks: close() cancels those
+            self.close()
+            return
+
     async def _watchdog(self) -> None:
         """Close a session that never sends a valid 'start' within ``Limits.start_timeout`` seconds."""
         await asyncio.sleep(self.limits.start_timeout)
@@ -393,7 +467,7 @@ class Session:
                 continue
             try:
                 m = P.parse_message(text)
-                if isinstance(m, (P.View, P.Pause, P.Resume, P.Ping)):
+                if isinstance(m, (P.View, P.Pause, P.Resume, P.Ping, P.Ack)):
                     await self.handle(m)
                     continue
                 if isinstance(m, P.Start):
@@ -475,6 +549,8 @@ class Session:
             self._job(self.pick(m, self._job_cancel))
         elif isinstance(m, P.Ping):
             await self.send_json({"type": "pong", "t": time.time()})
+        elif isinstance(m, P.Ack):
+            self.on_ack(m)
         elif isinstance(m, P.Resync):
             await self.resync()
 
@@ -500,6 +576,7 @@ class Session:
             self._snap_seq = seq
             self.pending = [(q, c) for q, c in self.pending if q > seq]
             self._stream += 1
+            self.window.new_stream(self._stream)
             await self.send_json({"type": "reset", "generation": gen, "stream": self._stream})
             await self._send_frames(eng.prologue() + frames)
             self._last_geom = time.monotonic()
@@ -554,6 +631,7 @@ class Session:
             if old is not None:
                 old.close()
             self._stream += 1
+            self.window.new_stream(self._stream)
             self._started_json = {"type": "started", "generation": self.generation, **engine.describe(),
                                   "settings": settings, "stream": self._stream}
             await self.send_json(self._started_json)
@@ -657,6 +735,9 @@ class Session:
             if self.client_stalled:  # backpressure: the client is not reading; wait (frames would pile up)
                 await asyncio.sleep(0.1)
                 continue
+            if self.window.full:  # flow control: the client has not applied what it got; no step until it acks
+                await self._wait_ack()
+                continue
             if self.memory_error:
                 self.paused = True
                 continue
@@ -748,6 +829,10 @@ class Session:
                     break
                 if wait > 0.5:  # keep the progress panel live while geometry is held back
                     await self.send_json(self.progress())
+        while self.window.full:  # flow control: nothing more goes before the client acknowledges
+            if gen != self.generation or self.closed:
+                return
+            await self._wait_ack()
         async with self._geom_lock:
             if gen != self.generation:
                 return

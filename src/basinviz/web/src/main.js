@@ -28,6 +28,7 @@ const viewer = new Viewer({
   toast,
   state,
   onViewChange: ({ camera = false } = {}) => (camera ? saveStateSoon() : saveState()),
+  ack: true,  // flow control: the server refines only as far ahead of this page's decoder as its window allows
   hooks: { started: onStarted, progress: onProgress, catalog: (m) => { nAttractors = m.attractors.length; },
     drawn: () => updateProgress() },
 });
@@ -339,6 +340,9 @@ window.basinviz = {
   spoilResume: () => { resumeKey = `x${resumeKey}`; },
   /** Resumes after drops, and the codec stream position a resume asks for. */
   resume: () => ({ resumes, streamNo: viewer.streamNo, streamFrames: viewer.streamFrames }),
+  /** Flow control: frames of the stream the decoder applied (and acknowledged), acks sent. */
+  flow: () => ({ streamNo: viewer.streamNo, streamFrames: viewer.streamFrames, applied: viewer.streamApplied,
+    acks: viewer.acksSent }),
   /** The unresolved-share notice shown beside the status, or null. */
   notice: () => notice,
   timing: () => {

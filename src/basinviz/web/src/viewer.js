@@ -22,9 +22,11 @@ export function download(href, name) {
 export class Viewer {
   /** root: element holding the markup; send(msg): requests to the model's source; makeDecoder(): an object with
    *  the Worker interface (default: the in-page decoder); toast(text, kind); state: the initial view state
-   *  (viewState()'s shape); onViewChange({camera}): a view option or (camera: true, often) the camera changed; hooks: {started(m), progress(m), catalog(m), drawn()} called after the viewer handled the message. */
+   *  (viewState()'s shape); onViewChange({camera}): a view option or (camera: true, often) the camera changed; hooks: {started(m), progress(m), catalog(m), drawn()} called after the viewer handled the message;
+   *  ack: send {type:'ack', generation, stream, frames} after each frame the decoder applied (the server's flow
+   *  control, docs/PROTOCOL.md: with it, refinement waits for a page whose decoder falls behind). */
   constructor({ root = document, send = () => {}, makeDecoder = () => new InlineDecoder(), toast = () => {}, state = {},
-    onViewChange = () => {}, hooks = {}, saveLegend = null } = {}) {
+    onViewChange = () => {}, hooks = {}, saveLegend = null, ack = false } = {}) {
     this.root = root;
     this.$ = (sel) => root.querySelector(sel);
     this.send = send;
@@ -50,6 +52,11 @@ export class Viewer {
     // arrived: a page that lost its connection asks the server to resume from there (server: Session.reattach)
     this.streamNo = 0;
     this.streamFrames = 0;
+    // flow control (server/flow.py): frames of this stream the decoder applied, acknowledged when `ack`
+    this.ack = ack;
+    this.streamBase = 0;    // wk.posted when this stream began (frame seqs are numbered across streams)
+    this.streamApplied = 0;
+    this.acksSent = 0;
     this.timing = { firstFrame: null, firstSurface: null };
     this.worker = makeDecoder();
     this.wk = {
@@ -100,6 +107,7 @@ export class Viewer {
     this.worker.postMessage({ type: 'stream', stream: wk.stream, generation: this.generation });
     wk.changesSeq = wk.builtSeq = wk.drawnSeq = wk.posted;
     wk.inFlight = false; wk.pending = null; wk.triangles = 0;
+    this.streamBase = wk.posted; this.streamApplied = 0;
   }
 
   onBinary(buf) {
@@ -128,6 +136,11 @@ export class Viewer {
       if (m.stream !== wk.stream) { wk.stale++; return; }
       switch (m.type) {
         case 'applied':
+          this.streamApplied = m.seq - this.streamBase;
+          if (this.ack && !this.resyncing) {
+            this.acksSent++;
+            this.send({ type: 'ack', generation: this.generation, stream: this.streamNo, frames: this.streamApplied });
+          }
           wk.triangles = m.triangleCount;
           wk.decodeMs += m.ms; wk.decodeMaxMs = Math.max(wk.decodeMaxMs, m.ms);
           if (m.building) wk.inFlight = true;  // the decoder builds the first surface unasked: a model follows
