@@ -84,7 +84,7 @@ class Acker:
     def until(self, cond, timeout: float, what: str) -> None:
         end = time.time() + timeout
         while not cond():
-            assert time.time() < end, f"timed out waiting for {what}"
+            assert time.time() < end, f"timed out waiting for {what}; frames {self.frames}, last {self.json[-3:]}"
             self.pump(0.1)
 
     def close(self):
@@ -143,6 +143,12 @@ def test_a_client_that_stops_acking_pauses_refinement_until_it_acks(tmp_path):
             assert sess.window.in_flight_frames <= WINDOW
             assert cpu < 0.15, f"{cpu:.0%} CPU while the window is full"
             assert sess.session_nbytes() > 0 and not sess.engine.stats().done
+            # a change set made outside refinement (smoothing applied in place: a remesh) waits for the window too
+            c.ws.send(json.dumps({"type": "settings", "smoothing": 0.5}))
+            c.until(lambda: any(m["type"] == "state" and m.get("settings", {}).get("smoothing") == 0.5 for m in c.json),
+                    120, "the remesh")
+            c.pump(1.0)
+            assert c.frames == frames and sess.pending and sess.steps == steps
             # acknowledging resumes refinement and sending at once
             c.ack()
             c.until(lambda: sess.steps > steps and c.frames > frames, 120, "refinement to resume")
