@@ -1,6 +1,10 @@
 """Server load benchmark (issue 14, docs/SECURITY.md): memory and fairness of ``basinviz serve``.
 
-Three phases against one server subprocess (fresh store, warmed with a level-4 session):
+Three phases against one server subprocess (fresh store, the server's background warm-up, a
+level-4 session, then one warm-up session at ``--warm-level`` (default ``--level``): the baseline is
+the RSS settled after it — every kernel and code path the measured sessions use is loaded by then,
+and numba machine code loaded once is not returned by design; the RSS after the level-4 session is
+printed too):
 
 1. ``--sessions`` (8) concurrent Game3D sessions at ``--level`` (10), each on its own parameters;
    first-surface time per session and the server's peak RSS while they run;
@@ -9,7 +13,8 @@ Three phases against one server subprocess (fresh store, warmed with a level-4 s
 3. ``--sequential`` (10) sessions one after another at ``--seq-level`` (8): RSS settled after each.
 
 It prints the post-warm-up baseline, the peak and the settled RSS after each phase (target: ≤ 3 GB
-peak for eight level-10 sessions, settled within 20 % of the baseline).
+peak for eight level-10 sessions, settled within 20 % of the baseline), and each ratio to the
+level-4 figure as well.
 
     .venv/bin/python benchmarks/bench_server_load.py [--level 10] [--sessions 8] [--seq-level 8]
 """
@@ -103,6 +108,18 @@ def settle(base: str, pid: int, timeout: float = 30.0) -> float:
     return rss_mb(pid)
 
 
+def where(base: str) -> str:
+    """The server's own memory breakdown (``/api/health?memory=1``, ``server/memory.breakdown``)."""
+    try:
+        m = httpx.get(base + "/api/health", params={"memory": "true"}, timeout=60).json().get("memory", {})
+    except httpx.HTTPError:
+        return ""
+    return (f"malloc live {m.get('malloc_live_mb', 0):.0f} / free {m.get('malloc_free_mb', 0):.0f} / mmap "
+            f"{m.get('malloc_mmap_mb', 0):.0f} MB; pymalloc {m.get('py_arenas', 0)} arenas, "
+            f"{m.get('py_live_mb', 0):.0f} MB live; topology table {m.get('topology_rows', 0)} rows "
+            f"{m.get('topology_mb', 0):.0f} MB")
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--level", type=int, default=10)
@@ -110,6 +127,8 @@ def main(argv=None) -> int:
     ap.add_argument("--stall", type=float, default=30.0, help="seconds the non-reading client stays")
     ap.add_argument("--sequential", type=int, default=10)
     ap.add_argument("--seq-level", type=int, default=8)
+    ap.add_argument("--warm-level", type=int, default=None,
+                    help="level of the warm-up session the baseline is taken after (default --level; 0: none)")
     ap.add_argument("--serve-arg", action="append", default=[], metavar="ARG",
                     help="extra argument of the server (repeatable), e.g. --serve-arg=--memory-ceiling=0")
     args = ap.parse_args(argv)
@@ -135,8 +154,16 @@ def main(argv=None) -> int:
                     break
                 time.sleep(0.2)
             session(url, level=4, params={"lam": 0.5})
-            baseline = settle(base, proc.pid)
-            rows = [("baseline after warm-up", baseline, "")]
+            cold = settle(base, proc.pid)
+            rows = [("after start-up warm-up + a level-4 session", cold, where(base))]
+            warm_level = args.level if args.warm_level is None else args.warm_level
+            baseline = cold
+            if warm_level > 0:
+                r = session(url, level=warm_level, params={"lam": 0.39})
+                baseline = settle(base, proc.pid)
+                rows.append((f"baseline: + a level-{warm_level} warm-up session", baseline,
+                             f"{r['total']:.0f} s" + (f"; stopped: {r['error'][:60]}" if r.get("error") else "")
+                             + "; " + where(base)))
 
             # 1. concurrent sessions
             peak = Peak(proc.pid, base)
@@ -155,11 +182,11 @@ def main(argv=None) -> int:
                 note += f"; {len(errors)} stopped: {errors[0][:80]}"
             note += f"; sessions' budgeted memory peak {peak.held:.0f} MB"
             rows.append((f"{args.sessions} sessions level {args.level}: peak", peak.stop(), note))
-            rows.append(("  settled after they closed", settle(base, proc.pid), ""))
+            rows.append(("  settled after they closed", settle(base, proc.pid), where(base)))
 
             # 2. a client that stops reading
             if args.stall <= 0:
-                return report(rows, baseline)
+                return report(rows, baseline, cold)
             sock = socket.socket()
             sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4096)
             sock.connect(("127.0.0.1", port))
@@ -172,28 +199,29 @@ def main(argv=None) -> int:
                 h = httpx.get(base + "/api/health", timeout=30).json()
             rows.append((f"non-reading client, {args.stall:.0f} s: peak", peak.stop(),
                          f"+{peak.peak - before:.0f} MB; stalled={h.get('stalled')} sessions={h['sessions']}"))
-            rows.append(("  settled after it closed", settle(base, proc.pid), ""))
+            rows.append(("  settled after it closed", settle(base, proc.pid), where(base)))
 
             # 3. sequential sessions
             if args.sequential <= 0:
-                return report(rows, baseline)
+                return report(rows, baseline, cold)
             seq = []
             for i in range(args.sequential):
                 r = session(url, level=args.seq_level, params={"lam": 0.6 + 0.01 * i})
                 seq.append((settle(base, proc.pid), r["first"]))
             rows.append((f"{args.sequential} sequential level {args.seq_level}: settled", seq[-1][0],
                          "after each: " + " ".join(f"{m:.0f}" for m, _ in seq) + " MB; first surface median "
-                         f"{statistics.median(f for _, f in seq if f is not None):.2f} s"))
+                         f"{statistics.median(f for _, f in seq if f is not None):.2f} s; " + where(base)))
         finally:
             proc.terminate()
             proc.wait(30)
-    return report(rows, baseline)
+    return report(rows, baseline, cold)
 
 
-def report(rows, baseline: float) -> int:
-    print(f"{'phase':<42} {'RSS MB':>8}  {'vs baseline':>11}  notes", flush=True)
+def report(rows, baseline: float, cold: float) -> int:
+    """The table; ``cold``: the RSS after the start-up warm-up and a level-4 session."""
+    print(f"{'phase':<44} {'RSS MB':>8}  {'vs baseline':>11}  {'vs level-4':>10}  notes", flush=True)
     for name, mb, note in rows:
-        print(f"{name:<42} {mb:8.0f}  {mb / baseline:10.2f}×  {note}", flush=True)
+        print(f"{name:<44} {mb:8.0f}  {mb / baseline:10.2f}×  {mb / cold:9.2f}×  {note}", flush=True)
     return 0
 
 

@@ -152,7 +152,17 @@ def boundary_patch(leaves, *, face: int, cache, max_level: int, smoothing: float
     )
 
 
-@functools.lru_cache(maxsize=None)
+MIXED_TEMPLATES = 4096  #: cap templates of mixed leaf faces kept (LRU; a process-wide cache must be bounded)
+
+
+def template_cache(*, clear: bool = False) -> int:
+    """Entries of the process-wide cap-template cache (``clear``: drop them first; rebuilt on demand)."""
+    if clear:
+        _mixed_template.cache_clear()
+    return _mixed_template.cache_info().currsize
+
+
+@functools.lru_cache(maxsize=MIXED_TEMPLATES)
 def _mixed_template(face: int, present_bits: int, ranks: bytes):
     """Caps of one mixed leaf face in template units (a leaf of edge 1 at the origin, ``FINE``
     per lattice unit; scale by the edge, add the origin), from the face's 8 sample ranks

@@ -159,6 +159,11 @@ class TopologyTable:
             return getattr(self.arrays, name)
         raise AttributeError(name)
 
+    @property
+    def nbytes(self) -> int:
+        """Bytes the table holds: its row buffers (with their spare capacity) and hash."""
+        return sum(b.nbytes for b in self._bufs.values()) + int(self.arrays.hs.nbytes)
+
     def ids(self, patterns, *, strict: bool = False) -> np.ndarray:
         """Ids of the given pattern byte strings, adding the new ones. ``strict``: a pattern without
         a topology raises the build's error (the mesher); otherwise its row has ``ntri = -1`` (codec)."""
@@ -236,12 +241,14 @@ class TopologyTable:
             self.index[pb[26 * i:26 * i + 26]] = n0 + i
 
     def _grow(self, name: str, old: np.ndarray, rows: np.ndarray) -> np.ndarray:
-        """``old`` + ``rows`` as a view of a buffer with spare capacity (1.5× when full): the
-        rows are written past every published view, so no reader sees them change."""
+        """``old`` + ``rows`` as a view of a buffer with spare capacity (1/8 more when full: a
+        table seeded with ~65 k rows from the disk cache grows by a few hundred rows a session, and
+        1.5× would keep ~12 MB of it unused for good): the rows are written past every published
+        view, so no reader sees them change."""
         buf = self._bufs.get(name)
         n, k = old.shape[0], rows.shape[0]
         if buf is None or n + k > buf.shape[0]:
-            grown = np.empty((max(n + n // 2, n + k, 256), *old.shape[1:]), old.dtype)
+            grown = np.empty((max(n + n // 8, n + k, 256), *old.shape[1:]), old.dtype)
             grown[:n] = old
             self._bufs[name] = buf = grown
         buf[n:n + k] = rows

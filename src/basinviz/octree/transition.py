@@ -169,6 +169,14 @@ UNDEFINED = -4
 _MEMO: dict = {}
 
 
+def memo_size(*, clear: bool = False) -> int:
+    """Topologies memoised by :func:`pattern_topology` (``clear``: drop them first; the table and
+    the disk cache keep every row, so dropping costs a rebuild of the Python objects only)."""
+    if clear:
+        _MEMO.clear()
+    return len(_MEMO)
+
+
 def degenerate_through(v, w):
     """Grid point ``g`` if the segment between crossings ``v``, ``w`` (corner-id pairs) runs along a
     straight polygon side through the sample point ``g`` (a one-point run cut off), else None."""

@@ -23,7 +23,7 @@ from ..store import Store
 from ..systems import set_module_cache_size
 from .analysis_api import add_analysis_routes
 from .limits import Limits
-from .memory import rss_bytes, trim
+from .memory import breakdown, drop_caches, rss_bytes, trim
 from .security import (COOKIE, content_disposition, header_text, host_ok, normalize_origin, origin_ok,
                        token_ok)
 from .session import Session
@@ -128,8 +128,9 @@ def create_app(*, data_dir: str | os.PathLike | None = None, token: str | None =
     add_analysis_routes(app, pool=pool, store=store, executor=executor)
 
     @app.get("/api/health")
-    def health():
-        return {"status": "ok", "version": __version__, "sessions": sum(1 for s in list(sessions.values()) if not s.detached),
+    def health(memory: bool = False):
+        extra = {"memory": breakdown()} if memory else {}  # where the memory is (server/memory.py)
+        return {**extra, "status": "ok", "version": __version__, "sessions": sum(1 for s in list(sessions.values()) if not s.detached),
                 "detached": sum(1 for s in list(sessions.values()) if s.detached),
                 "busy": sum(1 for s in set(sessions.values()) | set(_closing) if s.busy),
                 "stalled": sum(1 for s in list(sessions.values()) if s.client_stalled),
@@ -240,6 +241,8 @@ def create_app(*, data_dir: str | os.PathLike | None = None, token: str | None =
         """A session's threads are idle and its memory trimmed; the last one trims once more (what
         other sessions freed meanwhile: their release threads ran concurrently)."""
         _closing.discard(s)
+        if not _closing and not sessions:
+            drop_caches()  # nothing refines now: the memo caches go, and what they pinned is trimmed
         if not _closing:
             trim()
 

@@ -38,6 +38,79 @@ def trim() -> None:
         pass
 
 
+class _MallInfo2(ctypes.Structure):  # glibc >= 2.33 struct mallinfo2 (malloc.h)
+    _fields_ = [(n, ctypes.c_size_t) for n in
+                ("arena", "ordblks", "smblks", "hblks", "hblkhd", "usmblks", "fsmblks", "uordblks", "fordblks",
+                 "keepcost")]
+
+
+def _pymalloc_stats() -> dict:
+    """pymalloc's arenas (1 MiB each on 3.10+) and the bytes of live blocks, from ``sys._debugmallocstats``."""
+    import sys
+    import tempfile
+
+    out: dict = {}
+    try:
+        with tempfile.TemporaryFile("w+") as f:
+            fd = os.dup(2)
+            os.dup2(f.fileno(), 2)  # it prints to C stderr
+            try:
+                sys._debugmallocstats()
+            finally:
+                os.dup2(fd, 2)
+                os.close(fd)
+            f.seek(0)
+            text = f.read()
+    except (OSError, AttributeError):
+        return out
+    for line in text.splitlines():
+        if line.startswith("# arenas allocated current"):
+            out["py_arenas"] = int(line.split("=")[-1].replace(",", ""))
+        elif line.startswith("# bytes in allocated blocks"):
+            out["py_live_mb"] = round(int(line.split("=")[-1].replace(",", "")) / 2 ** 20, 1)
+    return out
+
+
+def breakdown() -> dict:
+    """Where the server's memory is (MB; ``/api/health?memory=1``, benchmarks/bench_server_load.py):
+    glibc malloc's live and free bytes in its arenas and its mmapped blocks, pymalloc's arenas and
+    live blocks, the process-wide transition-topology table and memo caches."""
+    from ..octree.boundary import template_cache
+    from ..octree.topology_table import TABLE
+    from ..octree.transition import memo_size
+
+    mb = 2 ** 20
+    out: dict = {"rss_mb": round(rss_bytes() / mb, 1)}
+    global _libc
+    try:
+        if _libc is None:
+            _libc = ctypes.CDLL(ctypes.util.find_library("c") or "libc.so.6")
+        fn = _libc.mallinfo2
+        fn.restype = _MallInfo2
+        m = fn()
+        out.update(malloc_live_mb=round(m.uordblks / mb, 1), malloc_free_mb=round(m.fordblks / mb, 1),
+                   malloc_mmap_mb=round(m.hblkhd / mb, 1))
+    except (OSError, AttributeError):
+        pass
+    out.update(_pymalloc_stats())
+    out.update(topology_rows=int(TABLE.arrays.hdr.shape[0]), topology_mb=round(TABLE.nbytes / mb, 1),
+               cap_templates=template_cache(), topology_memo=memo_size())
+    return out
+
+
+def drop_caches() -> None:
+    """Drop the process-wide memo caches sessions fill (rebuilt on demand, cheap against a session):
+    the server calls it when its last session has closed, before ``trim()``, so the objects they
+    hold do not pin heap pages and pymalloc arenas freed around them."""
+    from ..mesh.junctions import face_interfaces
+    from ..octree.boundary import template_cache
+    from ..octree.transition import memo_size
+
+    template_cache(clear=True)
+    memo_size(clear=True)
+    face_interfaces.cache_clear()
+
+
 def arrays_nbytes(obj, *, depth: int = 4) -> int:
     """Bytes of the numpy arrays (owning their data) and byte strings reachable from ``obj`` through
     attributes, lists, tuples and dict values, ``depth`` levels deep (e.g. a codec stream's state)."""
