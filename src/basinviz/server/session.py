@@ -68,7 +68,7 @@ QUEUE_MAX = 64  # control messages waiting to be handled (more: rejected with an
 PART_INTERVAL = 0.25  # seconds between streamed orbit parts
 HEARTBEAT = 1.0  # seconds between progress messages while one step runs
 CEILING_SHARE = 0.95  # sessions stop at this share of Limits.memory_ceiling_mb: room for the steps in flight
-KEEP_WAIT = 60.0  # seconds a closed session waits for its kept model's save before memory is trimmed
+KEEP_WAIT = 60.0  # seconds a closed session waits for its kept model's save before a first trim (closing until it ends)
 #: close codes of a client that leaves on purpose (the session ends at once); any other end of the
 #: connection is a drop: a started session is kept ``Limits.resume_seconds`` for the client to resume
 DELIBERATE_CLOSE = frozenset({1000, 1001})
@@ -397,13 +397,17 @@ class Session:
         def release():
             pool.shutdown(wait=True, cancel_futures=True)
             wait_kept = getattr(held.pop(), "wait_kept", None)
+            saved = True
             if wait_kept is not None:  # the kept model's save allocates the whole .bvz
-                wait_kept(KEEP_WAIT)
-            del wait_kept
+                saved = wait_kept(KEEP_WAIT)
             self.engine = None
             self.pending = []
             self.last_slice = None
             trim()
+            if not saved:  # a slow save (8 level-10 saves queue on the store) holds the whole engine:
+                wait_kept()  # the session is closing until it ends, then its memory is returned
+                trim()
+            del wait_kept
             if done is not None:
                 done(self)
         threading.Thread(target=release, name="basinviz-session-release", daemon=True).start()
