@@ -22,8 +22,11 @@ Hardening (issue 14, docs/SECURITY.md): the receiver only reads and validates; a
 applies messages, picks and full slices run as cancellable jobs, so a client that leaves frees its
 slot at once. Each session has its own threads; a start prepares its system (``prepare.py``) under
 the session's cancel event. Sessions that never start close after ``Limits.start_timeout``;
-refinement pauses while a send is blocked (the client does not read) and stops with an error
-beyond ``Limits.session_memory_mb``.
+refinement pauses while a send is blocked (the client does not read) or, for a client that
+acknowledges what it applied, while its window of unacknowledged frames is full (``flow.py``);
+a client that does neither for ``Limits.stall_seconds`` is disconnected; refinement stops with an
+error beyond ``Limits.session_memory_mb``. Those bounds, and the resume after a drop, are
+``session_guards.SessionGuards`` (a mixin of ``Session``); this module holds the protocol loop.
 """
 from __future__ import annotations
 
@@ -41,11 +44,13 @@ from .. import palette
 from . import protocol as P
 from .budget import DEFAULT_TRIANGLES, eta_seconds
 from .engines import EngineError, make_engine, full_slice
+from .flow import AckWindow
 from .jsonsafe import dumps
 from .limits import LimitError, Limits
-from .memory import rss_bytes, session_nbytes, trim
+from .memory import trim
 from .picks import PickCancelled, orbit_chunks
 from .prepare import prepare_system
+from .session_guards import SessionGuards
 
 GEOM_AGE_FRACTION = 0.5  # geometry frame interval = this × session age …
 GEOM_MAX_INTERVAL = 5.0  # … capped (seconds); progress JSON still goes every 0.5 s
@@ -60,15 +65,10 @@ def geom_interval(age: float) -> float:
     return min(GEOM_MAX_INTERVAL, max(0.1, age * GEOM_AGE_FRACTION))
 
 
-BACKPRESSURE_SECONDS = 1.0  # a send blocked this long pauses refinement until the client reads again
 QUEUE_MAX = 64  # control messages waiting to be handled (more: rejected with an error)
 PART_INTERVAL = 0.25  # seconds between streamed orbit parts
 HEARTBEAT = 1.0  # seconds between progress messages while one step runs
-CEILING_SHARE = 0.95  # sessions stop at this share of Limits.memory_ceiling_mb: room for the steps in flight
-KEEP_WAIT = 60.0  # seconds a closed session waits for its kept model's save before memory is trimmed
-#: close codes of a client that leaves on purpose (the session ends at once); any other end of the
-#: connection is a drop: a started session is kept ``Limits.resume_seconds`` for the client to resume
-DELIBERATE_CLOSE = frozenset({1000, 1001})
+KEEP_WAIT = 60.0  # seconds a closed session waits for its kept model's save before a first trim (closing until it ends)
 
 log = logging.getLogger("basinviz.server")
 
@@ -80,7 +80,10 @@ DEFAULTS = dict(max_level=8, curvature=20.0, smoothing=0.0, edge_search=0, max_i
 IN_PLACE = frozenset({"triangle_budget", "smoothing", "edge_search"})
 
 
-class Session:
+class Session(SessionGuards):
+    """One WebSocket session: its protocol loop (receiver, handler, worker, sender, jobs); flow control,
+    timeouts, resume and memory budget are :class:`~basinviz.server.session_guards.SessionGuards`."""
+
     def __init__(self, ws: WebSocket, *, store, limits: Limits, registry: dict, executor=None,
                  peer: str | None = None, on_closed=None):
         self.ws = ws
@@ -140,6 +143,11 @@ class Session:
         self._snap_seq = 0  # pending change sets up to this number are contained in the last snapshot
         self._stop_view = None  # the view direction the budget stopped refinement for
         self._encoding = False  # the sender holds a batch it merges / encodes (not sent yet)
+        # flow control (flow.py): frames of the current stream sent and not yet acknowledged
+        self.window = AckWindow(frames=limits.ack_window_frames, nbytes=int(limits.ack_window_mb * 2 ** 20))
+        self._ack_evt = asyncio.Event()  # set by every ack that moves the window
+        self.stall_error: str | None = None  # why the session was ended for not reading / acknowledging
+        self._hangup: asyncio.Task | None = None
 
     # ------------------------------------------------------------------ sending
     async def send_json(self, obj: dict) -> None:
@@ -168,6 +176,7 @@ class Session:
                 if ws is None:
                     return
                 self._sending_since = time.monotonic()
+                self.window.sent(len(f))  # before the send: the client may ack it before the send returns
                 try:
                     await ws.send_bytes(f)
                 except Exception:  # noqa: BLE001 - dropped: the receiver detaches the session
@@ -195,12 +204,6 @@ class Session:
         return await asyncio.get_running_loop().run_in_executor(self.pool, job)
 
     @property
-    def client_stalled(self) -> bool:
-        """A send has been blocked for more than BACKPRESSURE_SECONDS (the client is not reading)."""
-        t = self._sending_since
-        return t is not None and time.monotonic() - t > BACKPRESSURE_SECONDS
-
-    @property
     def _unsent(self) -> bool:
         """Change sets not yet sent: pending, or being merged / encoded by the sender."""
         return bool(self.pending) or self._encoding
@@ -223,7 +226,7 @@ class Session:
             # triangle budget and time estimate (server/budget.py)
             "budget": s.budget, "budget_mode": s.budget_mode, "stopped": s.stopped if not self._unsent else "",
             "projected": s.projected, "next_level": s.next_level, "needed": s.needed,
-            "deepest": s.deepest,
+            "deepest": s.deepest, "window_full": self.window.full, "unacked": self.window.in_flight_frames,
             "eta": eta_seconds(elapsed=dt, triangles=s.triangles, target=min(s.projected, s.budget or s.projected),
                                done=s.done or bool(s.stopped)),
         }
@@ -243,7 +246,8 @@ class Session:
         await self.ws.accept()
         self.registry[self.id] = self
         self._tasks = [asyncio.create_task(self._worker()), asyncio.create_task(self._sender()),
-                       asyncio.create_task(self._handler()), asyncio.create_task(self._watchdog())]
+                       asyncio.create_task(self._handler()), asyncio.create_task(self._watchdog()),
+                       asyncio.create_task(self._stall_watch())]
         await self.send_json(self._hello())
         await self._serve(self.ws)
 
@@ -258,79 +262,6 @@ class Session:
             pass
         finally:
             self._lost(ws, code)
-
-    @property
-    def detached(self) -> bool:
-        """The connection dropped and the session waits for its client to resume (``reattach``)."""
-        return self.ws is None and not self.closed
-
-    def _lost(self, ws, code) -> None:
-        """The connection ``ws`` ended: a deliberate close ends the session; a drop of a started
-        session detaches it (refinement pauses after the step in flight) for the client to resume."""
-        if self.ws is not ws or self.closed:
-            return  # superseded by a resumed connection, or already closed
-        eng = self.engine
-        keep = (self.limits.resume_seconds > 0 and eng is not None and code not in DELIBERATE_CLOSE
-                and not self.memory_error)
-        if not keep:
-            self.close()
-            return
-        self.ws = None
-        self._attached.clear()
-        self.drops += 1
-        st = eng.stats()
-        log.warning("session %s: connection dropped (close code %s) at level %d, %d triangles, generation %d; "
-                    "kept %g s for the client to resume", self.id, code, st.level, st.triangles, self.generation,
-                    self.limits.resume_seconds)
-
-        async def expire():
-            await asyncio.sleep(self.limits.resume_seconds)
-            if self.ws is None and not self.closed:
-                log.warning("session %s: not resumed within %g s; closed", self.id, self.limits.resume_seconds)
-                self.close()
-        self._grace = asyncio.create_task(expire())
-
-    async def reattach(self, ws, *, generation: int, stream: int, frames: int) -> None:
-        """A client whose connection dropped is back (``/ws?resume=…``): it has applied ``frames``
-        frames of stream ``stream`` of ``generation``. It gets the frames it is missing from the
-        engine's stream (or, if its stream is not the current one, a resync); the session goes on
-        where it was: nothing is classified, refined or encoded again."""
-        await ws.accept()
-        old = self.ws
-        if self._grace is not None:
-            self._grace.cancel()
-            self._grace = None
-        async with self._geom_lock:  # no geometry goes to the new connection before the missing frames
-            self.ws = ws
-            if old is not None:  # the server had not noticed the drop: the new connection supersedes it
-                try:
-                    await old.close(code=4001)
-                except Exception:  # noqa: BLE001
-                    pass
-            eng = self.engine
-            have = eng.stream_frames(0) if eng is not None else []
-            same = eng is not None and generation == self.generation and stream == self._stream
-            replay = same and 0 <= frames <= len(have)
-            await self.send_json(self._hello(resumed=True, generation=self.generation))
-            if replay:
-                missing = have[frames:]
-                await self._send_frames(missing)
-            elif eng is not None and generation != self.generation and self._started_json is not None:
-                await self.send_json(self._started_json)  # a start it never saw: that model from scratch
-                await self._send_frames(have)
-                replay, missing = True, have
-        log.warning("session %s: resumed (generation %d, stream %d): %s", self.id, self.generation, self._stream,
-                    f"{len(missing)} frames the client missed sent again" if replay else "resync")
-        self._attached.set()
-        if eng is not None and not replay:
-            await self.resync()
-        self._catalog_sent = None
-        if eng is not None:
-            await self._send_catalog_if_changed()
-            await self.send_json(self.progress())
-        self._wake.set()
-        self._send_evt.set()
-        await self._serve(ws)
 
     def close(self) -> None:
         """Release everything at once (slot, tasks, jobs) and cancel the engine's work; the
@@ -357,24 +288,20 @@ class Session:
         def release():
             pool.shutdown(wait=True, cancel_futures=True)
             wait_kept = getattr(held.pop(), "wait_kept", None)
+            saved = True
             if wait_kept is not None:  # the kept model's save allocates the whole .bvz
-                wait_kept(KEEP_WAIT)
-            del wait_kept
+                saved = wait_kept(KEEP_WAIT)
             self.engine = None
             self.pending = []
             self.last_slice = None
             trim()
+            if not saved:  # a slow save (8 level-10 saves queue on the store) holds the whole engine:
+                wait_kept()  # the session is closing until it ends, then its memory is returned
+                trim()
+            del wait_kept
             if done is not None:
                 done(self)
         threading.Thread(target=release, name="basinviz-session-release", daemon=True).start()
-
-    async def _watchdog(self) -> None:
-        """Close a session that never sends a valid 'start' within ``Limits.start_timeout`` seconds."""
-        await asyncio.sleep(self.limits.start_timeout)
-        if not self.start_requested and not self.closed:
-            await self.send_json({"type": "error", "fatal": True, "message":
-                                  f"no 'start' message within {self.limits.start_timeout:g} s: closing the idle session"})
-            await self.ws.close(code=1008)
 
     async def _receiver(self, ws) -> None:
         """Read and validate; cheap messages are applied here, the rest queued for the handler
@@ -393,7 +320,7 @@ class Session:
                 continue
             try:
                 m = P.parse_message(text)
-                if isinstance(m, (P.View, P.Pause, P.Resume, P.Ping)):
+                if isinstance(m, (P.View, P.Pause, P.Resume, P.Ping, P.Ack)):
                     await self.handle(m)
                     continue
                 if isinstance(m, P.Start):
@@ -475,6 +402,8 @@ class Session:
             self._job(self.pick(m, self._job_cancel))
         elif isinstance(m, P.Ping):
             await self.send_json({"type": "pong", "t": time.time()})
+        elif isinstance(m, P.Ack):
+            self.on_ack(m)
         elif isinstance(m, P.Resync):
             await self.resync()
 
@@ -500,6 +429,7 @@ class Session:
             self._snap_seq = seq
             self.pending = [(q, c) for q, c in self.pending if q > seq]
             self._stream += 1
+            self.window.new_stream(self._stream)
             await self.send_json({"type": "reset", "generation": gen, "stream": self._stream})
             await self._send_frames(eng.prologue() + frames)
             self._last_geom = time.monotonic()
@@ -554,6 +484,7 @@ class Session:
             if old is not None:
                 old.close()
             self._stream += 1
+            self.window.new_stream(self._stream)
             self._started_json = {"type": "started", "generation": self.generation, **engine.describe(),
                                   "settings": settings, "stream": self._stream}
             await self.send_json(self._started_json)
@@ -561,47 +492,6 @@ class Session:
             if frames:
                 await self._send_frames(frames)
         self._wake.set()
-
-    def session_nbytes(self) -> int:
-        """Memory this session holds that grows with its work (``memory.session_nbytes``)."""
-        return session_nbytes(self.engine, self.pending)
-
-    async def _check_memory(self) -> bool:
-        """Stop refinement with a clear error when the session would exceed its memory budget, or
-        when the server's resident memory is past ``CEILING_SHARE`` of ``Limits.memory_ceiling_mb`` and this session
-        holds the most of the sessions still refining (the largest stops first, each keeping its
-        model; the next check stops the next one if the server is still above the ceiling)."""
-        budget = self.limits.session_memory_mb * 2 ** 20
-        used = self.session_nbytes()
-        lv = self.engine.stats().level if self.engine is not None else 0
-        if used > budget:
-            msg = (f"session memory budget reached: {used / 2 ** 20:.0f} MB of {self.limits.session_memory_mb} MB "
-                   f"(octree, labels and change frames) at level {lv}; refinement stopped — lower max_level "
-                   "or raise the server's --session-memory")
-            limit = "session_memory_mb"
-        else:
-            ceiling = self.limits.memory_ceiling_mb * 2 ** 20
-            rss = rss_bytes()
-            if not ceiling or rss <= CEILING_SHARE * ceiling or not self._holds_most(used):
-                return True
-            msg = (f"server memory ceiling reached: {rss / 2 ** 20:.0f} MB of {self.limits.memory_ceiling_mb} MB "
-                   f"with {len(self.registry)} sessions; this session holds the most ({used / 2 ** 20:.0f} MB) at "
-                   f"level {lv}: refinement stopped — lower max_level or try again when fewer sessions run")
-            limit = "memory_ceiling_mb"
-        self.paused = True
-        self.memory_error = True
-        await self.error(msg, limit=limit)
-        await self.send_json({"type": "state", "paused": True})
-        return False
-
-    def _holds_most(self, used: int) -> bool:
-        """No other session still refining holds more memory than ``used`` (this one's)."""
-        for o in list(self.registry.values()):
-            if o is self or o.memory_error or o.closed or o.engine is None or o.engine.stats().done:
-                continue
-            if o.session_nbytes() > used:
-                return False
-        return True
 
     async def change_settings(self, m: P.SetSettings) -> None:
         new = {k: v for k, v in m.model_dump().items() if k != "type" and v is not None}
@@ -656,6 +546,9 @@ class Session:
                 continue
             if self.client_stalled:  # backpressure: the client is not reading; wait (frames would pile up)
                 await asyncio.sleep(0.1)
+                continue
+            if self.window.full:  # flow control: the client has not applied what it got; no step until it acks
+                await self._wait_ack()
                 continue
             if self.memory_error:
                 self.paused = True
@@ -748,6 +641,10 @@ class Session:
                     break
                 if wait > 0.5:  # keep the progress panel live while geometry is held back
                     await self.send_json(self.progress())
+        while self.window.full:  # flow control: nothing more goes before the client acknowledges
+            if gen != self.generation or self.closed:
+                return
+            await self._wait_ack()
         async with self._geom_lock:
             if gen != self.generation:
                 return
