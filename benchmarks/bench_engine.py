@@ -1,7 +1,7 @@
 """Refinement-engine cost per classified point and per final triangle (issue 11), by stage.
 
     .venv/bin/python benchmarks/bench_engine.py [--configs game3d:8:20 game3d:8:0 …] [--mode compute|session]
-        [--base REV] [--uniform] [--repeat 1] [--json FILE]
+        [--base REV [--base-tree DIR]] [--uniform] [--repeat 1] [--json FILE]
 
 Each configuration ``system:level:curvature`` runs in a fresh process (so peak RSS is its own) after a
 small warm-up run in that process (numba kernels loaded, transition-topology table seeded from the
@@ -220,6 +220,9 @@ def main(argv=None) -> int:
     ap.add_argument("--configs", nargs="+", default=DEFAULT, help="system:level:curvature …")
     ap.add_argument("--mode", choices=["compute", "session", "uniform"], default="compute")
     ap.add_argument("--base", default=None, help="also measure this git revision (e.g. HEAD~1), interleaved")
+    ap.add_argument("--base-tree", default=None,
+                    help="with --base: an existing checkout of that revision (numba caches already warm) instead of "
+                         "a fresh git worktree")
     ap.add_argument("--uniform", action="store_true", help="add the uniform-lattice baseline for game3d rows")
     ap.add_argument("--repeat", type=int, default=1, help="runs per row (medians are printed)")
     ap.add_argument("--json", default=None, help="write all results to this file")
@@ -233,7 +236,7 @@ def main(argv=None) -> int:
     trees = [("this", ROOT / "src")]
     base = None
     if a.base:
-        base = worktree(a.base)
+        base = Path(a.base_tree) if a.base_tree else worktree(a.base)
         trees.append((a.base[:8], base / "src"))
     load = os.getloadavg()
     print(f"bench_engine mode={a.mode} load average {load[0]:.1f} {load[1]:.1f} {load[2]:.1f}; "
@@ -270,7 +273,7 @@ def main(argv=None) -> int:
                 print(f"{'':>14} {'':>8} this/{tag}: wall {w:.2f}x, engine CPU {e:.2f}x"
                       + ("" if tag == "uniform" else f", same counts: {same}"), flush=True)
     finally:
-        if base is not None:
+        if base is not None and not a.base_tree:  # a checkout given by the caller stays
             subprocess.run(["git", "-C", str(ROOT), "worktree", "remove", "--force", str(base)], capture_output=True)
             shutil.rmtree(base.parent, ignore_errors=True)
     if a.json:
