@@ -4,14 +4,25 @@ import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { buildLabelGroups, nearestInDomain, outsideDomain } from './geometry.js';
 import { DomainAxes, Triad, scaleBar } from './axes.js';
 import { ClipCaps, planeQuad } from './caps.js';
+import { glMode } from './gpu.js';
 
-const IDLE_DUTY = 20;  // an idle view (nothing changed) redraws at most every IDLE_DUTY × t ms
+const IDLE_DUTY = 20;  // an idle view (nothing changed) redraws at most every IDLE_DUTY × t ms (t: a frame's cost)
+// a new model (refinement goes on) is drawn at most every MODEL_DUTY × t ms: on a software rasteriser a frame of
+// a million triangles takes the page's main thread for t (its commit waits for the raster), and input waits
+// behind it; spaced so, at most 1 / MODEL_DUTY of the time goes to drawing models
+const MODEL_DUTY = 10;
 
 export class BasinScene {
-  constructor(canvas) {
+  /** `gl`: {software} — drawing on a software rasteriser (gpu.js glMode(): detected, or `?gl=` in the URL):
+   *  no multisampling, pixel ratio 1, the drawing buffer not preserved (its copy at every commit waits for the
+   *  raster); a GPU gets antialiasing and up to 2 device pixels per CSS pixel. */
+  constructor(canvas, { gl = glMode() } = {}) {
     this.canvas = canvas;
-    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true, stencil: true });
-    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+    this.software = !!gl.software;
+    this.gpuName = gl.renderer || '';
+    const soft = this.software;
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: !soft, preserveDrawingBuffer: !soft, stencil: true });
+    this.renderer.setPixelRatio(soft ? 1 : Math.min(window.devicePixelRatio || 1, 2));
     this.renderer.setClearColor(0x0e1116, 1);
     this.renderer.localClippingEnabled = true;
     this.scene = new THREE.Scene();
@@ -66,8 +77,13 @@ export class BasinScene {
     this.lastRender = -Infinity;
     this.idleRenderMs = 500;
     // a render that takes long (millions of triangles, a software GPU) must not take the main thread when
-    // nothing changed: idle redraws are spaced by IDLE_DUTY × the last render's time
+    // nothing changed: idle redraws are spaced by IDLE_DUTY × the last frame's cost, new models by MODEL_DUTY ×.
+    // drawMs: the last render's submit time; frameMs: the last drawn frame's cost, from the draw to the next
+    // animation frame (a software rasteriser's work shows there, not in the submit)
     this.drawMs = 0;
+    this.frameMs = 0;
+    this.drawnAt = null;   // start of the last draw, until the next animation frame measured its cost
+    this.frames = 0;       // frames drawn (tests: an idle view draws none)
     this.controls.addEventListener('change', () => { this.needsRender = true; });
     this.onResize();
     window.addEventListener('resize', () => this.onResize());
@@ -431,15 +447,32 @@ export class BasinScene {
     this.lastRender = now;
   }
 
+  /** Whether a new model may be drawn now (viewer.js holds it back otherwise): MODEL_DUTY × the last frame's
+   *  cost since the last draw, so refinement on a slow rasteriser leaves the page most of its time. */
+  takesModel(now = performance.now()) {
+    this.measure(now);
+    return now - this.lastRender >= MODEL_DUTY * this.frameMs;
+  }
+
+  /** In the first animation frame after a draw: what that frame cost (frameMs). */
+  measure(now) {
+    if (this.drawnAt === null) return;
+    this.frameMs = Math.max(this.drawMs, now - this.drawnAt);
+    this.drawnAt = null;
+  }
+
   /** One animation frame: render if something changed (or the camera still moves under damping), or if the
    *  last render is older than `idleRenderMs`. Returns whether it rendered. An idle view costs no GPU work. */
   frame(now = performance.now()) {
+    this.measure(now);
     if (this.controls.update()) this.needsRender = true;
-    // an idle redraw (nothing changed) waits longer after a slow render; a needed one is never held back
-    if (!this.needsRender && now - this.lastRender < Math.max(this.idleRenderMs, IDLE_DUTY * this.drawMs)) return false;
+    // an idle redraw (nothing changed) waits longer after a slow frame; a needed one is never held back
+    if (!this.needsRender && now - this.lastRender < Math.max(this.idleRenderMs, IDLE_DUTY * this.frameMs)) return false;
     const t0 = performance.now();
     this.draw(now);  // not render(): a second controls.update() would double the damping step
     this.drawMs = performance.now() - t0;
+    this.drawnAt = t0;
+    this.frames++;
     return true;
   }
 }

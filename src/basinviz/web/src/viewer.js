@@ -396,15 +396,18 @@ export class Viewer {
 
   // ------------------------------------------------------------- render loop
   frame(now) {
-    // ask the decoder for the model's label groups (at most one build in flight, throttled as the model grows)
+    // ask the decoder for the model's label groups (at most one build in flight, none while a model waits to be
+    // drawn, throttled as the model grows)
     const wk = this.wk;
     const dirty = wk.needBuild || wk.changesSeq > wk.builtSeq;
-    if (dirty && !wk.inFlight && !this.resyncing && now - this.lastBuild > Math.min(600, 60 + wk.triangles / 4000)) {
+    if (dirty && !wk.inFlight && wk.pending === null && !this.resyncing && now - this.lastBuild > Math.min(600, 60 + wk.triangles / 4000)) {
       this.lastBuild = now; wk.inFlight = true; wk.needBuild = false;
       this.worker.postMessage({ type: 'build', stream: wk.stream });
     }
     const m = wk.pending;
-    if (m) {
+    // a model is drawn when the scene takes one (a slow rasteriser's frames are spaced: scene.takesModel); the
+    // first surface and a model after a reset at once
+    if (m && (this.scene.triangles === 0 || this.scene.takesModel(now))) {
       wk.pending = null;
       this.scene.setModel(m);
       wk.drawnSeq = m.seq;
