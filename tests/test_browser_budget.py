@@ -1,5 +1,6 @@
-"""Issue 15 in the browser: triangle budget and estimate (Lorenz at the defaults), the page stays
-responsive while it refines, a dropped connection resumes, smoothing changes only the surface."""
+"""Issue 15 in the browser: Lorenz, Lorenz84 and Newton3D at the page's defaults (the page answers input within
+200 ms while they refine, keeps the triangle budget, shows the estimate, ends clearly), the budget control,
+a dropped connection resumes, a stopped model is replayed, smoothing changes only the surface."""
 from __future__ import annotations
 
 import json
@@ -12,10 +13,10 @@ from test_browser import stats, view_url, wait_for
 
 pytestmark = pytest.mark.browser
 SHOTS = os.environ.get("BASINVIZ_SHOTS")  # a directory: save screenshots there (to look at them)
-TIMING = os.environ.get("BASINVIZ_TIMING")  # a file: the Lorenz run's responsiveness breakdown as JSON (idle machine)
+TIMING = os.environ.get("BASINVIZ_TIMING")  # X.json: each system's responsiveness breakdown as X-<system>.json
 
-# Lorenz at the page's defaults (max level 8, curvature 20°, no smoothing) with a lowered budget
-# (the default 3 M takes minutes on the shared test machine; the planning is the same)
+# Lorenz at the page's defaults (max level 8, curvature 20°, no smoothing) with a lowered budget, for the tests of
+# the budget's controls, resume and replay (the defaults themselves: the responsiveness test, on its own server)
 BUDGET = 400_000
 LORENZ = {"system": "lorenz", "settings": {"max_level": 8, "curvature": 20, "smoothing": 0, "edge_search": 0,
                                            "triangle_budget": BUDGET}}
@@ -94,46 +95,71 @@ def click_while(pg, cond, *, timeout: float, what: str) -> dict:
         pg.wait_for_timeout(300)
 
 
-def test_lorenz_at_the_defaults_stays_responsive_within_the_budget_and_ends_clearly(page, server):
-    page.goto(view_url(server, **LORENZ))
-    wait_for(page, lambda s: s["drawn"] > 0, timeout=180, what="Lorenz's first surface")
-    s = click_while(page, lambda s: s["ended"], timeout=400, what="Lorenz refinement")
+@pytest.fixture(scope="module")
+def server8(tmp_path_factory):
+    """A server as ``make run`` starts it as far as the page's defaults go (max level 8 allowed; the shared test
+    server allows 7)."""
+    d = tmp_path_factory.mktemp("bvdata8") / "data"
+    d.mkdir()
+    s = conftest.ServerProcess(d, max_level=8)
+    s.warm()
+    yield s
+    s.stop()
+
+
+def quantiles(v) -> dict | None:
+    v = sorted(v)
+    return {"n": len(v), "p50": v[len(v) // 2], "p90": v[int(0.9 * (len(v) - 1))], "max": v[-1]} if v else None
+
+
+@pytest.mark.parametrize("system", ["lorenz", "lorenz84", "newton3d"])
+def test_at_the_defaults_the_page_answers_input_within_200_ms_keeps_the_budget_and_ends_clearly(page, server8, system):
+    """Issue 15's fractal-boundary systems at the page's own defaults (max level 8, curvature 20°, the 3 M triangle
+    budget), on headless chromium's software WebGL: a click every 300 ms while the model refines, to the end.
+    Asserted: the 90th percentile of every click's input delay (its timestamp to the page's first handler) is
+    under 200 ms, and none waits a second. p90, not the max, carries the 200 ms: on the shared 2-core test
+    machine the OS can hold the whole renderer for a moment (load 12–14 measured: max 96 ms with the software
+    path, p90 8 ms; the old page, every frame antialiased and every new model drawn at once: p90 1.65 s,
+    max 5.0 s). Also: never more triangles than the budget, the estimate on the page while it refines, a clear
+    end (done, or stopped by the budget and why), and no page error."""
+    page.goto(view_url(server8, mode="builtin", system=system,
+                       settings={"max_level": 8, "curvature": 20, "smoothing": 0, "edge_search": 0}))
+    wait_for(page, lambda s: s["drawn"] > 0, timeout=180, what=f"{system}'s first surface")
+    assert page.evaluate("window.basinviz.scene.software")  # the software rasteriser's path is the one measured
+    assert page.locator("#inBudget").input_value() == "3" and page.locator("#inLevel").input_value() == "8"
+    s = click_while(page, lambda s: s["ended"], timeout=900, what=f"{system} refinement")
     p = probe(page)
-    assert s["stopped"] == "budget" and not s["done"] and s["budget"] == BUDGET
+    budget = 3_000_000
+    assert s["budget"] == budget and p["maxTri"] <= budget and p["maxDrawn"] <= budget and s["drawn"] > 0
     status = page.locator("#sStatus").inner_text()
-    assert status.startswith("stopped: triangle budget reached") and "level" in status, status
-    assert "done" not in status
-    assert p["maxTri"] <= BUDGET and p["maxDrawn"] <= BUDGET and s["drawn"] > 0
-    assert "of 400 k" in page.locator("#sBudget").inner_text()
+    if s["done"]:
+        assert status.startswith("done"), status
+        assert page.locator("#sEta").inner_text().startswith("finished in")
+    else:
+        assert s["stopped"] == "budget", s
+        assert status.startswith("stopped: triangle budget reached") and "level" in status and "done" not in status, status
+        assert page.locator("#sEta").inner_text().startswith("stopped after")
     assert p["etaShown"].startswith("≈ "), p["etaShown"]  # the estimate was on the page while it refined
-    assert page.locator("#sEta").inner_text().startswith("stopped after")
-    assert len(p["clicks"]) >= 5, p["clicks"]
-    gaps, clicks = sorted(p["gaps"]), sorted(p["clicks"])
-    # bounded, on a 2-core machine shared with other test runs (load 12 measured: clicks median 4 ms,
-    # p90 555 ms, max 1.6 s; frame gaps p95 254 ms, max 3.3 s) with software WebGL: most input is
-    # answered at once and nothing stalls for seconds (the issue's page stopped answering for minutes;
-    # on an idle machine the lead checks the 200 ms of the acceptance)
-    assert clicks[len(clicks) // 2] < 100, (clicks, p["long"])
-    assert clicks[-1] < 4000, (clicks[-5:], p["long"])
-    assert gaps[-1] < 6000 and gaps[len(gaps) // 2] < 100, gaps[-10:]
-    # what the page's own code costs per input (Event Timing: handlers of clicks / pointerdowns slower than 16 ms
-    # to paint): the handlers answer within 200 ms; what adds up to more is queueing behind other work (delay) and
-    # the paint (software WebGL rasterising the model on a loaded machine), in the breakdown below
-    ev = p["events"]
-    assert all(e["handlers"] < 200 for e in ev), sorted(ev, key=lambda e: -e["handlers"])[:5]
-    if TIMING:
-        def q(v):
-            v = sorted(v)
-            return {"n": len(v), "p50": v[len(v) // 2], "p90": v[int(0.9 * (len(v) - 1))], "max": v[-1]} if v else None
-        with open(TIMING, "w") as fh:
-            json.dump({"load": os.getloadavg(), "triangles": s["triangles"], "click_to_handler_ms": q(clicks),
-                       "event_delay_ms": q([e["delay"] for e in ev]), "event_handlers_ms": q([e["handlers"] for e in ev]),
-                       "event_to_paint_ms": q([e["paint"] for e in ev]), "frame_gap_ms": q(gaps),
-                       "draw_submit_ms": q(p["draws"]), "long_tasks_ms": q(p["long"])}, fh, indent=1)
+    assert "of 3 M" in page.locator("#sBudget").inner_text()
     assert page.locator("#btnPause").is_disabled()
-    if SHOTS:  # the progress panel: budget, estimate, the stopped state
+    # what the page's own code costs per input (Event Timing: clicks / pointerdowns slower than 16 ms to paint)
+    assert all(e["handlers"] < 200 for e in p["events"]), sorted(p["events"], key=lambda e: -e["handlers"])[:5]
+    clicks = sorted(p["clicks"])
+    assert len(clicks) >= 10, clicks
+    q = quantiles(clicks)
+    if TIMING:  # the breakdown: input delay, Event Timing (slower than 16 ms), frame gaps, long tasks
+        ev = p["events"]
+        with open(TIMING.replace(".json", f"-{system}.json"), "w") as fh:
+            json.dump({"load": os.getloadavg(), "triangles": s["triangles"], "click_delay_ms": q,
+                       "event_delay_ms": quantiles([e["delay"] for e in ev]),
+                       "event_to_paint_ms": quantiles([e["paint"] for e in ev]), "frame_gap_ms": quantiles(p["gaps"]),
+                       "frame_cost_ms": page.evaluate("window.basinviz.scene.frameMs"),
+                       "long_tasks_ms": quantiles(p["long"])}, fh, indent=1)
+    assert q["p90"] < 200, (q, clicks[-10:], sorted(p["long"])[-10:])
+    assert q["max"] < 1000, (q, clicks[-10:], sorted(p["long"])[-10:])
+    if SHOTS:  # the progress panel: budget, estimate, the end state
         page.locator("#sStatus").scroll_into_view_if_needed()
-        page.screenshot(path=os.path.join(SHOTS, "lorenz-budget-stopped.png"))
+        page.screenshot(path=os.path.join(SHOTS, f"{system}-defaults-end.png"))
     assert page.errors == []
 
 
@@ -159,7 +185,7 @@ def test_the_budget_control_raises_the_budget_in_place_and_round_trips(page, ser
 
 
 def test_a_dropped_connection_resumes_without_a_restart(page, server):
-    # its own budget: the first test's model, stopped by the budget, is kept and would be replayed at once
+    # its own budget: another test's model, stopped by the budget, is kept and would be replayed at once
     page.goto(view_url(server, **{**LORENZ, "settings": {**LORENZ["settings"], "triangle_budget": BUDGET - 10_000}}))
     wait_for(page, lambda s: s["drawn"] > 0 and not s["ended"], timeout=180, what="Lorenz refining")
     sid, g = page.evaluate("window.basinviz.session()"), stats(page)["generation"]

@@ -901,3 +901,30 @@ def test_progress_bar_follows_the_work_done(page, server):
     mid = [w for w in widths[:-1] if 0 < w < 100]
     assert len(set(mid)) >= 2, widths  # the bar stands part-way at several places before the end
     assert all(b >= a for a, b in zip(widths, widths[1:]))
+
+
+def test_software_webgl_is_detected_drawn_plainly_and_only_on_demand(page, server):
+    """Headless chromium draws WebGL with SwiftShader, on the CPU: the page says so (scene.software, the renderer
+    string), draws without multisampling at pixel ratio 1 with the drawing buffer not kept (each kept copy waits
+    for the raster), and an idle view draws next to nothing. ``?gl=gpu`` forces the GPU path on the same browser."""
+    open_done(page, server)
+    mode = "({soft: window.basinviz.scene.software, name: window.basinviz.scene.gpuName, ratio: window.basinviz.scene.renderer.getPixelRatio(), attr: window.basinviz.scene.renderer.getContext().getContextAttributes()})"
+    m = page.evaluate(mode)
+    assert m["soft"] and "swiftshader" in m["name"].lower(), m
+    assert m["attr"]["antialias"] is False and m["attr"]["preserveDrawingBuffer"] is False and m["ratio"] == 1, m
+    # idle: the model is drawn; what is left are idle redraws, at most every max(500 ms, 20 x a frame's cost)
+    page.wait_for_timeout(800)
+    f0 = page.evaluate("window.basinviz.scene.frames")
+    page.wait_for_timeout(3000)
+    idle = page.evaluate("window.basinviz.scene.frames") - f0
+    assert idle <= 6, idle  # drawing every animation frame would be ~180
+    # a camera move draws at once
+    page.evaluate("(() => { const s = window.basinviz.scene; s.camera.position.multiplyScalar(1.1); s.invalidate(); })()")
+    page.wait_for_function(f"window.basinviz.scene.frames > {f0 + idle}", timeout=5000)
+    assert lit(gl_image(page)).mean() > 0.05  # the view is drawn (composited from the unpreserved buffer)
+    url = page.url.replace("/#", "/?gl=gpu#")
+    page.goto(url)
+    wait_for(page, lambda s: s["drawn"] > 0, timeout=90, what="the model on the GPU path")
+    g = page.evaluate(mode)
+    assert not g["soft"] and g["attr"]["antialias"] is True and g["attr"]["preserveDrawingBuffer"] is True, g
+    assert page.errors == []

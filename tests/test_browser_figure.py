@@ -46,8 +46,9 @@ def canvas_pixels(pg, expr) -> np.ndarray:
 
 
 def view_pixels(pg) -> np.ndarray:
-    pg.evaluate("window.basinviz.scene.render()")
-    return canvas_pixels(pg, "window.basinviz.scene.canvas")
+    # rendered and read in one task: on a software rasteriser the view's drawing buffer is not preserved
+    # (scene.js), so it is read before the page composites it
+    return canvas_pixels(pg, "(() => { window.basinviz.scene.render(); return window.basinviz.scene.canvas; })()")
 
 
 def lit(img) -> int:

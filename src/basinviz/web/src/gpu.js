@@ -2,7 +2,7 @@
 // that runs every frame on the CPU, often on the page's own cores. The viewer draws differently on the second
 // (scene.js: no multisampling, pixel ratio 1, frames paced by what they cost).
 
-const SOFTWARE = /swiftshader|llvmpipe|softpipe|software|microsoft basic render|warp/i;
+const SOFTWARE = /swiftshader|llvmpipe|softpipe|software|microsoft basic render/i;
 
 /** The WebGL renderer string (unmasked where the browser allows it), or '' when there is no WebGL. */
 export function rendererName() {
