@@ -14,7 +14,7 @@ Times are from the 'start' message; the load average at each start is printed be
 ``--browser``: the same runs in the web page (headless Debian chromium, as the browser tests) at the page's
 defaults: first surface drawn and end of the run (the page's own ``ended``: done or stopped, and the drawn
 model settled) from the page's connection, and how the page answers input meanwhile: a click on an inert part
-of the page every 300 ms; its delay (click timestamp → handler, every click) and Event Timing's input delay /
+of the page (the top bar's brand) 300 ms after each look at it; its delay (click timestamp → handler, every click) and Event Timing's input delay /
 duration (events slower than 16 ms), long tasks and animation-frame gaps. ``--spiral`` adds issue 15's weakly
 damped spiral flow (custom, flow). ``--shots``: a screenshot of each page at its end. ``--trace``: a Chrome
 trace (JSON) of each run, for chrome://tracing or Perfetto.
@@ -123,6 +123,9 @@ def run_browser(browser, base: str, name: str, *, settings: dict, timeout: float
     t0 = time.perf_counter()
     first = None
     s = {}
+    pg.wait_for_selector("#topbar .brand")
+    box = pg.locator("#topbar .brand").bounding_box()  # no control there, and it never moves
+    x, y = box["x"] + 10, box["y"] + box["height"] / 2
     while True:
         s = pg.evaluate("window.basinviz ? window.basinviz.stats() : {}")
         now = time.perf_counter() - t0
@@ -132,8 +135,8 @@ def run_browser(browser, base: str, name: str, *, settings: dict, timeout: float
             break
         if now > timeout:
             raise TimeoutError(f"{name}: the page did not end within {timeout} s: {s}")
-        pg.mouse.click(20, size[1] - 20)  # the side panel's empty foot: no control there
-        pg.wait_for_timeout(300)
+        pg.wait_for_timeout(300)  # not at once after evaluate(): that answered, so the page was free just then
+        pg.mouse.click(x, y)
     t = pg.evaluate("window.basinviz.timing()")
     end = (pg.evaluate("performance.now()") - t["connected"]) / 1000
     b = pg.evaluate("window.__bench")

@@ -82,17 +82,21 @@ def probe(pg) -> dict:
 
 
 def click_while(pg, cond, *, timeout: float, what: str) -> dict:
-    """Click an inert part of the page every 300 ms until ``cond(stats)``; returns the last stats."""
+    """Click an inert part of the page (the brand in the top bar: no control, and it never moves) 300 ms after
+    each look at the page until ``cond(stats)``; returns the last stats. (Not the side panel's foot: a long
+    system description, Lorenz84's, puts the max-level slider there.)"""
     import time
 
+    box = pg.locator("#topbar .brand").bounding_box()
+    x, y = box["x"] + 10, box["y"] + box["height"] / 2
     t0 = time.time()
     while True:
         s = stats(pg)
         if cond(s):
             return s
         assert time.time() - t0 < timeout, f"{what}: not within {timeout} s: {s}"
-        pg.mouse.click(20, 700)  # the side panel's empty foot: no control there
-        pg.wait_for_timeout(300)
+        pg.wait_for_timeout(300)  # not at once after stats(): that answered, so the page was free just then
+        pg.mouse.click(x, y)
 
 
 @pytest.fixture(scope="module")

@@ -5,12 +5,16 @@ import { buildLabelGroups, nearestInDomain, outsideDomain } from './geometry.js'
 import { DomainAxes, Triad, scaleBar } from './axes.js';
 import { ClipCaps, planeQuad } from './caps.js';
 import { glMode } from './gpu.js';
+import { ProgressiveDraw } from './progressive.js';
 
 const IDLE_DUTY = 20;  // an idle view (nothing changed) redraws at most every IDLE_DUTY × t ms (t: a frame's cost)
 // a new model (refinement goes on) is drawn at most every MODEL_DUTY × t ms: on a software rasteriser a frame of
 // a million triangles takes the page's main thread for t (its commit waits for the raster), and input waits
 // behind it; spaced so, at most 1 / MODEL_DUTY of the time goes to drawing models
 const MODEL_DUTY = 10;
+// ... and on a software rasteriser, where a big frame is drawn in slices (progressive.js: the page keeps
+// answering between them), at most every PASS_DUTY × the rasteriser's time for the last picture
+const PASS_DUTY = 2;
 
 export class BasinScene {
   /** `gl`: {software} — drawing on a software rasteriser (gpu.js glMode(): detected, or `?gl=` in the URL):
@@ -23,6 +27,7 @@ export class BasinScene {
     const soft = this.software;
     this.renderer = new THREE.WebGLRenderer({ canvas, antialias: !soft, preserveDrawingBuffer: !soft, stencil: true });
     this.renderer.setPixelRatio(soft ? 1 : Math.min(window.devicePixelRatio || 1, 2));
+    this.progressive = soft ? new ProgressiveDraw(this.renderer) : null;  // big frames in slices
     this.renderer.setClearColor(0x0e1116, 1);
     this.renderer.localClippingEnabled = true;
     this.scene = new THREE.Scene();
@@ -83,7 +88,9 @@ export class BasinScene {
     this.drawMs = 0;
     this.frameMs = 0;
     this.drawnAt = null;   // start of the last draw, until the next animation frame measured its cost
-    this.frames = 0;       // frames drawn (tests: an idle view draws none)
+    this.frames = 0;       // complete pictures drawn (tests: an idle view draws next to none)
+    this.costMs = 0;       // what the last complete picture cost: frameMs, or a progressive pass's raster time
+    this.drewSlice = false;
     this.controls.addEventListener('change', () => { this.needsRender = true; });
     this.onResize();
     window.addEventListener('resize', () => this.onResize());
@@ -436,22 +443,29 @@ export class BasinScene {
   draw(now, { triadPx = null } = {}) {
     this.axes.update(this.camera);
     this.renderer.render(this.scene, this.camera);
-    if (this.showAxes) {
-      const sz = this.renderer.getSize(new THREE.Vector2());
-      this.triad.render(this.renderer, this.camera, this.controls.target, triadPx ?? Math.round(Math.min(120, 0.22 * Math.min(sz.x, sz.y))));
-      const { length, px } = this.scale();
-      this.scaleEl.firstChild.style.width = `${px.toFixed(1)}px`;
-      this.scaleEl.lastChild.textContent = String(+length.toPrecision(3));
-    }
+    this.overlay({ triadPx });
     this.needsRender = false;
     this.lastRender = now;
   }
 
+  /** The triad (corner viewport of the canvas) and the scale bar, after the picture. */
+  overlay({ triadPx = null } = {}) {
+    if (!this.showAxes) return;
+    const sz = this.renderer.getSize(new THREE.Vector2());
+    this.triad.render(this.renderer, this.camera, this.controls.target, triadPx ?? Math.round(Math.min(120, 0.22 * Math.min(sz.x, sz.y))));
+    const { length, px } = this.scale();
+    this.scaleEl.firstChild.style.width = `${px.toFixed(1)}px`;
+    this.scaleEl.lastChild.textContent = String(+length.toPrecision(3));
+  }
+
   /** Whether a new model may be drawn now (viewer.js holds it back otherwise): MODEL_DUTY × the last frame's
-   *  cost since the last draw, so refinement on a slow rasteriser leaves the page most of its time. */
+   *  cost since the last draw (PASS_DUTY × after a progressive pass, none while one is under way), so refinement
+   *  on a slow rasteriser leaves the page most of its time. */
   takesModel(now = performance.now()) {
     this.measure(now);
-    return now - this.lastRender >= MODEL_DUTY * this.frameMs;
+    const prog = this.progressive;
+    if (prog && prog.active) return false;
+    return now - this.lastRender >= (prog && prog.lastPass.slices ? PASS_DUTY : MODEL_DUTY) * this.costMs;
   }
 
   /** In the first animation frame after a draw: what that frame cost (frameMs). */
@@ -459,20 +473,79 @@ export class BasinScene {
     if (this.drawnAt === null) return;
     this.frameMs = Math.max(this.drawMs, now - this.drawnAt);
     this.drawnAt = null;
+    if (this.drewSlice) { this.progressive.measured(this.frameMs); this.drewSlice = false; }
+    else if (!this.progressive || !this.progressive.lastPass.slices) this.costMs = this.frameMs;
+  }
+
+  /** A progressive pass's steps (progressive.js), in three.js's own drawing order: opaque surfaces; the other
+   *  objects drawn before transparent surfaces (box, orbit, caps, the plane); transparent surfaces; glyphs,
+   *  highlight and axes (render orders above 2). And the surfaces' triangles. */
+  passSteps() {
+    const surf = [...this.meshes.values()].filter((m) => m.visible);
+    const over = [this.glyphs, this.highlight, this.axes.group];
+    const base = this.scene.children.filter((o) => !o.isLight && o !== this.camera && !over.includes(o));
+    const steps = [{ meshes: surf.filter((m) => !m.material.transparent) }, { objects: base },
+      { meshes: surf.filter((m) => m.material.transparent) }, { objects: over }];
+    return { steps, tris: surf.reduce((n, m) => n + m.geometry.getAttribute('position').count / 3, 0) };
+  }
+
+  /** What one step of a progressive pass draws (the lights always): `{meshes}` those surface meshes only, or
+   *  `{objects}` those top-level scene objects (`this.world`: the caps' stencil meshes, no surface); null
+   *  restores every object's own visibility. */
+  showOnly(what) {
+    if (!what) {
+      for (const [o, v] of this.hidden) o.visible = v;
+      this.hidden = null;
+      return;
+    }
+    this.hidden = [];
+    for (const o of [...this.scene.children, ...this.world.children, ...this.surfaces.children]) this.hidden.push([o, o.visible]);
+    const objects = new Set(what.objects || []), meshes = new Set(what.meshes || []);
+    for (const o of this.scene.children) {
+      if (o !== this.world && o !== this.camera && !o.isLight) o.visible &&= objects.has(o);
+    }
+    this.caps.stencils.visible &&= objects.has(this.world);
+    for (const o of this.surfaces.children) o.visible &&= meshes.has(o);
   }
 
   /** One animation frame: render if something changed (or the camera still moves under damping), or if the
-   *  last render is older than `idleRenderMs`. Returns whether it rendered. An idle view costs no GPU work. */
+   *  last render is older than `idleRenderMs`. Returns whether it drew. An idle view costs no GPU work. On a
+   *  software rasteriser a picture of more triangles than a slice is drawn over several frames (progressive.js);
+   *  a change meanwhile starts it again. */
   frame(now = performance.now()) {
     this.measure(now);
     if (this.controls.update()) this.needsRender = true;
-    // an idle redraw (nothing changed) waits longer after a slow frame; a needed one is never held back
-    if (!this.needsRender && now - this.lastRender < Math.max(this.idleRenderMs, IDLE_DUTY * this.frameMs)) return false;
+    const prog = this.progressive;
+    // an idle redraw (nothing changed) waits longer after a slow picture; a needed one is never held back
+    const idle = now - this.lastRender >= Math.max(this.idleRenderMs, IDLE_DUTY * this.costMs);
+    if (this.needsRender || (idle && !(prog && prog.active))) {
+      const pass = prog ? this.passSteps() : null;
+      if (prog && prog.wants(pass.tris)) {
+        prog.start(pass.steps, now);
+        this.needsRender = false;
+      } else {
+        if (prog) { prog.cancel(); prog.lastPass = { slices: 0, ms: 0, busyMs: 0 }; }
+        const t0 = performance.now();
+        this.draw(now);  // not render(): a second controls.update() would double the damping step
+        this.drawMs = performance.now() - t0;
+        this.drawnAt = t0;
+        this.frames++;
+        return true;
+      }
+    }
+    if (!prog || !prog.active) return false;
     const t0 = performance.now();
-    this.draw(now);  // not render(): a second controls.update() would double the damping step
+    this.axes.update(this.camera);
+    if (prog.step(this.scene, this.camera, (what) => this.showOnly(what))) {
+      prog.finish(now);
+      this.overlay();
+      this.lastRender = now;
+      this.costMs = prog.lastPass.busyMs;
+      this.frames++;
+    }
+    this.drewSlice = true;
     this.drawMs = performance.now() - t0;
     this.drawnAt = t0;
-    this.frames++;
     return true;
   }
 }
