@@ -30,7 +30,9 @@ export class ProgressiveDraw {
     })));
     this.pass = null;       // {steps, step, mesh, tri, frames, t0}
     this.trisPerMs = 0;     // the rasteriser's measured rate (0: not yet)
-    this.slice = null;      // the slice drawn in the last frame: {tris}, until measured
+    this.slice = null;      // the slice the fence waits for: {tris}
+    this.fence = null;      // WebGL2 sync object after the last slice
+    this.fenceAt = 0;
     this.lastPass = { slices: 0, ms: 0, busyMs: 0 };  // the last complete pass (tests, the record)
     this.maxSlice = Infinity;  // at most this many triangles a slice (tests make small models slice)
     this.passes = 0;           // complete passes
@@ -46,14 +48,27 @@ export class ProgressiveDraw {
   /** Whether `tris` surface triangles take more than one slice (else the frame is drawn at once). */
   wants(tris) { return tris > 1.5 * this.sliceTris(); }
 
-  /** A frame's cost `ms` was measured (scene.measure): the rate, if that frame drew a slice. */
-  measured(ms) {
-    if (!this.slice) return;
-    const rate = this.slice.tris / Math.max(1, ms);
-    this.trisPerMs = this.trisPerMs > 0 ? 0.5 * this.trisPerMs + 0.5 * rate : rate;
+  /** Whether the rasteriser has finished the last slice (a fence: the page's frames do not wait for work on an
+   *  offscreen target, so without one slices would queue up and the copy to the canvas wait for them all); its
+   *  time gives the rate. */
+  ready(now) {
+    if (this.fence === null) return true;
+    const gl = this.renderer.getContext();
+    if (gl.getSyncParameter(this.fence, gl.SYNC_STATUS) !== gl.SIGNALED) return false;
+    gl.deleteSync(this.fence);
+    this.fence = null;
+    const ms = Math.max(1, now - this.fenceAt);
+    if (this.slice && this.slice.tris > 0) {
+      const rate = this.slice.tris / ms;
+      this.trisPerMs = this.trisPerMs > 0 ? 0.5 * this.trisPerMs + 0.5 * rate : rate;
+    }
     this.busyMs += ms;
     this.slice = null;
+    return true;
   }
+
+  /** Every step is drawn (finish() once ready()). */
+  get drawn() { return this.pass !== null && this.pass.step >= this.pass.steps.length; }
 
   /** Start a pass at the drawing buffer's size over `steps`, drawn in order: `{meshes}` surface meshes in slices
    *  of triangles, `{objects}` other scene objects at once (what the scene's showOnly() makes of them). */
@@ -64,11 +79,10 @@ export class ProgressiveDraw {
     this.busyMs = 0;
   }
 
-  cancel() { this.pass = null; this.slice = null; }
+  cancel() { this.pass = null; }
 
-  /** One frame of the pass with `scene` / `camera`; `only(what|null)` shows just what a step draws (null:
-   *  everything again). Draws about a slice's worth of triangles; returns true when the picture is complete
-   *  in the target (finish() next). */
+  /** One frame of the pass with `scene` / `camera` (once ready()); `only(what|null)` shows just what a step
+   *  draws (null: everything again). Draws about a slice's worth of triangles, then sets a fence. */
   step(scene, camera, only) {
     const p = this.pass, r = this.renderer, auto = r.autoClear;
     r.setRenderTarget(this.target);
@@ -104,8 +118,11 @@ export class ProgressiveDraw {
     r.autoClear = auto;
     r.setRenderTarget(null);
     p.frames++;
+    const gl = r.getContext();
+    this.fence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
+    gl.flush();
+    this.fenceAt = performance.now();
     this.slice = { tris: drawn };
-    return p.step >= p.steps.length;
   }
 
   /** The complete picture onto the canvas (the pass ends). */

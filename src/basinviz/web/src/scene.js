@@ -90,7 +90,6 @@ export class BasinScene {
     this.drawnAt = null;   // start of the last draw, until the next animation frame measured its cost
     this.frames = 0;       // complete pictures drawn (tests: an idle view draws next to none)
     this.costMs = 0;       // what the last complete picture cost: frameMs, or a progressive pass's raster time
-    this.drewSlice = false;
     this.controls.addEventListener('change', () => { this.needsRender = true; });
     this.onResize();
     window.addEventListener('resize', () => this.onResize());
@@ -473,8 +472,7 @@ export class BasinScene {
     if (this.drawnAt === null) return;
     this.frameMs = Math.max(this.drawMs, now - this.drawnAt);
     this.drawnAt = null;
-    if (this.drewSlice) { this.progressive.measured(this.frameMs); this.drewSlice = false; }
-    else if (!this.progressive || !this.progressive.lastPass.slices) this.costMs = this.frameMs;
+    this.costMs = this.frameMs;
   }
 
   /** A progressive pass's steps (progressive.js), in three.js's own drawing order: opaque surfaces; the other
@@ -534,18 +532,17 @@ export class BasinScene {
       }
     }
     if (!prog || !prog.active) return false;
-    const t0 = performance.now();
-    this.axes.update(this.camera);
-    if (prog.step(this.scene, this.camera, (what) => this.showOnly(what))) {
-      prog.finish(now);
-      this.overlay();
-      this.lastRender = now;
-      this.costMs = prog.lastPass.busyMs;
-      this.frames++;
+    if (!prog.ready(now)) return false;  // the rasteriser is still on the last slice
+    if (!prog.drawn) {
+      this.axes.update(this.camera);
+      prog.step(this.scene, this.camera, (what) => this.showOnly(what));
+      return true;
     }
-    this.drewSlice = true;
-    this.drawMs = performance.now() - t0;
-    this.drawnAt = t0;
+    prog.finish(now);
+    this.overlay();
+    this.lastRender = now;
+    this.costMs = prog.lastPass.busyMs;
+    this.frames++;
     return true;
   }
 }
