@@ -928,3 +928,28 @@ def test_software_webgl_is_detected_drawn_plainly_and_only_on_demand(page, serve
     g = page.evaluate(mode)
     assert not g["soft"] and g["attr"]["antialias"] is True and g["attr"]["preserveDrawingBuffer"] is True, g
     assert page.errors == []
+
+
+def test_a_picture_drawn_in_slices_is_the_picture_drawn_at_once(page, server):
+    """On a software rasteriser a big model is drawn over several frames into an offscreen target (progressive.js)
+    and then shown: the shown picture is the one a direct draw gives (colours encoded and blended as on the
+    canvas, every step in three.js's order: opaque surfaces, box and caps, transparent surfaces, glyphs, axes).
+    Slices are made small here so that a level-4 model takes many; with clipping and caps on, one basin
+    transparent. Both pictures as the page shows them (screenshots: the same compositing)."""
+    open_done(page, server)
+    page.check("#clipOn")
+    page.locator('#legend tbody tr[data-label="0"] input[type=range]').fill("0.4")
+    scene = "window.basinviz.scene"
+    page.evaluate(f"(() => {{ const s = {scene}; s.progressive.maxSlice = 1500; s.invalidate(); }})()")
+    page.wait_for_function(f"{scene}.progressive.passes > 0 && !{scene}.progressive.active"
+                           f" && {scene}.progressive.lastPass.slices >= 4", timeout=30000)
+    sliced = gl_image(page)
+    f = page.evaluate(f"{scene}.frames")
+    page.evaluate(f"(() => {{ const s = {scene}; s.progressive.maxSlice = Infinity; s.invalidate(); }})()")
+    page.wait_for_function(f"{scene}.frames > {f} && !{scene}.progressive.active && {scene}.progressive.lastPass.slices === 0",
+                           timeout=30000)  # drawn at once
+    direct = gl_image(page)
+    assert lit(direct).mean() > 0.05
+    differ = (np.abs(sliced - direct).sum(axis=2) > 40).mean()
+    assert differ < 0.01, differ
+    assert page.errors == []
