@@ -49,11 +49,18 @@ def test_a_stalled_decode_worker_pauses_refinement_and_the_page_catches_up(page,
     worker_of(page).evaluate(f"() => {{ setTimeout(() => {{ const t = performance.now(); "
                              f"while (performance.now() - t < {stall * 1000}); }}, 0); }}")
     t0 = time.time()
-    while (h := health(server1))["window_full"] != 1:  # the next frame is not acknowledged: the window is full
-        assert time.time() - t0 < stall / 2, h
-        page.wait_for_timeout(100)
-    while health(server1)["busy"]:  # the step in flight ends, no other starts
-        assert time.time() - t0 < stall - 3
+    # the window fills (a frame not acknowledged) and the step in flight ends, no other starts; frames
+    # the worker applied just before its stall began may still be acknowledged on the way (one more
+    # frame then goes and fills the window again), so the state must hold for a second
+    since, seen = None, None
+    while True:
+        h = health(server1)
+        quiet = h["window_full"] == 1 and not h["busy"] and relay.binary == seen
+        seen = relay.binary
+        since = (since or time.time()) if quiet else None
+        if since is not None and time.time() - since >= 1.0:
+            break
+        assert time.time() - t0 < stall - 4, h
         page.wait_for_timeout(100)
     frames = relay.binary
     page.wait_for_timeout(2000)
