@@ -5,7 +5,7 @@ the store's reuse (a revisit with the same settings replays the kept model: ``Re
 revisit ≤ 5 % new classifications.
 
     .venv/bin/python benchmarks/bench_session.py [--level 8] [--system game3d] [--view] [--repeat 3] [--warm-level 4]
-        [--budget TRIANGLES]
+        [--budget TRIANGLES] [--serve-arg=--session-memory=MB …]
 
 ``--view`` sends a view direction with ``start`` as the web client does (selective order, §3.2);
 without it the session runs in smooth order. ``--warm-level`` is the level of the warm-up session
@@ -94,6 +94,8 @@ def main(argv=None) -> int:
     ap.add_argument("--repeat", type=int, default=1, help="cold/revisit pairs (fresh store each); medians")
     ap.add_argument("--warm-level", type=int, default=4, help="level of the warm-up session (other parameters)")
     ap.add_argument("--budget", type=int, default=None, help="triangle budget of the measured sessions (default: the server's)")
+    ap.add_argument("--serve-arg", action="append", default=[], metavar="ARG",
+                    help="extra argument of the server (repeatable), e.g. --serve-arg=--session-memory=4096")
     args = ap.parse_args(argv)
     runs = [one_run(args) for _ in range(max(1, args.repeat))]
     import statistics
@@ -137,7 +139,7 @@ def one_run(args) -> dict:
     with tempfile.TemporaryDirectory() as data:
         log = open(Path(data) / "server.log", "w")
         proc = subprocess.Popen([sys.executable, "-m", "basinviz.server", "--port", str(port), "--data-dir",
-                                 str(Path(data) / "store"), "--max-level", str(max(args.level, 8))],
+                                 str(Path(data) / "store"), "--max-level", str(max(args.level, 8)), *args.serve_arg],
                                 stdout=log, stderr=subprocess.STDOUT, cwd=ROOT, env=dict(os.environ))
         try:
             base = f"http://127.0.0.1:{port}"
