@@ -95,15 +95,20 @@ def session(url: str, *, level: int, params: dict, timeout: float = 3600.0) -> d
                     return dict(first=first, total=time.perf_counter() - t0, error=None)
 
 
-def settle(base: str, pid: int, timeout: float = 30.0) -> float:
+def settle(base: str, pid: int, timeout: float = 900.0) -> float:
     """RSS once the server has no session, no busy thread and no closing session (their kept models
-    saved and memory trimmed), plus 2 s."""
+    saved and memory trimmed), plus 2 s. Kept-model saves queue on the store's write lock, so eight
+    level-10 sessions take minutes to close; a reading before they have (``timeout``) says so on
+    stderr."""
     t0 = time.time()
     while time.time() - t0 < timeout:
         h = httpx.get(base + "/api/health", timeout=30).json()
         if h["sessions"] == 0 and h["busy"] == 0 and h.get("closing", 0) == 0:
             break
         time.sleep(0.2)
+    else:
+        print(f"settle: still {h.get('closing', 0)} closing / {h['busy']} busy after {timeout:.0f} s", file=sys.stderr)
+    print(f"settle: {time.time() - t0:.1f} s until nothing was closing", file=sys.stderr)
     time.sleep(2.0)
     return rss_mb(pid)
 
