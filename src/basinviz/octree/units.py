@@ -7,7 +7,7 @@ from numba import njit
 
 from ..lattice import spread3
 from .cache import hash_get
-from .forest import locate_one
+from .forest import cell_key, locate_one
 
 
 @njit(cache=True)
@@ -30,8 +30,7 @@ def subtree_leaves(level, ox, oy, oz, N, nk, nv):
         y = st_o[sp, 1]
         z = st_o[sp, 2]
         sh = N - l
-        cid = (np.int64(l) << 48) | spread3(x >> sh) | (spread3(y >> sh) << 1) | (spread3(z >> sh) << 2)
-        v = hash_get(nk, nv, cid, np.int32(-2))
+        v = hash_get(nk, nv, cell_key(l, x, y, z, N), np.int32(-2))
         if v == -2:
             if l == level:  # the unit lies inside a coarser leaf: it belongs to the unit of its origin
                 j = locate_one(x, y, z, N, nk, nv)
